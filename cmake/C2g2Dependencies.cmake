@@ -1,0 +1,22 @@
+# Finds every third-party package once, for all targets.
+# libtorch: Debian's libtorch-dev 1.13 by default, or any official libtorch /
+# PyTorch 2.x distribution through -DTorch_DIR=... (e.g. a CUDA build).
+find_package(Torch REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+if(C2G2_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(C2G2_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# TorchConfig puts its flags on the imported target; we only need them on the
+# few private targets that include torch headers.
+add_library(c2g2_torch INTERFACE)
+target_link_libraries(c2g2_torch INTERFACE ${TORCH_LIBRARIES})
+target_include_directories(c2g2_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})

@@ -1,0 +1,36 @@
+# Test suite. Labels: unit (fast, no data), golden (needs ../shared/golden),
+# assets (needs ../shared/assets), slow (minutes), tool (runs an executable).
+include(GoogleTest)
+
+# c2g2_add_test(NAME SOURCES ... [ENGINE] [TORCH] [LABELS ...] [LIBS ...])
+# Links c2g2_core; ENGINE adds the models/samplers, TORCH also lets the test
+# include torch headers (through a shared precompiled header).
+function(c2g2_add_test name)
+  cmake_parse_arguments(T "ENGINE;TORCH" "" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE c2g2_core c2g2_test_support GTest::gtest GTest::gtest_main ${T_LIBS})
+  if(T_ENGINE OR T_TORCH)
+    target_link_libraries(${name} PRIVATE c2g2_engine)
+  endif()
+  if(T_TORCH)
+    target_link_libraries(${name} PRIVATE c2g2_torch)
+    target_precompile_headers(${name} REUSE_FROM c2g2_test_torch_pch)
+  endif()
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS "${T_LABELS}"
+               ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_ASSETS_DIR=${C2G2_ASSETS_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(c2g2_test_support STATIC support/test_paths.cpp)
+target_include_directories(c2g2_test_support PUBLIC support)
+target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest)
+
+# One precompiled torch header shared by every test that uses torch.
+add_executable(c2g2_test_torch_pch support/pch_anchor.cpp)
+target_link_libraries(c2g2_test_torch_pch PRIVATE c2g2_torch GTest::gtest GTest::gtest_main)
+target_precompile_headers(c2g2_test_torch_pch PRIVATE <torch/torch.h> <gtest/gtest.h>)
+
+add_subdirectory(unit)
+add_subdirectory(conformance)
+add_subdirectory(tools)

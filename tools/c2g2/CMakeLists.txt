@@ -1,0 +1,1 @@
+# the c2g2 command line
