@@ -37,7 +37,7 @@ if [[ -e $openblas ]] && [[ "$(readlink -f /etc/alternatives/$blas_alt 2>/dev/nu
 fi
 
 BUILD_DIR=${C2G2_BUILD_DIR:-build}
-if [[ ! -f $BUILD_DIR/CMakeCache.txt ]]; then
+if [[ ! -f $BUILD_DIR/CMakeCache.txt || ! -f $BUILD_DIR/build.ninja ]]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${C2G2_CMAKE_ARGS:-}
 fi
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"

@@ -1,1 +1,4 @@
-# tests/conformance
+# Conformance against the official implementation's tensors (../shared/golden).
+c2g2_add_test(test_vqvae_conformance SOURCES test_vqvae_conformance.cpp TORCH LABELS golden)
+c2g2_add_test(test_latent_diffusion_conformance SOURCES test_latent_diffusion_conformance.cpp TORCH LABELS golden)
+c2g2_add_test(test_sampler_conformance SOURCES test_sampler_conformance.cpp TORCH LABELS golden)

@@ -1,1 +1,12 @@
-# sources of sdk/src/model
+target_sources(c2g2_engine PRIVATE
+  audio_encoder.cpp
+  latent_diffusion.cpp
+  layers.cpp
+  noise_predictor.cpp
+  noise_source.cpp
+  quantizer.cpp
+  speaker_decoder.cpp
+  state_dict.cpp
+  variance_schedule.cpp
+  vqvae.cpp
+)

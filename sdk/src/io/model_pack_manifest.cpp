@@ -1,0 +1,180 @@
+#include "io/model_pack_manifest.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace c2g2 {
+namespace {
+
+using nlohmann::json;
+
+class Fields {
+ public:
+  Fields(const json& root, std::string label) : root_(root), label_(std::move(label)) {}
+
+  [[noreturn]] void bad(const std::string& path, const std::string& why) const {
+    fail(ErrorCode::kParse, label_ + ": field '" + path + "' " + why);
+  }
+  const json& object(const json& parent, const std::string& key, const std::string& path) const {
+    if (!parent.contains(key)) bad(path, "is missing");
+    const json& v = parent.at(key);
+    if (!v.is_object()) bad(path, "must be an object");
+    return v;
+  }
+  std::string string(const json& parent, const std::string& key, const std::string& path) const {
+    if (!parent.contains(key)) bad(path, "is missing");
+    const json& v = parent.at(key);
+    if (!v.is_string()) bad(path, "must be a string");
+    return v.get<std::string>();
+  }
+  int64_t integer(const json& parent, const std::string& key, const std::string& path, int64_t lo, int64_t hi) const {
+    if (!parent.contains(key)) bad(path, "is missing");
+    const json& v = parent.at(key);
+    if (!v.is_number_integer()) bad(path, "must be an integer");
+    const int64_t x = v.get<int64_t>();
+    if (x < lo || x > hi) bad(path, "is " + std::to_string(x) + ", outside [" + std::to_string(lo) + ", " +
+                                         std::to_string(hi) + "]");
+    return x;
+  }
+  double number(const json& parent, const std::string& key, const std::string& path, double lo, double hi) const {
+    if (!parent.contains(key)) bad(path, "is missing");
+    const json& v = parent.at(key);
+    if (!v.is_number()) bad(path, "must be a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) bad(path, "is out of range");
+    return x;
+  }
+  const json& root() const { return root_; }
+
+ private:
+  const json& root_;
+  std::string label_;
+};
+
+}  // namespace
+
+ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const std::exception& e) {
+    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!root.is_object()) fail(ErrorCode::kParse, label + ": the manifest must be a JSON object");
+  Fields f(root, label);
+  if (f.string(root, "format", "format") != ModelPackManifest::kFormat)
+    f.bad("format", std::string("must be \"") + ModelPackManifest::kFormat + "\"");
+  const int64_t version = f.integer(root, "format_version", "format_version", 1, 1000);
+  if (version != ModelPackManifest::kFormatVersion)
+    f.bad("format_version", "is " + std::to_string(version) + "; this SDK reads version " +
+                                std::to_string(ModelPackManifest::kFormatVersion));
+  ModelPackManifest m;
+  m.name = f.string(root, "name", "name");
+  m.skeleton = f.string(root, "skeleton", "skeleton");
+  if (m.skeleton != "ted_expressive" && m.skeleton != "ted_gesture")
+    f.bad("skeleton", "must be \"ted_expressive\" or \"ted_gesture\", not \"" + m.skeleton + "\"");
+  m.pose_dim = f.integer(root, "pose_dim", "pose_dim", 3, 3 * 1024);
+  if (m.pose_dim != (m.skeleton == "ted_expressive" ? 126 : 27))
+    f.bad("pose_dim", "is " + std::to_string(m.pose_dim) + ", which does not match skeleton " + m.skeleton);
+  m.n_poses = f.integer(root, "n_poses", "n_poses", 34, 34);
+  m.n_pre_poses = f.integer(root, "n_pre_poses", "n_pre_poses", 1, 33);
+  m.fps = f.number(root, "fps", "fps", 1, 240);
+  const json& audio = f.object(root, "audio", "audio");
+  m.sample_rate = f.integer(audio, "sample_rate", "audio.sample_rate", 16000, 16000);
+  m.window_samples = f.integer(audio, "window_samples", "audio.window_samples", 1, 1 << 24);
+
+  const json& vq = f.object(root, "vqvae", "vqvae");
+  m.vq_hidden = f.integer(vq, "hidden_channels", "vqvae.hidden_channels", 1, 4096);
+  m.latent_dim = f.integer(vq, "latent_dim", "vqvae.latent_dim", 1, 4096);
+  m.codebook_size = f.integer(vq, "codebook_size", "vqvae.codebook_size", 1, 1 << 20);
+  if (f.integer(vq, "codebook_dim", "vqvae.codebook_dim", 1, 4096) != m.latent_dim)
+    f.bad("vqvae.codebook_dim", "must equal vqvae.latent_dim");
+
+  const json& diff = f.object(root, "diffusion", "diffusion");
+  m.diff_hidden = f.integer(diff, "hidden_dim", "diffusion.hidden_dim", 1, 8192);
+  m.diff_depth = f.integer(diff, "depth", "diffusion.depth", 1, 64);
+  m.diff_decoder_depth = f.integer(diff, "decoder_depth", "diffusion.decoder_depth", 0, 64);
+  m.diff_heads = f.integer(diff, "num_heads", "diffusion.num_heads", 1, 256);
+  if (m.diff_hidden % m.diff_heads != 0) f.bad("diffusion.num_heads", "must divide diffusion.hidden_dim");
+  const json& sched = f.object(diff, "schedule", "diffusion.schedule");
+  m.num_steps = f.integer(sched, "num_steps", "diffusion.schedule.num_steps", 1, 100000);
+  m.beta_1 = f.number(sched, "beta_1", "diffusion.schedule.beta_1", 0, 1);
+  m.beta_T = f.number(sched, "beta_T", "diffusion.schedule.beta_T", 0, 1);
+  if (f.string(sched, "mode", "diffusion.schedule.mode") != "linear")
+    f.bad("diffusion.schedule.mode", "must be \"linear\"");
+  m.guidance_scale = f.number(diff, "guidance_scale", "diffusion.guidance_scale", -100, 100);
+  m.smoothing_t0 = f.integer(diff, "smoothing_t0", "diffusion.smoothing_t0", 0, 100000);
+  m.null_cond_prob = f.number(diff, "null_cond_prob", "diffusion.null_cond_prob", 0, 1);
+
+  if (!root.contains("srd")) f.bad("srd", "is missing (use null for a pack without a speaker decoder)");
+  if (!root["srd"].is_null()) {
+    const json& srd = f.object(root, "srd", "srd");
+    m.has_srd = true;
+    m.srd_cond_dim = f.integer(srd, "cond_dim", "srd.cond_dim", 1, 4096);
+  }
+
+  if (!root.contains("mean_dir_vec") || !root["mean_dir_vec"].is_array()) f.bad("mean_dir_vec", "must be an array");
+  const json& mean = root["mean_dir_vec"];
+  if (static_cast<int64_t>(mean.size()) != m.pose_dim)
+    f.bad("mean_dir_vec", "has " + std::to_string(mean.size()) + " values, expected pose_dim = " +
+                              std::to_string(m.pose_dim));
+  for (const auto& v : mean) {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) f.bad("mean_dir_vec", "must hold finite numbers");
+    m.mean_dir_vec.push_back(v.get<float>());
+  }
+
+  const json& defaults = f.object(root, "sampler_defaults", "sampler_defaults");
+  m.default_sampler = f.string(defaults, "sampler", "sampler_defaults.sampler");
+  if (m.default_sampler != "ddpm" && m.default_sampler != "ddim")
+    f.bad("sampler_defaults.sampler", "must be \"ddpm\" or \"ddim\"");
+  m.default_steps = f.integer(defaults, "steps", "sampler_defaults.steps", 1, m.num_steps);
+  m.default_ddim_eta = f.number(defaults, "ddim_eta", "sampler_defaults.ddim_eta", 0, 1);
+  m.default_seed = static_cast<uint64_t>(
+      f.integer(defaults, "seed", "sampler_defaults.seed", 0, std::numeric_limits<int64_t>::max()));
+
+  m.provenance = f.object(root, "provenance", "provenance");
+  m.licence = f.string(root, "licence", "licence");
+  return m;
+}
+
+std::string model_pack_manifest_to_json(const ModelPackManifest& m) {
+  nlohmann::ordered_json j;
+  j["format"] = ModelPackManifest::kFormat;
+  j["format_version"] = ModelPackManifest::kFormatVersion;
+  j["name"] = m.name;
+  j["skeleton"] = m.skeleton;
+  j["pose_dim"] = m.pose_dim;
+  j["n_poses"] = m.n_poses;
+  j["n_pre_poses"] = m.n_pre_poses;
+  j["fps"] = m.fps;
+  j["audio"] = {{"sample_rate", m.sample_rate}, {"window_samples", m.window_samples}};
+  j["vqvae"] = {{"hidden_channels", m.vq_hidden},
+                {"latent_dim", m.latent_dim},
+                {"codebook_size", m.codebook_size},
+                {"codebook_dim", m.latent_dim}};
+  j["diffusion"] = {{"hidden_dim", m.diff_hidden},
+                    {"depth", m.diff_depth},
+                    {"decoder_depth", m.diff_decoder_depth},
+                    {"num_heads", m.diff_heads},
+                    {"schedule", {{"num_steps", m.num_steps}, {"beta_1", m.beta_1}, {"beta_T", m.beta_T}, {"mode", "linear"}}},
+                    {"guidance_scale", m.guidance_scale},
+                    {"smoothing_t0", m.smoothing_t0},
+                    {"null_cond_prob", m.null_cond_prob}};
+  j["srd"] = m.has_srd ? nlohmann::ordered_json{{"cond_dim", m.srd_cond_dim}} : nlohmann::ordered_json(nullptr);
+  j["mean_dir_vec"] = m.mean_dir_vec;
+  j["sampler_defaults"] = {{"sampler", m.default_sampler},
+                           {"steps", m.default_steps},
+                           {"ddim_eta", m.default_ddim_eta},
+                           {"seed", m.default_seed}};
+  j["provenance"] = m.provenance;
+  j["licence"] = m.licence;
+  return j.dump(1) + "\n";
+}
+
+ModelPackPaths model_pack_paths(const std::string& pack_dir) {
+  return {pack_dir + "/manifest.json", pack_dir + "/weights.safetensors"};
+}
+
+}  // namespace c2g2

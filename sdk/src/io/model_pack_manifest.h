@@ -1,0 +1,66 @@
+// manifest.json of a model pack: what the weights are (skeleton, widths,
+// schedule, guidance, mean pose), how to sample by default, and where they
+// came from. A pack is a directory with manifest.json + weights.safetensors;
+// assets_schema/model_pack.schema.json is the normative description.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace c2g2 {
+
+struct ModelPackManifest {
+  static constexpr const char* kFormat = "c2g2-model-pack";
+  static constexpr int kFormatVersion = 1;
+
+  std::string name;
+  std::string skeleton;  // "ted_expressive" | "ted_gesture"
+  int64_t pose_dim = 126;
+  int64_t n_poses = 34;
+  int64_t n_pre_poses = 4;
+  double fps = 15.0;
+  int64_t sample_rate = 16000;
+  int64_t window_samples = 36267;
+
+  int64_t vq_hidden = 128;
+  int64_t latent_dim = 128;
+  int64_t codebook_size = 1024;
+
+  int64_t diff_hidden = 256;
+  int64_t diff_depth = 4;
+  int64_t diff_decoder_depth = 4;
+  int64_t diff_heads = 8;
+  int64_t num_steps = 500;
+  double beta_1 = 1e-4;
+  double beta_T = 0.02;
+  double guidance_scale = 1.15;
+  int64_t smoothing_t0 = 25;
+  double null_cond_prob = 0.1;
+
+  bool has_srd = false;
+  int64_t srd_cond_dim = 64;
+
+  std::vector<float> mean_dir_vec;  // pose_dim values
+
+  std::string default_sampler = "ddpm";  // "ddpm" | "ddim"
+  int64_t default_steps = 500;
+  double default_ddim_eta = 0.0;
+  uint64_t default_seed = 10;
+
+  nlohmann::json provenance = nlohmann::json::object();
+  std::string licence;
+};
+
+// Parses and validates; errors name `label` (the file) and the field.
+ModelPackManifest parse_model_pack_manifest(const std::string& json_text, const std::string& label);
+std::string model_pack_manifest_to_json(const ModelPackManifest& manifest);
+
+struct ModelPackPaths {
+  std::string manifest, weights;
+};
+ModelPackPaths model_pack_paths(const std::string& pack_dir);
+
+}  // namespace c2g2

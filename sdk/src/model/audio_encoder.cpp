@@ -1,0 +1,29 @@
+#include "model/audio_encoder.h"
+
+namespace c2g2::model {
+
+AudioEncoderImpl::AudioEncoderImpl() {
+  using torch::nn::BatchNorm1d;
+  using torch::nn::Conv1d;
+  using torch::nn::Conv1dOptions;
+  auto lrelu = [] { return torch::nn::LeakyReLU(torch::nn::LeakyReLUOptions().negative_slope(0.3)); };
+  feat_extractor = register_module(
+      "feat_extractor",
+      torch::nn::Sequential(Conv1d(Conv1dOptions(1, 16, 15).stride(5).padding(1600)), BatchNorm1d(16), lrelu(),
+                            Conv1d(Conv1dOptions(16, 32, 15).stride(6)), BatchNorm1d(32), lrelu(),
+                            Conv1d(Conv1dOptions(32, 64, 15).stride(6)), BatchNorm1d(64), lrelu(),
+                            Conv1d(Conv1dOptions(64, 32, 15).stride(6))));
+}
+
+torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block) {
+  torch::Tensor h = wav.unsqueeze(1);
+  const size_t last = feat_extractor->size() - 1;
+  size_t i = 0;
+  for (auto& layer : *feat_extractor) {
+    if (i++ == last && after_third_block) *after_third_block = h;
+    h = layer.forward(h);
+  }
+  return h.transpose(1, 2);
+}
+
+}  // namespace c2g2::model

@@ -1,0 +1,42 @@
+// Where every random draw of sampling and quantiser resets comes from. Tests
+// inject the official implementation's recorded draws; otherwise a seeded
+// generator makes runs reproducible (same seed, same motion).
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace c2g2::model {
+
+class NoiseSource {
+ public:
+  virtual ~NoiseSource() = default;
+  // A standard-normal tensor of the given shape (float32, CPU).
+  virtual torch::Tensor randn(at::IntArrayRef shape) = 0;
+};
+
+class SeededNoise final : public NoiseSource {
+ public:
+  explicit SeededNoise(uint64_t seed);
+  torch::Tensor randn(at::IntArrayRef shape) override;
+
+ private:
+  at::Generator generator_;
+};
+
+// Replays draws in order and checks each requested shape against the record.
+class RecordedNoise final : public NoiseSource {
+ public:
+  explicit RecordedNoise(std::vector<torch::Tensor> draws);
+  torch::Tensor randn(at::IntArrayRef shape) override;
+  size_t used() const { return next_; }
+  size_t size() const { return draws_.size(); }
+
+ private:
+  std::vector<torch::Tensor> draws_;
+  size_t next_ = 0;
+};
+
+}  // namespace c2g2::model

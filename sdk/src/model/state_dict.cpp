@@ -1,0 +1,94 @@
+#include "model/state_dict.h"
+
+#include <cstring>
+
+#include "core/error.h"
+
+namespace c2g2::model {
+namespace {
+
+torch::ScalarType scalar_type(const TensorView& view, const std::string& label) {
+  switch (view.dtype) {
+    case DType::kF32: return torch::kFloat32;
+    case DType::kF64: return torch::kFloat64;
+    case DType::kF16: return torch::kFloat16;
+    case DType::kBF16: return torch::kBFloat16;
+    case DType::kI64: return torch::kInt64;
+    case DType::kI32: return torch::kInt32;
+    case DType::kI16: return torch::kInt16;
+    case DType::kI8: return torch::kInt8;
+    case DType::kU8: return torch::kUInt8;
+    case DType::kBool: return torch::kBool;
+  }
+  fail(ErrorCode::kModelIncompatible, label + ": tensor '" + view.name + "' has an unsupported dtype");
+}
+
+void copy_into(torch::Tensor& target, const TensorView& view, const std::string& label) {
+  const torch::ScalarType type = scalar_type(view, label);
+  if (target.scalar_type() != type || target.sizes() != at::IntArrayRef(view.shape))
+    fail(ErrorCode::kModelIncompatible,
+         label + ": tensor '" + view.name + "' is " + dtype_name(view.dtype) + " " + view.shape_string() +
+             ", the model expects " + std::string(c10::toString(target.scalar_type())) + " " +
+             c10::str(target.sizes()));
+  torch::NoGradGuard no_grad;
+  target.copy_(tensor_from_view(view));
+}
+
+}  // namespace
+
+torch::Tensor tensor_from_view(const TensorView& view) {
+  torch::Tensor t = torch::empty(view.shape, torch::TensorOptions().dtype(scalar_type(view, "safetensors")));
+  if (view.nbytes) std::memcpy(t.data_ptr(), view.data, view.nbytes);
+  return t;
+}
+
+void StateDictLoader::load(torch::nn::Module& module, const std::string& prefix,
+                           const std::vector<std::string>& optional) {
+  auto is_optional = [&](const std::string& name) {
+    for (const auto& p : optional)
+      if (name.rfind(p, 0) == 0) return true;
+    return false;
+  };
+  std::vector<std::string> missing;
+  auto load_entries = [&](auto&& entries) {
+    for (auto& item : entries) {
+      const std::string key = prefix + item.key();
+      const TensorView* view = file_.find(key);
+      if (!view) {
+        if (!is_optional(item.key())) missing.push_back(key);
+        continue;
+      }
+      copy_into(item.value(), *view, file_.label());
+      used_.insert(key);
+    }
+  };
+  load_entries(module.named_parameters(/*recurse=*/true));
+  load_entries(module.named_buffers(/*recurse=*/true));
+  if (!missing.empty()) {
+    std::string list;
+    for (size_t i = 0; i < missing.size() && i < 8; ++i) list += (i ? ", " : "") + missing[i];
+    if (missing.size() > 8) list += ", ... (" + std::to_string(missing.size()) + " in all)";
+    fail(ErrorCode::kModelIncompatible, file_.label() + ": missing tensors: " + list);
+  }
+}
+
+void StateDictLoader::load(torch::Tensor& tensor, const std::string& key) {
+  copy_into(tensor, file_.at(key), file_.label());
+  used_.insert(key);
+}
+
+void StateDictLoader::expect_all_used_under(const std::string& prefix) const {
+  std::string list;
+  size_t count = 0;
+  for (const auto& view : file_.tensors()) {
+    if (view.name.rfind(prefix, 0) != 0 || used_.count(view.name)) continue;
+    if (count < 8) list += (count ? ", " : "") + view.name;
+    ++count;
+  }
+  if (count)
+    fail(ErrorCode::kModelIncompatible, file_.label() + ": " + std::to_string(count) +
+                                            " tensors do not belong to the model: " + list +
+                                            (count > 8 ? ", ..." : ""));
+}
+
+}  // namespace c2g2::model

@@ -1,0 +1,31 @@
+// ε prediction with classifier-free guidance, as the official sampler runs it:
+// one network call on a doubled batch whose first half is unconditional,
+// then e = e_u + w·(e_c − e_u).
+#pragma once
+
+#include <torch/torch.h>
+
+#include "model/latent_diffusion.h"
+
+namespace c2g2::sampler {
+
+class GuidedDenoiser {
+ public:
+  // `context` B×T×(d+32); the unconditional half uses the model's null embedding.
+  GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale);
+
+  // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
+  // 2B-batch network output [unconditional; conditional].
+  torch::Tensor operator()(const torch::Tensor& x_t, int64_t t, const torch::Tensor& betas,
+                           torch::Tensor* raw_out = nullptr) const;
+
+  int64_t batch() const { return batch_; }
+
+ private:
+  model::NoisePredictor net_;
+  torch::Tensor doubled_context_;
+  double guidance_;
+  int64_t batch_;
+};
+
+}  // namespace c2g2::sampler
