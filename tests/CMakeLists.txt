@@ -16,20 +16,33 @@ function(c2g2_add_test name)
     target_link_libraries(${name} PRIVATE c2g2_torch)
     target_precompile_headers(${name} REUSE_FROM c2g2_test_torch_pch)
   endif()
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS "${T_LABELS}"
-               ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_ASSETS_DIR=${C2G2_ASSETS_DIR}"
-    DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests flattens list-valued PROPERTIES, so the labels are
+  # applied by a script that runs after discovery.
+  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  file(CONFIGURE OUTPUT ${name}_properties.cmake CONTENT [[
+foreach(test IN LISTS @name@_TESTS)
+  set_tests_properties("${test}" PROPERTIES LABELS "@T_LABELS@")
+endforeach()
+]] @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
 endfunction()
 
 add_library(c2g2_test_support STATIC support/test_paths.cpp)
 target_include_directories(c2g2_test_support PUBLIC support)
 target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest)
+# Defaults for where ../shared lives; the environment variables override them.
+target_compile_definitions(c2g2_test_support PRIVATE
+  C2G2_DEFAULT_GOLDEN_DIR="${C2G2_GOLDEN_DIR}" C2G2_DEFAULT_ASSETS_DIR="${C2G2_ASSETS_DIR}")
 
 # One precompiled torch header shared by every test that uses torch.
 add_executable(c2g2_test_torch_pch support/pch_anchor.cpp)
 target_link_libraries(c2g2_test_torch_pch PRIVATE c2g2_torch GTest::gtest GTest::gtest_main)
 target_precompile_headers(c2g2_test_torch_pch PRIVATE <torch/torch.h> <gtest/gtest.h>)
+
+# Golden model packs for torch-using tests.
+add_library(c2g2_test_golden_pack STATIC support/golden_pack.cpp)
+target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_engine c2g2_test_support PRIVATE c2g2_torch)
+target_precompile_headers(c2g2_test_golden_pack REUSE_FROM c2g2_test_torch_pch)
 
 add_subdirectory(unit)
 add_subdirectory(conformance)

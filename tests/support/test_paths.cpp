@@ -8,17 +8,17 @@
 namespace c2g2::test {
 namespace {
 
-std::string dir_from_env(const char* var) {
-  const char* value = std::getenv(var);
-  if (!value || !*value) return {};
+std::string existing_dir(const char* env_var, const char* fallback) {
+  const char* value = std::getenv(env_var);
+  if (!value || !*value) value = fallback;
   std::error_code ec;
   return std::filesystem::is_directory(value, ec) ? std::string(value) : std::string();
 }
 
 }  // namespace
 
-std::string golden_dir() { return dir_from_env("C2G2_GOLDEN_DIR"); }
-std::string assets_dir() { return dir_from_env("C2G2_ASSETS_DIR"); }
+std::string golden_dir() { return existing_dir("C2G2_GOLDEN_DIR", C2G2_DEFAULT_GOLDEN_DIR); }
+std::string assets_dir() { return existing_dir("C2G2_ASSETS_DIR", C2G2_DEFAULT_ASSETS_DIR); }
 
 // Removes the directories handed out by temp_dir() when the test binary exits.
 struct TempDirs {

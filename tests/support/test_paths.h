@@ -8,8 +8,8 @@
 
 namespace c2g2::test {
 
-// C2G2_GOLDEN_DIR / C2G2_ASSETS_DIR from the environment (set by CTest from
-// the CMake options); empty when unset or not a directory.
+// C2G2_GOLDEN_DIR / C2G2_ASSETS_DIR from the environment, else the CMake
+// options of the same names; empty when that is not a directory.
 std::string golden_dir();
 std::string assets_dir();
 

@@ -3,6 +3,7 @@ target_sources(c2g2_engine PRIVATE
   latent_diffusion.cpp
   layers.cpp
   noise_predictor.cpp
+  model_pack.cpp
   noise_source.cpp
   quantizer.cpp
   speaker_decoder.cpp

@@ -1,0 +1,105 @@
+#include "model/model_pack.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/safetensors.h"
+#include "model/state_dict.h"
+
+namespace c2g2::model {
+namespace {
+
+const std::vector<std::string> kUnexecuted = {"encoder.mid.", "decoder.mid.", "loss.discriminator."};
+constexpr uint64_t kMaxManifestBytes = 16 << 20;
+
+std::shared_ptr<ModelPack> load_from(const ModelPackManifest& manifest, const SafetensorsFile& weights) {
+  auto pack = ModelPack::create(manifest);
+  StateDictLoader loader(weights);
+  loader.load(*pack->vqvae, "vqvae.", kUnexecuted);
+  loader.load(*pack->ldm, "");
+  if (pack->srd) loader.load(*pack->srd, "srd.", kUnexecuted);
+  loader.expect_all_used();
+  if (pack->ldm->diffusion_net->var_sched->num_steps != manifest.num_steps)
+    fail(ErrorCode::kModelIncompatible, weights.label() + ": schedule length disagrees with the manifest");
+  pack->vqvae->eval();
+  pack->ldm->eval();
+  if (pack->srd) pack->srd->eval();
+  return pack;
+}
+
+void append_entries(std::vector<TensorToWrite>& out, std::vector<torch::Tensor>& keep_alive,
+                    const torch::nn::Module& module, const std::string& prefix) {
+  auto add = [&](const std::string& name, const torch::Tensor& t) {
+    torch::Tensor c = t.detach().contiguous().cpu();
+    keep_alive.push_back(c);
+    DType dtype;
+    if (c.scalar_type() == torch::kFloat32) dtype = DType::kF32;
+    else if (c.scalar_type() == torch::kInt64) dtype = DType::kI64;
+    else fail(ErrorCode::kInternal, "model pack: tensor '" + name + "' has an unsupported dtype");
+    out.push_back({prefix + name, dtype, c.sizes().vec(), c.data_ptr()});
+  };
+  for (const auto& p : module.named_parameters(true)) add(p.key(), p.value());
+  for (const auto& b : module.named_buffers(true)) add(b.key(), b.value());
+}
+
+}  // namespace
+
+ModelDims dims_from_manifest(const ModelPackManifest& m) {
+  ModelDims d = m.skeleton == "ted_gesture" ? ModelDims::ted_gesture() : ModelDims::ted_expressive();
+  d.pose_dim = m.pose_dim;
+  d.frames = m.n_poses;
+  d.seed_frames = m.n_pre_poses;
+  d.vq_hidden = m.vq_hidden;
+  d.latent_dim = m.latent_dim;
+  d.codebook_size = m.codebook_size;
+  d.speaker_dim = m.srd_cond_dim;
+  d.diff_hidden = m.diff_hidden;
+  d.diff_depth = m.diff_depth;
+  d.diff_decoder_depth = m.diff_decoder_depth;
+  d.diff_heads = m.diff_heads;
+  return d;
+}
+
+std::shared_ptr<ModelPack> ModelPack::create(const ModelPackManifest& manifest) {
+  auto pack = std::make_shared<ModelPack>();
+  pack->manifest = manifest;
+  pack->dims = dims_from_manifest(manifest);
+  pack->vqvae = VqVae(pack->dims);
+  pack->ldm = LatentDiffusion(pack->dims, manifest.num_steps);
+  if (manifest.has_srd) pack->srd = SpeakerVqVae(pack->dims);
+  pack->mean_dir_vec = torch::tensor(manifest.mean_dir_vec);
+  return pack;
+}
+
+std::shared_ptr<ModelPack> load_model_pack(const std::string& pack_dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(pack_dir, ec))
+    fail(ErrorCode::kIo, pack_dir + ": not a model pack directory (expected manifest.json and weights.safetensors)");
+  const ModelPackPaths paths = model_pack_paths(pack_dir);
+  const ModelPackManifest manifest =
+      parse_model_pack_manifest(read_file(paths.manifest, kMaxManifestBytes), paths.manifest);
+  return load_from(manifest, SafetensorsFile::open(paths.weights));
+}
+
+std::shared_ptr<ModelPack> load_model_pack_from_memory(const std::string& manifest_json, std::string weights,
+                                                       const std::string& label) {
+  const ModelPackManifest manifest = parse_model_pack_manifest(manifest_json, label + " (manifest)");
+  return load_from(manifest, SafetensorsFile::from_bytes(std::move(weights), label + " (weights)"));
+}
+
+void save_model_pack(const ModelPack& pack, const std::string& pack_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(pack_dir, ec);
+  if (ec) fail(ErrorCode::kIo, pack_dir + ": cannot create directory: " + ec.message());
+  std::vector<TensorToWrite> entries;
+  std::vector<torch::Tensor> keep_alive;
+  append_entries(entries, keep_alive, *pack.vqvae, "vqvae.");
+  append_entries(entries, keep_alive, *pack.ldm, "");
+  if (pack.srd) append_entries(entries, keep_alive, *pack.srd, "srd.");
+  const ModelPackPaths paths = model_pack_paths(pack_dir);
+  write_safetensors(paths.weights, entries, {{"format", ModelPackManifest::kFormat}});
+  write_file_atomic(paths.manifest, model_pack_manifest_to_json(pack.manifest));
+}
+
+}  // namespace c2g2::model
