@@ -1,1 +1,24 @@
-# tests/tools
+# tests/tools: tests of the Python tools, run with Debian's interpreter (the one
+# python3-torch and python3-numpy install into), not whichever python3 is on PATH.
+find_program(C2G2_TOOLS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
+             DOC "Python 3 with torch and numpy, for tools/convert and its tests")
+if(NOT C2G2_TOOLS_PYTHON)
+  message(STATUS "tests/tools: /usr/bin/python3 not found; convert_official_checkpoint test not registered")
+  return()
+endif()
+execute_process(COMMAND "${C2G2_TOOLS_PYTHON}" -c "import torch, numpy"
+                RESULT_VARIABLE c2g2_tools_python_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT c2g2_tools_python_rc EQUAL 0)
+  message(STATUS "tests/tools: ${C2G2_TOOLS_PYTHON} lacks torch or numpy (install python3-torch python3-numpy); "
+                 "convert_official_checkpoint test not registered")
+  return()
+endif()
+
+# About a minute on two cores: two dozen converter runs, each importing torch.
+add_test(NAME convert_official_checkpoint
+         COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_checkpoint.py")
+set_tests_properties(convert_official_checkpoint PROPERTIES
+                     LABELS "tool;golden"
+                     ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR}"
+                     SKIP_RETURN_CODE 77
+                     TIMEOUT 900)

@@ -15,13 +15,19 @@ AudioEncoderImpl::AudioEncoderImpl() {
                             Conv1d(Conv1dOptions(64, 32, 15).stride(6))));
 }
 
-torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block) {
+torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block,
+                                        bool batch_statistics) {
   torch::Tensor h = wav.unsqueeze(1);
   const size_t last = feat_extractor->size() - 1;
   size_t i = 0;
   for (auto& layer : *feat_extractor) {
     if (i++ == last && after_third_block) *after_third_block = h;
-    h = layer.forward(h);
+    auto* bn = layer.ptr()->as<torch::nn::BatchNorm1dImpl>();
+    if (bn && batch_statistics)
+      h = torch::batch_norm(h, bn->weight, bn->bias, {}, {}, /*training=*/true, bn->options.momentum().value(),
+                            bn->options.eps(), /*cudnn_enabled=*/false);
+    else
+      h = layer.forward(h);
   }
   return h.transpose(1, 2);
 }

@@ -9,8 +9,12 @@ namespace c2g2::model {
 struct AudioEncoderImpl : torch::nn::Module {
   AudioEncoderImpl();
   // B×L waveform → B×34×32. `after_third_block` receives the B×64×217
-  // activation (diagnostics).
-  torch::Tensor forward(const torch::Tensor& wav, torch::Tensor* after_third_block = nullptr);
+  // activation (diagnostics). `batch_statistics` normalises with the batch's
+  // own mean/variance, as the official scripts do at sampling time because
+  // they never switch the model to eval mode; the running statistics are not
+  // touched, so the model stays immutable and shareable.
+  torch::Tensor forward(const torch::Tensor& wav, torch::Tensor* after_third_block = nullptr,
+                        bool batch_statistics = false);
 
   torch::nn::Sequential feat_extractor{nullptr};
 };

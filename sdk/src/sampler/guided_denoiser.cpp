@@ -2,13 +2,28 @@
 
 namespace c2g2::sampler {
 
-GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale)
+GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
+                               std::optional<FastNoisePredictorOptions> fast)
     : net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)) {
   doubled_context_ = torch::cat({ldm->null_context(batch_, context.size(1)), context});
+  if (fast) {
+    fast_ = std::make_unique<FastNoisePredictor>(*net_, *fast);
+    const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
+    fast_->prepare(c.data_ptr<float>(), 2 * batch_);
+  }
 }
 
 torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, const torch::Tensor& betas,
                                          torch::Tensor* raw_out) const {
+  if (fast_) {
+    const torch::Tensor x = x_t.to(torch::kFloat).contiguous();
+    torch::Tensor eps = torch::empty_like(x);
+    torch::Tensor raw = raw_out ? torch::empty({2 * batch_, x.size(1), x.size(2)}) : torch::Tensor();
+    fast_->guided_eps(x.data_ptr<float>(), betas[t].item<float>(), static_cast<float>(guidance_),
+                      eps.data_ptr<float>(), raw_out ? raw.data_ptr<float>() : nullptr);
+    if (raw_out) *raw_out = raw;
+    return eps;
+  }
   torch::Tensor beta = betas.index({t}).expand({2 * batch_});
   torch::Tensor out = net_.ptr()->forward(torch::cat({x_t, x_t}), beta, doubled_context_);
   if (raw_out) *raw_out = out;

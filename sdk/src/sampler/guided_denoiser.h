@@ -5,14 +5,22 @@
 
 #include <torch/torch.h>
 
+#include <memory>
+#include <optional>
+
 #include "model/latent_diffusion.h"
+#include "sampler/fast_noise_predictor.h"
 
 namespace c2g2::sampler {
 
 class GuidedDenoiser {
  public:
   // `context` B×T×(d+32); the unconditional half uses the model's null embedding.
-  GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale);
+  // With `fast`, the network runs through FastNoisePredictor (the same ε to
+  // float rounding, several times faster) instead of the libtorch module; the
+  // denoiser then must not be called from two threads at once.
+  GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
+                 std::optional<FastNoisePredictorOptions> fast = std::nullopt);
 
   // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
   // 2B-batch network output [unconditional; conditional].
@@ -26,6 +34,7 @@ class GuidedDenoiser {
   torch::Tensor doubled_context_;
   double guidance_;
   int64_t batch_;
+  std::unique_ptr<FastNoisePredictor> fast_;
 };
 
 }  // namespace c2g2::sampler

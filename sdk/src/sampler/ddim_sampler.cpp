@@ -1,0 +1,50 @@
+#include "sampler/ddim_sampler.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace c2g2::sampler {
+
+std::vector<int64_t> ddim_timesteps(int64_t schedule_steps, int64_t steps) {
+  if (steps < 1 || steps > schedule_steps)
+    fail(ErrorCode::kInvalidArgument, "DDIM steps must be between 1 and " + std::to_string(schedule_steps) +
+                                          ", got " + std::to_string(steps));
+  std::vector<int64_t> ts;
+  for (int64_t i = steps - 1; i >= 0; --i)
+    ts.push_back(1 + (i * schedule_steps) / steps);  // evenly spaced, starting at 1
+  return ts;
+}
+
+torch::Tensor sample_ddim(const GuidedDenoiser& denoiser, const model::VarianceScheduleImpl& schedule,
+                          at::IntArrayRef latent_shape, int64_t steps, double eta, model::NoiseSource& noise,
+                          const RepaintTarget* repaint, const StepHooks* hooks) {
+  if (!(eta >= 0.0 && eta <= 1.0)) fail(ErrorCode::kInvalidArgument, "DDIM eta must be in [0, 1]");
+  const std::vector<int64_t> ts = ddim_timesteps(schedule.num_steps, steps);
+  auto abar = schedule.alpha_bars.accessor<float, 1>();
+  torch::Tensor x_t = noise.randn(latent_shape);
+  for (size_t i = 0; i < ts.size(); ++i) {
+    if (hooks && hooks->progress && !hooks->progress(static_cast<int64_t>(i), steps))
+      fail(ErrorCode::kCancelled, "generation cancelled");
+    const int64_t t = ts[i];
+    const int64_t prev = i + 1 < ts.size() ? ts[i + 1] : 0;  // ᾱ_0 = 1
+    const double a_t = abar[t], a_prev = abar[prev];
+    if (repaint) {
+      torch::Tensor e_gt = noise.randn(repaint->latent.sizes());
+      torch::Tensor known = std::sqrt(a_t) * repaint->latent + std::sqrt(1 - a_t) * e_gt;
+      x_t = repaint->mask * known + (1 - repaint->mask) * x_t;
+    }
+    torch::Tensor raw;
+    torch::Tensor eps = denoiser(x_t, t, schedule.betas, hooks && hooks->trajectory ? &raw : nullptr);
+    if (hooks && hooks->trajectory) hooks->trajectory(t, x_t, raw);
+    torch::Tensor x0 = (x_t - std::sqrt(1 - a_t) * eps) / std::sqrt(a_t);
+    const double sigma = eta * std::sqrt((1 - a_prev) / (1 - a_t) * (1 - a_t / a_prev));
+    const double direction = std::sqrt(std::max(0.0, 1 - a_prev - sigma * sigma));
+    x_t = std::sqrt(a_prev) * x0 + direction * eps;
+    if (sigma > 0 && prev > 0) x_t = x_t + sigma * noise.randn(latent_shape);
+  }
+  if (hooks && hooks->progress) hooks->progress(steps, steps);
+  return x_t;
+}
+
+}  // namespace c2g2::sampler

@@ -1,0 +1,37 @@
+// What a user controls when generating: sampler, steps, seed, seed poses,
+// speaker reference, the official scripts' train-mode quirks, progress.
+// Torch-free: shared by the engine, the CLI and (later) the C ABI.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace c2g2 {
+
+enum class SamplerKind { kDdpm, kDdim };
+
+struct GenerationOptions {
+  SamplerKind sampler = SamplerKind::kDdpm;
+  // 0 = the pack's default. DDPM with S steps other than the pack's schedule
+  // uses a fresh linear schedule of S steps (as the official 50-step runs do).
+  int64_t steps = 0;
+  double ddim_eta = 0.0;
+  uint64_t seed = 10;
+  // The official scripts never call eval(): the audio encoder's BatchNorm then
+  // uses batch statistics and the SRD refits its codebook to each batch.
+  // Off by default (the intended behaviour); on reproduces the paper's runs.
+  bool as_run = false;
+  // 4 × pose_dim unit direction vectors (mean pose not subtracted) seeding the
+  // first window; empty = the dataset mean pose.
+  std::vector<float> seed_poses;
+  // pose_dim real-length bone vectors of the speaker (one frame); when given,
+  // a real-length motion is produced as well by the speaker decoder.
+  std::vector<float> reference_frame;
+  // Intra-op threads; 0 = all hardware cores.
+  int threads = 0;
+  // (steps done, steps total) over the whole take; return false to cancel.
+  std::function<bool(int64_t done, int64_t total)> progress;
+};
+
+}  // namespace c2g2

@@ -1,0 +1,39 @@
+// One 34-frame window end to end: conditioning (seed latent + audio
+// features), reverse diffusion (DDPM or DDIM, optionally repainting), then
+// quantise with the VQ-VAE codebook and decode; optionally the speaker
+// decoder's real-length output from the same latent.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "model/model_pack.h"
+#include "model/noise_source.h"
+#include "sampler/ddpm_sampler.h"
+#include "sampler/generation_options.h"
+#include "sampler/step_observer.h"
+
+namespace c2g2::sampler {
+
+struct WindowResult {
+  torch::Tensor latent;   // 1×34×d, x_0 of the sampler
+  torch::Tensor dir_vec;  // 1×34×D, model space (unit − mean)
+};
+
+// Seed frames are 4×D in model space; `wav` is 1×L at 16 kHz.
+torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
+                             bool as_run);
+
+WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
+                           const GenerationOptions& options, model::NoiseSource& noise,
+                           const RepaintTarget* repaint = nullptr, const StepHooks* hooks = nullptr);
+
+// Real-length bone vectors (1×34×D) from a window latent and a reference
+// frame (1×D), through the SRD's own quantiser. In as-run mode the codebook is
+// refitted to this latent first, as the official scripts' train-mode SRD does.
+torch::Tensor speaker_decode(const model::ModelPack& pack, const torch::Tensor& latent,
+                             const torch::Tensor& reference_frame, bool as_run, model::NoiseSource& noise);
+
+// The number of reverse steps a run with these options takes.
+int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& options);
+
+}  // namespace c2g2::sampler
