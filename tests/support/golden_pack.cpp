@@ -1,6 +1,7 @@
 #include "golden_pack.h"
 
 #include "io/safetensors.h"
+#include "model/model_pack.h"
 #include "model/state_dict.h"
 #include "test_paths.h"
 

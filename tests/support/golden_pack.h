@@ -5,7 +5,11 @@
 #include <memory>
 #include <string>
 
-#include "model/model_pack.h"
+#include "io/model_pack_manifest.h"
+
+namespace c2g2::model {
+struct ModelPack;
+}
 
 namespace c2g2::test {
 

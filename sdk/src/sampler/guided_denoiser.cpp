@@ -1,5 +1,9 @@
 #include "sampler/guided_denoiser.h"
 
+#include <vector>
+
+#include "core/error.h"
+
 namespace c2g2::sampler {
 
 GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
@@ -17,10 +21,13 @@ torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, co
                                          torch::Tensor* raw_out) const {
   if (fast_) {
     const torch::Tensor x = x_t.to(torch::kFloat).contiguous();
+    if (x.dim() != 3 || x.size(0) != batch_ || x.size(1) != fast_->frames() || x.size(2) != fast_->latent_dim())
+      fail(ErrorCode::kInvalidArgument, "guided denoiser: x_t does not match the context's batch and the model");
     torch::Tensor eps = torch::empty_like(x);
     torch::Tensor raw = raw_out ? torch::empty({2 * batch_, x.size(1), x.size(2)}) : torch::Tensor();
-    fast_->guided_eps(x.data_ptr<float>(), betas[t].item<float>(), static_cast<float>(guidance_),
-                      eps.data_ptr<float>(), raw_out ? raw.data_ptr<float>() : nullptr);
+    const std::vector<float> beta(batch_, betas[t].item<float>());
+    fast_->guided_eps(x.data_ptr<float>(), beta.data(), static_cast<float>(guidance_), eps.data_ptr<float>(),
+                      raw_out ? raw.data_ptr<float>() : nullptr);
     if (raw_out) *raw_out = raw;
     return eps;
   }

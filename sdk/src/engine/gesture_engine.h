@@ -1,0 +1,58 @@
+// The SDK's C++ entry point, free of torch types: load a model pack, turn
+// 16 kHz speech into a take, regenerate an interval of a take. The C ABI and
+// the command line are thin layers over this.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "audio/waveform.h"
+#include "io/model_pack_manifest.h"
+#include "motion/motion.h"
+#include "sampler/generation_options.h"
+
+namespace c2g2 {
+
+namespace model {
+struct ModelPack;
+}
+
+// Immutable once loaded; share one instance between threads and sessions.
+class GestureModel {
+ public:
+  static std::shared_ptr<const GestureModel> load(const std::string& pack_dir);
+  static std::shared_ptr<const GestureModel> load_from_memory(const std::string& manifest_json, std::string weights,
+                                                              const std::string& label);
+  explicit GestureModel(std::shared_ptr<model::ModelPack> pack);
+
+  const ModelPackManifest& manifest() const;
+  SkeletonKind skeleton() const;
+  bool has_speaker_decoder() const;
+  int64_t parameter_count() const;
+  const model::ModelPack& pack() const { return *pack_; }
+
+ private:
+  std::shared_ptr<model::ModelPack> pack_;
+};
+
+struct GenerationResult {
+  Motion unit;                 // unit direction vectors, mean pose added back
+  std::optional<Motion> real;  // real-length bone vectors (with a reference frame)
+  std::vector<int64_t> sampled_windows;
+};
+
+GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options);
+
+// Regenerates frames [begin, end) of `keep` (a unit motion of this speech's
+// take length) and keeps the rest; see sampler/take_generator.h.
+GenerationResult inbetween(const GestureModel& model, const Waveform& speech, const Motion& keep, int64_t begin,
+                           int64_t end, const GenerationOptions& options);
+
+// Intra-op threads for all computation in this process (0 = hardware cores).
+void set_compute_threads(int threads);
+int compute_threads();
+
+}  // namespace c2g2

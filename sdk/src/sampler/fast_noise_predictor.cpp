@@ -1,0 +1,237 @@
+#include "sampler/fast_noise_predictor.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include "core/error.h"
+#include "model/noise_predictor.h"
+
+namespace c2g2::sampler {
+namespace {
+
+using kernels::AlignedFloats;
+using kernels::Epilogue;
+using kernels::kPanel;
+using kernels::PackedLinear;
+
+struct Range {
+  int64_t begin, end;
+};
+
+// Part `index` of `parts` near-equal parts of [0, count).
+Range split(int64_t count, int64_t parts, int64_t index) {
+  return {count * index / parts, count * (index + 1) / parts};
+}
+
+torch::Tensor host_floats(const torch::Tensor& t) { return t.detach().to(torch::kCPU, torch::kFloat).contiguous(); }
+
+PackedLinear pack(const torch::nn::Linear& linear) {
+  const torch::Tensor w = host_floats(linear->weight), b = host_floats(linear->bias);
+  return kernels::pack_linear(w.data_ptr<float>(), w.size(0), w.size(1), 0, w.size(1), b.data_ptr<float>());
+}
+
+AlignedFloats copy_floats(const torch::Tensor& t) {
+  const torch::Tensor c = host_floats(t);
+  AlignedFloats out(c.numel());
+  std::memcpy(out.data(), c.data_ptr<float>(), sizeof(float) * c.numel());
+  return out;
+}
+
+int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+}  // namespace
+
+FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, const FastNoisePredictorOptions& options)
+    : kernels_(kernels::select_kernels(options.allow_avx512)),
+      team_(options.threads > 0 ? options.threads : hardware_threads()) {
+  auto norm = [](const torch::nn::LayerNorm& ln) {
+    return Norm{copy_floats(ln->weight), copy_floats(ln->bias), static_cast<float>(ln->options.eps())};
+  };
+  auto add_blocks = [&](const torch::nn::ModuleList& list) {
+    for (const auto& m : *list) {
+      const auto& b = *m->as<model::TransformerBlockImpl>();
+      blocks_.push_back(Block{norm(b.norm1), norm(b.norm2), pack(b.attn->qkv), pack(b.attn->proj),
+                              pack(b.mlp->fc1), pack(b.mlp->fc2)});
+      heads_ = b.attn->num_heads;
+      scale_ = static_cast<float>(b.attn->scale);
+    }
+  };
+  add_blocks(net.blocks);
+  encoder_depth_ = blocks_.size();
+  add_blocks(net.decoder_blocks);
+  mid_norm_ = norm(net.norm);
+  final_norm_ = norm(net.decoder_norm);
+  head_first_ = pack(net.out->first);
+  head_second_ = pack(net.out->second);
+
+  const torch::Tensor w = host_floats(net.linear->weight), bias = host_floats(net.linear->bias);
+  width_ = w.size(0);
+  latent_ = head_second_.out;
+  context_ = w.size(1) - latent_ - 3;
+  frames_ = net.pos_embedding.size(1);
+  head_dim_ = width_ / std::max<int64_t>(heads_, 1);
+  mlp_width_ = blocks_.empty() ? 0 : blocks_[0].fc1.out;
+  head_width_ = head_first_.out;
+  if (blocks_.empty() || context_ < 0 || head_dim_ * heads_ != width_ || head_dim_ % kPanel != 0 ||
+      head_dim_ > kernels::kMaxHeadDim || frames_ > kernels::kMaxFrames)
+    fail(ErrorCode::kModelIncompatible,
+         "fast noise predictor: unsupported shape (" + std::to_string(heads_) + " heads of " +
+             std::to_string(head_dim_) + ", " + std::to_string(frames_) + " frames)");
+
+  const float* wp = w.data_ptr<float>();
+  const int64_t in = w.size(1);
+  in_latent_ = kernels::pack_linear(wp, width_, in, 0, latent_, nullptr);
+  in_context_ = kernels::pack_linear(wp, width_, in, latent_ + 3, context_, bias.data_ptr<float>());
+  in_time_ = AlignedFloats(3 * width_);
+  for (int64_t c = 0; c < 3; ++c)
+    for (int64_t n = 0; n < width_; ++n) in_time_.data()[c * width_ + n] = wp[n * in + latent_ + c];
+  pos_ = copy_floats(net.pos_embedding);
+}
+
+FastNoisePredictor::~FastNoisePredictor() = default;
+
+void FastNoisePredictor::prepare(const float* context, int64_t samples) {
+  if (samples < 1) fail(ErrorCode::kInvalidArgument, "fast noise predictor: empty batch");
+  const int64_t rows = samples * frames_;
+  if (samples != samples_) {
+    samples_ = samples;
+    beta_.assign(samples, 0.0f);
+    context_part_ = AlignedFloats(rows * width_);
+    x_ = AlignedFloats(rows * width_);
+    normed_ = AlignedFloats(team_.size() * rows * width_);
+    qkv_ = AlignedFloats(rows * 3 * width_);
+    attended_ = AlignedFloats(rows * width_);
+    mlp_ = AlignedFloats(rows * mlp_width_);
+    head_mid_ = AlignedFloats(rows * head_width_);
+    raw_ = AlignedFloats(rows * latent_);
+    // One group per thread while there are samples for each (no barriers at
+    // all); threads beyond that split the columns of one group's layers.
+    groups_ = static_cast<int>(std::min<int64_t>(team_.size(), samples));
+    members_ = static_cast<int>(std::min<int64_t>(team_.size() / groups_, heads_));
+    barriers_.clear();
+    for (int g = 0; g < groups_; ++g) barriers_.push_back(std::make_unique<kernels::SpinBarrier>(members_));
+  }
+  kernels_.gemm(context, context_, rows, in_context_, 0, in_context_.panel_count(), context_part_.data(), width_,
+                Epilogue::kStore);
+  for (int64_t r = 0; r < rows; ++r) {
+    float* row = context_part_.data() + r * width_;
+    const float* pos = pos_.data() + (r % frames_) * width_;
+    for (int64_t n = 0; n < width_; ++n) row[n] += pos[n];
+  }
+}
+
+void FastNoisePredictor::eps(const float* x_t, const float* beta, float* out) {
+  if (samples_ == 0) fail(ErrorCode::kInvalidArgument, "fast noise predictor: eps() before prepare()");
+  std::copy(beta, beta + samples_, beta_.begin());
+  forward({x_t, samples_, out});
+}
+
+void FastNoisePredictor::guided_eps(const float* x_t, const float* beta, float guidance, float* eps_out,
+                                    float* raw_out) {
+  if (samples_ == 0 || samples_ % 2 != 0)
+    fail(ErrorCode::kInvalidArgument, "fast noise predictor: guided_eps() needs a prepared [uncond; cond] batch");
+  const int64_t half = samples_ / 2;
+  std::copy(beta, beta + half, beta_.begin());
+  std::copy(beta, beta + half, beta_.begin() + half);
+  float* raw = raw_out ? raw_out : raw_.data();
+  forward({x_t, half, raw});
+  const int64_t n = half * frames_ * latent_;
+  const float* e_u = raw;
+  const float* e_c = raw + n;
+  for (int64_t i = 0; i < n; ++i) eps_out[i] = e_u[i] + guidance * (e_c[i] - e_u[i]);
+}
+
+void FastNoisePredictor::forward(const Pass& pass) {
+  auto job = [this, &pass](int thread) { run_member(thread, pass); };
+  team_.run(job);
+}
+
+void FastNoisePredictor::layer_norm(const Norm& norm, const float* x, int64_t rows, float* y) const {
+  kernels_.layer_norm(x, rows, width_, norm.gamma.data(), norm.beta.data(), norm.eps, y);
+}
+
+// The whole network for one member of one group. Members of a group write
+// disjoint columns of the shared activations and meet at the group barrier
+// wherever a layer needs every column of the previous one.
+void FastNoisePredictor::run_member(int thread, const Pass& pass) {
+  const int group = thread / members_, member = thread % members_;
+  if (group >= groups_) return;
+  const Range samples = split(samples_, groups_, group);
+  const int64_t rows = (samples.end - samples.begin) * frames_, first_row = samples.begin * frames_;
+  auto columns = [&](const PackedLinear& w) { return split(w.panel_count(), members_, member); };
+  const Range heads = split(heads_, members_, member);
+  const int64_t panels_per_head = head_dim_ / kPanel, width_panels = width_ / kPanel;
+  kernels::SpinBarrier& barrier = *barriers_[group];
+
+  float* x = x_.data() + first_row * width_;
+  float* normed = normed_.data() + thread * samples_ * frames_ * width_;
+  float* qkv = qkv_.data() + first_row * 3 * width_;
+  float* attended = attended_.data() + first_row * width_;
+  float* mlp = mlp_.data() + first_row * mlp_width_;
+  float* head_mid = head_mid_.data() + first_row * head_width_;
+
+  // Input layer: the prepared context part, the β features, then + x_t·W_xᵀ.
+  const Range in_cols = columns(in_latent_);
+  for (int64_t s = samples.begin; s < samples.end; ++s) {
+    const float b = beta_[s], sin_b = std::sin(b), cos_b = std::cos(b);
+    const float* wt = in_time_.data();
+    for (int64_t f = 0; f < frames_; ++f) {
+      const int64_t row = s * frames_ + f;
+      float* out = x_.data() + row * width_;
+      const float* ctx = context_part_.data() + row * width_;
+      for (int64_t n = in_cols.begin * kPanel; n < in_cols.end * kPanel; ++n)
+        out[n] = ctx[n] + (b * wt[n] + sin_b * wt[width_ + n] + cos_b * wt[2 * width_ + n]);
+    }
+    kernels_.gemm(pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
+                  in_cols.begin, in_cols.end, x_.data() + s * frames_ * width_, width_, Epilogue::kAccumulate);
+  }
+  barrier.arrive_and_wait();
+
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    const Block& block = blocks_[i];
+    if (i == encoder_depth_) {
+      const Range r = split(rows, members_, member);
+      layer_norm(mid_norm_, x + r.begin * width_, r.end - r.begin, x + r.begin * width_);
+      barrier.arrive_and_wait();
+    }
+    // Attention: this member's heads, from q/k/v columns it computes itself.
+    layer_norm(block.norm1, x, rows, normed);
+    for (int64_t part = 0; part < 3; ++part)
+      kernels_.gemm(normed, width_, rows, block.qkv, part * width_panels + heads.begin * panels_per_head,
+                    part * width_panels + heads.end * panels_per_head, qkv, 3 * width_, Epilogue::kStore);
+    for (int64_t s = 0; s < samples.end - samples.begin; ++s)
+      for (int64_t h = heads.begin; h < heads.end; ++h) {
+        const float* q = qkv + s * frames_ * 3 * width_ + h * head_dim_;
+        kernels_.attention(q, q + width_, q + 2 * width_, 3 * width_, frames_, head_dim_, scale_,
+                           attended + s * frames_ * width_ + h * head_dim_, width_);
+      }
+    barrier.arrive_and_wait();
+    const Range proj = columns(block.proj);
+    kernels_.gemm(attended, width_, rows, block.proj, proj.begin, proj.end, x, width_, Epilogue::kAccumulate);
+    barrier.arrive_and_wait();
+
+    layer_norm(block.norm2, x, rows, normed);
+    const Range fc1 = columns(block.fc1);
+    kernels_.gemm(normed, width_, rows, block.fc1, fc1.begin, fc1.end, mlp, mlp_width_, Epilogue::kGelu);
+    barrier.arrive_and_wait();
+    const Range fc2 = columns(block.fc2);
+    kernels_.gemm(mlp, mlp_width_, rows, block.fc2, fc2.begin, fc2.end, x, width_, Epilogue::kAccumulate);
+    barrier.arrive_and_wait();
+  }
+
+  // Head: LN → Linear → (identity) → Linear.
+  layer_norm(final_norm_, x, rows, normed);
+  const Range first = columns(head_first_);
+  kernels_.gemm(normed, width_, rows, head_first_, first.begin, first.end, head_mid, head_width_, Epilogue::kStore);
+  barrier.arrive_and_wait();
+  const Range second = columns(head_second_);
+  kernels_.gemm(head_mid, head_width_, rows, head_second_, second.begin, second.end,
+                pass.out + first_row * latent_, latent_, Epilogue::kStore);
+}
+
+}  // namespace c2g2::sampler

@@ -1,0 +1,53 @@
+// The numeric kernels of the fast noise predictor behind one table, filled by
+// an AVX-512 implementation where the CPU has it and by portable C++
+// otherwise. Both compute in float32 and agree with libtorch to rounding.
+#pragma once
+
+#include <cstdint>
+
+#include "sampler/kernels/packed_linear.h"
+
+namespace c2g2::sampler::kernels {
+
+// What the GEMM does with y = a·Wᵀ + bias before it lands in c.
+enum class Epilogue {
+  kStore,       // c = y
+  kAccumulate,  // c = c + y (the residual connections)
+  kGelu,        // c = y·Φ(y), the exact (erf) GELU
+};
+
+// Largest frame count and head width the attention kernel accepts.
+inline constexpr int64_t kMaxFrames = 64;
+inline constexpr int64_t kMaxHeadDim = 64;
+
+struct KernelSet {
+  const char* name;
+
+  // Rows [0, rows) of a (stride lda) times panels [panel_begin, panel_end) of
+  // w, written to the matching columns of c (stride ldc).
+  void (*gemm)(const float* a, int64_t lda, int64_t rows, const PackedLinear& w, int64_t panel_begin,
+               int64_t panel_end, float* c, int64_t ldc, Epilogue epilogue);
+
+  // y = (x − mean)/√(var + eps)·gamma + beta per row of `width` (a multiple of
+  // 16) contiguous values; y may be x.
+  void (*layer_norm)(const float* x, int64_t rows, int64_t width, const float* gamma, const float* beta, float eps,
+                     float* y);
+
+  // One head of softmax(q·kᵀ·scale)·v over `frames` ≤ kMaxFrames rows; q, k, v
+  // rows (head_dim ≤ kMaxHeadDim, a multiple of 16, values) at stride ld_qkv,
+  // out rows at stride ld_out.
+  void (*attention)(const float* q, const float* k, const float* v, int64_t ld_qkv, int64_t frames, int64_t head_dim,
+                    float scale, float* out, int64_t ld_out);
+};
+
+const KernelSet& portable_kernels();
+// nullptr where this build or this CPU lacks AVX-512.
+const KernelSet* avx512_kernels();
+// The table in avx512_kernels.cpp, built only with C2G2_AVX512_KERNELS; reach
+// it through avx512_kernels(), which checks the CPU first.
+const KernelSet& avx512_kernel_table();
+
+// The fastest set this CPU runs (allow_avx512 = false forces the portable one).
+const KernelSet& select_kernels(bool allow_avx512);
+
+}  // namespace c2g2::sampler::kernels

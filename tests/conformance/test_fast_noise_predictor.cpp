@@ -1,0 +1,306 @@
+// The fast noise predictor against the official tensors and against the
+// libtorch module: its kernels against float64 references, ε (conditional,
+// unconditional, guided), random models and batches, thread counts, and the
+// official 50- and 500-step loops run through it.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "core/error.h"
+#include "golden_tensors.h"
+#include "model/latent_diffusion.h"
+#include "sampler/ddpm_sampler.h"
+#include "sampler/fast_noise_predictor.h"
+#include "sampler/kernels/kernel_set.h"
+#include "test_paths.h"
+
+namespace c2g2 {
+namespace {
+
+using model::ModelDims;
+using sampler::FastNoisePredictor;
+using sampler::FastNoisePredictorOptions;
+using test::all_close;
+using test::golden;
+
+constexpr double kGuidance = 1.15;
+constexpr double kTolerance = 1e-5;
+
+// Every kernel set this machine can run.
+std::vector<const sampler::kernels::KernelSet*> kernel_sets() {
+  std::vector<const sampler::kernels::KernelSet*> sets{&sampler::kernels::portable_kernels()};
+  if (const auto* fast = sampler::kernels::avx512_kernels()) sets.push_back(fast);
+  return sets;
+}
+
+// Options selecting one kernel set.
+FastNoisePredictorOptions options_for(const sampler::kernels::KernelSet& set, int threads = 0) {
+  FastNoisePredictorOptions o;
+  o.threads = threads;
+  o.allow_avx512 = &set != &sampler::kernels::portable_kernels();
+  return o;
+}
+
+float* floats(torch::Tensor& t) { return t.data_ptr<float>(); }
+
+torch::Tensor eps_of(FastNoisePredictor& fast, const torch::Tensor& x_t, const torch::Tensor& beta,
+                     const torch::Tensor& context) {
+  fast.prepare(context.contiguous().data_ptr<float>(), context.size(0));
+  torch::Tensor x = x_t.contiguous(), b = beta.contiguous(), out = torch::empty_like(x);
+  fast.eps(floats(x), floats(b), floats(out));
+  return out;
+}
+
+struct Guided {
+  torch::Tensor eps, raw;
+};
+
+Guided guided_of(FastNoisePredictor& fast, const torch::Tensor& x_t, const torch::Tensor& beta,
+                 const torch::Tensor& uncond, const torch::Tensor& cond) {
+  const torch::Tensor doubled = torch::cat({uncond, cond}).contiguous();
+  fast.prepare(doubled.data_ptr<float>(), doubled.size(0));
+  torch::Tensor x = x_t.contiguous(), b = beta.contiguous();
+  Guided g{torch::empty_like(x), torch::empty({2 * x.size(0), x.size(1), x.size(2)})};
+  fast.guided_eps(floats(x), floats(b), static_cast<float>(kGuidance), floats(g.eps), floats(g.raw));
+  return g;
+}
+
+// ---------------------------------------------------------------- kernels
+
+torch::Tensor pack_and_run(const sampler::kernels::KernelSet& set, const torch::Tensor& a, const torch::Tensor& w,
+                           const torch::Tensor& bias, torch::Tensor c, sampler::kernels::Epilogue epilogue) {
+  const auto packed =
+      sampler::kernels::pack_linear(w.data_ptr<float>(), w.size(0), w.size(1), 0, w.size(1), bias.data_ptr<float>());
+  // Two calls over a split panel range, as the thread team issues them.
+  const int64_t half = packed.panel_count() / 2;
+  set.gemm(a.data_ptr<float>(), a.size(1), a.size(0), packed, 0, half, c.data_ptr<float>(), c.size(1), epilogue);
+  set.gemm(a.data_ptr<float>(), a.size(1), a.size(0), packed, half, packed.panel_count(), c.data_ptr<float>(),
+           c.size(1), epilogue);
+  return c;
+}
+
+TEST(FastKernels, GemmEpiloguesMatchFloat64) {
+  torch::manual_seed(11);
+  for (const auto* set : kernel_sets()) {
+    for (int64_t rows : {1, 7, 12, 13, 34, 68}) {
+      SCOPED_TRACE(std::string(set->name) + " rows " + std::to_string(rows));
+      const torch::Tensor a = torch::randn({rows, 37}), w = torch::randn({96, 37}), bias = torch::randn({96});
+      const torch::Tensor c0 = torch::randn({rows, 96});
+      const torch::Tensor y = torch::addmm(bias.to(torch::kDouble), a.to(torch::kDouble), w.to(torch::kDouble).t());
+      using sampler::kernels::Epilogue;
+      EXPECT_TRUE(all_close(pack_and_run(*set, a, w, bias, torch::zeros_like(c0), Epilogue::kStore), y, 1e-5, 1e-5));
+      EXPECT_TRUE(all_close(pack_and_run(*set, a, w, bias, c0.clone(), Epilogue::kAccumulate),
+                            c0.to(torch::kDouble) + y, 1e-5, 1e-5));
+      EXPECT_TRUE(
+          all_close(pack_and_run(*set, a, w, bias, c0.clone(), Epilogue::kGelu), torch::gelu(y), 1e-5, 1e-5));
+    }
+  }
+}
+
+TEST(FastKernels, GeluAccurateOverTheWholeRange) {
+  // Through an identity GEMM: c = GELU(x), for x from deep negative to large.
+  const torch::Tensor x = torch::linspace(-12.0, 12.0, 32 * 301).reshape({301, 32});
+  const torch::Tensor eye = torch::eye(32), zero = torch::zeros({32});
+  const torch::Tensor exact = torch::gelu(x.to(torch::kDouble));
+  for (const auto* set : kernel_sets()) {
+    SCOPED_TRACE(set->name);
+    torch::Tensor c = pack_and_run(*set, x, eye, zero, torch::zeros_like(x), sampler::kernels::Epilogue::kGelu);
+    // 3e-7 absolute: float erf itself cancels in 1 + erf(x/√2) for x ≪ 0.
+    EXPECT_TRUE(all_close(c, exact, 3e-7, 4e-7));
+  }
+}
+
+TEST(FastKernels, LayerNormAndAttentionMatchFloat64) {
+  torch::manual_seed(12);
+  for (const auto* set : kernel_sets()) {
+    SCOPED_TRACE(set->name);
+    const torch::Tensor x = 3.0 * torch::randn({9, 256}) + 1.5, gamma = torch::randn({256}), beta = torch::randn({256});
+    torch::Tensor y = torch::empty_like(x);
+    set->layer_norm(x.data_ptr<float>(), 9, 256, gamma.data_ptr<float>(), beta.data_ptr<float>(), 1e-5f,
+                    y.data_ptr<float>());
+    const torch::Tensor ref = torch::layer_norm(x.to(torch::kDouble), {256}, gamma.to(torch::kDouble),
+                                                beta.to(torch::kDouble), 1e-5);
+    EXPECT_TRUE(all_close(y, ref, 1e-5, 1e-5));
+
+    for (int64_t frames : {1, 5, 16, 34, 64})
+      for (int64_t head_dim : {32, 64}) {
+        SCOPED_TRACE("frames " + std::to_string(frames) + " head_dim " + std::to_string(head_dim));
+        // q, k, v interleaved in rows of 3·head_dim, as the fused qkv writes them.
+        const torch::Tensor qkv = 2.0 * torch::randn({frames, 3 * head_dim});
+        torch::Tensor out = torch::full({frames, head_dim}, 7.0f);
+        const float scale = 1.0f / std::sqrt(static_cast<float>(head_dim));
+        const float* p = qkv.data_ptr<float>();
+        set->attention(p, p + head_dim, p + 2 * head_dim, 3 * head_dim, frames, head_dim, scale,
+                       out.data_ptr<float>(), head_dim);
+        const auto parts = qkv.to(torch::kDouble).split(head_dim, 1);
+        const torch::Tensor expected = torch::softmax(parts[0].matmul(parts[1].t()) * scale, -1).matmul(parts[2]);
+        EXPECT_TRUE(all_close(out, expected, 1e-5, 1e-5));
+      }
+  }
+}
+
+// ---------------------------------------------------------- official tensors
+
+TEST(FastNoisePredictorConformance, OfficialEpsilon) {
+  C2G2_GOLDEN_OR_SKIP(dir);
+  torch::NoGradGuard no_grad;
+  const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
+  model::LatentDiffusion ldm(ModelDims::ted_expressive());
+  model::StateDictLoader loader(file);
+  loader.load(*ldm, "model.");
+  loader.expect_all_used_under("model.");
+  ldm->eval();
+  const torch::Tensor x_t = golden(file, "input.x_t"), beta = golden(file, "input.beta");
+  const torch::Tensor context = golden(file, "output.context"), uncond = ldm->null_context(2, 34);
+  for (const auto* set : kernel_sets()) {
+    SCOPED_TRACE(set->name);
+    FastNoisePredictor fast(*ldm->diffusion_net->net, options_for(*set));
+    EXPECT_TRUE(all_close(eps_of(fast, x_t, beta, context), golden(file, "output.eps_cond"), kTolerance, kTolerance));
+    EXPECT_TRUE(all_close(eps_of(fast, x_t, beta, uncond), golden(file, "output.eps_uncond"), kTolerance, kTolerance));
+    const Guided g = guided_of(fast, x_t, beta, uncond, context);
+    EXPECT_TRUE(all_close(g.raw.slice(0, 0, 2), golden(file, "output.eps_uncond_batched"), kTolerance, kTolerance));
+    EXPECT_TRUE(all_close(g.raw.slice(0, 2, 4), golden(file, "output.eps_cond_batched"), kTolerance, kTolerance));
+    EXPECT_TRUE(all_close(g.eps, golden(file, "output.eps_cfg"), kTolerance, kTolerance));
+  }
+}
+
+// ------------------------------------------------------- the libtorch module
+
+// A model whose every parameter matters: the init zeroes the biases and sets
+// the LayerNorms to (1, 0), so these (the 1-D parameters) get + 0.1·N(0, 1),
+// as the golden weights did.
+model::NoisePredictor random_predictor(const ModelDims& dims, uint64_t seed) {
+  torch::manual_seed(seed);
+  model::NoisePredictor net(dims);
+  torch::NoGradGuard no_grad;
+  for (auto& p : net->parameters())
+    if (p.dim() == 1) p.add_(0.1 * torch::randn_like(p));
+  return net;
+}
+
+struct Inputs {
+  torch::Tensor x_t, beta, context;
+};
+
+Inputs random_inputs(const ModelDims& dims, int64_t batch) {
+  return {torch::randn({batch, dims.frames, dims.latent_dim}), torch::rand({batch}) * 0.02 + 1e-4,
+          torch::randn({batch, dims.frames, dims.context_dim()})};
+}
+
+TEST(FastNoisePredictorVsModule, RandomModelsAndBatches) {
+  torch::NoGradGuard no_grad;
+  for (const ModelDims& dims : {ModelDims::ted_expressive(), ModelDims::ted_gesture()}) {
+    model::NoisePredictor net = random_predictor(dims, 21 + dims.latent_dim);
+    for (const auto* set : kernel_sets()) {
+      FastNoisePredictor fast(*net, options_for(*set));
+      ASSERT_EQ(fast.latent_dim(), dims.latent_dim);
+      ASSERT_EQ(fast.context_dim(), dims.context_dim());
+      for (int64_t batch : {1, 2, 4}) {
+        SCOPED_TRACE(std::string(set->name) + " d " + std::to_string(dims.latent_dim) + " batch " +
+                     std::to_string(batch));
+        const Inputs in = random_inputs(dims, batch);
+        EXPECT_TRUE(all_close(eps_of(fast, in.x_t, in.beta, in.context), net(in.x_t, in.beta, in.context),
+                              kTolerance, kTolerance));
+        // Guided: the module on the doubled batch, as GuidedDenoiser runs it.
+        const torch::Tensor uncond = torch::randn({1, 1, dims.context_dim()}).expand_as(in.context);
+        const torch::Tensor raw = net(torch::cat({in.x_t, in.x_t}), torch::cat({in.beta, in.beta}),
+                                      torch::cat({uncond, in.context}));
+        const torch::Tensor e_u = raw.slice(0, 0, batch), e_c = raw.slice(0, batch, 2 * batch);
+        const Guided g = guided_of(fast, in.x_t, in.beta, uncond, in.context);
+        EXPECT_TRUE(all_close(g.raw, raw, kTolerance, kTolerance));
+        EXPECT_TRUE(all_close(g.eps, e_u + kGuidance * (e_c - e_u), kTolerance, kTolerance));
+      }
+    }
+  }
+}
+
+TEST(FastNoisePredictorVsModule, ThreadCountsAgree) {
+  torch::NoGradGuard no_grad;
+  const ModelDims dims = ModelDims::ted_expressive();
+  model::NoisePredictor net = random_predictor(dims, 31);
+  for (const auto* set : kernel_sets()) {
+    FastNoisePredictor one(*net, options_for(*set, 1));
+    ASSERT_EQ(one.threads(), 1);
+    // 3 threads: an uneven split of the 8 heads, and an idle thread at batch 2.
+    for (int threads : {2, 3}) {
+      FastNoisePredictor many(*net, options_for(*set, threads));
+      ASSERT_EQ(many.threads(), threads);
+      for (int64_t batch : {1, 2, 4}) {
+        SCOPED_TRACE(std::string(set->name) + " threads " + std::to_string(threads) + " batch " +
+                     std::to_string(batch));
+        const Inputs in = random_inputs(dims, batch);
+        EXPECT_TRUE(all_close(eps_of(many, in.x_t, in.beta, in.context), eps_of(one, in.x_t, in.beta, in.context),
+                              1e-6));
+        const torch::Tensor uncond = torch::randn({1, 1, dims.context_dim()}).expand_as(in.context);
+        EXPECT_TRUE(all_close(guided_of(many, in.x_t, in.beta, uncond, in.context).eps,
+                              guided_of(one, in.x_t, in.beta, uncond, in.context).eps, 1e-6));
+      }
+    }
+  }
+}
+
+TEST(FastNoisePredictorVsModule, RejectsMisuse) {
+  model::NoisePredictor net = random_predictor(ModelDims::ted_expressive(), 41);
+  FastNoisePredictor fast(*net);
+  std::vector<float> x(34 * 128), beta(1), out(34 * 128), context(34 * 160);
+  EXPECT_THROW(fast.eps(x.data(), beta.data(), out.data()), Error);
+  fast.prepare(context.data(), 1);
+  EXPECT_THROW(fast.guided_eps(x.data(), beta.data(), 1.0f, out.data()), Error);  // odd batch
+  EXPECT_THROW(fast.prepare(context.data(), 0), Error);
+}
+
+// ------------------------------------------------------ official sampling loops
+
+std::vector<torch::Tensor> recorded_draws(const SafetensorsFile& file) {
+  std::vector<torch::Tensor> draws;
+  for (int i = 0;; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "noise.%04d", i);
+    if (!file.find(name)) break;
+    draws.push_back(golden(file, name));
+  }
+  return draws;
+}
+
+// The sampler-latent acceptance: closeness relative to the expected maximum.
+::testing::AssertionResult close_to_max(const torch::Tensor& actual, const torch::Tensor& expected, double rel) {
+  return all_close(actual, expected, rel * expected.abs().max().item<double>());
+}
+
+void replay_through_fast_path(const std::string& golden_file, int64_t steps, int expected_checks) {
+  C2G2_GOLDEN_OR_SKIP(dir);
+  torch::NoGradGuard no_grad;
+  model::LatentDiffusion ldm(ModelDims::ted_expressive());
+  model::StateDictLoader(SafetensorsFile::open(dir + "/noise_predictor.safetensors")).load(*ldm, "model.");
+  ldm->eval();
+  const auto file = SafetensorsFile::open(dir + "/" + golden_file);
+  model::VarianceSchedule schedule(steps);
+  const torch::Tensor context = golden(file, "context.context");
+  sampler::GuidedDenoiser denoiser(ldm, context, kGuidance, FastNoisePredictorOptions{});
+  model::RecordedNoise noise(recorded_draws(file));
+  int checks = 0;
+  sampler::StepHooks hooks;
+  hooks.trajectory = [&](int64_t t, const torch::Tensor& x_t, const torch::Tensor& net_out) {
+    char name[32];
+    std::snprintf(name, sizeof name, "traj.x_t.%03lld", static_cast<long long>(t));
+    if (!file.find(name)) return;
+    EXPECT_TRUE(close_to_max(x_t, golden(file, name), 1e-5)) << name;
+    std::snprintf(name, sizeof name, "traj.net_out.%03lld", static_cast<long long>(t));
+    EXPECT_TRUE(all_close(net_out, golden(file, name), 1e-4, 1e-4)) << name;
+    ++checks;
+  };
+  const torch::Tensor final_latent =
+      sampler::sample_ddpm(denoiser, *schedule, {context.size(0), 34, 128}, noise, {}, nullptr, &hooks);
+  EXPECT_EQ(noise.used(), noise.size());
+  EXPECT_EQ(checks, expected_checks);
+  EXPECT_TRUE(close_to_max(final_latent, golden(file, "output.final_latent"), 1e-5));
+}
+
+TEST(FastSamplerConformance, Official50StepLoopBatchTwo) { replay_through_fast_path("sampler_50.safetensors", 50, 3); }
+
+TEST(FastSamplerConformance, Official500StepLoop) { replay_through_fast_path("sampler_500.safetensors", 500, 8); }
+
+}  // namespace
+}  // namespace c2g2

@@ -1,0 +1,143 @@
+// The c2g2 command line end to end, on a pack built from the golden weights.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+#include "audio/audio_windows.h"
+#include "audio/speech_audio.h"
+#include "golden_pack.h"
+#include "io/atomic_file.h"
+#include "io/safetensors.h"
+#include "motion/motion_io.h"
+#include "test_paths.h"
+
+namespace c2g2 {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(C2G2_CLI_PATH) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  CliRun r{-1, ""};
+  char buf[4096];
+  size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string golden = test::golden_dir(), assets = test::assets_dir();
+    if (golden.empty() || assets.empty()) return;
+    pack_ = new std::string(test::write_golden_pack(golden));
+    audio_ = new std::string(assets + "/speech/jfk/jfk.wav");
+    work_ = new std::string(test::temp_dir("cli"));
+  }
+  void SetUp() override {
+    if (!pack_) GTEST_SKIP() << "needs ../shared/golden and ../shared/assets";
+  }
+  static std::string* pack_;
+  static std::string* audio_;
+  static std::string* work_;
+  std::string fast() const { return "--model " + *pack_ + " --audio " + *audio_ + " --sampler ddim --steps 4 --quiet"; }
+};
+std::string* Cli::pack_ = nullptr;
+std::string* Cli::audio_ = nullptr;
+std::string* Cli::work_ = nullptr;
+
+TEST_F(Cli, InfoDescribesThePack) {
+  CliRun r = run("info " + *pack_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ted_expressive"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("golden-random-weights"), std::string::npos);
+  EXPECT_NE(r.output.find("1024 x 128"), std::string::npos);
+}
+
+TEST_F(Cli, GeneratesATakeCoveringTheSpeech) {
+  const std::string out = *work_ + "/take.json";
+  CliRun r = run("generate " + fast() + " --seed 3 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.output.empty()) << "--quiet printed: " << r.output;
+  const Motion m = read_motion(out);
+  const int64_t samples = load_speech(*audio_).waveform.size();
+  EXPECT_EQ(m.frames, take_frame_count(window_count(samples)));
+  EXPECT_EQ(m.skeleton, SkeletonKind::kTedExpressive);
+  EXPECT_EQ(m.representation, DirRepresentation::kUnit);
+  EXPECT_EQ(m.provenance.at("sampler"), "ddim");
+  EXPECT_EQ(m.provenance.at("seed"), "3");
+}
+
+TEST_F(Cli, SameSeedSameMotionOtherSeedOtherMotion) {
+  const std::string a = *work_ + "/a.c2m", b = *work_ + "/b.c2m", c = *work_ + "/c.c2m";
+  ASSERT_EQ(run("generate " + fast() + " --seed 5 --out " + a).exit_code, 0);
+  ASSERT_EQ(run("generate " + fast() + " --seed 5 --out " + b).exit_code, 0);
+  ASSERT_EQ(run("generate " + fast() + " --seed 6 --out " + c).exit_code, 0);
+  EXPECT_EQ(read_motion(a).dirs, read_motion(b).dirs);
+  EXPECT_NE(read_motion(a).dirs, read_motion(c).dirs);
+}
+
+TEST_F(Cli, RealLengthOutputFromAReferenceFrame) {
+  Motion ref;
+  ref.representation = DirRepresentation::kRealLength;
+  ref.frames = 1;
+  ref.dirs = SafetensorsFile::open(test::golden_dir() + "/sampler_500.safetensors").floats("input.real_ref_frame");
+  const std::string ref_path = *work_ + "/speaker.json", out = *work_ + "/real.json";
+  write_motion(ref_path, ref);
+  CliRun r = run("generate " + fast() + " --real-length --reference " + ref_path + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_motion(out).representation, DirRepresentation::kRealLength);
+  r = run("generate " + fast() + " --real-length --out " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--reference"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
+  const std::string keep = *work_ + "/keep.json", edited = *work_ + "/edited.json";
+  ASSERT_EQ(run("generate " + fast() + " --seed 1 --out " + keep).exit_code, 0);
+  CliRun r = run("generate " + fast() + " --seed 2 --inbetween 40:70 --keep " + keep + " --out " + edited);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Motion before = read_motion(keep), after = read_motion(edited);
+  ASSERT_EQ(before.frames, after.frames);
+  const int64_t width = 126;
+  for (int64_t f = 0; f < before.frames; ++f) {
+    const bool same = std::equal(before.dirs.begin() + f * width, before.dirs.begin() + (f + 1) * width,
+                                 after.dirs.begin() + f * width);
+    if (f < 36 || f >= 74) EXPECT_TRUE(same) << "frame " << f << " outside the edit changed";
+    if (f >= 40 && f < 70) EXPECT_FALSE(same) << "frame " << f << " inside the edit was not regenerated";
+  }
+}
+
+TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {
+  const std::string out = *work_ + "/never.json";
+  CliRun r = run("generate --model " + *pack_ + " --audio /nonexistent/speech.wav --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/speech.wav"), std::string::npos) << r.output;
+  r = run("generate --model /nonexistent/pack --audio " + *audio_ + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("/nonexistent/pack"), std::string::npos) << r.output;
+  const std::string garbage = *work_ + "/garbage.wav";
+  write_file_atomic(garbage, std::string("RIFF....not audio at all"));
+  r = run("generate --model " + *pack_ + " --audio " + garbage + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("garbage.wav"), std::string::npos) << r.output;
+  r = run("generate " + fast() + " --inbetween 10-20 --keep " + out + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("FIRST:END"), std::string::npos) << r.output;
+  r = run("generate " + fast() + " --sampler ddpx --out " + out);
+  EXPECT_NE(r.exit_code, 0);
+  r = run("generate " + fast() + " --out " + *work_ + "/take.unknownext");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace c2g2

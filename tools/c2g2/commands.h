@@ -1,0 +1,12 @@
+// The c2g2 subcommands. Each registers its options on the CLI11 app and
+// returns the callback that runs it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace c2g2::cli {
+
+void add_generate_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+
+}  // namespace c2g2::cli

@@ -1,0 +1,135 @@
+// c2g2 generate: speech file → motion file, optionally real-length (SRD) and
+// optionally regenerating one interval of an existing take (in-betweening).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "audio/audio_report.h"
+#include "audio/speech_audio.h"
+#include "commands.h"
+#include "core/error.h"
+#include "engine/gesture_engine.h"
+#include "motion/motion_io.h"
+#include "progress_bar.h"
+
+namespace c2g2::cli {
+namespace {
+
+struct GenerateArgs {
+  std::string model, audio, out, sampler = "ddpm", reference, seed_poses, inbetween, keep;
+  uint64_t seed = 10;
+  int64_t steps = 0;
+  double eta = 0.0;
+  int64_t reference_frame = 0;
+  int threads = 0;
+  bool real_length = false, as_run = false, quiet = false, joints = false;
+};
+
+std::vector<float> reference_from(const std::string& path, int64_t frame, const GestureModel& model) {
+  const Motion m = read_motion(path);
+  if (m.representation != DirRepresentation::kRealLength)
+    fail(ErrorCode::kInvalidArgument, path + ": the speaker reference must be a real-length motion");
+  if (m.skeleton != model.skeleton())
+    fail(ErrorCode::kInvalidArgument, path + ": skeleton " + m.spec().name + " does not match the model's " +
+                                          model.manifest().skeleton);
+  if (frame < 0 || frame >= m.frames)
+    fail(ErrorCode::kInvalidArgument, path + ": --reference-frame " + std::to_string(frame) + " is outside its " +
+                                          std::to_string(m.frames) + " frames");
+  const size_t width = static_cast<size_t>(model.manifest().pose_dim);
+  return {m.dirs.begin() + static_cast<std::ptrdiff_t>(frame * width),
+          m.dirs.begin() + static_cast<std::ptrdiff_t>((frame + 1) * width)};
+}
+
+std::vector<float> seed_poses_from(const std::string& path, const GestureModel& model) {
+  const Motion m = read_motion(path);
+  const int64_t seeds = model.manifest().n_pre_poses;
+  if (m.representation != DirRepresentation::kUnit || m.skeleton != model.skeleton() || m.frames < seeds)
+    fail(ErrorCode::kInvalidArgument, path + ": seed poses must be a unit " + model.manifest().skeleton +
+                                          " motion of at least " + std::to_string(seeds) + " frames");
+  return {m.dirs.begin(), m.dirs.begin() + static_cast<std::ptrdiff_t>(seeds * model.manifest().pose_dim)};
+}
+
+std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
+  const size_t colon = text.find(':');
+  try {
+    if (colon != std::string::npos) {
+      size_t used_a = 0, used_b = 0;
+      const int64_t a = std::stoll(text.substr(0, colon), &used_a);
+      const int64_t b = std::stoll(text.substr(colon + 1), &used_b);
+      if (used_a == colon && used_b == text.size() - colon - 1) return {a, b};
+    }
+  } catch (const std::exception&) {
+  }
+  fail(ErrorCode::kInvalidArgument, "--inbetween expects FIRST:END frame numbers (END exclusive), got '" + text + "'");
+}
+
+void run_generate(const GenerateArgs& a) {
+  auto model = GestureModel::load(a.model);
+  const SpeechAudio speech = load_speech(a.audio);
+  if (!a.quiet)
+    for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
+
+  GenerationOptions options;
+  options.sampler = a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm;
+  options.steps = a.steps;
+  options.ddim_eta = a.eta;
+  options.seed = a.seed;
+  options.as_run = a.as_run;
+  options.threads = a.threads;
+  if (a.real_length) {
+    if (a.reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
+    options.reference_frame = reference_from(a.reference, a.reference_frame, *model);
+  }
+  if (!a.seed_poses.empty()) options.seed_poses = seed_poses_from(a.seed_poses, *model);
+  ProgressBar bar(a.inbetween.empty() ? "generating" : "in-betweening", !a.quiet);
+  options.progress = [&bar](int64_t done, int64_t total) { return bar.update(done, total); };
+
+  GenerationResult result;
+  if (!a.inbetween.empty()) {
+    if (a.keep.empty()) fail(ErrorCode::kInvalidArgument, "--inbetween needs --keep FILE (the take to keep)");
+    const auto [begin, end] = parse_interval(a.inbetween);
+    result = inbetween(*model, speech.waveform, read_motion(a.keep), begin, end, options);
+  } else {
+    if (!a.keep.empty()) fail(ErrorCode::kInvalidArgument, "--keep is only used with --inbetween");
+    result = generate(*model, speech.waveform, options);
+  }
+  bar.finish();
+  Motion& motion = a.real_length ? *result.real : result.unit;
+  motion.provenance["audio"] = a.audio;
+  MotionWriteOptions write;
+  write.include_joints = a.joints;
+  write_motion(a.out, motion, write);
+  if (!a.quiet)
+    std::fprintf(stderr, "c2g2: wrote %s: %lld frames (%.2f s at %g fps), %s, %zu window(s) sampled, %d thread(s)\n",
+                 a.out.c_str(), static_cast<long long>(motion.frames), motion.frames / motion.fps, motion.fps,
+                 representation_name(motion.representation), result.sampled_windows.size(), compute_threads());
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("generate", "Generate co-speech gestures for a speech recording");
+  auto a = std::make_shared<GenerateArgs>();
+  cmd->add_option("--model", a->model, "Model pack directory")->required();
+  cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count")->required();
+  cmd->add_option("--out", a->out, "Output motion: .json or .c2m")->required();
+  cmd->add_option("--seed", a->seed, "Random seed (same seed, same motion)");
+  cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast)")->check(CLI::IsMember({"ddpm", "ddim"}));
+  cmd->add_option("--steps", a->steps, "Reverse steps (default: DDPM the pack's schedule, DDIM 50)")
+      ->check(CLI::Range(int64_t(1), int64_t(100000)));
+  cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--real-length", a->real_length, "Output real-length bone vectors via the speaker decoder");
+  cmd->add_option("--reference", a->reference, "Real-length motion file whose frame is the speaker reference");
+  cmd->add_option("--reference-frame", a->reference_frame, "Frame of --reference to use (default 0)");
+  cmd->add_option("--seed-poses", a->seed_poses, "Unit motion file whose first 4 frames seed the take");
+  cmd->add_option("--inbetween", a->inbetween, "Regenerate frames FIRST:END of --keep, keep the rest");
+  cmd->add_option("--keep", a->keep, "The take to in-between (a unit motion written by c2g2 generate)");
+  cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("--as-run", a->as_run,
+                "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");
+  cmd->add_flag("--joints", a->joints, "Also store joint positions in the output");
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar or warnings");
+  cmd->callback([a] { run_generate(*a); });
+}
+
+}  // namespace c2g2::cli

@@ -1,0 +1,26 @@
+// A one-line progress bar on stderr, drawn only when stderr is a terminal
+// (scripts and logs get nothing); --quiet turns it off everywhere.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace c2g2::cli {
+
+class ProgressBar {
+ public:
+  ProgressBar(std::string label, bool enabled);
+  ~ProgressBar();
+  // Redraws at most ~20 times a second; always returns true (never cancels).
+  bool update(int64_t done, int64_t total);
+  void finish();
+
+ private:
+  std::string label_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace c2g2::cli
