@@ -27,12 +27,13 @@ endforeach()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
 endfunction()
 
-add_library(c2g2_test_support STATIC support/test_paths.cpp)
+add_library(c2g2_test_support STATIC support/test_paths.cpp support/schema_validation.cpp)
 target_include_directories(c2g2_test_support PUBLIC support)
-target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest)
+target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest PRIVATE valijson)
 # Defaults for where ../shared lives; the environment variables override them.
 target_compile_definitions(c2g2_test_support PRIVATE
-  C2G2_DEFAULT_GOLDEN_DIR="${C2G2_GOLDEN_DIR}" C2G2_DEFAULT_ASSETS_DIR="${C2G2_ASSETS_DIR}")
+  C2G2_DEFAULT_GOLDEN_DIR="${C2G2_GOLDEN_DIR}" C2G2_DEFAULT_ASSETS_DIR="${C2G2_ASSETS_DIR}"
+  C2G2_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/assets_schema")
 
 # One precompiled torch header shared by every test that uses torch.
 add_executable(c2g2_test_torch_pch support/pch_anchor.cpp)

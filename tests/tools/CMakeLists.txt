@@ -24,6 +24,6 @@ add_test(NAME convert_official_checkpoint
          COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_checkpoint.py")
 set_tests_properties(convert_official_checkpoint PROPERTIES
                      LABELS "tool;golden"
-                     ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR}"
+                     ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
                      SKIP_RETURN_CODE 77
                      TIMEOUT 900)

@@ -313,6 +313,15 @@ class FullConversion(unittest.TestCase):
         self.assertIn("utils.vocab.Vocab", self.stderr)  # reported as stood in, not imported
         self.assertEqual(sorted(os.listdir(self.out)), ["manifest.json", "weights.safetensors"])
 
+    @unittest.skipUnless(os.environ.get("C2G2_CLI"), "C2G2_CLI (the c2g2 executable) not given")
+    def test_the_sdk_loads_the_pack_strictly(self):
+        # The C++ loader refuses missing and unknown tensors, so this checks the
+        # converter's key set and shapes from the consumer's side.
+        result = subprocess.run([os.environ["C2G2_CLI"], "info", str(self.out)], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("ted_expressive", result.stdout)
+        self.assertIn("speaker (SRD)  yes", result.stdout)
+
     def test_key_set(self):
         ldm_kept = [k for k, _, _ in golden_entries("pose_latent_diffusion")
                     if not k.startswith(("vqvae.",) + DUPLICATES)]

@@ -6,15 +6,12 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validator.hpp>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "motion/crc32.h"
 #include "motion/motion_io.h"
+#include "schema_validation.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -77,35 +74,8 @@ void expect_parse_error(const std::function<void()>& fn, const std::string& labe
   }
 }
 
-std::vector<std::string> schema_errors(const json& doc) {
-  struct Loaded {
-    valijson::Schema schema;
-    Loaded() {
-      const json schema_doc = json::parse(read_file(C2G2_MOTION_SCHEMA, 1 << 20));
-      valijson::SchemaParser parser;
-      parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(schema_doc), schema);
-    }
-  };
-  static const Loaded loaded;
-  valijson::Validator validator;
-  valijson::ValidationResults results;
-  std::vector<std::string> errors;
-  if (!validator.validate(loaded.schema, valijson::adapters::NlohmannJsonAdapter(doc), &results)) {
-    valijson::ValidationResults::Error error;
-    while (results.popError(error)) {
-      std::string where;
-      for (const std::string& part : error.context) where += part;
-      errors.push_back(where + ": " + error.description);
-    }
-  }
-  return errors;
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
+std::vector<std::string> schema_errors(const json& doc) { return test::schema_errors("motion.schema.json", doc); }
+using test::joined;
 
 const SkeletonKind kKinds[] = {SkeletonKind::kTedGesture, SkeletonKind::kTedExpressive};
 const DirRepresentation kReps[] = {DirRepresentation::kUnit, DirRepresentation::kRealLength};

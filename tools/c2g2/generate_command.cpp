@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "engine/gesture_engine.h"
 #include "motion/motion_io.h"
+#include "motion/speaker_profile.h"
 #include "progress_bar.h"
 
 namespace c2g2::cli {
@@ -26,18 +27,11 @@ struct GenerateArgs {
 };
 
 std::vector<float> reference_from(const std::string& path, int64_t frame, const GestureModel& model) {
-  const Motion m = read_motion(path);
-  if (m.representation != DirRepresentation::kRealLength)
-    fail(ErrorCode::kInvalidArgument, path + ": the speaker reference must be a real-length motion");
-  if (m.skeleton != model.skeleton())
-    fail(ErrorCode::kInvalidArgument, path + ": skeleton " + m.spec().name + " does not match the model's " +
-                                          model.manifest().skeleton);
-  if (frame < 0 || frame >= m.frames)
-    fail(ErrorCode::kInvalidArgument, path + ": --reference-frame " + std::to_string(frame) + " is outside its " +
-                                          std::to_string(m.frames) + " frames");
-  const size_t width = static_cast<size_t>(model.manifest().pose_dim);
-  return {m.dirs.begin() + static_cast<std::ptrdiff_t>(frame * width),
-          m.dirs.begin() + static_cast<std::ptrdiff_t>((frame + 1) * width)};
+  const SpeakerProfile speaker = read_speaker_reference(path, frame);
+  if (speaker.skeleton != model.skeleton())
+    fail(ErrorCode::kInvalidArgument, path + ": skeleton " + skeleton_spec(speaker.skeleton).name +
+                                          " does not match the model's " + model.manifest().skeleton);
+  return speaker.bone_vectors;
 }
 
 std::vector<float> seed_poses_from(const std::string& path, const GestureModel& model) {
@@ -119,7 +113,8 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::Range(int64_t(1), int64_t(100000)));
   cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--real-length", a->real_length, "Output real-length bone vectors via the speaker decoder");
-  cmd->add_option("--reference", a->reference, "Real-length motion file whose frame is the speaker reference");
+  cmd->add_option("--reference", a->reference,
+                  "Speaker reference: a speaker profile (.json) or a real-length motion (.json/.c2m)");
   cmd->add_option("--reference-frame", a->reference_frame, "Frame of --reference to use (default 0)");
   cmd->add_option("--seed-poses", a->seed_poses, "Unit motion file whose first 4 frames seed the take");
   cmd->add_option("--inbetween", a->inbetween, "Regenerate frames FIRST:END of --keep, keep the rest");

@@ -8,6 +8,7 @@ target_sources(c2g2_core PRIVATE
   motion_json.cpp
   provenance_json.cpp
   skeleton.cpp
+  speaker_profile.cpp
   ted_expressive_tables.cpp
   ted_gesture_tables.cpp
 )

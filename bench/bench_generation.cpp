@@ -1,0 +1,100 @@
+// End-to-end generation speed: one 34-frame window with guided DDPM-500 (the
+// official settings) and with DDIM-50, 60 s of speech end to end, model-pack
+// load time and peak memory. Weights are random (speed does not depend on
+// them); widths are the official TED Expressive ones.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "engine/gesture_engine.h"
+#include "model/model_pack.h"
+
+namespace {
+
+using namespace c2g2;
+
+ModelPackManifest expressive_manifest() {
+  ModelPackManifest m;
+  m.name = "benchmark-random";
+  m.skeleton = "ted_expressive";
+  m.has_srd = true;
+  m.mean_dir_vec.assign(126, 0.f);
+  m.licence = "benchmark";
+  return m;
+}
+
+const GestureModel& model() {
+  static const std::shared_ptr<GestureModel> m = [] {
+    auto pack = model::ModelPack::create(expressive_manifest());
+    pack->vqvae->eval();
+    pack->ldm->eval();
+    pack->srd->eval();
+    return std::make_shared<GestureModel>(pack);
+  }();
+  return *m;
+}
+
+Waveform speech(double seconds) {
+  Waveform w;
+  w.samples.resize(static_cast<size_t>(seconds * 16000));
+  for (size_t i = 0; i < w.samples.size(); ++i) w.samples[i] = 0.3f * std::sin(0.02f * static_cast<float>(i));
+  return w;
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+// args: threads, fast kernels (1) or plain libtorch modules (0)
+void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, double seconds) {
+  const Waveform w = speech(seconds);
+  GenerationOptions o;
+  o.sampler = sampler;
+  o.steps = steps;
+  o.threads = static_cast<int>(state.range(0));
+  o.fast_kernels = state.range(1) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(generate(model(), w, o));
+  state.counters["threads"] = o.threads;
+  state.counters["fast_kernels"] = static_cast<double>(o.fast_kernels);
+  state.counters["audio_s"] = seconds;
+  state.counters["realtime_x"] =
+      benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
+void BM_Window_DDPM500_Guided(benchmark::State& state) { run_take(state, SamplerKind::kDdpm, 500, 2.0); }
+void BM_Window_DDIM50_Guided(benchmark::State& state) { run_take(state, SamplerKind::kDdim, 50, 2.0); }
+void BM_Speech60s_DDIM50(benchmark::State& state) { run_take(state, SamplerKind::kDdim, 50, 60.0); }
+
+void BM_ModelPackLoad(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "c2g2_bench_pack";
+  model::save_model_pack(model().pack(), dir.string());
+  for (auto _ : state) benchmark::DoNotOptimize(GestureModel::load(dir.string()));
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+  std::filesystem::remove_all(dir);
+}
+
+const int kCores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+BENCHMARK(BM_Window_DDPM500_Guided)
+    ->ArgNames({"threads", "fast"})
+    ->Args({1, 0})->Args({kCores, 0})->Args({1, 1})->Args({kCores, 1})
+    ->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Window_DDIM50_Guided)
+    ->ArgNames({"threads", "fast"})
+    ->Args({kCores, 0})->Args({kCores, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_Speech60s_DDIM50)
+    ->ArgNames({"threads", "fast"})
+    ->Args({kCores, 1})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_ModelPackLoad)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

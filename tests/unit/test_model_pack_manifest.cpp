@@ -1,0 +1,58 @@
+// The manifest writer's output is what assets_schema/model_pack.schema.json
+// describes, and parsing it back gives the same manifest.
+#include <gtest/gtest.h>
+
+#include "io/model_pack_manifest.h"
+#include "schema_validation.h"
+
+namespace c2g2 {
+namespace {
+
+ModelPackManifest sample(bool srd) {
+  ModelPackManifest m;
+  m.name = "sample";
+  m.skeleton = "ted_expressive";
+  m.has_srd = srd;
+  m.mean_dir_vec.assign(126, 0.25f);
+  m.default_sampler = "ddim";
+  m.default_steps = 50;
+  m.provenance = {{"source", "unit test"}};
+  m.licence = "CC0";
+  return m;
+}
+
+TEST(ModelPackManifestSchema, WrittenManifestsValidate) {
+  for (bool srd : {false, true}) {
+    const auto doc = nlohmann::json::parse(model_pack_manifest_to_json(sample(srd)));
+    EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", doc)), "") << "srd " << srd;
+  }
+  ModelPackManifest ted = sample(false);
+  ted.skeleton = "ted_gesture";
+  ted.pose_dim = 27;
+  ted.latent_dim = ted.vq_hidden = 64;
+  ted.mean_dir_vec.assign(27, 0.f);
+  const auto doc = nlohmann::json::parse(model_pack_manifest_to_json(ted));
+  EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", doc)), "");
+}
+
+TEST(ModelPackManifestSchema, SchemaRejectsWhatTheParserRejects) {
+  auto doc = nlohmann::json::parse(model_pack_manifest_to_json(sample(true)));
+  doc["skeleton"] = "smplx";
+  EXPECT_FALSE(test::schema_errors("model_pack.schema.json", doc).empty());
+  EXPECT_THROW(parse_model_pack_manifest(doc.dump(), "m.json"), std::exception);
+}
+
+TEST(ModelPackManifestSchema, ParseRoundTrip) {
+  const ModelPackManifest m = sample(true);
+  const ModelPackManifest back = parse_model_pack_manifest(model_pack_manifest_to_json(m), "m.json");
+  EXPECT_EQ(back.name, m.name);
+  EXPECT_EQ(back.mean_dir_vec, m.mean_dir_vec);
+  EXPECT_EQ(back.has_srd, true);
+  EXPECT_EQ(back.default_sampler, "ddim");
+  EXPECT_EQ(back.default_steps, 50);
+  EXPECT_EQ(back.provenance, m.provenance);
+  EXPECT_EQ(model_pack_manifest_to_json(back), model_pack_manifest_to_json(m));
+}
+
+}  // namespace
+}  // namespace c2g2
