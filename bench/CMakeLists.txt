@@ -1,1 +1,5 @@
 # benchmarks (Google Benchmark)
+add_executable(bench_noise_predictor bench_noise_predictor.cpp)
+target_link_libraries(bench_noise_predictor PRIVATE c2g2_engine c2g2_torch benchmark::benchmark)
+add_executable(bench_generation bench_generation.cpp)
+target_link_libraries(bench_generation PRIVATE c2g2_engine c2g2_torch benchmark::benchmark)

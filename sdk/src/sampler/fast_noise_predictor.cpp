@@ -112,6 +112,7 @@ void FastNoisePredictor::prepare(const float* context, int64_t samples) {
     // One group per thread while there are samples for each (no barriers at
     // all); threads beyond that split the columns of one group's layers.
     groups_ = static_cast<int>(std::min<int64_t>(team_.size(), samples));
+    if (getenv("C2G2_FAST_SPLIT")) groups_ = 1;  // EXPERIMENT
     members_ = static_cast<int>(std::min<int64_t>(team_.size() / groups_, heads_));
     barriers_.clear();
     for (int g = 0; g < groups_; ++g) barriers_.push_back(std::make_unique<kernels::SpinBarrier>(members_));

@@ -30,6 +30,9 @@ struct GenerationOptions {
   std::vector<float> reference_frame;
   // Intra-op threads; 0 = all hardware cores.
   int threads = 0;
+  // Run the noise predictor through the fused inference kernels (same ε to
+  // float rounding, several times faster); false = the plain libtorch modules.
+  bool fast_kernels = true;
   // (steps done, steps total) over the whole take; return false to cancel.
   std::function<bool(int64_t done, int64_t total)> progress;
 };

@@ -30,7 +30,10 @@ WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wa
                            const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const auto& d = pack.dims;
-  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run), pack.manifest.guidance_scale);
+  std::optional<FastNoisePredictorOptions> fast;
+  if (options.fast_kernels) fast = FastNoisePredictorOptions{options.threads};
+  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run), pack.manifest.guidance_scale,
+                          fast);
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   const int64_t steps = sampler_steps(pack, options);
   const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;

@@ -18,24 +18,37 @@ namespace {
 constexpr int kTileRows = 12;
 static_assert(kPanel == 32, "the GEMM tile is two zmm registers wide");
 
-template <Epilogue E>
-inline void finish(float* c, __m512 y) {
-  if constexpr (E == Epilogue::kStore) {
-    _mm512_storeu_ps(c, y);
-  } else if constexpr (E == Epilogue::kAccumulate) {
-    _mm512_storeu_ps(c, _mm512_add_ps(_mm512_loadu_ps(c), y));
-  } else {
-    _mm512_storeu_ps(c, avx512::gelu(y));
+// GELU rows are finished four at a time (8 registers), see avx512_math.h.
+constexpr int kGeluRows = 4;
+
+template <int Rows>
+inline void finish_gelu(const __m512* lo, const __m512* hi, __m512 bias0, __m512 bias1, float* c, int64_t ldc) {
+  __m512 y[2 * Rows];
+  for (int r = 0; r < Rows; ++r) {
+    y[2 * r] = _mm512_add_ps(lo[r], bias0);
+    y[2 * r + 1] = _mm512_add_ps(hi[r], bias1);
+  }
+  avx512::gelu(y);
+  for (int r = 0; r < Rows; ++r) {
+    _mm512_storeu_ps(c + r * ldc, y[2 * r]);
+    _mm512_storeu_ps(c + r * ldc + 16, y[2 * r + 1]);
   }
 }
 
+// `next` (or nullptr) is a panel to pull towards the core meanwhile: the
+// weights stream from L3 or memory, and the first row tile of a panel would
+// otherwise wait for every line of it.
 template <int MR, Epilogue E>
 void gemm_tile(const float* a, int64_t lda, int64_t k_count, const float* panel, const float* bias, float* c,
-               int64_t ldc) {
+               int64_t ldc, const float* next) {
   __m512 lo[MR], hi[MR];
 #pragma GCC unroll 12
   for (int r = 0; r < MR; ++r) lo[r] = hi[r] = _mm512_setzero_ps();
   for (int64_t k = 0; k < k_count; ++k) {
+    if (next) {
+      _mm_prefetch(reinterpret_cast<const char*>(next + k * kPanel), _MM_HINT_T0);
+      _mm_prefetch(reinterpret_cast<const char*>(next + k * kPanel + 16), _MM_HINT_T0);
+    }
     const __m512 b0 = _mm512_load_ps(panel + k * kPanel);
     const __m512 b1 = _mm512_load_ps(panel + k * kPanel + 16);
 #pragma GCC unroll 12
@@ -46,14 +59,26 @@ void gemm_tile(const float* a, int64_t lda, int64_t k_count, const float* panel,
     }
   }
   const __m512 bias0 = _mm512_load_ps(bias), bias1 = _mm512_load_ps(bias + 16);
+  if constexpr (E == Epilogue::kGelu) {
+    for (int r = 0; r + kGeluRows <= MR; r += kGeluRows)
+      finish_gelu<kGeluRows>(lo + r, hi + r, bias0, bias1, c + r * ldc, ldc);
+    constexpr int kDone = MR / kGeluRows * kGeluRows;
+    if constexpr (kDone < MR) finish_gelu<MR - kDone>(lo + kDone, hi + kDone, bias0, bias1, c + kDone * ldc, ldc);
+  } else {
 #pragma GCC unroll 12
-  for (int r = 0; r < MR; ++r) {
-    finish<E>(c + r * ldc, _mm512_add_ps(lo[r], bias0));
-    finish<E>(c + r * ldc + 16, _mm512_add_ps(hi[r], bias1));
+    for (int r = 0; r < MR; ++r) {
+      __m512 y0 = _mm512_add_ps(lo[r], bias0), y1 = _mm512_add_ps(hi[r], bias1);
+      if constexpr (E == Epilogue::kAccumulate) {
+        y0 = _mm512_add_ps(_mm512_loadu_ps(c + r * ldc), y0);
+        y1 = _mm512_add_ps(_mm512_loadu_ps(c + r * ldc + 16), y1);
+      }
+      _mm512_storeu_ps(c + r * ldc, y0);
+      _mm512_storeu_ps(c + r * ldc + 16, y1);
+    }
   }
 }
 
-using TileFn = void (*)(const float*, int64_t, int64_t, const float*, const float*, float*, int64_t);
+using TileFn = void (*)(const float*, int64_t, int64_t, const float*, const float*, float*, int64_t, const float*);
 
 // tiles<E>()[m] computes an m-row tile, 1 ≤ m ≤ kTileRows.
 template <Epilogue E, int... M>
@@ -75,9 +100,10 @@ void gemm(const float* a, int64_t lda, int64_t rows, const PackedLinear& w, int6
   for (int64_t p = panel_begin; p < panel_end; ++p) {
     const float* panel = w.panel(p);
     const float* bias = w.bias.data() + p * kPanel;
+    const float* next = p + 1 < panel_end ? w.panel(p + 1) : nullptr;
     for (int64_t r = 0; r < rows; r += kTileRows) {
       const int64_t m = std::min<int64_t>(kTileRows, rows - r);
-      table[m](a + r * lda, lda, w.in, panel, bias, c + r * ldc + p * kPanel, ldc);
+      table[m](a + r * lda, lda, w.in, panel, bias, c + r * ldc + p * kPanel, ldc, r == 0 ? next : nullptr);
     }
   }
 }
@@ -104,28 +130,30 @@ void layer_norm(const float* x, int64_t rows, int64_t width, const float* gamma,
   }
 }
 
-// Softmax of one score row held in NB registers; lanes outside `last` of the
-// final register are padding keys. Writes the normalised row to p.
-template <int NB>
-inline void softmax_row(__m512 (&s)[NB], float scale, __mmask16 last, float* p) {
+// Softmax of `Rows` score rows of NB registers each (row r in s[r·NB ...]);
+// lanes outside `last` of a row's final register are padding keys. Writes the
+// normalised rows to p (stride kMaxFrames).
+template <int Rows, int NB>
+inline void softmax_rows(__m512 (&s)[Rows * NB], float scale, __mmask16 last, float (*p)[kMaxFrames]) {
   const __m512 vscale = _mm512_set1_ps(scale);
-#pragma GCC unroll 4
-  for (int b = 0; b < NB; ++b) s[b] = _mm512_mul_ps(s[b], vscale);
-  s[NB - 1] = _mm512_mask_mov_ps(_mm512_set1_ps(-INFINITY), last, s[NB - 1]);
-  __m512 m = s[0];
-#pragma GCC unroll 4
-  for (int b = 1; b < NB; ++b) m = _mm512_max_ps(m, s[b]);
-  const __m512 max = _mm512_set1_ps(_mm512_reduce_max_ps(m));
-  __m512 total = _mm512_setzero_ps();
-#pragma GCC unroll 4
-  for (int b = 0; b < NB; ++b) {
-    s[b] = avx512::exp(_mm512_sub_ps(s[b], max));
-    if (b == NB - 1) s[b] = _mm512_maskz_mov_ps(last, s[b]);
-    total = _mm512_add_ps(total, s[b]);
+  for (int r = 0; r < Rows; ++r) {
+    __m512* row = s + r * NB;
+    for (int b = 0; b < NB; ++b) row[b] = _mm512_mul_ps(row[b], vscale);
+    row[NB - 1] = _mm512_mask_mov_ps(_mm512_set1_ps(-INFINITY), last, row[NB - 1]);
+    __m512 m = row[0];
+    for (int b = 1; b < NB; ++b) m = _mm512_max_ps(m, row[b]);
+    const __m512 max = _mm512_set1_ps(_mm512_reduce_max_ps(m));
+    for (int b = 0; b < NB; ++b) row[b] = _mm512_sub_ps(row[b], max);
   }
-  const __m512 inv = _mm512_set1_ps(1.0f / _mm512_reduce_add_ps(total));
-#pragma GCC unroll 4
-  for (int b = 0; b < NB; ++b) _mm512_store_ps(p + 16 * b, _mm512_mul_ps(s[b], inv));
+  avx512::exp(s);
+  for (int r = 0; r < Rows; ++r) {
+    __m512* row = s + r * NB;
+    row[NB - 1] = _mm512_maskz_mov_ps(last, row[NB - 1]);
+    __m512 total = row[0];
+    for (int b = 1; b < NB; ++b) total = _mm512_add_ps(total, row[b]);
+    const __m512 inv = _mm512_set1_ps(1.0f / _mm512_reduce_add_ps(total));
+    for (int b = 0; b < NB; ++b) _mm512_store_ps(p[r] + 16 * b, _mm512_mul_ps(row[b], inv));
+  }
 }
 
 // One head with NB·16 ≥ frames key slots and HD·16 = head_dim. Queries go in
@@ -138,7 +166,7 @@ void attention_head(const float* q, const float* k, const float* v, int64_t ld_q
   const int64_t padded_rows = (frames + kRows - 1) / kRows * kRows;
   alignas(64) float qs[kMaxFrames][kDim];
   alignas(64) float kt[kDim][kKeys];
-  alignas(64) float p[kMaxFrames][kKeys];
+  alignas(64) float p[kMaxFrames][kMaxFrames];
   for (int64_t i = 0; i < padded_rows; ++i)
     for (int d = 0; d < kDim; ++d) qs[i][d] = i < frames ? q[i * ld_qkv + d] : 0.0f;
   for (int d = 0; d < kDim; ++d)
@@ -147,45 +175,32 @@ void attention_head(const float* q, const float* k, const float* v, int64_t ld_q
   const __mmask16 last = static_cast<__mmask16>((1u << tail) - 1u);
 
   for (int64_t i = 0; i < padded_rows; i += kRows) {
-    __m512 s[kRows][NB];
-#pragma GCC unroll 4
-    for (int r = 0; r < kRows; ++r)
-#pragma GCC unroll 4
-      for (int b = 0; b < NB; ++b) s[r][b] = _mm512_setzero_ps();
+    __m512 s[kRows * NB];
+    for (int j = 0; j < kRows * NB; ++j) s[j] = _mm512_setzero_ps();
     for (int d = 0; d < kDim; ++d) {
       __m512 key[NB];
-#pragma GCC unroll 4
       for (int b = 0; b < NB; ++b) key[b] = _mm512_load_ps(&kt[d][16 * b]);
-#pragma GCC unroll 4
       for (int r = 0; r < kRows; ++r) {
         const __m512 x = _mm512_set1_ps(qs[i + r][d]);
-#pragma GCC unroll 4
-        for (int b = 0; b < NB; ++b) s[r][b] = _mm512_fmadd_ps(x, key[b], s[r][b]);
+        for (int b = 0; b < NB; ++b) s[r * NB + b] = _mm512_fmadd_ps(x, key[b], s[r * NB + b]);
       }
     }
-#pragma GCC unroll 4
-    for (int r = 0; r < kRows; ++r) softmax_row<NB>(s[r], scale, last, p[i + r]);
+    softmax_rows<kRows, NB>(s, scale, last, p + i);
   }
 
   for (int64_t i = 0; i < padded_rows; i += kRows) {
     __m512 o[kRows][HD];
-#pragma GCC unroll 4
     for (int r = 0; r < kRows; ++r)
-#pragma GCC unroll 4
       for (int c = 0; c < HD; ++c) o[r][c] = _mm512_setzero_ps();
     for (int64_t j = 0; j < frames; ++j) {
       __m512 value[HD];
-#pragma GCC unroll 4
       for (int c = 0; c < HD; ++c) value[c] = _mm512_loadu_ps(v + j * ld_qkv + 16 * c);
-#pragma GCC unroll 4
       for (int r = 0; r < kRows; ++r) {
         const __m512 x = _mm512_set1_ps(p[i + r][j]);
-#pragma GCC unroll 4
         for (int c = 0; c < HD; ++c) o[r][c] = _mm512_fmadd_ps(x, value[c], o[r][c]);
       }
     }
     for (int r = 0; r < kRows && i + r < frames; ++r)
-#pragma GCC unroll 4
       for (int c = 0; c < HD; ++c) _mm512_storeu_ps(out + (i + r) * ld_out + 16 * c, o[r][c]);
   }
 }

@@ -9,8 +9,10 @@
 namespace c2g2::sampler::kernels {
 namespace {
 
-// Spins of a waiting thread before it starts yielding its core.
-constexpr int kSpinsBeforeYield = 4000;
+// Spins (~17 ns each) of a waiting thread before it starts yielding its core:
+// the partner is normally microseconds away, unless the machine is loaded and
+// it waits for that very core.
+constexpr int kSpinsBeforeYield = 1024;
 // How long an idle worker spins for the next job before it sleeps.
 constexpr auto kIdleSpin = std::chrono::milliseconds(2);
 
