@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include "golden_pack.h"
 #include "golden_tensors.h"
+#include "model/model_pack.h"
 #include "model/latent_diffusion.h"
 #include "model/vqvae.h"
 #include "test_paths.h"
@@ -18,24 +20,6 @@ using test::golden;
 using test::scalar_rel_close;
 
 constexpr double kGuidance = 1.15;
-
-struct Models {
-  model::LatentDiffusion ldm{ModelDims::ted_expressive()};
-  model::VqVae vq{ModelDims::ted_expressive()};
-};
-
-std::unique_ptr<Models> load_models(const std::string& dir, const SafetensorsFile& file) {
-  auto m = std::make_unique<Models>();
-  model::StateDictLoader loader(file);
-  loader.load(*m->ldm, "model.");
-  loader.expect_all_used_under("model.");
-  const auto vq_file = SafetensorsFile::open(dir + "/vqvae.safetensors");
-  model::StateDictLoader vq_loader(vq_file);
-  vq_loader.load(*m->vq, "model.", {"encoder.mid.", "decoder.mid.", "loss.discriminator."});
-  m->ldm->eval();
-  m->vq->eval();
-  return m;
-}
 
 TEST(AudioEncoderConformance, RawWaveformToFrameFeatures) {
   C2G2_GOLDEN_OR_SKIP(dir);
@@ -56,11 +40,11 @@ TEST(NoisePredictorConformance, ContextAssembly) {
   C2G2_GOLDEN_OR_SKIP(dir);
   torch::NoGradGuard no_grad;
   const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
-  auto m = load_models(dir, file);
+  auto m = test::golden_model_pack(dir);
   const torch::Tensor pre_seq = golden(file, "input.pre_seq");
   // The indicator channel is dropped; the whole zero-padded 34-frame seed goes
   // through the encoder alone (no quant_conv).
-  torch::Tensor seed_latent = m->vq->encode_seed(pre_seq.slice(-1, 0, 126));
+  torch::Tensor seed_latent = m->vqvae->encode_seed(pre_seq.slice(-1, 0, 126));
   EXPECT_TRUE(all_close(seed_latent, golden(file, "output.seed_latent"), 1e-5, 1e-5));
   torch::Tensor audio = m->ldm->audio_encoder(golden(file, "input.wav"));
   EXPECT_TRUE(all_close(audio, golden(file, "output.audio_feat"), 1e-5, 1e-5));
@@ -73,7 +57,7 @@ TEST(NoisePredictorConformance, ConditionalUnconditionalAndGuidedEpsilon) {
   C2G2_GOLDEN_OR_SKIP(dir);
   torch::NoGradGuard no_grad;
   const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
-  auto m = load_models(dir, file);
+  auto m = test::golden_model_pack(dir);
   model::NoisePredictor net = m->ldm->diffusion_net->net;
   const torch::Tensor x_t = golden(file, "input.x_t");
   const torch::Tensor context = golden(file, "output.context");
@@ -100,12 +84,12 @@ TEST(NoisePredictorConformance, ConditionalUnconditionalAndGuidedEpsilon) {
 TEST(NoisePredictorConformance, DiffusionTrainingLoss) {
   C2G2_GOLDEN_OR_SKIP(dir);
   const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
-  auto m = load_models(dir, file);
+  auto m = test::golden_model_pack(dir);
   torch::Tensor x0, seed_latent;
   {
     torch::NoGradGuard no_grad;  // the VQ-VAE is frozen in eval mode
-    x0 = m->vq->encode(golden(file, "input.x"));
-    seed_latent = m->vq->encode_seed(golden(file, "input.pre_seq").slice(-1, 0, 126));
+    x0 = m->vqvae->encode(golden(file, "input.x"));
+    seed_latent = m->vqvae->encode_seed(golden(file, "input.pre_seq").slice(-1, 0, 126));
   }
   m->ldm->train();  // the audio encoder's BatchNorm uses batch statistics here
   torch::Tensor audio = m->ldm->audio_encoder(golden(file, "input.wav"));

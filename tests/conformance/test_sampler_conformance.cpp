@@ -5,7 +5,9 @@
 
 #include <cstdio>
 
+#include "golden_pack.h"
 #include "golden_tensors.h"
+#include "model/model_pack.h"
 #include "model/latent_diffusion.h"
 #include "model/speaker_decoder.h"
 #include "model/vqvae.h"
@@ -22,33 +24,6 @@ using test::golden;
 
 constexpr double kGuidance = 1.15;
 
-struct Models {
-  model::LatentDiffusion ldm{ModelDims::ted_expressive()};
-  model::VqVae vq{ModelDims::ted_expressive()};
-};
-
-std::unique_ptr<Models> load_models(const std::string& dir) {
-  auto m = std::make_unique<Models>();
-  const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
-  model::StateDictLoader(file).load(*m->ldm, "model.");
-  const auto vq_file = SafetensorsFile::open(dir + "/vqvae.safetensors");
-  model::StateDictLoader(vq_file).load(*m->vq, "model.", {"encoder.mid.", "decoder.mid.", "loss.discriminator."});
-  m->ldm->eval();
-  m->vq->eval();
-  return m;
-}
-
-std::vector<torch::Tensor> recorded_draws(const SafetensorsFile& file) {
-  std::vector<torch::Tensor> draws;
-  for (int i = 0;; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "noise.%04d", i);
-    if (!file.find(name)) break;
-    draws.push_back(golden(file, name));
-  }
-  return draws;
-}
-
 // Relative-to-maximum closeness, the acceptance for sampler latents.
 ::testing::AssertionResult close_to_max(const torch::Tensor& actual, const torch::Tensor& expected, double rel) {
   const double scale = expected.abs().max().item<double>();
@@ -61,12 +36,16 @@ struct Replay {
   int trajectory_checks = 0;
 };
 
-Replay replay(const SafetensorsFile& file, Models& m, const model::VarianceScheduleImpl& schedule,
-              const sampler::RepaintTarget* repaint) {
+// `fast`: run the noise predictor through the fused kernels instead of the
+// libtorch modules.
+Replay replay(const SafetensorsFile& file, const model::ModelPack& m, const model::VarianceScheduleImpl& schedule,
+              const sampler::RepaintTarget* repaint, bool fast = false) {
   torch::NoGradGuard no_grad;
   const torch::Tensor context = golden(file, "context.context");
-  sampler::GuidedDenoiser denoiser(m.ldm, context, kGuidance);
-  model::RecordedNoise noise(recorded_draws(file));
+  std::optional<sampler::FastNoisePredictorOptions> fast_options;
+  if (fast) fast_options = sampler::FastNoisePredictorOptions{};
+  sampler::GuidedDenoiser denoiser(m.ldm, context, kGuidance, fast_options);
+  model::RecordedNoise noise(test::recorded_draws(file));
   Replay r;
   sampler::StepHooks hooks;
   hooks.trajectory = [&](int64_t t, const torch::Tensor& x_t, const torch::Tensor& net_out) {
@@ -92,26 +71,26 @@ void expect_schedule_matches(const SafetensorsFile& file, const model::VarianceS
   EXPECT_TRUE(all_close(s.sigmas_inflex, golden(file, "schedule.sigmas_inflex"), 0, 0));
 }
 
-void expect_decoding_matches(const SafetensorsFile& file, Models& m, const torch::Tensor& our_final) {
+void expect_decoding_matches(const SafetensorsFile& file, const model::ModelPack& m, const torch::Tensor& our_final) {
   torch::NoGradGuard no_grad;
   const torch::Tensor final_latent = golden(file, "output.final_latent");
   // Decode the official x_0 to test decoding independently of sampler drift.
-  model::QuantizeResult q = m.vq->quantize_latent(final_latent);
+  model::QuantizeResult q = m.vqvae.ptr()->quantize_latent(final_latent);
   EXPECT_TRUE(equal_ints(q.code_idx, golden(file, "output.code_idx")));
-  EXPECT_TRUE(equal_ints(m.vq->quantize_latent(our_final).code_idx, golden(file, "output.code_idx")));
-  EXPECT_TRUE(all_close(m.vq->decode(q.quantized), golden(file, "output.dir_vec"), 1e-4));
+  EXPECT_TRUE(equal_ints(m.vqvae.ptr()->quantize_latent(our_final).code_idx, golden(file, "output.code_idx")));
+  EXPECT_TRUE(all_close(m.vqvae.ptr()->decode(q.quantized), golden(file, "output.dir_vec"), 1e-4));
 }
 
 TEST(SamplerConformance, Official500StepLoop) {
   C2G2_GOLDEN_OR_SKIP(dir);
-  auto m = load_models(dir);
+  auto m = test::golden_model_pack(dir);
   const auto file = SafetensorsFile::open(dir + "/sampler_500.safetensors");
   const auto& schedule = *m->ldm->diffusion_net->var_sched;
   expect_schedule_matches(file, schedule);
   {
     torch::NoGradGuard no_grad;
     const torch::Tensor seed = golden(file, "input.pre_seq").slice(-1, 0, 126);
-    torch::Tensor seed_latent = m->vq->encode_seed(seed);
+    torch::Tensor seed_latent = m->vqvae->encode_seed(seed);
     torch::Tensor audio = m->ldm->audio_encoder(golden(file, "input.wav"));
     EXPECT_TRUE(all_close(seed_latent, golden(file, "context.seed_latent"), 1e-5, 1e-5));
     EXPECT_TRUE(all_close(audio, golden(file, "context.audio_feat"), 1e-5, 1e-5));
@@ -129,24 +108,23 @@ TEST(SamplerConformance, Official500StepResultDecodedByTheSpeakerDecoder) {
   C2G2_GOLDEN_OR_SKIP(dir);
   torch::NoGradGuard no_grad;
   const auto file = SafetensorsFile::open(dir + "/sampler_500.safetensors");
-  const auto srd_file = SafetensorsFile::open(dir + "/srd.safetensors");
-  model::SpeakerVqVae srd(ModelDims::ted_expressive());
-  model::StateDictLoader(srd_file).load(*srd, "model.",
-                                        {"encoder.", "quant_conv.", "decoder.mid.", "loss.discriminator."});
-  srd->eval();
+  auto pack = test::golden_model_pack(dir);
+  auto& srd = pack->srd;
   // Real-length mode quantises the diffusion latent with the SRD's own codebook.
   model::QuantizeResult q = srd->quantize_latent(golden(file, "output.final_latent"));
   torch::Tensor real = srd->decode(q.quantized, golden(file, "input.real_ref_frame"));
   EXPECT_TRUE(all_close(real, golden(file, "output.srd_real_dir_vec"), 1e-4));
 }
 
-TEST(SamplerConformance, Official50StepLoopBatchTwo) {
+class SamplerConformanceBothPaths : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SamplerConformanceBothPaths, Official50StepLoopBatchTwo) {
   C2G2_GOLDEN_OR_SKIP(dir);
-  auto m = load_models(dir);
+  auto m = test::golden_model_pack(dir);
   const auto file = SafetensorsFile::open(dir + "/sampler_50.safetensors");
   model::VarianceSchedule schedule(50);
   expect_schedule_matches(file, *schedule);
-  Replay r = replay(file, *m, *schedule, nullptr);
+  Replay r = replay(file, *m, *schedule, nullptr, GetParam());
   EXPECT_EQ(r.draws_used, r.draws_recorded);
   EXPECT_EQ(r.draws_recorded, 855u);
   EXPECT_EQ(r.trajectory_checks, 3);
@@ -154,25 +132,28 @@ TEST(SamplerConformance, Official50StepLoopBatchTwo) {
   expect_decoding_matches(file, *m, r.final_latent);
 }
 
-TEST(SamplerConformance, OfficialRepaintLoop) {
+TEST_P(SamplerConformanceBothPaths, OfficialRepaintLoop) {
   C2G2_GOLDEN_OR_SKIP(dir);
-  auto m = load_models(dir);
+  auto m = test::golden_model_pack(dir);
   const auto file = SafetensorsFile::open(dir + "/repaint_50.safetensors");
   model::VarianceSchedule schedule(50);
   sampler::RepaintTarget target;
   {
     torch::NoGradGuard no_grad;
-    target.latent = m->vq->encode(golden(file, "input.gt").unsqueeze(0));
+    target.latent = m->vqvae->encode(golden(file, "input.gt").unsqueeze(0));
   }
   EXPECT_TRUE(all_close(target.latent, golden(file, "context.gt_latent"), 1e-5, 1e-5));
   target.mask = golden(file, "input.mask");
-  Replay r = replay(file, *m, *schedule, &target);
+  Replay r = replay(file, *m, *schedule, &target, GetParam());
   EXPECT_EQ(r.draws_used, r.draws_recorded);
   EXPECT_EQ(r.draws_recorded, 905u);
   EXPECT_EQ(r.trajectory_checks, 3);
   EXPECT_TRUE(close_to_max(r.final_latent, golden(file, "output.final_latent"), 1e-5));
   expect_decoding_matches(file, *m, r.final_latent);
 }
+
+INSTANTIATE_TEST_SUITE_P(ModulesAndFusedKernels, SamplerConformanceBothPaths, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "fused" : "libtorch"; });
 
 }  // namespace
 }  // namespace c2g2

@@ -25,7 +25,9 @@ std::shared_ptr<model::ModelPack> golden_model_pack(const std::string& golden_di
   const auto srd = SafetensorsFile::open(golden_dir + "/srd.safetensors");
   const std::vector<std::string> unexecuted = {"encoder.mid.", "decoder.mid.", "loss.discriminator."};
   model::StateDictLoader(vq).load(*pack->vqvae, "model.", unexecuted);
-  model::StateDictLoader(np).load(*pack->ldm, "model.");
+  model::StateDictLoader np_loader(np);
+  np_loader.load(*pack->ldm, "model.");
+  np_loader.expect_all_used_under("model.");
   model::StateDictLoader(srd).load(*pack->srd, "model.",
                                    {"encoder.", "quant_conv.", "decoder.mid.", "loss.discriminator."});
   // The SRD fine-tune copies the encoder and quant_conv from the VQ-VAE.

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include "io/safetensors.h"
 #include "model/state_dict.h"
@@ -13,6 +15,18 @@ namespace c2g2::test {
 
 inline torch::Tensor golden(const SafetensorsFile& file, const std::string& name) {
   return model::tensor_from_view(file.at(name));
+}
+
+// noise.0000, noise.0001, ...: every random draw of a recorded run, in order.
+inline std::vector<torch::Tensor> recorded_draws(const SafetensorsFile& file) {
+  std::vector<torch::Tensor> draws;
+  for (int i = 0;; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "noise.%04d", i);
+    if (!file.find(name)) break;
+    draws.push_back(golden(file, name));
+  }
+  return draws;
 }
 
 // Largest absolute difference, after checking shapes agree.

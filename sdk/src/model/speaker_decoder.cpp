@@ -21,9 +21,7 @@ torch::Tensor SpeakerDecoderImpl::condition_and_transform(const torch::Tensor& z
 }
 
 torch::Tensor SpeakerDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& reference_frame) {
-  torch::Tensor h = conv_in(condition_and_transform(z, reference_frame));
-  for (int i = static_cast<int>(up->size()) - 1; i >= 0; --i) h = up[i]->as<ResnetLevelImpl>()->forward(h);
-  return conv_out(norm_out(h));
+  return decode_transformed(condition_and_transform(z, reference_frame));
 }
 
 SpeakerVqVaeImpl::SpeakerVqVaeImpl(const ModelDims& d) : dims(d) {

@@ -50,8 +50,8 @@ VqDecoderImpl::VqDecoderImpl(const ModelDims& dims, int64_t condition_dim) {
   conv_out = register_module("conv_out", torch::nn::Linear(width, dims.pose_dim));
 }
 
-torch::Tensor VqDecoderImpl::forward(const torch::Tensor& z) {
-  torch::Tensor h = conv_in(out_transencoder(z));
+torch::Tensor VqDecoderImpl::decode_transformed(const torch::Tensor& transformed) {
+  torch::Tensor h = conv_in(transformed);
   for (int i = static_cast<int>(up->size()) - 1; i >= 0; --i) h = up[i]->as<ResnetLevelImpl>()->forward(h);
   return conv_out(norm_out(h));
 }

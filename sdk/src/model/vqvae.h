@@ -33,7 +33,9 @@ TORCH_MODULE(VqEncoder);
 // concatenated with a per-clip condition (the SRD's speaker code).
 struct VqDecoderImpl : torch::nn::Module {
   VqDecoderImpl(const ModelDims& dims, int64_t condition_dim = 0);
-  torch::Tensor forward(const torch::Tensor& z);
+  torch::Tensor forward(const torch::Tensor& z) { return decode_transformed(out_transencoder(z)); }
+  // Everything after the transformer: conv_in, the levels, norm_out, conv_out.
+  torch::Tensor decode_transformed(const torch::Tensor& h);
 
   torch::nn::Linear conv_in{nullptr}, conv_out{nullptr};
   torch::nn::ModuleList up;

@@ -3,6 +3,7 @@ target_sources(c2g2_engine PRIVATE
   ddpm_sampler.cpp
   fast_noise_predictor.cpp
   guided_denoiser.cpp
+  reverse_step.cpp
   take_generator.cpp
   take_layout.cpp
   window_sampler.cpp

@@ -24,26 +24,19 @@ torch::Tensor sample_ddim(const GuidedDenoiser& denoiser, const model::VarianceS
   auto abar = schedule.alpha_bars.accessor<float, 1>();
   torch::Tensor x_t = noise.randn(latent_shape);
   for (size_t i = 0; i < ts.size(); ++i) {
-    if (hooks && hooks->progress && !hooks->progress(static_cast<int64_t>(i), steps))
-      fail(ErrorCode::kCancelled, "generation cancelled");
+    report_progress(hooks, static_cast<int64_t>(i), steps);
     const int64_t t = ts[i];
     const int64_t prev = i + 1 < ts.size() ? ts[i + 1] : 0;  // ᾱ_0 = 1
     const double a_t = abar[t], a_prev = abar[prev];
-    if (repaint) {
-      torch::Tensor e_gt = noise.randn(repaint->latent.sizes());
-      torch::Tensor known = std::sqrt(a_t) * repaint->latent + std::sqrt(1 - a_t) * e_gt;
-      x_t = repaint->mask * known + (1 - repaint->mask) * x_t;
-    }
-    torch::Tensor raw;
-    torch::Tensor eps = denoiser(x_t, t, schedule.betas, hooks && hooks->trajectory ? &raw : nullptr);
-    if (hooks && hooks->trajectory) hooks->trajectory(t, x_t, raw);
+    if (repaint) x_t = impose_known(*repaint, x_t, schedule.alpha_bars[t], noise);
+    torch::Tensor eps = observed_eps(denoiser, x_t, t, schedule.betas, hooks);
     torch::Tensor x0 = (x_t - std::sqrt(1 - a_t) * eps) / std::sqrt(a_t);
     const double sigma = eta * std::sqrt((1 - a_prev) / (1 - a_t) * (1 - a_t / a_prev));
     const double direction = std::sqrt(std::max(0.0, 1 - a_prev - sigma * sigma));
     x_t = std::sqrt(a_prev) * x0 + direction * eps;
     if (sigma > 0 && prev > 0) x_t = x_t + sigma * noise.randn(latent_shape);
   }
-  if (hooks && hooks->progress) hooks->progress(steps, steps);
+  report_progress(hooks, steps, steps);
   return x_t;
 }
 

@@ -8,8 +8,8 @@
 
 #include "model/noise_source.h"
 #include "model/variance_schedule.h"
-#include "sampler/ddpm_sampler.h"
 #include "sampler/guided_denoiser.h"
+#include "sampler/reverse_step.h"
 #include "sampler/step_observer.h"
 
 namespace c2g2::sampler {

@@ -28,26 +28,19 @@ torch::Tensor sample_ddpm(const GuidedDenoiser& denoiser, const model::VarianceS
   const int64_t steps = schedule.num_steps;
   torch::Tensor x_t = noise.randn(latent_shape);
   for (int64_t t = steps; t >= 1; --t) {
-    if (hooks && hooks->progress && !hooks->progress(steps - t, steps))
-      fail(ErrorCode::kCancelled, "generation cancelled");
+    report_progress(hooks, steps - t, steps);
     torch::Tensor z = t > 1 ? noise.randn(latent_shape) : torch::zeros(latent_shape);
     const torch::Tensor alpha = schedule.alphas[t];
     const torch::Tensor alpha_bar = schedule.alpha_bars[t];
     const torch::Tensor sigma = schedule.sigmas_inflex[t];
-    if (repaint) {
-      torch::Tensor e_gt = noise.randn(repaint->latent.sizes());
-      torch::Tensor known = torch::sqrt(alpha_bar) * repaint->latent + torch::sqrt(1 - alpha_bar) * e_gt;
-      x_t = repaint->mask * known + (1 - repaint->mask) * x_t;
-    }
-    torch::Tensor raw;
-    torch::Tensor eps = denoiser(x_t, t, schedule.betas, hooks && hooks->trajectory ? &raw : nullptr);
-    if (hooks && hooks->trajectory) hooks->trajectory(t, x_t, raw);
+    if (repaint) x_t = impose_known(*repaint, x_t, alpha_bar, noise);
+    torch::Tensor eps = observed_eps(denoiser, x_t, t, schedule.betas, hooks);
     if (t > 1 && t < options.smoothing_t0) z = correlated_noise(latent_shape, t, options.smoothing_t0, noise);
     const torch::Tensor c0 = 1.0 / torch::sqrt(alpha);
     const torch::Tensor c1 = (1 - alpha) / torch::sqrt(1 - alpha_bar);
     x_t = c0 * (x_t - c1 * eps) + sigma * z;
   }
-  if (hooks && hooks->progress) hooks->progress(steps, steps);
+  report_progress(hooks, steps, steps);
   return x_t;
 }
 

@@ -8,16 +8,10 @@
 #include "model/noise_source.h"
 #include "model/variance_schedule.h"
 #include "sampler/guided_denoiser.h"
+#include "sampler/reverse_step.h"
 #include "sampler/step_observer.h"
 
 namespace c2g2::sampler {
-
-// Known latent frames to keep (repainting / in-betweening). At every step the
-// masked part of x_t is overwritten by a forward-noised copy of `latent`.
-struct RepaintTarget {
-  torch::Tensor latent;  // B×T×d (or 1×T×d broadcast), continuous quant_conv(E(gt))
-  torch::Tensor mask;    // T×d or B×T×d, 1 where known
-};
 
 struct DdpmOptions {
   // t0 of the smoothing noise: an absolute step number, independent of S.

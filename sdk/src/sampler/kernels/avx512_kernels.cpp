@@ -158,30 +158,30 @@ inline void softmax_rows(__m512 (&s)[Rows * NB], float scale, __mmask16 last, fl
 
 // One head with NB·16 ≥ frames key slots and HD·16 = head_dim. Queries go in
 // tiles of four rows (padded with zero rows) so that both products keep
-// several independent FMA chains in flight.
+// several independent FMA chains in flight; kᵀ is staged for the scores.
 template <int NB, int HD>
 void attention_head(const float* q, const float* k, const float* v, int64_t ld_qkv, int64_t frames, float scale,
                     float* out, int64_t ld_out) {
   constexpr int kKeys = NB * 16, kDim = HD * 16, kRows = 4;
   const int64_t padded_rows = (frames + kRows - 1) / kRows * kRows;
-  alignas(64) float qs[kMaxFrames][kDim];
+  static constexpr float kZeroRow[kDim] = {};
   alignas(64) float kt[kDim][kKeys];
   alignas(64) float p[kMaxFrames][kMaxFrames];
-  for (int64_t i = 0; i < padded_rows; ++i)
-    for (int d = 0; d < kDim; ++d) qs[i][d] = i < frames ? q[i * ld_qkv + d] : 0.0f;
   for (int d = 0; d < kDim; ++d)
     for (int64_t j = 0; j < kKeys; ++j) kt[d][j] = j < frames ? k[j * ld_qkv + d] : 0.0f;
   const int64_t tail = frames - (NB - 1) * 16;
   const __mmask16 last = static_cast<__mmask16>((1u << tail) - 1u);
 
   for (int64_t i = 0; i < padded_rows; i += kRows) {
+    const float* query[kRows];
+    for (int r = 0; r < kRows; ++r) query[r] = i + r < frames ? q + (i + r) * ld_qkv : kZeroRow;
     __m512 s[kRows * NB];
     for (int j = 0; j < kRows * NB; ++j) s[j] = _mm512_setzero_ps();
     for (int d = 0; d < kDim; ++d) {
       __m512 key[NB];
       for (int b = 0; b < NB; ++b) key[b] = _mm512_load_ps(&kt[d][16 * b]);
       for (int r = 0; r < kRows; ++r) {
-        const __m512 x = _mm512_set1_ps(qs[i + r][d]);
+        const __m512 x = _mm512_set1_ps(query[r][d]);
         for (int b = 0; b < NB; ++b) s[r * NB + b] = _mm512_fmadd_ps(x, key[b], s[r * NB + b]);
       }
     }

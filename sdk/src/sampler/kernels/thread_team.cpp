@@ -14,7 +14,7 @@ namespace {
 // it waits for that very core.
 constexpr int kSpinsBeforeYield = 1024;
 // How long an idle worker spins for the next job before it sleeps.
-constexpr auto kIdleSpin = std::chrono::milliseconds(2);
+constexpr auto kIdleSpin = std::chrono::milliseconds(1);
 
 inline void cpu_relax() {
 #if defined(__x86_64__) || defined(__i386__)
