@@ -41,10 +41,10 @@ GenerationResult package(const GestureModel& model, const sampler::TakeResult& t
   return r;
 }
 
+// libtorch starts with one intra-op thread here; every run sets the count
+// explicitly (0 = all cores).
 struct ThreadScope {
-  explicit ThreadScope(const GenerationOptions& o) {
-    if (o.threads > 0) set_compute_threads(o.threads);
-  }
+  explicit ThreadScope(const GenerationOptions& o) { set_compute_threads(o.threads); }
 };
 
 }  // namespace
