@@ -8,3 +8,5 @@ c2g2_add_test(test_model_pack_manifest SOURCES test_model_pack_manifest.cpp LABE
 c2g2_add_test(test_motion_golden SOURCES test_motion_golden.cpp LABELS golden)
 c2g2_add_test(test_take_generation SOURCES test_take_generation.cpp TORCH LABELS unit)
 c2g2_add_test(test_speaker_profile SOURCES test_speaker_profile.cpp LABELS unit)
+c2g2_add_test(test_metrics SOURCES test_metrics.cpp LABELS unit)
+c2g2_add_test(test_bc_golden SOURCES test_onset_detection.cpp test_beat_consistency.cpp LABELS golden)

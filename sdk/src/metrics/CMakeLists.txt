@@ -1,0 +1,7 @@
+# sources of sdk/src/metrics: evaluation metrics of the paper (Beat
+# Consistency with its librosa-compatible onset detection)
+target_sources(c2g2_core PRIVATE
+  beat_consistency.cpp
+  onset_detection.cpp
+  real_fft.cpp
+)
