@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libtorch-dev libopenblas0-openmp libopenblas-openmp-dev
   python3 python3-torch python3-numpy
-  libsndfile1-dev libsamplerate0-dev
+  libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libtinygltf-dev libglfw3-dev libimgui-dev libosmesa6-dev

@@ -10,3 +10,7 @@ c2g2_add_test(test_take_generation SOURCES test_take_generation.cpp TORCH LABELS
 c2g2_add_test(test_speaker_profile SOURCES test_speaker_profile.cpp LABELS unit)
 c2g2_add_test(test_metrics SOURCES test_metrics.cpp LABELS unit)
 c2g2_add_test(test_bc_golden SOURCES test_onset_detection.cpp test_beat_consistency.cpp LABELS golden)
+c2g2_add_test(test_mocap_bvh SOURCES test_mocap_bvh.cpp LABELS unit)
+c2g2_add_test(test_mocap_import SOURCES test_mocap_import.cpp LABELS unit)
+c2g2_add_test(test_mocap_npz SOURCES test_mocap_npz.cpp LABELS unit LIBS PkgConfig::LIBZIP)
+c2g2_add_test(test_mocap_assets SOURCES test_mocap_assets.cpp LABELS unit assets)
