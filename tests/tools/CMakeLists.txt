@@ -27,3 +27,9 @@ set_tests_properties(convert_official_checkpoint PROPERTIES
                      ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
                      SKIP_RETURN_CODE 77
                      TIMEOUT 900)
+
+# A few seconds: converts small derived-cache LMDBs the test writes itself;
+# skipped (77) when python3-lmdb is not installed.
+add_test(NAME convert_ted_lmdb
+         COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_ted_lmdb.py")
+set_tests_properties(convert_ted_lmdb PROPERTIES LABELS "tool" SKIP_RETURN_CODE 77 TIMEOUT 300)
