@@ -17,12 +17,12 @@
 #include "sampler/ddpm_sampler.h"
 #include "sampler/fast_noise_predictor.h"
 #include "sampler/guided_denoiser.h"
+#include "sampler/kernels/kernel_set.h"
 
 namespace c2g2 {
 namespace {
 
 constexpr double kGuidance = 1.15;
-constexpr double kWindowSeconds = 34.0 / 15.0;  // one 34-frame window at 15 fps
 
 enum Engine { kLibtorch = 0, kFast = 1 };
 
@@ -38,11 +38,11 @@ Setup& setup() {
   return s;
 }
 
-std::string engine_name(int64_t engine) { return engine == kFast ? "fast" : "libtorch"; }
-
-void label(benchmark::State& state, const std::string& what, int64_t engine, int threads, const char* kernels) {
-  state.SetLabel(engine_name(engine) + (kernels ? std::string(" (") + kernels + ")" : "") + ", " + what + ", " +
-                 std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""));
+// "fast (avx512), guided step ..., 2 threads", and the thread count as a counter.
+void label(benchmark::State& state, const std::string& what, int64_t engine, int threads) {
+  const std::string name =
+      engine == kFast ? std::string("fast (") + sampler::kernels::select_kernels(true).name + ")" : "libtorch";
+  state.SetLabel(name + ", " + what + ", " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""));
   state.counters["threads"] = threads;
 }
 
@@ -69,10 +69,10 @@ void BM_Eps(benchmark::State& state) {
       fast.eps(s.x_t.data_ptr<float>(), s.beta.data_ptr<float>(), out.data_ptr<float>());
       benchmark::DoNotOptimize(out.data_ptr<float>());
     }
-    label(state, "eps batch 1", engine, threads, fast.kernel_name());
+    label(state, "eps batch 1", engine, threads);
   } else {
     for (auto _ : state) benchmark::DoNotOptimize(net.forward(s.x_t, s.beta, s.context));
-    label(state, "eps batch 1", engine, threads, nullptr);
+    label(state, "eps batch 1", engine, threads);
   }
 }
 
@@ -86,11 +86,12 @@ void BM_GuidedStep(benchmark::State& state) {
   sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast_options(engine, threads));
   const torch::Tensor& betas = s.ldm->diffusion_net->var_sched->betas;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser(s.x_t, 250, betas));
-  label(state, "guided step batch 1 (2 samples)", engine, threads, nullptr);
+  label(state, "guided step batch 1 (2 samples)", engine, threads);
 }
 
 // A whole window: DDIM over 50 steps (args engine, threads) or DDPM over the
-// 500-step schedule (third arg 500). Reports the real-time factor.
+// 500-step schedule (third arg 500). The real-time factor is 34/15 s over the
+// window's time.
 void BM_Window(benchmark::State& state) {
   torch::NoGradGuard no_grad;
   const int64_t engine = state.range(0);
@@ -107,10 +108,9 @@ void BM_Window(benchmark::State& state) {
     benchmark::DoNotOptimize(x0.data_ptr<float>());
   }
   const int64_t steps = ddpm_steps ? ddpm_steps : 50;
-  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads, nullptr);
+  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads);
   state.counters["per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
                                                                                  benchmark::Counter::kInvert);
-  state.counters["x_realtime"] = benchmark::Counter(kWindowSeconds, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The machine is shared: report the best repetition next to the mean.

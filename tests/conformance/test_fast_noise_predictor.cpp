@@ -1,7 +1,7 @@
 // The fast noise predictor against the official tensors and against the
 // libtorch module: its kernels against float64 references, ε (conditional,
 // unconditional, guided), random models and batches, thread counts, and the
-// official 50- and 500-step loops run through it.
+// official 500-step loop run through it.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -9,10 +9,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "golden_pack.h"
 #include "golden_tensors.h"
 #include "model/latent_diffusion.h"
+#include "model/model_pack.h"
 #include "sampler/ddpm_sampler.h"
 #include "sampler/fast_noise_predictor.h"
+#include "sampler/kernels/aligned_buffer.h"
 #include "sampler/kernels/kernel_set.h"
 #include "test_paths.h"
 
@@ -71,8 +74,9 @@ Guided guided_of(FastNoisePredictor& fast, const torch::Tensor& x_t, const torch
 
 torch::Tensor pack_and_run(const sampler::kernels::KernelSet& set, const torch::Tensor& a, const torch::Tensor& w,
                            const torch::Tensor& bias, torch::Tensor c, sampler::kernels::Epilogue epilogue) {
-  const auto packed =
-      sampler::kernels::pack_linear(w.data_ptr<float>(), w.size(0), w.size(1), 0, w.size(1), bias.data_ptr<float>());
+  sampler::kernels::AlignedFloats storage(sampler::kernels::packed_floats(w.size(0), w.size(1)));
+  const auto packed = sampler::kernels::pack_linear(w.data_ptr<float>(), w.size(0), w.size(1), 0, w.size(1),
+                                                    bias.data_ptr<float>(), storage.data());
   // Two calls over a split panel range, as the thread team issues them.
   const int64_t half = packed.panel_count() / 2;
   set.gemm(a.data_ptr<float>(), a.size(1), a.size(0), packed, 0, half, c.data_ptr<float>(), c.size(1), epilogue);
@@ -147,11 +151,7 @@ TEST(FastNoisePredictorConformance, OfficialEpsilon) {
   C2G2_GOLDEN_OR_SKIP(dir);
   torch::NoGradGuard no_grad;
   const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
-  model::LatentDiffusion ldm(ModelDims::ted_expressive());
-  model::StateDictLoader loader(file);
-  loader.load(*ldm, "model.");
-  loader.expect_all_used_under("model.");
-  ldm->eval();
+  const model::LatentDiffusion ldm = test::golden_model_pack(dir)->ldm;
   const torch::Tensor x_t = golden(file, "input.x_t"), beta = golden(file, "input.beta");
   const torch::Tensor context = golden(file, "output.context"), uncond = ldm->null_context(2, 34);
   for (const auto* set : kernel_sets()) {
@@ -251,35 +251,24 @@ TEST(FastNoisePredictorVsModule, RejectsMisuse) {
   EXPECT_THROW(fast.prepare(context.data(), 0), Error);
 }
 
-// ------------------------------------------------------ official sampling loops
+// ------------------------------------------------------ official sampling loop
 
-std::vector<torch::Tensor> recorded_draws(const SafetensorsFile& file) {
-  std::vector<torch::Tensor> draws;
-  for (int i = 0;; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "noise.%04d", i);
-    if (!file.find(name)) break;
-    draws.push_back(golden(file, name));
-  }
-  return draws;
-}
-
-// The sampler-latent acceptance: closeness relative to the expected maximum.
+// Relative-to-maximum closeness, the acceptance for sampler latents.
 ::testing::AssertionResult close_to_max(const torch::Tensor& actual, const torch::Tensor& expected, double rel) {
   return all_close(actual, expected, rel * expected.abs().max().item<double>());
 }
 
-void replay_through_fast_path(const std::string& golden_file, int64_t steps, int expected_checks) {
+// The 500-step loop through the fast path (test_sampler_conformance runs the
+// 50-step and repaint loops on both paths): 500 network calls, so rounding
+// differences would have the most room to grow here.
+TEST(FastSamplerConformance, Official500StepLoop) {
   C2G2_GOLDEN_OR_SKIP(dir);
   torch::NoGradGuard no_grad;
-  model::LatentDiffusion ldm(ModelDims::ted_expressive());
-  model::StateDictLoader(SafetensorsFile::open(dir + "/noise_predictor.safetensors")).load(*ldm, "model.");
-  ldm->eval();
-  const auto file = SafetensorsFile::open(dir + "/" + golden_file);
-  model::VarianceSchedule schedule(steps);
+  const model::LatentDiffusion ldm = test::golden_model_pack(dir)->ldm;
+  const auto file = SafetensorsFile::open(dir + "/sampler_500.safetensors");
   const torch::Tensor context = golden(file, "context.context");
   sampler::GuidedDenoiser denoiser(ldm, context, kGuidance, FastNoisePredictorOptions{});
-  model::RecordedNoise noise(recorded_draws(file));
+  model::RecordedNoise noise(test::recorded_draws(file));
   int checks = 0;
   sampler::StepHooks hooks;
   hooks.trajectory = [&](int64_t t, const torch::Tensor& x_t, const torch::Tensor& net_out) {
@@ -291,16 +280,12 @@ void replay_through_fast_path(const std::string& golden_file, int64_t steps, int
     EXPECT_TRUE(all_close(net_out, golden(file, name), 1e-4, 1e-4)) << name;
     ++checks;
   };
-  const torch::Tensor final_latent =
-      sampler::sample_ddpm(denoiser, *schedule, {context.size(0), 34, 128}, noise, {}, nullptr, &hooks);
+  const torch::Tensor final_latent = sampler::sample_ddpm(denoiser, *ldm->diffusion_net->var_sched,
+                                                          {context.size(0), 34, 128}, noise, {}, nullptr, &hooks);
   EXPECT_EQ(noise.used(), noise.size());
-  EXPECT_EQ(checks, expected_checks);
+  EXPECT_EQ(checks, 8);
   EXPECT_TRUE(close_to_max(final_latent, golden(file, "output.final_latent"), 1e-5));
 }
-
-TEST(FastSamplerConformance, Official50StepLoopBatchTwo) { replay_through_fast_path("sampler_50.safetensors", 50, 3); }
-
-TEST(FastSamplerConformance, Official500StepLoop) { replay_through_fast_path("sampler_500.safetensors", 500, 8); }
 
 }  // namespace
 }  // namespace c2g2

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -30,9 +31,16 @@ Range split(int64_t count, int64_t parts, int64_t index) {
 
 torch::Tensor host_floats(const torch::Tensor& t) { return t.detach().to(torch::kCPU, torch::kFloat).contiguous(); }
 
-PackedLinear pack(const torch::nn::Linear& linear) {
-  const torch::Tensor w = host_floats(linear->weight), b = host_floats(linear->bias);
-  return kernels::pack_linear(w.data_ptr<float>(), w.size(0), w.size(1), 0, w.size(1), b.data_ptr<float>());
+// A layer to pack, collected first so that all of them go into one block.
+struct LayerSource {
+  torch::Tensor weight, bias;  // host float copies (or the parameters themselves)
+  int64_t k_begin, k_count;
+  PackedLinear* dest;
+};
+
+LayerSource source(const torch::nn::Linear& linear, PackedLinear* dest) {
+  const torch::Tensor w = host_floats(linear->weight);
+  return {w, host_floats(linear->bias), 0, w.size(1), dest};
 }
 
 AlignedFloats copy_floats(const torch::Tensor& t) {
@@ -52,11 +60,16 @@ FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, con
   auto norm = [](const torch::nn::LayerNorm& ln) {
     return Norm{copy_floats(ln->weight), copy_floats(ln->bias), static_cast<float>(ln->options.eps())};
   };
+  std::vector<LayerSource> layers;
+  blocks_.reserve(net.blocks->size() + net.decoder_blocks->size());  // layers point into it
   auto add_blocks = [&](const torch::nn::ModuleList& list) {
     for (const auto& m : *list) {
       const auto& b = *m->as<model::TransformerBlockImpl>();
-      blocks_.push_back(Block{norm(b.norm1), norm(b.norm2), pack(b.attn->qkv), pack(b.attn->proj),
-                              pack(b.mlp->fc1), pack(b.mlp->fc2)});
+      Block& block = blocks_.emplace_back(Block{norm(b.norm1), norm(b.norm2), {}, {}, {}, {}});
+      layers.push_back(source(b.attn->qkv, &block.qkv));
+      layers.push_back(source(b.attn->proj, &block.proj));
+      layers.push_back(source(b.mlp->fc1, &block.fc1));
+      layers.push_back(source(b.mlp->fc2, &block.fc2));
       heads_ = b.attn->num_heads;
       scale_ = static_cast<float>(b.attn->scale);
     }
@@ -66,27 +79,38 @@ FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, con
   add_blocks(net.decoder_blocks);
   mid_norm_ = norm(net.norm);
   final_norm_ = norm(net.decoder_norm);
-  head_first_ = pack(net.out->first);
-  head_second_ = pack(net.out->second);
+  layers.push_back(source(net.out->first, &head_first_));
+  layers.push_back(source(net.out->second, &head_second_));
 
+  // The first Linear splits by input columns: [x_t | β, sin β, cos β | context].
   const torch::Tensor w = host_floats(net.linear->weight), bias = host_floats(net.linear->bias);
   width_ = w.size(0);
-  latent_ = head_second_.out;
+  latent_ = net.out->second->weight.size(0);
   context_ = w.size(1) - latent_ - 3;
   frames_ = net.pos_embedding.size(1);
   head_dim_ = width_ / std::max<int64_t>(heads_, 1);
-  mlp_width_ = blocks_.empty() ? 0 : blocks_[0].fc1.out;
-  head_width_ = head_first_.out;
   if (blocks_.empty() || context_ < 0 || head_dim_ * heads_ != width_ || head_dim_ % kPanel != 0 ||
       head_dim_ > kernels::kMaxHeadDim || frames_ > kernels::kMaxFrames)
     fail(ErrorCode::kModelIncompatible,
          "fast noise predictor: unsupported shape (" + std::to_string(heads_) + " heads of " +
              std::to_string(head_dim_) + ", " + std::to_string(frames_) + " frames)");
+  layers.push_back({w, torch::Tensor(), 0, latent_, &in_latent_});
+  layers.push_back({w, bias, latent_ + 3, context_, &in_context_});
+
+  int64_t total = 0;
+  for (const auto& l : layers) total += kernels::packed_floats(l.weight.size(0), l.k_count);
+  weights_ = AlignedFloats(total);
+  float* storage = weights_.data();
+  for (const auto& l : layers) {
+    *l.dest = kernels::pack_linear(l.weight.data_ptr<float>(), l.weight.size(0), l.weight.size(1), l.k_begin,
+                                   l.k_count, l.bias.defined() ? l.bias.data_ptr<float>() : nullptr, storage);
+    storage += kernels::packed_floats(l.weight.size(0), l.k_count);
+  }
+  mlp_width_ = blocks_[0].fc1.out;
+  head_width_ = head_first_.out;
 
   const float* wp = w.data_ptr<float>();
   const int64_t in = w.size(1);
-  in_latent_ = kernels::pack_linear(wp, width_, in, 0, latent_, nullptr);
-  in_context_ = kernels::pack_linear(wp, width_, in, latent_ + 3, context_, bias.data_ptr<float>());
   in_time_ = AlignedFloats(3 * width_);
   for (int64_t c = 0; c < 3; ++c)
     for (int64_t n = 0; n < width_; ++n) in_time_.data()[c * width_ + n] = wp[n * in + latent_ + c];
@@ -101,26 +125,30 @@ void FastNoisePredictor::prepare(const float* context, int64_t samples) {
   if (samples != samples_) {
     samples_ = samples;
     beta_.assign(samples, 0.0f);
-    context_part_ = AlignedFloats(rows * width_);
-    x_ = AlignedFloats(rows * width_);
-    normed_ = AlignedFloats(team_.size() * rows * width_);
-    qkv_ = AlignedFloats(rows * 3 * width_);
-    attended_ = AlignedFloats(rows * width_);
-    mlp_ = AlignedFloats(rows * mlp_width_);
-    head_mid_ = AlignedFloats(rows * head_width_);
-    raw_ = AlignedFloats(rows * latent_);
+    float** slots[] = {&context_part_, &x_, &normed_, &qkv_, &attended_, &mlp_, &head_mid_, &raw_};
+    const int64_t widths[] = {width_,     width_,      team_.size() * width_, 3 * width_,
+                              width_,     mlp_width_,  head_width_,           latent_};
+    int64_t total = 0;
+    for (int64_t w : widths) total += rows * w;
+    activations_ = AlignedFloats(total);
+    float* next = activations_.data();
+    for (size_t i = 0; i < std::size(slots); ++i) {
+      *slots[i] = next;
+      next += rows * widths[i];  // widths are multiples of 32: every buffer stays 128-byte aligned
+    }
     // One group per thread while there are samples for each (no barriers at
-    // all); threads beyond that split the columns of one group's layers.
+    // all); threads beyond that split the columns of one group's layers. For
+    // the guided batch of 2 on 2 cores the sample split measured faster than
+    // the column split (2.75 against 3.04 ms), which costs ~40 barriers.
     groups_ = static_cast<int>(std::min<int64_t>(team_.size(), samples));
-    if (getenv("C2G2_FAST_SPLIT")) groups_ = 1;  // EXPERIMENT
     members_ = static_cast<int>(std::min<int64_t>(team_.size() / groups_, heads_));
     barriers_.clear();
     for (int g = 0; g < groups_; ++g) barriers_.push_back(std::make_unique<kernels::SpinBarrier>(members_));
   }
-  kernels_.gemm(context, context_, rows, in_context_, 0, in_context_.panel_count(), context_part_.data(), width_,
+  kernels_.gemm(context, context_, rows, in_context_, 0, in_context_.panel_count(), context_part_, width_,
                 Epilogue::kStore);
   for (int64_t r = 0; r < rows; ++r) {
-    float* row = context_part_.data() + r * width_;
+    float* row = context_part_ + r * width_;
     const float* pos = pos_.data() + (r % frames_) * width_;
     for (int64_t n = 0; n < width_; ++n) row[n] += pos[n];
   }
@@ -139,7 +167,7 @@ void FastNoisePredictor::guided_eps(const float* x_t, const float* beta, float g
   const int64_t half = samples_ / 2;
   std::copy(beta, beta + half, beta_.begin());
   std::copy(beta, beta + half, beta_.begin() + half);
-  float* raw = raw_out ? raw_out : raw_.data();
+  float* raw = raw_out ? raw_out : raw_;
   forward({x_t, half, raw});
   const int64_t n = half * frames_ * latent_;
   const float* e_u = raw;
@@ -169,12 +197,12 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
   const int64_t panels_per_head = head_dim_ / kPanel, width_panels = width_ / kPanel;
   kernels::SpinBarrier& barrier = *barriers_[group];
 
-  float* x = x_.data() + first_row * width_;
-  float* normed = normed_.data() + thread * samples_ * frames_ * width_;
-  float* qkv = qkv_.data() + first_row * 3 * width_;
-  float* attended = attended_.data() + first_row * width_;
-  float* mlp = mlp_.data() + first_row * mlp_width_;
-  float* head_mid = head_mid_.data() + first_row * head_width_;
+  float* x = x_ + first_row * width_;
+  float* normed = normed_ + thread * samples_ * frames_ * width_;
+  float* qkv = qkv_ + first_row * 3 * width_;
+  float* attended = attended_ + first_row * width_;
+  float* mlp = mlp_ + first_row * mlp_width_;
+  float* head_mid = head_mid_ + first_row * head_width_;
 
   // Input layer: the prepared context part, the β features, then + x_t·W_xᵀ.
   const Range in_cols = columns(in_latent_);
@@ -183,23 +211,24 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
     const float* wt = in_time_.data();
     for (int64_t f = 0; f < frames_; ++f) {
       const int64_t row = s * frames_ + f;
-      float* out = x_.data() + row * width_;
-      const float* ctx = context_part_.data() + row * width_;
+      float* out = x_ + row * width_;
+      const float* ctx = context_part_ + row * width_;
       for (int64_t n = in_cols.begin * kPanel; n < in_cols.end * kPanel; ++n)
         out[n] = ctx[n] + (b * wt[n] + sin_b * wt[width_ + n] + cos_b * wt[2 * width_ + n]);
     }
     kernels_.gemm(pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
-                  in_cols.begin, in_cols.end, x_.data() + s * frames_ * width_, width_, Epilogue::kAccumulate);
+                  in_cols.begin, in_cols.end, x_ + s * frames_ * width_, width_, Epilogue::kAccumulate);
   }
   barrier.arrive_and_wait();
 
-  for (size_t i = 0; i < blocks_.size(); ++i) {
-    const Block& block = blocks_[i];
-    if (i == encoder_depth_) {
+  for (size_t i = 0; i <= blocks_.size(); ++i) {
+    if (i == encoder_depth_) {  // the LN between the encoder and decoder blocks
       const Range r = split(rows, members_, member);
       layer_norm(mid_norm_, x + r.begin * width_, r.end - r.begin, x + r.begin * width_);
       barrier.arrive_and_wait();
     }
+    if (i == blocks_.size()) break;
+    const Block& block = blocks_[i];
     // Attention: this member's heads, from q/k/v columns it computes itself.
     layer_norm(block.norm1, x, rows, normed);
     for (int64_t part = 0; part < 3; ++part)

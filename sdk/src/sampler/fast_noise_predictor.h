@@ -3,7 +3,8 @@
 // fused float32 kernels (AVX-512 where the CPU has it) on a small thread team,
 // and computes the context part of the first Linear once per context instead
 // of once per step. Its ε matches the libtorch module to float rounding
-// (checked to 1e-5 against the official tensors).
+// (checked to 1e-5 against the official tensors), and does not depend on the
+// thread count. One call at a time: the buffers are the object's own.
 #pragma once
 
 #include <cstdint>
@@ -82,6 +83,7 @@ class FastNoisePredictor {
   int64_t mlp_width_ = 0, head_width_ = 0;
   float scale_ = 0.0f;
 
+  kernels::AlignedFloats weights_;  // every packed layer, in one block
   kernels::PackedLinear in_latent_, in_context_, head_first_, head_second_;
   kernels::AlignedFloats in_time_;  // 3 × width: the columns of W for β, sin β, cos β
   kernels::AlignedFloats pos_;      // T × width
@@ -95,10 +97,18 @@ class FastNoisePredictor {
   int groups_ = 1, members_ = 1;
   std::vector<std::unique_ptr<kernels::SpinBarrier>> barriers_;  // one per group
 
-  // Per prepared batch (rows = samples × T).
+  // Per prepared batch (rows = samples × T), all in one block.
   int64_t samples_ = 0;
   std::vector<float> beta_;
-  kernels::AlignedFloats context_part_, x_, normed_, qkv_, attended_, mlp_, head_mid_, raw_;
+  kernels::AlignedFloats activations_;
+  float* context_part_ = nullptr;  // rows × width
+  float* x_ = nullptr;             // rows × width, the residual stream
+  float* normed_ = nullptr;        // threads × rows × width, each thread's LayerNorm output
+  float* qkv_ = nullptr;           // rows × 3·width
+  float* attended_ = nullptr;      // rows × width
+  float* mlp_ = nullptr;           // rows × mlp width
+  float* head_mid_ = nullptr;      // rows × head width
+  float* raw_ = nullptr;           // rows × d, guided output when the caller wants none
 };
 
 }  // namespace c2g2::sampler

@@ -31,7 +31,8 @@ struct GenerationOptions {
   // Intra-op threads; 0 = all hardware cores.
   int threads = 0;
   // Run the noise predictor through the fused inference kernels (same ε to
-  // float rounding, several times faster); false = the plain libtorch modules.
+  // float rounding, several times faster) where the CPU has AVX-512; elsewhere,
+  // and with false, the libtorch modules run it.
   bool fast_kernels = true;
   // (steps done, steps total) over the whole take; return false to cancel.
   std::function<bool(int64_t done, int64_t total)> progress;

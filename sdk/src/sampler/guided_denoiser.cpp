@@ -11,10 +11,21 @@ GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor 
     : net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)) {
   doubled_context_ = torch::cat({ldm->null_context(batch_, context.size(1)), context});
   if (fast) {
-    fast_ = std::make_unique<FastNoisePredictor>(*net_, *fast);
-    const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
-    fast_->prepare(c.data_ptr<float>(), 2 * batch_);
+    owned_ = std::make_unique<FastNoisePredictor>(*net_, *fast);
+    use(*owned_);
   }
+}
+
+GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
+                               FastNoisePredictor& shared)
+    : GuidedDenoiser(ldm, std::move(context), guidance_scale) {
+  use(shared);
+}
+
+void GuidedDenoiser::use(FastNoisePredictor& fast) {
+  fast_ = &fast;
+  const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
+  fast_->prepare(c.data_ptr<float>(), 2 * batch_);
 }
 
 torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, const torch::Tensor& betas,

@@ -21,6 +21,10 @@ class GuidedDenoiser {
   // denoiser then must not be called from two threads at once.
   GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
                  std::optional<FastNoisePredictorOptions> fast = std::nullopt);
+  // The same with a predictor built once for many windows (packing the
+  // weights costs milliseconds); it is re-prepared for this context.
+  GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
+                 FastNoisePredictor& shared);
 
   // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
   // 2B-batch network output [unconditional; conditional].
@@ -30,11 +34,14 @@ class GuidedDenoiser {
   int64_t batch() const { return batch_; }
 
  private:
+  void use(FastNoisePredictor& fast);
+
   model::NoisePredictor net_;
   torch::Tensor doubled_context_;
   double guidance_;
   int64_t batch_;
-  std::unique_ptr<FastNoisePredictor> fast_;
+  std::unique_ptr<FastNoisePredictor> owned_;
+  FastNoisePredictor* fast_ = nullptr;
 };
 
 }  // namespace c2g2::sampler

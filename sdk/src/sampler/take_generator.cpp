@@ -91,13 +91,14 @@ TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, co
   const auto ref = reference(pack, options);
   const RunProgress progress{options, sampler_steps(pack, options), windows};
   torch::Tensor seed = initial_seed(pack, options);
+  const auto fast = make_fast_predictor(pack, options);
   std::vector<torch::Tensor> pieces, real_pieces;
   torch::Tensor tail, real_tail;
   TakeResult result;
   for (int64_t w = 0; w < windows; ++w) {
     model::SeededNoise noise(window_noise_seed(options.seed, w));
     const StepHooks hooks = progress.hooks_for(w);
-    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, nullptr, &hooks);
+    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), nullptr, &hooks);
     torch::Tensor frames = win.dir_vec.squeeze(0);
     seed = frames.slice(0, kWindowFrames - kSeedFrames, kWindowFrames);  // raw, before blending
     append_blended(pieces, tail, frames);
@@ -136,6 +137,7 @@ TakeResult inbetween_take(const model::ModelPack& pack, const Waveform& audio, c
   torch::Tensor decoded_whole = existing.clone();  // the decoder's version of every regenerated frame
   torch::Tensor previous_raw;
   int64_t previous_window = -2;
+  const auto fast = make_fast_predictor(pack, options);
   TakeResult result;
   std::vector<torch::Tensor> window_latents(windows);
   for (size_t i = 0; i < touched.size(); ++i) {
@@ -150,7 +152,7 @@ TakeResult inbetween_take(const model::ModelPack& pack, const Waveform& audio, c
     torch::Tensor seed = out.slice(0, first, first + kSeedFrames);
     model::SeededNoise noise(window_noise_seed(options.seed, w));
     const StepHooks hooks = progress.hooks_for(static_cast<int64_t>(i));
-    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, &target, &hooks);
+    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), &target, &hooks);
     torch::Tensor raw = win.dir_vec.squeeze(0);
     window_latents[w] = win.latent;
     for (int64_t j = 0; j < kWindowFrames; ++j) {

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "model/quantizer.h"
 #include "sampler/ddim_sampler.h"
+#include "sampler/kernels/kernel_set.h"
 
 namespace c2g2::sampler {
 
@@ -25,15 +26,22 @@ int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& opt
   return pack.manifest.default_sampler == "ddim" ? pack.manifest.default_steps : 50;
 }
 
+std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
+                                                        const GenerationOptions& options) {
+  if (!options.fast_kernels || !kernels::avx512_kernels()) return nullptr;
+  return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{options.threads});
+}
+
 WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
-                           const GenerationOptions& options, model::NoiseSource& noise, const RepaintTarget* repaint,
-                           const StepHooks* hooks) {
+                           const GenerationOptions& options, model::NoiseSource& noise, FastNoisePredictor* fast,
+                           const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const auto& d = pack.dims;
-  std::optional<FastNoisePredictorOptions> fast;
-  if (options.fast_kernels) fast = FastNoisePredictorOptions{options.threads};
-  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run), pack.manifest.guidance_scale,
-                          fast);
+  torch::Tensor context = window_context(pack, wav, seed, options.as_run);
+  std::optional<GuidedDenoiser> fused, plain;
+  if (fast) fused.emplace(pack.ldm, context, pack.manifest.guidance_scale, *fast);
+  else plain.emplace(pack.ldm, context, pack.manifest.guidance_scale);
+  const GuidedDenoiser& denoiser = fast ? *fused : *plain;
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   const int64_t steps = sampler_steps(pack, options);
   const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;

@@ -6,9 +6,12 @@
 
 #include <torch/torch.h>
 
+#include <memory>
+
 #include "model/model_pack.h"
 #include "model/noise_source.h"
 #include "sampler/ddpm_sampler.h"
+#include "sampler/fast_noise_predictor.h"
 #include "sampler/generation_options.h"
 #include "sampler/step_observer.h"
 
@@ -23,9 +26,17 @@ struct WindowResult {
 torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
                              bool as_run);
 
+// The fused noise predictor for a run with these options, or null when the
+// libtorch modules are to be used (fast_kernels off, or a CPU without
+// AVX-512, where the portable kernels would be slower than libtorch).
+std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
+                                                        const GenerationOptions& options);
+
+// `fast` (optional) is reused across the windows of a run.
 WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
                            const GenerationOptions& options, model::NoiseSource& noise,
-                           const RepaintTarget* repaint = nullptr, const StepHooks* hooks = nullptr);
+                           FastNoisePredictor* fast = nullptr, const RepaintTarget* repaint = nullptr,
+                           const StepHooks* hooks = nullptr);
 
 // Real-length bone vectors (1×34×D) from a window latent and a reference
 // frame (1×D), through the SRD's own quantiser. In as-run mode the codebook is

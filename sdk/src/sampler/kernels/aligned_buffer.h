@@ -1,8 +1,9 @@
 // A zero-initialised float array on a 64-byte boundary, so that every row the
 // kernels touch starts on a cache line and vector loads never split one.
+// Large arrays are placed for transparent huge pages where the OS offers them:
+// faulting in 25 MB of packed weights page by page costs ~100 ms in a VM.
 #pragma once
 
-#include <cstddef>
 #include <cstdint>
 #include <memory>
 

@@ -29,7 +29,7 @@ void gemm(const float* a, int64_t lda, int64_t rows, const PackedLinear& w, int6
   const int64_t k_count = w.in;
   for (int64_t p = panel_begin; p < panel_end; ++p) {
     const float* panel = w.panel(p);
-    const float* bias = w.bias.data() + p * kPanel;
+    const float* bias = w.bias + p * kPanel;
     for (int64_t r0 = 0; r0 < rows; r0 += kRowTile) {
       const int64_t tile = std::min(kRowTile, rows - r0);
       float acc[kRowTile][kPanel] = {};
