@@ -16,3 +16,4 @@ c2g2_add_test(test_mocap_npz SOURCES test_mocap_npz.cpp LABELS unit LIBS PkgConf
 c2g2_add_test(test_mocap_assets SOURCES test_mocap_assets.cpp LABELS unit assets)
 c2g2_add_test(test_dataset SOURCES test_dataset_sampler.cpp test_dataset_files.cpp LABELS unit)
 c2g2_add_test(test_dataset_assets SOURCES test_dataset_assets.cpp LABELS unit assets)
+c2g2_add_test(test_synthetic SOURCES test_synthetic_corpus.cpp LABELS unit)

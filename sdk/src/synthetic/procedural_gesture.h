@@ -1,0 +1,42 @@
+// Procedural upper-body and finger motion that follows synthetic speech: a
+// stand-in for motion capture, not a model of real people. At 15 fps:
+//   * the arms rise into gesture space for each phrase and return to the
+//     rest pose (the dataset's mean pose) in pauses of kRestPauseSeconds or more;
+//   * beat strokes land on syllable onsets (every stressed one the tempo
+//     allows, some unstressed ones): a slower lift (preparation), a fast drop
+//     whose peak speed is at the onset (stroke), then a hold or retraction;
+//     stroke size grows with the loudness at the onset;
+//   * each stroke takes a hand shape from the speaker's palette and a
+//     sideways/forward offset, so no two strokes look alike;
+//   * the head nods on stressed syllables; spine and head drift slowly.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "motion/motion.h"
+#include "synthetic/speech_synth.h"
+#include "synthetic/synthetic_speaker.h"
+
+namespace c2g2 {
+
+constexpr double kRestPauseSeconds = 0.6;
+
+struct GestureStroke {
+  double time_s = 0.0;  // the syllable onset it lands on
+  bool left = false;    // which arms beat
+  bool right = false;
+  double amplitude = 0.0;
+  HandShape shape = HandShape::kRelaxed;
+};
+
+struct GestureTrack {
+  Motion real;  // TED Expressive, real length, the speaker's bone lengths exactly
+  Motion unit;  // the same, unit vectors
+  std::vector<GestureStroke> strokes;
+};
+
+// Frames: ceil(duration × 15). Deterministic in (speech, speaker, seed).
+GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticSpeaker& speaker, uint64_t seed);
+
+}  // namespace c2g2
