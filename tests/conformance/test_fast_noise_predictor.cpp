@@ -251,41 +251,8 @@ TEST(FastNoisePredictorVsModule, RejectsMisuse) {
   EXPECT_THROW(fast.prepare(context.data(), 0), Error);
 }
 
-// ------------------------------------------------------ official sampling loop
-
-// Relative-to-maximum closeness, the acceptance for sampler latents.
-::testing::AssertionResult close_to_max(const torch::Tensor& actual, const torch::Tensor& expected, double rel) {
-  return all_close(actual, expected, rel * expected.abs().max().item<double>());
-}
-
-// The 500-step loop through the fast path (test_sampler_conformance runs the
-// 50-step and repaint loops on both paths): 500 network calls, so rounding
-// differences would have the most room to grow here.
-TEST(FastSamplerConformance, Official500StepLoop) {
-  C2G2_GOLDEN_OR_SKIP(dir);
-  torch::NoGradGuard no_grad;
-  const model::LatentDiffusion ldm = test::golden_model_pack(dir)->ldm;
-  const auto file = SafetensorsFile::open(dir + "/sampler_500.safetensors");
-  const torch::Tensor context = golden(file, "context.context");
-  sampler::GuidedDenoiser denoiser(ldm, context, kGuidance, FastNoisePredictorOptions{});
-  model::RecordedNoise noise(test::recorded_draws(file));
-  int checks = 0;
-  sampler::StepHooks hooks;
-  hooks.trajectory = [&](int64_t t, const torch::Tensor& x_t, const torch::Tensor& net_out) {
-    char name[32];
-    std::snprintf(name, sizeof name, "traj.x_t.%03lld", static_cast<long long>(t));
-    if (!file.find(name)) return;
-    EXPECT_TRUE(close_to_max(x_t, golden(file, name), 1e-5)) << name;
-    std::snprintf(name, sizeof name, "traj.net_out.%03lld", static_cast<long long>(t));
-    EXPECT_TRUE(all_close(net_out, golden(file, name), 1e-4, 1e-4)) << name;
-    ++checks;
-  };
-  const torch::Tensor final_latent = sampler::sample_ddpm(denoiser, *ldm->diffusion_net->var_sched,
-                                                          {context.size(0), 34, 128}, noise, {}, nullptr, &hooks);
-  EXPECT_EQ(noise.used(), noise.size());
-  EXPECT_EQ(checks, 8);
-  EXPECT_TRUE(close_to_max(final_latent, golden(file, "output.final_latent"), 1e-5));
-}
+// The official 50-step, 500-step and repaint loops through the fused path are
+// in test_sampler_conformance.cpp (SamplerConformanceBothPaths/fused).
 
 }  // namespace
 }  // namespace c2g2

@@ -81,7 +81,9 @@ void expect_decoding_matches(const SafetensorsFile& file, const model::ModelPack
   EXPECT_TRUE(all_close(m.vqvae.ptr()->decode(q.quantized), golden(file, "output.dir_vec"), 1e-4));
 }
 
-TEST(SamplerConformance, Official500StepLoop) {
+class SamplerConformanceBothPaths : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SamplerConformanceBothPaths, Official500StepLoop) {
   C2G2_GOLDEN_OR_SKIP(dir);
   auto m = test::golden_model_pack(dir);
   const auto file = SafetensorsFile::open(dir + "/sampler_500.safetensors");
@@ -96,7 +98,7 @@ TEST(SamplerConformance, Official500StepLoop) {
     EXPECT_TRUE(all_close(audio, golden(file, "context.audio_feat"), 1e-5, 1e-5));
     EXPECT_TRUE(all_close(m->ldm->null_context(1, 34), golden(file, "context.uncond"), 0, 0));
   }
-  Replay r = replay(file, *m, schedule, nullptr);
+  Replay r = replay(file, *m, schedule, nullptr, GetParam());
   EXPECT_EQ(r.draws_used, r.draws_recorded);
   EXPECT_EQ(r.draws_recorded, 1305u);
   EXPECT_EQ(r.trajectory_checks, 8);
@@ -115,8 +117,6 @@ TEST(SamplerConformance, Official500StepResultDecodedByTheSpeakerDecoder) {
   torch::Tensor real = srd->decode(q.quantized, golden(file, "input.real_ref_frame"));
   EXPECT_TRUE(all_close(real, golden(file, "output.srd_real_dir_vec"), 1e-4));
 }
-
-class SamplerConformanceBothPaths : public ::testing::TestWithParam<bool> {};
 
 TEST_P(SamplerConformanceBothPaths, Official50StepLoopBatchTwo) {
   C2G2_GOLDEN_OR_SKIP(dir);
