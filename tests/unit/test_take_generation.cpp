@@ -216,6 +216,30 @@ TEST(TakeGeneration, AsRunUsesBatchStatisticsInTheAudioEncoder) {
   EXPECT_TRUE(torch::equal(intended, sampler::window_context(*pack, wav, seed, false)));
 }
 
+TEST(TakeGeneration, TedGestureConfigurationGeneratesItsOwnSkeleton) {
+  torch::manual_seed(3);
+  ModelPackManifest m;
+  m.name = "random-ted";
+  m.skeleton = "ted_gesture";
+  m.pose_dim = 27;
+  m.vq_hidden = m.latent_dim = 64;
+  m.has_srd = true;
+  m.mean_dir_vec.assign(27, 0.f);
+  auto pack = model::ModelPack::create(m);
+  pack->vqvae->eval();
+  pack->ldm->eval();
+  pack->srd->eval();
+  GestureModel model(pack);
+  GenerationOptions o = fast_options();
+  o.reference_frame.assign(27, 0.2f);
+  const GenerationResult r = generate(model, speech(3.0), o);
+  EXPECT_EQ(r.unit.skeleton, SkeletonKind::kTedGesture);
+  EXPECT_EQ(r.unit.dirs.size(), static_cast<size_t>(r.unit.frames * 27));
+  ASSERT_TRUE(r.real.has_value());
+  EXPECT_EQ(r.real->dirs.size(), r.unit.dirs.size());
+  EXPECT_NO_THROW(r.unit.validate("ted gesture take"));
+}
+
 TEST(TakeGeneration, RejectsUnusableAudio) {
   GestureModel model(random_pack(false));
   EXPECT_THROW(generate(model, Waveform{}, fast_options()), Error);
