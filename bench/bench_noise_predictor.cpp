@@ -4,6 +4,8 @@
 // GuidedDenoiser), plus whole DDIM-50 and DDPM-500 windows. The weights are
 // random: the cost does not depend on their values.
 #include <benchmark/benchmark.h>
+
+#include <memory>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -46,11 +48,13 @@ void label(benchmark::State& state, const std::string& what, int64_t engine, int
   state.counters["threads"] = threads;
 }
 
-std::optional<sampler::FastNoisePredictorOptions> fast_options(int64_t engine, int threads) {
-  if (engine != kFast) return std::nullopt;
+// The fused predictor for `engine`, or null for the libtorch module.
+std::unique_ptr<sampler::FastNoisePredictor> fused_predictor(int64_t engine, int threads,
+                                                             const model::NoisePredictorImpl& net) {
+  if (engine != kFast) return nullptr;
   sampler::FastNoisePredictorOptions o;
   o.threads = threads;
-  return o;
+  return std::make_unique<sampler::FastNoisePredictor>(net, o);
 }
 
 // Plain ε, batch 1. Args: engine, threads.
@@ -62,11 +66,11 @@ void BM_Eps(benchmark::State& state) {
   Setup& s = setup();
   model::NoisePredictorImpl& net = *s.ldm->diffusion_net->net;
   if (engine == kFast) {
-    sampler::FastNoisePredictor fast(net, *fast_options(engine, threads));
-    fast.prepare(s.context.data_ptr<float>(), 1);
+    const auto fast = fused_predictor(engine, threads, net);
+    fast->prepare(s.context.data_ptr<float>(), 1);
     torch::Tensor out = torch::empty_like(s.x_t);
     for (auto _ : state) {
-      fast.eps(s.x_t.data_ptr<float>(), s.beta.data_ptr<float>(), out.data_ptr<float>());
+      fast->eps(s.x_t.data_ptr<float>(), s.beta.data_ptr<float>(), out.data_ptr<float>());
       benchmark::DoNotOptimize(out.data_ptr<float>());
     }
     label(state, "eps batch 1", engine, threads);
@@ -83,7 +87,8 @@ void BM_GuidedStep(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   at::set_num_threads(threads);
   Setup& s = setup();
-  sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast_options(engine, threads));
+  const auto fast = fused_predictor(engine, threads, *s.ldm->diffusion_net->net);
+  sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast.get());
   const torch::Tensor& betas = s.ldm->diffusion_net->var_sched->betas;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser(s.x_t, 250, betas));
   label(state, "guided step batch 1 (2 samples)", engine, threads);
@@ -99,7 +104,8 @@ void BM_Window(benchmark::State& state) {
   const int64_t ddpm_steps = state.range(2);
   at::set_num_threads(threads);
   Setup& s = setup();
-  sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast_options(engine, threads));
+  const auto fast = fused_predictor(engine, threads, *s.ldm->diffusion_net->net);
+  sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast.get());
   const auto& schedule = *s.ldm->diffusion_net->var_sched;
   model::SeededNoise noise(7);
   for (auto _ : state) {

@@ -42,9 +42,9 @@ Replay replay(const SafetensorsFile& file, const model::ModelPack& m, const mode
               const sampler::RepaintTarget* repaint, bool fast = false) {
   torch::NoGradGuard no_grad;
   const torch::Tensor context = golden(file, "context.context");
-  std::optional<sampler::FastNoisePredictorOptions> fast_options;
-  if (fast) fast_options = sampler::FastNoisePredictorOptions{};
-  sampler::GuidedDenoiser denoiser(m.ldm, context, kGuidance, fast_options);
+  std::unique_ptr<sampler::FastNoisePredictor> fused;
+  if (fast) fused = std::make_unique<sampler::FastNoisePredictor>(*m.ldm->diffusion_net->net);
+  sampler::GuidedDenoiser denoiser(m.ldm, context, kGuidance, fused.get());
   model::RecordedNoise noise(test::recorded_draws(file));
   Replay r;
   sampler::StepHooks hooks;

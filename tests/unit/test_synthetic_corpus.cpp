@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "test_paths.h"
 #include "core/error.h"
+#include "dataset/clip_sampler.h"
 #include "motion/motion_io.h"
 #include "synthetic/corpus_generator.h"
 #include "synthetic/take_writer.h"
@@ -227,48 +228,18 @@ TEST(SyntheticCorpus, ElbowsStayInTheirNaturalRange) {
   }
 }
 
-// The official motion filter of reference spec §2.4 5(a)–(c), on 42-frame
-// windows every 10 frames, with the root where the training data has it.
-// Pose and spine must always pass; the static-motion test may drop a few
-// windows (as it drops some of real data), but at most one in ten.
+// The official motion filters of reference spec §2.4 5(a)–(c), as the dataset
+// builder applies them to 42-frame windows every 10 frames. Pose and spine must
+// always pass; the static-motion test may drop a few windows (as it drops some
+// of real data), but at most one in ten.
 TEST(SyntheticCorpus, PassesTheOfficialDataFilters) {
-  const SkeletonSpec& spec = skeleton_spec(SkeletonKind::kTedExpressive);
-  int windows = 0, static_windows = 0;
-  for (const SyntheticTake& t : corpus().takes) {
-    std::vector<float> j = t.real.joint_positions();
-    for (size_t i = 0; i < j.size(); ++i) j[i] += spec.mean_pose[i % 3];
-    for (int64_t start = 0; start + 42 <= t.real.frames; start += 10, ++windows) {
-      double deviation = 0, spine_max = 0, spine_sum = 0;
-      for (int64_t f = start; f < start + 42; ++f) {
-        const float* p = j.data() + f * 43 * 3;
-        for (int k = 0; k < 43 * 3; ++k) deviation += std::abs(p[k] - spec.mean_pose[k]);
-        const float s[3] = {p[3] - p[0], p[4] - p[1], p[5] - p[2]};
-        const double angle = std::acos(std::clamp(-s[1] / norm3(s), -1.0, 1.0)) * 180 / M_PI;
-        spine_max = std::max(spine_max, angle);
-        spine_sum += angle;
-      }
-      EXPECT_GE(deviation / (42 * 43 * 3), 0.02) << t.name << " window " << start;
-      EXPECT_LE(spine_max, 30) << t.name << " window " << start;
-      EXPECT_LE(spine_sum / 42, 20) << t.name << " window " << start;
-      double best_variance = 0;
-      for (int wrist : {kLeftWrist, kRightWrist}) {
-        double variance = 0;
-        for (int k = 0; k < 3; ++k) {
-          double sum = 0, sq = 0;
-          for (int64_t f = start; f < start + 42; ++f) {
-            const double x = j[(f * 43 + wrist) * 3 + k];
-            sum += x;
-            sq += x * x;
-          }
-          variance += sq / 42 - (sum / 42) * (sum / 42);
-        }
-        best_variance = std::max(best_variance, variance);
-      }
-      if (best_variance < 0.0014) ++static_windows;
-    }
-  }
-  EXPECT_GT(windows, 10);
-  EXPECT_LE(static_windows * 10, windows) << static_windows << " of " << windows << " windows rejected as static";
+  ClipSamplingStats stats;
+  for (const SyntheticTake& t : corpus().takes) select_windows(t.real, nullptr, t.name, stats);
+  EXPECT_GT(stats.windows, 10);
+  EXPECT_EQ(stats.rejected_pose, 0);
+  EXPECT_EQ(stats.rejected_spine_angle, 0);
+  EXPECT_LE(stats.rejected_motion * 10, stats.windows)
+      << stats.rejected_motion << " of " << stats.windows << " windows rejected as static";
 }
 
 TEST(SyntheticCorpus, WritesATakeFolderOthersCanRead) {

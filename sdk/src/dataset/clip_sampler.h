@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "audio/audio_windows.h"
+#include "audio/timed_word.h"
 #include "audio/waveform.h"
 #include "motion/motion.h"
 
@@ -21,12 +22,6 @@ constexpr int kSamplingStrideFrames = 10;   // subdivision_stride
 constexpr int64_t kSamplingWindowSamples =  // int(42/15 · 16000)
     static_cast<int64_t>(double(kSamplingWindowFrames) / kMotionFps * kSpeechSampleRate);
 static_assert(kSamplingWindowSamples == 44800, "42/15 s at 16 kHz");
-
-struct TimedWord {
-  std::string word;
-  double start_s = 0.0;  // seconds from the start of the take
-  double end_s = 0.0;
-};
 
 // Why a window was dropped; the motion reasons in the official test order.
 enum class ClipRejection { kNone, kWords, kPose, kSpineAngle, kStaticMotion };

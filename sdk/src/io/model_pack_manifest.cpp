@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "motion/skeleton.h"
 
 namespace c2g2 {
 namespace {
@@ -73,10 +74,10 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
   ModelPackManifest m;
   m.name = f.string(root, "name", "name");
   m.skeleton = f.string(root, "skeleton", "skeleton");
-  if (m.skeleton != "ted_expressive" && m.skeleton != "ted_gesture")
-    f.bad("skeleton", "must be \"ted_expressive\" or \"ted_gesture\", not \"" + m.skeleton + "\"");
+  const auto kind = find_skeleton_kind(m.skeleton);
+  if (!kind) f.bad("skeleton", "is \"" + m.skeleton + "\"; known skeletons: " + known_skeleton_names());
   m.pose_dim = f.integer(root, "pose_dim", "pose_dim", 3, 3 * 1024);
-  if (m.pose_dim != (m.skeleton == "ted_expressive" ? 126 : 27))
+  if (m.pose_dim != skeleton_spec(*kind).dir_vec_width())
     f.bad("pose_dim", "is " + std::to_string(m.pose_dim) + ", which does not match skeleton " + m.skeleton);
   m.n_poses = f.integer(root, "n_poses", "n_poses", 34, 34);
   m.n_pre_poses = f.integer(root, "n_pre_poses", "n_pre_poses", 1, 33);

@@ -46,7 +46,7 @@ void append_entries(std::vector<TensorToWrite>& out, std::vector<torch::Tensor>&
 }  // namespace
 
 ModelDims dims_from_manifest(const ModelPackManifest& m) {
-  ModelDims d = m.skeleton == "ted_gesture" ? ModelDims::ted_gesture() : ModelDims::ted_expressive();
+  ModelDims d;  // the widths the manifest does not record are the same for both skeletons
   d.pose_dim = m.pose_dim;
   d.frames = m.n_poses;
   d.seed_frames = m.n_pre_poses;

@@ -7,25 +7,13 @@
 namespace c2g2::sampler {
 
 GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                               std::optional<FastNoisePredictorOptions> fast)
-    : net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)) {
+                               FastNoisePredictor* fast)
+    : net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)), fast_(fast) {
   doubled_context_ = torch::cat({ldm->null_context(batch_, context.size(1)), context});
-  if (fast) {
-    owned_ = std::make_unique<FastNoisePredictor>(*net_, *fast);
-    use(*owned_);
+  if (fast_) {
+    const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
+    fast_->prepare(c.data_ptr<float>(), 2 * batch_);
   }
-}
-
-GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                               FastNoisePredictor& shared)
-    : GuidedDenoiser(ldm, std::move(context), guidance_scale) {
-  use(shared);
-}
-
-void GuidedDenoiser::use(FastNoisePredictor& fast) {
-  fast_ = &fast;
-  const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
-  fast_->prepare(c.data_ptr<float>(), 2 * batch_);
 }
 
 torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, const torch::Tensor& betas,

@@ -5,9 +5,6 @@
 
 #include <torch/torch.h>
 
-#include <memory>
-#include <optional>
-
 #include "model/latent_diffusion.h"
 #include "sampler/fast_noise_predictor.h"
 
@@ -16,15 +13,13 @@ namespace c2g2::sampler {
 class GuidedDenoiser {
  public:
   // `context` B×T×(d+32); the unconditional half uses the model's null embedding.
-  // With `fast`, the network runs through FastNoisePredictor (the same ε to
-  // float rounding, several times faster) instead of the libtorch module; the
-  // denoiser then must not be called from two threads at once.
+  // With `fast`, the network runs through that FastNoisePredictor (the same ε
+  // to float rounding, several times faster) instead of the libtorch module.
+  // It is prepared for this context, so one predictor serves many windows in
+  // turn (packing its weights costs milliseconds); the denoiser then must not
+  // be called from two threads at once.
   GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                 std::optional<FastNoisePredictorOptions> fast = std::nullopt);
-  // The same with a predictor built once for many windows (packing the
-  // weights costs milliseconds); it is re-prepared for this context.
-  GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                 FastNoisePredictor& shared);
+                 FastNoisePredictor* fast = nullptr);
 
   // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
   // 2B-batch network output [unconditional; conditional].
@@ -34,14 +29,11 @@ class GuidedDenoiser {
   int64_t batch() const { return batch_; }
 
  private:
-  void use(FastNoisePredictor& fast);
-
   model::NoisePredictor net_;
   torch::Tensor doubled_context_;
   double guidance_;
   int64_t batch_;
-  std::unique_ptr<FastNoisePredictor> owned_;
-  FastNoisePredictor* fast_ = nullptr;
+  FastNoisePredictor* fast_;
 };
 
 }  // namespace c2g2::sampler

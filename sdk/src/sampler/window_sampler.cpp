@@ -37,11 +37,8 @@ WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wa
                            const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const auto& d = pack.dims;
-  torch::Tensor context = window_context(pack, wav, seed, options.as_run);
-  std::optional<GuidedDenoiser> fused, plain;
-  if (fast) fused.emplace(pack.ldm, context, pack.manifest.guidance_scale, *fast);
-  else plain.emplace(pack.ldm, context, pack.manifest.guidance_scale);
-  const GuidedDenoiser& denoiser = fast ? *fused : *plain;
+  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run), pack.manifest.guidance_scale,
+                          fast);
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   const int64_t steps = sampler_steps(pack, options);
   const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;

@@ -22,7 +22,7 @@ void append_speech(SynthesizedSpeech& into, const SynthesizedSpeech& part, doubl
   into.waveform.samples.insert(into.waveform.samples.end(), part.waveform.samples.begin(),
                                part.waveform.samples.end());
   const int first_word = static_cast<int>(into.words.size());
-  for (SpokenWord w : part.words) {
+  for (TimedWord w : part.words) {
     w.start_s += offset;
     w.end_s += offset;
     into.words.push_back(std::move(w));

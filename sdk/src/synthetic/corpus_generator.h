@@ -38,7 +38,7 @@ struct SyntheticTake {
   Waveform audio;  // 16 kHz mono
   Motion real;     // 15 fps, real length
   Motion unit;     // 15 fps, unit vectors
-  std::vector<SpokenWord> words;
+  std::vector<TimedWord> words;
   std::vector<SyllableOnset> syllables;
   std::vector<SpeechPause> pauses;
   std::vector<GestureStroke> strokes;  // ground-truth beats

@@ -146,7 +146,7 @@ void read_timing_locked(const std::string& text, const std::vector<Event>& event
       previous_vowel = false;
     } else if (e.type == espeakEVENT_WORD) {
       const size_t start = static_cast<size_t>(std::max(e.text_position - 1, 0));
-      SpokenWord w;
+      TimedWord w;
       w.word = text.substr(std::min(start, text.size()), static_cast<size_t>(std::max(e.length, 0)));
       w.start_s = w.end_s = seconds(e.sample);
       out.words.push_back(std::move(w));
@@ -169,10 +169,10 @@ void read_timing_locked(const std::string& text, const std::vector<Event>& event
 
 }  // namespace
 
-std::vector<SpeechPause> find_pauses(const std::vector<SpokenWord>& words, double duration_s) {
+std::vector<SpeechPause> find_pauses(const std::vector<TimedWord>& words, double duration_s) {
   std::vector<SpeechPause> pauses;
   double last_end = 0.0;
-  for (const SpokenWord& w : words) {
+  for (const TimedWord& w : words) {
     if (w.start_s - last_end >= kMinPauseSeconds) pauses.push_back({last_end, w.start_s});
     last_end = std::max(last_end, w.end_s);
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "audio/timed_word.h"
 #include "audio/waveform.h"
 
 namespace c2g2 {
@@ -20,12 +21,6 @@ struct SynthVoice {
   int rate_wpm = 165;          // espeakRATE, 80–450 words per minute
   int pitch = 50;              // espeakPITCH, 0–100
   int pitch_range = 50;        // espeakRANGE, 0 monotone – 100
-};
-
-struct SpokenWord {
-  std::string word;
-  double start_s = 0.0;
-  double end_s = 0.0;
 };
 
 // A vowel onset: the start of the vowel that forms a syllable's nucleus (a
@@ -48,13 +43,13 @@ constexpr double kMinPauseSeconds = 0.15;
 struct SynthesizedSpeech {
   std::string text;
   Waveform waveform;  // 16 kHz mono
-  std::vector<SpokenWord> words;
+  std::vector<TimedWord> words;
   std::vector<SyllableOnset> syllables;
   std::vector<SpeechPause> pauses;
 };
 
 // The gaps of at least kMinPauseSeconds before, between and after `words`.
-std::vector<SpeechPause> find_pauses(const std::vector<SpokenWord>& words, double duration_s);
+std::vector<SpeechPause> find_pauses(const std::vector<TimedWord>& words, double duration_s);
 
 // Synthesises ASCII/UTF-8 text. Errors: kInvalidArgument for an empty text or
 // an unknown voice or out-of-range parameter, kInternal when espeak-ng

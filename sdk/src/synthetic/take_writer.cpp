@@ -56,7 +56,7 @@ std::string encode_take_json(const SyntheticTake& take) {
   j["fps"] = take.real.fps;
   j["frames"] = take.real.frames;
   j["words"] = nlohmann::ordered_json::array();
-  for (const SpokenWord& w : take.words) j["words"].push_back({w.word, w.start_s, w.end_s});
+  for (const TimedWord& w : take.words) j["words"].push_back({w.word, w.start_s, w.end_s});
   j["syllables"] = nlohmann::ordered_json::array();
   for (const SyllableOnset& s : take.syllables)
     j["syllables"].push_back({{"time_s", s.time_s}, {"word", s.word}, {"stressed", s.stressed}});
