@@ -15,6 +15,7 @@ endif()
 
 option(C2G2_BUILD_TESTS "Build the test suite" ON)
 option(C2G2_BUILD_BENCH "Build the benchmarks" ON)
+option(C2G2_BUILD_PLUGIN "Build plugin/ (retargeting, glTF/BVH export)" ON)
 set(C2G2_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden" CACHE PATH
     "Official-implementation reference tensors (tests skip when absent)")
 set(C2G2_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets" CACHE PATH
@@ -30,6 +31,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(C2g2Dependencies)
 
 add_subdirectory(sdk)
+if(C2G2_BUILD_PLUGIN)
+  add_subdirectory(plugin)
+endif()
 add_subdirectory(tools)
 if(C2G2_BUILD_BENCH)
   add_subdirectory(bench)

@@ -40,6 +40,10 @@ add_executable(c2g2_test_torch_pch support/pch_anchor.cpp)
 target_link_libraries(c2g2_test_torch_pch PRIVATE c2g2_torch GTest::gtest GTest::gtest_main)
 target_precompile_headers(c2g2_test_torch_pch PRIVATE <torch/torch.h> <gtest/gtest.h>)
 
+# Tiny datasets and recipes for tests that train.
+add_library(c2g2_test_training STATIC support/tiny_training.cpp)
+target_link_libraries(c2g2_test_training PUBLIC c2g2_engine c2g2_test_support)
+
 # Golden model packs for torch-using tests.
 add_library(c2g2_test_golden_pack STATIC support/golden_pack.cpp)
 target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_engine c2g2_test_support PRIVATE c2g2_torch)
@@ -48,3 +52,6 @@ target_precompile_headers(c2g2_test_golden_pack REUSE_FROM c2g2_test_torch_pch)
 add_subdirectory(unit)
 add_subdirectory(conformance)
 add_subdirectory(tools)
+if(C2G2_BUILD_PLUGIN)
+  add_subdirectory(plugin)
+endif()

@@ -12,9 +12,12 @@ PACKAGES=(
   libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libglm-dev libtinygltf-dev libglfw3-dev libimgui-dev libosmesa6-dev
+  libglm-dev libtinygltf-dev libstb-dev libglfw3-dev libimgui-dev libosmesa6-dev
   libespeak-ng-dev espeak-ng-data
+  nodejs
 )
+# Debian's nodejs ships npm separately; NodeSource's includes it.
+command -v npm >/dev/null || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -34,6 +37,14 @@ openblas=/usr/lib/x86_64-linux-gnu/openblas-openmp/libblas.so.3
 if [[ -e $openblas ]] && [[ "$(readlink -f /etc/alternatives/$blas_alt 2>/dev/null)" != "$openblas" ]]; then
   SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO=sudo
   $SUDO update-alternatives --set $blas_alt $openblas >/dev/null
+fi
+
+# The Khronos glTF-Validator the plugin tests run on every export, into the
+# git-ignored tools/node_modules (pinned; npm only, no global install).
+GLTF_VALIDATOR=gltf-validator@2.0.0-dev.3.10
+if [[ ! -f tools/node_modules/gltf-validator/package.json ]]; then
+  echo "setup: installing $GLTF_VALIDATOR"
+  npm install --prefix tools --no-save --no-package-lock --no-audit --no-fund "$GLTF_VALIDATOR" >/dev/null
 fi
 
 BUILD_DIR=${C2G2_BUILD_DIR:-build}

@@ -17,3 +17,8 @@ c2g2_add_test(test_mocap_assets SOURCES test_mocap_assets.cpp LABELS unit assets
 c2g2_add_test(test_dataset SOURCES test_dataset_sampler.cpp test_dataset_files.cpp LABELS unit)
 c2g2_add_test(test_dataset_assets SOURCES test_dataset_assets.cpp LABELS unit assets)
 c2g2_add_test(test_synthetic SOURCES test_synthetic_corpus.cpp LABELS unit)
+c2g2_add_test(test_frechet_distance SOURCES test_frechet_distance.cpp LABELS unit)
+c2g2_add_test(test_diversity SOURCES test_diversity.cpp LABELS unit)
+c2g2_add_test(test_synthetic_dataset SOURCES test_synthetic_dataset.cpp LABELS unit)
+c2g2_add_test(test_training SOURCES test_training.cpp ENGINE LABELS unit LIBS c2g2_test_training)
+c2g2_add_test(test_evaluation SOURCES test_evaluation.cpp ENGINE LABELS unit LIBS c2g2_test_training)

@@ -8,5 +8,9 @@ namespace c2g2::cli {
 
 void add_generate_command(CLI::App& app);
 void add_info_command(CLI::App& app);
+void add_retarget_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_corpus_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace c2g2::cli

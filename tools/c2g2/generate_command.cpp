@@ -1,5 +1,6 @@
 // c2g2 generate: speech file → motion file, optionally real-length (SRD) and
-// optionally regenerating one interval of an existing take (in-betweening).
+// optionally regenerating one interval of an existing take (in-betweening);
+// or, with a .glb / .gltf / .bvh output, straight onto a character.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,13 +12,14 @@
 #include "engine/gesture_engine.h"
 #include "motion/motion_io.h"
 #include "motion/speaker_profile.h"
+#include "pipeline/retarget_job.h"
 #include "progress_bar.h"
 
 namespace c2g2::cli {
 namespace {
 
 struct GenerateArgs {
-  std::string model, audio, out, sampler = "ddpm", reference, seed_poses, inbetween, keep;
+  std::string model, audio, out, sampler = "ddpm", reference, seed_poses, inbetween, keep, character, preview;
   uint64_t seed = 10;
   int64_t steps = 0;
   double eta = 0.0;
@@ -58,6 +60,14 @@ std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
 }
 
 void run_generate(const GenerateArgs& a) {
+  const bool animate = is_retarget_output(a.out);
+  if (!animate && (!a.character.empty() || !a.preview.empty()))
+    fail(ErrorCode::kInvalidArgument, "--character and --preview need a .glb, .gltf or .bvh --out");
+  RetargetJob job;
+  job.character = a.character;
+  job.out = a.out;
+  job.preview = a.preview;
+  if (animate) check_retarget_job(job);  // a bad character fails before the sampling
   auto model = GestureModel::load(a.model);
   const SpeechAudio speech = load_speech(a.audio);
   if (!a.quiet)
@@ -90,6 +100,11 @@ void run_generate(const GenerateArgs& a) {
   bar.finish();
   Motion& motion = a.real_length ? *result.real : result.unit;
   motion.provenance["audio"] = a.audio;
+  if (animate) {
+    const RetargetJobReport report = run_retarget_job(job, motion);
+    if (!a.quiet) std::fputs(report.text().c_str(), stderr);
+    return;
+  }
   MotionWriteOptions write;
   write.include_joints = a.joints;
   write_motion(a.out, motion, write);
@@ -106,7 +121,9 @@ void add_generate_command(CLI::App& app) {
   auto a = std::make_shared<GenerateArgs>();
   cmd->add_option("--model", a->model, "Model pack directory")->required();
   cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count")->required();
-  cmd->add_option("--out", a->out, "Output motion: .json or .c2m")->required();
+  cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
+  cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
+  cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");
   cmd->add_option("--seed", a->seed, "Random seed (same seed, same motion)");
   cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast)")->check(CLI::IsMember({"ddpm", "ddim"}));
   cmd->add_option("--steps", a->steps, "Reverse steps (default: DDPM the pack's schedule, DDIM 50)")

@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   c2g2::cli::add_generate_command(app);
   c2g2::cli::add_info_command(app);
+  c2g2::cli::add_retarget_command(app);
+  c2g2::cli::add_train_command(app);
+  c2g2::cli::add_corpus_command(app);
+  c2g2::cli::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,7 +11,7 @@ ProgressBar::ProgressBar(std::string label, bool enabled)
 
 ProgressBar::~ProgressBar() { finish(); }
 
-bool ProgressBar::update(int64_t done, int64_t total) {
+bool ProgressBar::update(int64_t done, int64_t total, const std::string& note) {
   if (!enabled_ || total <= 0) return true;
   const auto now = std::chrono::steady_clock::now();
   if (done < total && drawn_ && now - last_draw_ < std::chrono::milliseconds(50)) return true;
@@ -24,8 +24,9 @@ bool ProgressBar::update(int64_t done, int64_t total) {
   const double eta = done > 0 ? elapsed / fraction - elapsed : 0.0;
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(kWidth - filled), '.');
-  std::fprintf(stderr, "\r%s [%s] %3d%%  %lld/%lld steps  %.0fs left ", label_.c_str(), bar.c_str(),
-               static_cast<int>(fraction * 100), static_cast<long long>(done), static_cast<long long>(total), eta);
+  std::fprintf(stderr, "\r%s [%s] %3d%%  %lld/%lld steps  %.0fs left %s ", label_.c_str(), bar.c_str(),
+               static_cast<int>(fraction * 100), static_cast<long long>(done), static_cast<long long>(total), eta,
+               note.c_str());
   std::fflush(stderr);
   return true;
 }

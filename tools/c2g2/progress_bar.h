@@ -13,7 +13,8 @@ class ProgressBar {
   ProgressBar(std::string label, bool enabled);
   ~ProgressBar();
   // Redraws at most ~20 times a second; always returns true (never cancels).
-  bool update(int64_t done, int64_t total);
+  // `note` follows the counts (a training loss, say).
+  bool update(int64_t done, int64_t total, const std::string& note = std::string());
   void finish();
 
  private:

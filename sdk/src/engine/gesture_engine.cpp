@@ -8,6 +8,7 @@
 #include "model/model_pack.h"
 #include "sampler/take_generator.h"
 #include "sampler/window_sampler.h"
+#include "training/trained_pack.h"
 
 namespace c2g2 {
 namespace {
@@ -76,12 +77,14 @@ int64_t GestureModel::parameter_count() const {
 }
 
 GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+  require_trained_diffusion(model.manifest(), "model pack '" + model.manifest().name + "'");
   ThreadScope threads(options);
   return package(model, sampler::generate_take(model.pack(), speech, options), options, "generate");
 }
 
 GenerationResult inbetween(const GestureModel& model, const Waveform& speech, const Motion& keep, int64_t begin,
                            int64_t end, const GenerationOptions& options) {
+  require_trained_diffusion(model.manifest(), "model pack '" + model.manifest().name + "'");
   ThreadScope threads(options);
   keep.validate("kept motion");
   if (keep.skeleton != model.skeleton() || keep.representation != DirRepresentation::kUnit)

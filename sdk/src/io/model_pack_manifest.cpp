@@ -4,57 +4,11 @@
 #include <limits>
 
 #include "core/error.h"
+#include "io/json_fields.h"
 #include "motion/skeleton.h"
 
 namespace c2g2 {
-namespace {
-
 using nlohmann::json;
-
-class Fields {
- public:
-  Fields(const json& root, std::string label) : root_(root), label_(std::move(label)) {}
-
-  [[noreturn]] void bad(const std::string& path, const std::string& why) const {
-    fail(ErrorCode::kParse, label_ + ": field '" + path + "' " + why);
-  }
-  const json& object(const json& parent, const std::string& key, const std::string& path) const {
-    if (!parent.contains(key)) bad(path, "is missing");
-    const json& v = parent.at(key);
-    if (!v.is_object()) bad(path, "must be an object");
-    return v;
-  }
-  std::string string(const json& parent, const std::string& key, const std::string& path) const {
-    if (!parent.contains(key)) bad(path, "is missing");
-    const json& v = parent.at(key);
-    if (!v.is_string()) bad(path, "must be a string");
-    return v.get<std::string>();
-  }
-  int64_t integer(const json& parent, const std::string& key, const std::string& path, int64_t lo, int64_t hi) const {
-    if (!parent.contains(key)) bad(path, "is missing");
-    const json& v = parent.at(key);
-    if (!v.is_number_integer()) bad(path, "must be an integer");
-    const int64_t x = v.get<int64_t>();
-    if (x < lo || x > hi) bad(path, "is " + std::to_string(x) + ", outside [" + std::to_string(lo) + ", " +
-                                         std::to_string(hi) + "]");
-    return x;
-  }
-  double number(const json& parent, const std::string& key, const std::string& path, double lo, double hi) const {
-    if (!parent.contains(key)) bad(path, "is missing");
-    const json& v = parent.at(key);
-    if (!v.is_number()) bad(path, "must be a number");
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) bad(path, "is out of range");
-    return x;
-  }
-  const json& root() const { return root_; }
-
- private:
-  const json& root_;
-  std::string label_;
-};
-
-}  // namespace
 
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
   json root;
@@ -64,7 +18,7 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
     fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": the manifest must be a JSON object");
-  Fields f(root, label);
+  JsonFields f(label);
   if (f.string(root, "format", "format") != ModelPackManifest::kFormat)
     f.bad("format", std::string("must be \"") + ModelPackManifest::kFormat + "\"");
   const int64_t version = f.integer(root, "format_version", "format_version", 1, 1000);
@@ -116,15 +70,7 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
     m.srd_cond_dim = f.integer(srd, "cond_dim", "srd.cond_dim", 1, 4096);
   }
 
-  if (!root.contains("mean_dir_vec") || !root["mean_dir_vec"].is_array()) f.bad("mean_dir_vec", "must be an array");
-  const json& mean = root["mean_dir_vec"];
-  if (static_cast<int64_t>(mean.size()) != m.pose_dim)
-    f.bad("mean_dir_vec", "has " + std::to_string(mean.size()) + " values, expected pose_dim = " +
-                              std::to_string(m.pose_dim));
-  for (const auto& v : mean) {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) f.bad("mean_dir_vec", "must hold finite numbers");
-    m.mean_dir_vec.push_back(v.get<float>());
-  }
+  m.mean_dir_vec = f.floats(root, "mean_dir_vec", "mean_dir_vec", m.pose_dim);
 
   const json& defaults = f.object(root, "sampler_defaults", "sampler_defaults");
   m.default_sampler = f.string(defaults, "sampler", "sampler_defaults.sampler");

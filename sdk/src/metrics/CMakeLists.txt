@@ -2,6 +2,9 @@
 # Consistency with its librosa-compatible onset detection)
 target_sources(c2g2_core PRIVATE
   beat_consistency.cpp
+  diversity.cpp
+  frechet_distance.cpp
   onset_detection.cpp
   real_fft.cpp
+  symmetric_eigen.cpp
 )

@@ -1,5 +1,7 @@
 target_sources(c2g2_engine PRIVATE
   audio_encoder.cpp
+  fgd_autoencoder.cpp
+  fgd_network.cpp
   latent_diffusion.cpp
   layers.cpp
   noise_predictor.cpp

@@ -31,6 +31,8 @@ std::shared_ptr<ModelPack> load_from(const ModelPackManifest& manifest, const Sa
 void append_entries(std::vector<TensorToWrite>& out, std::vector<torch::Tensor>& keep_alive,
                     const torch::nn::Module& module, const std::string& prefix) {
   auto add = [&](const std::string& name, const torch::Tensor& t) {
+    for (const auto& unused : kUnexecuted)
+      if (name.rfind(unused, 0) == 0) return;  // never executed: not worth their megabytes
     torch::Tensor c = t.detach().contiguous().cpu();
     keep_alive.push_back(c);
     DType dtype;

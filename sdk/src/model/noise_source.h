@@ -26,6 +26,12 @@ class SeededNoise final : public NoiseSource {
   at::Generator generator_;
 };
 
+// Torch's global generator, which the training loop seeds at every step.
+class GlobalGeneratorNoise final : public NoiseSource {
+ public:
+  torch::Tensor randn(at::IntArrayRef shape) override { return torch::randn(shape); }
+};
+
 // Replays draws in order and checks each requested shape against the record.
 class RecordedNoise final : public NoiseSource {
  public:

@@ -22,6 +22,14 @@ void QuantizerImpl::adopt_codebook() {
   initialised_ = true;
 }
 
+void QuantizerImpl::restore_training_state(const torch::Tensor& code_sum, const torch::Tensor& code_count) {
+  if (code_sum.sizes() != codebook.sizes() || code_count.numel() != codebook_size)
+    fail(ErrorCode::kModelIncompatible, "quantiser state: EMA statistics do not match the codebook");
+  code_sum_ = code_sum.clone();
+  code_count_ = code_count.reshape({codebook_size}).clone();
+  initialised_ = true;
+}
+
 torch::Tensor QuantizerImpl::tile(const torch::Tensor& rows, NoiseSource* noise) const {
   const int64_t n = rows.size(0);
   if (n >= codebook_size) return rows;

@@ -37,6 +37,8 @@ struct QuantizerImpl : torch::nn::Module {
   // (code_sum = codebook, code_count = 1), so training continues from it
   // instead of re-initialising from the next batch.
   void adopt_codebook();
+  // Continue from saved EMA statistics (a training checkpoint).
+  void restore_training_state(const torch::Tensor& code_sum, const torch::Tensor& code_count);
 
   torch::Tensor codebook;
   int64_t codebook_size, code_dim;

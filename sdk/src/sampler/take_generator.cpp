@@ -4,6 +4,7 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "core/seed_mix.h"
 #include "sampler/take_layout.h"
 #include "sampler/window_sampler.h"
 
@@ -77,12 +78,7 @@ void check_audio(const Waveform& audio) {
 
 }  // namespace
 
-uint64_t window_noise_seed(uint64_t seed, int64_t window) {
-  uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(window + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+uint64_t window_noise_seed(uint64_t seed, int64_t window) { return mix_seed(seed, static_cast<uint64_t>(window)); }
 
 TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options) {
   torch::NoGradGuard no_grad;

@@ -29,7 +29,13 @@ int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& opt
 std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
                                                         const GenerationOptions& options) {
   if (!options.fast_kernels || !kernels::avx512_kernels()) return nullptr;
-  return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{options.threads});
+  try {
+    return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{options.threads});
+  } catch (const Error& e) {
+    // Widths the kernels do not tile (heads under 32 channels): the libtorch path serves them.
+    if (e.code() != ErrorCode::kModelIncompatible) throw;
+    return nullptr;
+  }
 }
 
 WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,

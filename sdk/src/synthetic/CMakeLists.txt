@@ -5,6 +5,7 @@ target_sources(c2g2_core PRIVATE
   procedural_gesture.cpp
   sentence_generator.cpp
   speech_synth.cpp
+  synthetic_dataset.cpp
   synthetic_speaker.cpp
   take_writer.cpp
   upper_body_rig.cpp

@@ -85,10 +85,14 @@ SyntheticTake generate_take(const CorpusOptions& options, const SyntheticSpeaker
   return take;
 }
 
-SyntheticCorpus generate_corpus(const CorpusOptions& options) {
+std::vector<SyntheticSpeaker> corpus_speakers(const CorpusOptions& options) {
   validate_corpus_options(options);
+  return make_synthetic_speakers(options.speakers, stream_seed(options.seed, kSpeakerSalt, 0));
+}
+
+SyntheticCorpus generate_corpus(const CorpusOptions& options) {
   SyntheticCorpus corpus;
-  corpus.speakers = make_synthetic_speakers(options.speakers, stream_seed(options.seed, kSpeakerSalt, 0));
+  corpus.speakers = corpus_speakers(options);
   for (const SyntheticSpeaker& speaker : corpus.speakers)
     for (int t = 0; t < options.takes_per_speaker; ++t) corpus.takes.push_back(generate_take(options, speaker, t));
   return corpus;

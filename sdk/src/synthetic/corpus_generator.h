@@ -56,6 +56,9 @@ void validate_corpus_options(const CorpusOptions& options);
 // alone with the same text, pauses and stroke choices as in generate_corpus.
 SyntheticTake generate_take(const CorpusOptions& options, const SyntheticSpeaker& speaker, int take_index);
 
+// The speakers of generate_corpus(options), for making its takes one at a time.
+std::vector<SyntheticSpeaker> corpus_speakers(const CorpusOptions& options);
+
 SyntheticCorpus generate_corpus(const CorpusOptions& options);
 
 }  // namespace c2g2

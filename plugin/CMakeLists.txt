@@ -1,0 +1,44 @@
+# c2g2_plugin: puts generated motion on a user's character. Retargeting onto
+# glTF skeletons, glTF / BVH export, the built-in mannequin and PNG previews.
+# Torch-free by design: it links c2g2_core only, never c2g2_engine.
+#
+#   src/character/  target skeletons: joints, rest pose, forward kinematics
+#   src/gltf/       reading characters and clips, writing animated .glb/.gltf
+#   src/retarget/   retarget maps, auto-detection, the retargeting solver, masks
+#   src/bvh/        BVH export of the TED and the character skeleton
+#   src/mannequin/  the default character, made by code
+#   src/preview/    PNG preview of chosen frames (CPU rasteriser)
+#   src/pipeline/   motion file + character → output files, for the CLI
+
+add_library(c2g2_plugin STATIC
+  src/character/character_skeleton.cpp
+  src/gltf/gltf_document.cpp
+  src/gltf/gltf_character.cpp
+  src/gltf/gltf_clip.cpp
+  src/gltf/gltf_animation_export.cpp
+  src/gltf/node_transform.cpp
+  src/retarget/humanoid_bones.cpp
+  src/retarget/retarget_map.cpp
+  src/retarget/retarget_presets.cpp
+  src/retarget/map_detection.cpp
+  src/retarget/source_drivers.cpp
+  src/retarget/retargeter.cpp
+  src/retarget/pose_layering.cpp
+  src/bvh/bvh_export.cpp
+  src/mannequin/mannequin.cpp
+  src/preview/preview_render.cpp
+  src/pipeline/retarget_job.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/retarget_presets_data.cpp
+)
+target_include_directories(c2g2_plugin PUBLIC src)
+target_link_libraries(c2g2_plugin PUBLIC c2g2_core glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
+
+# The presets of assets_schema/retarget_maps/ are compiled in, so --preset
+# works wherever the binary is; the files stay the editable source.
+file(GLOB c2g2_retarget_presets CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets_schema/retarget_maps/*.json)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/retarget_presets_data.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/retarget_presets_data.cpp
+          -DDIR=${PROJECT_SOURCE_DIR}/assets_schema/retarget_maps -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
+  DEPENDS ${c2g2_retarget_presets} ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
+  COMMENT "Embedding retarget map presets")

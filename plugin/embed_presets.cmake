@@ -1,0 +1,21 @@
+# Writes OUT: a C++ table of (preset name, JSON text) from DIR/*.json.
+# The raw-string delimiter cannot occur in JSON, which has no ')c2g2"' tokens
+# outside strings and which our presets never put inside one.
+set(body "// Generated from assets_schema/retarget_maps/ by plugin/embed_presets.cmake.\n")
+string(APPEND body "#include \"retarget/retarget_presets.h\"\n\nnamespace c2g2::detail {\n\n")
+string(APPEND body "const std::vector<EmbeddedPreset>& embedded_retarget_presets() {\n")
+string(APPEND body "  static const std::vector<EmbeddedPreset> presets = {\n")
+file(GLOB presets ${DIR}/*.json)
+list(SORT presets)
+foreach(file IN LISTS presets)
+  get_filename_component(name ${file} NAME_WE)
+  file(READ ${file} text)
+  string(FIND "${text}" ")c2g2\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file}: contains the delimiter )c2g2\"")
+  endif()
+  string(APPEND body "      {\"${name}\", R\"c2g2(${text})c2g2\"},\n")
+endforeach()
+string(APPEND body "  };\n  return presets;\n}\n\n}  // namespace c2g2::detail\n")
+file(WRITE ${OUT}.tmp "${body}")
+configure_file(${OUT}.tmp ${OUT} COPYONLY)

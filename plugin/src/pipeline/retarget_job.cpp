@@ -1,0 +1,119 @@
+#include "pipeline/retarget_job.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "bvh/bvh_export.h"
+#include "core/error.h"
+#include "gltf/gltf_character.h"
+#include "io/atomic_file.h"
+#include "mannequin/mannequin.h"
+#include "preview/preview_render.h"
+#include "retarget/pose_layering.h"
+#include "retarget/retarget_presets.h"
+
+namespace c2g2 {
+namespace {
+
+std::string extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+void check(const RetargetJob& job) {
+  if (job.out.empty()) fail(ErrorCode::kInvalidArgument, "no output file given");
+  if (!is_retarget_output(job.out))
+    fail(ErrorCode::kInvalidArgument, job.out + ": the output must end in .glb, .gltf or .bvh");
+  if (!job.map_file.empty() && !job.preset.empty()) fail(ErrorCode::kInvalidArgument, "give --map or --preset, not both");
+  if (job.skeleton_only && !job.character.empty())
+    fail(ErrorCode::kInvalidArgument, "--skeleton-only replaces the built-in mannequin; it cannot be used with --character");
+  if (!job.ted_bvh.empty() && extension(job.ted_bvh) != ".bvh")
+    fail(ErrorCode::kInvalidArgument, job.ted_bvh + ": the TED skeleton BVH must end in .bvh");
+  if (!job.preview.empty() && extension(job.preview) != ".png")
+    fail(ErrorCode::kInvalidArgument, job.preview + ": the preview must end in .png");
+}
+
+RetargetMap choose_map(const RetargetJob& job, const CharacterSkeleton& skeleton) {
+  if (!job.map_file.empty()) return read_retarget_map(job.map_file);
+  if (!job.preset.empty()) return retarget_preset(job.preset);
+  return detect_retarget_map(skeleton);
+}
+
+// The character, its bound map and the base clip, all checked.
+struct Prepared {
+  GltfCharacter character;
+  BoundRetargetMap map;
+  const GltfClip* base_clip() const { return clip < 0 ? nullptr : &character.clips[size_t(clip)]; }
+  int clip = -1;  // index into character.clips
+};
+
+Prepared prepare(const RetargetJob& job) {
+  check(job);
+  Prepared p;
+  p.character = job.character.empty() ? default_character(!job.skeleton_only) : read_gltf_character(job.character);
+  const std::string label = job.character.empty() ? "built-in mannequin" : job.character;
+  p.map = bind_retarget_map(choose_map(job, p.character.skeleton), p.character.skeleton, &p.character.document.json, label);
+  if (!p.character.skinned) p.map.report.notes.push_back("no skin: the node hierarchy is animated as the skeleton");
+  if (!job.base_clip.empty()) p.clip = int(&find_clip(p.character.clips, job.base_clip, label) - p.character.clips.data());
+  // The mask and weight are checked here too, before any motion is made.
+  mask_weights(p.map, p.character.skeleton.joint_count(), job.mask, job.weight);
+  return p;
+}
+
+}  // namespace
+
+bool is_retarget_output(const std::string& path) {
+  const std::string ext = extension(path);
+  return ext == ".glb" || ext == ".gltf" || ext == ".bvh";
+}
+
+std::string RetargetJobReport::text() const {
+  std::string out = map.text();
+  for (const std::string& f : written) out += "wrote " + f + "\n";
+  return out;
+}
+
+void check_retarget_job(const RetargetJob& job) { prepare(job); }
+
+RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion) {
+  const Prepared p = prepare(job);
+  motion.validate("motion");
+  const GltfCharacter& character = p.character;
+  const BoundRetargetMap& map = p.map;
+  RetargetOptions options;
+  options.mask = job.mask;
+  options.weight = job.weight;
+  options.base_clip = p.base_clip();
+  const RetargetResult result = retarget(source_drivers(motion), character.skeleton, map, options);
+
+  // Everything is encoded before the first file is written.
+  std::vector<std::pair<std::string, std::string>> files;
+  GltfDocument doc;
+  const bool gltf_out = extension(job.out) != ".bvh";
+  if (gltf_out) {
+    doc = character.document;
+    add_animation(doc, character.skeleton, result, job.animation);
+  } else {
+    files.emplace_back(job.out, encode_character_bvh(character.skeleton, result, map.metres_per_unit));
+  }
+  if (!job.ted_bvh.empty()) files.emplace_back(job.ted_bvh, encode_ted_bvh(motion));
+  if (!job.preview.empty()) {
+    PreviewOptions preview;
+    preview.frames = job.preview_frames;
+    files.emplace_back(job.preview, encode_png(render_preview(character.skeleton, map, result, preview)));
+  }
+  RetargetJobReport report;
+  report.map = map.report;
+  if (gltf_out) {
+    write_gltf_document(job.out, doc);
+    report.written.push_back(job.out);
+  }
+  for (const auto& [path, bytes] : files) {
+    write_file_atomic(path, bytes);
+    report.written.push_back(path);
+  }
+  return report;
+}
+
+}  // namespace c2g2

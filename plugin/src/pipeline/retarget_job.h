@@ -1,0 +1,50 @@
+// One retargeting run as the command line describes it: a generated motion
+// onto a character (the user's glTF, or the built-in mannequin), written as
+// .glb / .gltf / .bvh, with optional TED-skeleton BVH and PNG preview. Used
+// by `c2g2 retarget` and by `c2g2 generate --character`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gltf/gltf_animation_export.h"
+#include "motion/motion.h"
+#include "retarget/map_detection.h"
+
+namespace c2g2 {
+
+struct RetargetJob {
+  std::string character;    // .glb / .gltf; empty: the built-in mannequin
+  bool skeleton_only = false;  // without a character: the mannequin's skeleton, no mesh
+  std::string map_file;     // at most one of map_file and preset; neither: auto-detect
+  std::string preset;
+  std::string mask = "full";
+  double weight = 1.0;
+  std::string base_clip;    // an animation of the character to layer over
+  std::string out;          // .glb, .gltf or .bvh
+  std::string ted_bvh;      // optional: the TED skeleton itself as BVH
+  std::string preview;      // optional: PNG of preview_frames
+  std::vector<int64_t> preview_frames;
+  AnimationExportOptions animation;
+};
+
+struct RetargetJobReport {
+  RetargetReport map;
+  std::vector<std::string> written;  // files, in the order written
+  std::string text() const;
+};
+
+// Whether `path` names an output a retarget job writes (.glb, .gltf, .bvh).
+bool is_retarget_output(const std::string& path);
+
+// Everything run_retarget_job checks before it needs the motion: options,
+// extensions, the character and its map. For callers that make the motion
+// at some cost and want to fail first.
+void check_retarget_job(const RetargetJob& job);
+
+// Checks the job before any work (as above), then writes every output
+// atomically. Throws kInvalidArgument / kParse / kIo
+// naming the file at fault; on an error no output file is left half written.
+RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion);
+
+}  // namespace c2g2

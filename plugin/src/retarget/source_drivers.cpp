@@ -1,0 +1,108 @@
+#include "retarget/source_drivers.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace c2g2 {
+namespace {
+
+using D = Driver;
+
+// Canonical-frame positions of one frame's joints.
+using Joints = std::vector<glm::dvec3>;
+
+Joints canonical_joints(const Motion& m, const std::vector<float>& positions, int64_t frame) {
+  const int n = m.spec().joint_count();
+  Joints out(static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j)
+    out[size_t(j)] = ted_to_character_axes(m.skeleton, positions.data() + (size_t(frame) * size_t(n) + size_t(j)) * 3);
+  return out;
+}
+
+struct Extractor {
+  const SkeletonSpec& spec;
+  std::array<bool, kDriverCount>& present;
+  SourceDrivers::Frame& out;
+  const Joints& p;
+
+  glm::dvec3 at(const char* joint) const { return p[size_t(spec.joint_index(joint))]; }
+  void set(D d, const glm::dvec3& v) {
+    out[size_t(d)] = v;
+    present[size_t(d)] = true;
+  }
+  void bone(D d, const char* from, const char* to) { set(d, at(to) - at(from)); }
+};
+
+void extract(const Motion& m, const Joints& p, SourceDrivers::Frame& out, std::array<bool, kDriverCount>& present) {
+  Extractor e{m.spec(), present, out, p};
+  e.bone(D::kSpine, "spine", "neck");
+  e.set(D::kShoulderLine, e.at("left_shoulder") - e.at("right_shoulder"));
+  const bool expressive = m.skeleton == SkeletonKind::kTedExpressive;
+  if (expressive) {
+    e.set(D::kFaceForward, e.at("nose") - 0.5 * (e.at("left_ear") + e.at("right_ear")));
+    e.set(D::kFaceLateral, e.at("left_eye") - e.at("right_eye") + e.at("left_ear") - e.at("right_ear"));
+  } else {
+    const glm::dvec3 up = e.at("head_top") - e.at("nose");
+    const glm::dvec3 lateral = glm::cross(up, e.at("nose") - e.at("neck"));
+    e.set(D::kFaceLateral, lateral);
+    e.set(D::kFaceForward, glm::cross(lateral, up));
+  }
+  for (bool left : {true, false}) {
+    const std::string s = left ? "left_" : "right_";
+    auto d = [&](D l) { return left ? l : right_of(l); };
+    auto j = [&](const char* name) { return (s + name); };
+    e.set(d(D::kLeftClavicle), e.at(j("shoulder").c_str()) - e.at("neck"));
+    e.bone(d(D::kLeftUpperArm), j("shoulder").c_str(), j("elbow").c_str());
+    e.bone(d(D::kLeftForearm), j("elbow").c_str(), j("wrist").c_str());
+    if (!expressive) continue;
+    e.bone(d(D::kLeftHand), j("wrist").c_str(), j("middle_1").c_str());
+    e.set(d(D::kLeftPalm), e.at(j("index_1").c_str()) - e.at(j("pinky_1").c_str()));
+    const char* fingers[5] = {"thumb", "index", "middle", "ring", "pinky"};
+    for (int f = 0; f < 5; ++f) {
+      const std::string base = s + fingers[f];
+      const D first = static_cast<D>(static_cast<int>(d(D::kLeftThumb1)) + 2 * f);
+      e.bone(first, (base + "_1").c_str(), (base + "_2").c_str());
+      e.bone(static_cast<D>(static_cast<int>(first) + 1), (base + "_2").c_str(), (base + "_3").c_str());
+    }
+  }
+}
+
+Motion mean_pose_motion(const Motion& like) {
+  Motion m;
+  m.skeleton = like.skeleton;
+  m.representation = DirRepresentation::kUnit;
+  m.frames = 1;
+  m.dirs = like.spec().mean_dir_vec;
+  return m;
+}
+
+}  // namespace
+
+glm::dvec3 ted_to_character_axes(SkeletonKind skeleton, const float* v) {
+  return skeleton == SkeletonKind::kTedExpressive ? glm::dvec3(v[0], -v[1], -v[2]) : glm::dvec3(-v[0], -v[1], v[2]);
+}
+
+SourceDrivers source_drivers(const Motion& motion) {
+  SourceDrivers out;
+  out.frames = motion.frames;
+  out.fps = motion.fps;
+  const Motion mean = mean_pose_motion(motion);
+  std::array<bool, kDriverCount> mean_present{};
+  extract(mean, canonical_joints(mean, mean.joint_positions(), 0), out.mean_pose, mean_present);
+  for (glm::dvec3& v : out.mean_pose) v = glm::length(v) > 1e-12 ? glm::normalize(v) : glm::dvec3(0, 1, 0);
+
+  const std::vector<float> positions = motion.joint_positions();
+  out.values.resize(size_t(motion.frames));
+  for (int64_t f = 0; f < motion.frames; ++f) {
+    SourceDrivers::Frame& frame = out.values[size_t(f)];
+    extract(motion, canonical_joints(motion, positions, f), frame, out.present);
+    const SourceDrivers::Frame& previous = f > 0 ? out.values[size_t(f - 1)] : out.mean_pose;
+    for (int d = 0; d < kDriverCount; ++d) {
+      const double len = glm::length(frame[size_t(d)]);
+      frame[size_t(d)] = len > 1e-9 && std::isfinite(len) ? frame[size_t(d)] / len : previous[size_t(d)];
+    }
+  }
+  return out;
+}
+
+}  // namespace c2g2

@@ -1,0 +1,264 @@
+#include "evaluation/model_evaluation.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <thread>
+
+#include "core/error.h"
+#include "core/seed_mix.h"
+#include "metrics/beat_consistency.h"
+#include "metrics/diversity.h"
+#include "metrics/frechet_distance.h"
+#include "model/fgd_network.h"
+#include "model/model_pack.h"
+#include "sampler/window_sampler.h"
+#include "synthetic/random.h"
+#include "training/trained_pack.h"
+#include "training/training_clips.h"
+
+namespace c2g2 {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Inputs {
+  std::shared_ptr<model::ModelPack> pack;
+  std::shared_ptr<model::FgdNetwork> fgd;
+  ClipDatasetIndex index;
+  TrainingClips clips;
+  torch::Tensor mean;  // D
+};
+
+void check_same_space(const std::vector<float>& a, const std::vector<float>& b, const std::string& what) {
+  if (a.size() != b.size()) fail(ErrorCode::kInvalidArgument, what + ": different skeletons");
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-5f)
+      fail(ErrorCode::kInvalidArgument, what + ": different mean poses, so different model spaces");
+}
+
+Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
+                   const EvaluationOptions& o) {
+  Inputs in;
+  in.pack = model::load_model_pack(pack_dir);
+  require_trained_diffusion(in.pack->manifest, pack_dir);
+  in.fgd = model::load_fgd_network(fgd_dir);
+  in.index = read_clip_dataset_index(data_dir);
+  if (in.pack->manifest.skeleton != in.index.spec().name || in.fgd->manifest.skeleton != in.index.spec().name)
+    fail(ErrorCode::kInvalidArgument, "eval: the pack (" + in.pack->manifest.skeleton + "), the FGD network (" +
+                                          in.fgd->manifest.skeleton + ") and the dataset (" + in.index.spec().name +
+                                          ") must share one skeleton");
+  check_same_space(in.pack->manifest.mean_dir_vec, in.index.mean_dir_vec, pack_dir + " and " + data_dir);
+  check_same_space(in.fgd->manifest.mean_dir_vec, in.index.mean_dir_vec, fgd_dir + " and " + data_dir);
+  in.clips = load_training_clips(data_dir, in.index, o.split, true);
+  if (o.max_clips > 0 && o.max_clips < in.clips.size()) in.clips = in.clips.slice(0, o.max_clips);
+  if (in.clips.size() < 2) fail(ErrorCode::kInvalidArgument, data_dir + ": eval needs at least 2 clips in '" + o.split + "'");
+  in.mean = torch::tensor(in.index.mean_dir_vec);
+  return in;
+}
+
+// i → another clip, at a random offset, so no clip keeps its own partner.
+std::vector<int64_t> shifted_partners(int64_t n, uint64_t seed) {
+  SyntheticRng rng(seed);
+  const int64_t offset = 1 + static_cast<int64_t>(rng.index(static_cast<size_t>(n - 1)));
+  std::vector<int64_t> p(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) p[static_cast<size_t>(i)] = (i + offset) % n;
+  return p;
+}
+
+std::vector<int64_t> random_partners(int64_t n, uint64_t seed) {
+  SyntheticRng rng(seed);
+  std::vector<int64_t> p(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) {
+    int64_t j = static_cast<int64_t>(rng.index(static_cast<size_t>(n - 1)));
+    p[static_cast<size_t>(i)] = j >= i ? j + 1 : j;
+  }
+  return p;
+}
+
+double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::BcNormalization normalization,
+                        int64_t* scored) {
+  metrics::BeatConsistencyOptions o = metrics::official_bc_options(in.index.skeleton);
+  o.normalization = normalization;
+  metrics::BeatConsistency bc(o);
+  const torch::Tensor u = unit.contiguous();
+  const torch::Tensor audio = in.clips.audio.contiguous();
+  const int64_t frames = u.size(1), samples = audio.size(1);
+  for (int64_t i = 0; i < u.size(0); ++i)
+    bc.add_sample(u[i].data_ptr<float>(), frames, audio[i].data_ptr<float>(), samples);
+  if (scored) *scored = bc.scored_samples();
+  return bc.scored_samples() > 0 ? bc.value() : kNaN;
+}
+
+ConditionScores score(const Inputs& in, const std::string& name, const torch::Tensor& model_space,
+                      const torch::Tensor& real_features, const EvaluationOptions& o) {
+  ConditionScores s;
+  s.name = name;
+  const torch::Tensor features = in.fgd->features(model_space).contiguous();
+  const int64_t n = features.size(0), f = features.size(1);
+  s.fgd = metrics::frechet_distance(features.data_ptr<float>(), n, real_features.data_ptr<float>(), n, f);
+  const torch::Tensor unit = model_space + in.mean.view({1, 1, -1});
+  s.bc_per_frame = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, &s.bc_scored_clips);
+  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, nullptr);
+  s.diversity_official =
+      metrics::official_diversity(features.data_ptr<float>(), n, f, std::min(o.diversity_batch, n), o.seed);
+  s.diversity_paper =
+      metrics::paper_diversity(features.data_ptr<float>(), n, f, o.seed, std::min(metrics::kPaperDiversityPairs, n / 2));
+  return s;
+}
+
+struct Sampled {
+  torch::Tensor model_space;  // N × 34 × D
+  std::vector<double> bone_errors;
+};
+
+// One window per clip: seeded by the ground truth's first frames, conditioned
+// on the audio of clip audio_of[i]. With `reference` the speaker decoder's
+// bone lengths are compared with each clip's frame-0 reference.
+Sampled sample_clips(const Inputs& in, const std::vector<int64_t>& audio_of, const EvaluationOptions& o,
+                     bool measure_bones, int64_t progress_base, int64_t progress_total) {
+  torch::NoGradGuard no_grad;
+  const auto& d = in.pack->dims;
+  const int64_t n = in.clips.size();
+  auto fast = sampler::make_fast_predictor(*in.pack, o.generation);
+  std::vector<torch::Tensor> out;
+  Sampled s;
+  for (int64_t i = 0; i < n; ++i) {
+    model::SeededNoise noise(mix_seed(o.generation.seed, static_cast<uint64_t>(i)));
+    const torch::Tensor wav = in.clips.audio[audio_of[static_cast<size_t>(i)]].unsqueeze(0);
+    const torch::Tensor seed = in.clips.dir_vec[i].slice(0, 0, d.seed_frames);
+    sampler::WindowResult r = sampler::sample_window(*in.pack, wav, seed, o.generation, noise, fast.get());
+    out.push_back(r.dir_vec[0]);
+    if (measure_bones) {
+      const torch::Tensor reference = in.clips.real[i][0].unsqueeze(0);
+      const torch::Tensor real = sampler::speaker_decode(*in.pack, r.latent, reference, o.generation.as_run, noise);
+      const torch::Tensor lengths = real.view({d.frames, -1, 3}).norm(2, -1);
+      const torch::Tensor ref = reference.view({-1, 3}).norm(2, -1).clamp_min(1e-6);
+      const torch::Tensor error = ((lengths - ref.unsqueeze(0)).abs() / ref.unsqueeze(0)).contiguous();
+      s.bone_errors.insert(s.bone_errors.end(), error.data_ptr<float>(), error.data_ptr<float>() + error.numel());
+    }
+    if (o.progress) o.progress(progress_base + i + 1, progress_total);
+  }
+  s.model_space = torch::stack(out);
+  return s;
+}
+
+std::string sampler_label(const model::ModelPack& pack, const GenerationOptions& g) {
+  return std::string(g.sampler == SamplerKind::kDdim ? "ddim-" : "ddpm-") +
+         std::to_string(sampler::sampler_steps(pack, g));
+}
+
+}  // namespace
+
+const ConditionScores& EvaluationReport::condition(const std::string& name) const {
+  for (const auto& c : conditions)
+    if (c.name == name) return c;
+  fail(ErrorCode::kInvalidArgument, "evaluation report: no condition '" + name + "'");
+}
+
+EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
+                                const EvaluationOptions& o) {
+  const auto started = std::chrono::steady_clock::now();
+  torch::NoGradGuard no_grad;
+  const int threads = o.generation.threads > 0 ? o.generation.threads
+                                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  torch::set_num_threads(threads);
+  Inputs in = load_inputs(pack_dir, fgd_dir, data_dir, o);
+  const int64_t n = in.clips.size();
+  EvaluationReport report;
+  report.model_name = in.pack->manifest.name;
+  report.fgd_network = in.fgd->manifest.name;
+  report.split = o.split;
+  report.clips = n;
+  report.sampler = sampler_label(*in.pack, o.generation);
+
+  const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
+  auto add = [&](const std::string& name, const torch::Tensor& model_space) {
+    report.conditions.push_back(score(in, name, model_space, real_features, o));
+  };
+  add("ground truth", in.clips.dir_vec);
+  {
+    auto& vq = *in.pack->vqvae;
+    add("vq-vae reconstruction", vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized));
+  }
+  std::vector<int64_t> own(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
+  Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), 0, 2 * n);
+  add("model", model.model_space);
+  add("mean pose", torch::zeros_like(in.clips.dir_vec));
+  add("random real clip",
+      in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
+  Sampled shuffled = sample_clips(in, shifted_partners(n, mix_seed(o.seed, 2)), o, false, n, 2 * n);
+  add("model, shuffled audio", shuffled.model_space);
+
+  if (!model.bone_errors.empty()) {
+    double sum = 0.0, worst = 0.0;
+    for (double e : model.bone_errors) {
+      sum += e;
+      worst = std::max(worst, e);
+    }
+    report.bone_length_error_mean = sum / static_cast<double>(model.bone_errors.size());
+    report.bone_length_error_max = worst;
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+std::string format_evaluation_table(const EvaluationReport& r) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s on %lld '%s' clips (sampler %s, FGD network %s)\n", r.model_name.c_str(),
+                static_cast<long long>(r.clips), r.split.c_str(), r.sampler.c_str(), r.fgd_network.c_str());
+  out += line;
+  std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
+                "Div official", "Div paper");
+  out += line;
+  auto cell = [](double v) {
+    char b[32];
+    if (std::isnan(v)) std::snprintf(b, sizeof b, "-");
+    else std::snprintf(b, sizeof b, "%.4f", v);
+    return std::string(b);
+  };
+  for (const auto& c : r.conditions) {
+    std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %12s %12s\n", c.name.c_str(), cell(c.fgd).c_str(),
+                  cell(c.bc_per_frame).c_str(), cell(c.bc_per_bone).c_str(), cell(c.diversity_official).c_str(),
+                  cell(c.diversity_paper).c_str());
+    out += line;
+  }
+  if (r.bone_length_error_mean >= 0.0) {
+    std::snprintf(line, sizeof line, "speaker decoder bone lengths vs the reference: mean error %.2f%%, max %.2f%%\n",
+                  100.0 * r.bone_length_error_mean, 100.0 * r.bone_length_error_max);
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
+  auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+  nlohmann::ordered_json j;
+  j["format"] = "c2g2-evaluation";
+  j["format_version"] = 1;
+  j["model"] = r.model_name;
+  j["fgd_network"] = r.fgd_network;
+  j["split"] = r.split;
+  j["clips"] = r.clips;
+  j["sampler"] = r.sampler;
+  j["conditions"] = nlohmann::ordered_json::array();
+  for (const auto& c : r.conditions)
+    j["conditions"].push_back({{"name", c.name},
+                               {"fgd", number(c.fgd)},
+                               {"bc_per_frame", number(c.bc_per_frame)},
+                               {"bc_per_bone", number(c.bc_per_bone)},
+                               {"bc_scored_clips", c.bc_scored_clips},
+                               {"diversity_official", number(c.diversity_official)},
+                               {"diversity_paper", number(c.diversity_paper)}});
+  if (r.bone_length_error_mean >= 0.0)
+    j["speaker_decoder_bone_length_error"] = {{"mean", r.bone_length_error_mean}, {"max", r.bone_length_error_max}};
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+}  // namespace c2g2

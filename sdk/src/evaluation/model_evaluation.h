@@ -1,0 +1,59 @@
+// `c2g2 eval`: the paper's Table 1 measured on one split of a clip dataset —
+// FGD, BC and Diversity for the ground truth, the VQ-VAE's reconstruction,
+// the model, and three baselines (the mean pose, a random real clip, the model
+// given another clip's audio) — plus the speaker decoder's bone-length error.
+// Torch-free interface.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sampler/generation_options.h"
+
+namespace c2g2 {
+
+struct EvaluationOptions {
+  std::string split = "test";
+  // How the model samples each clip's window: the ground truth's first four
+  // frames seed it and the clip's audio conditions it (spec §9.1).
+  GenerationOptions generation;
+  uint64_t seed = 10;             // baselines' random choices and the Diversity pairs
+  int64_t max_clips = 0;          // 0: every clip of the split
+  int64_t diversity_batch = 32;   // batch of the official Diversity's batch shuffle
+  std::function<void(int64_t done, int64_t total)> progress;  // sampled clips
+};
+
+struct ConditionScores {
+  std::string name;
+  double fgd = 0.0;
+  double bc_per_frame = 0.0;  // NaN when no clip had a motion beat
+  double bc_per_bone = 0.0;
+  double diversity_official = 0.0;
+  double diversity_paper = 0.0;
+  int64_t bc_scored_clips = 0;  // per-frame variant
+};
+
+struct EvaluationReport {
+  std::string model_name, fgd_network, split;
+  int64_t clips = 0;
+  std::string sampler;  // "ddim-50", ...
+  std::vector<ConditionScores> conditions;  // ground truth first
+  // Speaker decoder with each clip's frame-0 reference: |length − reference| /
+  // reference over every bone and frame; negative without a speaker decoder.
+  double bone_length_error_mean = -1.0, bone_length_error_max = -1.0;
+  double seconds = 0.0;
+
+  const ConditionScores& condition(const std::string& name) const;
+};
+
+EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
+                                const EvaluationOptions& options);
+
+std::string format_evaluation_table(const EvaluationReport& report);
+nlohmann::ordered_json evaluation_json(const EvaluationReport& report);
+
+}  // namespace c2g2

@@ -1,0 +1,68 @@
+// Stage 3 (spec §4): the speaker-related decoder learns real-length vectors
+// from the frozen VQ-VAE's quantised latents and the clip's frame-0
+// real-length reference. Only the decoder is optimised. The quantiser keeps
+// the VQ-VAE's codebook untouched unless the recipe asks for the official
+// scripts' behaviour (re-initialised from the first batch, EMA-updated).
+#include "model/noise_source.h"
+#include "training/quantizer_state.h"
+#include "training/stage_factory.h"
+#include "training/trained_pack.h"
+
+namespace c2g2 {
+namespace {
+
+class SrdTrainer final : public StageTrainer {
+ public:
+  SrdTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
+      : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun) {
+    ModelPackManifest m = from.manifest;
+    m.name = recipe.name;
+    m.has_srd = true;
+    pack_ = model::ModelPack::create(m);
+    pack_->vqvae = from.vqvae;
+    pack_->ldm = from.ldm;
+    // Everything but the decoder starts as the trained VQ-VAE.
+    torch::NoGradGuard no_grad;
+    auto source = from.vqvae->named_parameters(true);
+    auto source_buffers = from.vqvae->named_buffers(true);
+    for (auto& p : pack_->srd->named_parameters(true))
+      if (p.key().rfind("decoder.", 0) != 0) p.value().copy_(source[p.key()]);
+    for (auto& b : pack_->srd->named_buffers(true))
+      if (b.key().rfind("decoder.", 0) != 0) b.value().copy_(source_buffers[b.key()]);
+    for (auto& p : pack_->srd->parameters()) p.set_requires_grad(false);
+    for (auto& p : pack_->srd->decoder->parameters()) p.set_requires_grad(true);
+  }
+
+  std::vector<std::string> loss_names() const override { return {"reconstruction", "commitment"}; }
+  std::vector<torch::Tensor> trainable_parameters() override { return pack_->srd->decoder->parameters(); }
+  torch::nn::Module& checkpoint_module() override { return *pack_->srd; }
+  void save_extra(torch::serialize::OutputArchive& a) override { save_quantizer_state(a, *pack_->srd->quantize); }
+  void load_extra(torch::serialize::InputArchive& a) override { load_quantizer_state(a, *pack_->srd->quantize); }
+  void set_training(bool training) override {
+    pack_->srd->train(training);
+    if (!as_run_) pack_->srd->quantize->eval();
+  }
+
+  StageLosses batch_loss(const TrainingClips& batch) override {
+    model::GlobalGeneratorNoise noise;
+    torch::Tensor reference = batch.real.select(1, 0);
+    model::VqVaeLoss l = pack_->srd->loss(batch.dir_vec, batch.real, reference, &noise);
+    return {l.total, {l.reconstruction.detach(), l.commitment.detach()}};
+  }
+
+  void write_result(const std::string& out_dir, const nlohmann::json& summary) override {
+    write_trained_pack(*pack_, TrainingStage::kSpeakerDecoder, summary, out_dir);
+  }
+
+ private:
+  bool as_run_;
+  std::shared_ptr<model::ModelPack> pack_;
+};
+
+}  // namespace
+
+std::unique_ptr<StageTrainer> make_srd_trainer(const TrainingRecipe& recipe, const model::ModelPack& from) {
+  return std::make_unique<SrdTrainer>(recipe, from);
+}
+
+}  // namespace c2g2

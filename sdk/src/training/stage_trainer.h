@@ -1,0 +1,45 @@
+// What the training loop needs from one stage: the tensors to optimise, the
+// loss of a batch, the state a checkpoint must hold, and how to write the
+// result. One implementation per stage (vqvae/ldm/srd/fgd_trainer.cpp).
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "training/training_clips.h"
+
+namespace c2g2 {
+
+struct StageLosses {
+  torch::Tensor total;                // what is back-propagated
+  std::vector<torch::Tensor> parts;   // scalars, in the order of loss_names()
+};
+
+class StageTrainer {
+ public:
+  virtual ~StageTrainer() = default;
+
+  // Names of StageLosses::parts, the CSV log's loss columns after "loss".
+  virtual std::vector<std::string> loss_names() const = 0;
+  virtual std::vector<torch::Tensor> trainable_parameters() = 0;
+  // Every module whose parameters or buffers the checkpoint must keep.
+  virtual torch::nn::Module& checkpoint_module() = 0;
+  // State outside the module's parameters and buffers (quantiser EMA).
+  virtual void save_extra(torch::serialize::OutputArchive&) {}
+  virtual void load_extra(torch::serialize::InputArchive&) {}
+
+  // Puts the stage's modules in training (true) or evaluation mode.
+  virtual void set_training(bool training) = 0;
+  // Whether the batch needs its audio (only the latent diffusion does).
+  virtual bool needs_audio() const { return false; }
+  // The loss of one batch; random draws come from torch's global generator,
+  // which the loop seeds per step.
+  virtual StageLosses batch_loss(const TrainingClips& batch) = 0;
+
+  // Writes the trained result (a model pack, or the FGD network) into `out_dir`.
+  virtual void write_result(const std::string& out_dir, const nlohmann::json& training_summary) = 0;
+};
+
+}  // namespace c2g2

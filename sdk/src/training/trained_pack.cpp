@@ -1,0 +1,25 @@
+#include "training/trained_pack.h"
+
+#include "core/error.h"
+
+namespace c2g2 {
+
+void write_trained_pack(model::ModelPack& pack, TrainingStage stage, const nlohmann::json& summary,
+                        const std::string& out_dir) {
+  nlohmann::json& provenance = pack.manifest.provenance;
+  if (!provenance.is_object()) provenance = nlohmann::json::object();
+  provenance["training"][training_stage_name(stage)] = summary;
+  pack.vqvae->eval();
+  pack.ldm->eval();
+  if (pack.srd) pack.srd->eval();
+  model::save_model_pack(pack, out_dir);
+}
+
+void require_trained_diffusion(const ModelPackManifest& manifest, const std::string& label) {
+  const nlohmann::json& p = manifest.provenance;
+  if (p.is_object() && p.contains("training") && p["training"].is_object() && !p["training"].contains("ldm"))
+    fail(ErrorCode::kModelIncompatible,
+         label + ": the pack's latent diffusion has not been trained yet; run `c2g2 train ldm --from` on it");
+}
+
+}  // namespace c2g2

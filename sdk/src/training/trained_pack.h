@@ -1,0 +1,22 @@
+// Writing a stage's result as a model pack. The manifest's provenance keeps
+// a summary of every stage trained so far under "training", which is how a
+// pack whose diffusion model has not been trained yet is recognised.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "model/model_pack.h"
+#include "training/training_recipe.h"
+
+namespace c2g2 {
+
+void write_trained_pack(model::ModelPack& pack, TrainingStage stage, const nlohmann::json& summary,
+                        const std::string& out_dir);
+
+// Throws kModelIncompatible naming the pack when its provenance says its
+// latent diffusion was never trained (a pack written after `train vqvae`).
+void require_trained_diffusion(const ModelPackManifest& manifest, const std::string& label);
+
+}  // namespace c2g2

@@ -1,0 +1,35 @@
+// One split of a clip dataset as tensors, and the seeded order in which an
+// epoch visits it.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dataset/clip_dataset.h"
+
+namespace c2g2 {
+
+struct TrainingClips {
+  torch::Tensor dir_vec;  // N × 34 × D, unit vectors minus the dataset mean (model space)
+  torch::Tensor real;     // N × 34 × D, real-length vectors
+  torch::Tensor audio;    // N × 36 267 at 16 kHz; undefined when not loaded
+  torch::Tensor speaker;  // N, int64
+
+  int64_t size() const { return dir_vec.defined() ? dir_vec.size(0) : 0; }
+  TrainingClips select(const torch::Tensor& rows) const;  // rows: int64 indices
+  TrainingClips slice(int64_t begin, int64_t end) const;
+};
+
+// Every clip of `split` in shard order. Audio is the largest part by far and
+// is read only when asked for.
+TrainingClips load_training_clips(const std::string& dataset_dir, const ClipDatasetIndex& index,
+                                  const std::string& split, bool with_audio);
+
+// A permutation of 0..n−1 that depends only on (seed, epoch), so a resumed
+// run visits the clips in the same order as an uninterrupted one.
+std::vector<int64_t> epoch_order(int64_t n, uint64_t seed, int64_t epoch);
+
+}  // namespace c2g2

@@ -1,0 +1,288 @@
+#include "training/training_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/seed_mix.h"
+#include "io/atomic_file.h"
+
+namespace c2g2 {
+namespace {
+
+constexpr uint64_t kValidationSalt = 0x5A17DA7E0F00D5ull;
+constexpr uint64_t kMaxLogBytes = uint64_t(1) << 30;
+
+using Clock = std::chrono::steady_clock;
+
+std::string format_number(double x) {
+  std::ostringstream s;
+  s.precision(7);
+  s << x;
+  return s.str();
+}
+
+// Loss of the whole split in evaluation mode, with fixed draws, so the value
+// is comparable between log rows and does not disturb training.
+double validation_loss(StageTrainer& stage, const TrainingClips& clips, int64_t batch, uint64_t seed) {
+  torch::NoGradGuard no_grad;
+  stage.set_training(false);
+  double sum = 0.0;
+  int64_t chunk = 0;
+  for (int64_t begin = 0; begin < clips.size(); begin += batch, ++chunk) {
+    const int64_t end = std::min(clips.size(), begin + batch);
+    torch::manual_seed(mix_seed(seed ^ kValidationSalt, static_cast<uint64_t>(chunk)));
+    sum += stage.batch_loss(clips.slice(begin, end)).total.item<double>() * static_cast<double>(end - begin);
+  }
+  stage.set_training(true);
+  return sum / static_cast<double>(clips.size());
+}
+
+// The log as text, keeping the header and the rows of steps ≤ `last_step`
+// (what a resumed run has not redone yet).
+std::string log_rows_up_to(const std::string& path, int64_t last_step) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::string();
+  std::istringstream in(read_file(path, kMaxLogBytes));
+  std::string line, kept;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (!header) {
+      const int64_t step = std::strtoll(line.c_str(), nullptr, 10);
+      if (step > last_step) break;
+    }
+    kept += line + "\n";
+    header = false;
+  }
+  return kept;
+}
+
+class LossLog {
+ public:
+  LossLog(const std::string& path, const std::vector<std::string>& parts) : path_(path), columns_(parts.size()) {
+    header_ = "step,epoch,lr,loss";
+    for (const auto& p : parts) header_ += "," + p;
+    header_ += ",grad_norm,validation_loss,seconds\n";
+  }
+  void start(int64_t resumed_step) {
+    std::string text = resumed_step > 0 ? log_rows_up_to(path_, resumed_step) : std::string();
+    if (text.rfind(header_, 0) != 0) text = header_;
+    write_file_atomic(path_, text);
+    out_.open(path_, std::ios::app);
+    if (!out_) fail(ErrorCode::kIo, path_ + ": cannot append to the training log");
+  }
+  void row(int64_t step, int64_t epoch, double lr, const std::vector<double>& means, double grad_norm,
+           double validation, double seconds) {
+    out_ << step << ',' << epoch << ',' << format_number(lr);
+    for (double m : means) out_ << ',' << format_number(m);
+    out_ << ',' << format_number(grad_norm) << ',';
+    if (validation >= 0.0) out_ << format_number(validation);
+    out_ << ',' << format_number(seconds) << '\n';
+    out_.flush();
+    if (!out_) fail(ErrorCode::kIo, path_ + ": cannot write the training log");
+  }
+
+ private:
+  std::string path_, header_;
+  size_t columns_;
+  std::ofstream out_;
+};
+
+double gradient_norm(const std::vector<torch::Tensor>& params) {
+  double sq = 0.0;
+  for (const auto& p : params)
+    if (p.grad().defined()) sq += p.grad().pow(2).sum().item<double>();
+  return std::sqrt(sq);
+}
+
+struct LoopState {
+  int64_t step = 0;
+  std::vector<double> interval_sum;  // loss, parts..., grad_norm
+  int64_t interval_count = 0;
+};
+
+void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
+                     const LoopState& state) {
+  torch::serialize::OutputArchive archive, model, optim, extra;
+  archive.write("step", torch::tensor(state.step, torch::kInt64));
+  archive.write("interval_sum", torch::tensor(state.interval_sum, torch::kFloat64));
+  archive.write("interval_count", torch::tensor(state.interval_count, torch::kInt64));
+  stage.checkpoint_module().save(model);
+  optimizer.save(optim);
+  stage.save_extra(extra);
+  archive.write("model", model);
+  archive.write("optimizer", optim);
+  archive.write("extra", extra);
+  const std::string tmp = path + ".tmp";
+  archive.save_to(tmp);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail(ErrorCode::kIo, path + ": cannot write the checkpoint: " + ec.message());
+}
+
+LoopState load_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
+                          size_t expected_sums) {
+  torch::serialize::InputArchive archive, model, optim, extra;
+  LoopState state;
+  try {
+    archive.load_from(path);
+    torch::Tensor step, sums, count;  // fresh tensors: read() into a defined one keeps its dtype
+    archive.read("step", step);
+    state.step = step.item<int64_t>();
+    archive.read("interval_sum", sums);
+    if (sums.numel() != static_cast<int64_t>(expected_sums)) throw std::runtime_error("its losses do not match this stage");
+    sums = sums.to(torch::kFloat64).contiguous();
+    state.interval_sum.assign(sums.data_ptr<double>(), sums.data_ptr<double>() + sums.numel());
+    archive.read("interval_count", count);
+    state.interval_count = count.item<int64_t>();
+    archive.read("model", model);
+    archive.read("optimizer", optim);
+    archive.read("extra", extra);
+    stage.checkpoint_module().load(model);
+    optimizer.load(optim);
+    stage.load_extra(extra);
+  } catch (const c10::Error& e) {
+    fail(ErrorCode::kModelIncompatible, path + ": not a checkpoint of this stage and recipe (" +
+                                            std::string(e.what_without_backtrace()) + ")");
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const Error*>(&e)) throw;
+    fail(ErrorCode::kModelIncompatible, path + ": not a checkpoint of this stage and recipe (" + e.what() + ")");
+  }
+  return state;
+}
+
+}  // namespace
+
+std::string training_log_path(const std::string& work_dir, TrainingStage stage) {
+  return (std::filesystem::path(work_dir) / (std::string(training_stage_name(stage)) + "_log.csv")).string();
+}
+
+std::string training_checkpoint_path(const std::string& work_dir, TrainingStage stage) {
+  return (std::filesystem::path(work_dir) / (std::string(training_stage_name(stage)) + "_checkpoint.pt")).string();
+}
+
+double scheduled_learning_rate(const OptimizerRecipe& o, int64_t step, int64_t total) {
+  if (o.warmup_steps > 0 && step < o.warmup_steps)
+    return o.lr * static_cast<double>(step + 1) / static_cast<double>(o.warmup_steps);
+  if (o.schedule == LearningRateSchedule::kConstant) return o.lr;
+  const double span = static_cast<double>(std::max<int64_t>(1, total - o.warmup_steps - 1));
+  const double progress = std::min(1.0, static_cast<double>(step - o.warmup_steps) / span);
+  const double cosine = 0.5 * (1.0 + std::cos(M_PI * progress));
+  return o.lr * (o.final_lr_fraction + (1.0 - o.final_lr_fraction) * cosine);
+}
+
+TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train,
+                               const TrainingClips* validation, const TrainingRunOptions& options) {
+  const int64_t n = train.size(), batch = recipe.batch_size;
+  if (n < batch)
+    fail(ErrorCode::kInvalidArgument, "the training split has " + std::to_string(n) +
+                                          " clips, fewer than one batch of " + std::to_string(batch));
+  if (stage.needs_audio() && !train.audio.defined())
+    fail(ErrorCode::kInternal, "training: the stage needs audio but the clips were loaded without it");
+  const int64_t per_epoch = n / batch;  // drop_last, as the official loaders
+  TrainingRunReport report;
+  report.total_steps = recipe.steps > 0 ? recipe.steps : recipe.epochs * per_epoch;
+
+  std::error_code ec;
+  std::filesystem::create_directories(options.work_dir, ec);
+  if (ec) fail(ErrorCode::kIo, options.work_dir + ": cannot create directory: " + ec.message());
+
+  std::vector<torch::Tensor> params = stage.trainable_parameters();
+  const OptimizerRecipe& o = recipe.optimizer;
+  torch::optim::Adam optimizer(
+      params, torch::optim::AdamOptions(o.lr).betas({o.beta1, o.beta2}).weight_decay(o.weight_decay));
+
+  const std::vector<std::string> parts = stage.loss_names();
+  LoopState state;
+  state.interval_sum.assign(parts.size() + 2, 0.0);
+  const std::string checkpoint = training_checkpoint_path(options.work_dir, recipe.stage);
+  if (options.resume && std::filesystem::exists(checkpoint, ec)) {
+    state = load_checkpoint(checkpoint, stage, optimizer, state.interval_sum.size());
+    if (state.step > report.total_steps)
+      fail(ErrorCode::kInvalidArgument, checkpoint + ": the checkpoint is at step " + std::to_string(state.step) +
+                                            ", past the recipe's " + std::to_string(report.total_steps) + " steps");
+    report.resumed = true;
+    report.resumed_from_step = state.step;
+  }
+  LossLog log(training_log_path(options.work_dir, recipe.stage), parts);
+  log.start(state.step);
+
+  const auto started = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  auto interrupt = [&](bool cancelled) {
+    save_checkpoint(checkpoint, stage, optimizer, state);
+    if (cancelled) fail(ErrorCode::kCancelled, "training cancelled at step " + std::to_string(state.step) +
+                                                   "; resume from " + checkpoint);
+  };
+
+  int64_t cached_epoch = -1;
+  std::vector<int64_t> order;
+  stage.set_training(true);
+  while (state.step < report.total_steps) {
+    if (options.cancel && options.cancel->load() != 0) interrupt(true);
+    if (options.stop_after_steps > 0 && state.step >= options.stop_after_steps) {
+      interrupt(false);
+      report.steps_done = state.step;
+      report.seconds = seconds();
+      return report;
+    }
+    const int64_t epoch = state.step / per_epoch, position = state.step % per_epoch;
+    if (epoch != cached_epoch) {
+      order = epoch_order(n, recipe.seed, epoch);
+      cached_epoch = epoch;
+    }
+    torch::Tensor rows = torch::from_blob(order.data() + position * batch, {batch}, torch::kInt64);
+    const TrainingClips clips = train.select(rows);
+
+    torch::manual_seed(mix_seed(recipe.seed, static_cast<uint64_t>(state.step)));
+    const double lr = scheduled_learning_rate(o, state.step, report.total_steps);
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    optimizer.zero_grad();
+    StageLosses losses = stage.batch_loss(clips);
+    const double loss = losses.total.item<double>();
+    if (!std::isfinite(loss))
+      fail(ErrorCode::kInternal, "training diverged at step " + std::to_string(state.step) +
+                                     " (the loss is not finite); lower the learning rate or resume from " +
+                                     checkpoint);
+    losses.total.backward();
+    const double grad_norm = o.grad_clip_norm > 0.0 ? torch::nn::utils::clip_grad_norm_(params, o.grad_clip_norm)
+                                                    : gradient_norm(params);
+    optimizer.step();
+
+    state.interval_sum[0] += loss;
+    for (size_t i = 0; i < losses.parts.size(); ++i) state.interval_sum[i + 1] += losses.parts[i].item<double>();
+    state.interval_sum.back() += grad_norm;
+    ++state.interval_count;
+    ++state.step;
+
+    const bool last = state.step == report.total_steps;
+    if (state.step % recipe.log_every_steps == 0 || last) {
+      double validation_value = -1.0;
+      const bool validate = validation && validation->size() > 0 &&
+                            (last || (recipe.validate_every_steps > 0 && state.step % recipe.validate_every_steps == 0));
+      if (validate) validation_value = validation_loss(stage, *validation, batch, recipe.seed);
+      std::vector<double> means;
+      for (size_t i = 0; i + 1 < state.interval_sum.size(); ++i)
+        means.push_back(state.interval_sum[i] / static_cast<double>(state.interval_count));
+      const double mean_grad = state.interval_sum.back() / static_cast<double>(state.interval_count);
+      log.row(state.step, state.step / per_epoch, lr, means, mean_grad, validation_value, seconds());
+      report.final_loss = means[0];
+      if (last) report.validation_loss = validation_value;
+      std::fill(state.interval_sum.begin(), state.interval_sum.end(), 0.0);
+      state.interval_count = 0;
+      if (options.progress)
+        options.progress({state.step, report.total_steps, state.step / per_epoch, means[0], seconds()});
+    }
+    if (state.step % recipe.checkpoint_every_steps == 0 || last) save_checkpoint(checkpoint, stage, optimizer, state);
+  }
+  stage.set_training(false);
+  report.steps_done = state.step;
+  report.finished = true;
+  report.seconds = seconds();
+  return report;
+}
+
+}  // namespace c2g2

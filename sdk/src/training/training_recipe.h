@@ -1,0 +1,69 @@
+// A training recipe: which stage, the widths it creates, the optimiser, the
+// length of the run and how often it checkpoints. Recipes are JSON files
+// (assets_schema/training_recipe.schema.json); the official ones are in
+// recipes/ at the top of the repository.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace c2g2 {
+
+enum class TrainingStage { kVqVae, kLatentDiffusion, kSpeakerDecoder, kFgd };
+const char* training_stage_name(TrainingStage stage);  // "vqvae" | "ldm" | "srd" | "fgd"
+std::optional<TrainingStage> find_training_stage(const std::string& name);
+
+enum class LearningRateSchedule { kConstant, kCosine };
+
+struct OptimizerRecipe {
+  double lr = 3e-4;
+  double beta1 = 0.5, beta2 = 0.9;
+  double weight_decay = 0.0;
+  double grad_clip_norm = 0.0;  // 0: no clipping
+  LearningRateSchedule schedule = LearningRateSchedule::kConstant;
+  int64_t warmup_steps = 0;
+  double final_lr_fraction = 0.1;  // cosine: lr at the last step / lr
+};
+
+// Widths a stage creates; the others come from the pack it starts from.
+struct RecipeWidths {
+  int64_t vq_hidden = 128, latent_dim = 128, codebook_size = 1024;  // vqvae
+  int64_t diff_hidden = 256, diff_depth = 4, diff_decoder_depth = 4, diff_heads = 8;  // ldm
+  int64_t fgd_latent_dim = 32;  // fgd
+};
+
+enum class SrdQuantizer {
+  kFrozen,  // the codebook of the VQ-VAE, untouched (what the paper describes)
+  kAsRun,   // re-initialised from the first batch and EMA-updated (the official scripts)
+};
+
+struct TrainingRecipe {
+  static constexpr const char* kFormat = "c2g2-training-recipe";
+  static constexpr int kFormatVersion = 1;
+
+  std::string name;
+  TrainingStage stage = TrainingStage::kVqVae;
+  RecipeWidths widths;
+  OptimizerRecipe optimizer;
+  int64_t batch_size = 128;
+  int64_t epochs = 0;  // exactly one of epochs and steps is > 0
+  int64_t steps = 0;
+  uint64_t seed = 42;
+  int64_t checkpoint_every_steps = 500;
+  int64_t log_every_steps = 10;
+  int64_t validate_every_steps = 0;  // 0: only at the end
+  double null_cond_prob = 0.1;       // ldm
+  int64_t diffusion_steps = 500;     // ldm
+  SrdQuantizer srd_quantizer = SrdQuantizer::kFrozen;
+
+  nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
+};
+
+// Parses and validates; errors name `label` and the field.
+TrainingRecipe parse_training_recipe(const std::string& json_text, const std::string& label);
+TrainingRecipe read_training_recipe(const std::string& path);
+
+}  // namespace c2g2

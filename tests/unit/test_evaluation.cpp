@@ -1,0 +1,116 @@
+// c2g2 eval on tiny trained models: the table's rows exist and behave as their
+// definitions demand (ground truth against itself, a motionless baseline), the
+// JSON carries the same numbers, and mismatched inputs are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "evaluation/model_evaluation.h"
+#include "test_paths.h"
+#include "tiny_training.h"
+
+namespace c2g2 {
+namespace {
+
+class Evaluation : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string root = test::temp_dir("evaluation");
+    dir_ = new std::string(root);
+    const std::string data = test::make_tiny_dataset(root + "/data", 24, 4, 12);
+    test::train_tiny(TrainingStage::kVqVae, data, test::write_tiny_recipe(root + "/vq.json", "vqvae", 30), root + "/vq");
+    test::train_tiny(TrainingStage::kLatentDiffusion, data, test::write_tiny_recipe(root + "/ldm.json", "ldm", 6),
+                     root + "/ldm", root + "/vq");
+    test::train_tiny(TrainingStage::kSpeakerDecoder, data, test::write_tiny_recipe(root + "/srd.json", "srd", 20),
+                     root + "/srd", root + "/ldm");
+    test::train_tiny(TrainingStage::kFgd, data, test::write_tiny_recipe(root + "/fgd.json", "fgd", 20), root + "/fgd");
+    EvaluationOptions o;
+    o.generation.sampler = SamplerKind::kDdim;
+    o.generation.steps = 3;
+    o.generation.threads = 1;
+    o.diversity_batch = 4;
+    int64_t last = 0;
+    o.progress = [&last](int64_t done, int64_t total) {
+      EXPECT_EQ(done, last + 1);
+      EXPECT_EQ(total, 24);
+      last = done;
+    };
+    report_ = new EvaluationReport(evaluate_model(root + "/srd", root + "/fgd", data, o));
+    EXPECT_EQ(last, 24);
+  }
+  static void TearDownTestSuite() {
+    delete report_;
+    delete dir_;
+  }
+  static EvaluationReport* report_;
+  static std::string* dir_;
+};
+EvaluationReport* Evaluation::report_ = nullptr;
+std::string* Evaluation::dir_ = nullptr;
+
+TEST_F(Evaluation, HasEveryConditionOfTheTable) {
+  const auto& r = *report_;
+  EXPECT_EQ(r.clips, 12);
+  EXPECT_EQ(r.split, "test");
+  EXPECT_EQ(r.sampler, "ddim-3");
+  ASSERT_EQ(r.conditions.size(), 6u);
+  for (const char* name : {"ground truth", "vq-vae reconstruction", "model", "mean pose", "random real clip",
+                           "model, shuffled audio"})
+    EXPECT_NO_THROW(r.condition(name)) << name;
+}
+
+TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
+  const auto& gt = report_->condition("ground truth");
+  EXPECT_NEAR(gt.fgd, 0.0, 1e-6) << "the ground truth against itself";
+  EXPECT_GT(gt.diversity_paper, 0.0);
+  const auto& mean = report_->condition("mean pose");
+  EXPECT_GT(mean.fgd, 0.0);
+  EXPECT_TRUE(std::isnan(mean.bc_per_frame)) << "a motionless clip has no motion beat";
+  EXPECT_EQ(mean.bc_scored_clips, 0);
+  EXPECT_NEAR(mean.diversity_official, 0.0, 1e-5);  // identical clips: identical features
+  EXPECT_NEAR(mean.diversity_paper, 0.0, 1e-5);
+  // Real clips of the same split share the ground truth's distribution.
+  EXPECT_LT(report_->condition("random real clip").fgd, mean.fgd);
+  for (const auto& c : report_->conditions)
+    if (c.name != "mean pose") {
+      EXPECT_TRUE(std::isfinite(c.fgd)) << c.name;
+      EXPECT_GE(c.fgd, -1e-9) << c.name;
+    }
+  EXPECT_GE(report_->bone_length_error_mean, 0.0);
+  EXPECT_GE(report_->bone_length_error_max, report_->bone_length_error_mean);
+}
+
+TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
+  const auto j = evaluation_json(*report_);
+  EXPECT_EQ(j["format"], "c2g2-evaluation");
+  ASSERT_EQ(j["conditions"].size(), 6u);
+  EXPECT_EQ(j["conditions"][2]["name"], "model");
+  EXPECT_DOUBLE_EQ(j["conditions"][2]["fgd"].get<double>(), report_->condition("model").fgd);
+  EXPECT_TRUE(j["conditions"][3]["bc_per_frame"].is_null());
+  EXPECT_TRUE(j.contains("speaker_decoder_bone_length_error"));
+  const std::string table = format_evaluation_table(*report_);
+  EXPECT_NE(table.find("model, shuffled audio"), std::string::npos);
+  EXPECT_NE(table.find("bone lengths"), std::string::npos);
+}
+
+TEST_F(Evaluation, RefusesMismatchedInputs) {
+  EvaluationOptions o;
+  o.generation.threads = 1;
+  auto message = [&](const std::string& pack, const std::string& fgd, const std::string& data) {
+    try {
+      evaluate_model(pack, fgd, data, o);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string& d = *dir_;
+  EXPECT_NE(message(d + "/vq", d + "/fgd", d + "/data").find("train ldm"), std::string::npos);
+  EXPECT_NE(message(d + "/srd", d + "/vq", d + "/data").find("c2g2-fgd-network"), std::string::npos);
+  o.split = "nosuchsplit";
+  EXPECT_NE(message(d + "/srd", d + "/fgd", d + "/data").find("nosuchsplit"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace c2g2

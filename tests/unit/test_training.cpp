@@ -1,0 +1,192 @@
+// Training: every stage runs from files to a pack that loads, an interrupted
+// and resumed run ends bit-identical to an uninterrupted one, losses fall,
+// the SRD quantiser stays frozen unless asked, and bad requests fail clearly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "engine/gesture_engine.h"
+#include "io/atomic_file.h"
+#include "io/safetensors.h"
+#include "test_paths.h"
+#include "tiny_training.h"
+
+namespace c2g2 {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_file(const std::string& a, const std::string& b) { return read_file(a, 1 << 30) == read_file(b, 1 << 30); }
+
+std::vector<std::vector<double>> log_losses(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream s(line);
+    std::string cell;
+    for (int col = 0; std::getline(s, cell, ','); ++col)
+      if (col >= 3 && col <= 4) row.push_back(std::stod(cell));  // loss and the first part
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class Training : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new std::string(test::temp_dir("training"));
+    data_ = new std::string(test::make_tiny_dataset(*root_ + "/data", 32, 8));
+  }
+  static void TearDownTestSuite() {
+    delete root_;
+    delete data_;
+  }
+  static std::string* root_;
+  static std::string* data_;
+  std::string path(const std::string& name) const { return *root_ + "/" + name; }
+};
+std::string* Training::root_ = nullptr;
+std::string* Training::data_ = nullptr;
+
+TEST_F(Training, ResumedRunEqualsUninterruptedRun) {
+  const std::string recipe = test::write_tiny_recipe(path("resume_vq.json"), "vqvae", 6);
+  test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("vq_straight"));
+  const TrainOutcome first = test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("vq_resumed"), "", 3);
+  EXPECT_FALSE(first.result_written);
+  EXPECT_EQ(first.run.steps_done, 3);
+  EXPECT_FALSE(fs::exists(path("vq_resumed/weights.safetensors")));
+  const TrainOutcome second = test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("vq_resumed"));
+  EXPECT_TRUE(second.run.resumed);
+  EXPECT_EQ(second.run.resumed_from_step, 3);
+  EXPECT_TRUE(second.result_written);
+  EXPECT_TRUE(same_file(path("vq_straight/weights.safetensors"), path("vq_resumed/weights.safetensors")));
+  EXPECT_EQ(log_losses(path("vq_straight/training/vqvae_log.csv")),
+            log_losses(path("vq_resumed/training/vqvae_log.csv")));
+  EXPECT_EQ(log_losses(path("vq_straight/training/vqvae_log.csv")).size(), 3u);
+
+  // The latent diffusion (audio encoder BatchNorm statistics, Adam moments)
+  // resumes exactly too.
+  const std::string ldm = test::write_tiny_recipe(path("resume_ldm.json"), "ldm", 4);
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm, path("ldm_straight"), path("vq_straight"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm, path("ldm_resumed"), path("vq_straight"), 1);
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm, path("ldm_resumed"), path("vq_straight"));
+  EXPECT_TRUE(same_file(path("ldm_straight/weights.safetensors"), path("ldm_resumed/weights.safetensors")));
+}
+
+TEST_F(Training, EveryStageLearnsAndThePackGenerates) {
+  const TrainOutcome vq =
+      test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("vq.json"), "vqvae", 60), path("vq"));
+  const auto vq_log = log_losses(path("vq/training/vqvae_log.csv"));
+  ASSERT_EQ(vq_log.size(), 30u);
+  EXPECT_LT(vq_log.back()[1], 0.6 * vq_log.front()[1]) << "VQ-VAE reconstruction did not fall";
+  EXPECT_GE(vq.run.validation_loss, 0.0);
+
+  // A pack with only a VQ-VAE refuses to generate.
+  const Waveform speech{std::vector<float>(36266, 0.1f)};  // one window
+  GenerationOptions options;
+  options.sampler = SamplerKind::kDdim;
+  options.steps = 5;
+  options.threads = 1;
+  try {
+    generate(*GestureModel::load(path("vq")), speech, options);
+    FAIL() << "a pack with an untrained diffusion model generated";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("train ldm"), std::string::npos) << e.what();
+  }
+
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("ldm.json"), "ldm", 40), path("ldm"), path("vq"));
+  const auto ldm_log = log_losses(path("ldm/training/ldm_log.csv"));
+  EXPECT_LT(ldm_log.back()[0], ldm_log.front()[0]) << "diffusion loss did not fall";
+  EXPECT_TRUE(fs::exists(path("ldm/training/vqvae_log.csv"))) << "earlier stages' logs travel with the pack";
+
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_, test::write_tiny_recipe(path("srd.json"), "srd", 40), path("srd"), path("ldm"));
+  const auto srd_log = log_losses(path("srd/training/srd_log.csv"));
+  EXPECT_LT(srd_log.back()[1], 0.8 * srd_log.front()[1]) << "SRD reconstruction did not fall";
+
+  auto model = GestureModel::load(path("srd"));
+  ASSERT_TRUE(model->has_speaker_decoder());
+  EXPECT_EQ(model->manifest().diff_hidden, 32);
+  EXPECT_TRUE(model->manifest().provenance["training"].contains("vqvae"));
+  EXPECT_TRUE(model->manifest().provenance["training"].contains("srd"));
+  options.reference_frame.assign(27, 0.0f);
+  for (int b = 0; b < 9; ++b) options.reference_frame[static_cast<size_t>(3 * b + 2)] = 1.0f;
+  const GenerationResult out = generate(*model, speech, options);
+  EXPECT_EQ(out.unit.frames, 34);
+  ASSERT_TRUE(out.real.has_value());
+  for (float v : out.real->dirs) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST_F(Training, SrdQuantiserIsFrozenUnlessAsRun) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("q_vq.json"), "vqvae", 4), path("q_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("q_ldm.json"), "ldm", 2), path("q_ldm"),
+        path("q_vq"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_, test::write_tiny_recipe(path("q_frozen.json"), "srd", 4), path("q_frozen"),
+        path("q_ldm"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_,
+        test::write_tiny_recipe(path("q_asrun.json"), "srd", 4, R"(, "srd_quantizer": "as_run")"), path("q_asrun"),
+        path("q_ldm"));
+  auto codebook = [&](const std::string& pack, const std::string& key) {
+    return SafetensorsFile::open(path(pack + "/weights.safetensors")).floats(key);
+  };
+  const auto trained = codebook("q_vq", "vqvae.quantize.codebook");
+  EXPECT_EQ(codebook("q_frozen", "srd.quantize.codebook"), trained);
+  EXPECT_EQ(codebook("q_frozen", "srd.encoder.conv_in.weight"), codebook("q_vq", "vqvae.encoder.conv_in.weight"));
+  EXPECT_NE(codebook("q_asrun", "srd.quantize.codebook"), trained);
+}
+
+TEST_F(Training, FgdNetworkTrainsAndLoads) {
+  test::train_tiny(TrainingStage::kFgd, *data_, test::write_tiny_recipe(path("fgd.json"), "fgd", 20), path("fgd"));
+  const auto log = log_losses(path("fgd/training/fgd_log.csv"));
+  EXPECT_LT(log.back()[0], log.front()[0]);
+  const auto manifest = nlohmann::json::parse(read_file(path("fgd/manifest.json"), 1 << 20));
+  EXPECT_EQ(manifest["format"], "c2g2-fgd-network");
+  EXPECT_EQ(manifest["feature_dim"], 8);
+  EXPECT_EQ(manifest["skeleton"], "ted_gesture");
+  const auto weights = SafetensorsFile::open(path("fgd/weights.safetensors"));
+  EXPECT_EQ(weights.at("encoder.out_net.4.weight").shape, (std::vector<int64_t>{8, 128}));
+}
+
+TEST_F(Training, BadRequestsFailClearly) {
+  auto message = [&](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string vq = test::write_tiny_recipe(path("bad_vq.json"), "vqvae", 2);
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kLatentDiffusion, *data_, vq, path("bad1")); }).find("not ldm"),
+            std::string::npos);
+  const std::string ldm = test::write_tiny_recipe(path("bad_ldm.json"), "ldm", 2);
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm, path("bad2")); }).find("--from"),
+            std::string::npos);
+  write_file_atomic(path("broken.json"), R"({"format": "c2g2-training-recipe", "format_version": 1,
+    "name": "x", "stage": "vqvae", "optimizer": {"lr": -1}, "batch_size": 8, "steps": 2, "seed": 1})");
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kVqVae, *data_, path("broken.json"), path("bad3")); })
+                .find("optimizer.lr"),
+            std::string::npos);
+  write_file_atomic(path("big_batch.json"), R"({"format": "c2g2-training-recipe", "format_version": 1,
+    "name": "x", "stage": "vqvae", "optimizer": {"lr": 0.001}, "batch_size": 4096, "steps": 2, "seed": 1})");
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kVqVae, *data_, path("big_batch.json"), path("bad4")); })
+                .find("fewer than one batch"),
+            std::string::npos);
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kVqVae, path("nowhere"), vq, path("bad5")); }).find("nowhere"),
+            std::string::npos);
+  // A checkpoint from another stage's run is refused, not misread.
+  test::train_tiny(TrainingStage::kVqVae, *data_, vq, path("bad6"), "", 1);
+  fs::copy_file(path("bad6/training/vqvae_checkpoint.pt"), path("bad6/training/fgd_checkpoint.pt"));
+  const std::string fgd = test::write_tiny_recipe(path("bad_fgd.json"), "fgd", 2);
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kFgd, *data_, fgd, path("bad6")); }).find("not a checkpoint"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace c2g2

@@ -1,0 +1,61 @@
+// c2g2 eval: FGD, BC and Diversity of a model pack on a clip dataset split,
+// next to the ground truth, the VQ-VAE reconstruction and three baselines.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "evaluation/model_evaluation.h"
+#include "io/atomic_file.h"
+#include "progress_bar.h"
+
+namespace c2g2::cli {
+namespace {
+
+struct EvalArgs {
+  std::string model, fgd, data, json, split = "test", sampler = "ddim";
+  int64_t steps = 50, max_clips = 0;
+  uint64_t seed = 10;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void run_eval(const EvalArgs& a) {
+  EvaluationOptions options;
+  options.split = a.split;
+  options.max_clips = a.max_clips;
+  options.generation.sampler = a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm;
+  options.generation.steps = a.steps;
+  options.generation.seed = a.seed;
+  options.generation.threads = a.threads;
+  options.seed = a.seed;
+  ProgressBar bar("sampling", !a.quiet);
+  options.progress = [&bar](int64_t done, int64_t total) { bar.update(done, total); };
+  const EvaluationReport report = evaluate_model(a.model, a.fgd, a.data, options);
+  bar.finish();
+  std::fputs(format_evaluation_table(report).c_str(), stdout);
+  if (!a.json.empty()) write_file_atomic(a.json, evaluation_json(report).dump(2) + "\n");
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("eval", "Measure FGD, BC and Diversity of a model pack on a dataset split");
+  auto a = std::make_shared<EvalArgs>();
+  cmd->add_option("--model", a->model, "Model pack directory")->required();
+  cmd->add_option("--fgd", a->fgd, "FGD network directory (c2g2 train fgd, or converted official weights)")
+      ->required();
+  cmd->add_option("--data", a->data, "Clip dataset directory")->required();
+  cmd->add_option("--split", a->split, "Split to evaluate (default test)");
+  cmd->add_option("--sampler", a->sampler, "ddim (default) or ddpm")->check(CLI::IsMember({"ddpm", "ddim"}));
+  cmd->add_option("--steps", a->steps, "Reverse steps (default 50)")->check(CLI::Range(int64_t(1), int64_t(100000)));
+  cmd->add_option("--seed", a->seed, "Seed of the sampler and of the baselines' random choices");
+  cmd->add_option("--max-clips", a->max_clips, "Evaluate only the first N clips")
+      ->check(CLI::Range(int64_t(2), int64_t(1) << 40));
+  cmd->add_option("--json", a->json, "Also write the report as JSON");
+  cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
+  cmd->callback([a] { run_eval(*a); });
+}
+
+}  // namespace c2g2::cli
