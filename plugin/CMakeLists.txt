@@ -42,3 +42,10 @@ add_custom_command(
           -DDIR=${PROJECT_SOURCE_DIR}/assets_schema/retarget_maps -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
   DEPENDS ${c2g2_retarget_presets} ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
   COMMENT "Embedding retarget map presets")
+
+# The plugin's part of the C ABI (include/c2g2/c2g2_plugin.h), built into
+# libc2g2.so (sdk/src/capi).
+target_sources(c2g2_capi PRIVATE src/capi/capi_character.cpp src/capi/capi_retarget_map.cpp src/capi/capi_clip.cpp)
+target_include_directories(c2g2_capi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(c2g2_capi PRIVATE c2g2_plugin)
+add_subdirectory(examples)

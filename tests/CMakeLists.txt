@@ -27,7 +27,7 @@ endforeach()
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
 endfunction()
 
-add_library(c2g2_test_support STATIC support/test_paths.cpp support/schema_validation.cpp)
+add_library(c2g2_test_support STATIC support/test_paths.cpp support/schema_validation.cpp support/run_command.cpp)
 target_include_directories(c2g2_test_support PUBLIC support)
 target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest PRIVATE valijson)
 # Defaults for where ../shared lives; the environment variables override them.
@@ -55,3 +55,4 @@ add_subdirectory(tools)
 if(C2G2_BUILD_PLUGIN)
   add_subdirectory(plugin)
 endif()
+add_subdirectory(capi)

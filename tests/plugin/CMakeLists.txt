@@ -1,6 +1,6 @@
 # plugin/: retargeting, glTF / BVH export, mannequin, previews. Tests marked
 # assets read the characters in ../shared/assets/characters and skip without them.
-add_library(c2g2_plugin_test_support STATIC plugin_test_support.cpp run_command.cpp)
+add_library(c2g2_plugin_test_support STATIC plugin_test_support.cpp)
 target_link_libraries(c2g2_plugin_test_support PUBLIC c2g2_plugin c2g2_test_support)
 
 c2g2_add_test(test_retarget_map SOURCES test_retarget_map.cpp LABELS unit LIBS c2g2_plugin_test_support)

@@ -2,6 +2,9 @@
 c2g2_add_test(test_cli SOURCES test_cli.cpp ENGINE LABELS tool golden assets LIBS c2g2_test_golden_pack)
 target_compile_definitions(test_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_cli c2g2)
+c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp ENGINE LABELS tool LIBS c2g2_test_training)
+target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
+add_dependencies(test_training_cli c2g2)
 
 # tests/tools: tests of the Python tools, run with Debian's interpreter (the one
 # python3-torch and python3-numpy install into), not whichever python3 is on PATH.

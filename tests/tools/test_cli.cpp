@@ -3,7 +3,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <sys/wait.h>
 
 #include "audio/audio_windows.h"
 #include "audio/speech_audio.h"
@@ -11,27 +10,14 @@
 #include "io/atomic_file.h"
 #include "io/safetensors.h"
 #include "motion/motion_io.h"
+#include "run_command.h"
 #include "test_paths.h"
 
 namespace c2g2 {
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(C2G2_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  CliRun r{-1, ""};
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// The c2g2 executable with `args`, stdout and stderr together.
+test::CommandRun run(const std::string& args) { return test::run_command(std::string(C2G2_CLI_PATH) + " " + args); }
 
 class Cli : public ::testing::Test {
  protected:
@@ -55,7 +41,7 @@ std::string* Cli::audio_ = nullptr;
 std::string* Cli::work_ = nullptr;
 
 TEST_F(Cli, InfoDescribesThePack) {
-  CliRun r = run("info " + *pack_);
+  test::CommandRun r = run("info " + *pack_);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("ted_expressive"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("golden-random-weights"), std::string::npos);
@@ -64,7 +50,7 @@ TEST_F(Cli, InfoDescribesThePack) {
 
 TEST_F(Cli, GeneratesATakeCoveringTheSpeech) {
   const std::string out = *work_ + "/take.json";
-  CliRun r = run("generate " + fast() + " --seed 3 --out " + out);
+  test::CommandRun r = run("generate " + fast() + " --seed 3 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(r.output.empty()) << "--quiet printed: " << r.output;
   const Motion m = read_motion(out);
@@ -92,7 +78,7 @@ TEST_F(Cli, RealLengthOutputFromAReferenceFrame) {
   ref.dirs = SafetensorsFile::open(test::golden_dir() + "/sampler_500.safetensors").floats("input.real_ref_frame");
   const std::string ref_path = *work_ + "/speaker.json", out = *work_ + "/real.json";
   write_motion(ref_path, ref);
-  CliRun r = run("generate " + fast() + " --real-length --reference " + ref_path + " --out " + out);
+  test::CommandRun r = run("generate " + fast() + " --real-length --reference " + ref_path + " --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_motion(out).representation, DirRepresentation::kRealLength);
   r = run("generate " + fast() + " --real-length --out " + out);
@@ -103,7 +89,7 @@ TEST_F(Cli, RealLengthOutputFromAReferenceFrame) {
 TEST_F(Cli, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
   const std::string keep = *work_ + "/keep.json", edited = *work_ + "/edited.json";
   ASSERT_EQ(run("generate " + fast() + " --seed 1 --out " + keep).exit_code, 0);
-  CliRun r = run("generate " + fast() + " --seed 2 --inbetween 40:70 --keep " + keep + " --out " + edited);
+  test::CommandRun r = run("generate " + fast() + " --seed 2 --inbetween 40:70 --keep " + keep + " --out " + edited);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Motion before = read_motion(keep), after = read_motion(edited);
   ASSERT_EQ(before.frames, after.frames);
@@ -118,7 +104,7 @@ TEST_F(Cli, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
 
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {
   const std::string out = *work_ + "/never.json";
-  CliRun r = run("generate --model " + *pack_ + " --audio /nonexistent/speech.wav --out " + out);
+  test::CommandRun r = run("generate --model " + *pack_ + " --audio /nonexistent/speech.wav --out " + out);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("/nonexistent/speech.wav"), std::string::npos) << r.output;
   r = run("generate --model /nonexistent/pack --audio " + *audio_ + " --out " + out);

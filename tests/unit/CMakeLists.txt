@@ -21,4 +21,5 @@ c2g2_add_test(test_frechet_distance SOURCES test_frechet_distance.cpp LABELS uni
 c2g2_add_test(test_diversity SOURCES test_diversity.cpp LABELS unit)
 c2g2_add_test(test_synthetic_dataset SOURCES test_synthetic_dataset.cpp LABELS unit)
 c2g2_add_test(test_training SOURCES test_training.cpp ENGINE LABELS unit LIBS c2g2_test_training)
+target_compile_definitions(test_training PRIVATE C2G2_RECIPES_DIR="${PROJECT_SOURCE_DIR}/recipes")
 c2g2_add_test(test_evaluation SOURCES test_evaluation.cpp ENGINE LABELS unit LIBS c2g2_test_training)

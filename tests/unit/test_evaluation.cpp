@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "evaluation/model_evaluation.h"
+#include "schema_validation.h"
 #include "test_paths.h"
 #include "tiny_training.h"
 
@@ -84,6 +85,7 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
 TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
   const auto j = evaluation_json(*report_);
   EXPECT_EQ(j["format"], "c2g2-evaluation");
+  EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", nlohmann::json::parse(j.dump()))), "");
   ASSERT_EQ(j["conditions"].size(), 6u);
   EXPECT_EQ(j["conditions"][2]["name"], "model");
   EXPECT_DOUBLE_EQ(j["conditions"][2]["fgd"].get<double>(), report_->condition("model").fgd);

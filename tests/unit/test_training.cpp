@@ -13,6 +13,7 @@
 #include "io/atomic_file.h"
 #include "io/safetensors.h"
 #include "test_paths.h"
+#include "schema_validation.h"
 #include "tiny_training.h"
 
 namespace c2g2 {
@@ -146,11 +147,25 @@ TEST_F(Training, FgdNetworkTrainsAndLoads) {
   const auto log = log_losses(path("fgd/training/fgd_log.csv"));
   EXPECT_LT(log.back()[0], log.front()[0]);
   const auto manifest = nlohmann::json::parse(read_file(path("fgd/manifest.json"), 1 << 20));
+  EXPECT_EQ(test::joined(test::schema_errors("fgd_network.schema.json", manifest)), "");
   EXPECT_EQ(manifest["format"], "c2g2-fgd-network");
   EXPECT_EQ(manifest["feature_dim"], 8);
   EXPECT_EQ(manifest["skeleton"], "ted_gesture");
   const auto weights = SafetensorsFile::open(path("fgd/weights.safetensors"));
   EXPECT_EQ(weights.at("encoder.out_net.4.weight").shape, (std::vector<int64_t>{8, 128}));
+}
+
+TEST(TrainingRecipes, ShippedRecipesMatchTheSchemaAndParse) {
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(C2G2_RECIPES_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string text = read_file(entry.path().string(), 1 << 20);
+    EXPECT_EQ(test::joined(test::schema_errors("training_recipe.schema.json", nlohmann::json::parse(text))), "")
+        << entry.path();
+    EXPECT_NO_THROW(parse_training_recipe(text, entry.path().string())) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
 }
 
 TEST_F(Training, BadRequestsFailClearly) {
@@ -172,6 +187,11 @@ TEST_F(Training, BadRequestsFailClearly) {
     "name": "x", "stage": "vqvae", "optimizer": {"lr": -1}, "batch_size": 8, "steps": 2, "seed": 1})");
   EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kVqVae, *data_, path("broken.json"), path("bad3")); })
                 .find("optimizer.lr"),
+            std::string::npos);
+  write_file_atomic(path("typo.json"), R"({"format": "c2g2-training-recipe", "format_version": 1,
+    "name": "x", "stage": "vqvae", "optimizer": {"lr": 0.001}, "batch_size": 8, "step": 2, "seed": 1})");
+  EXPECT_NE(message([&] { test::train_tiny(TrainingStage::kVqVae, *data_, path("typo.json"), path("bad7")); })
+                .find("'step' is not a recipe field"),
             std::string::npos);
   write_file_atomic(path("big_batch.json"), R"({"format": "c2g2-training-recipe", "format_version": 1,
     "name": "x", "stage": "vqvae", "optimizer": {"lr": 0.001}, "batch_size": 4096, "steps": 2, "seed": 1})");

@@ -2,6 +2,7 @@
 // optionally regenerating one interval of an existing take (in-betweening);
 // or, with a .glb / .gltf / .bvh output, straight onto a character.
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -14,12 +15,13 @@
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
 #include "progress_bar.h"
+#include "synthetic/speech_synth.h"
 
 namespace c2g2::cli {
 namespace {
 
 struct GenerateArgs {
-  std::string model, audio, out, sampler = "ddpm", reference, seed_poses, inbetween, keep, character, preview;
+  std::string model, audio, text, out, sampler = "ddpm", reference, seed_poses, inbetween, keep, character, preview;
   uint64_t seed = 10;
   int64_t steps = 0;
   double eta = 0.0;
@@ -59,6 +61,12 @@ std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
   fail(ErrorCode::kInvalidArgument, "--inbetween expects FIRST:END frame numbers (END exclusive), got '" + text + "'");
 }
 
+// $C2G2_MODEL, else the default model of the source tree this binary was built from.
+std::string default_model_dir() {
+  const char* env = std::getenv("C2G2_MODEL");
+  return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);
+}
+
 void run_generate(const GenerateArgs& a) {
   const bool animate = is_retarget_output(a.out);
   if (!animate && (!a.character.empty() || !a.preview.empty()))
@@ -68,8 +76,11 @@ void run_generate(const GenerateArgs& a) {
   job.out = a.out;
   job.preview = a.preview;
   if (animate) check_retarget_job(job);  // a bad character fails before the sampling
-  auto model = GestureModel::load(a.model);
-  const SpeechAudio speech = load_speech(a.audio);
+  if (a.audio.empty() == a.text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
+  auto model = GestureModel::load(a.model.empty() ? default_model_dir() : a.model);
+  SpeechAudio speech;
+  if (a.text.empty()) speech = load_speech(a.audio);
+  else speech.waveform = synthesize_speech(a.text, SynthVoice{}).waveform;  // the built-in espeak-ng voice
   if (!a.quiet)
     for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
 
@@ -99,7 +110,7 @@ void run_generate(const GenerateArgs& a) {
   }
   bar.finish();
   Motion& motion = a.real_length ? *result.real : result.unit;
-  motion.provenance["audio"] = a.audio;
+  motion.provenance[a.text.empty() ? "audio" : "text"] = a.text.empty() ? a.audio : a.text;
   if (animate) {
     const RetargetJobReport report = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(report.text().c_str(), stderr);
@@ -119,8 +130,9 @@ void run_generate(const GenerateArgs& a) {
 void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate co-speech gestures for a speech recording");
   auto a = std::make_shared<GenerateArgs>();
-  cmd->add_option("--model", a->model, "Model pack directory")->required();
-  cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count")->required();
+  cmd->add_option("--model", a->model, "Model pack directory (default: the built-in model, or $C2G2_MODEL)");
+  cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count");
+  cmd->add_option("--text", a->text, "Instead of --audio: text spoken by the built-in espeak-ng voice");
   cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
   cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
   cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");

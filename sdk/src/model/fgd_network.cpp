@@ -66,14 +66,7 @@ void save_fgd_network(const FgdNetworkManifest& m, FgdAutoencoderImpl& autoencod
   if (ec) fail(ErrorCode::kIo, dir + ": cannot create directory: " + ec.message());
   std::vector<TensorToWrite> entries;
   std::vector<torch::Tensor> keep;
-  auto add = [&](const std::string& name, const torch::Tensor& t) {
-    torch::Tensor c = t.detach().contiguous().cpu();
-    keep.push_back(c);
-    entries.push_back({name, c.scalar_type() == torch::kInt64 ? DType::kI64 : DType::kF32, c.sizes().vec(),
-                       c.data_ptr()});
-  };
-  for (const auto& p : autoencoder.named_parameters(true)) add(p.key(), p.value());
-  for (const auto& b : autoencoder.named_buffers(true)) add(b.key(), b.value());
+  collect_tensors(autoencoder, "", {}, entries, keep);
   write_safetensors(weights_path(dir), entries, {{"format", FgdNetworkManifest::kFormat}});
   nlohmann::ordered_json j;
   j["format"] = FgdNetworkManifest::kFormat;

@@ -28,23 +28,6 @@ std::shared_ptr<ModelPack> load_from(const ModelPackManifest& manifest, const Sa
   return pack;
 }
 
-void append_entries(std::vector<TensorToWrite>& out, std::vector<torch::Tensor>& keep_alive,
-                    const torch::nn::Module& module, const std::string& prefix) {
-  auto add = [&](const std::string& name, const torch::Tensor& t) {
-    for (const auto& unused : kUnexecuted)
-      if (name.rfind(unused, 0) == 0) return;  // never executed: not worth their megabytes
-    torch::Tensor c = t.detach().contiguous().cpu();
-    keep_alive.push_back(c);
-    DType dtype;
-    if (c.scalar_type() == torch::kFloat32) dtype = DType::kF32;
-    else if (c.scalar_type() == torch::kInt64) dtype = DType::kI64;
-    else fail(ErrorCode::kInternal, "model pack: tensor '" + name + "' has an unsupported dtype");
-    out.push_back({prefix + name, dtype, c.sizes().vec(), c.data_ptr()});
-  };
-  for (const auto& p : module.named_parameters(true)) add(p.key(), p.value());
-  for (const auto& b : module.named_buffers(true)) add(b.key(), b.value());
-}
-
 }  // namespace
 
 ModelDims dims_from_manifest(const ModelPackManifest& m) {
@@ -96,9 +79,9 @@ void save_model_pack(const ModelPack& pack, const std::string& pack_dir) {
   if (ec) fail(ErrorCode::kIo, pack_dir + ": cannot create directory: " + ec.message());
   std::vector<TensorToWrite> entries;
   std::vector<torch::Tensor> keep_alive;
-  append_entries(entries, keep_alive, *pack.vqvae, "vqvae.");
-  append_entries(entries, keep_alive, *pack.ldm, "");
-  if (pack.srd) append_entries(entries, keep_alive, *pack.srd, "srd.");
+  collect_tensors(*pack.vqvae, "vqvae.", kUnexecuted, entries, keep_alive);
+  collect_tensors(*pack.ldm, "", {}, entries, keep_alive);
+  if (pack.srd) collect_tensors(*pack.srd, "srd.", kUnexecuted, entries, keep_alive);
   const ModelPackPaths paths = model_pack_paths(pack_dir);
   write_safetensors(paths.weights, entries, {{"format", ModelPackManifest::kFormat}});
   write_file_atomic(paths.manifest, model_pack_manifest_to_json(pack.manifest));

@@ -91,4 +91,21 @@ void StateDictLoader::expect_all_used_under(const std::string& prefix) const {
                                             (count > 8 ? ", ..." : ""));
 }
 
+void collect_tensors(const torch::nn::Module& module, const std::string& prefix, const std::vector<std::string>& skip,
+                     std::vector<TensorToWrite>& out, std::vector<torch::Tensor>& keep_alive) {
+  auto add = [&](const std::string& name, const torch::Tensor& t) {
+    for (const auto& s : skip)
+      if (name.rfind(s, 0) == 0) return;
+    torch::Tensor c = t.detach().contiguous().cpu();
+    DType dtype;
+    if (c.scalar_type() == torch::kFloat32) dtype = DType::kF32;
+    else if (c.scalar_type() == torch::kInt64) dtype = DType::kI64;
+    else fail(ErrorCode::kInternal, "tensor '" + prefix + name + "' has an unsupported dtype");
+    keep_alive.push_back(c);
+    out.push_back({prefix + name, dtype, c.sizes().vec(), c.data_ptr()});
+  };
+  for (const auto& p : module.named_parameters(true)) add(p.key(), p.value());
+  for (const auto& b : module.named_buffers(true)) add(b.key(), b.value());
+}
+
 }  // namespace c2g2::model

@@ -15,6 +15,12 @@ namespace c2g2::model {
 
 torch::Tensor tensor_from_view(const TensorView& view);  // a copy, CPU
 
+// The inverse for writing: every parameter and buffer of `module` as a
+// safetensors entry named prefix + name, except names starting with one of
+// `skip`. The entries point into `keep_alive`, contiguous CPU copies.
+void collect_tensors(const torch::nn::Module& module, const std::string& prefix, const std::vector<std::string>& skip,
+                     std::vector<TensorToWrite>& out, std::vector<torch::Tensor>& keep_alive);
+
 class StateDictLoader {
  public:
   explicit StateDictLoader(const SafetensorsFile& file) : file_(file) {}

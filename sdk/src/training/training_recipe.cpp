@@ -1,5 +1,7 @@
 #include "training/training_recipe.h"
 
+#include <set>
+
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
@@ -82,6 +84,12 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
     f.bad("format", std::string("must be \"") + TrainingRecipe::kFormat + "\"");
   if (f.integer(root, "format_version", "format_version", 1, 1000) != TrainingRecipe::kFormatVersion)
     f.bad("format_version", "is not " + std::to_string(TrainingRecipe::kFormatVersion));
+  static const std::set<std::string> kKnown = {
+      "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
+      "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
+      "diffusion_steps", "srd_quantizer"};
+  for (const auto& item : root.items())
+    if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
   r.source = root;
   r.name = f.string(root, "name", "name");

@@ -1,0 +1,10 @@
+# engine_host: a C program that loads libc2g2.so with dlopen and drives a whole
+# take, the way an engine plugin does. Only the headers are used at build
+# time; tests/capi/test_engine_host.cpp runs it.
+add_executable(engine_host engine_host.c)
+set_target_properties(engine_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_definitions(engine_host PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_options(engine_host PRIVATE -Wall -Wextra)
+target_include_directories(engine_host PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
+target_link_libraries(engine_host PRIVATE ${CMAKE_DL_LIBS} m)
+add_dependencies(engine_host c2g2_capi)

@@ -1,0 +1,155 @@
+/*
+ * c2g2_plugin.h: retargeting generated motion onto a character, glTF / BVH
+ * export, and the character's pose at any time (for engines that play the
+ * clip themselves). Part of the same library and conventions as c2g2.h:
+ * status codes with a per-thread last error, out-params untouched on failure,
+ * int32_t booleans, caller buffers with counts, *_destroy accepting NULL.
+ *
+ * USAGE
+ *   c2g2_character* hero = NULL;
+ *   c2g2_clip* clip = NULL;
+ *   c2g2_character_load_file("hero.glb", &hero);
+ *   c2g2_retarget(hero, NULL, take, NULL, &clip);   (map detected from joint names)
+ *   each engine frame:
+ *     c2g2_clip_sample_pose(clip, t, C2G2_PLAYBACK_LOOP, rotations, 4 * joints, translations, 3 * joints);
+ *   c2g2_clip_export_file(clip, "hero_talking.glb", NULL);
+ *
+ * OBJECTS AND LIFETIMES
+ *   c2g2_character     a rigged glTF humanoid (or the built-in mannequin): its
+ *                      document, skeleton and clips. Immutable; shareable.
+ *   c2g2_retarget_map  how the canonical humanoid bones are found in a skeleton
+ *                      (a file, a preset, or detected). Immutable; shareable.
+ *   c2g2_clip          a motion retargeted onto a character: local joint
+ *                      rotations and translations per frame. Immutable;
+ *                      shareable. It keeps its character alive.
+ *   Immutable objects may be used by several threads at once.
+ *
+ * UNITS AND LAYOUT
+ *   Joints in the character's own order (parents first); quaternions x, y, z, w
+ *   (glTF order), normalised; translations in the character's scene units;
+ *   times in seconds.
+ */
+#ifndef C2G2_C2G2_PLUGIN_H
+#define C2G2_C2G2_PLUGIN_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "c2g2/c2g2.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct c2g2_character c2g2_character;
+typedef struct c2g2_retarget_map c2g2_retarget_map;
+typedef struct c2g2_clip c2g2_clip;
+
+/* ---- Characters --------------------------------------------------------- */
+
+/* A .glb or .gltf file (the first skin's joints; without a skin, every node). */
+C2G2_API c2g2_status c2g2_character_load_file(const char* path, c2g2_character** out_character);
+/* A .glb in memory (copied). `label` names it in messages (may be NULL). */
+C2G2_API c2g2_status c2g2_character_load_glb(const void* data, size_t size, const char* label,
+                                             c2g2_character** out_character);
+/* The built-in 1.75 m mannequin (VRM 1.0 joint names, T-pose, metres, y up);
+ * `with_mesh` 0 gives its skeleton only. */
+C2G2_API c2g2_status c2g2_character_create_mannequin(int32_t with_mesh, c2g2_character** out_character);
+C2G2_API void c2g2_character_destroy(c2g2_character* character);
+
+C2G2_API c2g2_status c2g2_character_joint_count(const c2g2_character* character, int32_t* out_joints);
+/* Owned by the character. */
+C2G2_API c2g2_status c2g2_character_joint_name(const c2g2_character* character, int32_t joint, const char** out_name);
+/* -1 for a root. */
+C2G2_API c2g2_status c2g2_character_joint_parent(const c2g2_character* character, int32_t joint, int32_t* out_parent);
+/* C2G2_INVALID_ARGUMENT naming the joint when the skeleton has none of that name. */
+C2G2_API c2g2_status c2g2_character_find_joint(const c2g2_character* character, const char* name, int32_t* out_joint);
+/* The animations the file already has (usable as base clips). */
+C2G2_API c2g2_status c2g2_character_clip_count(const c2g2_character* character, int32_t* out_clips);
+C2G2_API c2g2_status c2g2_character_clip_name(const c2g2_character* character, int32_t clip, const char** out_name);
+
+/* ---- Retarget maps ------------------------------------------------------ */
+
+/* The compiled-in presets ("mixamo", "vrm", ...). Names are static. */
+C2G2_API c2g2_status c2g2_retarget_preset_count(int32_t* out_presets);
+C2G2_API c2g2_status c2g2_retarget_preset_name(int32_t preset, const char** out_name);
+C2G2_API c2g2_status c2g2_retarget_map_from_preset(const char* name, c2g2_retarget_map** out_map);
+/* A map file (assets_schema/retarget_map.schema.json). */
+C2G2_API c2g2_status c2g2_retarget_map_load_file(const char* path, c2g2_retarget_map** out_map);
+/* The same JSON from memory. */
+C2G2_API c2g2_status c2g2_retarget_map_decode(const char* json, size_t size, const char* label,
+                                              c2g2_retarget_map** out_map);
+/* A map built from the character's joint names alone. */
+C2G2_API c2g2_status c2g2_retarget_map_detect(const c2g2_character* character, c2g2_retarget_map** out_map);
+C2G2_API void c2g2_retarget_map_destroy(c2g2_retarget_map* map);
+/* Owned by the map. */
+C2G2_API c2g2_status c2g2_retarget_map_name(const c2g2_retarget_map* map, const char** out_name);
+
+/* ---- Retargeting -------------------------------------------------------- */
+
+/* Passed by pointer; initialise with c2g2_retarget_options_init, then change
+ * fields. Fields are only ever added at the end (struct_size tells which). */
+typedef struct c2g2_retarget_options {
+  uint32_t struct_size;  /* sizeof(c2g2_retarget_options) */
+  uint32_t reserved;     /* 0 */
+  const char* mask;      /* "full" (default, also for NULL), "upper", "arms", "hands", "head" */
+  const char* base_clip; /* a clip of the character to layer over (idle, locomotion); NULL: rest pose */
+  double weight;         /* how much of the gesture to blend in, [0, 1]; default 1 */
+} c2g2_retarget_options;
+
+C2G2_API void c2g2_retarget_options_init(c2g2_retarget_options* options);
+
+/* Puts a motion (unit or real length, either TED skeleton) on the character.
+ * `map` NULL: detected from joint names. `options` NULL: the defaults. Errors
+ * name the character and what is missing (e.g. no hips or hands found). */
+C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_retarget_map* map,
+                                   const c2g2_motion* motion, const c2g2_retarget_options* options,
+                                   c2g2_clip** out_clip);
+C2G2_API void c2g2_clip_destroy(c2g2_clip* clip);
+
+C2G2_API c2g2_status c2g2_clip_frame_count(const c2g2_clip* clip, int64_t* out_frames);
+C2G2_API c2g2_status c2g2_clip_fps(const c2g2_clip* clip, double* out_fps);
+/* Time of the last frame, (frames - 1) / fps, as in the exported glTF. */
+C2G2_API c2g2_status c2g2_clip_duration(const c2g2_clip* clip, double* out_seconds);
+C2G2_API c2g2_status c2g2_clip_joint_count(const c2g2_clip* clip, int32_t* out_joints);
+/* What the map matched, missed and noted, one item a line. Owned by the clip. */
+C2G2_API c2g2_status c2g2_clip_report(const c2g2_clip* clip, const char** out_text);
+
+#define C2G2_PLAYBACK_CLAMP 0 /* before 0: the first frame; after the end: the last */
+#define C2G2_PLAYBACK_LOOP 1  /* time wraps over the duration */
+
+/* The local pose at `time_s`: frames interpolated (slerp for rotations,
+ * linear for translations). `rotations` receives joints × 4 floats (x, y, z,
+ * w), `translations` (may be NULL) joints × 3. Capacities in floats. */
+C2G2_API c2g2_status c2g2_clip_sample_pose(const c2g2_clip* clip, double time_s, int32_t playback, float* rotations,
+                                           size_t rotations_capacity, float* translations,
+                                           size_t translations_capacity);
+
+/* ---- Export ------------------------------------------------------------- */
+
+typedef struct c2g2_export_options {
+  uint32_t struct_size;       /* sizeof(c2g2_export_options) */
+  uint32_t reserved;          /* 0 */
+  const char* animation_name; /* glTF animation name; NULL: "c2g2_gestures" */
+} c2g2_export_options;
+
+C2G2_API void c2g2_export_options_init(c2g2_export_options* options);
+
+/* .glb / .gltf (the character with the clip as a new animation) or .bvh (the
+ * character skeleton), by extension, written atomically. `options` may be NULL. */
+C2G2_API c2g2_status c2g2_clip_export_file(const c2g2_clip* clip, const char* path, const c2g2_export_options* options);
+/* The .glb bytes into `dst` (NULL to learn the size in *written). */
+C2G2_API c2g2_status c2g2_clip_encode_glb(const c2g2_clip* clip, const c2g2_export_options* options, void* dst,
+                                          size_t capacity, size_t* written);
+/* A PNG preview: the retargeted skeleton drawn from the front, one tile per
+ * frame side by side. `frames` NULL (count 0): four frames spread over the take. */
+C2G2_API c2g2_status c2g2_clip_export_preview_png(const c2g2_clip* clip, const char* path, const int64_t* frames,
+                                                  size_t frame_count);
+/* The generated TED skeleton itself as BVH (no character). */
+C2G2_API c2g2_status c2g2_motion_export_ted_bvh(const c2g2_motion* motion, const char* path);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* C2G2_C2G2_PLUGIN_H */

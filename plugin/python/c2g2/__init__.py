@@ -1,0 +1,23 @@
+"""Python binding of the C2G2 co-speech gesture SDK, over its C ABI (ctypes).
+
+    import c2g2
+    model = c2g2.Model.load("pack.c2g2")
+    session = c2g2.Session(model).configure(sampler="ddim", seed=3)
+    session.set_speech_file("speech.wav")
+    take, _ = session.generate()
+    clip = c2g2.retarget(c2g2.Character.mannequin(), take)
+    rotations, translations = clip.sample_pose(1.5)
+    clip.export("talking.glb")
+
+The library comes from C2G2_LIBRARY (a path to libc2g2.so) or the system
+loader's search path. Failing calls raise C2g2Error with the library's message.
+"""
+from .errors import C2g2Error, CancelledError
+from .plugin import CLAMP, LOOP, Character, Clip, RetargetMap, export_ted_bvh, retarget, retarget_presets
+from .sdk import C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, Session, set_compute_threads, version
+
+__all__ = [
+    "C2g2Error", "CancelledError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
+    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "Session", "set_compute_threads",
+    "version",
+]

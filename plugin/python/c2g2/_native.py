@@ -1,0 +1,183 @@
+"""Loads libc2g2 and declares the prototypes of the C ABI (c2g2.h, c2g2_plugin.h).
+
+The library is found through the C2G2_LIBRARY environment variable (a path),
+else by the system loader's usual search for libc2g2.so.
+"""
+import ctypes
+import ctypes.util
+import os
+
+# The ABI this binding mirrors; checked against the library on load.
+ABI_VERSION = 1
+
+c_status = ctypes.c_int32
+c_handle = ctypes.c_void_p
+PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p)
+LOG_FN = ctypes.CFUNCTYPE(None, ctypes.c_int32, ctypes.c_char_p, ctypes.c_void_p)
+
+
+class ModelReader(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("user_data", ctypes.c_void_p),
+        ("size", ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_char_p, ctypes.c_void_p)),
+        ("read", ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_char_p, ctypes.c_uint64, ctypes.c_void_p, ctypes.c_size_t,
+                                  ctypes.c_void_p)),
+    ]
+
+
+class RetargetOptions(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("mask", ctypes.c_char_p),
+        ("base_clip", ctypes.c_char_p),
+        ("weight", ctypes.c_double),
+    ]
+
+
+class ExportOptions(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("animation_name", ctypes.c_char_p),
+    ]
+
+
+P = ctypes.POINTER
+_i32, _i64, _u64, _dbl, _sz, _str = ctypes.c_int32, ctypes.c_int64, ctypes.c_uint64, ctypes.c_double, ctypes.c_size_t, ctypes.c_char_p
+_fptr, _vptr = P(ctypes.c_float), ctypes.c_void_p
+
+# name: (restype, argtypes)
+_PROTOTYPES = {
+    "version_string": (_str, []),
+    "version_number": (_i32, []),
+    "abi_version": (_i32, []),
+    "check_abi": (c_status, [_i32, _sz]),
+    "last_error_message": (_str, []),
+    "status_string": (_str, [c_status]),
+    "set_log_callback": (None, [LOG_FN, _vptr]),
+    "set_compute_threads": (c_status, [_i32]),
+    "model_load_from_file": (c_status, [_str, P(c_handle)]),
+    "model_load_from_memory": (c_status, [_str, _sz, _vptr, _sz, _str, P(c_handle)]),
+    "model_load_from_reader": (c_status, [P(ModelReader), _str, P(c_handle)]),
+    "model_destroy": (None, [c_handle]),
+    "model_name": (c_status, [c_handle, P(_str)]),
+    "model_skeleton": (c_status, [c_handle, P(_str)]),
+    "model_fps": (c_status, [c_handle, P(_dbl)]),
+    "model_pose_dim": (c_status, [c_handle, P(_i32)]),
+    "model_seed_frame_count": (c_status, [c_handle, P(_i32)]),
+    "model_has_speaker_decoder": (c_status, [c_handle, P(_i32)]),
+    "model_parameter_count": (c_status, [c_handle, P(_i64)]),
+    "model_manifest_json": (c_status, [c_handle, P(_str)]),
+    "motion_create": (c_status, [_str, _i32, _dbl, _i64, _fptr, _sz, P(c_handle)]),
+    "motion_read_file": (c_status, [_str, P(c_handle)]),
+    "motion_decode": (c_status, [_vptr, _sz, _i32, P(c_handle)]),
+    "motion_write_file": (c_status, [c_handle, _str, _i32]),
+    "motion_encode": (c_status, [c_handle, _i32, _vptr, _sz, P(_sz)]),
+    "motion_destroy": (None, [c_handle]),
+    "motion_frame_count": (c_status, [c_handle, P(_i64)]),
+    "motion_fps": (c_status, [c_handle, P(_dbl)]),
+    "motion_bone_count": (c_status, [c_handle, P(_i32)]),
+    "motion_joint_count": (c_status, [c_handle, P(_i32)]),
+    "motion_representation": (c_status, [c_handle, P(_i32)]),
+    "motion_skeleton": (c_status, [c_handle, P(_str)]),
+    "motion_copy_dirs": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
+    "motion_copy_joint_positions": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
+    "motion_provenance": (c_status, [c_handle, _str, P(_str)]),
+    "session_create": (c_status, [c_handle, P(c_handle)]),
+    "session_destroy": (None, [c_handle]),
+    "session_set_sampler": (c_status, [c_handle, _i32]),
+    "session_set_steps": (c_status, [c_handle, _i64]),
+    "session_set_ddim_eta": (c_status, [c_handle, _dbl]),
+    "session_set_seed": (c_status, [c_handle, _u64]),
+    "session_set_as_run": (c_status, [c_handle, _i32]),
+    "session_set_threads": (c_status, [c_handle, _i32]),
+    "session_set_fast_kernels": (c_status, [c_handle, _i32]),
+    "session_set_seed_poses": (c_status, [c_handle, _fptr, _sz]),
+    "session_set_seed_poses_from_motion": (c_status, [c_handle, c_handle]),
+    "session_set_reference": (c_status, [c_handle, _fptr, _sz]),
+    "session_set_reference_from_motion": (c_status, [c_handle, c_handle, _i64]),
+    "session_set_reference_file": (c_status, [c_handle, _str, _i64]),
+    "session_set_progress_callback": (c_status, [c_handle, PROGRESS_FN, _vptr]),
+    "session_set_speech_file": (c_status, [c_handle, _str]),
+    "session_set_speech_encoded": (c_status, [c_handle, _vptr, _sz]),
+    "session_set_speech_samples": (c_status, [c_handle, _fptr, _i64, _i32, _i32]),
+    "session_speech_sample_count": (c_status, [c_handle, P(_i64)]),
+    "session_take_frame_count": (c_status, [c_handle, P(_i64)]),
+    "session_generate": (c_status, [c_handle, P(c_handle), P(c_handle)]),
+    "session_inbetween": (c_status, [c_handle, c_handle, _i64, _i64, P(c_handle), P(c_handle)]),
+    "session_cancel": (c_status, [c_handle]),
+    # c2g2_plugin.h
+    "character_load_file": (c_status, [_str, P(c_handle)]),
+    "character_load_glb": (c_status, [_vptr, _sz, _str, P(c_handle)]),
+    "character_create_mannequin": (c_status, [_i32, P(c_handle)]),
+    "character_destroy": (None, [c_handle]),
+    "character_joint_count": (c_status, [c_handle, P(_i32)]),
+    "character_joint_name": (c_status, [c_handle, _i32, P(_str)]),
+    "character_joint_parent": (c_status, [c_handle, _i32, P(_i32)]),
+    "character_find_joint": (c_status, [c_handle, _str, P(_i32)]),
+    "character_clip_count": (c_status, [c_handle, P(_i32)]),
+    "character_clip_name": (c_status, [c_handle, _i32, P(_str)]),
+    "retarget_preset_count": (c_status, [P(_i32)]),
+    "retarget_preset_name": (c_status, [_i32, P(_str)]),
+    "retarget_map_from_preset": (c_status, [_str, P(c_handle)]),
+    "retarget_map_load_file": (c_status, [_str, P(c_handle)]),
+    "retarget_map_decode": (c_status, [_str, _sz, _str, P(c_handle)]),
+    "retarget_map_detect": (c_status, [c_handle, P(c_handle)]),
+    "retarget_map_destroy": (None, [c_handle]),
+    "retarget_map_name": (c_status, [c_handle, P(_str)]),
+    "retarget_options_init": (None, [P(RetargetOptions)]),
+    "retarget": (c_status, [c_handle, c_handle, c_handle, P(RetargetOptions), P(c_handle)]),
+    "clip_destroy": (None, [c_handle]),
+    "clip_frame_count": (c_status, [c_handle, P(_i64)]),
+    "clip_fps": (c_status, [c_handle, P(_dbl)]),
+    "clip_duration": (c_status, [c_handle, P(_dbl)]),
+    "clip_joint_count": (c_status, [c_handle, P(_i32)]),
+    "clip_report": (c_status, [c_handle, P(_str)]),
+    "clip_sample_pose": (c_status, [c_handle, _dbl, _i32, _fptr, _sz, _fptr, _sz]),
+    "export_options_init": (None, [P(ExportOptions)]),
+    "clip_export_file": (c_status, [c_handle, _str, P(ExportOptions)]),
+    "clip_encode_glb": (c_status, [c_handle, P(ExportOptions), _vptr, _sz, P(_sz)]),
+    "clip_export_preview_png": (c_status, [c_handle, _str, P(_i64), _sz]),
+    "motion_export_ted_bvh": (c_status, [c_handle, _str]),
+}
+
+
+class _Library:
+    """The loaded library; attributes are the C functions without the c2g2_ prefix."""
+
+    def __init__(self, path):
+        self.path = path
+        self._dll = ctypes.CDLL(path)
+        for name, (restype, argtypes) in _PROTOTYPES.items():
+            fn = getattr(self._dll, "c2g2_" + name)
+            fn.restype = restype
+            fn.argtypes = argtypes
+            setattr(self, name, fn)
+
+
+def library_path():
+    """C2G2_LIBRARY, else what the system loader would find, else None."""
+    explicit = os.environ.get("C2G2_LIBRARY")
+    if explicit:
+        return explicit
+    return ctypes.util.find_library("c2g2")
+
+
+_lib = None
+
+
+def lib():
+    """The library, loaded and ABI-checked on first use (OSError when absent)."""
+    global _lib
+    if _lib is None:
+        path = library_path()
+        if not path:
+            raise OSError("libc2g2 not found: set C2G2_LIBRARY to the path of libc2g2.so")
+        loaded = _Library(path)
+        if loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader)) != 0:
+            raise OSError("%s: %s" % (path, loaded.last_error_message().decode("utf-8", "replace")))
+        _lib = loaded
+    return _lib

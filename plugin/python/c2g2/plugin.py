@@ -1,0 +1,172 @@
+"""Characters, retarget maps, clips and export (c2g2_plugin.h)."""
+import ctypes
+
+from . import _native
+from ._handle import Handle, names, out_handle, text
+from .errors import check
+
+CLAMP, LOOP = 0, 1
+
+
+def retarget_presets():
+    return names("retarget_preset_count", "retarget_preset_name")
+
+
+class Character(Handle):
+    """A rigged glTF humanoid, or the built-in mannequin."""
+
+    _destroy = "character_destroy"
+
+    @classmethod
+    def load(cls, path):
+        h = out_handle()
+        check(_native.lib().character_load_file(text(str(path)), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def from_glb(cls, data, label=None):
+        data = bytes(data)
+        h = out_handle()
+        check(_native.lib().character_load_glb(data, len(data), text(label), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def mannequin(cls, with_mesh=True):
+        h = out_handle()
+        check(_native.lib().character_create_mannequin(1 if with_mesh else 0, ctypes.byref(h)))
+        return cls(h.value)
+
+    @property
+    def joint_count(self):
+        return self._get("character_joint_count", ctypes.c_int32)
+
+    def joint_names(self):
+        return names("character_joint_count", "character_joint_name", self)
+
+    def joint_parent(self, joint):
+        parent = ctypes.c_int32()
+        check(_native.lib().character_joint_parent(self, joint, ctypes.byref(parent)))
+        return parent.value
+
+    def find_joint(self, name):
+        joint = ctypes.c_int32()
+        check(_native.lib().character_find_joint(self, text(name), ctypes.byref(joint)))
+        return joint.value
+
+    def clip_names(self):
+        return names("character_clip_count", "character_clip_name", self)
+
+
+class RetargetMap(Handle):
+    """Where the canonical humanoid's bones are in a skeleton."""
+
+    _destroy = "retarget_map_destroy"
+
+    @classmethod
+    def preset(cls, name):
+        h = out_handle()
+        check(_native.lib().retarget_map_from_preset(text(name), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def load(cls, path):
+        h = out_handle()
+        check(_native.lib().retarget_map_load_file(text(str(path)), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def from_json(cls, json_text, label=None):
+        data = json_text.encode("utf-8")
+        h = out_handle()
+        check(_native.lib().retarget_map_decode(data, len(data), text(label), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def detect(cls, character):
+        h = out_handle()
+        check(_native.lib().retarget_map_detect(character, ctypes.byref(h)))
+        return cls(h.value)
+
+    @property
+    def name(self):
+        return self._get("retarget_map_name", ctypes.c_char_p).decode()
+
+
+def _export_options(animation_name):
+    options = _native.ExportOptions()
+    _native.lib().export_options_init(ctypes.byref(options))
+    keep = text(animation_name)
+    options.animation_name = keep
+    return options, keep
+
+
+class Clip(Handle):
+    """A motion retargeted onto a character; sample it at any time or export it."""
+
+    _destroy = "clip_destroy"
+
+    def __init__(self, handle, character):
+        super().__init__(handle)
+        self._character = character
+
+    @property
+    def frames(self):
+        return self._get("clip_frame_count", ctypes.c_int64)
+
+    @property
+    def fps(self):
+        return self._get("clip_fps", ctypes.c_double)
+
+    @property
+    def duration(self):
+        return self._get("clip_duration", ctypes.c_double)
+
+    @property
+    def joint_count(self):
+        return self._get("clip_joint_count", ctypes.c_int32)
+
+    @property
+    def report(self):
+        return self._get("clip_report", ctypes.c_char_p).decode()
+
+    def sample_pose(self, time_s, playback=CLAMP):
+        """([x, y, z, w] per joint, [x, y, z] per joint) at `time_s` seconds."""
+        joints = self.joint_count
+        rotations = (ctypes.c_float * (4 * joints))()
+        translations = (ctypes.c_float * (3 * joints))()
+        check(_native.lib().clip_sample_pose(self, time_s, playback, rotations, 4 * joints, translations, 3 * joints))
+        return ([list(rotations[4 * j:4 * j + 4]) for j in range(joints)],
+                [list(translations[3 * j:3 * j + 3]) for j in range(joints)])
+
+    def export(self, path, animation_name=None):
+        options, _keep = _export_options(animation_name)
+        check(_native.lib().clip_export_file(self, text(str(path)), ctypes.byref(options)))
+
+    def export_preview(self, path, frames=None):
+        """A PNG of `frames` (default: four spread over the take) side by side."""
+        frames = list(frames or [])
+        array = (ctypes.c_int64 * len(frames))(*frames) if frames else None
+        check(_native.lib().clip_export_preview_png(self, text(str(path)), array, len(frames)))
+
+    def encode_glb(self, animation_name=None):
+        options, _keep = _export_options(animation_name)
+        size = ctypes.c_size_t()
+        check(_native.lib().clip_encode_glb(self, ctypes.byref(options), None, 0, ctypes.byref(size)))
+        buf = ctypes.create_string_buffer(size.value)
+        check(_native.lib().clip_encode_glb(self, ctypes.byref(options), buf, size.value, ctypes.byref(size)))
+        return buf.raw[: size.value]
+
+
+def retarget(character, motion, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+    options = _native.RetargetOptions()
+    _native.lib().retarget_options_init(ctypes.byref(options))
+    options.mask = text(mask)
+    options.base_clip = text(base_clip)
+    options.weight = weight
+    h = out_handle()
+    check(_native.lib().retarget(character, retarget_map, motion, ctypes.byref(options), ctypes.byref(h)))
+    return Clip(h.value, character)
+
+
+def export_ted_bvh(motion, path):
+    check(_native.lib().motion_export_ted_bvh(motion, text(str(path))))

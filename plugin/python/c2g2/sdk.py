@@ -1,0 +1,231 @@
+"""Models, sessions and motions (c2g2.h)."""
+import ctypes
+import json
+
+from . import _native
+from ._handle import Handle, floats, out_handle, text
+from .errors import check
+
+SAMPLERS = {"ddpm": 0, "ddim": 1}
+UNIT, REAL_LENGTH = 0, 1
+JSON, C2M = 0, 1
+
+
+def version():
+    return _native.lib().version_string().decode()
+
+
+def set_compute_threads(threads):
+    check(_native.lib().set_compute_threads(threads))
+
+
+class Model(Handle):
+    """Loaded weights; immutable and shareable between threads and sessions."""
+
+    _destroy = "model_destroy"
+
+    @classmethod
+    def load(cls, pack_dir):
+        h = out_handle()
+        check(_native.lib().model_load_from_file(text(str(pack_dir)), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def from_memory(cls, manifest_json, weights, label=None):
+        h = out_handle()
+        manifest = manifest_json.encode("utf-8") if isinstance(manifest_json, str) else bytes(manifest_json)
+        weights = bytes(weights)
+        check(_native.lib().model_load_from_memory(manifest, len(manifest), weights, len(weights), text(label),
+                                                   ctypes.byref(h)))
+        return cls(h.value)
+
+    @property
+    def name(self):
+        return self._get("model_name", ctypes.c_char_p).decode()
+
+    @property
+    def skeleton(self):
+        return self._get("model_skeleton", ctypes.c_char_p).decode()
+
+    @property
+    def fps(self):
+        return self._get("model_fps", ctypes.c_double)
+
+    @property
+    def pose_dim(self):
+        return self._get("model_pose_dim", ctypes.c_int32)
+
+    @property
+    def seed_frame_count(self):
+        return self._get("model_seed_frame_count", ctypes.c_int32)
+
+    @property
+    def has_speaker_decoder(self):
+        return bool(self._get("model_has_speaker_decoder", ctypes.c_int32))
+
+    @property
+    def parameter_count(self):
+        return self._get("model_parameter_count", ctypes.c_int64)
+
+    @property
+    def manifest(self):
+        """manifest.json as a dict."""
+        return json.loads(self._get("model_manifest_json", ctypes.c_char_p).decode())
+
+
+class Motion(Handle):
+    """A gesture clip: frames × bones × 3 direction vectors."""
+
+    _destroy = "motion_destroy"
+
+    @classmethod
+    def create(cls, skeleton, dirs, frames, representation=UNIT, fps=15.0):
+        array, count = floats(dirs)
+        h = out_handle()
+        check(_native.lib().motion_create(text(skeleton), representation, fps, frames, array, count, ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def read(cls, path):
+        h = out_handle()
+        check(_native.lib().motion_read_file(text(str(path)), ctypes.byref(h)))
+        return cls(h.value)
+
+    @classmethod
+    def decode(cls, data, fmt=JSON):
+        data = bytes(data)
+        h = out_handle()
+        check(_native.lib().motion_decode(data, len(data), fmt, ctypes.byref(h)))
+        return cls(h.value)
+
+    def write(self, path, include_joints=False):
+        check(_native.lib().motion_write_file(self, text(str(path)), 1 if include_joints else 0))
+
+    def encode(self, fmt=JSON):
+        size = ctypes.c_size_t()
+        check(_native.lib().motion_encode(self, fmt, None, 0, ctypes.byref(size)))
+        buf = ctypes.create_string_buffer(size.value)
+        check(_native.lib().motion_encode(self, fmt, buf, size.value, ctypes.byref(size)))
+        return buf.raw[: size.value]
+
+    @property
+    def frames(self):
+        return self._get("motion_frame_count", ctypes.c_int64)
+
+    @property
+    def fps(self):
+        return self._get("motion_fps", ctypes.c_double)
+
+    @property
+    def bone_count(self):
+        return self._get("motion_bone_count", ctypes.c_int32)
+
+    @property
+    def representation(self):
+        return self._get("motion_representation", ctypes.c_int32)
+
+    @property
+    def skeleton(self):
+        return self._get("motion_skeleton", ctypes.c_char_p).decode()
+
+    def _copy(self, name):
+        n = ctypes.c_size_t()
+        check(getattr(_native.lib(), name)(self, None, 0, ctypes.byref(n)))
+        buf = (ctypes.c_float * n.value)()
+        check(getattr(_native.lib(), name)(self, buf, n.value, ctypes.byref(n)))
+        return list(buf)
+
+    def dirs(self):
+        return self._copy("motion_copy_dirs")
+
+    def joint_positions(self):
+        return self._copy("motion_copy_joint_positions")
+
+    def provenance(self, key):
+        value = ctypes.c_char_p()
+        check(_native.lib().motion_provenance(self, text(key), ctypes.byref(value)))
+        return value.value.decode()
+
+
+class Session(Handle):
+    """Generation state on a model; one thread at a time (cancel() from any)."""
+
+    _destroy = "session_destroy"
+
+    def __init__(self, model):
+        h = out_handle()
+        check(_native.lib().session_create(model, ctypes.byref(h)))
+        super().__init__(h.value)
+        self._model = model  # the C side keeps it alive too; this keeps the Python object
+        self._progress = None  # the ctypes callback must outlive the runs
+
+    def configure(self, sampler=None, steps=None, eta=None, seed=None, threads=None, as_run=None, fast_kernels=None):
+        lib = _native.lib()
+        if sampler is not None:
+            if sampler not in SAMPLERS:
+                raise ValueError("sampler must be one of %s, got %r" % (", ".join(SAMPLERS), sampler))
+            check(lib.session_set_sampler(self, SAMPLERS[sampler]))
+        if steps is not None:
+            check(lib.session_set_steps(self, steps))
+        if eta is not None:
+            check(lib.session_set_ddim_eta(self, eta))
+        if seed is not None:
+            check(lib.session_set_seed(self, seed))
+        if threads is not None:
+            check(lib.session_set_threads(self, threads))
+        if as_run is not None:
+            check(lib.session_set_as_run(self, 1 if as_run else 0))
+        if fast_kernels is not None:
+            check(lib.session_set_fast_kernels(self, 1 if fast_kernels else 0))
+        return self
+
+    def set_seed_poses(self, dirs):
+        array, count = floats(dirs) if dirs else (None, 0)
+        check(_native.lib().session_set_seed_poses(self, array, count))
+
+    def set_reference(self, bone_vectors):
+        array, count = floats(bone_vectors) if bone_vectors else (None, 0)
+        check(_native.lib().session_set_reference(self, array, count))
+
+    def set_reference_file(self, path, frame=0):
+        check(_native.lib().session_set_reference_file(self, text(str(path)), frame))
+
+    def set_progress(self, callback):
+        """callback(done, total) -> True to cancel; None removes it."""
+        if callback is None:
+            self._progress = None
+            check(_native.lib().session_set_progress_callback(self, _native.PROGRESS_FN(), None))
+            return
+        self._progress = _native.PROGRESS_FN(lambda done, total, _user: 1 if callback(done, total) else 0)
+        check(_native.lib().session_set_progress_callback(self, self._progress, None))
+
+    def set_speech_file(self, path):
+        check(_native.lib().session_set_speech_file(self, text(str(path))))
+
+    def set_speech_encoded(self, data):
+        data = bytes(data)
+        check(_native.lib().session_set_speech_encoded(self, data, len(data)))
+
+    def set_speech_samples(self, samples, sample_rate=16000, channels=1):
+        array, count = floats(samples)
+        check(_native.lib().session_set_speech_samples(self, array, count // channels, channels, sample_rate))
+
+    @property
+    def take_frame_count(self):
+        n = ctypes.c_int64()
+        check(_native.lib().session_take_frame_count(self, ctypes.byref(n)))
+        return n.value
+
+    def generate(self):
+        """(unit Motion, real-length Motion or None)."""
+        unit, real = out_handle(), out_handle()
+        check(_native.lib().session_generate(self, ctypes.byref(unit), ctypes.byref(real)))
+        return Motion(unit.value), (Motion(real.value) if real.value else None)
+
+    def inbetween(self, keep, begin, end):
+        unit, real = out_handle(), out_handle()
+        check(_native.lib().session_inbetween(self, keep, begin, end, ctypes.byref(unit), ctypes.byref(real)))
+        return Motion(unit.value), (Motion(real.value) if real.value else None)
+
+    def cancel(self):
+        check(_native.lib().session_cancel(self))

@@ -1,0 +1,184 @@
+"""Tests of the ctypes binding against libc2g2.so.
+
+C2G2_LIBRARY names the library (exit 77, skipped, when it is missing);
+C2G2_TEST_PACK a model pack directory for the generation tests (skipped
+without one). Run with /usr/bin/python3.
+"""
+import ctypes
+import math
+import os
+import sys
+import tempfile
+import threading
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+LIBRARY = os.environ.get("C2G2_LIBRARY", "")
+if not LIBRARY or not os.path.isfile(LIBRARY):
+    print("skipped: C2G2_LIBRARY does not name libc2g2.so (%r)" % LIBRARY)
+    sys.exit(77)
+
+import c2g2  # noqa: E402
+
+
+def speech(seconds=5.0):
+    """A gliding tone with syllable-rate loudness changes, at 16 kHz."""
+    out = []
+    for i in range(int(seconds * 16000)):
+        t = i / 16000.0
+        envelope = 0.5 + 0.5 * math.sin(2 * math.pi * 4.0 * t)
+        out.append(0.3 * envelope * math.sin(2 * math.pi * (140.0 + 40.0 * math.sin(t)) * t))
+    return out
+
+
+def swaying_motion(frames=20):
+    """Every bone pointing down, swaying sideways: a valid unit TED Expressive motion."""
+    dirs = []
+    for f in range(frames):
+        a = 0.3 * math.sin(0.4 * f)
+        for _ in range(42):
+            dirs += [math.sin(a), math.cos(a), 0.0]
+    return c2g2.Motion.create("ted_expressive", dirs, frames)
+
+
+class WithoutModel(unittest.TestCase):
+    def test_version_and_abi(self):
+        self.assertEqual(c2g2.version(), "0.1.0")
+
+    def test_errors_raise_with_the_library_message(self):
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.Model.load("/nonexistent/pack.c2g2")
+        self.assertEqual(caught.exception.status, 2)
+        self.assertIn("/nonexistent/pack.c2g2", str(caught.exception))
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.Motion.create("ted_expressive", [0.0] * 5, 1)
+        self.assertEqual(caught.exception.status, 1)
+        self.assertIn("count", str(caught.exception))
+
+    def test_motion_round_trips_through_both_formats(self):
+        m = swaying_motion()
+        self.assertEqual((m.frames, m.bone_count, m.skeleton, m.representation), (20, 42, "ted_expressive", c2g2.UNIT))
+        for fmt in (c2g2.JSON, c2g2.C2M):
+            back = c2g2.Motion.decode(m.encode(fmt), fmt)
+            self.assertEqual(back.dirs(), m.dirs())
+        with tempfile.TemporaryDirectory() as d:
+            m.write(os.path.join(d, "take.c2m"))
+            self.assertEqual(c2g2.Motion.read(os.path.join(d, "take.c2m")).dirs(), m.dirs())
+
+    def test_closed_handles_are_refused_in_python(self):
+        m = swaying_motion()
+        m.close()
+        m.close()  # twice is fine
+        # ctypes wraps the binding's ValueError in an ArgumentError.
+        with self.assertRaises((ValueError, ctypes.ArgumentError)) as caught:
+            m.frames
+        self.assertIn("Motion is closed", str(caught.exception))
+
+    def test_retarget_sample_and_export(self):
+        character = c2g2.Character.mannequin()
+        self.assertIn("hips", character.joint_names())
+        self.assertEqual(character.joint_parent(character.find_joint("hips")), -1)
+        self.assertIn("mixamo", c2g2.retarget_presets())
+        clip = c2g2.retarget(character, swaying_motion(), mask="upper")
+        self.assertEqual(clip.frames, 20)
+        self.assertAlmostEqual(clip.duration, 19 / 15.0)
+        rotations, translations = clip.sample_pose(0.5)
+        self.assertEqual(len(rotations), character.joint_count)
+        self.assertEqual(len(translations), character.joint_count)
+        for q in rotations:
+            self.assertAlmostEqual(sum(v * v for v in q), 1.0, places=5)
+        looped, _ = clip.sample_pose(clip.duration + 0.5, c2g2.LOOP)
+        for a, b in zip(rotations, looped):
+            self.assertAlmostEqual(abs(sum(x * y for x, y in zip(a, b))), 1.0, places=5)
+        glb = clip.encode_glb("wave")
+        self.assertEqual(glb[:4], b"glTF")
+        self.assertEqual(c2g2.Character.from_glb(glb, "exported").clip_names(), ["wave"])
+        with tempfile.TemporaryDirectory() as d:
+            clip.export(os.path.join(d, "hero.bvh"))
+            with open(os.path.join(d, "hero.bvh")) as f:
+                self.assertTrue(f.read().startswith("HIERARCHY"))
+            clip.export_preview(os.path.join(d, "preview.png"), [0, 10])
+            with open(os.path.join(d, "preview.png"), "rb") as f:
+                self.assertEqual(f.read(4), b"\x89PNG")
+            with self.assertRaises(c2g2.C2g2Error) as caught:
+                clip.export(os.path.join(d, "hero.fbx"))
+            self.assertIn("hero.fbx", str(caught.exception))
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.retarget(character, swaying_motion(), mask="tentacles")
+        self.assertIn("tentacles", str(caught.exception))
+
+    def test_maps_from_presets_json_and_detection(self):
+        self.assertEqual(c2g2.RetargetMap.preset("mixamo").name, "mixamo")
+        detected = c2g2.RetargetMap.detect(c2g2.Character.mannequin())
+        self.assertTrue(detected.name)
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.RetargetMap.from_json("{", "broken.json")
+        self.assertIn("broken.json", str(caught.exception))
+
+
+PACK = os.environ.get("C2G2_TEST_PACK", "")
+
+
+@unittest.skipUnless(PACK and os.path.isdir(PACK), "C2G2_TEST_PACK does not name a model pack")
+class WithModel(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.model = c2g2.Model.load(PACK)
+        cls.speech = speech()
+
+    def session(self, seed):
+        s = c2g2.Session(self.model).configure(sampler="ddim", steps=4, seed=seed, threads=1)
+        s.set_speech_samples(self.speech)
+        return s
+
+    def test_model_description(self):
+        self.assertEqual(self.model.skeleton, "ted_expressive")
+        self.assertEqual(self.model.pose_dim, 126)
+        self.assertTrue(self.model.has_speaker_decoder)
+        self.assertGreater(self.model.parameter_count, 1000000)
+        self.assertEqual(self.model.manifest["name"], "golden-random-weights")
+
+    def test_generate_is_reproducible_and_inbetween_keeps_the_rest(self):
+        s = self.session(5)
+        take, real = s.generate()
+        self.assertIsNone(real)
+        self.assertEqual(take.frames, s.take_frame_count)
+        self.assertEqual(take.provenance("seed"), "5")
+        self.assertEqual(self.session(5).generate()[0].dirs(), take.dirs())
+        s.configure(seed=6)
+        edited, _ = s.inbetween(take, 40, 60)
+        a, b = take.dirs(), edited.dirs()
+        self.assertEqual(a[:36 * 126], b[:36 * 126])
+        self.assertNotEqual(a[40 * 126:60 * 126], b[40 * 126:60 * 126])
+
+    def test_progress_and_cancel(self):
+        s = self.session(1)
+        seen = []
+        s.set_progress(lambda done, total: seen.append((done, total)) or done >= 2)
+        with self.assertRaises(c2g2.CancelledError):
+            s.generate()
+        self.assertEqual(seen[-1][0], 2)
+        s.set_progress(None)
+
+        # cancel() from another thread while the run waits in its callback.
+        started, cancelled = threading.Event(), threading.Event()
+
+        def progress(done, total):
+            if done == 1:
+                started.set()
+                cancelled.wait(10)
+            return False
+
+        s.set_progress(progress)
+        canceller = threading.Thread(target=lambda: (started.wait(10), s.cancel(), cancelled.set()))
+        canceller.start()
+        with self.assertRaises(c2g2.CancelledError):
+            s.generate()
+        canceller.join()
+        s.set_progress(None)
+        self.assertIsNotNone(s.generate()[0])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,306 @@
+/*
+ * c2g2.h: the C ABI of the C2G2 co-speech gesture SDK (speech in, gestures out).
+ * C99 and C++; depends on <stdint.h> and <stddef.h> only. Retargeting and
+ * export are declared in c2g2/c2g2_plugin.h.
+ *
+ * USAGE
+ *   c2g2_model* model = NULL;
+ *   c2g2_session* session = NULL;
+ *   c2g2_motion* take = NULL;
+ *   if (c2g2_model_load_from_file("pack.c2g2", &model) != C2G2_OK) puts(c2g2_last_error_message());
+ *   c2g2_session_create(model, &session);
+ *   c2g2_session_set_sampler(session, C2G2_SAMPLER_DDIM);
+ *   c2g2_session_set_speech_file(session, "speech.wav");
+ *   c2g2_session_generate(session, &take, NULL);
+ *   c2g2_motion_write_file(take, "take.json", 0);
+ *   c2g2_motion_destroy(take);
+ *   c2g2_session_destroy(session);
+ *   c2g2_model_destroy(model);
+ *
+ * OBJECTS AND LIFETIMES
+ *   c2g2_model    loaded weights; immutable. Any number of threads and sessions
+ *                 may use one model at the same time.
+ *   c2g2_session  generation state (options, speech, progress callback). Used
+ *                 by one thread at a time; c2g2_session_cancel is the one
+ *                 function that may be called on a session from any thread.
+ *   c2g2_motion   a gesture clip (direction vectors); immutable once made, so
+ *                 it may be read from several threads.
+ *   A session keeps its model alive, and motions own their data: objects may be
+ *   destroyed in any order, on any thread. Every *_destroy accepts NULL.
+ *
+ * ERRORS
+ *   Fallible functions return c2g2_status (C2G2_OK = 0). On failure the
+ *   calling thread's last error message (c2g2_last_error_message) names the
+ *   argument, file or field at fault, and no out-parameter has been written.
+ *   No C++ exception ever leaves the library.
+ *
+ * CONVENTIONS
+ *   Booleans are int32_t (0 = false, anything else = true). Strings are UTF-8,
+ *   paths included. Arrays come through caller buffers with element counts:
+ *   call with dst = NULL (or capacity too small) to learn the count in
+ *   *written, then call again. Returned strings belong to the library and stay
+ *   valid as long as the object that returned them (or, for the last error,
+ *   until the next failing call on that thread). Nothing is returned by value
+ *   except scalars and pointers.
+ *
+ * CALLBACKS
+ *   Every callback takes a void* user_data last (so static functions work, as
+ *   Unity IL2CPP requires). Progress callbacks run on the thread that called
+ *   generate / inbetween; log callbacks on the thread that logs.
+ */
+#ifndef C2G2_C2G2_H
+#define C2G2_C2G2_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32) && defined(C2G2_SHARED)
+#  if defined(C2G2_BUILD)
+#    define C2G2_API __declspec(dllexport)
+#  else
+#    define C2G2_API __declspec(dllimport)
+#  endif
+#elif defined(__GNUC__) && defined(C2G2_BUILD)
+#  define C2G2_API __attribute__((visibility("default")))
+#else
+#  define C2G2_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What every fallible function returns: C2G2_OK (0) or an error code below. */
+typedef int32_t c2g2_status;
+
+/* ---- Versions ----------------------------------------------------------- */
+
+#define C2G2_VERSION_MAJOR 0
+#define C2G2_VERSION_MINOR 1
+#define C2G2_VERSION_PATCH 0
+#define C2G2_VERSION_NUMBER (C2G2_VERSION_MAJOR * 1000000 + C2G2_VERSION_MINOR * 1000 + C2G2_VERSION_PATCH)
+/* Bumped on every change that breaks binary compatibility. */
+#define C2G2_ABI_VERSION 1
+
+/* "0.1.0": the library's own version, not the header's. */
+C2G2_API const char* c2g2_version_string(void);
+C2G2_API int32_t c2g2_version_number(void);
+C2G2_API int32_t c2g2_abi_version(void);
+
+/* Whether the header a program was compiled with matches the library:
+ * C2G2_OK, or C2G2_INVALID_ARGUMENT naming what differs. Use C2G2_CHECK_ABI(). */
+C2G2_API c2g2_status c2g2_check_abi(int32_t abi_version, size_t sizeof_model_reader);
+#define C2G2_CHECK_ABI() c2g2_check_abi(C2G2_ABI_VERSION, sizeof(c2g2_model_reader))
+
+/* ---- Errors ------------------------------------------------------------- */
+
+#define C2G2_OK 0
+#define C2G2_INVALID_ARGUMENT 1 /* a NULL handle, a bad option, input of the wrong shape */
+#define C2G2_IO 2               /* a file could not be read or written */
+#define C2G2_PARSE 3            /* a file or buffer is malformed */
+#define C2G2_MODEL_INCOMPATIBLE 4
+#define C2G2_OUT_OF_MEMORY 5
+#define C2G2_CANCELLED 6 /* the progress callback or c2g2_session_cancel stopped a run */
+#define C2G2_INTERNAL 7
+
+/* The calling thread's message for its last failing call ("" when none).
+ * Valid until the next failing call on this thread. Thread-safe. */
+C2G2_API const char* c2g2_last_error_message(void);
+/* A static description of a status ("invalid argument", ...); "unknown status" otherwise. */
+C2G2_API const char* c2g2_status_string(c2g2_status status);
+
+/* ---- Logging ------------------------------------------------------------ */
+
+#define C2G2_LOG_ERROR 1
+#define C2G2_LOG_WARNING 2
+#define C2G2_LOG_INFO 3
+
+/* Called with a whole message (no trailing newline); may run on any thread
+ * that calls into the library, so it must be thread-safe. */
+typedef void (*c2g2_log_fn)(int32_t level, const char* message, void* user_data);
+/* Process-wide. NULL restores the default, which writes warnings and errors
+ * to stderr. Thread-safe. Warnings include clipped or near-silent speech. */
+C2G2_API void c2g2_set_log_callback(c2g2_log_fn callback, void* user_data);
+
+/* ---- Compute ------------------------------------------------------------ */
+
+/* Intra-op threads for all computation in the process (0 = all cores, the
+ * initial setting), used by every session that has no count of its own.
+ * libtorch keeps one setting per process: a run applies its session's count
+ * when it starts. */
+C2G2_API c2g2_status c2g2_set_compute_threads(int32_t threads);
+
+/* ---- Models ------------------------------------------------------------- */
+
+typedef struct c2g2_model c2g2_model;
+
+/* A model pack is a directory with manifest.json and weights.safetensors. */
+C2G2_API c2g2_status c2g2_model_load_from_file(const char* pack_dir, c2g2_model** out_model);
+/* The two files of a pack, already in memory (copied; the caller keeps its
+ * buffers). `label` names the source in messages (may be NULL). */
+C2G2_API c2g2_status c2g2_model_load_from_memory(const char* manifest_json, size_t manifest_size,
+                                                 const void* weights, size_t weights_size, const char* label,
+                                                 c2g2_model** out_model);
+
+/* A user-supplied source of the pack's files (engine pak files, archives,
+ * virtual file systems). `name` is "manifest.json" or "weights.safetensors".
+ * Both callbacks run on the loading thread, during the load call only. */
+typedef struct c2g2_model_reader {
+  uint32_t struct_size; /* sizeof(c2g2_model_reader) */
+  uint32_t reserved;    /* 0 */
+  void* user_data;
+  /* Size of the file in bytes, or -1 when it does not exist. */
+  int64_t (*size)(const char* name, void* user_data);
+  /* Reads `size` bytes at `offset` into `dst`; returns the bytes read
+   * (fewer only at the end of the file) or -1 on an error. */
+  int64_t (*read)(const char* name, uint64_t offset, void* dst, size_t size, void* user_data);
+} c2g2_model_reader;
+
+C2G2_API c2g2_status c2g2_model_load_from_reader(const c2g2_model_reader* reader, const char* label,
+                                                 c2g2_model** out_model);
+/* The model stays alive while sessions made from it exist. */
+C2G2_API void c2g2_model_destroy(c2g2_model* model);
+
+/* The pack's name (owned by the model). */
+C2G2_API c2g2_status c2g2_model_name(const c2g2_model* model, const char** out_name);
+/* "ted_expressive" or "ted_gesture" (owned by the model). */
+C2G2_API c2g2_status c2g2_model_skeleton(const c2g2_model* model, const char** out_skeleton);
+/* Motion frames per second (15 for the TED skeletons). */
+C2G2_API c2g2_status c2g2_model_fps(const c2g2_model* model, double* out_fps);
+/* Floats per frame of a motion (bones × 3). */
+C2G2_API c2g2_status c2g2_model_pose_dim(const c2g2_model* model, int32_t* out_pose_dim);
+/* Frames of seed poses a take starts from (c2g2_session_set_seed_poses). */
+C2G2_API c2g2_status c2g2_model_seed_frame_count(const c2g2_model* model, int32_t* out_frames);
+/* 1 when the pack has the speaker-related decoder (real-length output). */
+C2G2_API c2g2_status c2g2_model_has_speaker_decoder(const c2g2_model* model, int32_t* out_has);
+/* Weights of all networks together. */
+C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t* out_parameters);
+/* The pack's manifest.json as loaded (widths, schedule, defaults, licence,
+ * provenance; assets_schema/model_pack.schema.json). Owned by the model. */
+C2G2_API c2g2_status c2g2_model_manifest_json(const c2g2_model* model, const char** out_json);
+
+/* ---- Motions ------------------------------------------------------------ */
+
+typedef struct c2g2_motion c2g2_motion;
+
+#define C2G2_REPRESENTATION_UNIT 0        /* unit direction vectors */
+#define C2G2_REPRESENTATION_REAL_LENGTH 1 /* real-length bone vectors (speaker decoder) */
+
+#define C2G2_MOTION_FORMAT_JSON 0 /* self-describing text */
+#define C2G2_MOTION_FORMAT_C2M 1  /* compact binary, for long clips */
+
+/* From `frames` × pose_dim floats (frames × bones × xyz, row-major), copied.
+ * `skeleton` is "ted_expressive" or "ted_gesture". */
+C2G2_API c2g2_status c2g2_motion_create(const char* skeleton, int32_t representation, double fps, int64_t frames,
+                                        const float* dirs, size_t count, c2g2_motion** out_motion);
+/* .json or .c2m, by extension. */
+C2G2_API c2g2_status c2g2_motion_read_file(const char* path, c2g2_motion** out_motion);
+C2G2_API c2g2_status c2g2_motion_decode(const void* data, size_t size, int32_t format, c2g2_motion** out_motion);
+/* .json or .c2m by extension, written atomically; `include_joints` (JSON only)
+ * also stores joint positions. */
+C2G2_API c2g2_status c2g2_motion_write_file(const c2g2_motion* motion, const char* path, int32_t include_joints);
+/* Encodes into `dst` (may be NULL to learn the size): *written is the
+ * encoded size; C2G2_INVALID_ARGUMENT when capacity is smaller. */
+C2G2_API c2g2_status c2g2_motion_encode(const c2g2_motion* motion, int32_t format, void* dst, size_t capacity,
+                                        size_t* written);
+C2G2_API void c2g2_motion_destroy(c2g2_motion* motion);
+
+C2G2_API c2g2_status c2g2_motion_frame_count(const c2g2_motion* motion, int64_t* out_frames);
+C2G2_API c2g2_status c2g2_motion_fps(const c2g2_motion* motion, double* out_fps);
+C2G2_API c2g2_status c2g2_motion_bone_count(const c2g2_motion* motion, int32_t* out_bones);
+C2G2_API c2g2_status c2g2_motion_joint_count(const c2g2_motion* motion, int32_t* out_joints);
+C2G2_API c2g2_status c2g2_motion_representation(const c2g2_motion* motion, int32_t* out_representation);
+/* Owned by the motion. */
+C2G2_API c2g2_status c2g2_motion_skeleton(const c2g2_motion* motion, const char** out_skeleton);
+/* frames × bones × 3 floats. */
+C2G2_API c2g2_status c2g2_motion_copy_dirs(const c2g2_motion* motion, float* dst, size_t capacity, size_t* written);
+/* frames × joints × 3 floats: joint positions by the representation's rule. */
+C2G2_API c2g2_status c2g2_motion_copy_joint_positions(const c2g2_motion* motion, float* dst, size_t capacity,
+                                                      size_t* written);
+/* A provenance entry ("sampler", "seed", "model", ...); C2G2_INVALID_ARGUMENT
+ * naming the key when absent. Owned by the motion. */
+C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const char* key, const char** out_value);
+
+/* ---- Sessions ----------------------------------------------------------- */
+
+typedef struct c2g2_session c2g2_session;
+
+#define C2G2_SAMPLER_DDPM 0 /* the official sampler (pack's schedule, 500 steps) */
+#define C2G2_SAMPLER_DDIM 1 /* the fast sampler (50 steps by default) */
+
+/* Called once per sampler step with the steps done and the total over the
+ * whole run; return non-zero to cancel (the run then returns C2G2_CANCELLED). */
+typedef int32_t (*c2g2_progress_fn)(int64_t done, int64_t total, void* user_data);
+
+C2G2_API c2g2_status c2g2_session_create(const c2g2_model* model, c2g2_session** out_session);
+/* Must not run while the session is generating on another thread. */
+C2G2_API void c2g2_session_destroy(c2g2_session* session);
+
+/* Options; each keeps its value for every later run of the session. */
+C2G2_API c2g2_status c2g2_session_set_sampler(c2g2_session* session, int32_t sampler);
+/* 0 = the default (DDPM: the pack's schedule; DDIM: 50); 1 .. 100000. */
+C2G2_API c2g2_status c2g2_session_set_steps(c2g2_session* session, int64_t steps);
+/* DDIM eta in [0, 1]: 0 deterministic .. 1 DDPM-like. */
+C2G2_API c2g2_status c2g2_session_set_ddim_eta(c2g2_session* session, double eta);
+/* Same seed, same options, same speech: the same motion (default 10). */
+C2G2_API c2g2_status c2g2_session_set_seed(c2g2_session* session, uint64_t seed);
+/* Reproduce the official scripts' train-mode behaviour (default 0). */
+C2G2_API c2g2_status c2g2_session_set_as_run(c2g2_session* session, int32_t as_run);
+/* Intra-op threads of this session's runs: 1 .. 1024, 0 = all cores,
+ * -1 (the default) = the process setting of c2g2_set_compute_threads. */
+C2G2_API c2g2_status c2g2_session_set_threads(c2g2_session* session, int32_t threads);
+/* The fused AVX-512 noise-predictor kernels where available (default 1). */
+C2G2_API c2g2_status c2g2_session_set_fast_kernels(c2g2_session* session, int32_t enabled);
+/* seed_frame_count × pose_dim unit direction vectors seeding the take;
+ * count 0 (dirs may be NULL) restores the dataset mean pose. */
+C2G2_API c2g2_status c2g2_session_set_seed_poses(c2g2_session* session, const float* dirs, size_t count);
+/* The first seed_frame_count frames of a unit motion of the model's skeleton. */
+C2G2_API c2g2_status c2g2_session_set_seed_poses_from_motion(c2g2_session* session, const c2g2_motion* motion);
+/* Real-length output: pose_dim real-length bone vectors of the speaker (one
+ * frame); count 0 turns real-length output off. Needs the speaker decoder. */
+C2G2_API c2g2_status c2g2_session_set_reference(c2g2_session* session, const float* bone_vectors, size_t count);
+/* Frame `frame` of a real-length motion as the reference. */
+C2G2_API c2g2_status c2g2_session_set_reference_from_motion(c2g2_session* session, const c2g2_motion* motion,
+                                                            int64_t frame);
+/* A speaker profile (.json, format "c2g2-speaker") or a real-length motion
+ * file (.json / .c2m), whose frame `frame` is used. */
+C2G2_API c2g2_status c2g2_session_set_reference_file(c2g2_session* session, const char* path, int64_t frame);
+/* NULL removes the callback. */
+C2G2_API c2g2_status c2g2_session_set_progress_callback(c2g2_session* session, c2g2_progress_fn callback,
+                                                        void* user_data);
+
+/* The speech to gesture to: any rate and channel count, brought to 16 kHz
+ * mono. Kept by the session for every later run (in-betweening needs the
+ * speech of the take it edits). */
+C2G2_API c2g2_status c2g2_session_set_speech_file(c2g2_session* session, const char* path);
+/* An encoded file in memory (WAV, FLAC, OGG, ...). */
+C2G2_API c2g2_status c2g2_session_set_speech_encoded(c2g2_session* session, const void* data, size_t size);
+/* `frames` frames of `channels` interleaved float samples in [-1, 1]. */
+C2G2_API c2g2_status c2g2_session_set_speech_samples(c2g2_session* session, const float* interleaved, int64_t frames,
+                                                     int32_t channels, int32_t sample_rate);
+/* Samples of the speech at 16 kHz mono. */
+C2G2_API c2g2_status c2g2_session_speech_sample_count(const c2g2_session* session, int64_t* out_samples);
+/* Frames a take of the current speech has. */
+C2G2_API c2g2_status c2g2_session_take_frame_count(const c2g2_session* session, int64_t* out_frames);
+
+/* A take covering the whole speech. *out_unit receives the unit motion;
+ * out_real (may be NULL) the real-length motion when a reference is set
+ * (NULL is stored there otherwise). */
+C2G2_API c2g2_status c2g2_session_generate(c2g2_session* session, c2g2_motion** out_unit, c2g2_motion** out_real);
+/* Regenerates frames [begin, end) of `keep` (a unit motion of this speech's
+ * take length, e.g. an earlier take) and keeps every other frame; the frames
+ * next to the interval blend. Outputs as for generate. */
+C2G2_API c2g2_status c2g2_session_inbetween(c2g2_session* session, const c2g2_motion* keep, int64_t begin,
+                                            int64_t end, c2g2_motion** out_unit, c2g2_motion** out_real);
+
+/* Asks the session's current run to stop: it returns C2G2_CANCELLED within
+ * one sampler step. When no run is going on, the next run stops at its first
+ * step. The request is used up by the run it stops. Callable from any
+ * thread, at any time while the session exists. */
+C2G2_API c2g2_status c2g2_session_cancel(c2g2_session* session);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* C2G2_C2G2_H */

@@ -1,0 +1,126 @@
+// c2g2_model_*: loading model packs from a directory, from memory and through
+// a user reader, and what a host needs to know about a loaded model.
+#include <string>
+
+#include "c2g2/c2g2.h"
+#include "capi/capi_guard.h"
+#include "capi/capi_handles.h"
+#include "engine/gesture_engine.h"
+#include "io/model_pack_manifest.h"
+
+using namespace c2g2;
+using namespace c2g2::capi;
+
+namespace {
+
+// One file of a pack through the user's reader, checked at every step.
+std::string read_through(const c2g2_model_reader& reader, const char* name, const std::string& label) {
+  const int64_t size = reader.size(name, reader.user_data);
+  if (size < 0) fail(ErrorCode::kIo, label + ": the reader has no " + name);
+  std::string bytes;
+  bytes.resize(static_cast<size_t>(size));
+  uint64_t at = 0;
+  while (at < static_cast<uint64_t>(size)) {
+    const size_t want = static_cast<size_t>(static_cast<uint64_t>(size) - at);
+    const int64_t got = reader.read(name, at, &bytes[static_cast<size_t>(at)], want, reader.user_data);
+    if (got < 0) fail(ErrorCode::kIo, label + ": the reader failed reading " + name + " at byte " + std::to_string(at));
+    if (got == 0 || static_cast<uint64_t>(got) > want)
+      fail(ErrorCode::kIo, label + ": the reader returned " + std::to_string(got) + " bytes of " + name + " at byte " +
+                               std::to_string(at) + " (" + std::to_string(want) + " expected)");
+    at += static_cast<uint64_t>(got);
+  }
+  return bytes;
+}
+
+c2g2_model* new_model_handle(std::shared_ptr<const GestureModel> model) {
+  auto* handle = new c2g2_model;
+  handle->manifest_json = model_pack_manifest_to_json(model->manifest());
+  handle->model = std::move(model);
+  return handle;
+}
+
+}  // namespace
+
+extern "C" {
+
+C2G2_API c2g2_status c2g2_model_load_from_file(const char* pack_dir, c2g2_model** out_model) {
+  return guarded("c2g2_model_load_from_file", [&] {
+    require(pack_dir, "pack_dir");
+    require(out_model, "out_model");
+    *out_model = new_model_handle(GestureModel::load(pack_dir));
+  });
+}
+
+C2G2_API c2g2_status c2g2_model_load_from_memory(const char* manifest_json, size_t manifest_size, const void* weights,
+                                                 size_t weights_size, const char* label, c2g2_model** out_model) {
+  return guarded("c2g2_model_load_from_memory", [&] {
+    require(manifest_json, "manifest_json");
+    require(weights, "weights");
+    require(out_model, "out_model");
+    const std::string name = label ? label : "model pack in memory";
+    *out_model = new_model_handle(GestureModel::load_from_memory(
+        std::string(manifest_json, manifest_size), std::string(static_cast<const char*>(weights), weights_size), name));
+  });
+}
+
+C2G2_API c2g2_status c2g2_model_load_from_reader(const c2g2_model_reader* reader, const char* label,
+                                                 c2g2_model** out_model) {
+  return guarded("c2g2_model_load_from_reader", [&] {
+    require(reader, "reader");
+    require(out_model, "out_model");
+    if (reader->struct_size != sizeof(c2g2_model_reader))
+      fail(ErrorCode::kInvalidArgument, "reader->struct_size is " + std::to_string(reader->struct_size) +
+                                            ", expected sizeof(c2g2_model_reader) = " +
+                                            std::to_string(sizeof(c2g2_model_reader)));
+    require(reader->size, "reader->size");
+    require(reader->read, "reader->read");
+    const std::string name = label ? label : "model pack from a reader";
+    std::string manifest = read_through(*reader, "manifest.json", name);
+    std::string weights = read_through(*reader, "weights.safetensors", name);
+    *out_model = new_model_handle(GestureModel::load_from_memory(manifest, std::move(weights), name));
+  });
+}
+
+C2G2_API void c2g2_model_destroy(c2g2_model* model) { destroy_handle(model); }
+
+C2G2_API c2g2_status c2g2_model_name(const c2g2_model* model, const char** out_name) {
+  return get_property("c2g2_model_name", model, "model", out_name,
+                      [](const c2g2_model& m) { return m.model->manifest().name.c_str(); });
+}
+
+C2G2_API c2g2_status c2g2_model_skeleton(const c2g2_model* model, const char** out_skeleton) {
+  return get_property("c2g2_model_skeleton", model, "model", out_skeleton,
+                      [](const c2g2_model& m) { return m.model->manifest().skeleton.c_str(); });
+}
+
+C2G2_API c2g2_status c2g2_model_fps(const c2g2_model* model, double* out_fps) {
+  return get_property("c2g2_model_fps", model, "model", out_fps,
+                      [](const c2g2_model& m) { return m.model->manifest().fps; });
+}
+
+C2G2_API c2g2_status c2g2_model_pose_dim(const c2g2_model* model, int32_t* out_pose_dim) {
+  return get_property("c2g2_model_pose_dim", model, "model", out_pose_dim,
+                      [](const c2g2_model& m) { return static_cast<int32_t>(m.model->manifest().pose_dim); });
+}
+
+C2G2_API c2g2_status c2g2_model_seed_frame_count(const c2g2_model* model, int32_t* out_frames) {
+  return get_property("c2g2_model_seed_frame_count", model, "model", out_frames,
+                      [](const c2g2_model& m) { return static_cast<int32_t>(m.model->manifest().n_pre_poses); });
+}
+
+C2G2_API c2g2_status c2g2_model_has_speaker_decoder(const c2g2_model* model, int32_t* out_has) {
+  return get_property("c2g2_model_has_speaker_decoder", model, "model", out_has,
+                      [](const c2g2_model& m) { return m.model->has_speaker_decoder() ? 1 : 0; });
+}
+
+C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t* out_parameters) {
+  return get_property("c2g2_model_parameter_count", model, "model", out_parameters,
+                      [](const c2g2_model& m) { return m.model->parameter_count(); });
+}
+
+C2G2_API c2g2_status c2g2_model_manifest_json(const c2g2_model* model, const char** out_json) {
+  return get_property("c2g2_model_manifest_json", model, "model", out_json,
+                      [](const c2g2_model& m) { return m.manifest_json.c_str(); });
+}
+
+}  // extern "C"

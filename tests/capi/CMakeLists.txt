@@ -1,0 +1,78 @@
+# The C ABI (libc2g2.so): a C99 client of both headers, the C++ contract
+# tests on a real model, the plugin part, and the exported symbol table.
+
+# C99, pedantic: catches any C++-ism or non-C99 construct in the headers.
+add_executable(test_capi_c test_capi_c.c)
+set_target_properties(test_capi_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(test_capi_c PRIVATE -Wall -Wextra -pedantic -Werror)
+target_include_directories(test_capi_c PRIVATE ${PROJECT_SOURCE_DIR}/plugin/include)
+target_link_libraries(test_capi_c PRIVATE c2g2_capi)
+if(TARGET c2g2_plugin)
+  target_compile_definitions(test_capi_c PRIVATE C2G2_TEST_WITH_PLUGIN)
+endif()
+add_test(NAME capi_c_contract COMMAND test_capi_c)
+set_tests_properties(capi_c_contract PROPERTIES LABELS "unit")
+
+c2g2_add_test(test_capi SOURCES test_capi.cpp LABELS unit golden LIBS c2g2_capi c2g2_test_golden_pack)
+target_compile_definitions(test_capi PRIVATE C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>")
+
+c2g2_add_test(test_capi_headers SOURCES test_capi_headers.cpp LABELS unit)
+target_compile_definitions(test_capi_headers PRIVATE C2G2_HEADER="${PROJECT_SOURCE_DIR}/sdk/include/c2g2/c2g2.h"
+                           C2G2_PLUGIN_HEADER="${PROJECT_SOURCE_DIR}/plugin/include/c2g2/c2g2_plugin.h")
+
+if(TARGET c2g2_plugin)
+  c2g2_add_test(test_capi_plugin SOURCES test_capi_plugin.cpp LABELS unit LIBS c2g2_capi)
+endif()
+
+if(TARGET engine_host)
+  c2g2_add_test(test_engine_host SOURCES test_engine_host.cpp LABELS tool golden LIBS c2g2_test_golden_pack)
+  target_compile_definitions(test_engine_host PRIVATE C2G2_ENGINE_HOST="$<TARGET_FILE:engine_host>"
+                                                      C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>")
+  add_dependencies(test_engine_host engine_host c2g2_capi)
+endif()
+
+# plugin/python: the ctypes binding's own tests, on a golden pack written by
+# the fixture (they skip the generation tests without ../shared/golden, and
+# exit 77 when the library is missing).
+find_program(C2G2_CAPI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(C2G2_CAPI_PYTHON AND TARGET c2g2_plugin)
+  add_executable(capi_write_golden_pack write_golden_pack.cpp)
+  target_link_libraries(capi_write_golden_pack PRIVATE c2g2_test_golden_pack)
+  add_test(NAME capi_golden_pack COMMAND capi_write_golden_pack ${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2)
+  set_tests_properties(capi_golden_pack PROPERTIES FIXTURES_SETUP capi_golden_pack LABELS "unit;golden")
+  add_test(NAME capi_python_binding
+           COMMAND ${C2G2_CAPI_PYTHON} ${PROJECT_SOURCE_DIR}/plugin/python/tests/test_c2g2.py -v)
+  set_tests_properties(capi_python_binding PROPERTIES
+                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2"
+                       FIXTURES_REQUIRED capi_golden_pack
+                       SKIP_RETURN_CODE 77
+                       LABELS "unit;golden")
+endif()
+
+# Install into a fresh prefix, then build an out-of-tree project against it
+# (find_package and pkg-config). Needs the plugin (the consumer retargets).
+find_program(C2G2_PKG_CONFIG pkg-config)
+if(TARGET c2g2_plugin AND C2G2_PKG_CONFIG)
+  add_test(NAME capi_out_of_tree_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DCC=${CMAKE_C_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+  set_tests_properties(capi_out_of_tree_consumer PROPERTIES LABELS "tool" TIMEOUT 300)
+endif()
+
+# LeakSanitizer over a whole generate / in-between / retarget / sample /
+# export cycle: engine_host with liblsan preloaded (no instrumented rebuild
+# needed; LSan replaces the allocator). Any leak fails the test (exit 23);
+# without the golden pack it is skipped (77).
+execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=liblsan.so OUTPUT_VARIABLE c2g2_liblsan
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(TARGET engine_host AND TARGET capi_write_golden_pack AND EXISTS "${c2g2_liblsan}")
+  set(c2g2_leak_pack ${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2)
+  add_test(NAME capi_engine_host_no_leaks
+           COMMAND sh -c "[ -d \"$1\" ] || { echo 'no golden pack: skipped'; exit 77; }; \
+LD_PRELOAD=\"$0\" LSAN_OPTIONS=exitcode=23 \"$2\" \"$3\" \"$1\" \"$4\""
+                   ${c2g2_liblsan} ${c2g2_leak_pack} $<TARGET_FILE:engine_host> $<TARGET_FILE:c2g2_capi>
+                   ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(capi_engine_host_no_leaks PROPERTIES FIXTURES_REQUIRED capi_golden_pack SKIP_RETURN_CODE 77
+                       LABELS "tool;golden" TIMEOUT 600)
+endif()

@@ -1,0 +1,560 @@
+// The C ABI (libc2g2.so) on a real model pack built from the golden weights:
+// loading three ways, generation, real-length output, in-betweening, threads
+// (one model, four sessions), cancellation from another thread, objects made
+// and freed on another thread, the per-thread last error, and the dynamic
+// symbol table. Skips without ../shared/golden.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "c2g2/c2g2.h"
+#include "golden_pack.h"
+#include "io/safetensors.h"
+#include "run_command.h"
+#include "test_paths.h"
+
+namespace {
+
+// Owns a C handle; the destroy function runs at scope end.
+template <class T, void (*Destroy)(T*)>
+struct Owned {
+  T* p = nullptr;
+  Owned() = default;
+  Owned(const Owned&) = delete;
+  Owned& operator=(const Owned&) = delete;
+  ~Owned() { Destroy(p); }
+  T** out() { return &p; }
+};
+using Model = Owned<c2g2_model, c2g2_model_destroy>;
+using Session = Owned<c2g2_session, c2g2_session_destroy>;
+using MotionHandle = Owned<c2g2_motion, c2g2_motion_destroy>;
+
+#define ASSERT_C2G2_OK(call) ASSERT_EQ((call), C2G2_OK) << c2g2_last_error_message()
+
+// About 5 s of speech-like sound at 16 kHz: a gliding tone with syllable-rate
+// loudness changes. Deterministic, so runs can be compared.
+std::vector<float> test_speech(double seconds = 5.0) {
+  std::vector<float> s(static_cast<size_t>(seconds * 16000));
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double t = double(i) / 16000.0;
+    const double envelope = 0.5 + 0.5 * std::sin(2 * M_PI * 4.0 * t);
+    s[i] = float(0.3 * envelope * std::sin(2 * M_PI * (140.0 + 40.0 * std::sin(t)) * t));
+  }
+  return s;
+}
+
+std::vector<float> dirs_of(const c2g2_motion* m) {
+  size_t n = 0;
+  EXPECT_EQ(c2g2_motion_copy_dirs(m, nullptr, 0, &n), C2G2_OK);
+  std::vector<float> v(n);
+  EXPECT_EQ(c2g2_motion_copy_dirs(m, v.data(), v.size(), &n), C2G2_OK);
+  return v;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CApi : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string golden = c2g2::test::golden_dir();
+    if (golden.empty()) return;
+    pack_ = new std::string(c2g2::test::write_golden_pack(golden));
+    speech_ = new std::vector<float>(test_speech());
+  }
+  void SetUp() override {
+    if (!pack_) GTEST_SKIP() << "golden data not found: set C2G2_GOLDEN_DIR to ../shared/golden";
+    ASSERT_C2G2_OK(c2g2_model_load_from_file(pack_->c_str(), model_.out()));
+  }
+
+  // A fast session on the shared model with the test speech.
+  void make_session(Session& s, uint64_t seed, const c2g2_model* model = nullptr) {
+    ASSERT_C2G2_OK(c2g2_session_create(model ? model : model_.p, s.out()));
+    ASSERT_C2G2_OK(c2g2_session_set_sampler(s.p, C2G2_SAMPLER_DDIM));
+    ASSERT_C2G2_OK(c2g2_session_set_steps(s.p, 4));
+    ASSERT_C2G2_OK(c2g2_session_set_seed(s.p, seed));
+    ASSERT_C2G2_OK(c2g2_session_set_threads(s.p, 1));
+    ASSERT_C2G2_OK(c2g2_session_set_speech_samples(s.p, speech_->data(), int64_t(speech_->size()), 1, 16000));
+  }
+  std::vector<float> generate(uint64_t seed, const c2g2_model* model = nullptr) {
+    Session s;
+    make_session(s, seed, model);
+    MotionHandle m;
+    EXPECT_EQ(c2g2_session_generate(s.p, m.out(), nullptr), C2G2_OK) << c2g2_last_error_message();
+    return m.p ? dirs_of(m.p) : std::vector<float>{};
+  }
+
+  static std::string* pack_;
+  static std::vector<float>* speech_;
+  Model model_;
+};
+std::string* CApi::pack_ = nullptr;
+std::vector<float>* CApi::speech_ = nullptr;
+
+TEST_F(CApi, DescribesTheModel) {
+  const char* name = nullptr;
+  const char* skeleton = nullptr;
+  int32_t pose_dim = 0, seeds = 0, srd = 0;
+  double fps = 0;
+  ASSERT_C2G2_OK(c2g2_model_name(model_.p, &name));
+  ASSERT_C2G2_OK(c2g2_model_skeleton(model_.p, &skeleton));
+  ASSERT_C2G2_OK(c2g2_model_pose_dim(model_.p, &pose_dim));
+  ASSERT_C2G2_OK(c2g2_model_seed_frame_count(model_.p, &seeds));
+  ASSERT_C2G2_OK(c2g2_model_has_speaker_decoder(model_.p, &srd));
+  ASSERT_C2G2_OK(c2g2_model_fps(model_.p, &fps));
+  EXPECT_STREQ(name, "golden-random-weights");
+  EXPECT_STREQ(skeleton, "ted_expressive");
+  EXPECT_EQ(pose_dim, 126);
+  EXPECT_EQ(seeds, 4);
+  EXPECT_EQ(srd, 1);
+  EXPECT_EQ(fps, 15.0);
+  int64_t parameters = 0;
+  const char* manifest = nullptr;
+  ASSERT_C2G2_OK(c2g2_model_parameter_count(model_.p, &parameters));
+  ASSERT_C2G2_OK(c2g2_model_manifest_json(model_.p, &manifest));
+  EXPECT_GT(parameters, 1000000);
+  EXPECT_NE(std::string(manifest).find("\"golden-random-weights\""), std::string::npos) << manifest;
+  EXPECT_NE(std::string(manifest).find("\"ted_expressive\""), std::string::npos) << manifest;
+}
+
+TEST_F(CApi, GeneratesATakeCoveringTheSpeechWithProgress) {
+  Session s;
+  make_session(s, 3);
+  int64_t take_frames = 0;
+  ASSERT_C2G2_OK(c2g2_session_take_frame_count(s.p, &take_frames));
+  struct Seen {
+    int64_t calls = 0, last_done = -1, total = 0;
+  } seen;
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(
+      s.p,
+      [](int64_t done, int64_t total, void* user) -> int32_t {
+        auto* seen = static_cast<Seen*>(user);
+        ++seen->calls;
+        seen->last_done = done;
+        seen->total = total;
+        return 0;
+      },
+      &seen));
+  MotionHandle unit, real;
+  real.p = reinterpret_cast<c2g2_motion*>(&seen);  // must be overwritten with NULL: no reference set
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit.out(), real.out()));
+  EXPECT_EQ(real.p, nullptr);
+  int64_t frames = 0;
+  ASSERT_C2G2_OK(c2g2_motion_frame_count(unit.p, &frames));
+  EXPECT_EQ(frames, take_frames);
+  EXPECT_GT(frames, 34);  // several windows
+  EXPECT_EQ(seen.last_done, seen.total);
+  EXPECT_GT(seen.calls, 4);
+  const char* sampler = nullptr;
+  ASSERT_C2G2_OK(c2g2_motion_provenance(unit.p, "sampler", &sampler));
+  EXPECT_STREQ(sampler, "ddim");
+}
+
+TEST_F(CApi, FileMemoryAndReaderLoadsGiveTheSameModel) {
+  const std::string manifest = read_bytes(*pack_ + "/manifest.json");
+  const std::string weights = read_bytes(*pack_ + "/weights.safetensors");
+  Model from_memory, from_reader;
+  ASSERT_C2G2_OK(c2g2_model_load_from_memory(manifest.data(), manifest.size(), weights.data(), weights.size(),
+                                             "test pack", from_memory.out()));
+  struct Files {
+    const std::string* manifest;
+    const std::string* weights;
+    const std::string* of(const char* name) const {
+      return std::string(name) == "manifest.json" ? manifest : std::string(name) == "weights.safetensors" ? weights : nullptr;
+    }
+  } files{&manifest, &weights};
+  c2g2_model_reader reader{};
+  reader.struct_size = sizeof reader;
+  reader.user_data = &files;
+  reader.size = [](const char* name, void* user) -> int64_t {
+    const std::string* f = static_cast<Files*>(user)->of(name);
+    return f ? int64_t(f->size()) : -1;
+  };
+  reader.read = [](const char* name, uint64_t offset, void* dst, size_t size, void* user) -> int64_t {
+    const std::string* f = static_cast<Files*>(user)->of(name);
+    if (!f || offset > f->size()) return -1;
+    const size_t n = std::min<size_t>({size, f->size() - size_t(offset), 1 << 20});  // short reads on purpose
+    std::memcpy(dst, f->data() + offset, n);
+    return int64_t(n);
+  };
+  ASSERT_C2G2_OK(c2g2_model_load_from_reader(&reader, "pak:golden", from_reader.out()));
+  const std::vector<float> a = generate(7), b = generate(7, from_memory.p), c = generate(7, from_reader.p);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+
+  // A reader that fails is reported, naming the source and the file.
+  reader.read = [](const char*, uint64_t, void*, size_t, void*) -> int64_t { return -1; };
+  Model never;
+  EXPECT_EQ(c2g2_model_load_from_reader(&reader, "pak:broken", never.out()), C2G2_IO);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("pak:broken"), std::string::npos) << c2g2_last_error_message();
+  EXPECT_EQ(never.p, nullptr);
+  reader.struct_size = 8;
+  EXPECT_EQ(c2g2_model_load_from_reader(&reader, "pak:old", never.out()), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("struct_size"), std::string::npos);
+}
+
+TEST_F(CApi, SameSeedSameMotionOtherSeedOtherMotion) {
+  const std::vector<float> a = generate(5), b = generate(5), c = generate(6);
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST_F(CApi, SamplerOptionsReachTheSampler) {
+  Session s;
+  make_session(s, 5);
+  MotionHandle ddim4, eta, steps2;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, ddim4.out(), nullptr));
+  ASSERT_C2G2_OK(c2g2_session_set_ddim_eta(s.p, 1.0));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, eta.out(), nullptr));
+  ASSERT_C2G2_OK(c2g2_session_set_ddim_eta(s.p, 0.0));
+  ASSERT_C2G2_OK(c2g2_session_set_steps(s.p, 2));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, steps2.out(), nullptr));
+  EXPECT_EQ(dirs_of(ddim4.p), generate(5));
+  EXPECT_NE(dirs_of(ddim4.p), dirs_of(eta.p));
+  EXPECT_NE(dirs_of(ddim4.p), dirs_of(steps2.p));
+  const char* value = nullptr;
+  ASSERT_C2G2_OK(c2g2_motion_provenance(steps2.p, "steps", &value));
+  EXPECT_STREQ(value, "2");
+  ASSERT_C2G2_OK(c2g2_motion_provenance(eta.p, "ddim_eta", &value));
+  EXPECT_EQ(std::stod(value), 1.0);
+  EXPECT_EQ(c2g2_motion_provenance(eta.p, "no_such_key", &value), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("no_such_key"), std::string::npos);
+}
+
+TEST_F(CApi, RealLengthOutputWithAReference) {
+  const std::vector<float> ref =
+      c2g2::SafetensorsFile::open(c2g2::test::golden_dir() + "/sampler_500.safetensors").floats("input.real_ref_frame");
+  Session s;
+  make_session(s, 2);
+  EXPECT_EQ(c2g2_session_set_reference(s.p, ref.data(), 3), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("126"), std::string::npos) << c2g2_last_error_message();
+  ASSERT_C2G2_OK(c2g2_session_set_reference(s.p, ref.data(), ref.size()));
+  MotionHandle unit, real;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit.out(), real.out()));
+  ASSERT_NE(real.p, nullptr);
+  int32_t representation = -1;
+  ASSERT_C2G2_OK(c2g2_motion_representation(real.p, &representation));
+  EXPECT_EQ(representation, C2G2_REPRESENTATION_REAL_LENGTH);
+  int64_t unit_frames = 0, real_frames = 0;
+  ASSERT_C2G2_OK(c2g2_motion_frame_count(unit.p, &unit_frames));
+  ASSERT_C2G2_OK(c2g2_motion_frame_count(real.p, &real_frames));
+  EXPECT_EQ(unit_frames, real_frames);
+
+  // The same reference from a real-length motion frame.
+  MotionHandle ref_motion;
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_REAL_LENGTH, 15.0, 1, ref.data(), ref.size(),
+                                    ref_motion.out()));
+  ASSERT_C2G2_OK(c2g2_session_set_reference_from_motion(s.p, ref_motion.p, 0));
+  MotionHandle unit2, real2;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit2.out(), real2.out()));
+  EXPECT_EQ(dirs_of(real.p), dirs_of(real2.p));
+  EXPECT_EQ(c2g2_session_set_reference_from_motion(s.p, ref_motion.p, 5), C2G2_INVALID_ARGUMENT);
+
+  // ... and from a file, as the CLI's --reference takes it.
+  const std::string path = c2g2::test::temp_dir("capi_reference") + "/speaker.json";
+  ASSERT_C2G2_OK(c2g2_motion_write_file(ref_motion.p, path.c_str(), 0));
+  ASSERT_C2G2_OK(c2g2_session_set_reference_file(s.p, path.c_str(), 0));
+  MotionHandle unit3, real3;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit3.out(), real3.out()));
+  EXPECT_EQ(dirs_of(real.p), dirs_of(real3.p));
+
+  // Turning the reference off turns real-length output off.
+  ASSERT_C2G2_OK(c2g2_session_set_reference(s.p, nullptr, 0));
+  MotionHandle unit4, real4;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit4.out(), real4.out()));
+  EXPECT_EQ(real4.p, nullptr);
+  EXPECT_EQ(dirs_of(unit.p), dirs_of(unit4.p));
+}
+
+TEST_F(CApi, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
+  Session s;
+  make_session(s, 1);
+  MotionHandle keep, edited;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, keep.out(), nullptr));
+  ASSERT_C2G2_OK(c2g2_session_set_seed(s.p, 2));
+  ASSERT_C2G2_OK(c2g2_session_inbetween(s.p, keep.p, 40, 60, edited.out(), nullptr));
+  const std::vector<float> before = dirs_of(keep.p), after = dirs_of(edited.p);
+  ASSERT_EQ(before.size(), after.size());
+  const size_t width = 126, frames = before.size() / width;
+  for (size_t f = 0; f < frames; ++f) {
+    const bool same = std::equal(before.begin() + f * width, before.begin() + (f + 1) * width, after.begin() + f * width);
+    if (f < 36 || f >= 64) EXPECT_TRUE(same) << "frame " << f << " outside the edit changed";
+    if (f >= 40 && f < 60) EXPECT_FALSE(same) << "frame " << f << " inside the edit was not regenerated";
+  }
+  MotionHandle never;
+  EXPECT_EQ(c2g2_session_inbetween(s.p, keep.p, 60, 40, never.out(), nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(never.p, nullptr);
+}
+
+TEST_F(CApi, SeedPosesChangeTheStart) {
+  Session s;
+  make_session(s, 4);
+  MotionHandle plain, seeded;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, plain.out(), nullptr));
+  std::vector<float> poses = dirs_of(plain.p);
+  poses.resize(4 * 126);
+  for (size_t i = 0; i < poses.size(); i += 3) poses[i] = -poses[i];  // a mirrored start
+  EXPECT_EQ(c2g2_session_set_seed_poses(s.p, poses.data(), 10), C2G2_INVALID_ARGUMENT);
+  ASSERT_C2G2_OK(c2g2_session_set_seed_poses(s.p, poses.data(), poses.size()));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, seeded.out(), nullptr));
+  EXPECT_NE(dirs_of(plain.p), dirs_of(seeded.p));
+  // The same seed poses taken from a motion's first frames.
+  MotionHandle poses_motion, from_motion;
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_UNIT, 15.0, 4, poses.data(), poses.size(),
+                                    poses_motion.out()));
+  ASSERT_C2G2_OK(c2g2_session_set_seed_poses_from_motion(s.p, poses_motion.p));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, from_motion.out(), nullptr));
+  EXPECT_EQ(dirs_of(seeded.p), dirs_of(from_motion.p));
+  ASSERT_C2G2_OK(c2g2_session_set_seed_poses(s.p, nullptr, 0));
+  MotionHandle again;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, again.out(), nullptr));
+  EXPECT_EQ(dirs_of(plain.p), dirs_of(again.p));
+}
+
+TEST_F(CApi, OneModelFourSessionsOnFourThreadsMatchSerialRuns) {
+  std::vector<std::vector<float>> serial;
+  for (uint64_t seed = 1; seed <= 4; ++seed) serial.push_back(generate(seed));
+  std::vector<std::vector<float>> parallel(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) threads.emplace_back([&, i] { parallel[size_t(i)] = generate(uint64_t(i + 1)); });
+  for (auto& t : threads) t.join();
+  for (size_t i = 0; i < 4; ++i) {
+    ASSERT_FALSE(serial[i].empty());
+    EXPECT_EQ(parallel[i], serial[i]) << "session " << i;
+  }
+}
+
+// The generating thread reports each step; once step 3 is reported, another
+// thread cancels and the run must stop before the next step is reported.
+TEST_F(CApi, CancelFromAnotherThreadStopsWithinOneStep) {
+  Session s;
+  make_session(s, 9);
+  struct Shared {
+    std::mutex mutex;
+    std::condition_variable changed;
+    int64_t done = -1, total = 0, reports_after_cancel = 0;
+    bool cancelled = false;
+  } shared;
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(
+      s.p,
+      [](int64_t done, int64_t total, void* user) -> int32_t {
+        auto* sh = static_cast<Shared*>(user);
+        std::unique_lock<std::mutex> lock(sh->mutex);
+        if (sh->cancelled) ++sh->reports_after_cancel;
+        sh->done = done;
+        sh->total = total;
+        sh->changed.notify_all();
+        if (done == 3) sh->changed.wait(lock, [sh] { return sh->cancelled; });  // until the cancel is in
+        return 0;
+      },
+      &shared));
+  std::thread canceller([&] {
+    std::unique_lock<std::mutex> lock(shared.mutex);
+    shared.changed.wait(lock, [&] { return shared.done >= 3; });
+    EXPECT_EQ(c2g2_session_cancel(s.p), C2G2_OK);
+    shared.cancelled = true;
+    shared.changed.notify_all();
+  });
+  MotionHandle m;
+  const c2g2_status status = c2g2_session_generate(s.p, m.out(), nullptr);
+  canceller.join();
+  EXPECT_EQ(status, C2G2_CANCELLED);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("cancel"), std::string::npos) << c2g2_last_error_message();
+  EXPECT_EQ(m.p, nullptr);
+  EXPECT_LE(shared.reports_after_cancel, 1);
+  EXPECT_LT(shared.done, shared.total);
+  // The request was used up: the next run completes.
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(s.p, nullptr, nullptr));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, m.out(), nullptr));
+  EXPECT_NE(m.p, nullptr);
+}
+
+TEST_F(CApi, ProgressCallbackReturningNonZeroCancels) {
+  Session s;
+  make_session(s, 9);
+  int64_t last = -1;
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(
+      s.p,
+      [](int64_t done, int64_t, void* user) -> int32_t {
+        *static_cast<int64_t*>(user) = done;
+        return done >= 2 ? 1 : 0;
+      },
+      &last));
+  MotionHandle m;
+  EXPECT_EQ(c2g2_session_generate(s.p, m.out(), nullptr), C2G2_CANCELLED);
+  EXPECT_EQ(last, 2);
+  EXPECT_EQ(m.p, nullptr);
+}
+
+TEST_F(CApi, CreateUseAndDestroyOnAnotherThread) {
+  std::vector<float> there;
+  std::thread worker([&] {
+    c2g2_model* model = nullptr;
+    ASSERT_EQ(c2g2_model_load_from_file(pack_->c_str(), &model), C2G2_OK);
+    there = generate(11, model);
+    c2g2_model_destroy(model);
+  });
+  worker.join();
+  EXPECT_EQ(there, generate(11));
+
+  // Made here, destroyed there, in the "wrong" order (model before session).
+  Model local;
+  ASSERT_C2G2_OK(c2g2_model_load_from_file(pack_->c_str(), local.out()));
+  c2g2_session* session = nullptr;
+  ASSERT_C2G2_OK(c2g2_session_create(local.p, &session));
+  std::thread destroyer([&] {
+    c2g2_model_destroy(local.p);
+    local.p = nullptr;
+    MotionHandle m;
+    c2g2_session_set_sampler(session, C2G2_SAMPLER_DDIM);
+    c2g2_session_set_steps(session, 2);
+    c2g2_session_set_speech_samples(session, speech_->data(), int64_t(speech_->size()), 1, 16000);
+    EXPECT_EQ(c2g2_session_generate(session, m.out(), nullptr), C2G2_OK) << "the session keeps its model alive";
+    c2g2_session_destroy(session);
+  });
+  destroyer.join();
+}
+
+TEST_F(CApi, ErrorsAreClearAndPerThread) {
+  Session s;
+  ASSERT_C2G2_OK(c2g2_session_create(model_.p, s.out()));
+  MotionHandle m;
+  EXPECT_EQ(c2g2_session_generate(s.p, m.out(), nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("no speech"), std::string::npos) << c2g2_last_error_message();
+  EXPECT_EQ(m.p, nullptr);
+  EXPECT_EQ(c2g2_session_set_sampler(s.p, 7), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("sampler"), std::string::npos);
+  EXPECT_EQ(c2g2_session_set_steps(s.p, -1), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_threads(s.p, -2), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("threads"), std::string::npos);
+  EXPECT_EQ(c2g2_session_set_threads(s.p, 1025), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_ddim_eta(s.p, std::nan("")), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_speech_file(s.p, "/nonexistent/speech.wav"), C2G2_IO);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("/nonexistent/speech.wav"), std::string::npos);
+  const float silence[4] = {0, 0, 0, NAN};
+  EXPECT_EQ(c2g2_session_set_speech_samples(s.p, silence, 4, 1, 16000), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_speech_samples(s.p, silence, 4, 1, 5), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("sample_rate"), std::string::npos);
+  const std::string here = c2g2_last_error_message();
+
+  // Another thread has its own message, and failing there leaves ours alone.
+  std::string there_before, there_after;
+  std::thread other([&] {
+    there_before = c2g2_last_error_message();
+    c2g2_motion* never = nullptr;
+    c2g2_motion_read_file("/nonexistent/other-thread.c2m", &never);
+    there_after = c2g2_last_error_message();
+  });
+  other.join();
+  EXPECT_EQ(there_before, "");
+  EXPECT_NE(there_after.find("other-thread.c2m"), std::string::npos) << there_after;
+  EXPECT_EQ(here, c2g2_last_error_message());
+}
+
+// A mono 16-bit PCM WAV file of `samples` at 16 kHz.
+std::string wav_bytes(const std::vector<float>& samples) {
+  auto u32 = [](std::string& s, uint32_t v) {
+    for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
+  };
+  auto u16 = [](std::string& s, uint16_t v) {
+    s.push_back(char(v & 0xff));
+    s.push_back(char(v >> 8));
+  };
+  const uint32_t data_bytes = uint32_t(samples.size() * 2);
+  std::string w = "RIFF";
+  u32(w, 36 + data_bytes);
+  w += "WAVEfmt ";
+  u32(w, 16);
+  u16(w, 1);  // PCM
+  u16(w, 1);  // mono
+  u32(w, 16000);
+  u32(w, 32000);
+  u16(w, 2);
+  u16(w, 16);
+  w += "data";
+  u32(w, data_bytes);
+  for (float v : samples) u16(w, uint16_t(int16_t(std::lround(v * 32767.0f))));
+  return w;
+}
+
+TEST_F(CApi, SpeechFromAFileAndFromMemoryAgree) {
+  const std::string wav = wav_bytes(*speech_);
+  const std::string path = c2g2::test::temp_dir("capi_speech") + "/speech.wav";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << wav;
+  }
+  Session from_file, from_memory;
+  make_session(from_file, 8);
+  make_session(from_memory, 8);
+  ASSERT_C2G2_OK(c2g2_session_set_speech_file(from_file.p, path.c_str()));
+  ASSERT_C2G2_OK(c2g2_session_set_speech_encoded(from_memory.p, wav.data(), wav.size()));
+  int64_t samples = 0;
+  ASSERT_C2G2_OK(c2g2_session_speech_sample_count(from_memory.p, &samples));
+  EXPECT_EQ(samples, int64_t(speech_->size()));
+  MotionHandle a, b;
+  ASSERT_C2G2_OK(c2g2_session_generate(from_file.p, a.out(), nullptr));
+  ASSERT_C2G2_OK(c2g2_session_generate(from_memory.p, b.out(), nullptr));
+  EXPECT_EQ(dirs_of(a.p), dirs_of(b.p));
+  EXPECT_EQ(c2g2_session_set_speech_encoded(from_memory.p, "RIFF....nonsense", 16), C2G2_PARSE);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("speech buffer"), std::string::npos) << c2g2_last_error_message();
+}
+
+TEST_F(CApi, LogCallbackReceivesAudioWarnings) {
+  struct Log {
+    std::vector<std::pair<int32_t, std::string>> lines;
+  } log;
+  c2g2_set_log_callback(
+      [](int32_t level, const char* message, void* user) {
+        static_cast<Log*>(user)->lines.emplace_back(level, message);
+      },
+      &log);
+  Session s;
+  ASSERT_C2G2_OK(c2g2_session_create(model_.p, s.out()));
+  const std::vector<float> silence(16000, 0.0f);
+  ASSERT_C2G2_OK(c2g2_session_set_speech_samples(s.p, silence.data(), int64_t(silence.size()), 1, 16000));
+  c2g2_set_log_callback(nullptr, nullptr);  // back to stderr
+  ASSERT_EQ(log.lines.size(), 1u);
+  EXPECT_EQ(log.lines[0].first, C2G2_LOG_WARNING);
+  EXPECT_NE(log.lines[0].second.find("silent"), std::string::npos) << log.lines[0].second;
+  ASSERT_C2G2_OK(c2g2_session_set_speech_samples(s.p, silence.data(), int64_t(silence.size()), 1, 16000));
+  EXPECT_EQ(log.lines.size(), 1u) << "the callback was removed";
+}
+
+TEST(CApiLibrary, ExportsOnlyC2g2Symbols) {
+  const c2g2::test::CommandRun r =
+      c2g2::test::run_command(std::string("nm -D --defined-only ") + C2G2_CAPI_LIBRARY + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string line;
+  int exported = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string address, type, name;
+    fields >> address >> type >> name;
+    if (name.empty()) continue;
+    ++exported;
+    EXPECT_EQ(name.rfind("c2g2_", 0), 0u) << "exported symbol outside the C ABI: " << line;
+  }
+  EXPECT_GT(exported, 40);
+  EXPECT_NE(r.output.find(" c2g2_model_load_from_file"), std::string::npos) << r.output;
+}
+
+}  // namespace

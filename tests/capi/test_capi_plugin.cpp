@@ -1,0 +1,287 @@
+// The plugin part of the C ABI (c2g2_plugin.h) through libc2g2.so: the
+// built-in mannequin, presets and maps, retargeting with masks and weights,
+// the pose at any time, glTF / BVH export, and the error contract. Needs no
+// model: the motions are made from the skeleton's mean pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "c2g2/c2g2_plugin.h"
+#include "motion/skeleton.h"
+#include "test_paths.h"
+
+namespace {
+
+#define ASSERT_C2G2_OK(call) ASSERT_EQ((call), C2G2_OK) << c2g2_last_error_message()
+
+std::string last_error() { return c2g2_last_error_message(); }
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `frames` frames of the TED Expressive mean pose with every bone swaying
+// about the vertical axis, so frames differ from each other.
+std::vector<float> swaying_mean_pose(int64_t frames) {
+  const std::vector<float>& mean = c2g2::skeleton_spec(c2g2::SkeletonKind::kTedExpressive).mean_dir_vec;
+  std::vector<float> dirs;
+  for (int64_t f = 0; f < frames; ++f) {
+    const double a = 0.4 * std::sin(0.3 * double(f));
+    for (size_t b = 0; b + 2 < mean.size(); b += 3) {
+      const double x = mean[b], y = mean[b + 1], z = mean[b + 2];
+      dirs.push_back(float(std::cos(a) * x + std::sin(a) * z));
+      dirs.push_back(float(y));
+      dirs.push_back(float(-std::sin(a) * x + std::cos(a) * z));
+    }
+  }
+  return dirs;
+}
+
+class CApiPlugin : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_C2G2_OK(c2g2_character_create_mannequin(1, &character_));
+    const std::vector<float> dirs = swaying_mean_pose(kFrames);
+    ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_UNIT, 15.0, kFrames, dirs.data(),
+                                      dirs.size(), &motion_));
+    ASSERT_C2G2_OK(c2g2_character_joint_count(character_, &joints_));
+  }
+  void TearDown() override {
+    c2g2_motion_destroy(motion_);
+    c2g2_character_destroy(character_);
+  }
+  std::vector<float> pose(const c2g2_clip* clip, double t, int32_t playback = C2G2_PLAYBACK_CLAMP,
+                          std::vector<float>* translations = nullptr) {
+    std::vector<float> r(size_t(4 * joints_));
+    if (translations) translations->assign(size_t(3 * joints_), 0.0f);
+    EXPECT_EQ(c2g2_clip_sample_pose(clip, t, playback, r.data(), r.size(), translations ? translations->data() : nullptr,
+                                    translations ? translations->size() : 0),
+              C2G2_OK)
+        << last_error();
+    return r;
+  }
+  static constexpr int64_t kFrames = 30;
+  c2g2_character* character_ = nullptr;
+  c2g2_motion* motion_ = nullptr;
+  int32_t joints_ = 0;
+};
+
+// Same rotation: q and -q are equal.
+double quat_distance(const float* a, const float* b) {
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  return 1.0 - std::fabs(dot);
+}
+
+TEST_F(CApiPlugin, TheMannequinHasANamedHierarchy) {
+  int32_t hips = -1, parent = 7, arm = -1;
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "hips", &hips));
+  ASSERT_C2G2_OK(c2g2_character_joint_parent(character_, hips, &parent));
+  EXPECT_EQ(parent, -1);
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "leftUpperArm", &arm));
+  const char* name = nullptr;
+  ASSERT_C2G2_OK(c2g2_character_joint_name(character_, arm, &name));
+  EXPECT_STREQ(name, "leftUpperArm");
+  EXPECT_GT(joints_, 40);
+  EXPECT_EQ(c2g2_character_find_joint(character_, "tail", &arm), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("'tail'"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_character_joint_name(character_, joints_, &name), C2G2_INVALID_ARGUMENT);
+  EXPECT_STREQ(name, "leftUpperArm");  // untouched
+}
+
+TEST_F(CApiPlugin, PresetsAreListedAndUnknownOnesNamed) {
+  int32_t count = 0;
+  ASSERT_C2G2_OK(c2g2_retarget_preset_count(&count));
+  ASSERT_GE(count, 1);
+  bool mixamo = false;
+  for (int32_t i = 0; i < count; ++i) {
+    const char* name = nullptr;
+    ASSERT_C2G2_OK(c2g2_retarget_preset_name(i, &name));
+    c2g2_retarget_map* map = nullptr;
+    ASSERT_C2G2_OK(c2g2_retarget_map_from_preset(name, &map));
+    c2g2_retarget_map_destroy(map);
+    mixamo = mixamo || std::string(name) == "mixamo";
+  }
+  EXPECT_TRUE(mixamo);
+  c2g2_retarget_map* never = nullptr;
+  EXPECT_EQ(c2g2_retarget_map_from_preset("no_such_rig", &never), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("mixamo"), std::string::npos) << "the presets are listed: " << last_error();
+  EXPECT_EQ(never, nullptr);
+  EXPECT_EQ(c2g2_retarget_map_decode("{\"bones\": 3", 11, "broken.json", &never), C2G2_PARSE);
+  EXPECT_NE(last_error().find("broken.json"), std::string::npos) << last_error();
+}
+
+TEST_F(CApiPlugin, PoseAtAnyTimeInterpolatesLoopsAndClamps) {
+  c2g2_clip* clip = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));
+  int64_t frames = 0;
+  double fps = 0, duration = 0;
+  ASSERT_C2G2_OK(c2g2_clip_frame_count(clip, &frames));
+  ASSERT_C2G2_OK(c2g2_clip_fps(clip, &fps));
+  ASSERT_C2G2_OK(c2g2_clip_duration(clip, &duration));
+  EXPECT_EQ(frames, kFrames);
+  EXPECT_EQ(fps, 15.0);
+  EXPECT_DOUBLE_EQ(duration, (kFrames - 1) / 15.0);
+
+  const std::vector<float> f3 = pose(clip, 3 / 15.0), f4 = pose(clip, 4 / 15.0), mid = pose(clip, 3.5 / 15.0);
+  bool moved = false;
+  for (int32_t j = 0; j < joints_; ++j) {
+    const float* a = &f3[size_t(4 * j)];
+    const float* b = &f4[size_t(4 * j)];
+    const float* m = &mid[size_t(4 * j)];
+    EXPECT_NEAR(m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3], 1.0, 1e-5) << "joint " << j;
+    // Half way in angle: the midpoint is as far from either end.
+    EXPECT_NEAR(quat_distance(a, m), quat_distance(b, m), 1e-5) << "joint " << j;
+    moved = moved || quat_distance(a, b) > 1e-6;
+  }
+  EXPECT_TRUE(moved) << "the swaying motion should move some joints";
+
+  const std::vector<float> first = pose(clip, 0.0), last = pose(clip, duration);
+  EXPECT_EQ(pose(clip, -5.0), first);
+  EXPECT_EQ(pose(clip, 1e6), last);
+  const std::vector<float> looped = pose(clip, duration + 3 / 15.0, C2G2_PLAYBACK_LOOP);
+  for (size_t i = 0; i < looped.size(); i += 4) EXPECT_LT(quat_distance(&looped[i], &f3[i]), 1e-6);
+
+  // Bad calls leave the buffers alone.
+  std::vector<float> small(8, 42.0f);
+  EXPECT_EQ(c2g2_clip_sample_pose(clip, 0.0, C2G2_PLAYBACK_CLAMP, small.data(), small.size(), nullptr, 0),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("rotations"), std::string::npos) << last_error();
+  EXPECT_EQ(small, std::vector<float>(8, 42.0f));
+  std::vector<float> full(size_t(4 * joints_), 42.0f);
+  EXPECT_EQ(c2g2_clip_sample_pose(clip, std::nan(""), C2G2_PLAYBACK_CLAMP, full.data(), full.size(), nullptr, 0),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_clip_sample_pose(clip, 0.0, 5, full.data(), full.size(), nullptr, 0), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(full, std::vector<float>(size_t(4 * joints_), 42.0f));
+  c2g2_clip_destroy(clip);
+}
+
+TEST_F(CApiPlugin, MasksAndWeightsChooseWhatMoves) {
+  c2g2_clip* rest = nullptr;
+  c2g2_clip* head_only = nullptr;
+  c2g2_clip* full = nullptr;
+  c2g2_retarget_options o;
+  c2g2_retarget_options_init(&o);
+  EXPECT_EQ(o.struct_size, sizeof o);
+  EXPECT_EQ(o.weight, 1.0);
+  ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, &o, &full));
+  o.weight = 0.0;
+  ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, &o, &rest));
+  o.weight = 1.0;
+  o.mask = "head";
+  c2g2_retarget_map* map = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget_map_detect(character_, &map));
+  ASSERT_C2G2_OK(c2g2_retarget(character_, map, motion_, &o, &head_only));
+  int32_t arm = -1, head = -1;
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "leftLowerArm", &arm));
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "head", &head));
+  const double t = 7 / 15.0;
+  const std::vector<float> r = pose(rest, t), h = pose(head_only, t), f = pose(full, t);
+  EXPECT_LT(quat_distance(&h[size_t(4 * arm)], &r[size_t(4 * arm)]), 1e-9) << "the head mask keeps the arms at rest";
+  EXPECT_GT(quat_distance(&f[size_t(4 * arm)], &r[size_t(4 * arm)]), 1e-6) << "the full mask moves the arms";
+  EXPECT_LT(quat_distance(&h[size_t(4 * head)], &f[size_t(4 * head)]), 1e-9) << "the head mask moves the head";
+
+  c2g2_clip* never = nullptr;
+  o.mask = "tentacles";
+  EXPECT_EQ(c2g2_retarget(character_, map, motion_, &o, &never), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("tentacles"), std::string::npos) << last_error();
+  o.mask = nullptr;
+  o.weight = 2.0;
+  EXPECT_EQ(c2g2_retarget(character_, map, motion_, &o, &never), C2G2_INVALID_ARGUMENT);
+  o.weight = 1.0;
+  o.base_clip = "idle";
+  EXPECT_EQ(c2g2_retarget(character_, map, motion_, &o, &never), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("idle"), std::string::npos) << last_error();
+  o.base_clip = nullptr;
+  o.struct_size = 4;
+  EXPECT_EQ(c2g2_retarget(character_, map, motion_, &o, &never), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("struct_size"), std::string::npos) << last_error();
+  EXPECT_EQ(never, nullptr);
+  c2g2_retarget_map_destroy(map);
+  c2g2_clip_destroy(rest);
+  c2g2_clip_destroy(head_only);
+  c2g2_clip_destroy(full);
+}
+
+TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
+  c2g2_clip* clip = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));
+  const char* report = nullptr;
+  ASSERT_C2G2_OK(c2g2_clip_report(clip, &report));
+  EXPECT_NE(std::string(report).find("leftUpperArm"), std::string::npos) << report;
+  const std::string dir = c2g2::test::temp_dir("capi_plugin");
+  c2g2_export_options e;
+  c2g2_export_options_init(&e);
+  e.animation_name = "talking";
+  ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.glb").c_str(), &e));
+  ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.gltf").c_str(), nullptr));
+  ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.BVH").c_str(), nullptr));
+  ASSERT_C2G2_OK(c2g2_motion_export_ted_bvh(motion_, (dir + "/ted.bvh").c_str()));
+  const std::string glb = read_bytes(dir + "/hero.glb");
+  EXPECT_EQ(glb.substr(0, 4), "glTF");
+  EXPECT_NE(glb.find("\"talking\""), std::string::npos);
+  EXPECT_NE(read_bytes(dir + "/hero.gltf").find("\"c2g2_gestures\""), std::string::npos);
+  EXPECT_EQ(read_bytes(dir + "/hero.BVH").substr(0, 9), "HIERARCHY");
+  EXPECT_EQ(read_bytes(dir + "/ted.bvh").substr(0, 9), "HIERARCHY");
+
+  size_t size = 0, written = 0;
+  ASSERT_C2G2_OK(c2g2_clip_encode_glb(clip, &e, nullptr, 0, &size));
+  EXPECT_EQ(size, glb.size());
+  std::string bytes(size, '\0');
+  ASSERT_C2G2_OK(c2g2_clip_encode_glb(clip, &e, bytes.data(), bytes.size(), &written));
+  EXPECT_EQ(bytes, glb);
+
+  // The exported character loads back with its new animation.
+  c2g2_character* back = nullptr;
+  ASSERT_C2G2_OK(c2g2_character_load_glb(bytes.data(), bytes.size(), "exported", &back));
+  int32_t clips = 0;
+  const char* name = nullptr;
+  ASSERT_C2G2_OK(c2g2_character_clip_count(back, &clips));
+  ASSERT_EQ(clips, 1);
+  ASSERT_C2G2_OK(c2g2_character_clip_name(back, 0, &name));
+  EXPECT_STREQ(name, "talking");
+  c2g2_character_destroy(back);
+
+  const int64_t frames[2] = {0, kFrames - 1};
+  ASSERT_C2G2_OK(c2g2_clip_export_preview_png(clip, (dir + "/preview.png").c_str(), frames, 2));
+  ASSERT_C2G2_OK(c2g2_clip_export_preview_png(clip, (dir + "/preview4.png").c_str(), nullptr, 0));
+  EXPECT_EQ(read_bytes(dir + "/preview.png").substr(1, 3), "PNG");
+  EXPECT_GT(read_bytes(dir + "/preview4.png").size(), read_bytes(dir + "/preview.png").size()) << "four tiles, not two";
+  const int64_t bad[1] = {kFrames};
+  EXPECT_EQ(c2g2_clip_export_preview_png(clip, (dir + "/bad.png").c_str(), bad, 1), C2G2_INVALID_ARGUMENT);
+
+  EXPECT_EQ(c2g2_clip_export_file(clip, (dir + "/hero.fbx").c_str(), nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("hero.fbx"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_clip_export_file(clip, "/nonexistent/dir/hero.glb", nullptr), C2G2_IO);
+  c2g2_clip_destroy(clip);
+}
+
+TEST_F(CApiPlugin, BadCharactersAndHandlesAreRefused) {
+  c2g2_character* never = nullptr;
+  EXPECT_EQ(c2g2_character_load_file("/nonexistent/hero.glb", &never), C2G2_IO);
+  EXPECT_NE(last_error().find("/nonexistent/hero.glb"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_character_load_glb("glTF\x02\0\0\0", 8, "truncated.glb", &never), C2G2_PARSE);
+  EXPECT_NE(last_error().find("truncated.glb"), std::string::npos) << last_error();
+  EXPECT_EQ(never, nullptr);
+  c2g2_clip* clip = nullptr;
+  EXPECT_EQ(c2g2_retarget(nullptr, nullptr, motion_, nullptr, &clip), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_retarget(character_, nullptr, nullptr, nullptr, &clip), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_retarget(reinterpret_cast<c2g2_character*>(motion_), nullptr, motion_, nullptr, &clip),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("c2g2_character"), std::string::npos) << last_error();
+  EXPECT_EQ(clip, nullptr);
+  c2g2_clip_destroy(nullptr);
+  c2g2_character_destroy(nullptr);
+  c2g2_retarget_map_destroy(nullptr);
+  c2g2_retarget_options_init(nullptr);
+  c2g2_export_options_init(nullptr);
+}
+
+}  // namespace

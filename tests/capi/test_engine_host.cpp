@@ -1,0 +1,38 @@
+// plugin/examples/engine_host.c end to end: dlopen libc2g2.so, generate,
+// in-between, retarget, sample the pose at 60 Hz, export. Skips without
+// ../shared/golden (it needs a model pack).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "golden_pack.h"
+#include "run_command.h"
+#include "test_paths.h"
+
+namespace {
+
+TEST(EngineHost, DrivesAWholeTakeThroughDlopen) {
+  C2G2_GOLDEN_OR_SKIP(golden);
+  const std::string pack = c2g2::test::write_golden_pack(golden);
+  const std::string out = c2g2::test::temp_dir("engine_host");
+  const c2g2::test::CommandRun r = c2g2::test::run_command(
+      std::string(C2G2_ENGINE_HOST) + " " + C2G2_CAPI_LIBRARY + " " + c2g2::test::shell_quote(pack) + " " +
+      c2g2::test::shell_quote(out) + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("c2g2 0.1.0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("in-betweened frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("engine frames at 60 Hz"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/engine_host.glb")) << r.output;
+  EXPECT_GT(std::filesystem::file_size(out + "/engine_host.glb"), 1000u);
+}
+
+TEST(EngineHost, ReportsTheSdkErrorForABadPack) {
+  const std::string out = c2g2::test::temp_dir("engine_host_bad");
+  const c2g2::test::CommandRun r = c2g2::test::run_command(std::string(C2G2_ENGINE_HOST) + " " + C2G2_CAPI_LIBRARY +
+                                                           " /nonexistent/pack " + c2g2::test::shell_quote(out) + " 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/pack"), std::string::npos) << r.output;
+}
+
+}  // namespace

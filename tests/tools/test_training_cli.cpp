@@ -1,0 +1,73 @@
+// c2g2 corpus, train and eval driven end to end on small data.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/atomic_file.h"
+#include "run_command.h"
+#include "test_paths.h"
+#include "tiny_training.h"
+
+namespace c2g2 {
+namespace {
+
+namespace fs = std::filesystem;
+
+test::CommandRun c2g2(const std::string& args) { return test::run_command(std::string(C2G2_CLI_PATH) + " " + args); }
+
+TEST(TrainingCli, CorpusWritesADataset) {
+  const std::string dir = test::temp_dir("cli_corpus");
+  const auto r = c2g2("corpus --out " + dir + "/data --seed 3 --speakers 1 --takes 1 --min-sentences 2 --max-sentences 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("clips"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/data/dataset.json"));
+  EXPECT_TRUE(fs::exists(dir + "/data/takes"));
+  const auto again = c2g2("corpus --out " + dir + "/data --speakers 1 --takes 1 --quiet");
+  EXPECT_NE(again.exit_code, 0) << "a used directory is refused";
+}
+
+TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
+  const std::string dir = test::temp_dir("cli_train");
+  const std::string data = test::make_tiny_dataset(dir + "/data", 24, 4, 8);
+  const std::string vq = test::write_tiny_recipe(dir + "/vq.json", "vqvae", 8);
+  auto r = c2g2("train vqvae --data " + data + " --recipe " + vq + " --out " + dir + "/vq --threads 1 --stop-after 4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stopped at step 4 of 8"), std::string::npos) << r.output;
+  r = c2g2("train vqvae --data " + data + " --recipe " + vq + " --out " + dir + "/vq --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("resumed from step 4"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/vq/weights.safetensors"));
+
+  r = c2g2("train ldm --data " + data + " --recipe " + vq + " --out " + dir + "/bad --from " + dir + "/vq");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("not ldm"), std::string::npos) << r.output;
+
+  const std::string ldm = test::write_tiny_recipe(dir + "/ldm.json", "ldm", 4);
+  ASSERT_EQ(c2g2("train ldm --quiet --data " + data + " --recipe " + ldm + " --out " + dir + "/ldm --from " + dir + "/vq")
+                .exit_code,
+            0);
+  const std::string fgd = test::write_tiny_recipe(dir + "/fgd.json", "fgd", 6);
+  ASSERT_EQ(c2g2("train fgd --quiet --data " + data + " --recipe " + fgd + " --out " + dir + "/fgd").exit_code, 0);
+
+  r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data + " --steps 2 --threads 1 --quiet --json " +
+           dir + "/report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("model, shuffled audio"), std::string::npos) << r.output;
+  const auto report = nlohmann::json::parse(read_file(dir + "/report.json", 1 << 20));
+  EXPECT_EQ(report["clips"], 8);
+
+  // The trained pack drives generate; an untrained one is refused by name.
+  r = c2g2("generate --model " + dir + "/ldm --text \"One two three.\" --sampler ddim --steps 2 --threads 1 --quiet "
+           "--out " + dir + "/take.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/take.json"));
+  r = c2g2("generate --model " + dir + "/vq --text \"One.\" --quiet --out " + dir + "/never.json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("train ldm"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/never.json"));
+  r = c2g2("generate --model " + dir + "/ldm --quiet --out " + dir + "/never.json");
+  EXPECT_NE(r.output.find("exactly one of --audio"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace c2g2
