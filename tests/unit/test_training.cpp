@@ -124,6 +124,31 @@ TEST_F(Training, EveryStageLearnsAndThePackGenerates) {
   for (float v : out.real->dirs) ASSERT_TRUE(std::isfinite(v));
 }
 
+TEST_F(Training, QuantiserWarmupTrainsAPlainAutoencoderFirstAndResumesExactly) {
+  const std::string recipe =
+      test::write_tiny_recipe(path("warm.json"), "vqvae", 8, R"(, "quantizer_warmup_steps": 4)");
+  test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("warm"));
+  std::ifstream in(path("warm/training/vqvae_log.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> commitment;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int col = 0; std::getline(row, cell, ','); ++col)
+      if (col == 5) commitment.push_back(std::stod(cell));
+  }
+  ASSERT_EQ(commitment.size(), 4u);  // rows at steps 2, 4, 6, 8
+  EXPECT_EQ(commitment[0], 0.0);
+  EXPECT_EQ(commitment[1], 0.0);
+  EXPECT_GT(commitment[2], 0.0) << "quantisation starts after the warm-up";
+  const auto codebook = SafetensorsFile::open(path("warm/weights.safetensors")).floats("vqvae.quantize.codebook");
+  EXPECT_NE(codebook, std::vector<float>(codebook.size(), 0.0f)) << "the codebook was initialised";
+  test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("warm_resumed"), "", 3);
+  test::train_tiny(TrainingStage::kVqVae, *data_, recipe, path("warm_resumed"));
+  EXPECT_TRUE(same_file(path("warm/weights.safetensors"), path("warm_resumed/weights.safetensors")));
+}
+
 TEST_F(Training, SrdQuantiserIsFrozenUnlessAsRun) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("q_vq.json"), "vqvae", 4), path("q_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("q_ldm.json"), "ldm", 2), path("q_ldm"),

@@ -34,6 +34,8 @@ class StageTrainer {
   virtual void set_training(bool training) = 0;
   // Whether the batch needs its audio (only the latent diffusion does).
   virtual bool needs_audio() const { return false; }
+  // Called before each training step's batch_loss with the step's index (0-based).
+  virtual void begin_step(int64_t /*step*/) {}
   // The loss of one batch; random draws come from torch's global generator,
   // which the loop seeds per step.
   virtual StageLosses batch_loss(const TrainingClips& batch) = 0;

@@ -241,6 +241,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     const double lr = scheduled_learning_rate(o, state.step, report.total_steps);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     optimizer.zero_grad();
+    stage.begin_step(state.step);
     StageLosses losses = stage.batch_loss(clips);
     const double loss = losses.total.item<double>();
     if (!std::isfinite(loss))

@@ -87,7 +87,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   static const std::set<std::string> kKnown = {
       "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
-      "diffusion_steps", "srd_quantizer"};
+      "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -109,6 +109,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   r.validate_every_steps = f.integer_or(root, "validate_every_steps", "validate_every_steps", 0, kMaxSteps, 0);
   r.null_cond_prob = f.number_or(root, "null_cond_prob", "null_cond_prob", 0.0, 1.0, 0.1);
   r.diffusion_steps = f.integer_or(root, "diffusion_steps", "diffusion_steps", 2, 10000, 500);
+  r.quantizer_warmup_steps = f.integer_or(root, "quantizer_warmup_steps", "quantizer_warmup_steps", 0, kMaxSteps, 0);
   const std::string q = f.string_or(root, "srd_quantizer", "srd_quantizer", "frozen");
   if (q == "as_run") r.srd_quantizer = SrdQuantizer::kAsRun;
   else if (q != "frozen") f.bad("srd_quantizer", "must be \"frozen\" or \"as_run\"");

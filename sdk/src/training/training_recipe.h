@@ -58,6 +58,11 @@ struct TrainingRecipe {
   double null_cond_prob = 0.1;       // ldm
   int64_t diffusion_steps = 500;     // ldm
   SrdQuantizer srd_quantizer = SrdQuantizer::kFrozen;
+  // vqvae: train this many first steps as a plain autoencoder (no
+  // quantisation), then initialise the codebook from the learned latents.
+  // Not in the official recipe (0); without it small runs can collapse to one
+  // motion (docs/default_model.md).
+  int64_t quantizer_warmup_steps = 0;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };

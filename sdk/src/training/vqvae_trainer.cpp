@@ -1,5 +1,7 @@
 // Stage 1 (spec §3.6): L1 reconstruction + commitment; encoder, decoder and
 // the two frame convolutions optimised, the codebook learned by EMA + reset.
+// With quantizer_warmup_steps the first steps skip quantisation, so the
+// codebook starts from latents that already tell poses apart.
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -10,7 +12,8 @@ namespace {
 
 class VqVaeTrainer final : public StageTrainer {
  public:
-  VqVaeTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance) {
+  VqVaeTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance)
+      : warmup_steps_(recipe.quantizer_warmup_steps) {
     ModelPackManifest m;
     m.name = recipe.name;
     m.skeleton = dataset.spec().name;
@@ -39,7 +42,14 @@ class VqVaeTrainer final : public StageTrainer {
   void load_extra(torch::serialize::InputArchive& a) override { load_quantizer_state(a, *pack_->vqvae->quantize); }
   void set_training(bool training) override { pack_->vqvae->train(training); }
 
+  void begin_step(int64_t step) override { step_ = step; }
+
   StageLosses batch_loss(const TrainingClips& batch) override {
+    auto& vq = *pack_->vqvae;
+    if (step_ < warmup_steps_) {
+      torch::Tensor r = (vq.decode(vq.encode(batch.dir_vec)) - batch.dir_vec).abs().mean();
+      return {r, {r.detach(), torch::zeros({})}};
+    }
     model::GlobalGeneratorNoise noise;
     model::VqVaeLoss l = pack_->vqvae->loss(batch.dir_vec, &noise);
     return {l.total, {l.reconstruction.detach(), l.commitment.detach()}};
@@ -50,6 +60,8 @@ class VqVaeTrainer final : public StageTrainer {
   }
 
  private:
+  int64_t warmup_steps_;
+  int64_t step_ = 0;  // of the training step under way (validation reuses the last one)
   std::shared_ptr<model::ModelPack> pack_;
 };
 
