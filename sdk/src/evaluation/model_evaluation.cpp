@@ -33,13 +33,6 @@ struct Inputs {
   torch::Tensor mean;  // D
 };
 
-void check_same_space(const std::vector<float>& a, const std::vector<float>& b, const std::string& what) {
-  if (a.size() != b.size()) fail(ErrorCode::kInvalidArgument, what + ": different skeletons");
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] - b[i]) > 1e-5f)
-      fail(ErrorCode::kInvalidArgument, what + ": different mean poses, so different model spaces");
-}
-
 Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
                    const EvaluationOptions& o) {
   Inputs in;
@@ -51,8 +44,8 @@ Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, cons
     fail(ErrorCode::kInvalidArgument, "eval: the pack (" + in.pack->manifest.skeleton + "), the FGD network (" +
                                           in.fgd->manifest.skeleton + ") and the dataset (" + in.index.spec().name +
                                           ") must share one skeleton");
-  check_same_space(in.pack->manifest.mean_dir_vec, in.index.mean_dir_vec, pack_dir + " and " + data_dir);
-  check_same_space(in.fgd->manifest.mean_dir_vec, in.index.mean_dir_vec, fgd_dir + " and " + data_dir);
+  require_same_mean_pose(in.pack->manifest.mean_dir_vec, in.index.mean_dir_vec, pack_dir + " and " + data_dir);
+  require_same_mean_pose(in.fgd->manifest.mean_dir_vec, in.index.mean_dir_vec, fgd_dir + " and " + data_dir);
   in.clips = load_training_clips(data_dir, in.index, o.split, true);
   if (o.max_clips > 0 && o.max_clips < in.clips.size()) in.clips = in.clips.slice(0, o.max_clips);
   if (in.clips.size() < 2) fail(ErrorCode::kInvalidArgument, data_dir + ": eval needs at least 2 clips in '" + o.split + "'");

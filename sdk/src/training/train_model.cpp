@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "training/stage_factory.h"
+#include "training/trained_pack.h"
 #include "training/training_loop.h"
 
 namespace c2g2 {
@@ -32,11 +33,8 @@ std::shared_ptr<model::ModelPack> load_start_pack(const TrainRequest& r, const C
   if (pack->manifest.skeleton != index.spec().name)
     fail(ErrorCode::kInvalidArgument, r.from_pack + ": the pack's skeleton " + pack->manifest.skeleton +
                                           " differs from the dataset's " + index.spec().name);
-  const auto& a = pack->manifest.mean_dir_vec;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] - index.mean_dir_vec[i]) > 1e-5f)
-      fail(ErrorCode::kInvalidArgument, r.from_pack + ": the pack's mean pose differs from the dataset's " +
-                                            r.data_dir + " (the VQ-VAE was trained on other data)");
+  require_same_mean_pose(pack->manifest.mean_dir_vec, index.mean_dir_vec,
+                         r.from_pack + " (the VQ-VAE was trained on other data than " + r.data_dir + ")");
   return pack;
 }
 

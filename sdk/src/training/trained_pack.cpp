@@ -1,5 +1,7 @@
 #include "training/trained_pack.h"
 
+#include <cmath>
+
 #include "core/error.h"
 
 namespace c2g2 {
@@ -20,6 +22,13 @@ void require_trained_diffusion(const ModelPackManifest& manifest, const std::str
   if (p.is_object() && p.contains("training") && p["training"].is_object() && !p["training"].contains("ldm"))
     fail(ErrorCode::kModelIncompatible,
          label + ": the pack's latent diffusion has not been trained yet; run `c2g2 train ldm --from` on it");
+}
+
+void require_same_mean_pose(const std::vector<float>& a, const std::vector<float>& b, const std::string& what) {
+  if (a.size() != b.size()) fail(ErrorCode::kInvalidArgument, what + ": different skeletons");
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-5f)
+      fail(ErrorCode::kInvalidArgument, what + ": different mean poses, so different model spaces");
 }
 
 }  // namespace c2g2

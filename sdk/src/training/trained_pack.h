@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 #include "model/model_pack.h"
 #include "training/training_recipe.h"
@@ -18,5 +19,10 @@ void write_trained_pack(model::ModelPack& pack, TrainingStage stage, const nlohm
 // Throws kModelIncompatible naming the pack when its provenance says its
 // latent diffusion was never trained (a pack written after `train vqvae`).
 void require_trained_diffusion(const ModelPackManifest& manifest, const std::string& label);
+
+// Throws kInvalidArgument naming `what` unless the two mean poses (bones × 3)
+// agree to 1e-5: models, FGD networks and datasets with different means work
+// in different model spaces.
+void require_same_mean_pose(const std::vector<float>& a, const std::vector<float>& b, const std::string& what);
 
 }  // namespace c2g2

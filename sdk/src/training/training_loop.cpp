@@ -62,7 +62,7 @@ std::string log_rows_up_to(const std::string& path, int64_t last_step) {
 
 class LossLog {
  public:
-  LossLog(const std::string& path, const std::vector<std::string>& parts) : path_(path), columns_(parts.size()) {
+  LossLog(const std::string& path, const std::vector<std::string>& parts) : path_(path) {
     header_ = "step,epoch,lr,loss";
     for (const auto& p : parts) header_ += "," + p;
     header_ += ",grad_norm,validation_loss,seconds\n";
@@ -87,7 +87,6 @@ class LossLog {
 
  private:
   std::string path_, header_;
-  size_t columns_;
   std::ofstream out_;
 };
 
