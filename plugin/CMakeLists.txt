@@ -23,6 +23,7 @@ add_library(c2g2_plugin STATIC
   src/retarget/map_detection.cpp
   src/retarget/source_drivers.cpp
   src/retarget/retargeter.cpp
+  src/retarget/speaker_reference.cpp
   src/retarget/pose_layering.cpp
   src/bvh/bvh_export.cpp
   src/mannequin/mannequin.cpp

@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "c2g2/c2g2.h"
+#include "c2g2/c2g2_plugin.h"
+#include "motion/skeleton.h"
 #include "golden_pack.h"
 #include "io/safetensors.h"
 #include "run_command.h"
@@ -301,6 +303,208 @@ TEST_F(CApi, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
   MotionHandle never;
   EXPECT_EQ(c2g2_session_inbetween(s.p, keep.p, 60, 40, never.out(), nullptr), C2G2_INVALID_ARGUMENT);
   EXPECT_EQ(never.p, nullptr);
+}
+
+// Frame `f` of a motion's direction vectors.
+std::vector<float> frame_of(const std::vector<float>& dirs, size_t f, size_t width = 126) {
+  return std::vector<float>(dirs.begin() + f * width, dirs.begin() + (f + 1) * width);
+}
+
+float max_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  float worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+  return worst;
+}
+
+// The largest change between consecutive frames of [first, last).
+float largest_step(const std::vector<float>& dirs, size_t first, size_t last) {
+  float worst = 0;
+  for (size_t f = first; f + 1 < last; ++f) worst = std::max(worst, max_abs_difference(frame_of(dirs, f), frame_of(dirs, f + 1)));
+  return worst;
+}
+
+TEST_F(CApi, PinnedTakesPassThroughThePoseAndKeepFramesFarFromIt) {
+  Session s;
+  make_session(s, 3);
+  MotionHandle free_take, pinned;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, free_take.out(), nullptr));
+  const std::vector<float> free_dirs = dirs_of(free_take.p);
+  // Pin frame 50 to the pose the free take has at frame 10: a real pose that
+  // the take does not have at 50.
+  const std::vector<float> pose = frame_of(free_dirs, 10);
+  ASSERT_GT(max_abs_difference(pose, frame_of(free_dirs, 50)), 0.1f);
+  ASSERT_C2G2_OK(c2g2_session_set_pin_from_motion(s.p, 50, free_take.p, 10));
+  ASSERT_C2G2_OK(c2g2_session_set_pin_radius(s.p, 6));
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, pinned.out(), nullptr));
+  const std::vector<float> pinned_dirs = dirs_of(pinned.p);
+  ASSERT_EQ(pinned_dirs.size(), free_dirs.size());
+  EXPECT_LT(max_abs_difference(frame_of(pinned_dirs, 50), pose), 1e-5f);
+  // Only the radius around the pin and the 4 blend frames beyond it change.
+  const size_t frames = free_dirs.size() / 126;
+  for (size_t f = 0; f < frames; ++f)
+    if (f < 50 - 6 - 4 || f > 50 + 6 + 4)
+      EXPECT_EQ(frame_of(pinned_dirs, f), frame_of(free_dirs, f)) << "frame " << f << " far from the pin changed";
+  EXPECT_NE(frame_of(pinned_dirs, 48), frame_of(free_dirs, 48));
+  // The motion leads into the pose rather than jumping to it: no step around
+  // the pin is larger than twice the free take's largest step.
+  EXPECT_LT(largest_step(pinned_dirs, 40, 61), 2.0f * largest_step(free_dirs, 0, frames))
+      << "the pinned take jumps near the pin";
+}
+
+TEST_F(CApi, InbetweenHonoursThePinsInsideItsInterval) {
+  Session s;
+  make_session(s, 4);
+  MotionHandle keep, edited;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, keep.out(), nullptr));
+  const std::vector<float> before = dirs_of(keep.p);
+  ASSERT_C2G2_OK(c2g2_session_set_pin_from_motion(s.p, 45, keep.p, 5));   // inside [30, 60)
+  ASSERT_C2G2_OK(c2g2_session_set_pin_from_motion(s.p, 10, keep.p, 50));  // outside: a kept frame
+  ASSERT_C2G2_OK(c2g2_session_inbetween(s.p, keep.p, 30, 60, edited.out(), nullptr));
+  const std::vector<float> after = dirs_of(edited.p);
+  EXPECT_LT(max_abs_difference(frame_of(after, 45), frame_of(before, 5)), 1e-5f);
+  EXPECT_EQ(frame_of(after, 10), frame_of(before, 10)) << "a pin outside the interval moved a kept frame";
+  EXPECT_EQ(frame_of(after, 20), frame_of(before, 20));
+}
+
+TEST_F(CApi, PinsAreKeptInOrderAndBadOnesNamed) {
+  Session s;
+  make_session(s, 5);
+  std::vector<float> pose(126, 0.0f);
+  for (size_t b = 0; b < 42; ++b) pose[3 * b + 1] = 1.0f;
+  ASSERT_C2G2_OK(c2g2_session_set_pin(s.p, 30, pose.data(), pose.size()));
+  ASSERT_C2G2_OK(c2g2_session_set_pin(s.p, 12, pose.data(), pose.size()));
+  ASSERT_C2G2_OK(c2g2_session_set_pin(s.p, 30, pose.data(), pose.size()));  // replaces
+  size_t n = 0;
+  ASSERT_C2G2_OK(c2g2_session_pin_frames(s.p, nullptr, 0, &n));
+  ASSERT_EQ(n, 2u);
+  int64_t frames[2] = {0, 0};
+  ASSERT_C2G2_OK(c2g2_session_pin_frames(s.p, frames, 2, &n));
+  EXPECT_EQ(frames[0], 12);
+  EXPECT_EQ(frames[1], 30);
+
+  EXPECT_EQ(c2g2_session_set_pin(s.p, 5, pose.data(), 125), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("126"), std::string::npos) << c2g2_last_error_message();
+  std::vector<float> bad = pose;
+  bad[7] = NAN;
+  EXPECT_EQ(c2g2_session_set_pin(s.p, 5, bad.data(), bad.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("bone 2"), std::string::npos) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_session_set_pin(s.p, -1, pose.data(), pose.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_remove_pin(s.p, 13), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("13"), std::string::npos);
+  EXPECT_EQ(c2g2_session_set_pin_radius(s.p, 0), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_pin_radius(s.p, 61), C2G2_INVALID_ARGUMENT);
+
+  MotionHandle pinned;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, pinned.out(), nullptr));
+  const std::vector<float> dirs = dirs_of(pinned.p);
+  EXPECT_LT(max_abs_difference(frame_of(dirs, 12), pose), 1e-6f);
+
+  // A pin beyond the take fails the run and names the pin.
+  int64_t take_frames = 0;
+  ASSERT_C2G2_OK(c2g2_session_take_frame_count(s.p, &take_frames));
+  ASSERT_C2G2_OK(c2g2_session_set_pin(s.p, take_frames + 3, pose.data(), pose.size()));
+  MotionHandle never;
+  EXPECT_EQ(c2g2_session_generate(s.p, never.out(), nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(never.p, nullptr);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("frame " + std::to_string(take_frames + 3)), std::string::npos)
+      << c2g2_last_error_message();
+  ASSERT_C2G2_OK(c2g2_session_remove_pin(s.p, take_frames + 3));
+  ASSERT_C2G2_OK(c2g2_session_clear_pins(s.p));
+  ASSERT_C2G2_OK(c2g2_session_pin_frames(s.p, nullptr, 0, &n));
+  EXPECT_EQ(n, 0u);
+}
+
+TEST_F(CApi, SpeechAndItsOnsetsCanBeReadBack) {
+  Session s;
+  make_session(s, 1);
+  size_t n = 0;
+  ASSERT_C2G2_OK(c2g2_session_copy_speech(s.p, nullptr, 0, &n));
+  ASSERT_EQ(n, speech_->size());
+  std::vector<float> copy(n);
+  ASSERT_C2G2_OK(c2g2_session_copy_speech(s.p, copy.data(), copy.size(), &n));
+  EXPECT_EQ(copy, *speech_);
+  EXPECT_EQ(c2g2_session_copy_speech(s.p, copy.data(), 10, &n), C2G2_INVALID_ARGUMENT);
+
+  // Clicks at 0.5, 1.25 and 2.0 s in silence: onsets found near each.
+  std::vector<float> clicks(16000 * 3, 0.0f);
+  for (double t : {0.5, 1.25, 2.0})
+    for (int i = 0; i < 400; ++i) clicks[size_t(t * 16000) + size_t(i)] = float(0.8 * std::sin(i * 0.7) * std::exp(-i / 80.0));
+  ASSERT_C2G2_OK(c2g2_detect_onsets(clicks.data(), int64_t(clicks.size()), 16000, nullptr, 0, &n));
+  std::vector<double> onsets(n);
+  ASSERT_C2G2_OK(c2g2_detect_onsets(clicks.data(), int64_t(clicks.size()), 16000, onsets.data(), n, &n));
+  // Every click has an onset just after it, and every onset belongs to a click.
+  const double click_times[3] = {0.5, 1.25, 2.0};
+  for (double t : click_times)
+    EXPECT_TRUE(std::any_of(onsets.begin(), onsets.end(), [t](double o) { return o >= t - 0.01 && o < t + 0.05; }))
+        << "no onset at the click at " << t << " s";
+  for (double o : onsets)
+    EXPECT_TRUE(std::any_of(std::begin(click_times), std::end(click_times),
+                            [o](double t) { return o >= t - 0.01 && o < t + 0.08; }))
+        << "onset at " << o << " s with no click";
+  clicks[100] = NAN;
+  EXPECT_EQ(c2g2_detect_onsets(clicks.data(), int64_t(clicks.size()), 16000, nullptr, 0, &n), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("sample 100"), std::string::npos);
+  EXPECT_EQ(c2g2_detect_onsets(clicks.data(), int64_t(clicks.size()), 100, nullptr, 0, &n), C2G2_INVALID_ARGUMENT);
+}
+
+TEST_F(CApi, JointParentsDescribeATreeWithOneRoot) {
+  const std::vector<float> dirs = generate(1);
+  MotionHandle m;
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_UNIT, 15.0, int64_t(dirs.size() / 126),
+                                    dirs.data(), dirs.size(), m.out()));
+  size_t n = 0;
+  ASSERT_C2G2_OK(c2g2_motion_joint_parents(m.p, nullptr, 0, &n));
+  ASSERT_EQ(n, 43u);
+  std::vector<int32_t> parents(n);
+  ASSERT_C2G2_OK(c2g2_motion_joint_parents(m.p, parents.data(), n, &n));
+  EXPECT_EQ(parents[0], -1);
+  EXPECT_EQ(std::count(parents.begin(), parents.end(), -1), 1);
+  EXPECT_EQ(parents[1], 0);   // neck on spine
+  EXPECT_EQ(parents[4], 2);   // left elbow on left shoulder
+  EXPECT_EQ(parents[6], 4);   // left wrist on left elbow
+}
+
+TEST_F(CApi, ACharactersOwnBoneLengthsMakeASpeakerReference) {
+  c2g2_character* mannequin = nullptr;
+  ASSERT_C2G2_OK(c2g2_character_create_mannequin(0, &mannequin));
+  size_t n = 0;
+  ASSERT_C2G2_OK(c2g2_character_speaker_reference(mannequin, nullptr, model_.p, 0, nullptr, 0, &n));
+  ASSERT_EQ(n, 126u);
+  std::vector<float> metres(n), normalized(n);
+  ASSERT_C2G2_OK(c2g2_character_speaker_reference(mannequin, nullptr, model_.p, 0, metres.data(), n, &n));
+  ASSERT_C2G2_OK(c2g2_character_speaker_reference(mannequin, nullptr, model_.p, 1, normalized.data(), n, &n));
+  const c2g2::SkeletonSpec& spec = c2g2::skeleton_spec(c2g2::SkeletonKind::kTedExpressive);
+  auto length = [](const std::vector<float>& v, size_t b) {
+    return std::sqrt(v[3 * b] * v[3 * b] + v[3 * b + 1] * v[3 * b + 1] + v[3 * b + 2] * v[3 * b + 2]);
+  };
+  // A 1.75 m mannequin: upper arms of a few decimetres, left and right alike.
+  EXPECT_GT(length(metres, 3), 0.2f);
+  EXPECT_LT(length(metres, 3), 0.4f);
+  EXPECT_NEAR(length(metres, 3), length(metres, 20), 1e-4f);
+  // Normalising scales every bone alike, to the reconstruction lengths' sum.
+  double total = 0, canonical = 0;
+  for (size_t b = 0; b < 42; ++b) {
+    total += length(normalized, b);
+    canonical += spec.bones[b].length;
+    EXPECT_NEAR(length(normalized, b) / length(metres, b), length(normalized, 0) / length(metres, 0), 1e-4f);
+  }
+  EXPECT_NEAR(total, canonical, 1e-3);
+  // Each bone points along the mean pose.
+  for (size_t b = 0; b < 42; ++b) {
+    const float* m = spec.mean_dir_vec.data() + 3 * b;
+    const float cosine = (m[0] * metres[3 * b] + m[1] * metres[3 * b + 1] + m[2] * metres[3 * b + 2]) /
+                         (std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]) * length(metres, b));
+    EXPECT_GT(cosine, 0.999f) << "bone " << b;
+  }
+  // It drives real-length output.
+  Session s;
+  make_session(s, 1);
+  ASSERT_C2G2_OK(c2g2_session_set_reference(s.p, normalized.data(), normalized.size()));
+  MotionHandle unit, real;
+  ASSERT_C2G2_OK(c2g2_session_generate(s.p, unit.out(), real.out()));
+  EXPECT_NE(real.p, nullptr);
+  EXPECT_EQ(c2g2_character_speaker_reference(mannequin, nullptr, nullptr, 1, nullptr, 0, &n), C2G2_INVALID_ARGUMENT);
+  c2g2_character_destroy(mannequin);
 }
 
 TEST_F(CApi, SeedPosesChangeTheStart) {

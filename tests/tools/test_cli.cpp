@@ -102,6 +102,27 @@ TEST_F(Cli, InbetweenChangesOnlyTheIntervalAndItsBlendFrames) {
   }
 }
 
+TEST_F(Cli, PinsMakeTheTakePassThroughAPose) {
+  const std::string source = *work_ + "/pin_source.json", pinned = *work_ + "/pinned.json";
+  ASSERT_EQ(run("generate " + fast() + " --seed 1 --out " + source).exit_code, 0);
+  test::CommandRun r =
+      run("generate " + fast() + " --seed 1 --pin 60:" + source + ":5 --pin 25:" + source + " --pin-radius 5 --out " + pinned);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Motion from = read_motion(source), out = read_motion(pinned);
+  const int64_t width = 126;
+  for (auto [frame, source_frame] : {std::pair<int64_t, int64_t>{60, 5}, {25, 0}})
+    for (int64_t i = 0; i < width; ++i)
+      EXPECT_NEAR(out.dirs[size_t(frame * width + i)], from.dirs[size_t(source_frame * width + i)], 1e-5f)
+          << "frame " << frame;
+  EXPECT_TRUE(std::equal(from.dirs.begin(), from.dirs.begin() + 15 * width, out.dirs.begin())) << "frames far from the pins changed";
+  r = run("generate " + fast() + " --pin 60-" + source + " --out " + pinned);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("FRAME:FILE"), std::string::npos) << r.output;
+  r = run("generate " + fast() + " --pin 60:" + source + ":99999 --out " + pinned);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no frame 99999"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {
   const std::string out = *work_ + "/never.json";
   test::CommandRun r = run("generate --model " + *pack_ + " --audio /nonexistent/speech.wav --out " + out);

@@ -1,9 +1,11 @@
 // c2g2 generate: speech file → motion file, optionally real-length (SRD) and
 // optionally regenerating one interval of an existing take (in-betweening);
 // or, with a .glb / .gltf / .bvh output, straight onto a character.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "audio/audio_report.h"
@@ -22,6 +24,8 @@ namespace {
 
 struct GenerateArgs {
   std::string model, audio, text, out, sampler = "ddpm", reference, seed_poses, inbetween, keep, character, preview;
+  std::vector<std::string> pins;
+  int64_t pin_radius = kDefaultPinRadius;
   uint64_t seed = 10;
   int64_t steps = 0;
   double eta = 0.0;
@@ -61,6 +65,35 @@ std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
   fail(ErrorCode::kInvalidArgument, "--inbetween expects FIRST:END frame numbers (END exclusive), got '" + text + "'");
 }
 
+// --pin FRAME:FILE[:SOURCE_FRAME]: the take's frame FRAME pinned to frame
+// SOURCE_FRAME (default 0) of a unit motion file.
+KeyframePin parse_pin(const std::string& text, const GestureModel& model) {
+  const size_t first = text.find(':');
+  const size_t last = text.rfind(':');
+  auto number = [&](const std::string& digits) -> std::optional<int64_t> {
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 12) return std::nullopt;
+    return std::stoll(digits);
+  };
+  std::optional<int64_t> frame = first == std::string::npos ? std::nullopt : number(text.substr(0, first));
+  std::string path = first == std::string::npos ? "" : text.substr(first + 1);
+  int64_t source = 0;
+  if (last != first) {
+    if (const auto n = number(text.substr(last + 1))) {
+      source = *n;
+      path = text.substr(first + 1, last - first - 1);
+    }
+  }
+  if (!frame || path.empty())
+    fail(ErrorCode::kInvalidArgument, "--pin expects FRAME:FILE[:SOURCE_FRAME], got '" + text + "'");
+  const Motion m = read_motion(path);
+  if (m.representation != DirRepresentation::kUnit || m.skeleton != model.skeleton())
+    fail(ErrorCode::kInvalidArgument, path + ": a pin must come from a unit " + model.manifest().skeleton + " motion");
+  if (source >= m.frames)
+    fail(ErrorCode::kInvalidArgument, path + ": has " + std::to_string(m.frames) + " frames, no frame " + std::to_string(source));
+  const auto width = static_cast<std::ptrdiff_t>(model.manifest().pose_dim);
+  return {*frame, std::vector<float>(m.dirs.begin() + source * width, m.dirs.begin() + (source + 1) * width)};
+}
+
 // $C2G2_MODEL, else the default model of the source tree this binary was built from.
 std::string default_model_dir() {
   const char* env = std::getenv("C2G2_MODEL");
@@ -96,6 +129,10 @@ void run_generate(const GenerateArgs& a) {
     options.reference_frame = reference_from(a.reference, a.reference_frame, *model);
   }
   if (!a.seed_poses.empty()) options.seed_poses = seed_poses_from(a.seed_poses, *model);
+  for (const std::string& pin : a.pins) options.pins.push_back(parse_pin(pin, *model));
+  std::sort(options.pins.begin(), options.pins.end(),
+            [](const KeyframePin& x, const KeyframePin& y) { return x.frame < y.frame; });
+  options.pin_radius = a.pin_radius;
   ProgressBar bar(a.inbetween.empty() ? "generating" : "in-betweening", !a.quiet);
   options.progress = [&bar](int64_t done, int64_t total) { return bar.update(done, total); };
 
@@ -148,6 +185,11 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed-poses", a->seed_poses, "Unit motion file whose first 4 frames seed the take");
   cmd->add_option("--inbetween", a->inbetween, "Regenerate frames FIRST:END of --keep, keep the rest");
   cmd->add_option("--keep", a->keep, "The take to in-between (a unit motion written by c2g2 generate)");
+  cmd->add_option("--pin", a->pins,
+                  "FRAME:FILE[:SOURCE_FRAME]: the take passes exactly through frame SOURCE_FRAME (default 0) of a "
+                  "unit motion file at FRAME; repeatable");
+  cmd->add_option("--pin-radius", a->pin_radius, "Frames on each side of a pin regenerated to lead into it")
+      ->check(CLI::Range(int64_t{1}, kMaxPinRadius));
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_flag("--as-run", a->as_run,
                 "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");

@@ -125,6 +125,21 @@ C2G2_API c2g2_status c2g2_clip_sample_pose(const c2g2_clip* clip, double time_s,
                                            size_t rotations_capacity, float* translations,
                                            size_t translations_capacity);
 
+/* ---- The character as a speaker ---------------------------------------- */
+
+/* The character's own bone lengths as a speaker reference for real-length
+ * output (c2g2_session_set_reference): pose_dim real-length bone vectors of
+ * the TED skeleton `skeleton` ("ted_expressive" or "ted_gesture") along the
+ * model's mean pose, each as long as the matching bone chain of the
+ * character's rest pose (found through `map`; NULL: detected). Bones the
+ * character lacks (fingers, eyes) keep the skeleton's own proportions.
+ * `normalize` 1 scales the result so its summed length equals the skeleton's
+ * reconstruction lengths (spec §2.2), which keeps it in the range models are
+ * trained on whatever the character's units; 0 keeps the character's units. */
+C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* character, const c2g2_retarget_map* map,
+                                                      const c2g2_model* model, int32_t normalize, float* dst,
+                                                      size_t capacity, size_t* written);
+
 /* ---- Export ------------------------------------------------------------- */
 
 typedef struct c2g2_export_options {

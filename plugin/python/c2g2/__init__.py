@@ -14,10 +14,10 @@ loader's search path. Failing calls raise C2g2Error with the library's message.
 """
 from .errors import C2g2Error, CancelledError
 from .plugin import CLAMP, LOOP, Character, Clip, RetargetMap, export_ted_bvh, retarget, retarget_presets
-from .sdk import C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, Session, set_compute_threads, version
+from .sdk import C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, Session, detect_onsets, set_compute_threads, version
 
 __all__ = [
     "C2g2Error", "CancelledError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
-    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "Session", "set_compute_threads",
+    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "Session", "detect_onsets", "set_compute_threads",
     "version",
 ]

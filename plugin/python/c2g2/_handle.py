@@ -67,6 +67,17 @@ def floats(values):
     return array, len(values)
 
 
+def copy_array(function, ctype, *args):
+    """A list from a C function of the "query the count, then fill" protocol:
+    function(*args, dst, capacity, &written)."""
+    fn = getattr(_native.lib(), function)
+    n = ctypes.c_size_t()
+    check(fn(*args, None, 0, ctypes.byref(n)))
+    buf = (ctype * n.value)()
+    check(fn(*args, buf, n.value, ctypes.byref(n)))
+    return list(buf)
+
+
 def text(value):
     """UTF-8 bytes for a str path or name (None stays None)."""
     return None if value is None else value.encode("utf-8")

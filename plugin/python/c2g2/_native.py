@@ -86,6 +86,7 @@ _PROTOTYPES = {
     "motion_copy_dirs": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
     "motion_copy_joint_positions": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
     "motion_provenance": (c_status, [c_handle, _str, P(_str)]),
+    "motion_joint_parents": (c_status, [c_handle, P(_i32), _sz, P(_sz)]),
     "session_create": (c_status, [c_handle, P(c_handle)]),
     "session_destroy": (None, [c_handle]),
     "session_set_sampler": (c_status, [c_handle, _i32]),
@@ -109,6 +110,14 @@ _PROTOTYPES = {
     "session_generate": (c_status, [c_handle, P(c_handle), P(c_handle)]),
     "session_inbetween": (c_status, [c_handle, c_handle, _i64, _i64, P(c_handle), P(c_handle)]),
     "session_cancel": (c_status, [c_handle]),
+    "session_set_pin": (c_status, [c_handle, _i64, _fptr, _sz]),
+    "session_set_pin_from_motion": (c_status, [c_handle, _i64, c_handle, _i64]),
+    "session_remove_pin": (c_status, [c_handle, _i64]),
+    "session_clear_pins": (c_status, [c_handle]),
+    "session_pin_frames": (c_status, [c_handle, P(_i64), _sz, P(_sz)]),
+    "session_set_pin_radius": (c_status, [c_handle, _i64]),
+    "session_copy_speech": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
+    "detect_onsets": (c_status, [_fptr, _i64, _i32, P(_dbl), _sz, P(_sz)]),
     # c2g2_plugin.h
     "character_load_file": (c_status, [_str, P(c_handle)]),
     "character_load_glb": (c_status, [_vptr, _sz, _str, P(c_handle)]),
@@ -142,6 +151,7 @@ _PROTOTYPES = {
     "clip_encode_glb": (c_status, [c_handle, P(ExportOptions), _vptr, _sz, P(_sz)]),
     "clip_export_preview_png": (c_status, [c_handle, _str, P(_i64), _sz]),
     "motion_export_ted_bvh": (c_status, [c_handle, _str]),
+    "character_speaker_reference": (c_status, [c_handle, c_handle, c_handle, _i32, _fptr, _sz, P(_sz)]),
 }
 
 

@@ -2,7 +2,7 @@
 import ctypes
 
 from . import _native
-from ._handle import Handle, names, out_handle, text
+from ._handle import Handle, copy_array, names, out_handle, text
 from .errors import check
 
 CLAMP, LOOP = 0, 1
@@ -55,6 +55,11 @@ class Character(Handle):
 
     def clip_names(self):
         return names("character_clip_count", "character_clip_name", self)
+
+    def speaker_reference(self, model, retarget_map=None, normalize=True):
+        """The character's own bone lengths as a real-length reference frame for Session.set_reference."""
+        return copy_array("character_speaker_reference", ctypes.c_float, self, retarget_map, model,
+                          1 if normalize else 0)
 
 
 class RetargetMap(Handle):

@@ -3,7 +3,7 @@ import ctypes
 import json
 
 from . import _native
-from ._handle import Handle, floats, out_handle, text
+from ._handle import Handle, copy_array, floats, out_handle, text
 from .errors import check
 
 SAMPLERS = {"ddpm": 0, "ddim": 1}
@@ -128,18 +128,15 @@ class Motion(Handle):
     def skeleton(self):
         return self._get("motion_skeleton", ctypes.c_char_p).decode()
 
-    def _copy(self, name):
-        n = ctypes.c_size_t()
-        check(getattr(_native.lib(), name)(self, None, 0, ctypes.byref(n)))
-        buf = (ctypes.c_float * n.value)()
-        check(getattr(_native.lib(), name)(self, buf, n.value, ctypes.byref(n)))
-        return list(buf)
-
     def dirs(self):
-        return self._copy("motion_copy_dirs")
+        return copy_array("motion_copy_dirs", ctypes.c_float, self)
 
     def joint_positions(self):
-        return self._copy("motion_copy_joint_positions")
+        return copy_array("motion_copy_joint_positions", ctypes.c_float, self)
+
+    def joint_parents(self):
+        """Parent joint of each joint, -1 for the root."""
+        return copy_array("motion_joint_parents", ctypes.c_int32, self)
 
     def provenance(self, key):
         value = ctypes.c_char_p()
@@ -229,3 +226,33 @@ class Session(Handle):
 
     def cancel(self):
         check(_native.lib().session_cancel(self))
+
+    def set_pin(self, frame, dirs):
+        """Pins the take to `dirs` (pose_dim unit direction vectors) at `frame`."""
+        array, count = floats(dirs)
+        check(_native.lib().session_set_pin(self, frame, array, count))
+
+    def set_pin_from_motion(self, frame, motion, motion_frame):
+        check(_native.lib().session_set_pin_from_motion(self, frame, motion, motion_frame))
+
+    def remove_pin(self, frame):
+        check(_native.lib().session_remove_pin(self, frame))
+
+    def clear_pins(self):
+        check(_native.lib().session_clear_pins(self))
+
+    def pin_frames(self):
+        return copy_array("session_pin_frames", ctypes.c_int64, self)
+
+    def set_pin_radius(self, frames):
+        check(_native.lib().session_set_pin_radius(self, frames))
+
+    def speech(self):
+        """The session's speech, 16 kHz mono samples."""
+        return copy_array("session_copy_speech", ctypes.c_float, self)
+
+
+def detect_onsets(samples, sample_rate=16000):
+    """Onset times (seconds) of mono speech, as the BC metric detects them."""
+    array, count = floats(samples)
+    return copy_array("detect_onsets", ctypes.c_double, array, count, sample_rate)

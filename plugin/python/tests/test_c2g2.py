@@ -152,6 +152,33 @@ class WithModel(unittest.TestCase):
         self.assertEqual(a[:36 * 126], b[:36 * 126])
         self.assertNotEqual(a[40 * 126:60 * 126], b[40 * 126:60 * 126])
 
+    def test_pins_speech_onsets_and_a_characters_speaker_reference(self):
+        s = self.session(7)
+        take, _ = s.generate()
+        s.set_pin_from_motion(50, take, 10)
+        s.set_pin(20, take.dirs()[30 * 126:31 * 126])
+        self.assertEqual(s.pin_frames(), [20, 50])
+        pinned, _ = s.generate()
+        a, b = take.dirs(), pinned.dirs()
+        for frame, source in ((50, 10), (20, 30)):
+            worst = max(abs(x - y) for x, y in zip(b[frame * 126:(frame + 1) * 126], a[source * 126:(source + 1) * 126]))
+            self.assertLess(worst, 1e-5)
+        s.remove_pin(20)
+        self.assertEqual(s.pin_frames(), [50])
+        s.clear_pins()
+        with self.assertRaises(c2g2.C2g2Error):
+            s.set_pin_radius(0)
+
+        self.assertEqual(len(s.speech()), len(self.speech))
+        onsets = c2g2.detect_onsets(self.speech)
+        self.assertTrue(all(0 <= t <= len(self.speech) / 16000 for t in onsets))
+        self.assertEqual(len(take.joint_parents()), 43)
+
+        reference = c2g2.Character.mannequin(with_mesh=False).speaker_reference(self.model)
+        self.assertEqual(len(reference), 126)
+        s.set_reference(reference)
+        self.assertIsNotNone(s.generate()[1])
+
     def test_progress_and_cancel(self):
         s = self.session(1)
         seen = []

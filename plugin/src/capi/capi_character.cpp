@@ -3,10 +3,13 @@
 #include <string>
 
 #include "c2g2/c2g2_plugin.h"
+#include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
+#include "capi/capi_handles.h"
 #include "capi/plugin_handles.h"
 #include "gltf/gltf_document.h"
 #include "mannequin/mannequin.h"
+#include "retarget/speaker_reference.h"
 
 using namespace c2g2;
 using namespace c2g2::capi;
@@ -105,6 +108,23 @@ C2G2_API c2g2_status c2g2_character_clip_name(const c2g2_character* character, i
     require(out_name, "out_name");
     require_index(clip, int64_t(character->character->clips.size()), "clip");
     *out_name = character->character->clips[size_t(clip)].name.c_str();
+  });
+}
+
+C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* character, const c2g2_retarget_map* map,
+                                                      const c2g2_model* model, int32_t normalize, float* dst,
+                                                      size_t capacity, size_t* written) {
+  return guarded("c2g2_character_speaker_reference", [&] {
+    require_handle(character, "character");
+    if (map) require_handle(map, "map");
+    require_handle(model, "model");
+    const GltfCharacter& ch = *character->character;
+    const BoundRetargetMap bound =
+        bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json, ch.label);
+    const GestureModel& m = *model->model;
+    copy_out(character_speaker_reference(ch.skeleton, bound, skeleton_spec(m.skeleton()), m.manifest().mean_dir_vec,
+                                         normalize != 0),
+             dst, capacity, written, "the speaker reference");
   });
 }
 

@@ -217,6 +217,10 @@ C2G2_API c2g2_status c2g2_motion_copy_dirs(const c2g2_motion* motion, float* dst
 /* frames × joints × 3 floats: joint positions by the representation's rule. */
 C2G2_API c2g2_status c2g2_motion_copy_joint_positions(const c2g2_motion* motion, float* dst, size_t capacity,
                                                       size_t* written);
+/* joints int32 parent indices (-1 for the root), in the joint order of
+ * c2g2_motion_copy_joint_positions. */
+C2G2_API c2g2_status c2g2_motion_joint_parents(const c2g2_motion* motion, int32_t* dst, size_t capacity,
+                                               size_t* written);
 /* A provenance entry ("sampler", "seed", "model", ...); C2G2_INVALID_ARGUMENT
  * naming the key when absent. Owned by the motion. */
 C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const char* key, const char** out_value);
@@ -292,6 +296,41 @@ C2G2_API c2g2_status c2g2_session_generate(c2g2_session* session, c2g2_motion** 
  * next to the interval blend. Outputs as for generate. */
 C2G2_API c2g2_status c2g2_session_inbetween(c2g2_session* session, const c2g2_motion* keep, int64_t begin,
                                             int64_t end, c2g2_motion** out_unit, c2g2_motion** out_real);
+
+/* ---- Keyframe pins ------------------------------------------------------ */
+
+/* Pins the take to a pose at `frame`: `dirs` holds pose_dim unit direction
+ * vectors (a frame of a take, or made by hand; used as given, no bone may be
+ * zero, NaN or Inf). generate and inbetween then pass exactly through that
+ * pose at that frame, and the frames within the pin radius on
+ * each side are regenerated (repainted) so the motion leads into and out of
+ * it; frames further away are left as an unpinned run makes them. A pin on a
+ * frame that already has one replaces it. Pins stay for every later run.
+ * inbetween honours the pins inside its interval (frames it keeps stay as they
+ * are); a run fails naming the pin when one lies outside the take. */
+C2G2_API c2g2_status c2g2_session_set_pin(c2g2_session* session, int64_t frame, const float* dirs, size_t count);
+/* Frame `motion_frame` of a unit motion of the model's skeleton as the pin. */
+C2G2_API c2g2_status c2g2_session_set_pin_from_motion(c2g2_session* session, int64_t frame, const c2g2_motion* motion,
+                                                      int64_t motion_frame);
+/* C2G2_INVALID_ARGUMENT when `frame` has no pin. */
+C2G2_API c2g2_status c2g2_session_remove_pin(c2g2_session* session, int64_t frame);
+C2G2_API c2g2_status c2g2_session_clear_pins(c2g2_session* session);
+/* The pinned frames, ascending. */
+C2G2_API c2g2_status c2g2_session_pin_frames(const c2g2_session* session, int64_t* dst, size_t capacity,
+                                             size_t* written);
+/* Frames on each side of a pin that are regenerated to lead into it:
+ * 1 .. 60, default 8 (about half a second at 15 fps). */
+C2G2_API c2g2_status c2g2_session_set_pin_radius(c2g2_session* session, int64_t frames);
+
+/* ---- Speech ------------------------------------------------------------- */
+
+/* The session's speech as 16 kHz mono samples (for waveforms and playback). */
+C2G2_API c2g2_status c2g2_session_copy_speech(const c2g2_session* session, float* dst, size_t capacity,
+                                              size_t* written);
+/* Onset times in seconds of mono speech, detected as the BC metric does
+ * (librosa's onset_detect); `sample_rate` 8000 .. 192000. */
+C2G2_API c2g2_status c2g2_detect_onsets(const float* samples, int64_t count, int32_t sample_rate, double* dst,
+                                        size_t capacity, size_t* written);
 
 /* Asks the session's current run to stop: it returns C2G2_CANCELLED within
  * one sampler step. When no run is going on, the next run stops at its first

@@ -12,11 +12,15 @@ add_library(c2g2_capi SHARED
   capi_model.cpp
   capi_motion.cpp
   capi_session.cpp
+  capi_pins.cpp
+  capi_onsets.cpp
 )
 target_include_directories(c2g2_capi PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(c2g2_capi PRIVATE c2g2_engine)
+# The name an installed package gives it, for in-tree users (viewer/).
+add_library(c2g2::c2g2 ALIAS c2g2_capi)
 target_compile_definitions(c2g2_capi PRIVATE C2G2_BUILD INTERFACE C2G2_SHARED)
 set(c2g2_capi_map ${CMAKE_CURRENT_SOURCE_DIR}/c2g2.map)
 target_link_options(c2g2_capi PRIVATE "LINKER:--version-script=${c2g2_capi_map}" "LINKER:--no-undefined")

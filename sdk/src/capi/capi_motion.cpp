@@ -148,6 +148,17 @@ C2G2_API c2g2_status c2g2_motion_copy_joint_positions(const c2g2_motion* motion,
   });
 }
 
+C2G2_API c2g2_status c2g2_motion_joint_parents(const c2g2_motion* motion, int32_t* dst, size_t capacity,
+                                               size_t* written) {
+  return guarded("c2g2_motion_joint_parents", [&] {
+    require_handle(motion, "motion");
+    const SkeletonSpec& spec = motion->motion.spec();
+    std::vector<int32_t> parents(static_cast<size_t>(spec.joint_count()), -1);
+    for (const Bone& bone : spec.bones) parents[static_cast<size_t>(bone.child)] = bone.parent;
+    copy_out(parents, dst, capacity, written, "the joint parents");
+  });
+}
+
 C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const char* key, const char** out_value) {
   return guarded("c2g2_motion_provenance", [&] {
     require_handle(motion, "motion");

@@ -8,6 +8,7 @@
 #include "audio/audio_windows.h"
 #include "audio/speech_audio.h"
 #include "c2g2/c2g2.h"
+#include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "capi/capi_log.h"
@@ -243,6 +244,14 @@ C2G2_API c2g2_status c2g2_session_speech_sample_count(const c2g2_session* sessio
     require_handle(session, "session");
     require(out_samples, "out_samples");
     *out_samples = speech_of(session).size();
+  });
+}
+
+C2G2_API c2g2_status c2g2_session_copy_speech(const c2g2_session* session, float* dst, size_t capacity,
+                                              size_t* written) {
+  return guarded("c2g2_session_copy_speech", [&] {
+    require_handle(session, "session");
+    copy_out(speech_of(session).samples, dst, capacity, written, "the speech samples");
   });
 }
 

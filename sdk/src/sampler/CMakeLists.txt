@@ -4,6 +4,7 @@ target_sources(c2g2_engine PRIVATE
   fast_noise_predictor.cpp
   guided_denoiser.cpp
   reverse_step.cpp
+  keyframe_pins.cpp
   take_generator.cpp
   take_layout.cpp
   window_sampler.cpp

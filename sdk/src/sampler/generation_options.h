@@ -1,5 +1,6 @@
 // What a user controls when generating: sampler, steps, seed, seed poses,
-// speaker reference, the official scripts' train-mode quirks, progress.
+// keyframe pins, speaker reference, the official scripts' train-mode quirks,
+// progress.
 // Torch-free: shared by the engine, the CLI and (later) the C ABI.
 #pragma once
 
@@ -10,6 +11,16 @@
 namespace c2g2 {
 
 enum class SamplerKind { kDdpm, kDdim };
+
+// A keyframe: the take passes exactly through `pose` (pose_dim unit direction
+// vectors, mean pose not subtracted) at `frame`.
+struct KeyframePin {
+  int64_t frame = 0;
+  std::vector<float> pose;
+};
+
+constexpr int64_t kDefaultPinRadius = 8;
+constexpr int64_t kMaxPinRadius = 60;
 
 struct GenerationOptions {
   SamplerKind sampler = SamplerKind::kDdpm;
@@ -25,6 +36,10 @@ struct GenerationOptions {
   // 4 × pose_dim unit direction vectors (mean pose not subtracted) seeding the
   // first window; empty = the dataset mean pose.
   std::vector<float> seed_poses;
+  // Keyframe pins, ascending by frame, one per frame. Frames within
+  // `pin_radius` of a pin are regenerated (repainted) to lead into it.
+  std::vector<KeyframePin> pins;
+  int64_t pin_radius = kDefaultPinRadius;
   // pose_dim real-length bone vectors of the speaker (one frame); when given,
   // a real-length motion is produced as well by the speaker decoder.
   std::vector<float> reference_frame;

@@ -1,10 +1,12 @@
 #include "sampler/take_generator.h"
 
+#include <algorithm>
 #include <string>
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
 #include "core/seed_mix.h"
+#include "sampler/keyframe_pins.h"
 #include "sampler/take_layout.h"
 #include "sampler/window_sampler.h"
 
@@ -76,15 +78,136 @@ void check_audio(const Waveform& audio) {
   if (audio.samples.empty()) fail(ErrorCode::kInvalidArgument, "audio is empty");
 }
 
-}  // namespace
 
-uint64_t window_noise_seed(uint64_t seed, int64_t window) { return mix_seed(seed, static_cast<uint64_t>(window)); }
+// Frames of a repaint: `regenerate` marks the frames the sampler makes anew;
+// every other frame of `known` is ground truth.
+struct RepaintResult {
+  torch::Tensor out;      // known frames kept, regenerated ones decoded
+  torch::Tensor decoded;  // the decoder's frames wherever a window was sampled, `known` elsewhere
+  std::vector<torch::Tensor> window_latents;
+  std::vector<int64_t> sampled_windows;
+};
 
-TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options) {
-  torch::NoGradGuard no_grad;
-  check_audio(audio);
+std::vector<int64_t> windows_to_repaint(const std::vector<bool>& regenerate, int64_t windows) {
+  std::vector<int64_t> touched;
+  const int64_t frames = static_cast<int64_t>(regenerate.size());
+  for (int64_t w = 0; w < windows; ++w) {
+    const int64_t first = window_first_frame(w);
+    for (int64_t f = first; f < std::min(frames, first + kWindowFrames); ++f)
+      if (regenerate[static_cast<size_t>(f)]) {
+        touched.push_back(w);
+        break;
+      }
+  }
+  return touched;
+}
+
+RepaintResult repaint_take(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& known,
+                           const std::vector<bool>& regenerate, const GenerationOptions& options) {
+  const auto& d = pack.dims;
   const int64_t windows = window_count(audio.size());
+  const int64_t frames = known.size(0);
+  const std::vector<int64_t> touched = windows_to_repaint(regenerate, windows);
+  const RunProgress progress{options, sampler_steps(pack, options), static_cast<int64_t>(touched.size())};
+  torch::Tensor known_mask = torch::ones({frames});
+  for (int64_t f = 0; f < frames; ++f)
+    if (regenerate[static_cast<size_t>(f)]) known_mask[f] = 0.f;
+  RepaintResult result{known.clone(), known.clone(), std::vector<torch::Tensor>(windows), {}};
+  torch::Tensor previous_raw;
+  int64_t previous_window = -2;
+  const auto fast = make_fast_predictor(pack, options);
+  for (size_t i = 0; i < touched.size(); ++i) {
+    const int64_t w = touched[i];
+    const int64_t first = window_first_frame(w);
+    torch::Tensor gt = result.out.slice(0, first, first + kWindowFrames).unsqueeze(0);
+    RepaintTarget target;
+    target.latent = pack.vqvae.ptr()->encode(gt);
+    target.mask = known_mask.slice(0, first, first + kWindowFrames).view({kWindowFrames, 1}).expand({-1, d.latent_dim});
+    // Window 0 keeps the take's own first frames as its seed; later windows
+    // use the current (possibly regenerated) frames before them.
+    torch::Tensor seed = result.out.slice(0, first, first + kSeedFrames);
+    model::SeededNoise noise(window_noise_seed(options.seed, w));
+    const StepHooks hooks = progress.hooks_for(static_cast<int64_t>(i));
+    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), &target, &hooks);
+    torch::Tensor raw = win.dir_vec.squeeze(0);
+    result.window_latents[w] = win.latent;
+    for (int64_t j = 0; j < kWindowFrames; ++j) {
+      const int64_t f = first + j;
+      if (owning_window(f, windows) != w) continue;
+      torch::Tensor value = raw[j];
+      // Official cross-fade with the previous regenerated window's overlap.
+      if (previous_window == w - 1 && j < kOverlapFrames)
+        value = previous_raw[kWindowFrames - kOverlapFrames + j] * crossfade_previous_weight(j) +
+                raw[j] * crossfade_new_weight(j);
+      result.decoded[f] = value;
+      if (regenerate[static_cast<size_t>(f)]) result.out[f] = value;
+    }
+    previous_raw = raw;
+    previous_window = w;
+    result.sampled_windows.push_back(w);
+  }
+  return result;
+}
+
+// Fades each kept frame within 4 frames of a regenerated one from the kept
+// motion into the decoder's continuation, so no seam shows; pinned frames
+// are not faded (apply_pins handles them).
+void fade_into_kept(torch::Tensor& out, const RepaintResult& repaint, const torch::Tensor& kept,
+                    const std::vector<bool>& regenerate, const std::vector<KeyframePin>& pins) {
+  const int64_t frames = out.size(0);
+  std::vector<bool> pinned(static_cast<size_t>(frames), false);
+  for (const KeyframePin& pin : pins) pinned[static_cast<size_t>(pin.frame)] = true;
+  for (int64_t f = 0; f < frames; ++f) {
+    if (regenerate[static_cast<size_t>(f)] || pinned[static_cast<size_t>(f)]) continue;
+    int64_t distance = kOverlapFrames + 1;
+    for (int64_t g = std::max<int64_t>(0, f - kOverlapFrames); g <= std::min(frames - 1, f + kOverlapFrames); ++g)
+      if (regenerate[static_cast<size_t>(g)]) distance = std::min(distance, std::abs(g - f));
+    if (distance > kOverlapFrames) continue;
+    const float w_decoded = static_cast<float>(kOverlapFrames + 1 - distance) / (kOverlapFrames + 1);
+    out[f] = repaint.decoded[f] * w_decoded + kept[f] * (1 - w_decoded);
+  }
+}
+
+// Real-length output for the whole take: window latents where sampled,
+// otherwise the VQ-VAE latent of the take's frames.
+torch::Tensor real_length_take(const model::ModelPack& pack, const torch::Tensor& take,
+                               const std::vector<torch::Tensor>& window_latents, const torch::Tensor& ref,
+                               const GenerationOptions& options) {
+  std::vector<torch::Tensor> pieces;
+  torch::Tensor tail;
+  for (int64_t w = 0; w < static_cast<int64_t>(window_latents.size()); ++w) {
+    const int64_t first = window_first_frame(w);
+    torch::Tensor latent = window_latents[w].defined()
+                               ? window_latents[w]
+                               : pack.vqvae.ptr()->encode(take.slice(0, first, first + kWindowFrames).unsqueeze(0));
+    model::SeededNoise noise(window_noise_seed(options.seed, w) ^ 0x5eed);
+    append_blended(pieces, tail, speaker_decode(pack, latent, ref, options.as_run, noise).squeeze(0));
+  }
+  pieces.push_back(tail);
+  return torch::cat(pieces);
+}
+
+// Regenerates the `regenerate` frames of `kept` with `pins` honoured: the
+// repaint, the fades into kept frames, the exact hit at each pin.
+TakeResult repaint_with_pins(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& kept,
+                             const std::vector<bool>& regenerate, const std::vector<KeyframePin>& pins,
+                             const GenerationOptions& options) {
   const auto ref = reference(pack, options);
+  RepaintResult repaint = repaint_take(pack, audio, with_pins_written(kept, pins, pack.mean_dir_vec), regenerate, options);
+  TakeResult result;
+  result.dir_vec = repaint.out;
+  fade_into_kept(result.dir_vec, repaint, kept, regenerate, pins);
+  apply_pins(result.dir_vec, repaint.decoded, regenerate, pins, options.pin_radius, pack.mean_dir_vec);
+  result.sampled_windows = repaint.sampled_windows;
+  if (ref) result.real = real_length_take(pack, result.dir_vec, repaint.window_latents, *ref, options);
+  return result;
+}
+
+// The autoregressive take without pins.
+TakeResult free_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options,
+                     bool with_real) {
+  const int64_t windows = window_count(audio.size());
+  const auto ref = with_real ? reference(pack, options) : std::nullopt;
   const RunProgress progress{options, sampler_steps(pack, options), windows};
   torch::Tensor seed = initial_seed(pack, options);
   const auto fast = make_fast_predictor(pack, options);
@@ -110,87 +233,54 @@ TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, co
   return result;
 }
 
+}  // namespace
+
+uint64_t window_noise_seed(uint64_t seed, int64_t window) { return mix_seed(seed, static_cast<uint64_t>(window)); }
+
+TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options) {
+  torch::NoGradGuard no_grad;
+  check_audio(audio);
+  const int64_t frames = take_frame_count(window_count(audio.size()));
+  const std::vector<KeyframePin> pins = checked_pins(options, frames, pack.dims.pose_dim, 0, frames);
+  if (pins.empty()) return free_take(pack, audio, options, true);
+  // A free take first, then the frames around each pin repainted into it.
+  reference(pack, options);  // refuse a bad reference before sampling anything
+  GenerationOptions first_pass = options;
+  const int64_t windows = window_count(audio.size());
+  const int64_t pin_windows =
+      static_cast<int64_t>(windows_to_repaint(pin_regions(pins, options.pin_radius, frames), windows).size());
+  const int64_t steps = sampler_steps(pack, options);
+  if (options.progress)
+    first_pass.progress = [&](int64_t done, int64_t) { return options.progress(done, (windows + pin_windows) * steps); };
+  TakeResult free = free_take(pack, audio, first_pass, false);
+  GenerationOptions second_pass = options;
+  if (options.progress)
+    second_pass.progress = [&](int64_t done, int64_t) {
+      return options.progress(windows * steps + done, (windows + pin_windows) * steps);
+    };
+  TakeResult pinned =
+      repaint_with_pins(pack, audio, free.dir_vec, pin_regions(pins, options.pin_radius, frames), pins, second_pass);
+  pinned.sampled_windows = free.sampled_windows;
+  return pinned;
+}
+
 TakeResult inbetween_take(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& existing,
                           int64_t begin, int64_t end, const GenerationOptions& options) {
   torch::NoGradGuard no_grad;
   check_audio(audio);
   const auto& d = pack.dims;
-  const int64_t windows = window_count(audio.size());
-  const int64_t frames = take_frame_count(windows);
+  const int64_t frames = take_frame_count(window_count(audio.size()));
   if (existing.dim() != 2 || existing.size(0) != frames || existing.size(1) != d.pose_dim)
     fail(ErrorCode::kInvalidArgument, "the kept motion has " + std::to_string(existing.size(0)) +
                                           " frames, but this audio makes a take of " + std::to_string(frames));
   if (begin < 0 || end > frames || begin >= end)
     fail(ErrorCode::kInvalidArgument, "interval " + std::to_string(begin) + ":" + std::to_string(end) +
                                           " is empty or outside the take's " + std::to_string(frames) + " frames");
-  const auto ref = reference(pack, options);
-  const std::vector<int64_t> touched = windows_touching(begin, end, windows);
-  const RunProgress progress{options, sampler_steps(pack, options), static_cast<int64_t>(touched.size())};
-
-  torch::Tensor known = torch::ones({frames});
-  known.slice(0, begin, end).zero_();
-  torch::Tensor out = existing.clone();
-  torch::Tensor decoded_whole = existing.clone();  // the decoder's version of every regenerated frame
-  torch::Tensor previous_raw;
-  int64_t previous_window = -2;
-  const auto fast = make_fast_predictor(pack, options);
-  TakeResult result;
-  std::vector<torch::Tensor> window_latents(windows);
-  for (size_t i = 0; i < touched.size(); ++i) {
-    const int64_t w = touched[i];
-    const int64_t first = window_first_frame(w);
-    torch::Tensor gt = out.slice(0, first, first + kWindowFrames).unsqueeze(0);
-    RepaintTarget target;
-    target.latent = pack.vqvae.ptr()->encode(gt);
-    target.mask = known.slice(0, first, first + kWindowFrames).view({kWindowFrames, 1}).expand({-1, d.latent_dim});
-    // Window 0 keeps the take's own first frames as its seed; later windows
-    // use the current (possibly regenerated) frames before them.
-    torch::Tensor seed = out.slice(0, first, first + kSeedFrames);
-    model::SeededNoise noise(window_noise_seed(options.seed, w));
-    const StepHooks hooks = progress.hooks_for(static_cast<int64_t>(i));
-    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), &target, &hooks);
-    torch::Tensor raw = win.dir_vec.squeeze(0);
-    window_latents[w] = win.latent;
-    for (int64_t j = 0; j < kWindowFrames; ++j) {
-      const int64_t f = first + j;
-      if (owning_window(f, windows) != w) continue;
-      torch::Tensor value = raw[j];
-      // Official cross-fade with the previous regenerated window's overlap.
-      if (previous_window == w - 1 && j < kOverlapFrames)
-        value = previous_raw[kWindowFrames - kOverlapFrames + j] * crossfade_previous_weight(j) +
-                raw[j] * crossfade_new_weight(j);
-      decoded_whole[f] = value;
-      if (known[f].item<float>() == 0.f) out[f] = value;
-    }
-    previous_raw = raw;
-    previous_window = w;
-    result.sampled_windows.push_back(w);
-  }
-  // Fade from the kept motion into the decoder's frames over 4 frames on
-  // each side of the interval.
-  for (int64_t k = 1; k <= kOverlapFrames; ++k) {
-    const float w_decoded = static_cast<float>(kOverlapFrames + 1 - k) / (kOverlapFrames + 1);
-    for (int64_t f : {begin - k, end - 1 + k})
-      if (f >= 0 && f < frames) out[f] = decoded_whole[f] * w_decoded + existing[f] * (1 - w_decoded);
-  }
-  result.dir_vec = out;
-  if (ref) {
-    // Real-length output for the whole take: window latents where sampled,
-    // otherwise the VQ-VAE latent of the kept frames.
-    std::vector<torch::Tensor> pieces;
-    torch::Tensor tail;
-    for (int64_t w = 0; w < windows; ++w) {
-      const int64_t first = window_first_frame(w);
-      torch::Tensor latent = window_latents[w].defined()
-                                 ? window_latents[w]
-                                 : pack.vqvae.ptr()->encode(out.slice(0, first, first + kWindowFrames).unsqueeze(0));
-      model::SeededNoise noise(window_noise_seed(options.seed, w) ^ 0x5eed);
-      append_blended(pieces, tail, speaker_decode(pack, latent, *ref, options.as_run, noise).squeeze(0));
-    }
-    pieces.push_back(tail);
-    result.real = torch::cat(pieces);
-  }
-  return result;
+  const std::vector<KeyframePin> pins = checked_pins(options, frames, d.pose_dim, begin, end);
+  std::vector<bool> regenerate(static_cast<size_t>(frames), false);
+  for (int64_t f = begin; f < end; ++f) regenerate[static_cast<size_t>(f)] = true;
+  for (const KeyframePin& pin : pins) regenerate[static_cast<size_t>(pin.frame)] = false;
+  return repaint_with_pins(pack, audio, existing, regenerate, pins, options);
 }
 
 }  // namespace c2g2::sampler

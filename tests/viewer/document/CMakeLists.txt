@@ -1,0 +1,30 @@
+# Tests of the viewer's document component: the document and its invariants,
+# undo/redo, session files (round trip, bad files, schema) and the background
+# generation worker on the real default model.
+if(NOT TARGET valijson)
+  find_package(valijson REQUIRED)
+endif()
+
+add_library(c2g2_viewer_document_test_support STATIC document_test_support.cpp)
+target_link_libraries(c2g2_viewer_document_test_support PUBLIC c2g2_viewer_document GTest::gtest)
+target_compile_definitions(c2g2_viewer_document_test_support PRIVATE
+  C2G2_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+set(document_test_libs c2g2_viewer_document_test_support c2g2_viewer_document nlohmann_json::nlohmann_json)
+
+c2g2_viewer_add_test(viewer_document_test
+  SOURCES document_test.cpp history_test.cpp
+  LABELS document
+  LIBS ${document_test_libs})
+
+c2g2_viewer_add_test(viewer_session_file_test
+  SOURCES session_file_test.cpp session_schema_test.cpp
+  LABELS document
+  LIBS ${document_test_libs} valijson)
+target_compile_definitions(viewer_session_file_test PRIVATE
+  C2G2_SESSION_SCHEMA="${C2G2_VIEWER_ROOT}/assets_schema/viewer_session.schema.json")
+
+c2g2_viewer_add_test(viewer_generation_worker_test
+  SOURCES generation_worker_test.cpp
+  LABELS document
+  LIBS ${document_test_libs})
