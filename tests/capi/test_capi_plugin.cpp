@@ -96,6 +96,22 @@ TEST_F(CApiPlugin, TheMannequinHasANamedHierarchy) {
   EXPECT_STREQ(name, "leftUpperArm");  // untouched
 }
 
+TEST_F(CApiPlugin, ACharacterEncodesAsGlbAndLoadsBack) {
+  size_t size = 0;
+  ASSERT_C2G2_OK(c2g2_character_encode_glb(character_, nullptr, 0, &size));
+  std::vector<char> glb(size);
+  ASSERT_C2G2_OK(c2g2_character_encode_glb(character_, glb.data(), glb.size(), &size));
+  ASSERT_GT(size, 1000u);
+  EXPECT_EQ(std::string(glb.data(), 4), "glTF");
+  c2g2_character* again = nullptr;
+  ASSERT_C2G2_OK(c2g2_character_load_glb(glb.data(), glb.size(), "mannequin.glb", &again));
+  int32_t joints = 0;
+  ASSERT_C2G2_OK(c2g2_character_joint_count(again, &joints));
+  EXPECT_EQ(joints, joints_);
+  c2g2_character_destroy(again);
+  EXPECT_EQ(c2g2_character_encode_glb(character_, glb.data(), 10, &size), C2G2_INVALID_ARGUMENT);
+}
+
 TEST_F(CApiPlugin, PresetsAreListedAndUnknownOnesNamed) {
   int32_t count = 0;
   ASSERT_C2G2_OK(c2g2_retarget_preset_count(&count));

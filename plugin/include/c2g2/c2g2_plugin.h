@@ -64,6 +64,11 @@ C2G2_API c2g2_status c2g2_character_joint_name(const c2g2_character* character, 
 C2G2_API c2g2_status c2g2_character_joint_parent(const c2g2_character* character, int32_t joint, int32_t* out_parent);
 /* C2G2_INVALID_ARGUMENT naming the joint when the skeleton has none of that name. */
 C2G2_API c2g2_status c2g2_character_find_joint(const c2g2_character* character, const char* name, int32_t* out_joint);
+/* The character's own document as .glb bytes into `dst` (NULL to learn the
+ * size in *written): mesh, skin and textures, for tools that draw it
+ * (a .gltf's buffer and image files are embedded). */
+C2G2_API c2g2_status c2g2_character_encode_glb(const c2g2_character* character, void* dst, size_t capacity,
+                                               size_t* written);
 /* The animations the file already has (usable as base clips). */
 C2G2_API c2g2_status c2g2_character_clip_count(const c2g2_character* character, int32_t* out_clips);
 C2G2_API c2g2_status c2g2_character_clip_name(const c2g2_character* character, int32_t clip, const char** out_name);

@@ -78,6 +78,16 @@ def copy_array(function, ctype, *args):
     return list(buf)
 
 
+def copy_bytes(function, *args):
+    """bytes from a C function of the same protocol with a void* buffer."""
+    fn = getattr(_native.lib(), function)
+    n = ctypes.c_size_t()
+    check(fn(*args, None, 0, ctypes.byref(n)))
+    buf = ctypes.create_string_buffer(n.value)
+    check(fn(*args, buf, n.value, ctypes.byref(n)))
+    return buf.raw[: n.value]
+
+
 def text(value):
     """UTF-8 bytes for a str path or name (None stays None)."""
     return None if value is None else value.encode("utf-8")

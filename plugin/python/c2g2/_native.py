@@ -128,6 +128,7 @@ _PROTOTYPES = {
     "character_joint_parent": (c_status, [c_handle, _i32, P(_i32)]),
     "character_find_joint": (c_status, [c_handle, _str, P(_i32)]),
     "character_clip_count": (c_status, [c_handle, P(_i32)]),
+    "character_encode_glb": (c_status, [c_handle, _vptr, _sz, P(_sz)]),
     "character_clip_name": (c_status, [c_handle, _i32, P(_str)]),
     "retarget_preset_count": (c_status, [P(_i32)]),
     "retarget_preset_name": (c_status, [_i32, P(_str)]),

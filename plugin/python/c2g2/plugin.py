@@ -2,7 +2,7 @@
 import ctypes
 
 from . import _native
-from ._handle import Handle, copy_array, names, out_handle, text
+from ._handle import Handle, copy_array, copy_bytes, names, out_handle, text
 from .errors import check
 
 CLAMP, LOOP = 0, 1
@@ -55,6 +55,10 @@ class Character(Handle):
 
     def clip_names(self):
         return names("character_clip_count", "character_clip_name", self)
+
+    def encode_glb(self):
+        """The character's own document (mesh, skin, textures) as .glb bytes."""
+        return copy_bytes("character_encode_glb", self)
 
     def speaker_reference(self, model, retarget_map=None, normalize=True):
         """The character's own bone lengths as a real-length reference frame for Session.set_reference."""
@@ -155,11 +159,7 @@ class Clip(Handle):
 
     def encode_glb(self, animation_name=None):
         options, _keep = _export_options(animation_name)
-        size = ctypes.c_size_t()
-        check(_native.lib().clip_encode_glb(self, ctypes.byref(options), None, 0, ctypes.byref(size)))
-        buf = ctypes.create_string_buffer(size.value)
-        check(_native.lib().clip_encode_glb(self, ctypes.byref(options), buf, size.value, ctypes.byref(size)))
-        return buf.raw[: size.value]
+        return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 
 def retarget(character, motion, retarget_map=None, mask="full", weight=1.0, base_clip=None):

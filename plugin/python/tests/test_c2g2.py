@@ -108,6 +108,12 @@ class WithoutModel(unittest.TestCase):
             c2g2.retarget(character, swaying_motion(), mask="tentacles")
         self.assertIn("tentacles", str(caught.exception))
 
+    def test_character_glb_round_trip(self):
+        mannequin = c2g2.Character.mannequin()
+        glb = mannequin.encode_glb()
+        self.assertEqual(glb[:4], b"glTF")
+        self.assertEqual(c2g2.Character.from_glb(glb).joint_names(), mannequin.joint_names())
+
     def test_maps_from_presets_json_and_detection(self):
         self.assertEqual(c2g2.RetargetMap.preset("mixamo").name, "mixamo")
         detected = c2g2.RetargetMap.detect(c2g2.Character.mannequin())

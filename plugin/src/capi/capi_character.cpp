@@ -97,6 +97,15 @@ C2G2_API c2g2_status c2g2_character_find_joint(const c2g2_character* character, 
   });
 }
 
+C2G2_API c2g2_status c2g2_character_encode_glb(const c2g2_character* character, void* dst, size_t capacity,
+                                               size_t* written) {
+  return guarded("c2g2_character_encode_glb", [&] {
+    require_handle(character, "character");
+    require(written, "written");
+    copy_bytes_out(encode_glb(character->character->document, "."), dst, capacity, written, "the .glb");
+  });
+}
+
 C2G2_API c2g2_status c2g2_character_clip_count(const c2g2_character* character, int32_t* out_clips) {
   return get_property("c2g2_character_clip_count", character, "character", out_clips,
                       [](const c2g2_character& c) { return static_cast<int32_t>(c.character->clips.size()); });
