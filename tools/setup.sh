@@ -12,7 +12,8 @@ PACKAGES=(
   libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libglm-dev libtinygltf-dev libstb-dev libglfw3-dev libimgui-dev libosmesa6-dev
+  libglm-dev libtinygltf-dev libstb-dev libglfw3-dev libimgui-dev libosmesa6-dev libopenal-dev
+  xvfb xauth
   libespeak-ng-dev espeak-ng-data
   nodejs
 )

@@ -13,7 +13,7 @@ target_compile_definitions(c2g2_viewer_document_test_support PRIVATE
 set(document_test_libs c2g2_viewer_document_test_support c2g2_viewer_document nlohmann_json::nlohmann_json)
 
 c2g2_viewer_add_test(viewer_document_test
-  SOURCES document_test.cpp history_test.cpp
+  SOURCES sdk_handles_test.cpp document_test.cpp history_test.cpp
   LABELS document
   LIBS ${document_test_libs})
 

@@ -53,6 +53,9 @@ TEST(Document, NumbersTakesInOrderAndNeverReusesANumber) {
   EXPECT_EQ(document.add_take(make_take("Take 2", kFrames, 3)), 3);
   EXPECT_EQ(document.find_take(2), nullptr);
   EXPECT_EQ(document.take(3).name, "Take 2");
+  Take copy = document.take(3);
+  copy.name = "Copy of Take 2";
+  EXPECT_EQ(document.add_take(copy), 4);  // a copy is numbered anew
   expect_refused(document, [](Document& d) { d.take(2); }, "take 2 is not a take");
 }
 
@@ -157,14 +160,14 @@ TEST(Document, CurrentAndComparisonTakesMustExist) {
   EXPECT_EQ(document.data().current_take, kNoTake);
 }
 
-TEST(Document, PinsLieInsideTheTakeAndAreNormalised) {
+TEST(Document, PinsLieInsideTheTakeAndKeepTheirPoseAsGiven) {
   Document document = document_with_shape(kFrames);
+  // Generated frames are not exactly unit length; a pin taken from one must
+  // stay that frame, bit for bit.
   Pose scaled = make_pose(1);
-  for (float& value : scaled) value *= 3.0f;
+  for (float& value : scaled) value *= 1.03f;
   document.set_pin(0, scaled);
-  const Pose& stored = document.data().pins.at(0);
-  const Pose expected = make_pose(1);
-  for (size_t i = 0; i < stored.size(); ++i) EXPECT_NEAR(stored[i], expected[i], 1e-6) << i;
+  EXPECT_EQ(document.data().pins.at(0), scaled);
 
   document.set_pin(kFrames - 1, make_pose(2));
   expect_refused(document, [](Document& d) { d.set_pin(kFrames, make_pose(3)); }, "outside the take's frames 0..39");
@@ -270,9 +273,9 @@ TEST(Document, ConstructionFromDataChecksEveryInvariant) {
   DocumentData pin_outside = good;
   pin_outside.pins[kFrames] = make_pose(1);
   expect_invalid(pin_outside, "pin at frame 40 is outside");
-  DocumentData not_unit = good;
-  not_unit.pins[2] = Pose(kPoseDim, 1.0f);
-  expect_invalid(not_unit, "expected a unit direction vector");
+  DocumentData zero_bone = good;
+  zero_bone.pins[2] = Pose(kPoseDim, 0.0f);
+  expect_invalid(zero_bone, "bone 0 has zero length");
   DocumentData same_names = good;
   same_names.takes[1].name = "Take 1";
   expect_invalid(same_names, "already used by take 1");

@@ -133,13 +133,15 @@ TEST_F(GenerationWorkerTest, InbetweenKeepsTheFramesAwayFromTheInterval) {
 }
 
 TEST_F(GenerationWorkerTest, CancelEndsALongJobPromptly) {
-  SamplerSettings slow = fast_settings(3);
-  slow.steps = 20000;
+  const SamplerSettings slow{Sampler::kDdpm, 0, 0.0, 3};  // the pack's full 500-step schedule
   worker_->start(make_generate_job(document_, slow, nullptr, 1));
   const auto started = Clock::now();
   while (worker_->progress() == 0.0f && Clock::now() - started < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ASSERT_GT(worker_->progress(), 0.0f) << "the job never reported progress";
+  if (worker_->progress() == 0.0f) {
+    const std::optional<GenerationResult> early = worker_->poll();
+    FAIL() << "the job never reported progress" << (early ? ": it ended early: " + early->error : "");
+  }
   ASSERT_LT(worker_->progress(), 0.5f) << "the job is too fast to cancel";
   const auto cancelled_at = Clock::now();
   worker_->cancel();
@@ -155,8 +157,7 @@ TEST_F(GenerationWorkerTest, CancelEndsALongJobPromptly) {
 }
 
 TEST_F(GenerationWorkerTest, DestroyingTheWorkerStopsItsJob) {
-  SamplerSettings slow = fast_settings(3);
-  slow.steps = 20000;
+  const SamplerSettings slow{Sampler::kDdpm, 0, 0.0, 3};  // the pack's full 500-step schedule
   worker_->start(make_generate_job(document_, slow, nullptr, 1));
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto before = Clock::now();
@@ -170,7 +171,7 @@ TEST_F(GenerationWorkerTest, PinnedGeneratePassesThroughThePinnedPose) {
   const int64_t pinned_frame = 10;
   // A pose from elsewhere in another take, so an unpinned run would not make it.
   document_.set_pin(pinned_frame, motion_pose(document_.take(other).unit.get(), 30));
-  const Pose& pin = document_.data().pins.at(pinned_frame);
+  const Pose pin = document_.data().pins.at(pinned_frame);
 
   worker_->start(make_generate_job(document_, fast_settings(6), nullptr, 1));
   const GenerationResult pinned = wait_for_result();

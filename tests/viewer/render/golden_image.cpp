@@ -50,11 +50,11 @@ ImageDifference compare_images(const RgbaImage& actual, const RgbaImage& expecte
 
 const char* outcome_name(GoldenOutcome outcome) {
   switch (outcome) {
-    case GoldenOutcome::Matches: return "OK";
-    case GoldenOutcome::Differs: return "FAILED";
-    case GoldenOutcome::SizeMismatch: return "SIZE_MISMATCH";
-    case GoldenOutcome::GoldenMissing: return "GOLDEN_MISSING";
-    case GoldenOutcome::Updated: return "UPDATED";
+    case GoldenOutcome::kMatches: return "OK";
+    case GoldenOutcome::kDiffers: return "FAILED";
+    case GoldenOutcome::kSizeMismatch: return "SIZE_MISMATCH";
+    case GoldenOutcome::kGoldenMissing: return "GOLDEN_MISSING";
+    case GoldenOutcome::kUpdated: return "UPDATED";
   }
   return "UNKNOWN";
 }
@@ -98,7 +98,7 @@ GoldenResult check_golden(const RgbaImage& actual, const std::string& golden_pat
   if (update_goldens_requested()) {
     std::filesystem::create_directories(std::filesystem::path(golden_path).parent_path());
     write_png_file(golden_path, actual);
-    result.outcome = GoldenOutcome::Updated;
+    result.outcome = GoldenOutcome::kUpdated;
     result.message = std::string("UPDATED ") + golden_path;
     write_summary(result, tolerance, golden_path, base + ".json");
     return result;
@@ -106,11 +106,11 @@ GoldenResult check_golden(const RgbaImage& actual, const std::string& golden_pat
 
   std::error_code error;
   if (!std::filesystem::exists(golden_path, error)) {
-    result.outcome = GoldenOutcome::GoldenMissing;
+    result.outcome = GoldenOutcome::kGoldenMissing;
   } else {
     const RgbaImage expected = read_png_file(golden_path);
     if (expected.width != actual.width || expected.height != actual.height) {
-      result.outcome = GoldenOutcome::SizeMismatch;
+      result.outcome = GoldenOutcome::kSizeMismatch;
       result.message = "golden is " + std::to_string(expected.width) + "x" + std::to_string(expected.height) +
                        ", render is " + std::to_string(actual.width) + "x" + std::to_string(actual.height);
     } else {
@@ -118,9 +118,9 @@ GoldenResult check_golden(const RgbaImage& actual, const std::string& golden_pat
       result.max_channel_difference = difference.max_channel_difference;
       result.differing_pixels = difference.differing_pixels;
       const double allowed = tolerance.allowed_differing_fraction * static_cast<double>(difference.total_pixels);
-      result.outcome = static_cast<double>(difference.differing_pixels) <= allowed ? GoldenOutcome::Matches
-                                                                                   : GoldenOutcome::Differs;
-      if (result.outcome == GoldenOutcome::Differs) {
+      result.outcome = static_cast<double>(difference.differing_pixels) <= allowed ? GoldenOutcome::kMatches
+                                                                                   : GoldenOutcome::kDiffers;
+      if (result.outcome == GoldenOutcome::kDiffers) {
         result.diff_path = base + ".diff.png";
         write_png_file(result.diff_path, difference.diff);
       }
@@ -138,7 +138,7 @@ GoldenResult check_golden(const RgbaImage& actual, const std::string& golden_pat
                    (result.message.empty() ? numbers : result.message) + "; golden " + golden_path;
   if (!result.actual_path.empty()) result.message += "; actual " + result.actual_path;
   if (!result.diff_path.empty()) result.message += "; diff " + result.diff_path;
-  if (result.outcome == GoldenOutcome::GoldenMissing) {
+  if (result.outcome == GoldenOutcome::kGoldenMissing) {
     result.message += "; create it with C2G2_UPDATE_GOLDENS=1 (tests/viewer/render/README.md)";
   }
   write_summary(result, tolerance, golden_path, base + ".json");

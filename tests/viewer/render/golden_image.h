@@ -33,25 +33,25 @@ struct ImageDifference {
 ImageDifference compare_images(const RgbaImage& actual, const RgbaImage& expected, int max_channel_difference);
 
 enum class GoldenOutcome {
-  Matches,        // within tolerance
-  Differs,        // too many differing pixels
-  SizeMismatch,   // golden of another size
-  GoldenMissing,  // no golden file (new test, or not regenerated)
-  Updated,        // C2G2_UPDATE_GOLDENS=1: the golden was (re)written
+  kMatches,        // within tolerance
+  kDiffers,        // too many differing pixels
+  kSizeMismatch,   // golden of another size
+  kGoldenMissing,  // no golden file (new test, or not regenerated)
+  kUpdated,        // C2G2_UPDATE_GOLDENS=1: the golden was (re)written
 };
 
 const char* outcome_name(GoldenOutcome outcome);
 
 struct GoldenResult {
-  GoldenOutcome outcome = GoldenOutcome::GoldenMissing;
+  GoldenOutcome outcome = GoldenOutcome::kGoldenMissing;
   int max_channel_difference = 0;
   std::size_t differing_pixels = 0;
   std::size_t total_pixels = 0;
   std::string message;      // one line: outcome, numbers and the files written
-  std::string actual_path;  // written unless the outcome is Matches or Updated
-  std::string diff_path;    // written for Differs
+  std::string actual_path;  // written unless the outcome is kMatches or kUpdated
+  std::string diff_path;    // written for kDiffers
 
-  bool passed() const { return outcome == GoldenOutcome::Matches || outcome == GoldenOutcome::Updated; }
+  bool passed() const { return outcome == GoldenOutcome::kMatches || outcome == GoldenOutcome::kUpdated; }
 };
 
 // Whether C2G2_UPDATE_GOLDENS is set to 1.

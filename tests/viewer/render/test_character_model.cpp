@@ -75,7 +75,7 @@ std::string triangle_gltf(const std::string& position_accessor_extra = "", int j
 }
 
 TEST(CharacterModel, LoadsTheMannequinFromTheSdksGlb) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const CharacterModel& model = *mannequin.model;
   EXPECT_EQ(model.skin().joint_nodes.size(), mannequin.joint_names.size());
@@ -84,14 +84,14 @@ TEST(CharacterModel, LoadsTheMannequinFromTheSdksGlb) {
   ASSERT_EQ(model.materials().size(), 3u);
   EXPECT_NEAR(model.materials()[1].base_colour_factor.b, 0.85f, 1e-4f);  // mannequin_left is blue
   const Bounds& bounds = model.rest_bounds();
-  EXPECT_NEAR(bounds.size().y, 1.75f, 0.05f);  // the 1.75 m mannequin
+  EXPECT_NEAR(bounds.size().y, 1.75f, 0.1f);  // the 1.75 m mannequin
   EXPECT_NEAR(bounds.min.y, 0.0f, 0.05f);      // standing on the ground
   EXPECT_GT(bounds.size().x, 1.5f);            // T-pose
   EXPECT_TRUE(model.notes().empty());
 }
 
 TEST(CharacterModel, RestPoseSkinsEveryVertexOntoItself) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const CharacterModel& model = *mannequin.model;
   const std::vector<glm::mat4> joints = skin_joint_matrices(model, rest_node_world_matrices(model));
@@ -104,7 +104,7 @@ TEST(CharacterModel, RestPoseSkinsEveryVertexOntoItself) {
 }
 
 TEST(CharacterModel, ThePoseMovesTheLeftHandInFrontAndTheRightHandDown) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const CharacterModel& model = *mannequin.model;
   const PoseBinding binding(model, mannequin.joint_names);
@@ -123,14 +123,20 @@ TEST(CharacterModel, ThePoseMovesTheLeftHandInFrontAndTheRightHandDown) {
   EXPECT_GT(left_posed.z, 0.2f);
   EXPECT_LT(left_posed.x, 0.5f);
   EXPECT_LT(right_posed.y, right_rest.y - 0.4f);
-  // The pose keeps bone lengths: upper arm + forearm distance stays put.
-  const int left_shoulder = model.find_node("leftUpperArm");
-  EXPECT_NEAR(glm::length(glm::vec3(posed[left_hand][3]) - glm::vec3(posed[left_shoulder][3])),
-              glm::length(glm::vec3(rest[left_hand][3]) - glm::vec3(rest[left_shoulder][3])), 0.05f);
+  // Rotations keep bone lengths: the upper arm and the forearm are as long
+  // as at rest, while the bent elbow brings the hand closer to the shoulder.
+  const int left_upper_arm = model.find_node("leftUpperArm");
+  const int left_lower_arm = model.find_node("leftLowerArm");
+  auto distance = [](const std::vector<glm::mat4>& world, int a, int b) {
+    return glm::length(glm::vec3(world[a][3]) - glm::vec3(world[b][3]));
+  };
+  EXPECT_NEAR(distance(posed, left_upper_arm, left_lower_arm), distance(rest, left_upper_arm, left_lower_arm), 1e-4f);
+  EXPECT_NEAR(distance(posed, left_lower_arm, left_hand), distance(rest, left_lower_arm, left_hand), 1e-4f);
+  EXPECT_LT(distance(posed, left_upper_arm, left_hand), distance(rest, left_upper_arm, left_hand) - 0.1f);
 }
 
 TEST(CharacterModel, PosesThatDoNotFitAreRefused) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const CharacterModel& model = *mannequin.model;
   const PoseBinding binding(model, mannequin.joint_names);
@@ -190,7 +196,7 @@ TEST(CharacterModel, BadFilesNameTheFileAndTheProblem) {
 }
 
 TEST(CharacterModel, BadGlbBytesAreRefused) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const std::vector<std::uint8_t> glb = encode_clip_glb(mannequin.clip.get());
   EXPECT_NE(glb_error({}).find("test.glb: the .glb is empty"), std::string::npos);

@@ -59,7 +59,7 @@ class GoldenImageTest : public ::testing::Test {
 TEST_F(GoldenImageTest, IdenticalImagesMatchAndWriteNoImages) {
   write_png_file(golden_, pattern());
   const GoldenResult result = check_golden(pattern(), golden_, {0, 0.0}, out_, "same");
-  EXPECT_EQ(result.outcome, GoldenOutcome::Matches) << result.message;
+  EXPECT_EQ(result.outcome, GoldenOutcome::kMatches) << result.message;
   EXPECT_EQ(result.differing_pixels, 0u);
   EXPECT_EQ(result.max_channel_difference, 0);
   EXPECT_EQ(result.total_pixels, 32u * 32u);
@@ -73,7 +73,7 @@ TEST_F(GoldenImageTest, OnePixelOverTheChannelToleranceFailsWithoutAllowance) {
   RgbaImage actual = pattern();
   actual.pixel(5, 7)[1] = static_cast<std::uint8_t>(actual.pixel(5, 7)[1] + 100);
   const GoldenResult result = check_golden(actual, golden_, {24, 0.0}, out_, "one_pixel");
-  EXPECT_EQ(result.outcome, GoldenOutcome::Differs) << result.message;
+  EXPECT_EQ(result.outcome, GoldenOutcome::kDiffers) << result.message;
   EXPECT_EQ(result.differing_pixels, 1u);
   EXPECT_EQ(result.max_channel_difference, 100);
   ASSERT_TRUE(fs::exists(result.actual_path));
@@ -92,7 +92,7 @@ TEST_F(GoldenImageTest, OnePixelPassesWithinTheAllowedFraction) {
   RgbaImage actual = pattern();
   actual.pixel(5, 7)[1] = static_cast<std::uint8_t>(actual.pixel(5, 7)[1] + 100);
   const GoldenResult result = check_golden(actual, golden_, {24, 0.01}, out_, "one_pixel_allowed");  // 1% of 1024
-  EXPECT_EQ(result.outcome, GoldenOutcome::Matches) << result.message;
+  EXPECT_EQ(result.outcome, GoldenOutcome::kMatches) << result.message;
   EXPECT_EQ(result.differing_pixels, 1u);
 }
 
@@ -101,22 +101,22 @@ TEST_F(GoldenImageTest, SmallDifferencesEverywherePassTheChannelTolerance) {
   RgbaImage actual = pattern();
   for (std::size_t i = 0; i < actual.pixels.size(); i += 4) actual.pixels[i + 2] = static_cast<std::uint8_t>(actual.pixels[i + 2] ^ 7);
   const GoldenResult result = check_golden(actual, golden_, {8, 0.0}, out_, "noise");
-  EXPECT_EQ(result.outcome, GoldenOutcome::Matches) << result.message;
+  EXPECT_EQ(result.outcome, GoldenOutcome::kMatches) << result.message;
   EXPECT_EQ(result.max_channel_difference, 7);
-  EXPECT_EQ(check_golden(actual, golden_, {6, 0.0}, out_, "noise_strict").outcome, GoldenOutcome::Differs);
+  EXPECT_EQ(check_golden(actual, golden_, {6, 0.0}, out_, "noise_strict").outcome, GoldenOutcome::kDiffers);
 }
 
 TEST_F(GoldenImageTest, AShiftedImageFails) {
   write_png_file(golden_, pattern());
   const GoldenResult result = check_golden(shifted_right(pattern()), golden_, {24, 0.01}, out_, "shifted");
-  EXPECT_EQ(result.outcome, GoldenOutcome::Differs) << result.message;
-  EXPECT_GE(result.differing_pixels, 32u);  // the diagonal edge moved in every row
+  EXPECT_EQ(result.outcome, GoldenOutcome::kDiffers) << result.message;
+  EXPECT_EQ(result.differing_pixels, 31u);  // the diagonal edge moved in every row but the first
 }
 
 TEST_F(GoldenImageTest, SizeMismatchFailsAndKeepsTheRender) {
   write_png_file(golden_, RgbaImage(16, 32));
   const GoldenResult result = check_golden(pattern(), golden_, {}, out_, "size");
-  EXPECT_EQ(result.outcome, GoldenOutcome::SizeMismatch);
+  EXPECT_EQ(result.outcome, GoldenOutcome::kSizeMismatch);
   EXPECT_FALSE(result.passed());
   EXPECT_NE(result.message.find("16x32"), std::string::npos) << result.message;
   EXPECT_TRUE(fs::exists(result.actual_path));
@@ -125,7 +125,7 @@ TEST_F(GoldenImageTest, SizeMismatchFailsAndKeepsTheRender) {
 
 TEST_F(GoldenImageTest, MissingGoldenFailsAndSaysHowToCreateIt) {
   const GoldenResult result = check_golden(pattern(), golden_, {}, out_, "missing");
-  EXPECT_EQ(result.outcome, GoldenOutcome::GoldenMissing);
+  EXPECT_EQ(result.outcome, GoldenOutcome::kGoldenMissing);
   EXPECT_FALSE(result.passed());
   EXPECT_NE(result.message.find("C2G2_UPDATE_GOLDENS=1"), std::string::npos) << result.message;
   EXPECT_TRUE(fs::exists(result.actual_path));
@@ -135,10 +135,10 @@ TEST_F(GoldenImageTest, UpdateModeWritesTheGoldenAndLaterRunsMatchIt) {
   setenv("C2G2_UPDATE_GOLDENS", "1", 1);
   ASSERT_TRUE(update_goldens_requested());
   const GoldenResult updated = check_golden(pattern(), golden_, {}, out_, "update");
-  EXPECT_EQ(updated.outcome, GoldenOutcome::Updated);
+  EXPECT_EQ(updated.outcome, GoldenOutcome::kUpdated);
   unsetenv("C2G2_UPDATE_GOLDENS");
   EXPECT_EQ(read_png_file(golden_).pixels, pattern().pixels);
-  EXPECT_EQ(check_golden(pattern(), golden_, {0, 0.0}, out_, "update").outcome, GoldenOutcome::Matches);
+  EXPECT_EQ(check_golden(pattern(), golden_, {0, 0.0}, out_, "update").outcome, GoldenOutcome::kMatches);
 }
 
 TEST_F(GoldenImageTest, OnlyTheValueOneRequestsAnUpdate) {

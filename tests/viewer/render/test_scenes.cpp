@@ -40,7 +40,7 @@ std::vector<float> ted_expressive_directions(TestPose pose) {
   set_bone(dirs, 0, {0.0f, -1.0f, -0.1f});
   set_bone(dirs, 1, {1.0f, 0.0f, 0.0f});
   set_bone(dirs, 2, {-1.0f, 0.0f, 0.0f});
-  if (pose == TestPose::LeftForearmRaised) {
+  if (pose == TestPose::kLeftForearmRaised) {
     set_bone(dirs, 3, {0.35f, 0.94f, 0.05f});
     set_bone(dirs, 4, {0.1f, -0.35f, -0.93f});
     set_hand(dirs, 5, {0.1f, -0.5f, -0.86f});

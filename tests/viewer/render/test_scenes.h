@@ -28,8 +28,8 @@ using CharacterHandle = std::unique_ptr<c2g2_character, SdkDeleter>;
 using ClipHandle = std::unique_ptr<c2g2_clip, SdkDeleter>;
 
 enum class TestPose {
-  LeftForearmRaised,  // left forearm forward and up, right arm hanging, head up a little
-  BothArmsOut,        // both arms out to the sides and a little down
+  kLeftForearmRaised,  // left forearm forward and up, right arm hanging, head up a little
+  kBothArmsOut,        // both arms out to the sides and a little down
 };
 
 // 42 bone directions (TED Expressive, unit representation) of `pose`.

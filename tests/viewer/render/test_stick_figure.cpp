@@ -26,7 +26,7 @@ TEST(StickFigure, TedAxesBecomeYUpFacingPlusZ) {
 }
 
 TEST(StickFigure, ReadsJointsAndParentsFromTheSdk) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const StickFigureMotion figure = stick_figure_motion(motion.get());
   EXPECT_EQ(figure.skeleton, "ted_expressive");
   EXPECT_FALSE(figure.real_length);
@@ -51,24 +51,24 @@ TEST(StickFigure, ReadsJointsAndParentsFromTheSdk) {
 }
 
 TEST(StickFigure, PlacementSizesTheTrunkAndSetsTheNeckHeight) {
-  MotionHandle motion = make_test_motion(TestPose::LeftForearmRaised);
+  MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const StickFigureFrame frame = test_stick_figure(motion.get());
   Bounds character;
   character.extend(glm::vec3(-0.3f, 0.0f, -0.2f));
   character.extend(glm::vec3(0.3f, 2.0f, 0.2f));
-  const StickFigurePlacement over = place_stick_figure(frame, character, StickFigureSite::Over);
+  const StickFigurePlacement over = place_stick_figure(frame, character, StickFigureSite::kOver);
   const glm::vec3 spine = over.apply(frame.positions[0]);
   const glm::vec3 neck = over.apply(frame.positions[1]);
   EXPECT_NEAR(glm::length(neck - spine), kTrunkPerHeight * 2.0f, 1e-4f);
   EXPECT_NEAR(neck.y, kNeckHeightPerHeight * 2.0f, 1e-4f);
   EXPECT_NEAR(neck.x, 0.0f, 1e-4f);
-  const StickFigurePlacement beside = place_stick_figure(frame, character, StickFigureSite::Beside);
+  const StickFigurePlacement beside = place_stick_figure(frame, character, StickFigureSite::kBeside);
   EXPECT_EQ(beside.scale, over.scale);
   EXPECT_GT(placed_bounds(frame, beside).min.x, character.max.x);
   // Without a character, a person of the default height.
-  const StickFigurePlacement alone = place_stick_figure(frame, Bounds(), StickFigureSite::Over);
+  const StickFigurePlacement alone = place_stick_figure(frame, Bounds(), StickFigureSite::kOver);
   EXPECT_NEAR(alone.apply(frame.positions[1]).y, kNeckHeightPerHeight * kDefaultHumanHeight, 1e-4f);
-  EXPECT_THROW(place_stick_figure(StickFigureFrame(), character, StickFigureSite::Over), std::runtime_error);
+  EXPECT_THROW(place_stick_figure(StickFigureFrame(), character, StickFigureSite::kOver), std::runtime_error);
 }
 
 TEST(StickFigure, GeometryHasABeamPerBoneAndADiamondPerJoint) {

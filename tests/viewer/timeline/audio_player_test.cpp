@@ -17,7 +17,7 @@ namespace {
 
 // openal-soft reads its configuration once, at the first OpenAL call of the
 // process, so every test sets it before making a player.
-void useNullBackend() { setenv("ALSOFT_DRIVERS", "null", 1); }
+void use_null_backend() { setenv("ALSOFT_DRIVERS", "null", 1); }
 
 std::vector<float> tone(double seconds, int rate) {
   std::vector<float> samples(static_cast<size_t>(seconds * rate));
@@ -25,32 +25,32 @@ std::vector<float> tone(double seconds, int rate) {
   return samples;
 }
 
-void sleepFor(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
+void sleep_seconds(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
 
-void expectPlaysLikeAClock(AudioPlayer& player) {
+void expect_plays_like_a_clock(AudioPlayer& player) {
   player.load(tone(3.0, 16000), 16000);
-  EXPECT_DOUBLE_EQ(player.durationSeconds(), 3.0);
+  EXPECT_DOUBLE_EQ(player.duration_seconds(), 3.0);
   EXPECT_DOUBLE_EQ(player.position(), 0.0);
   EXPECT_FALSE(player.playing());
 
   player.play();
   EXPECT_TRUE(player.playing());
-  sleepFor(0.4);
-  const double playedTo = player.position();
-  EXPECT_GT(playedTo, 0.15);
-  EXPECT_LT(playedTo, 2.9);  // generous: the machine may be busy, but the clip has not ended
+  sleep_seconds(0.4);
+  const double played_to = player.position();
+  EXPECT_GT(played_to, 0.15);
+  EXPECT_LT(played_to, 2.9);  // generous: the machine may be busy, but the clip has not ended
 
   player.pause();
   EXPECT_FALSE(player.playing());
-  const double pausedAt = player.position();
-  EXPECT_GE(pausedAt, playedTo);
-  sleepFor(0.25);
-  EXPECT_DOUBLE_EQ(player.position(), pausedAt);  // a paused clock stands still
+  const double paused_at = player.position();
+  EXPECT_GE(paused_at, played_to);
+  sleep_seconds(0.25);
+  EXPECT_DOUBLE_EQ(player.position(), paused_at);  // a paused clock stands still
 
   player.seek(2.0);
   EXPECT_DOUBLE_EQ(player.position(), 2.0);
   player.play();
-  sleepFor(0.2);
+  sleep_seconds(0.2);
   EXPECT_GT(player.position(), 2.0);
   player.stop();
   EXPECT_DOUBLE_EQ(player.position(), 0.0);
@@ -58,20 +58,20 @@ void expectPlaysLikeAClock(AudioPlayer& player) {
 }
 
 TEST(AudioPlayer, PlaysThroughTheNullBackend) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player;
-  ASSERT_TRUE(player.available()) << player.unavailableReason();
-  EXPECT_FALSE(player.deviceName().empty());
-  expectPlaysLikeAClock(player);
+  ASSERT_TRUE(player.available()) << player.unavailable_reason();
+  EXPECT_FALSE(player.device_name().empty());
+  expect_plays_like_a_clock(player);
 }
 
 TEST(AudioPlayer, PlaybackStopsAtTheEnd) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player;
-  ASSERT_TRUE(player.available()) << player.unavailableReason();
+  ASSERT_TRUE(player.available()) << player.unavailable_reason();
   player.load(tone(0.3, 16000), 16000);
-  player.playFrom(0.1);
-  sleepFor(1.0);
+  player.play_from(0.1);
+  sleep_seconds(1.0);
   EXPECT_FALSE(player.playing());
   EXPECT_DOUBLE_EQ(player.position(), 0.3);
   player.play();  // from the end: starts over
@@ -80,18 +80,18 @@ TEST(AudioPlayer, PlaybackStopsAtTheEnd) {
 }
 
 TEST(AudioPlayer, WithoutADeviceItIsASilentClock) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player("c2g2 no such audio device");
   EXPECT_FALSE(player.available());
-  EXPECT_NE(player.unavailableReason().find("c2g2 no such audio device"), std::string::npos)
-      << player.unavailableReason();
-  expectPlaysLikeAClock(player);
-  player.setVolume(0.5f);
+  EXPECT_NE(player.unavailable_reason().find("c2g2 no such audio device"), std::string::npos)
+      << player.unavailable_reason();
+  expect_plays_like_a_clock(player);
+  player.set_volume(0.5f);
   EXPECT_FLOAT_EQ(player.volume(), 0.5f);
 }
 
 TEST(AudioPlayer, WithoutADeviceOrAudioNothingHappens) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player("c2g2 no such audio device");
   player.play();
   player.seek(3.0);
@@ -99,25 +99,25 @@ TEST(AudioPlayer, WithoutADeviceOrAudioNothingHappens) {
   player.stop();
   EXPECT_FALSE(player.playing());
   EXPECT_DOUBLE_EQ(player.position(), 0.0);
-  EXPECT_DOUBLE_EQ(player.durationSeconds(), 0.0);
+  EXPECT_DOUBLE_EQ(player.duration_seconds(), 0.0);
 }
 
 TEST(AudioPlayer, SeekAndVolumeAreClamped) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player;
   player.load(tone(1.0, 16000), 16000);
   player.seek(-4.0);
   EXPECT_DOUBLE_EQ(player.position(), 0.0);
   player.seek(40.0);
   EXPECT_DOUBLE_EQ(player.position(), 1.0);
-  player.setVolume(3.0f);
+  player.set_volume(3.0f);
   EXPECT_FLOAT_EQ(player.volume(), 1.0f);
-  player.setVolume(-1.0f);
+  player.set_volume(-1.0f);
   EXPECT_FLOAT_EQ(player.volume(), 0.0f);
 }
 
 TEST(AudioPlayer, BadInputThrows) {
-  useNullBackend();
+  use_null_backend();
   AudioPlayer player;
   std::vector<float> samples = tone(0.1, 16000);
   samples[40] = std::nanf("");
@@ -129,9 +129,9 @@ TEST(AudioPlayer, BadInputThrows) {
   }
   EXPECT_THROW(player.load(tone(0.1, 16000), 100), std::runtime_error);
   EXPECT_THROW(player.seek(std::nan("")), std::runtime_error);
-  EXPECT_THROW(player.setVolume(std::nanf("")), std::runtime_error);
+  EXPECT_THROW(player.set_volume(std::nanf("")), std::runtime_error);
   // A rejected load leaves the player as it was.
-  EXPECT_DOUBLE_EQ(player.durationSeconds(), 0.0);
+  EXPECT_DOUBLE_EQ(player.duration_seconds(), 0.0);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The 16-bit mono samples of a WAV file the wave backend wrote, as floats.
-std::vector<float> readPcm16Mono(const fs::path& path) {
+std::vector<float> read_pcm16_mono(const fs::path& path) {
   std::ifstream file(path, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   // Little-endian fields; reading past the end throws std::out_of_range.
@@ -54,20 +54,20 @@ float peak(const std::vector<float>& samples) {
 
 // Plays a 0.4 s tone of amplitude 0.5 at `gain` and returns the peak of what
 // the device wrote.
-float playedPeak(const fs::path& wav, float gain) {
+float played_peak(const fs::path& wav, float gain) {
   {
     AudioPlayer player;
-    EXPECT_TRUE(player.available()) << player.unavailableReason();
+    EXPECT_TRUE(player.available()) << player.unavailable_reason();
     std::vector<float> tone(6400);
     for (size_t i = 0; i < tone.size(); ++i) tone[i] = 0.5f * std::sin(2.0f * 3.14159265f * 200.0f * i / 16000.0f);
     player.load(tone, 16000);
-    player.setVolume(gain);
+    player.set_volume(gain);
     player.play();
     for (int i = 0; i < 200 && player.playing(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     EXPECT_FALSE(player.playing()) << "the tone did not finish within 2 s";
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }  // closing the device finishes the file
-  return peak(readPcm16Mono(wav));
+  return peak(read_pcm16_mono(wav));
 }
 
 TEST(AudioWaveOutput, TheToneReachesTheDeviceAtTheSetVolume) {
@@ -80,8 +80,8 @@ TEST(AudioWaveOutput, TheToneReachesTheDeviceAtTheSetVolume) {
   setenv("ALSOFT_CONF", conf.c_str(), 1);
   setenv("ALSOFT_DRIVERS", "wave", 1);
 
-  const float full = playedPeak(wav, 1.0f);
-  const float half = playedPeak(wav, 0.5f);
+  const float full = played_peak(wav, 1.0f);
+  const float half = played_peak(wav, 0.5f);
   EXPECT_NEAR(full, 0.5f, 0.02f);  // the tone's own amplitude: a mono source on a mono device
   EXPECT_NEAR(half, 0.25f, 0.02f);
   fs::remove_all(dir);

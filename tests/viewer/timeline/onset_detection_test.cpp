@@ -31,10 +31,10 @@ std::vector<float> bursts(double seconds, const std::vector<double>& starts) {
 
 TEST(OnsetDetection, FindsEachBurstAndMarksItsFrame) {
   const std::vector<double> starts = {0.5, 1.3, 2.2};
-  const std::vector<double> onsets = detectOnsetSeconds(bursts(3.0, starts), kRate);
+  const std::vector<double> onsets = detect_onset_seconds(bursts(3.0, starts), kRate);
   ASSERT_FALSE(onsets.empty());
   EXPECT_TRUE(std::is_sorted(onsets.begin(), onsets.end()));
-  const std::vector<int64_t> frames = onsetFrames(onsets, 15.0, 45);
+  const std::vector<int64_t> frames = onset_frames(onsets, 15.0, 45);
   for (double start : starts) {
     const auto nearest = std::min_element(onsets.begin(), onsets.end(), [start](double a, double b) {
       return std::fabs(a - start) < std::fabs(b - start);
@@ -46,15 +46,15 @@ TEST(OnsetDetection, FindsEachBurstAndMarksItsFrame) {
     EXPECT_TRUE(marked) << "no marker near frame " << frame;
   }
   for (double onset : onsets) {
-    const bool nearABurst = std::any_of(starts.begin(), starts.end(),
-                                        [onset](double start) { return std::fabs(onset - start) < 0.15; });
-    EXPECT_TRUE(nearABurst) << "onset at " << onset << " s in silence";
+    const bool near_a_burst =
+        std::any_of(starts.begin(), starts.end(), [onset](double start) { return std::fabs(onset - start) < 0.15; });
+    EXPECT_TRUE(near_a_burst) << "onset at " << onset << " s in silence";
   }
 }
 
 TEST(OnsetDetection, ASampleRateTheSdkRejectsThrowsItsMessage) {
   try {
-    detectOnsetSeconds(bursts(1.0, {0.5}), 4000);
+    detect_onset_seconds(bursts(1.0, {0.5}), 4000);
     FAIL() << "a 4 kHz sample rate was accepted";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("onset detection: "), std::string::npos);

@@ -18,7 +18,7 @@ std::vector<float> noise(size_t count, unsigned seed) {
   return samples;
 }
 
-SampleRange bruteForce(const std::vector<float>& samples, int64_t begin, int64_t end) {
+SampleRange brute_force(const std::vector<float>& samples, int64_t begin, int64_t end) {
   begin = std::max<int64_t>(begin, 0);
   end = std::min<int64_t>(end, static_cast<int64_t>(samples.size()));
   if (begin >= end) return {};
@@ -30,7 +30,7 @@ SampleRange bruteForce(const std::vector<float>& samples, int64_t begin, int64_t
   return range;
 }
 
-void expectRange(const SampleRange& actual, const SampleRange& expected, const std::string& where) {
+void expect_range(const SampleRange& actual, const SampleRange& expected, const std::string& where) {
   EXPECT_EQ(actual.min, expected.min) << where;
   EXPECT_EQ(actual.max, expected.max) << where;
 }
@@ -40,24 +40,24 @@ constexpr size_t kOddLength = 10007;  // not a multiple of any bucket size
 TEST(WaveformSummary, PyramidLevelsHalveUpToOneBucket) {
   const std::vector<float> samples = noise(kOddLength, 1);
   const WaveformSummary summary(samples, 16000);
-  ASSERT_GT(summary.levelCount(), 1);
-  EXPECT_EQ(summary.bucketCount(0), static_cast<int64_t>((kOddLength + 15) / 16));
-  for (int level = 1; level < summary.levelCount(); ++level) {
-    EXPECT_EQ(summary.bucketCount(level), (summary.bucketCount(level - 1) + 1) / 2) << level;
-    EXPECT_EQ(WaveformSummary::bucketSamples(level), 2 * WaveformSummary::bucketSamples(level - 1));
+  ASSERT_GT(summary.level_count(), 1);
+  EXPECT_EQ(summary.bucket_count(0), static_cast<int64_t>((kOddLength + 15) / 16));
+  for (int level = 1; level < summary.level_count(); ++level) {
+    EXPECT_EQ(summary.bucket_count(level), (summary.bucket_count(level - 1) + 1) / 2) << level;
+    EXPECT_EQ(WaveformSummary::bucket_samples(level), 2 * WaveformSummary::bucket_samples(level - 1));
   }
-  EXPECT_EQ(summary.bucketCount(summary.levelCount() - 1), 1);
-  EXPECT_GT(summary.bucketCount(summary.levelCount() - 2), 1);
+  EXPECT_EQ(summary.bucket_count(summary.level_count() - 1), 1);
+  EXPECT_GT(summary.bucket_count(summary.level_count() - 2), 1);
 }
 
 TEST(WaveformSummary, EveryBucketHoldsTheMinMaxOfItsSamples) {
   const std::vector<float> samples = noise(kOddLength, 2);
   const WaveformSummary summary(samples, 16000);
-  for (int level = 0; level < summary.levelCount(); ++level) {
-    const int64_t size = WaveformSummary::bucketSamples(level);
-    for (int64_t b = 0; b < summary.bucketCount(level); ++b) {
-      expectRange(summary.bucket(level, b), bruteForce(samples, b * size, (b + 1) * size),
-                  "level " + std::to_string(level) + " bucket " + std::to_string(b));
+  for (int level = 0; level < summary.level_count(); ++level) {
+    const int64_t size = WaveformSummary::bucket_samples(level);
+    for (int64_t b = 0; b < summary.bucket_count(level); ++b) {
+      expect_range(summary.bucket(level, b), brute_force(samples, b * size, (b + 1) * size),
+                   "level " + std::to_string(level) + " bucket " + std::to_string(b));
     }
   }
 }
@@ -77,8 +77,8 @@ TEST(WaveformSummary, ExactRangeMatchesBruteForce) {
     ranges.emplace_back(a, b);
   }
   for (const auto& [begin, end] : ranges) {
-    expectRange(summary.exactRange(begin, end), bruteForce(samples, begin, end),
-                "[" + std::to_string(begin) + ", " + std::to_string(end) + ")");
+    expect_range(summary.exact_range(begin, end), brute_force(samples, begin, end),
+                 "[" + std::to_string(begin) + ", " + std::to_string(end) + ")");
   }
 }
 
@@ -88,26 +88,28 @@ TEST(WaveformSummary, ColumnRangeIsTheOverlappingBucketsOfTheChosenLevel) {
   const auto n = static_cast<int64_t>(kOddLength);
   std::mt19937 generator(6);
   std::uniform_int_distribution<int64_t> position(0, n - 1);
-  std::uniform_int_distribution<int> logSpan(0, 14);
+  std::uniform_int_distribution<int> log_span(0, 14);
   for (int i = 0; i < 3000; ++i) {
     const int64_t begin = position(generator);
-    const int64_t end = begin + (int64_t{1} << logSpan(generator)) + position(generator) % 7;
+    const int64_t end = begin + (int64_t{1} << log_span(generator)) + position(generator) % 7;
     const std::string where = "[" + std::to_string(begin) + ", " + std::to_string(end) + ")";
-    const int level = summary.levelForSpan(end - begin);
-    const SampleRange column = summary.columnRange(begin, end);
-    const SampleRange exact = bruteForce(samples, begin, end);
+    const int level = summary.level_for_span(end - begin);
+    const SampleRange column = summary.column_range(begin, end);
+    const SampleRange exact = brute_force(samples, begin, end);
     EXPECT_LE(column.min, exact.min) << where;
     EXPECT_GE(column.max, exact.max) << where;
     if (level < 0) {
       EXPECT_LT(end - begin, WaveformSummary::kBaseBucketSamples) << where;
-      expectRange(column, exact, where);
+      expect_range(column, exact, where);
       continue;
     }
-    const int64_t size = WaveformSummary::bucketSamples(level);
+    const int64_t size = WaveformSummary::bucket_samples(level);
     EXPECT_LE(size, end - begin) << where;
-    if (level + 1 < summary.levelCount()) EXPECT_GT(WaveformSummary::bucketSamples(level + 1), end - begin) << where;
-    const int64_t alignedEnd = (end + size - 1) / size * size;
-    expectRange(column, bruteForce(samples, begin / size * size, alignedEnd), where);
+    if (level + 1 < summary.level_count()) {
+      EXPECT_GT(WaveformSummary::bucket_samples(level + 1), end - begin) << where;
+    }
+    const int64_t aligned_end = (end + size - 1) / size * size;
+    expect_range(column, brute_force(samples, begin / size * size, aligned_end), where);
   }
 }
 
@@ -116,8 +118,8 @@ TEST(WaveformSummary, BucketAlignedColumnsAreExact) {
   const WaveformSummary summary(samples, 16000);
   for (int64_t size : {16, 64, 256}) {
     for (int64_t begin = 0; begin < static_cast<int64_t>(kOddLength); begin += size) {
-      expectRange(summary.columnRange(begin, begin + size), bruteForce(samples, begin, begin + size),
-                  std::to_string(begin));
+      expect_range(summary.column_range(begin, begin + size), brute_force(samples, begin, begin + size),
+                   std::to_string(begin));
     }
   }
 }
@@ -125,15 +127,15 @@ TEST(WaveformSummary, BucketAlignedColumnsAreExact) {
 TEST(WaveformSummary, EmptyAndOutOfRange) {
   const WaveformSummary none;
   EXPECT_TRUE(none.empty());
-  EXPECT_EQ(none.levelCount(), 0);
-  expectRange(none.exactRange(0, 100), {}, "empty");
-  expectRange(none.columnRange(0, 100), {}, "empty");
-  EXPECT_DOUBLE_EQ(none.durationSeconds(), 0.0);
+  EXPECT_EQ(none.level_count(), 0);
+  expect_range(none.exact_range(0, 100), {}, "empty");
+  expect_range(none.column_range(0, 100), {}, "empty");
+  EXPECT_DOUBLE_EQ(none.duration_seconds(), 0.0);
 
   const WaveformSummary summary(noise(100, 8), 16000);
-  expectRange(summary.exactRange(200, 300), {}, "past the end");
-  expectRange(summary.columnRange(-50, -10), {}, "before the start");
-  EXPECT_DOUBLE_EQ(summary.durationSeconds(), 100.0 / 16000.0);
+  expect_range(summary.exact_range(200, 300), {}, "past the end");
+  expect_range(summary.column_range(-50, -10), {}, "before the start");
+  EXPECT_DOUBLE_EQ(summary.duration_seconds(), 100.0 / 16000.0);
 }
 
 TEST(WaveformSummary, BadInputIsNamed) {

@@ -1,0 +1,152 @@
+// The viewer's controller on the real default model and speech: generate,
+// in-between a selection, undo/redo, keyframe pins, the speaker choice, the
+// timeline's view of the document, export and sessions. No GL needed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "app/viewer_controller.h"
+#include "document/motion_data.h"
+#include "viewer_app_test_support.h"
+
+namespace c2g2::viewer {
+namespace {
+
+using testing::asset;
+using testing::default_model_dir;
+using testing::fresh_dir;
+
+class ViewerControllerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    speech_ = asset("speech/jfk/jfk.wav");
+    if (speech_.empty()) GTEST_SKIP() << "needs ../shared/assets";
+    controller_ = std::make_unique<ViewerController>(1);
+    controller_->open_model(default_model_dir());
+    controller_->open_audio(speech_);
+    controller_->settings.sampler = Sampler::kDdim;
+    controller_->settings.steps = 5;
+    controller_->settings.seed = 3;
+  }
+  const Take& current() const { return controller_->document().take(controller_->document().data().current_take); }
+  void generate() {
+    controller_->generate();
+    ASSERT_FALSE(controller_->wait()) << controller_->status();
+  }
+  std::string speech_;
+  std::unique_ptr<ViewerController> controller_;
+};
+
+float max_difference(const std::vector<float>& a, const std::vector<float>& b) {
+  float worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+  return worst;
+}
+
+TEST_F(ViewerControllerTest, GeneratesAndInbetweensASelectionIntoANewTake) {
+  ASSERT_GT(controller_->frame_count(), 100);
+  ASSERT_NE(controller_->waveform(), nullptr);
+  EXPECT_FALSE(controller_->onset_frames().empty()) << "speech has onsets";
+  generate();
+  const Take first = current();
+  EXPECT_EQ(first.name, "Take 1");
+  controller_->view.selection = {40, 70};
+  controller_->settings.seed = 4;
+  controller_->inbetween_selection();
+  ASSERT_FALSE(controller_->wait()) << controller_->status();
+  const Take& second = current();
+  EXPECT_EQ(second.origin.kind, TakeOrigin::Kind::kInbetween);
+  EXPECT_EQ(second.origin.source, first.id);
+  const int64_t width = controller_->document().data().take_shape.pose_dim;
+  for (int64_t f = 0; f < controller_->frame_count(); ++f) {
+    const bool same = motion_pose(first.unit.get(), f) == motion_pose(second.unit.get(), f);
+    if (f < 36 || f >= 74) EXPECT_TRUE(same) << "frame " << f << " outside the interval changed";
+    if (f >= 40 && f < 70) EXPECT_FALSE(same) << "frame " << f << " inside was not regenerated";
+  }
+  EXPECT_GT(width, 0);
+  // The timeline sees both takes, the second with its edited interval.
+  const TimelineInput in = controller_->timeline_input();
+  ASSERT_EQ(in.takes.size(), 2u);
+  EXPECT_EQ(in.current_take, 1);
+  ASSERT_EQ(in.takes[1].edited_intervals.size(), 1u);
+  EXPECT_EQ(in.takes[1].edited_intervals[0], (FrameInterval{40, 70}));
+  // Undo drops the in-between, redo brings it back.
+  controller_->undo();
+  EXPECT_EQ(controller_->document().data().takes.size(), 1u);
+  controller_->redo();
+  EXPECT_EQ(controller_->document().data().takes.size(), 2u);
+}
+
+TEST_F(ViewerControllerTest, APinnedTakePassesThroughThePinnedPose) {
+  generate();
+  const TakeId first = current().id;
+  const Pose pose = motion_pose(current().unit.get(), 12);
+  controller_->pin_take_pose(60, first, 12);
+  EXPECT_EQ(controller_->timeline_input().pin_frames, std::vector<int64_t>{60});
+  generate();
+  EXPECT_LT(max_difference(motion_pose(current().unit.get(), 60), pose), 1e-4f);
+  controller_->move_pin(60, 65);
+  controller_->remove_pin(65);
+  EXPECT_TRUE(controller_->document().data().pins.empty());
+  EXPECT_THROW(controller_->remove_pin(65), std::runtime_error);
+}
+
+TEST_F(ViewerControllerTest, TheCharactersBoneLengthsGiveRealLengthOutput) {
+  SpeakerChoice speaker;
+  speaker.kind = SpeakerChoice::Kind::kCharacterBones;
+  controller_->set_speaker(speaker);
+  generate();
+  ASSERT_TRUE(current().real) << "no real-length motion with a speaker chosen";
+  controller_->view.real_length = true;
+  controller_->view.layout = ViewportLayout::kSideBySide;
+  controller_->seek(1.0);
+  const ViewportScene scene = controller_->viewport_scene();
+  EXPECT_FALSE(scene.character_pose.empty());
+  EXPECT_FALSE(scene.stick_figure.empty());
+  EXPECT_EQ(scene.layout, ViewportLayout::kSideBySide);
+}
+
+TEST_F(ViewerControllerTest, ExportsAndSessionsRoundTrip) {
+  generate();
+  const std::string dir = fresh_dir("controller_session");
+  controller_->export_take(current().id, dir + "/take.glb");
+  controller_->export_take(current().id, dir + "/take.c2m");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/take.glb"));
+  EXPECT_THROW(controller_->export_take(current().id, dir + "/take.txt"), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/take.txt"));
+  controller_->save_session(dir + "/session.json");
+  EXPECT_FALSE(controller_->history().is_modified());
+
+  ViewerController reopened(1);
+  reopened.load_session(dir + "/session.json");
+  // The same takes; the paths come back resolved against the session's folder.
+  const DocumentData& a = reopened.document().data();
+  const DocumentData& b = controller_->document().data();
+  EXPECT_EQ(a.takes, b.takes);
+  EXPECT_EQ(a.current_take, b.current_take);
+  EXPECT_TRUE(std::filesystem::equivalent(a.audio_path, b.audio_path)) << a.audio_path << " vs " << b.audio_path;
+  EXPECT_EQ(reopened.frame_count(), controller_->frame_count());
+  const Document loaded = reopened.document();
+  EXPECT_THROW(reopened.load_session(dir + "/missing.json"), std::runtime_error);
+  EXPECT_EQ(reopened.document(), loaded) << "a failed load changed the document";
+}
+
+TEST_F(ViewerControllerTest, BadSourcesAreRefusedAndChangeNothing) {
+  generate();
+  const Document before = controller_->document();
+  try {
+    controller_->open_audio("/nonexistent/speech.wav");
+    FAIL() << "opened a missing file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/speech.wav"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(controller_->open_character("/nonexistent/hero.glb"), std::runtime_error);
+  EXPECT_THROW(controller_->open_model("/nonexistent/pack"), std::runtime_error);
+  EXPECT_EQ(controller_->document(), before);
+  controller_->view.selection = {};
+  EXPECT_THROW(controller_->inbetween_selection(), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace c2g2::viewer

@@ -1,0 +1,116 @@
+// c2g2-viewer --headless --script: a scripted in-betweening session whose
+// exported glTF changes only inside the interval and its blend frames, a
+// screenshot of the whole UI compared with a golden, sessions saved and
+// reloaded, and scripts with mistakes refused with the action named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "golden_image.h"
+#include "render/png_file.h"
+#include "viewer_app_test_support.h"
+
+namespace c2g2::viewer {
+namespace {
+
+using nlohmann::json;
+using testing::asset;
+using testing::fresh_dir;
+
+std::string write_script(const std::string& dir, const json& actions) {
+  const std::string path = dir + "/script.json";
+  std::ofstream(path) << json{{"format", "c2g2-viewer-script"}, {"format_version", 1}, {"actions", actions}}.dump(2);
+  return path;
+}
+
+int run_viewer(const std::string& script, const std::string& out, std::string& output) {
+  return testing::run_command(std::string("\"") + C2G2_VIEWER_EXE + "\" --headless --threads 1 --model \"" +
+                                  testing::default_model_dir() + "\" --script \"" + script + "\" --out \"" + out + "\"",
+                              output);
+}
+
+bool frame_equal(const testing::ExportedChannel& a, const testing::ExportedChannel& b, int64_t frame) {
+  for (int k = 0; k < a.components; ++k)
+    if (a.values[size_t(frame * a.components + k)] != b.values[size_t(frame * b.components + k)]) return false;
+  return true;
+}
+
+TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) {
+  const std::string speech = asset("speech/jfk/jfk.wav");
+  if (speech.empty()) GTEST_SKIP() << "needs ../shared/assets";
+  const std::string dir = fresh_dir("headless_inbetween");
+  const int64_t begin = 45, end = 75;
+  const std::string script = write_script(dir, json::array({
+      {{"action", "open_audio"}, {"path", speech}},
+      {{"action", "settings"}, {"sampler", "ddim"}, {"steps", 5}, {"seed", 1}},
+      {{"action", "generate"}},
+      {{"action", "select"}, {"begin", begin}, {"end", end}},
+      {{"action", "settings"}, {"seed", 2}},
+      {{"action", "inbetween"}},
+      {{"action", "playhead"}, {"frame", 60}},
+      {{"action", "layout"}, {"layout", "side_by_side"}},
+      {{"action", "screenshot"}, {"path", "inbetween.png"}, {"width", 960}, {"height", 600}},
+      {{"action", "export"}, {"take", "Take 1"}, {"path", "take1.glb"}},
+      {{"action", "export"}, {"path", "take2.glb"}},
+      {{"action", "save_session"}, {"path", "session.json"}},
+      {{"action", "load_session"}, {"path", dir + "/session.json"}},
+      {{"action", "export"}, {"path", "take2_reloaded.glb"}},
+  }));
+  std::string output;
+  ASSERT_EQ(run_viewer(script, dir, output), 0) << output;
+
+  const auto before = testing::read_exported_animation(dir + "/take1.glb", "Take 1");
+  const auto after = testing::read_exported_animation(dir + "/take2.glb", "Take 1 in-between 1");
+  ASSERT_EQ(before.frames, after.frames);
+  ASSERT_EQ(before.channels.size(), after.channels.size());
+  ASSERT_GT(before.frames, end + 10);
+  for (int64_t f = 0; f < before.frames; ++f) {
+    bool same = true;
+    for (size_t c = 0; c < before.channels.size(); ++c) same = same && frame_equal(before.channels[c], after.channels[c], f);
+    if (f < begin - 4 || f >= end + 4) EXPECT_TRUE(same) << "frame " << f << " outside the interval changed";
+    if (f >= begin && f < end) EXPECT_FALSE(same) << "frame " << f << " inside the interval was not regenerated";
+  }
+
+  // The reloaded session exports the same take.
+  std::ifstream a(dir + "/take2.glb", std::ios::binary), b(dir + "/take2_reloaded.glb", std::ios::binary);
+  EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
+
+  // The whole UI, headless: menus, panels, the character with the stick
+  // figure beside it, and the timeline with both takes.
+  const RgbaImage shot = read_png_file(dir + "/inbetween.png");
+  const auto result = testing::check_golden(shot, std::string(C2G2_TEST_SOURCE_DIR) + "/tests/viewer/app/golden/inbetween_ui.png",
+                                            testing::GoldenTolerance{32, 0.02}, dir, "inbetween_ui");
+  EXPECT_TRUE(result.passed()) << result.message;
+}
+
+TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
+  const std::string dir = fresh_dir("headless_mistakes");
+  std::string output;
+  std::string script = write_script(dir, json::array({{{"action", "playhead"}, {"frame", 0}}, {{"action", "fly"}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[1]: unknown action 'fly'"), std::string::npos) << output;
+
+  script = write_script(dir, json::array({{{"action", "open_audio"}, {"path", "/nonexistent/speech.wav"}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[0] (open_audio)"), std::string::npos) << output;
+  EXPECT_NE(output.find("/nonexistent/speech.wav"), std::string::npos) << output;
+
+  script = write_script(dir, json::array({{{"action", "generate"}, {"seed", 3}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("unknown field 'seed'"), std::string::npos) << output;
+
+  script = write_script(dir, json::array({{{"action", "export"}, {"path", "never.glb"}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("no take"), std::string::npos) << output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/never.glb"));
+
+  std::ofstream(dir + "/truncated.json") << "{\"format\": \"c2g2-viewer-script\", \"actions\": [";
+  EXPECT_EQ(run_viewer(dir + "/truncated.json", dir + "/out", output), 1);
+  EXPECT_NE(output.find("truncated.json: not valid JSON"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace c2g2::viewer

@@ -1,0 +1,36 @@
+// Shared by the viewer app tests: where the default model, speech and
+// characters are, and reading an exported glTF animation back.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace c2g2::viewer::testing {
+
+std::string default_model_dir();
+// ../shared/assets/<relative>, or "" when the assets are absent.
+std::string asset(const std::string& relative);
+// A fresh folder under the test binary dir.
+std::string fresh_dir(const std::string& name);
+
+// One animation of an exported glTF: per channel (node, path) the output
+// values, frames × components.
+struct ExportedChannel {
+  int node = -1;
+  std::string path;  // "rotation", "translation"
+  int components = 0;
+  std::vector<float> values;
+};
+struct ExportedAnimation {
+  std::string name;
+  int64_t frames = 0;
+  std::vector<ExportedChannel> channels;
+};
+// The animation named `name` of a .glb; fails the test (and returns empty)
+// when there is none.
+ExportedAnimation read_exported_animation(const std::string& glb_path, const std::string& name);
+
+// Runs a command line; returns its exit code, with stdout and stderr in `output`.
+int run_command(const std::string& command, std::string& output);
+
+}  // namespace c2g2::viewer::testing

@@ -1,0 +1,18 @@
+# c2g2_viewer_document: what the viewer edits and keeps (takes, pins, speaker,
+# undo history, session files) and the background generation worker. Plain
+# C++ over the public C ABI: no GL, no ImGui.
+add_library(c2g2_viewer_document STATIC
+  sdk_handles.cpp
+  motion_data.cpp
+  document.cpp
+  history.cpp
+  atomic_file.cpp
+  session_file.cpp
+  generation_job.cpp
+  session_configuration.cpp
+  generation_worker.cpp)
+target_include_directories(c2g2_viewer_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(c2g2_viewer_document
+  PUBLIC c2g2::c2g2 Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(c2g2_viewer_document PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,29 @@
+# c2g2_viewer_render: the viewport renderer (skinned character, TED stick
+# figure, grid) drawing into FBOs, plus PNG read-back. OpenGL through
+# c2g2_viewer_gl only; the SDK through its public C headers only.
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian's shared libtinygltf (its images decode through libstb)
+find_library(STB_LIBRARY stb REQUIRED)
+
+add_library(c2g2_viewer_render STATIC
+  atomic_file.cpp
+  bounds.cpp
+  character_model.cpp
+  character_pose.cpp
+  character_renderer.cpp
+  grid_renderer.cpp
+  orbit_camera.cpp
+  png_file.cpp
+  render_target.cpp
+  rgba_image.cpp
+  sdk_sources.cpp
+  shader_program.cpp
+  shader_sources.cpp
+  stick_figure.cpp
+  stick_figure_renderer.cpp
+  viewport_renderer.cpp)
+target_link_libraries(c2g2_viewer_render
+  PUBLIC c2g2_viewer_gl c2g2::c2g2 glm::glm
+  PRIVATE TinyGLTF::TinyGLTF ${STB_LIBRARY})
+target_include_directories(c2g2_viewer_render PRIVATE ${STB_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
+target_compile_options(c2g2_viewer_render PRIVATE -Wall -Wextra)
