@@ -1,6 +1,6 @@
 # Test suite. Labels: unit (fast, no data), golden (needs ../shared/golden),
 # assets (needs ../shared/assets), slow (minutes), tool (runs an executable).
-include(GoogleTest)
+include(C2g2DiscoverTests)
 
 # c2g2_add_test(NAME SOURCES ... [ENGINE] [TORCH] [LABELS ...] [LIBS ...])
 # Links c2g2_core; ENGINE adds the models/samplers, TORCH also lets the test
@@ -16,15 +16,7 @@ function(c2g2_add_test name)
     target_link_libraries(${name} PRIVATE c2g2_torch)
     target_precompile_headers(${name} REUSE_FROM c2g2_test_torch_pch)
   endif()
-  # gtest_discover_tests flattens list-valued PROPERTIES, so the labels are
-  # applied by a script that runs after discovery.
-  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
-  file(CONFIGURE OUTPUT ${name}_properties.cmake CONTENT [[
-foreach(test IN LISTS @name@_TESTS)
-  set_tests_properties("${test}" PROPERTIES LABELS "@T_LABELS@")
-endforeach()
-]] @ONLY)
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
+  c2g2_discover_tests(${name} LABELS ${T_LABELS})
 endfunction()
 
 add_library(c2g2_test_support STATIC support/test_paths.cpp support/schema_validation.cpp support/run_command.cpp)

@@ -32,14 +32,12 @@ find_library(IMGUI_LIBRARY imgui REQUIRED)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
-# One folder a component: gl (function loading), context (GLFW window or
-# OSMesa), render (character, stick figure, grid), document (takes, edits,
-# undo, sessions, background generation), timeline (the widget), audio
-# (playback), app (panels, scripts, main).
-foreach(component gl context render document timeline audio app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${component}/CMakeLists.txt)
-    add_subdirectory(src/${component})
-  endif()
+# One folder a component: io (file reads and atomic writes), gl (function
+# loading), context (GLFW window or OSMesa), render (character, stick figure,
+# grid), document (takes, edits, undo, sessions, background generation),
+# timeline (the widget), audio (playback), app (panels, scripts, main).
+foreach(component io gl context render document timeline audio app)
+  add_subdirectory(src/${component})
 endforeach()
 
 if(C2G2_BUILD_TESTS)

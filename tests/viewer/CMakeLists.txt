@@ -1,7 +1,7 @@
 # Viewer tests: plain GoogleTest against the viewer's components and the
 # public C ABI (no SDK internals). Labels: viewer, plus assets / slow / tool.
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(${C2G2_VIEWER_ROOT}/cmake/C2g2DiscoverTests.cmake)
 
 # c2g2_viewer_add_test(NAME SOURCES ... [LABELS ...] [LIBS ...])
 function(c2g2_viewer_add_test name)
@@ -11,17 +11,9 @@ function(c2g2_viewer_add_test name)
   target_compile_definitions(${name} PRIVATE
     C2G2_TEST_ASSETS_DIR="${C2G2_ASSETS_DIR}" C2G2_TEST_GOLDEN_DIR="${C2G2_GOLDEN_DIR}"
     C2G2_TEST_SOURCE_DIR="${C2G2_VIEWER_ROOT}" C2G2_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
-  file(CONFIGURE OUTPUT ${name}_properties.cmake CONTENT [[
-foreach(test IN LISTS @name@_TESTS)
-  set_tests_properties("${test}" PROPERTIES LABELS "viewer;@T_LABELS@")
-endforeach()
-]] @ONLY)
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake)
+  c2g2_discover_tests(${name} LABELS viewer ${T_LABELS})
 endfunction()
 
 foreach(component render document timeline app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
-  endif()
+  add_subdirectory(${component})
 endforeach()

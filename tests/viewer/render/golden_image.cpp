@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/atomic_file.h"
+#include "io/file_io.h"
 #include "render/png_file.h"
 
 namespace c2g2::viewer::testing {
@@ -80,7 +80,7 @@ void write_summary(const GoldenResult& result, const GoldenTolerance& tolerance,
       {"diff", result.diff_path},
   };
   const std::string text = summary.dump(2) + "\n";
-  write_file_atomically(path, text.data(), text.size());
+  write_file_atomic(path, text.data(), text.size());
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 #include "app/viewer_script.h"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "io/file_io.h"
 #include "render/png_file.h"
 
 namespace c2g2::viewer {
@@ -17,7 +16,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 constexpr const char* kScriptFormat = "c2g2-viewer-script";
-constexpr uintmax_t kMaxScriptBytes = 4u << 20;
+constexpr uint64_t kMaxScriptBytes = 4u << 20;
 
 // The fields one action may have, besides "action".
 const std::map<std::string, std::set<std::string>>& action_fields() {
@@ -48,16 +47,10 @@ const std::map<std::string, std::set<std::string>>& action_fields() {
 }
 
 json read_script(const std::string& path) {
-  std::error_code ec;
-  const uintmax_t size = fs::file_size(path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot read the script (" + ec.message() + ")");
-  if (size == 0) throw std::runtime_error(path + ": the script is empty");
-  if (size > kMaxScriptBytes) throw std::runtime_error(path + ": " + std::to_string(size) + " bytes is not a script");
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_file_limited(path, kMaxScriptBytes);
+  if (text.empty()) throw std::runtime_error(path + ": the script is empty");
   try {
-    return json::parse(text.str());
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
   }

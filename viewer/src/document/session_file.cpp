@@ -8,7 +8,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "document/atomic_file.h"
+#include "io/file_io.h"
 #include "document/motion_data.h"
 
 namespace c2g2::viewer {

@@ -6,7 +6,6 @@ find_package(TinyGLTF REQUIRED)  # Debian's shared libtinygltf (its images decod
 find_library(STB_LIBRARY stb REQUIRED)
 
 add_library(c2g2_viewer_render STATIC
-  atomic_file.cpp
   bounds.cpp
   character_model.cpp
   character_pose.cpp
@@ -23,7 +22,7 @@ add_library(c2g2_viewer_render STATIC
   stick_figure_renderer.cpp
   viewport_renderer.cpp)
 target_link_libraries(c2g2_viewer_render
-  PUBLIC c2g2_viewer_gl c2g2::c2g2 glm::glm
+  PUBLIC c2g2_viewer_gl c2g2_viewer_io c2g2::c2g2 glm::glm
   PRIVATE TinyGLTF::TinyGLTF ${STB_LIBRARY})
 target_include_directories(c2g2_viewer_render PRIVATE ${STB_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
 target_compile_options(c2g2_viewer_render PRIVATE -Wall -Wextra)

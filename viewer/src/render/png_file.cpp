@@ -8,7 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "render/atomic_file.h"
+#include "io/file_io.h"
 
 namespace c2g2::viewer {
 
@@ -48,7 +48,7 @@ void write_png_file(const std::string& path, const RgbaImage& image) {
   } catch (const std::exception& error) {
     throw std::runtime_error(path + ": " + error.what());
   }
-  write_file_atomically(path, bytes.data(), bytes.size());
+  write_file_atomic(path, bytes.data(), bytes.size());
 }
 
 RgbaImage read_png_file(const std::string& path) {

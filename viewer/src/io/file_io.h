@@ -9,7 +9,10 @@ namespace c2g2::viewer {
 
 // Throws std::runtime_error naming `path` and the reason; on failure the
 // previous file at `path` (if any) is left as it was.
-void write_file_atomic(const std::string& path, const std::string& bytes);
+void write_file_atomic(const std::string& path, const void* data, size_t size);
+inline void write_file_atomic(const std::string& path, const std::string& bytes) {
+  write_file_atomic(path, bytes.data(), bytes.size());
+}
 
 // Throws naming `path` when it is missing, a directory, unreadable, or larger
 // than `max_bytes`.

@@ -1,4 +1,4 @@
-#include "document/atomic_file.h"
+#include "io/file_io.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -10,11 +10,13 @@
 
 namespace c2g2::viewer {
 
-void write_file_atomic(const std::string& path, const std::string& bytes) {
+void write_file_atomic(const std::string& path, const void* data, size_t size) {
+  if (path.empty()) throw std::runtime_error("cannot write a file with an empty path");
+  // The process id and a random number keep concurrent writers apart.
   const std::string temporary = path + ".tmp" + std::to_string(::getpid()) + "_" + std::to_string(std::random_device{}());
   FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) throw std::runtime_error(path + ": cannot create the file: " + std::strerror(errno));
-  const bool written = (bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size()) &&
+  const bool written = (size == 0 || std::fwrite(data, 1, size, file) == size) &&
                        std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
   const std::string write_error = std::strerror(errno);
   const bool closed = std::fclose(file) == 0;
