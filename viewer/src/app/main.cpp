@@ -61,6 +61,9 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenAL Soft logs to stderr when there is no sound device (CI, servers);
+  // the viewer reports that itself in its View panel.
+  setenv("ALSOFT_LOGLEVEL", "0", /*overwrite=*/0);
   CLI::App app{"c2g2-viewer: timeline editing, in-betweening and speaker preview of C2G2 gesture takes"};
   Args a;
   auto* session = app.add_option("--session", a.session, "A saved viewer session (.json)");
