@@ -11,14 +11,15 @@ add_dependencies(test_training_cli c2g2)
 find_program(C2G2_TOOLS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
              DOC "Python 3 with torch and numpy, for tools/convert and its tests")
 if(NOT C2G2_TOOLS_PYTHON)
-  message(STATUS "tests/tools: /usr/bin/python3 not found; convert_official_checkpoint test not registered")
+  message(STATUS "tests/tools: /usr/bin/python3 not found; convert_official_checkpoint and convert_official_fgd "
+                 "tests not registered")
   return()
 endif()
 execute_process(COMMAND "${C2G2_TOOLS_PYTHON}" -c "import torch, numpy"
                 RESULT_VARIABLE c2g2_tools_python_rc OUTPUT_QUIET ERROR_QUIET)
 if(NOT c2g2_tools_python_rc EQUAL 0)
   message(STATUS "tests/tools: ${C2G2_TOOLS_PYTHON} lacks torch or numpy (install python3-torch python3-numpy); "
-                 "convert_official_checkpoint test not registered")
+                 "convert_official_checkpoint and convert_official_fgd tests not registered")
   return()
 endif()
 
@@ -30,6 +31,12 @@ set_tests_properties(convert_official_checkpoint PROPERTIES
                      ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
                      SKIP_RETURN_CODE 77
                      TIMEOUT 900)
+
+# Half a minute on two cores: about fifteen converter runs on a small random-weight
+# evaluator checkpoint the test builds, against the repository's models/default.
+add_test(NAME convert_official_fgd
+         COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_fgd.py")
+set_tests_properties(convert_official_fgd PROPERTIES LABELS "tool" TIMEOUT 600)
 
 # A few seconds: converts small derived-cache LMDBs the test writes itself;
 # skipped (77) when python3-lmdb is not installed.

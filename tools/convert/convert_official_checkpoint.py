@@ -210,6 +210,8 @@ class Checkpoint:
     pose_dim: object  # the latent checkpoint's top-level pose_dim entry, or None
     sha256: str
     stood_in: set
+    entry: object = None  # the top-level entry that held the state dict; None for a bare state dict
+    meta: Mapping = None  # the checkpoint's top-level entries ({} for a bare state dict)
 
 
 def _sha256(path):
@@ -224,7 +226,8 @@ def _as_int(value):
     return int(value) if isinstance(value, (int, np.integer)) and not isinstance(value, bool) else None
 
 
-def load_checkpoint(path):
+def load_checkpoint(path, entries=("state_dict",)):
+    """Reads a checkpoint: a dict whose first present key of `entries` holds the state dict, or a bare state dict."""
     if not os.path.isfile(path):
         raise ConversionError(f"{path}: no such file")
     stood_in = set()
@@ -238,17 +241,19 @@ def load_checkpoint(path):
     except Exception as e:  # torch raises RuntimeError, UnpicklingError, EOFError, ... for bad files
         raise ConversionError(f"{path}: not a readable PyTorch checkpoint ({type(e).__name__}: {e})") from None
 
-    if isinstance(obj, Mapping) and "state_dict" in obj:
-        state_dict, meta = obj["state_dict"], obj
+    entry = next((e for e in entries if e in obj), None) if isinstance(obj, Mapping) else None
+    if entry is not None:
+        state_dict, meta = obj[entry], obj
     elif isinstance(obj, Mapping) and obj and all(isinstance(v, torch.Tensor) for v in obj.values()):
         state_dict, meta = obj, {}
     else:
-        raise ConversionError(f"{path}: neither a checkpoint with a 'state_dict' entry nor a bare state dict "
+        names = " or ".join(f"'{e}'" for e in entries)
+        raise ConversionError(f"{path}: neither a checkpoint with a {names} entry nor a bare state dict "
                               f"(it holds a {type(obj).__name__})")
     if not isinstance(state_dict, Mapping) or not all(isinstance(k, str) for k in state_dict):
-        raise ConversionError(f"{path}: 'state_dict' is not a mapping from names to tensors")
+        raise ConversionError(f"{path}: '{entry or 'state_dict'}' is not a mapping from names to tensors")
     return Checkpoint(path, dict(state_dict), _as_int(meta.get("epoch")), meta.get("args"),
-                      _as_int(meta.get("pose_dim")), _sha256(path), stood_in)
+                      _as_int(meta.get("pose_dim")), _sha256(path), stood_in, entry, meta)
 
 
 def guess_kind(state_dict):
@@ -784,13 +789,15 @@ def prepare_output_dir(path, force):
         raise ConversionError(f"{path}: directory is not empty (use --force to replace the pack in it)")
 
 
-def write_pack(out_dir, manifest, tensors):
-    """Writes both files through temporary names, renaming them only once both are complete."""
+def write_pack(out_dir, manifest, tensors, metadata=None):
+    """Writes both files through temporary names, renaming them only once both are complete.
+    `metadata`: the safetensors header's __metadata__ (default: the model pack's)."""
     created_dir = not os.path.isdir(out_dir)
     os.makedirs(out_dir, exist_ok=True)
+    if metadata is None:
+        metadata = {"format": FORMAT, "format_version": str(FORMAT_VERSION)}
     writers = {
-        "weights.safetensors": lambda f: write_safetensors(
-            f, tensors, {"format": FORMAT, "format_version": str(FORMAT_VERSION)}),
+        "weights.safetensors": lambda f: write_safetensors(f, tensors, metadata),
         "manifest.json": lambda f: f.write((json.dumps(manifest, indent=2) + "\n").encode("utf-8")),
     }
     temps, done = {}, False
