@@ -200,27 +200,30 @@ bool operator==(const Document& a, const Document& b) {
 
 Document::Document(DocumentData data) : data_(std::move(data)) { check_document(data_); }
 
+namespace {
+
+// Takes and pins of another shape than `shape` no longer fit: they go.
+void reshape(DocumentData& data, TakeShape shape) {
+  data.take_shape = shape;
+  data.takes.clear();
+  data.pins.clear();
+  data.current_take = data.comparison_take = kNoTake;
+  check_shape(data.take_shape);
+}
+
+}  // namespace
+
 void Document::set_audio(const std::string& path, TakeShape shape) {
   DocumentData next = data_;
   next.audio_path = path;
-  next.take_shape = shape;
-  next.takes.clear();
-  next.pins.clear();
-  next.current_take = next.comparison_take = kNoTake;
-  check_shape(next.take_shape);
+  reshape(next, shape);  // new speech: every take is of other speech
   data_ = std::move(next);
 }
 
 void Document::set_model(const std::string& path, TakeShape shape) {
   DocumentData next = data_;
   next.model_path = path;
-  if (shape != data_.take_shape) {
-    next.take_shape = shape;
-    next.takes.clear();
-    next.pins.clear();
-    next.current_take = next.comparison_take = kNoTake;
-  }
-  check_shape(next.take_shape);
+  if (shape != data_.take_shape) reshape(next, shape);
   data_ = std::move(next);
 }
 
