@@ -109,9 +109,9 @@ RepaintResult repaint_take(const model::ModelPack& pack, const Waveform& audio, 
   const int64_t frames = known.size(0);
   const std::vector<int64_t> touched = windows_to_repaint(regenerate, windows);
   const RunProgress progress{options, sampler_steps(pack, options), static_cast<int64_t>(touched.size())};
-  torch::Tensor known_mask = torch::ones({frames});
-  for (int64_t f = 0; f < frames; ++f)
-    if (regenerate[static_cast<size_t>(f)]) known_mask[f] = 0.f;
+  std::vector<float> known_flags(static_cast<size_t>(frames));
+  for (size_t f = 0; f < known_flags.size(); ++f) known_flags[f] = regenerate[f] ? 0.f : 1.f;
+  const torch::Tensor known_mask = torch::tensor(known_flags);
   RepaintResult result{known.clone(), known.clone(), std::vector<torch::Tensor>(windows), {}};
   torch::Tensor previous_raw;
   int64_t previous_window = -2;
@@ -247,8 +247,8 @@ TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, co
   reference(pack, options);  // refuse a bad reference before sampling anything
   GenerationOptions first_pass = options;
   const int64_t windows = window_count(audio.size());
-  const int64_t pin_windows =
-      static_cast<int64_t>(windows_to_repaint(pin_regions(pins, options.pin_radius, frames), windows).size());
+  const std::vector<bool> regenerate = pin_regions(pins, options.pin_radius, frames);
+  const int64_t pin_windows = static_cast<int64_t>(windows_to_repaint(regenerate, windows).size());
   const int64_t steps = sampler_steps(pack, options);
   if (options.progress)
     first_pass.progress = [&](int64_t done, int64_t) { return options.progress(done, (windows + pin_windows) * steps); };
@@ -258,8 +258,7 @@ TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, co
     second_pass.progress = [&](int64_t done, int64_t) {
       return options.progress(windows * steps + done, (windows + pin_windows) * steps);
     };
-  TakeResult pinned =
-      repaint_with_pins(pack, audio, free.dir_vec, pin_regions(pins, options.pin_radius, frames), pins, second_pass);
+  TakeResult pinned = repaint_with_pins(pack, audio, free.dir_vec, regenerate, pins, second_pass);
   pinned.sampled_windows = free.sampled_windows;
   return pinned;
 }

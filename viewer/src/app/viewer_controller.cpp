@@ -155,8 +155,8 @@ std::optional<std::string> ViewerController::update() {
       return std::nullopt;
     }
     case GenerationResult::Status::kCancelled:
-      status_ = "Cancelled";
-      return status_;
+      status_ = "Cancelled";  // the user asked for it: nothing more to tell
+      return std::nullopt;
     case GenerationResult::Status::kFailed:
       status_ = "Generation failed: " + result->error;
       return status_;
@@ -166,11 +166,10 @@ std::optional<std::string> ViewerController::update() {
 
 std::optional<std::string> ViewerController::wait() {
   while (busy()) {
-    if (auto message = update()) return message;
-    if (!busy()) break;
+    if (auto error = update()) return error;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  return update();
+  return std::nullopt;
 }
 
 void ViewerController::edit(const std::string& label, const std::function<void(Document&)>& change) {

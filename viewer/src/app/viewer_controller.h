@@ -62,9 +62,11 @@ class ViewerController {
   bool busy() const;
   float progress() const;
   // Call once per frame: a finished run becomes the current take (an undoable
-  // step); returns what to tell the user about a failed or cancelled one.
+  // step); returns the error of a failed one (a cancelled one only sets the
+  // status line).
   std::optional<std::string> update();
-  // Blocks until the running job has ended, then update()s (scripts).
+  // Blocks until the running job has ended and update()s (scripts); returns
+  // the error of a failed run.
   std::optional<std::string> wait();
 
   // Undoable edits; each throws std::runtime_error (changing nothing) when it

@@ -33,6 +33,11 @@ void source_line(const char* what, const std::string& path, const char* none) {
   if (!path.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
 }
 
+// The timeline's height for `takes` lanes (at least one, so an empty one shows).
+float timeline_height_for(size_t takes) {
+  return timeline_height(TimelineStyle(), static_cast<int>(std::max<size_t>(takes, 1)));
+}
+
 bool key_pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
 
 }  // namespace
@@ -56,11 +61,9 @@ void ViewerUi::ask_path(const std::string& title, std::string initial, std::func
 }
 
 void ViewerUi::draw() {
-  if (auto message = controller_.update()) {
-    if (message->rfind("Generation failed", 0) == 0) {
-      error_ = *message;
-      show_error_ = true;
-    }
+  if (auto error = controller_.update()) {
+    error_ = *error;
+    show_error_ = true;
   }
   controller_.advance_playhead();
 
@@ -100,10 +103,6 @@ void ViewerUi::draw() {
   path_popup();
   error_popup();
   ImGui::End();
-}
-
-float ViewerUi::timeline_height_for(size_t takes) const {
-  return timeline_height(TimelineStyle(), static_cast<int>(std::max<size_t>(takes, 1)));
 }
 
 void ViewerUi::menu_bar() {

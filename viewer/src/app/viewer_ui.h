@@ -41,7 +41,6 @@ class ViewerUi {
   void viewport();
   void timeline();
   void shortcuts();
-  float timeline_height_for(size_t takes) const;
   void path_popup();
   void error_popup();
   // Asks for a path in a popup, then calls `then` with it.
