@@ -167,6 +167,59 @@ TEST_F(Training, SrdQuantiserIsFrozenUnlessAsRun) {
   EXPECT_NE(codebook("q_asrun", "srd.quantize.codebook"), trained);
 }
 
+// The CSV column of one loss part, by its header name.
+std::vector<double> log_column(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  std::string cell;
+  int index = -1;
+  for (int col = 0; std::getline(header, cell, ','); ++col)
+    if (cell == name) index = col;
+  std::vector<double> values;
+  if (index < 0) return values;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    for (int col = 0; std::getline(row, cell, ','); ++col)
+      if (col == index) values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+TEST_F(Training, SrdBoneLengthLossIsLoggedAndFalls) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("b_vq.json"), "vqvae", 4), path("b_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("b_ldm.json"), "ldm", 2),
+                   path("b_ldm"), path("b_vq"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_, test::write_tiny_recipe(path("b_plain.json"), "srd", 30),
+                   path("b_plain"), path("b_ldm"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_,
+                   test::write_tiny_recipe(path("b_bones.json"), "srd", 30, R"(, "bone_length_loss_weight": 1.0)"),
+                   path("b_bones"), path("b_ldm"));
+  EXPECT_TRUE(log_column(path("b_plain/training/srd_log.csv"), "bone_length").empty());
+  const std::vector<double> bones = log_column(path("b_bones/training/srd_log.csv"), "bone_length");
+  ASSERT_GE(bones.size(), 2u);
+  EXPECT_LT(bones.back(), 0.5 * bones.front()) << "relative bone-length error did not fall";
+  EXPECT_THROW(parse_training_recipe(read_file(test::write_tiny_recipe(path("b_bad.json"), "srd", 3,
+                                                                       R"(, "bone_length_loss_weight": -1)"),
+                                               1 << 20),
+                                     "b_bad.json"),
+               Error);
+}
+
+TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("a_vq.json"), "vqvae", 4), path("a_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("a_plain.json"), "ldm", 4),
+                   path("a_plain"), path("a_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("a_audio.json"), "ldm", 40, R"(, "audio_feature_loss_weight": 1.0)"),
+                   path("a_audio"), path("a_vq"));
+  EXPECT_TRUE(log_column(path("a_plain/training/ldm_log.csv"), "audio_features").empty());
+  const std::vector<double> features = log_column(path("a_audio/training/ldm_log.csv"), "audio_features");
+  ASSERT_GE(features.size(), 2u);
+  EXPECT_LT(features.back(), 0.5 * features.front()) << "audio features did not learn loudness";
+}
+
 TEST_F(Training, FgdNetworkTrainsAndLoads) {
   test::train_tiny(TrainingStage::kFgd, *data_, test::write_tiny_recipe(path("fgd.json"), "fgd", 20), path("fgd"));
   const auto log = log_losses(path("fgd/training/fgd_log.csv"));

@@ -42,7 +42,8 @@ VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& x, const torch::Tensor& re
   }
   QuantizeResult q = quantize(latent, noise);
   VqVaeLoss l;
-  l.reconstruction = (real - decode(q.quantized, reference_frame)).abs().mean();
+  l.decoded = decode(q.quantized, reference_frame);
+  l.reconstruction = (real - l.decoded).abs().mean();
   l.commitment = q.commit_loss;
   l.total = l.reconstruction + 1.0 * l.commitment;
   return l;

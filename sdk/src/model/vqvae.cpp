@@ -101,6 +101,7 @@ VqVaeLoss VqVaeImpl::loss(const torch::Tensor& x, NoiseSource* noise) {
   VqVaeLoss l;
   l.reconstruction = (x - recon).abs().mean();
   l.commitment = q.commit_loss;
+  l.decoded = recon;
   l.total = l.reconstruction + 1.0 * l.commitment;
   return l;
 }

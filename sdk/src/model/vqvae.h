@@ -71,6 +71,7 @@ TORCH_MODULE(FrameConv);
 
 struct VqVaeLoss {
   torch::Tensor total, reconstruction, commitment;
+  torch::Tensor decoded;  // the reconstruction itself, B × 34 × D
 };
 
 struct VqVaeImpl : torch::nn::Module {

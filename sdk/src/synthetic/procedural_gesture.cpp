@@ -6,6 +6,7 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "metrics/onset_detection.h"
 #include "synthetic/random.h"
 #include "synthetic/upper_body_rig.h"
 
@@ -13,39 +14,27 @@ namespace c2g2 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Stroke phases, seconds around the onset: the drop is much faster than the
-// lift so that the wrist's speed peaks on the onset, not in the preparation.
-constexpr double kPreparation = 0.42;
-constexpr double kHalfStroke = 0.07;
-constexpr double kShapeHold = 0.35;  // a hand shape outlasts its stroke by this
-constexpr double kShapeRelease = 0.35;
 constexpr double kPhraseRise = 0.45;     // arms into gesture space before a phrase
 constexpr double kPhraseFallDelay = 0.15;
 constexpr double kPhraseFall = 0.5;      // and back to rest after it
+// BC reads the angle change between frames t − 1 and t as frame t's, so the
+// hands stop half a frame before the onset for that beat to fall on it.
+constexpr double kStopLead = 0.5 / kMotionFps;
+// Onsets while the arms are less than this far into gesture space get no stroke.
+constexpr double kMinActivation = 0.3;
+// Strokes at least this far apart swing their full amplitude.
+constexpr double kFullSwingInterval = 0.4;
 
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3 - 2 * x);
 }
 
-// 0 → 1 over the preparation, 1 → 0 across the stroke centred on τ = 0.
-double beat_profile(double tau) {
-  if (tau <= -kHalfStroke) return smoothstep((tau + kPreparation) / (kPreparation - kHalfStroke));
-  return 1.0 - smoothstep((tau + kHalfStroke) / (2 * kHalfStroke));
-}
-
-// How much a stroke's shape and offset govern the hand at τ.
-double stroke_envelope(double tau) {
-  if (tau < 0) return smoothstep((tau + kPreparation) / (kPreparation - kHalfStroke));
-  return 1.0 - smoothstep((tau - kShapeHold) / kShapeRelease);
-}
-
-// A nod: down and back up over 0.4 s, deepest just after the onset.
-double nod_profile(double tau) {
-  const double x = (tau + 0.05) / 0.4;
-  if (x <= 0 || x >= 1) return 0.0;
-  const double s = std::sin(kPi * x);
-  return s * s;
+// Minimum-jerk 0 → 1: speed is zero at both ends and peaks once, mid-way, so
+// moving between two stroke poses makes exactly one stop per stroke.
+double minimum_jerk(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (10 + x * (-15 + 6 * x));
 }
 
 // Per-joint finger flexion (radians) of each shape; + closes the hand.
@@ -78,6 +67,27 @@ std::vector<double> frame_loudness(const Waveform& audio, int64_t frames) {
   return rms;
 }
 
+// The onsets BC finds in any clip of the take: the detector normalises its
+// envelope per clip, so a whole-take pass misses weaker onsets. Clip-long
+// windows every two frames, their onsets merged when within 20 ms.
+std::vector<double> clip_onsets(const Waveform& audio) {
+  const auto settings = metrics::librosa_onset_settings(metrics::LibrosaOnsetVersion::kV0_10, audio.sample_rate);
+  const int64_t window = std::min<int64_t>(audio.size(), kTrainingClipSamples);
+  const int64_t hop = 2 * kSpeechSampleRate / kMotionFps;
+  std::vector<double> all;
+  for (int64_t start = 0;; start += hop) {
+    const int64_t begin = std::min(start, audio.size() - window);
+    for (double t : metrics::onset_times(audio.samples.data() + begin, window, settings))
+      all.push_back(t + static_cast<double>(begin) / audio.sample_rate);
+    if (begin + window >= audio.size()) break;
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<double> merged;
+  for (double t : all)
+    if (merged.empty() || t - merged.back() > 0.02) merged.push_back(t);
+  return merged;
+}
+
 // 1 while speaking, 0 in pauses of kRestPauseSeconds or more, smooth between.
 double phrase_activation(const std::vector<SpeechPause>& rests, double duration, double t) {
   double a = 1.0;
@@ -90,16 +100,18 @@ double phrase_activation(const std::vector<SpeechPause>& rests, double duration,
   return a;
 }
 
-std::vector<GestureStroke> plan_strokes(const SynthesizedSpeech& speech, const GestureStyle& style,
+std::vector<GestureStroke> plan_strokes(const std::vector<double>& onsets, const std::vector<SpeechPause>& rests,
+                                        double duration, const GestureStyle& style,
                                         const std::vector<double>& loudness, SyntheticRng& rng) {
   std::vector<GestureStroke> strokes;
   double last = -1e9;
-  for (const SyllableOnset& s : speech.syllables) {
-    const bool wanted = s.stressed || rng.chance(style.unstressed_beat_share);
-    if (!wanted || s.time_s - last < style.min_stroke_interval_s) continue;
+  for (double onset : onsets) {
+    if (onset - last < style.min_stroke_interval_s || phrase_activation(rests, duration, onset) < kMinActivation)
+      continue;
+    if (!rng.chance(style.onset_stroke_share)) continue;
     GestureStroke g;
-    g.time_s = s.time_s;
-    const size_t f = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(s.time_s * kMotionFps)));
+    g.time_s = onset;
+    const size_t f = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(onset * kMotionFps)));
     g.amplitude = style.amplitude * (0.45 + 0.55 * loudness[f]);
     if (rng.chance(style.two_handed_share)) {
       g.left = g.right = true;
@@ -110,38 +122,109 @@ std::vector<GestureStroke> plan_strokes(const SynthesizedSpeech& speech, const G
     }
     g.shape = style.palette[rng.index(style.palette.size())];
     strokes.push_back(g);
-    last = s.time_s;
+    last = onset;
   }
   return strokes;
 }
 
-struct StrokeOffset {
-  double abduct, raise;
+// What the strokes add to an arm's phrase hold, as of one stroke's stop.
+struct ArmKey {
+  double raise = 0, abduct = 0, elbow = 0, wrist = 0;
+  std::array<double, kFingerCount> curl = shape_curl(HandShape::kRelaxed);
 };
 
-// The pose of one arm at time t: gesture-space hold, beats, shape and offset.
-ArmPose arm_pose(const std::vector<GestureStroke>& strokes, const std::vector<StrokeOffset>& offsets, bool left,
-                 double hold, double breathe, double t) {
-  ArmPose arm;
-  arm.curl = shape_curl(HandShape::kRelaxed);
-  double abduct = 0.0, raise = 0.0, beat = 0.0;
-  for (size_t k = 0; k < strokes.size(); ++k) {
-    const GestureStroke& s = strokes[k];
-    if (!(left ? s.left : s.right)) continue;
-    const double tau = t - s.time_s;
-    if (tau < -kPreparation || tau > kShapeHold + kShapeRelease) continue;
-    const double w = stroke_envelope(tau);
-    // Later strokes take over from earlier ones: continuous, no summing up.
-    const std::array<double, kFingerCount> target = shape_curl(s.shape);
-    for (int i = 0; i < kFingerCount; ++i) arm.curl[i] += w * (target[i] - arm.curl[i]);
-    abduct += w * (offsets[k].abduct - abduct);
-    raise += w * (offsets[k].raise - raise);
-    beat = std::max(beat, s.amplitude * beat_profile(tau));
+struct StrokeKey {
+  double time_s = 0;
+  ArmKey left, right;
+  double head_pitch = 0;
+};
+
+// One key per stroke. A stroking arm swings to its next extreme, alternately
+// up (lifted, the elbow bent) and down, by the stroke's amplitude, with the
+// stroke's offset and hand shape; the other arm settles back halfway towards
+// its hold. Every body part is keyed on every stroke so that all of them stop
+// together on the onset.
+std::vector<StrokeKey> stroke_keys(const std::vector<GestureStroke>& strokes, const GestureStyle& style,
+                                   const std::vector<double>& loudness, SyntheticRng& rng) {
+  std::vector<StrokeKey> keys;
+  ArmKey arms[2];
+  bool up[2] = {true, true};
+  bool nod_down = true;
+  double last_time = -1e9;
+  for (const GestureStroke& s : strokes) {
+    const double abduct = rng.uniform(-0.5, 1.0) * style.lateral_spread;
+    const double raise = rng.uniform(-0.15, 0.25);
+    for (int side = 0; side < 2; ++side) {
+      ArmKey& a = arms[side];
+      if (!(side == 0 ? s.left : s.right)) {
+        a.raise *= 0.5;
+        a.abduct *= 0.5;
+        a.elbow *= 0.5;
+        a.wrist *= 0.5;
+        continue;
+      }
+      // Quick successions of strokes swing less far.
+      const double reach = std::min(1.0, (s.time_s - last_time) / kFullSwingInterval);
+      const double lift = (up[side] ? 1.0 : 0.15) * reach * s.amplitude;
+      up[side] = !up[side];
+      a.raise = raise + 0.6 * lift;
+      a.abduct = abduct;
+      a.elbow = 0.9 * lift;
+      a.wrist = 0.25 * lift;
+      a.curl = shape_curl(s.shape);
+    }
+    const size_t f = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(s.time_s * kMotionFps)));
+    StrokeKey k;
+    k.time_s = s.time_s - kStopLead;
+    k.left = arms[0];
+    k.right = arms[1];
+    k.head_pitch = nod_down ? style.nod_amount * (0.4 + 0.6 * loudness[f]) : 0.0;
+    nod_down = !nod_down;
+    keys.push_back(k);
+    last_time = s.time_s;
   }
-  arm.raise = hold * 0.5 + raise + 0.6 * beat + breathe;
-  arm.abduct = hold * 0.1 + abduct;
-  arm.elbow = hold * 0.4 + 0.9 * beat;
-  arm.wrist = 0.25 * beat - 0.1 * hold;
+  return keys;
+}
+
+ArmKey blend(const ArmKey& a, const ArmKey& b, double w) {
+  ArmKey out;
+  out.raise = a.raise + w * (b.raise - a.raise);
+  out.abduct = a.abduct + w * (b.abduct - a.abduct);
+  out.elbow = a.elbow + w * (b.elbow - a.elbow);
+  out.wrist = a.wrist + w * (b.wrist - a.wrist);
+  for (int i = 0; i < kFingerCount; ++i) out.curl[i] = a.curl[i] + w * (b.curl[i] - a.curl[i]);
+  return out;
+}
+
+// The keys at time t: held before the first and after the last, minimum-jerk
+// between neighbours.
+StrokeKey key_at(const std::vector<StrokeKey>& keys, double t) {
+  if (keys.empty()) return StrokeKey{};
+  const auto next = std::upper_bound(keys.begin(), keys.end(), t,
+                                     [](double v, const StrokeKey& k) { return v < k.time_s; });
+  if (next == keys.begin()) return keys.front();
+  if (next == keys.end()) return keys.back();
+  const StrokeKey& a = *(next - 1);
+  const StrokeKey& b = *next;
+  const double w = minimum_jerk((t - a.time_s) / (b.time_s - a.time_s));
+  StrokeKey k;
+  k.time_s = t;
+  k.left = blend(a.left, b.left, w);
+  k.right = blend(a.right, b.right, w);
+  k.head_pitch = a.head_pitch + w * (b.head_pitch - a.head_pitch);
+  return k;
+}
+
+// An arm: the phrase hold (scaled by how far into gesture space the body is)
+// plus what the strokes add.
+ArmPose arm_pose(const ArmKey& key, double hold, double active, double breathe) {
+  ArmPose arm;
+  arm.raise = hold * 0.5 + active * key.raise + breathe;
+  arm.abduct = hold * 0.1 + active * key.abduct;
+  arm.elbow = hold * 0.4 + active * key.elbow;
+  arm.wrist = active * key.wrist - 0.1 * hold;
+  const std::array<double, kFingerCount> relaxed = shape_curl(HandShape::kRelaxed);
+  for (int i = 0; i < kFingerCount; ++i) arm.curl[i] = relaxed[i] + active * (key.curl[i] - relaxed[i]);
   return arm;
 }
 
@@ -159,14 +242,13 @@ GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticS
 
   SyntheticRng rng(seed);
   const std::vector<double> loudness = frame_loudness(speech.waveform, frames);
-  GestureTrack track;
-  track.strokes = plan_strokes(speech, speaker.style, loudness, rng);
-  std::vector<StrokeOffset> offsets;
-  for (size_t k = 0; k < track.strokes.size(); ++k)
-    offsets.push_back({rng.uniform(-0.5, 1.0) * speaker.style.lateral_spread, rng.uniform(-0.15, 0.25)});
   std::vector<SpeechPause> rests;
   for (const SpeechPause& p : speech.pauses)
     if (p.end_s - p.start_s >= kRestPauseSeconds) rests.push_back(p);
+  const std::vector<double> onsets = clip_onsets(speech.waveform);
+  GestureTrack track;
+  track.strokes = plan_strokes(onsets, rests, duration, speaker.style, loudness, rng);
+  const std::vector<StrokeKey> keys = stroke_keys(track.strokes, speaker.style, loudness, rng);
   std::array<double, 4> phase{};
   for (double& p : phase) p = rng.uniform(0, 2 * kPi);
 
@@ -186,14 +268,11 @@ GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticS
     pose.spine_pitch = 0.03 * active + 0.015 * std::sin(2 * kPi * 0.11 * t + phase[1]);
     pose.spine_roll = 0.02 * std::sin(2 * kPi * 0.07 * t + phase[2]);
     pose.head_yaw = 0.1 * std::sin(2 * kPi * 0.09 * t + phase[3]);
-    for (const SyllableOnset& s : speech.syllables) {
-      if (!s.stressed) continue;
-      const size_t lf = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(s.time_s * kMotionFps)));
-      pose.head_pitch += speaker.style.nod_amount * (0.4 + 0.6 * loudness[lf]) * nod_profile(t - s.time_s);
-    }
+    const StrokeKey key = key_at(keys, t);
+    pose.head_pitch = active * key.head_pitch;
     // The free arm stays lower than the gesturing one.
-    pose.left = arm_pose(track.strokes, offsets, true, active * (right_preferred ? 0.5 : 1.0), breathe, t);
-    pose.right = arm_pose(track.strokes, offsets, false, active * (right_preferred ? 1.0 : 0.5), breathe, t);
+    pose.left = arm_pose(key.left, active * (right_preferred ? 0.5 : 1.0), active, breathe);
+    pose.right = arm_pose(key.right, active * (right_preferred ? 1.0 : 0.5), active, breathe);
     float* out = track.real.dirs.data() + static_cast<size_t>(f) * width;
     rig.unit_directions(pose, out);
     for (int b = 0; b < spec.bone_count(); ++b)

@@ -2,13 +2,15 @@
 // stand-in for motion capture, not a model of real people. At 15 fps:
 //   * the arms rise into gesture space for each phrase and return to the
 //     rest pose (the dataset's mean pose) in pauses of kRestPauseSeconds or more;
-//   * beat strokes land on syllable onsets (every stressed one the tempo
-//     allows, some unstressed ones): a slower lift (preparation), a fast drop
-//     whose peak speed is at the onset (stroke), then a hold or retraction;
-//     stroke size grows with the loudness at the onset;
+//   * strokes land on the speech's acoustic onsets, as librosa detects them
+//     (the audio side of the BC metric), as many as the speaker's tempo
+//     allows: the hands travel from one stroke pose to the next and come to
+//     rest exactly on each onset, swinging alternately up and down, farther
+//     the louder the onset;
 //   * each stroke takes a hand shape from the speaker's palette and a
 //     sideways/forward offset, so no two strokes look alike;
-//   * the head nods on stressed syllables; spine and head drift slowly.
+//   * the head bobs with the strokes, deeper on loud ones; spine and head
+//     drift slowly.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +25,7 @@ namespace c2g2 {
 constexpr double kRestPauseSeconds = 0.6;
 
 struct GestureStroke {
-  double time_s = 0.0;  // the syllable onset it lands on
+  double time_s = 0.0;  // the acoustic onset it lands on
   bool left = false;    // which arms beat
   bool right = false;
   double amplitude = 0.0;

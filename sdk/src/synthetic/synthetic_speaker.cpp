@@ -56,8 +56,8 @@ GestureStyle speaker_style(SyntheticRng& rng) {
   s.right_handed = rng.chance(0.8);
   s.preferred_hand_share = rng.uniform(0.55, 0.85);
   s.two_handed_share = rng.uniform(0.05, 0.3);
-  s.min_stroke_interval_s = rng.uniform(0.35, 0.6);
-  s.unstressed_beat_share = rng.uniform(0.1, 0.35);
+  s.min_stroke_interval_s = rng.uniform(0.16, 0.24);
+  s.onset_stroke_share = rng.uniform(0.9, 1.0);
   s.nod_amount = rng.uniform(0.06, 0.16);
   s.lateral_spread = rng.uniform(0.08, 0.25);
   const std::array<HandShape, 5> all = {HandShape::kRelaxed, HandShape::kOpenPalm, HandShape::kPointing,

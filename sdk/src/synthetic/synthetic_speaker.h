@@ -19,9 +19,9 @@ struct GestureStyle {
   bool right_handed = true;          // which arm strokes by default
   double preferred_hand_share = 0.7; // strokes made with the preferred arm alone
   double two_handed_share = 0.15;    // strokes made with both arms
-  double min_stroke_interval_s = 0.45;  // tempo: no two strokes closer than this
-  double unstressed_beat_share = 0.2;   // unstressed syllables that still get a beat
-  double nod_amount = 0.12;          // head nod on a stressed syllable, radians at full loudness
+  double min_stroke_interval_s = 0.3;  // tempo: no two strokes closer than this
+  double onset_stroke_share = 0.95;    // acoustic onsets the tempo allows that get a stroke
+  double nod_amount = 0.12;          // head bob with a stroke, radians at full loudness
   double lateral_spread = 0.15;      // how far strokes wander sideways, radians
   std::vector<HandShape> palette;    // shapes strokes draw from (never empty)
 };

@@ -1,15 +1,30 @@
 // Stage 2 (spec §6.4): ε-prediction on x0 = quant_conv(E(x)) of the frozen
 // VQ-VAE, context = [E(seed poses), WavEncoder(audio)], the whole context
 // replaced by the learned null embedding with probability null_cond_prob.
+// With audio_feature_loss_weight the first two audio channels are also
+// taught each frame's loudness and its rise.
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
 
 namespace c2g2 {
 namespace {
 
+// Per pose frame (1067 samples around frame i's time): log energy, scaled so
+// that silence is about −1 and speech about +1, and its rise from the frame
+// before, B × 34 × 2.
+torch::Tensor audio_frame_targets(const torch::Tensor& audio, int64_t frames) {
+  const int64_t hop = (audio.size(1) + frames - 1) / frames;
+  torch::Tensor padded = torch::constant_pad_nd(audio, {hop / 2, hop});
+  torch::Tensor windows = padded.unfold(1, hop, hop).slice(1, 0, frames);
+  torch::Tensor level = (torch::log(windows.pow(2).mean(-1) + 1e-5) + 8.0) / 4.0;
+  torch::Tensor rise = torch::relu(level - torch::cat({level.slice(1, 0, 1), level.slice(1, 0, -1)}, 1));
+  return torch::stack({level, 2.0 * rise}, -1);
+}
+
 class LdmTrainer final : public StageTrainer {
  public:
-  LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from) : null_prob_(recipe.null_cond_prob) {
+  LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
+      : null_prob_(recipe.null_cond_prob), audio_weight_(recipe.audio_feature_loss_weight) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.diff_hidden = recipe.widths.diff_hidden;
@@ -26,7 +41,11 @@ class LdmTrainer final : public StageTrainer {
     for (auto& p : pack_->vqvae->parameters()) p.set_requires_grad(false);
   }
 
-  std::vector<std::string> loss_names() const override { return {"eps_mse"}; }
+  std::vector<std::string> loss_names() const override {
+    std::vector<std::string> names = {"eps_mse"};
+    if (audio_weight_ > 0) names.push_back("audio_features");
+    return names;
+  }
   std::vector<torch::Tensor> trainable_parameters() override { return pack_->ldm->parameters(); }
   torch::nn::Module& checkpoint_module() override { return *pack_->ldm; }
   bool needs_audio() const override { return true; }
@@ -47,14 +66,17 @@ class LdmTrainer final : public StageTrainer {
       seed_poses.slice(1, 0, d.seed_frames).copy_(x.slice(1, 0, d.seed_frames));
       seed_latent = pack_->vqvae->encode_seed(seed_poses);
     }
-    torch::Tensor context =
-        model::LatentDiffusionImpl::assemble_context(seed_latent, pack_->ldm->audio_encoder(batch.audio));
+    const torch::Tensor audio = pack_->ldm->audio_encoder(batch.audio);
+    torch::Tensor context = model::LatentDiffusionImpl::assemble_context(seed_latent, audio);
     const int64_t steps = pack_->ldm->diffusion_net->var_sched->num_steps;
     torch::Tensor t = torch::randint(1, steps + 1, {b}, torch::kInt64);
     torch::Tensor eps = torch::randn_like(x0);
     torch::Tensor drop = torch::rand({b}) < null_prob_;
     torch::Tensor loss = pack_->ldm->loss(x0, context, t, eps, drop);
-    return {loss, {loss.detach()}};
+    if (audio_weight_ <= 0) return {loss, {loss.detach()}};
+    torch::Tensor features =
+        torch::mse_loss(audio.slice(2, 0, 2), audio_frame_targets(batch.audio, audio.size(1)));
+    return {loss + audio_weight_ * features, {loss.detach(), features.detach()}};
   }
 
   void write_result(const std::string& out_dir, const nlohmann::json& summary) override {
@@ -63,6 +85,7 @@ class LdmTrainer final : public StageTrainer {
 
  private:
   double null_prob_;
+  double audio_weight_;
   std::shared_ptr<model::ModelPack> pack_;
 };
 

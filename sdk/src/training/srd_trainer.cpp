@@ -2,7 +2,8 @@
 // from the frozen VQ-VAE's quantised latents and the clip's frame-0
 // real-length reference. Only the decoder is optimised. The quantiser keeps
 // the VQ-VAE's codebook untouched unless the recipe asks for the official
-// scripts' behaviour (re-initialised from the first batch, EMA-updated).
+// scripts' behaviour (re-initialised from the first batch, EMA-updated). A
+// bone_length_loss_weight adds the mean relative error of the bone lengths.
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -14,7 +15,7 @@ namespace {
 class SrdTrainer final : public StageTrainer {
  public:
   SrdTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
-      : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun) {
+      : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun), bone_weight_(recipe.bone_length_loss_weight) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.has_srd = true;
@@ -33,7 +34,11 @@ class SrdTrainer final : public StageTrainer {
     for (auto& p : pack_->srd->decoder->parameters()) p.set_requires_grad(true);
   }
 
-  std::vector<std::string> loss_names() const override { return {"reconstruction", "commitment"}; }
+  std::vector<std::string> loss_names() const override {
+    std::vector<std::string> names = {"reconstruction", "commitment"};
+    if (bone_weight_ > 0) names.push_back("bone_length");
+    return names;
+  }
   std::vector<torch::Tensor> trainable_parameters() override { return pack_->srd->decoder->parameters(); }
   torch::nn::Module& checkpoint_module() override { return *pack_->srd; }
   void save_extra(torch::serialize::OutputArchive& a) override { save_quantizer_state(a, *pack_->srd->quantize); }
@@ -47,7 +52,16 @@ class SrdTrainer final : public StageTrainer {
     model::GlobalGeneratorNoise noise;
     torch::Tensor reference = batch.real.select(1, 0);
     model::VqVaeLoss l = pack_->srd->loss(batch.dir_vec, batch.real, reference, &noise);
-    return {l.total, {l.reconstruction.detach(), l.commitment.detach()}};
+    torch::Tensor total = l.total;
+    std::vector<torch::Tensor> parts = {l.reconstruction.detach(), l.commitment.detach()};
+    if (bone_weight_ > 0) {
+      const auto lengths = [](const torch::Tensor& v) { return v.view({v.size(0), v.size(1), -1, 3}).norm(2, -1); };
+      const torch::Tensor target = lengths(batch.real).clamp_min(1e-6);
+      torch::Tensor error = ((lengths(l.decoded) - target).abs() / target).mean();
+      total = total + bone_weight_ * error;
+      parts.push_back(error.detach());
+    }
+    return {total, parts};
   }
 
   void write_result(const std::string& out_dir, const nlohmann::json& summary) override {
@@ -56,6 +70,7 @@ class SrdTrainer final : public StageTrainer {
 
  private:
   bool as_run_;
+  double bone_weight_;
   std::shared_ptr<model::ModelPack> pack_;
 };
 

@@ -63,6 +63,15 @@ struct TrainingRecipe {
   // Not in the official recipe (0); without it small runs can collapse to one
   // motion (docs/default_model.md).
   int64_t quantizer_warmup_steps = 0;
+  // srd: weight of a loss on each bone's length relative to the target's.
+  // Not in the official recipe (0): the plain L1 lets short bones (fingers)
+  // come out far too long or short.
+  double bone_length_loss_weight = 0.0;
+  // ldm: weight of a loss that makes the first two audio-encoder channels
+  // follow each frame's loudness and its rise. Not in the official recipe
+  // (0): trained from the ε loss alone, the raw-waveform encoder learns too
+  // slowly for a short run, and the noise predictor learns to ignore it.
+  double audio_feature_loss_weight = 0.0;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };
