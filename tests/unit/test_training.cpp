@@ -39,6 +39,26 @@ std::vector<std::vector<double>> log_losses(const std::string& path) {
   return rows;
 }
 
+// The CSV column of one loss part, by its header name.
+std::vector<double> log_column(const std::string& path, const std::string& name) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  std::string cell;
+  int index = -1;
+  for (int col = 0; std::getline(header, cell, ','); ++col)
+    if (cell == name) index = col;
+  std::vector<double> values;
+  if (index < 0) return values;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    for (int col = 0; std::getline(row, cell, ','); ++col)
+      if (col == index) values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
 class Training : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -52,6 +72,20 @@ class Training : public ::testing::Test {
   static std::string* root_;
   static std::string* data_;
   std::string path(const std::string& name) const { return *root_ + "/" + name; }
+
+  // Trains `stage` from the pack `from` twice, as the tiny recipe and with the
+  // loss weight `field` at 1. The plain run logs no `column`; returns the
+  // weighted run's.
+  std::vector<double> optional_loss_column(TrainingStage stage, const std::string& stage_name, const std::string& from,
+                                           const std::string& field, const std::string& column, int steps) const {
+    const std::string plain = path(field + "_plain"), weighted = path(field + "_weighted");
+    test::train_tiny(stage, *data_, test::write_tiny_recipe(plain + ".json", stage_name, steps), plain, from);
+    test::train_tiny(stage, *data_,
+                     test::write_tiny_recipe(weighted + ".json", stage_name, steps, R"(, ")" + field + R"(": 1.0)"),
+                     weighted, from);
+    EXPECT_TRUE(log_column(plain + "/training/" + stage_name + "_log.csv", column).empty());
+    return log_column(weighted + "/training/" + stage_name + "_log.csv", column);
+  }
 };
 std::string* Training::root_ = nullptr;
 std::string* Training::data_ = nullptr;
@@ -167,37 +201,12 @@ TEST_F(Training, SrdQuantiserIsFrozenUnlessAsRun) {
   EXPECT_NE(codebook("q_asrun", "srd.quantize.codebook"), trained);
 }
 
-// The CSV column of one loss part, by its header name.
-std::vector<double> log_column(const std::string& path, const std::string& name) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream header(line);
-  std::string cell;
-  int index = -1;
-  for (int col = 0; std::getline(header, cell, ','); ++col)
-    if (cell == name) index = col;
-  std::vector<double> values;
-  if (index < 0) return values;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    for (int col = 0; std::getline(row, cell, ','); ++col)
-      if (col == index) values.push_back(std::stod(cell));
-  }
-  return values;
-}
-
 TEST_F(Training, SrdBoneLengthLossIsLoggedAndFalls) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("b_vq.json"), "vqvae", 4), path("b_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("b_ldm.json"), "ldm", 2),
                    path("b_ldm"), path("b_vq"));
-  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_, test::write_tiny_recipe(path("b_plain.json"), "srd", 30),
-                   path("b_plain"), path("b_ldm"));
-  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_,
-                   test::write_tiny_recipe(path("b_bones.json"), "srd", 30, R"(, "bone_length_loss_weight": 1.0)"),
-                   path("b_bones"), path("b_ldm"));
-  EXPECT_TRUE(log_column(path("b_plain/training/srd_log.csv"), "bone_length").empty());
-  const std::vector<double> bones = log_column(path("b_bones/training/srd_log.csv"), "bone_length");
+  const std::vector<double> bones =
+      optional_loss_column(TrainingStage::kSpeakerDecoder, "srd", path("b_ldm"), "bone_length_loss_weight", "bone_length", 30);
   ASSERT_GE(bones.size(), 2u);
   EXPECT_LT(bones.back(), 0.5 * bones.front()) << "relative bone-length error did not fall";
   EXPECT_THROW(parse_training_recipe(read_file(test::write_tiny_recipe(path("b_bad.json"), "srd", 3,
@@ -209,13 +218,8 @@ TEST_F(Training, SrdBoneLengthLossIsLoggedAndFalls) {
 
 TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("a_vq.json"), "vqvae", 4), path("a_vq"));
-  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("a_plain.json"), "ldm", 4),
-                   path("a_plain"), path("a_vq"));
-  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
-                   test::write_tiny_recipe(path("a_audio.json"), "ldm", 40, R"(, "audio_feature_loss_weight": 1.0)"),
-                   path("a_audio"), path("a_vq"));
-  EXPECT_TRUE(log_column(path("a_plain/training/ldm_log.csv"), "audio_features").empty());
-  const std::vector<double> features = log_column(path("a_audio/training/ldm_log.csv"), "audio_features");
+  const std::vector<double> features = optional_loss_column(TrainingStage::kLatentDiffusion, "ldm", path("a_vq"),
+                                                            "audio_feature_loss_weight", "audio_features", 40);
   ASSERT_GE(features.size(), 2u);
   EXPECT_LT(features.back(), 0.5 * features.front()) << "audio features did not learn loudness";
 }

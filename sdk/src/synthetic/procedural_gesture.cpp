@@ -67,27 +67,6 @@ std::vector<double> frame_loudness(const Waveform& audio, int64_t frames) {
   return rms;
 }
 
-// The onsets BC finds in any clip of the take: the detector normalises its
-// envelope per clip, so a whole-take pass misses weaker onsets. Clip-long
-// windows every two frames, their onsets merged when within 20 ms.
-std::vector<double> clip_onsets(const Waveform& audio) {
-  const auto settings = metrics::librosa_onset_settings(metrics::LibrosaOnsetVersion::kV0_10, audio.sample_rate);
-  const int64_t window = std::min<int64_t>(audio.size(), kTrainingClipSamples);
-  const int64_t hop = 2 * kSpeechSampleRate / kMotionFps;
-  std::vector<double> all;
-  for (int64_t start = 0;; start += hop) {
-    const int64_t begin = std::min(start, audio.size() - window);
-    for (double t : metrics::onset_times(audio.samples.data() + begin, window, settings))
-      all.push_back(t + static_cast<double>(begin) / audio.sample_rate);
-    if (begin + window >= audio.size()) break;
-  }
-  std::sort(all.begin(), all.end());
-  std::vector<double> merged;
-  for (double t : all)
-    if (merged.empty() || t - merged.back() > 0.02) merged.push_back(t);
-  return merged;
-}
-
 // 1 while speaking, 0 in pauses of kRestPauseSeconds or more, smooth between.
 double phrase_activation(const std::vector<SpeechPause>& rests, double duration, double t) {
   double a = 1.0;
@@ -230,6 +209,25 @@ ArmPose arm_pose(const ArmKey& key, double hold, double active, double breathe) 
 
 }  // namespace
 
+// Clip-long windows every two frames, their onsets merged when within 20 ms.
+std::vector<double> clip_level_onsets(const Waveform& audio) {
+  const auto settings = metrics::librosa_onset_settings(metrics::LibrosaOnsetVersion::kV0_10, audio.sample_rate);
+  const int64_t window = std::min<int64_t>(audio.size(), kTrainingClipSamples);
+  const int64_t hop = 2 * kSpeechSampleRate / kMotionFps;
+  std::vector<double> all;
+  for (int64_t start = 0;; start += hop) {
+    const int64_t begin = std::min(start, audio.size() - window);
+    for (double t : metrics::onset_times(audio.samples.data() + begin, window, settings))
+      all.push_back(t + static_cast<double>(begin) / audio.sample_rate);
+    if (begin + window >= audio.size()) break;
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<double> merged;
+  for (double t : all)
+    if (merged.empty() || t - merged.back() > 0.02) merged.push_back(t);
+  return merged;
+}
+
 GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticSpeaker& speaker, uint64_t seed) {
   const SkeletonSpec& spec = skeleton_spec(SkeletonKind::kTedExpressive);
   if (static_cast<int>(speaker.bone_lengths.size()) != spec.bone_count())
@@ -245,7 +243,7 @@ GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticS
   std::vector<SpeechPause> rests;
   for (const SpeechPause& p : speech.pauses)
     if (p.end_s - p.start_s >= kRestPauseSeconds) rests.push_back(p);
-  const std::vector<double> onsets = clip_onsets(speech.waveform);
+  const std::vector<double> onsets = clip_level_onsets(speech.waveform);
   GestureTrack track;
   track.strokes = plan_strokes(onsets, rests, duration, speaker.style, loudness, rng);
   const std::vector<StrokeKey> keys = stroke_keys(track.strokes, speaker.style, loudness, rng);

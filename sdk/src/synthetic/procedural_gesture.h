@@ -38,6 +38,11 @@ struct GestureTrack {
   std::vector<GestureStroke> strokes;
 };
 
+// The onsets BC's detector finds in any training clip of `audio`: it
+// normalises its envelope per clip, so a pass over a whole take misses the
+// weaker ones. Sorted, seconds from the start.
+std::vector<double> clip_level_onsets(const Waveform& audio);
+
 // Frames: ceil(duration × 15). Deterministic in (speech, speaker, seed).
 GestureTrack generate_gestures(const SynthesizedSpeech& speech, const SyntheticSpeaker& speaker, uint64_t seed);
 
