@@ -37,6 +37,11 @@ double minimum_jerk(double x) {
   return x * x * x * (10 + x * (-15 + 6 * x));
 }
 
+// The loudness of the frame nearest `time_s`.
+double loudness_at(const std::vector<double>& loudness, double time_s) {
+  return loudness[std::min(loudness.size() - 1, static_cast<size_t>(std::llround(time_s * kMotionFps)))];
+}
+
 // Per-joint finger flexion (radians) of each shape; + closes the hand.
 std::array<double, kFingerCount> shape_curl(HandShape shape) {
   switch (shape) {
@@ -90,8 +95,7 @@ std::vector<GestureStroke> plan_strokes(const std::vector<double>& onsets, const
     if (!rng.chance(style.onset_stroke_share)) continue;
     GestureStroke g;
     g.time_s = onset;
-    const size_t f = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(onset * kMotionFps)));
-    g.amplitude = style.amplitude * (0.45 + 0.55 * loudness[f]);
+    g.amplitude = style.amplitude * (0.45 + 0.55 * loudness_at(loudness, onset));
     if (rng.chance(style.two_handed_share)) {
       g.left = g.right = true;
     } else {
@@ -152,12 +156,11 @@ std::vector<StrokeKey> stroke_keys(const std::vector<GestureStroke>& strokes, co
       a.wrist = 0.25 * lift;
       a.curl = shape_curl(s.shape);
     }
-    const size_t f = std::min(loudness.size() - 1, static_cast<size_t>(std::llround(s.time_s * kMotionFps)));
     StrokeKey k;
     k.time_s = s.time_s - kStopLead;
     k.left = arms[0];
     k.right = arms[1];
-    k.head_pitch = nod_down ? style.nod_amount * (0.4 + 0.6 * loudness[f]) : 0.0;
+    k.head_pitch = nod_down ? style.nod_amount * (0.4 + 0.6 * loudness_at(loudness, s.time_s)) : 0.0;
     nod_down = !nod_down;
     keys.push_back(k);
     last_time = s.time_s;
