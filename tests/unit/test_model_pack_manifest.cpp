@@ -54,5 +54,41 @@ TEST(ModelPackManifestSchema, ParseRoundTrip) {
   EXPECT_EQ(model_pack_manifest_to_json(back), model_pack_manifest_to_json(m));
 }
 
+TEST(ModelPackManifestSchema, DiffusionParameterisationRoundTripsAndDefaultsToTheOfficial) {
+  ModelPackManifest m = sample(true);
+  m.time_input_scale = 50.0;
+  m.predicts_sample = true;
+  const auto doc = nlohmann::json::parse(model_pack_manifest_to_json(m));
+  EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", doc)), "");
+  EXPECT_EQ(doc["diffusion"]["prediction"], "sample");
+  const ModelPackManifest back = parse_model_pack_manifest(doc.dump(), "m.json");
+  EXPECT_EQ(back.time_input_scale, 50.0);
+  EXPECT_TRUE(back.predicts_sample);
+
+  // Packs written before these fields existed (and converted official ones)
+  // read as the official ε network with the raw β input.
+  auto old = doc;
+  old["diffusion"].erase("prediction");
+  old["diffusion"].erase("time_input_scale");
+  EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", old)), "");
+  const ModelPackManifest official = parse_model_pack_manifest(old.dump(), "m.json");
+  EXPECT_EQ(official.time_input_scale, 1.0);
+  EXPECT_FALSE(official.predicts_sample);
+
+  for (const auto& [field, value] : {std::pair<std::string, nlohmann::json>{"prediction", "velocity"},
+                                     {"time_input_scale", 0.0},
+                                     {"time_input_scale", -3.0}}) {
+    auto bad = doc;
+    bad["diffusion"][field] = value;
+    EXPECT_FALSE(test::schema_errors("model_pack.schema.json", bad).empty()) << field << " " << value;
+    try {
+      parse_model_pack_manifest(bad.dump(), "m.json");
+      ADD_FAILURE() << field << " " << value << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("diffusion." + field), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace c2g2

@@ -224,6 +224,36 @@ TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
   EXPECT_LT(features.back(), 0.5 * features.front()) << "audio features did not learn loudness";
 }
 
+TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("x_vq.json"), "vqvae", 4), path("x_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("x_ldm.json"), "ldm", 40,
+                                           R"(, "prediction": "sample", "time_input_scale": 50)"),
+                   path("x_ldm"), path("x_vq"));
+  const std::string log = path("x_ldm/training/ldm_log.csv");
+  EXPECT_TRUE(log_column(log, "eps_mse").empty());
+  const std::vector<double> x0 = log_column(log, "x0_mse");
+  ASSERT_GE(x0.size(), 2u);
+  EXPECT_LT(x0.back(), x0.front()) << "x0 loss did not fall";
+
+  auto model = GestureModel::load(path("x_ldm"));
+  EXPECT_TRUE(model->manifest().predicts_sample);
+  EXPECT_EQ(model->manifest().time_input_scale, 50.0);
+  GenerationOptions options;
+  options.sampler = SamplerKind::kDdim;
+  options.steps = 5;
+  options.threads = 1;
+  const GenerationResult out = generate(*model, Waveform{std::vector<float>(36266, 0.1f)}, options);
+  EXPECT_EQ(out.unit.frames, 34);
+  for (float v : out.unit.dirs) ASSERT_TRUE(std::isfinite(v));
+
+  EXPECT_THROW(parse_training_recipe(read_file(test::write_tiny_recipe(path("x_bad.json"), "ldm", 3,
+                                                                       R"(, "prediction": "x1")"),
+                                               1 << 20),
+                                     "x_bad.json"),
+               Error);
+}
+
 TEST_F(Training, FgdNetworkTrainsAndLoads) {
   test::train_tiny(TrainingStage::kFgd, *data_, test::write_tiny_recipe(path("fgd.json"), "fgd", 20), path("fgd"));
   const auto log = log_losses(path("fgd/training/fgd_log.csv"));

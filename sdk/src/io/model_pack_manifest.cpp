@@ -62,6 +62,12 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
   m.guidance_scale = f.number(diff, "guidance_scale", "diffusion.guidance_scale", -100, 100);
   m.smoothing_t0 = f.integer(diff, "smoothing_t0", "diffusion.smoothing_t0", 0, 100000);
   m.null_cond_prob = f.number(diff, "null_cond_prob", "diffusion.null_cond_prob", 0, 1);
+  m.time_input_scale = f.number_or(diff, "time_input_scale", "diffusion.time_input_scale", 0, 10000, 1.0);
+  if (!(m.time_input_scale > 0)) f.bad("diffusion.time_input_scale", "must be above 0");
+  const std::string prediction = f.string_or(diff, "prediction", "diffusion.prediction", "epsilon");
+  if (prediction != "epsilon" && prediction != "sample")
+    f.bad("diffusion.prediction", "must be \"epsilon\" or \"sample\"");
+  m.predicts_sample = prediction == "sample";
 
   if (!root.contains("srd")) f.bad("srd", "is missing (use null for a pack without a speaker decoder)");
   if (!root["srd"].is_null()) {
@@ -108,7 +114,9 @@ std::string model_pack_manifest_to_json(const ModelPackManifest& m) {
                     {"schedule", {{"num_steps", m.num_steps}, {"beta_1", m.beta_1}, {"beta_T", m.beta_T}, {"mode", "linear"}}},
                     {"guidance_scale", m.guidance_scale},
                     {"smoothing_t0", m.smoothing_t0},
-                    {"null_cond_prob", m.null_cond_prob}};
+                    {"null_cond_prob", m.null_cond_prob},
+                    {"time_input_scale", m.time_input_scale},
+                    {"prediction", m.predicts_sample ? "sample" : "epsilon"}};
   j["srd"] = m.has_srd ? nlohmann::ordered_json{{"cond_dim", m.srd_cond_dim}} : nlohmann::ordered_json(nullptr);
   j["mean_dir_vec"] = m.mean_dir_vec;
   j["sampler_defaults"] = {{"sampler", m.default_sampler},

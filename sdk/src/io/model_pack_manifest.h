@@ -39,6 +39,11 @@ struct ModelPackManifest {
   double guidance_scale = 1.15;
   int64_t smoothing_t0 = 25;
   double null_cond_prob = 0.1;
+  // Ours, not official (1 and ε there): the network's time input is
+  // s·β_t (β_t alone spans 1e-4..0.02, too narrow for the first Linear to
+  // tell the noise level), and what the network predicts.
+  double time_input_scale = 1.0;
+  bool predicts_sample = false;  // "prediction": "sample" (x0) or "epsilon"
 
   bool has_srd = false;
   int64_t srd_cond_dim = 64;

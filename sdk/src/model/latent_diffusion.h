@@ -31,14 +31,24 @@ struct LatentDiffusionImpl : torch::nn::Module {
     return null_cond_emb.unsqueeze(1).expand({batch, frames, -1});
   }
 
-  // The official ε-prediction objective for one batch: x0 = quant_conv(E(x))
-  // (B×T×d), t in 1..S per sample, eps the forward-process noise, and
-  // `drop_condition` (B bools) replacing a sample's whole context by the null
-  // embedding (classifier-free training).
+  // The official objective for one batch: x0 = quant_conv(E(x)) (B×T×d), t in
+  // 1..S per sample, eps the forward-process noise, and `drop_condition` (B
+  // bools) replacing a sample's whole context by the null embedding
+  // (classifier-free training). The mean squared error of the network's
+  // output against ε, or against x0 when `predicts_sample`.
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& context, const torch::Tensor& t,
                      const torch::Tensor& eps, const torch::Tensor& drop_condition);
 
+  // The network's time input for step t: β_t · time_input_scale.
+  torch::Tensor time_input(const torch::Tensor& t) const {
+    return diffusion_net->var_sched->betas.index_select(0, t) * time_input_scale;
+  }
+  // ε implied by a network output at x_t, step t (a tensor of B steps).
+  torch::Tensor eps_from_output(const torch::Tensor& output, const torch::Tensor& x_t, const torch::Tensor& t) const;
+
   ModelDims dims;
+  double time_input_scale = 1.0;  // manifest diffusion.time_input_scale
+  bool predicts_sample = false;   // manifest diffusion.prediction == "sample"
   AudioEncoder audio_encoder{nullptr};
   torch::Tensor null_cond_emb;  // 1 × (d + 32)
   DiffusionNet diffusion_net{nullptr};

@@ -8,7 +8,7 @@ namespace c2g2::sampler {
 
 GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
                                FastNoisePredictor* fast)
-    : net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)), fast_(fast) {
+    : ldm_(ldm), net_(ldm->diffusion_net->net), guidance_(guidance_scale), batch_(context.size(0)), fast_(fast) {
   doubled_context_ = torch::cat({ldm->null_context(batch_, context.size(1)), context});
   if (fast_) {
     const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
@@ -24,17 +24,24 @@ torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, co
       fail(ErrorCode::kInvalidArgument, "guided denoiser: x_t does not match the context's batch and the model");
     torch::Tensor eps = torch::empty_like(x);
     torch::Tensor raw = raw_out ? torch::empty({2 * batch_, x.size(1), x.size(2)}) : torch::Tensor();
-    const std::vector<float> beta(batch_, betas[t].item<float>());
+    const std::vector<float> beta(batch_, betas[t].item<float>() * static_cast<float>(ldm_->time_input_scale));
     fast_->guided_eps(x.data_ptr<float>(), beta.data(), static_cast<float>(guidance_), eps.data_ptr<float>(),
                       raw_out ? raw.data_ptr<float>() : nullptr);
     if (raw_out) *raw_out = raw;
-    return eps;
+    return as_eps(eps, x_t, t);
   }
-  torch::Tensor beta = betas.index({t}).expand({2 * batch_});
+  torch::Tensor beta = betas.index({t}).expand({2 * batch_}) * ldm_->time_input_scale;
   torch::Tensor out = net_.ptr()->forward(torch::cat({x_t, x_t}), beta, doubled_context_);
   if (raw_out) *raw_out = out;
   torch::Tensor e_u = out.slice(0, 0, batch_), e_c = out.slice(0, batch_, 2 * batch_);
-  return e_u + guidance_ * (e_c - e_u);
+  return as_eps(e_u + guidance_ * (e_c - e_u), x_t, t);
+}
+
+// Guidance is linear and x0 ↔ ε is affine at a fixed x_t, so guiding the
+// predicted x0 and converting equals converting both halves, then guiding.
+torch::Tensor GuidedDenoiser::as_eps(const torch::Tensor& guided, const torch::Tensor& x_t, int64_t t) const {
+  if (!ldm_->predicts_sample) return guided;
+  return ldm_->eps_from_output(guided, x_t, torch::full({x_t.size(0)}, t, torch::kInt64));
 }
 
 }  // namespace c2g2::sampler

@@ -1,6 +1,7 @@
-// Stage 2 (spec §6.4): ε-prediction on x0 = quant_conv(E(x)) of the frozen
-// VQ-VAE, context = [E(seed poses), WavEncoder(audio)], the whole context
-// replaced by the learned null embedding with probability null_cond_prob.
+// Stage 2 (spec §6.4): ε-prediction (or, our option, x0-prediction) on
+// x0 = quant_conv(E(x)) of the frozen VQ-VAE, context = [E(seed poses),
+// WavEncoder(audio)], the whole context replaced by the learned null
+// embedding with probability null_cond_prob.
 // With audio_feature_loss_weight the first two audio channels are also
 // taught each frame's loudness and its rise.
 #include "training/stage_factory.h"
@@ -33,6 +34,8 @@ class LdmTrainer final : public StageTrainer {
     m.diff_heads = recipe.widths.diff_heads;
     m.num_steps = recipe.diffusion_steps;
     m.null_cond_prob = recipe.null_cond_prob;
+    m.time_input_scale = recipe.time_input_scale;
+    m.predicts_sample = recipe.predicts_sample;
     m.default_steps = std::min<int64_t>(m.default_steps, m.num_steps);
     pack_ = model::ModelPack::create(m);
     pack_->vqvae = from.vqvae;
@@ -42,7 +45,7 @@ class LdmTrainer final : public StageTrainer {
   }
 
   std::vector<std::string> loss_names() const override {
-    std::vector<std::string> names = {"eps_mse"};
+    std::vector<std::string> names = {pack_->ldm->predicts_sample ? "x0_mse" : "eps_mse"};
     if (audio_weight_ > 0) names.push_back("audio_features");
     return names;
   }

@@ -88,7 +88,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
-      "audio_feature_loss_weight"};
+      "audio_feature_loss_weight", "time_input_scale", "prediction"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -115,6 +115,11 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       f.number_or(root, "bone_length_loss_weight", "bone_length_loss_weight", 0.0, 100.0, 0.0);
   r.audio_feature_loss_weight =
       f.number_or(root, "audio_feature_loss_weight", "audio_feature_loss_weight", 0.0, 100.0, 0.0);
+  r.time_input_scale = f.number_or(root, "time_input_scale", "time_input_scale", 0.0, 10000.0, 1.0);
+  if (!(r.time_input_scale > 0)) f.bad("time_input_scale", "must be above 0");
+  const std::string prediction = f.string_or(root, "prediction", "prediction", "epsilon");
+  if (prediction != "epsilon" && prediction != "sample") f.bad("prediction", "must be \"epsilon\" or \"sample\"");
+  r.predicts_sample = prediction == "sample";
   const std::string q = f.string_or(root, "srd_quantizer", "srd_quantizer", "frozen");
   if (q == "as_run") r.srd_quantizer = SrdQuantizer::kAsRun;
   else if (q != "frozen") f.bad("srd_quantizer", "must be \"frozen\" or \"as_run\"");
