@@ -1,6 +1,6 @@
 // Our diffusion options beside the official ε network: a scaled time input
-// and x0 ("sample") prediction, in the training loss and in the guided
-// denoiser that every sampler calls, on both network paths.
+// and x0 ("sample") or v ("velocity") prediction, in the training loss and in
+// the guided denoiser that every sampler calls, on both network paths.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -22,25 +22,28 @@ constexpr double kGuidance = 1.15;
   return ::testing::AssertionFailure() << "max difference " << worst << " > " << tol;
 }
 
-LatentDiffusion make_ldm(bool predicts_sample, double time_scale, uint64_t seed) {
+LatentDiffusion make_ldm(DiffusionPrediction prediction, double time_scale, uint64_t seed) {
   torch::manual_seed(seed);
   LatentDiffusion ldm(ModelDims::ted_gesture(), 500);
-  ldm->predicts_sample = predicts_sample;
+  ldm->prediction = prediction;
   ldm->time_input_scale = time_scale;
   ldm->eval();
   return ldm;
 }
 
-TEST(DiffusionParameterisation, SampleOutputGivesTheForwardProcessNoise) {
+TEST(DiffusionParameterisation, ExactOutputsGiveTheForwardProcessNoise) {
   torch::NoGradGuard no_grad;
-  LatentDiffusion ldm = make_ldm(true, 1.0, 1);
   const torch::Tensor x0 = torch::randn({3, 34, 64}), eps = torch::randn({3, 34, 64});
   const torch::Tensor t = torch::tensor({1, 250, 500}, torch::kInt64);
-  const torch::Tensor abar = ldm->diffusion_net->var_sched->alpha_bars.index_select(0, t).view({-1, 1, 1});
+  LatentDiffusion sample = make_ldm(DiffusionPrediction::kSample, 1.0, 1);
+  const torch::Tensor abar = sample->diffusion_net->var_sched->alpha_bars.index_select(0, t).view({-1, 1, 1});
   const torch::Tensor x_t = torch::sqrt(abar) * x0 + torch::sqrt(1 - abar) * eps;
   // Exact x0 in, the noise that made x_t out (t = 1 divides by √β₁ = 0.01).
-  EXPECT_TRUE(close(ldm->eps_from_output(x0, x_t, t), eps, 2e-3));
-  LatentDiffusion eps_net = make_ldm(false, 1.0, 1);
+  EXPECT_TRUE(close(sample->eps_from_output(x0, x_t, t), eps, 2e-3));
+  LatentDiffusion velocity = make_ldm(DiffusionPrediction::kVelocity, 1.0, 1);
+  const torch::Tensor v = torch::sqrt(abar) * eps - torch::sqrt(1 - abar) * x0;
+  EXPECT_TRUE(close(velocity->eps_from_output(v, x_t, t), eps, 1e-5));
+  LatentDiffusion eps_net = make_ldm(DiffusionPrediction::kEpsilon, 1.0, 1);
   EXPECT_TRUE(close(eps_net->eps_from_output(x0, x_t, t), x0, 0.0)) << "an ε network's output is ε";
 }
 
@@ -50,14 +53,18 @@ TEST(DiffusionParameterisation, LossTargetsAndTimeInput) {
   const torch::Tensor context = torch::randn({4, 34, 64 + 32});
   const torch::Tensor t = torch::tensor({3, 100, 300, 500}, torch::kInt64);
   const torch::Tensor keep = torch::zeros({4}, torch::kBool);
-  for (bool sample : {false, true}) {
-    SCOPED_TRACE(sample ? "x0 prediction" : "ε prediction");
-    LatentDiffusion ldm = make_ldm(sample, 40.0, 2);
+  for (DiffusionPrediction p :
+       {DiffusionPrediction::kEpsilon, DiffusionPrediction::kSample, DiffusionPrediction::kVelocity}) {
+    SCOPED_TRACE(diffusion_prediction_name(p));
+    LatentDiffusion ldm = make_ldm(p, 40.0, 2);
     const auto& sched = ldm->diffusion_net->var_sched;
     const torch::Tensor abar = sched->alpha_bars.index_select(0, t).view({-1, 1, 1});
     const torch::Tensor x_t = torch::sqrt(abar) * x0 + torch::sqrt(1 - abar) * eps;
     const torch::Tensor out = ldm->diffusion_net->net(x_t, sched->betas.index_select(0, t) * 40.0, context);
-    const double expected = torch::mse_loss(out, sample ? x0 : eps).item<double>();
+    const torch::Tensor target = p == DiffusionPrediction::kEpsilon  ? eps
+                                 : p == DiffusionPrediction::kSample ? x0
+                                                                     : torch::sqrt(abar) * eps - torch::sqrt(1 - abar) * x0;
+    const double expected = torch::mse_loss(out, target).item<double>();
     EXPECT_NEAR(ldm->loss(x0, context, t, eps, keep).item<double>(), expected, 1e-6 * expected);
     // The unscaled β is a different input: the scale reaches the network.
     const torch::Tensor raw_beta = ldm->diffusion_net->net(x_t, sched->betas.index_select(0, t), context);
@@ -67,7 +74,7 @@ TEST(DiffusionParameterisation, LossTargetsAndTimeInput) {
 
 TEST(DiffusionParameterisation, GuidedDenoiserGuidesTheSampleAndReturnsNoiseOnBothPaths) {
   torch::NoGradGuard no_grad;
-  LatentDiffusion ldm = make_ldm(true, 40.0, 3);
+  LatentDiffusion ldm = make_ldm(DiffusionPrediction::kSample, 40.0, 3);
   const auto& sched = ldm->diffusion_net->var_sched;
   const int64_t b = 2, t = 120;
   const torch::Tensor context = torch::randn({b, 34, 64 + 32});

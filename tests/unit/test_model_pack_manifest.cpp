@@ -57,13 +57,16 @@ TEST(ModelPackManifestSchema, ParseRoundTrip) {
 TEST(ModelPackManifestSchema, DiffusionParameterisationRoundTripsAndDefaultsToTheOfficial) {
   ModelPackManifest m = sample(true);
   m.time_input_scale = 50.0;
-  m.predicts_sample = true;
+  m.prediction = DiffusionPrediction::kSample;
   const auto doc = nlohmann::json::parse(model_pack_manifest_to_json(m));
   EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", doc)), "");
   EXPECT_EQ(doc["diffusion"]["prediction"], "sample");
   const ModelPackManifest back = parse_model_pack_manifest(doc.dump(), "m.json");
   EXPECT_EQ(back.time_input_scale, 50.0);
-  EXPECT_TRUE(back.predicts_sample);
+  EXPECT_EQ(back.prediction, DiffusionPrediction::kSample);
+  m.prediction = DiffusionPrediction::kVelocity;
+  EXPECT_EQ(parse_model_pack_manifest(model_pack_manifest_to_json(m), "m.json").prediction,
+            DiffusionPrediction::kVelocity);
 
   // Packs written before these fields existed (and converted official ones)
   // read as the official ε network with the raw β input.
@@ -73,9 +76,9 @@ TEST(ModelPackManifestSchema, DiffusionParameterisationRoundTripsAndDefaultsToTh
   EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", old)), "");
   const ModelPackManifest official = parse_model_pack_manifest(old.dump(), "m.json");
   EXPECT_EQ(official.time_input_scale, 1.0);
-  EXPECT_FALSE(official.predicts_sample);
+  EXPECT_EQ(official.prediction, DiffusionPrediction::kEpsilon);
 
-  for (const auto& [field, value] : {std::pair<std::string, nlohmann::json>{"prediction", "velocity"},
+  for (const auto& [field, value] : {std::pair<std::string, nlohmann::json>{"prediction", "noise"},
                                      {"time_input_scale", 0.0},
                                      {"time_input_scale", -3.0}}) {
     auto bad = doc;

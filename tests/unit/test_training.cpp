@@ -244,7 +244,7 @@ TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   EXPECT_LT(x0.back(), x0.front()) << "x0 loss did not fall";
 
   auto model = GestureModel::load(path("x_ldm"));
-  EXPECT_TRUE(model->manifest().predicts_sample);
+  EXPECT_EQ(model->manifest().prediction, DiffusionPrediction::kSample);
   EXPECT_EQ(model->manifest().time_input_scale, 50.0);
   GenerationOptions options;
   options.sampler = SamplerKind::kDdim;

@@ -10,6 +10,24 @@
 namespace c2g2 {
 using nlohmann::json;
 
+const char* diffusion_prediction_name(DiffusionPrediction p) {
+  switch (p) {
+    case DiffusionPrediction::kSample: return "sample";
+    case DiffusionPrediction::kVelocity: return "velocity";
+    case DiffusionPrediction::kEpsilon: break;
+  }
+  return "epsilon";
+}
+
+bool parse_diffusion_prediction(const std::string& name, DiffusionPrediction* out) {
+  for (DiffusionPrediction p : {DiffusionPrediction::kEpsilon, DiffusionPrediction::kSample, DiffusionPrediction::kVelocity})
+    if (name == diffusion_prediction_name(p)) {
+      *out = p;
+      return true;
+    }
+  return false;
+}
+
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
   json root;
   try {
@@ -64,10 +82,8 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
   m.null_cond_prob = f.number(diff, "null_cond_prob", "diffusion.null_cond_prob", 0, 1);
   m.time_input_scale = f.number_or(diff, "time_input_scale", "diffusion.time_input_scale", 0, 10000, 1.0);
   if (!(m.time_input_scale > 0)) f.bad("diffusion.time_input_scale", "must be above 0");
-  const std::string prediction = f.string_or(diff, "prediction", "diffusion.prediction", "epsilon");
-  if (prediction != "epsilon" && prediction != "sample")
-    f.bad("diffusion.prediction", "must be \"epsilon\" or \"sample\"");
-  m.predicts_sample = prediction == "sample";
+  if (!parse_diffusion_prediction(f.string_or(diff, "prediction", "diffusion.prediction", "epsilon"), &m.prediction))
+    f.bad("diffusion.prediction", "must be \"epsilon\", \"sample\" or \"velocity\"");
 
   if (!root.contains("srd")) f.bad("srd", "is missing (use null for a pack without a speaker decoder)");
   if (!root["srd"].is_null()) {
@@ -116,7 +132,7 @@ std::string model_pack_manifest_to_json(const ModelPackManifest& m) {
                     {"smoothing_t0", m.smoothing_t0},
                     {"null_cond_prob", m.null_cond_prob},
                     {"time_input_scale", m.time_input_scale},
-                    {"prediction", m.predicts_sample ? "sample" : "epsilon"}};
+                    {"prediction", diffusion_prediction_name(m.prediction)}};
   j["srd"] = m.has_srd ? nlohmann::ordered_json{{"cond_dim", m.srd_cond_dim}} : nlohmann::ordered_json(nullptr);
   j["mean_dir_vec"] = m.mean_dir_vec;
   j["sampler_defaults"] = {{"sampler", m.default_sampler},

@@ -12,6 +12,14 @@
 
 namespace c2g2 {
 
+// What the noise predictor outputs. The official models predict the noise ε;
+// ours may predict the clean latent x0 ("sample") or v = √ᾱ·ε − √(1−ᾱ)·x0
+// ("velocity", ε-like at low noise and x0-like at high noise).
+enum class DiffusionPrediction { kEpsilon, kSample, kVelocity };
+// "epsilon" | "sample" | "velocity"; parsing fails on anything else.
+const char* diffusion_prediction_name(DiffusionPrediction p);
+bool parse_diffusion_prediction(const std::string& name, DiffusionPrediction* out);
+
 struct ModelPackManifest {
   static constexpr const char* kFormat = "c2g2-model-pack";
   static constexpr int kFormatVersion = 1;
@@ -43,7 +51,7 @@ struct ModelPackManifest {
   // s·β_t (β_t alone spans 1e-4..0.02, too narrow for the first Linear to
   // tell the noise level), and what the network predicts.
   double time_input_scale = 1.0;
-  bool predicts_sample = false;  // "prediction": "sample" (x0) or "epsilon"
+  DiffusionPrediction prediction = DiffusionPrediction::kEpsilon;
 
   bool has_srd = false;
   int64_t srd_cond_dim = 64;

@@ -22,14 +22,17 @@ torch::Tensor LatentDiffusionImpl::loss(const torch::Tensor& x0, const torch::Te
   torch::Tensor x_t = c0 * x0 + c1 * eps;
   torch::Tensor ctx = torch::where(drop_condition.view({-1, 1, 1}), null_context(x0.size(0), x0.size(1)), context);
   torch::Tensor predicted = diffusion_net->net(x_t, time_input(t), ctx);
-  const torch::Tensor& target = predicts_sample ? x0 : eps;
+  torch::Tensor target = eps;
+  if (prediction == DiffusionPrediction::kSample) target = x0;
+  if (prediction == DiffusionPrediction::kVelocity) target = c0 * eps - c1 * x0;
   return torch::mse_loss(predicted.reshape({-1, dims.latent_dim}), target.reshape({-1, dims.latent_dim}));
 }
 
 torch::Tensor LatentDiffusionImpl::eps_from_output(const torch::Tensor& output, const torch::Tensor& x_t,
                                                    const torch::Tensor& t) const {
-  if (!predicts_sample) return output;
+  if (prediction == DiffusionPrediction::kEpsilon) return output;
   torch::Tensor abar = diffusion_net->var_sched->alpha_bars.index_select(0, t).view({-1, 1, 1}).to(x_t.dtype());
+  if (prediction == DiffusionPrediction::kVelocity) return torch::sqrt(1 - abar) * x_t + torch::sqrt(abar) * output;
   return (x_t - torch::sqrt(abar) * output) / torch::sqrt(1 - abar);
 }
 

@@ -5,6 +5,7 @@
 
 #include <torch/torch.h>
 
+#include "io/model_pack_manifest.h"
 #include "model/audio_encoder.h"
 #include "model/model_dims.h"
 #include "model/noise_predictor.h"
@@ -35,7 +36,7 @@ struct LatentDiffusionImpl : torch::nn::Module {
   // 1..S per sample, eps the forward-process noise, and `drop_condition` (B
   // bools) replacing a sample's whole context by the null embedding
   // (classifier-free training). The mean squared error of the network's
-  // output against ε, or against x0 when `predicts_sample`.
+  // output against what `prediction` names: ε, x0 or v.
   torch::Tensor loss(const torch::Tensor& x0, const torch::Tensor& context, const torch::Tensor& t,
                      const torch::Tensor& eps, const torch::Tensor& drop_condition);
 
@@ -48,7 +49,7 @@ struct LatentDiffusionImpl : torch::nn::Module {
 
   ModelDims dims;
   double time_input_scale = 1.0;  // manifest diffusion.time_input_scale
-  bool predicts_sample = false;   // manifest diffusion.prediction == "sample"
+  DiffusionPrediction prediction = DiffusionPrediction::kEpsilon;  // manifest diffusion.prediction
   AudioEncoder audio_encoder{nullptr};
   torch::Tensor null_cond_emb;  // 1 × (d + 32)
   DiffusionNet diffusion_net{nullptr};

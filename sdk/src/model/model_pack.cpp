@@ -53,7 +53,7 @@ std::shared_ptr<ModelPack> ModelPack::create(const ModelPackManifest& manifest) 
   pack->vqvae = VqVae(pack->dims);
   pack->ldm = LatentDiffusion(pack->dims, manifest.num_steps);
   pack->ldm->time_input_scale = manifest.time_input_scale;
-  pack->ldm->predicts_sample = manifest.predicts_sample;
+  pack->ldm->prediction = manifest.prediction;
   if (manifest.has_srd) pack->srd = SpeakerVqVae(pack->dims);
   pack->mean_dir_vec = torch::tensor(manifest.mean_dir_vec);
   return pack;

@@ -37,10 +37,10 @@ torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, co
   return as_eps(e_u + guidance_ * (e_c - e_u), x_t, t);
 }
 
-// Guidance is linear and x0 ↔ ε is affine at a fixed x_t, so guiding the
-// predicted x0 and converting equals converting both halves, then guiding.
+// Guidance is linear and x0 ↔ ε (v ↔ ε) is affine at a fixed x_t, so guiding
+// the network output and converting equals converting both halves, then guiding.
 torch::Tensor GuidedDenoiser::as_eps(const torch::Tensor& guided, const torch::Tensor& x_t, int64_t t) const {
-  if (!ldm_->predicts_sample) return guided;
+  if (ldm_->prediction == DiffusionPrediction::kEpsilon) return guided;
   return ldm_->eps_from_output(guided, x_t, torch::full({x_t.size(0)}, t, torch::kInt64));
 }
 

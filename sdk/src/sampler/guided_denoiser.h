@@ -1,7 +1,7 @@
 // ε prediction with classifier-free guidance, as the official sampler runs it:
 // one network call on a doubled batch whose first half is unconditional,
-// then e = e_u + w·(e_c − e_u). A network that predicts x0 is guided the same
-// way and its result turned into ε.
+// then e = e_u + w·(e_c − e_u). A network that predicts x0 or v is guided the
+// same way and its result turned into ε.
 #pragma once
 
 #include <torch/torch.h>
@@ -23,8 +23,8 @@ class GuidedDenoiser {
                  FastNoisePredictor* fast = nullptr);
 
   // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
-  // 2B-batch network output [unconditional; conditional] (x0 for a network
-  // that predicts it).
+  // 2B-batch network output [unconditional; conditional] (x0 or v for a
+  // network that predicts those).
   torch::Tensor operator()(const torch::Tensor& x_t, int64_t t, const torch::Tensor& betas,
                            torch::Tensor* raw_out = nullptr) const;
 

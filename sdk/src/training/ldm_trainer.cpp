@@ -1,4 +1,4 @@
-// Stage 2 (spec §6.4): ε-prediction (or, our option, x0-prediction) on
+// Stage 2 (spec §6.4): ε-prediction (or, our options, x0 or v) on
 // x0 = quant_conv(E(x)) of the frozen VQ-VAE, context = [E(seed poses),
 // WavEncoder(audio)], the whole context replaced by the learned null
 // embedding with probability null_cond_prob.
@@ -35,7 +35,7 @@ class LdmTrainer final : public StageTrainer {
     m.num_steps = recipe.diffusion_steps;
     m.null_cond_prob = recipe.null_cond_prob;
     m.time_input_scale = recipe.time_input_scale;
-    m.predicts_sample = recipe.predicts_sample;
+    m.prediction = recipe.prediction;
     m.default_steps = std::min<int64_t>(m.default_steps, m.num_steps);
     pack_ = model::ModelPack::create(m);
     pack_->vqvae = from.vqvae;
@@ -45,7 +45,8 @@ class LdmTrainer final : public StageTrainer {
   }
 
   std::vector<std::string> loss_names() const override {
-    std::vector<std::string> names = {pack_->ldm->predicts_sample ? "x0_mse" : "eps_mse"};
+    static const char* const kLossName[] = {"eps_mse", "x0_mse", "v_mse"};
+    std::vector<std::string> names = {kLossName[static_cast<int>(pack_->ldm->prediction)]};
     if (audio_weight_ > 0) names.push_back("audio_features");
     return names;
   }

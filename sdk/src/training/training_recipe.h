@@ -10,6 +10,8 @@
 #include <optional>
 #include <string>
 
+#include "io/model_pack_manifest.h"
+
 namespace c2g2 {
 
 enum class TrainingStage { kVqVae, kLatentDiffusion, kSpeakerDecoder, kFgd };
@@ -76,13 +78,12 @@ struct TrainingRecipe {
   // (0): trained from the ε loss alone, the raw-waveform encoder learns too
   // slowly for a short run, and the noise predictor learns to ignore it.
   double audio_feature_loss_weight = 0.0;
-  // ldm: the noise predictor's time input scale and whether it predicts x0
-  // ("sample") instead of ε. Not in the official recipe (1, "epsilon"): the
-  // raw β_t barely tells the network the noise level, and the ε loss gives the
-  // noisy steps, where only the condition can say what the motion is, almost
-  // no weight.
+  // ldm: the noise predictor's time input scale and what it predicts. Not in
+  // the official recipe (1, ε): the raw β_t barely tells the network the noise
+  // level, and the ε loss gives the noisy steps, where only the condition can
+  // say what the motion is, almost no weight.
   double time_input_scale = 1.0;
-  bool predicts_sample = false;
+  DiffusionPrediction prediction = DiffusionPrediction::kEpsilon;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };
