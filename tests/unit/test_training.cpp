@@ -201,13 +201,6 @@ TEST_F(Training, SrdQuantiserIsFrozenUnlessAsRun) {
   EXPECT_NE(codebook("q_asrun", "srd.quantize.codebook"), trained);
 }
 
-TEST_F(Training, VqAccelerationLossIsLoggedAndFalls) {
-  const std::vector<double> acceleration =
-      optional_loss_column(TrainingStage::kVqVae, "vqvae", "", "acceleration_loss_weight", "acceleration", 40);
-  ASSERT_GE(acceleration.size(), 2u);
-  EXPECT_LT(acceleration.back(), 0.7 * acceleration.front()) << "acceleration error did not fall";
-}
-
 TEST_F(Training, SrdBoneLengthLossIsLoggedAndFalls) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("b_vq.json"), "vqvae", 4), path("b_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("b_ldm.json"), "ldm", 2),

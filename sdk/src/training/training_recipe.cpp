@@ -88,7 +88,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
-      "audio_feature_loss_weight", "time_input_scale", "prediction", "acceleration_loss_weight"};
+      "audio_feature_loss_weight", "time_input_scale", "prediction"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -111,8 +111,6 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   r.null_cond_prob = f.number_or(root, "null_cond_prob", "null_cond_prob", 0.0, 1.0, 0.1);
   r.diffusion_steps = f.integer_or(root, "diffusion_steps", "diffusion_steps", 2, 10000, 500);
   r.quantizer_warmup_steps = f.integer_or(root, "quantizer_warmup_steps", "quantizer_warmup_steps", 0, kMaxSteps, 0);
-  r.acceleration_loss_weight =
-      f.number_or(root, "acceleration_loss_weight", "acceleration_loss_weight", 0.0, 100.0, 0.0);
   r.bone_length_loss_weight =
       f.number_or(root, "bone_length_loss_weight", "bone_length_loss_weight", 0.0, 100.0, 0.0);
   r.audio_feature_loss_weight =

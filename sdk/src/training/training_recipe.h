@@ -65,10 +65,6 @@ struct TrainingRecipe {
   // Not in the official recipe (0); without it small runs can collapse to one
   // motion (docs/default_model.md).
   int64_t quantizer_warmup_steps = 0;
-  // vqvae: weight of a loss matching the reconstruction's frame-to-frame
-  // acceleration to the target's. Not in the official recipe (0): small
-  // decoder wiggles add motion beats that BC counts.
-  double acceleration_loss_weight = 0.0;
   // srd: weight of a loss on each bone's length relative to the target's.
   // Not in the official recipe (0): the plain L1 lets short bones (fingers)
   // come out far too long or short.

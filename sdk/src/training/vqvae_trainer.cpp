@@ -1,9 +1,7 @@
 // Stage 1 (spec §3.6): L1 reconstruction + commitment; encoder, decoder and
 // the two frame convolutions optimised, the codebook learned by EMA + reset.
 // With quantizer_warmup_steps the first steps skip quantisation, so the
-// codebook starts from latents that already tell poses apart. With
-// acceleration_loss_weight the reconstruction's frame-to-frame acceleration
-// is also matched to the target's, against decoder jitter.
+// codebook starts from latents that already tell poses apart.
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -12,18 +10,10 @@
 namespace c2g2 {
 namespace {
 
-// Mean |Δ²x̂ − Δ²x| over frames: the second differences of B × T × D clips.
-torch::Tensor acceleration_error(const torch::Tensor& decoded, const torch::Tensor& target) {
-  auto second_difference = [](const torch::Tensor& x) {
-    return x.slice(1, 2) - 2 * x.slice(1, 1, -1) + x.slice(1, 0, -2);
-  };
-  return (second_difference(decoded) - second_difference(target)).abs().mean();
-}
-
 class VqVaeTrainer final : public StageTrainer {
  public:
   VqVaeTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance)
-      : warmup_steps_(recipe.quantizer_warmup_steps), acceleration_weight_(recipe.acceleration_loss_weight) {
+      : warmup_steps_(recipe.quantizer_warmup_steps) {
     ModelPackManifest m;
     m.name = recipe.name;
     m.skeleton = dataset.spec().name;
@@ -38,11 +28,7 @@ class VqVaeTrainer final : public StageTrainer {
     pack_ = model::ModelPack::create(m);
   }
 
-  std::vector<std::string> loss_names() const override {
-    std::vector<std::string> names = {"reconstruction", "commitment"};
-    if (acceleration_weight_ > 0) names.push_back("acceleration");
-    return names;
-  }
+  std::vector<std::string> loss_names() const override { return {"reconstruction", "commitment"}; }
   std::vector<torch::Tensor> trainable_parameters() override {
     std::vector<torch::Tensor> p;
     auto& vq = *pack_->vqvae;
@@ -60,23 +46,13 @@ class VqVaeTrainer final : public StageTrainer {
 
   StageLosses batch_loss(const TrainingClips& batch) override {
     auto& vq = *pack_->vqvae;
-    torch::Tensor total, reconstruction, commitment, decoded;
     if (step_ < warmup_steps_) {
-      decoded = vq.decode(vq.encode(batch.dir_vec));
-      total = reconstruction = (decoded - batch.dir_vec).abs().mean();
-      commitment = torch::zeros({});
-    } else {
-      model::GlobalGeneratorNoise noise;
-      model::VqVaeLoss l = pack_->vqvae->loss(batch.dir_vec, &noise);
-      total = l.total;
-      reconstruction = l.reconstruction;
-      commitment = l.commitment;
-      decoded = l.decoded;
+      torch::Tensor r = (vq.decode(vq.encode(batch.dir_vec)) - batch.dir_vec).abs().mean();
+      return {r, {r.detach(), torch::zeros({})}};
     }
-    if (acceleration_weight_ <= 0) return {total, {reconstruction.detach(), commitment.detach()}};
-    const torch::Tensor acceleration = acceleration_error(decoded, batch.dir_vec);
-    return {total + acceleration_weight_ * acceleration,
-            {reconstruction.detach(), commitment.detach(), acceleration.detach()}};
+    model::GlobalGeneratorNoise noise;
+    model::VqVaeLoss l = pack_->vqvae->loss(batch.dir_vec, &noise);
+    return {l.total, {l.reconstruction.detach(), l.commitment.detach()}};
   }
 
   void write_result(const std::string& out_dir, const nlohmann::json& summary) override {
@@ -85,7 +61,6 @@ class VqVaeTrainer final : public StageTrainer {
 
  private:
   int64_t warmup_steps_;
-  double acceleration_weight_;
   int64_t step_ = 0;  // of the training step under way (validation reuses the last one)
   std::shared_ptr<model::ModelPack> pack_;
 };
