@@ -69,6 +69,8 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
   EXPECT_GT(mean.fgd, 0.0);
   EXPECT_TRUE(std::isnan(mean.bc_per_frame)) << "a motionless clip has no motion beat";
   EXPECT_EQ(mean.bc_scored_clips, 0);
+  EXPECT_EQ(mean.motion_beats_per_clip, 0.0);
+  EXPECT_GT(gt.motion_beats_per_clip, 0.0);
   EXPECT_NEAR(mean.diversity_official, 0.0, 1e-5);  // identical clips: identical features
   EXPECT_NEAR(mean.diversity_paper, 0.0, 1e-5);
   // Real clips of the same split share the ground truth's distribution.
@@ -90,6 +92,8 @@ TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
   EXPECT_EQ(j["conditions"][2]["name"], "model");
   EXPECT_DOUBLE_EQ(j["conditions"][2]["fgd"].get<double>(), report_->condition("model").fgd);
   EXPECT_TRUE(j["conditions"][3]["bc_per_frame"].is_null());
+  EXPECT_DOUBLE_EQ(j["conditions"][0]["motion_beats_per_clip"].get<double>(),
+                   report_->condition("ground truth").motion_beats_per_clip);
   EXPECT_TRUE(j.contains("speaker_decoder_bone_length_error"));
   const std::string table = format_evaluation_table(*report_);
   EXPECT_NE(table.find("model, shuffled audio"), std::string::npos);

@@ -319,6 +319,8 @@ TEST(BeatConsistency, AverageIsWeightedByOnsetsAndSkipsAreCounted) {
   EXPECT_EQ(bc.audio_onset_count(), 4);
   EXPECT_EQ(bc.skipped_no_motion_beat(), 1);
   EXPECT_EQ(bc.skipped_no_audio_onset(), 1);
+  EXPECT_EQ(bc.samples_added(), 4);
+  EXPECT_EQ(bc.motion_beat_count(), 3);
 }
 
 TEST(BeatConsistency, SilentAudioIsSkippedNotDividedByZero) {

@@ -73,7 +73,7 @@ std::vector<int64_t> random_partners(int64_t n, uint64_t seed) {
 }
 
 double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::BcNormalization normalization,
-                        int64_t* scored) {
+                        int64_t* scored, double* beats_per_clip) {
   metrics::BeatConsistencyOptions o = metrics::official_bc_options(in.index.skeleton);
   o.normalization = normalization;
   metrics::BeatConsistency bc(o);
@@ -83,6 +83,8 @@ double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::Bc
   for (int64_t i = 0; i < u.size(0); ++i)
     bc.add_sample(u[i].data_ptr<float>(), frames, audio[i].data_ptr<float>(), samples);
   if (scored) *scored = bc.scored_samples();
+  if (beats_per_clip)
+    *beats_per_clip = static_cast<double>(bc.motion_beat_count()) / static_cast<double>(bc.samples_added());
   return bc.scored_samples() > 0 ? bc.value() : kNaN;
 }
 
@@ -94,8 +96,9 @@ ConditionScores score(const Inputs& in, const std::string& name, const torch::Te
   const int64_t n = features.size(0), f = features.size(1);
   s.fgd = metrics::frechet_distance(features.data_ptr<float>(), n, real_features.data_ptr<float>(), n, f);
   const torch::Tensor unit = model_space + in.mean.view({1, 1, -1});
-  s.bc_per_frame = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, &s.bc_scored_clips);
-  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, nullptr);
+  s.bc_per_frame =
+      beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, &s.bc_scored_clips, &s.motion_beats_per_clip);
+  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, nullptr, nullptr);
   s.diversity_official =
       metrics::official_diversity(features.data_ptr<float>(), n, f, std::min(o.diversity_batch, n), o.seed);
   s.diversity_paper =
@@ -206,8 +209,8 @@ std::string format_evaluation_table(const EvaluationReport& r) {
   std::snprintf(line, sizeof line, "%s on %lld '%s' clips (sampler %s, FGD network %s)\n", r.model_name.c_str(),
                 static_cast<long long>(r.clips), r.split.c_str(), r.sampler.c_str(), r.fgd_network.c_str());
   out += line;
-  std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
-                "Div official", "Div paper");
+  std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
+                "beats/clip", "Div official", "Div paper");
   out += line;
   auto cell = [](double v) {
     char b[32];
@@ -216,9 +219,9 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     return std::string(b);
   };
   for (const auto& c : r.conditions) {
-    std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %12s %12s\n", c.name.c_str(), cell(c.fgd).c_str(),
-                  cell(c.bc_per_frame).c_str(), cell(c.bc_per_bone).c_str(), cell(c.diversity_official).c_str(),
-                  cell(c.diversity_paper).c_str());
+    std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11.2f %12s %12s\n", c.name.c_str(), cell(c.fgd).c_str(),
+                  cell(c.bc_per_frame).c_str(), cell(c.bc_per_bone).c_str(), c.motion_beats_per_clip,
+                  cell(c.diversity_official).c_str(), cell(c.diversity_paper).c_str());
     out += line;
   }
   if (r.bone_length_error_mean >= 0.0) {
@@ -246,6 +249,7 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
                                {"bc_per_frame", number(c.bc_per_frame)},
                                {"bc_per_bone", number(c.bc_per_bone)},
                                {"bc_scored_clips", c.bc_scored_clips},
+                               {"motion_beats_per_clip", c.motion_beats_per_clip},
                                {"diversity_official", number(c.diversity_official)},
                                {"diversity_paper", number(c.diversity_paper)}});
   if (r.bone_length_error_mean >= 0.0)

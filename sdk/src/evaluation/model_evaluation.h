@@ -35,6 +35,9 @@ struct ConditionScores {
   double diversity_official = 0.0;
   double diversity_paper = 0.0;
   int64_t bc_scored_clips = 0;  // per-frame variant
+  // Per-frame variant: BC rises with the number of motion beats alone (a
+  // jittery motion scores high against any audio), so read it beside this.
+  double motion_beats_per_clip = 0.0;
 };
 
 struct EvaluationReport {

@@ -179,6 +179,8 @@ BcSampleOutcome BeatConsistency::add_sample(const float* unit_dir_vec, int64_t f
 
 BcSampleOutcome BeatConsistency::add_times(const std::vector<double>& motion_beat_times,
                                            const std::vector<double>& audio_onset_times) {
+  ++samples_added_;
+  motion_beat_count_ += static_cast<int64_t>(motion_beat_times.size());
   if (motion_beat_times.empty()) {
     ++skipped_no_motion_beat_;
     return BcSampleOutcome::kNoMotionBeat;

@@ -107,11 +107,17 @@ class BeatConsistency {
   int64_t skipped_no_motion_beat() const { return skipped_no_motion_beat_; }
   int64_t skipped_no_audio_onset() const { return skipped_no_audio_onset_; }
   int64_t audio_onset_count() const { return onset_count_; }  // Σ |A|, the weight
+  // Motion beats over every sample added, scored or not: BC rises with the
+  // beat density alone, so a score is read beside it.
+  int64_t motion_beat_count() const { return motion_beat_count_; }
+  int64_t samples_added() const { return samples_added_; }
 
  private:
   BeatConsistencyOptions options_;
   double weighted_sum_ = 0.0;
   int64_t onset_count_ = 0;
+  int64_t motion_beat_count_ = 0;
+  int64_t samples_added_ = 0;
   int64_t scored_ = 0;
   int64_t skipped_no_motion_beat_ = 0;
   int64_t skipped_no_audio_onset_ = 0;
