@@ -70,7 +70,6 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
   EXPECT_TRUE(std::isnan(mean.bc_per_frame)) << "a motionless clip has no motion beat";
   EXPECT_EQ(mean.bc_scored_clips, 0);
   EXPECT_EQ(mean.motion_beats_per_clip, 0.0);
-  EXPECT_GT(gt.motion_beats_per_clip, 0.0);
   EXPECT_NEAR(mean.diversity_official, 0.0, 1e-5);  // identical clips: identical features
   EXPECT_NEAR(mean.diversity_paper, 0.0, 1e-5);
   // Real clips of the same split share the ground truth's distribution.
@@ -79,7 +78,11 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
     if (c.name != "mean pose") {
       EXPECT_TRUE(std::isfinite(c.fgd)) << c.name;
       EXPECT_GE(c.fgd, -1e-9) << c.name;
+      // Every scored clip has at least one motion beat.
+      EXPECT_GE(c.motion_beats_per_clip * static_cast<double>(report_->clips), static_cast<double>(c.bc_scored_clips))
+          << c.name;
     }
+  EXPECT_GT(report_->condition("model").bc_scored_clips, 0) << "the invariant above is tested on no clip";
   EXPECT_GE(report_->bone_length_error_mean, 0.0);
   EXPECT_GE(report_->bone_length_error_max, report_->bone_length_error_mean);
 }
