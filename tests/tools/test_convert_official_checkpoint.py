@@ -321,6 +321,7 @@ class FullConversion(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("ted_expressive", result.stdout)
         self.assertIn("speaker (SRD)  yes", result.stdout)
+        self.assertIn("prediction     epsilon, time input 1·β_t", result.stdout)
 
     def test_key_set(self):
         ldm_kept = [k for k, _, _ in golden_entries("pose_latent_diffusion")

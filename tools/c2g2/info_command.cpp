@@ -27,6 +27,7 @@ void add_info_command(CLI::App& app) {
                 static_cast<long long>(m.diff_hidden), static_cast<long long>(m.diff_depth),
                 static_cast<long long>(m.diff_decoder_depth), static_cast<long long>(m.diff_heads),
                 static_cast<long long>(m.num_steps), m.beta_1, m.beta_T);
+    std::printf("prediction     %s, time input %g·β_t\n", diffusion_prediction_name(m.prediction), m.time_input_scale);
     std::printf("guidance       %g (smoothing below t = %lld)\n", m.guidance_scale, static_cast<long long>(m.smoothing_t0));
     std::printf("speaker (SRD)  %s\n", model->has_speaker_decoder() ? "yes: real-length output available" : "no");
     std::printf("defaults       %s, %lld steps, seed %llu\n", m.default_sampler.c_str(),
