@@ -19,13 +19,18 @@ const char* diffusion_prediction_name(DiffusionPrediction p) {
   return "epsilon";
 }
 
-bool parse_diffusion_prediction(const std::string& name, DiffusionPrediction* out) {
+void read_diffusion_parameterisation(const JsonFields& f, const json& parent, const std::string& path_prefix,
+                                     double* time_input_scale, DiffusionPrediction* prediction) {
+  const std::string scale_path = path_prefix + "time_input_scale", prediction_path = path_prefix + "prediction";
+  *time_input_scale = f.number_or(parent, "time_input_scale", scale_path, 0, 10000, 1.0);
+  if (!(*time_input_scale > 0)) f.bad(scale_path, "must be above 0");
+  const std::string name = f.string_or(parent, "prediction", prediction_path, "epsilon");
   for (DiffusionPrediction p : {DiffusionPrediction::kEpsilon, DiffusionPrediction::kSample, DiffusionPrediction::kVelocity})
     if (name == diffusion_prediction_name(p)) {
-      *out = p;
-      return true;
+      *prediction = p;
+      return;
     }
-  return false;
+  f.bad(prediction_path, "must be \"epsilon\", \"sample\" or \"velocity\"");
 }
 
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
@@ -80,10 +85,7 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
   m.guidance_scale = f.number(diff, "guidance_scale", "diffusion.guidance_scale", -100, 100);
   m.smoothing_t0 = f.integer(diff, "smoothing_t0", "diffusion.smoothing_t0", 0, 100000);
   m.null_cond_prob = f.number(diff, "null_cond_prob", "diffusion.null_cond_prob", 0, 1);
-  m.time_input_scale = f.number_or(diff, "time_input_scale", "diffusion.time_input_scale", 0, 10000, 1.0);
-  if (!(m.time_input_scale > 0)) f.bad("diffusion.time_input_scale", "must be above 0");
-  if (!parse_diffusion_prediction(f.string_or(diff, "prediction", "diffusion.prediction", "epsilon"), &m.prediction))
-    f.bad("diffusion.prediction", "must be \"epsilon\", \"sample\" or \"velocity\"");
+  read_diffusion_parameterisation(f, diff, "diffusion.", &m.time_input_scale, &m.prediction);
 
   if (!root.contains("srd")) f.bad("srd", "is missing (use null for a pack without a speaker decoder)");
   if (!root["srd"].is_null()) {

@@ -16,9 +16,15 @@ namespace c2g2 {
 // ours may predict the clean latent x0 ("sample") or v = √ᾱ·ε − √(1−ᾱ)·x0
 // ("velocity", ε-like at low noise and x0-like at high noise).
 enum class DiffusionPrediction { kEpsilon, kSample, kVelocity };
-// "epsilon" | "sample" | "velocity"; parsing fails on anything else.
+// "epsilon" | "sample" | "velocity".
 const char* diffusion_prediction_name(DiffusionPrediction p);
-bool parse_diffusion_prediction(const std::string& name, DiffusionPrediction* out);
+
+class JsonFields;
+// The optional "time_input_scale" (> 0, absent: 1) and "prediction" (absent:
+// "epsilon") of `parent`, a manifest's diffusion object or an ldm recipe;
+// errors name `path_prefix` + the field.
+void read_diffusion_parameterisation(const JsonFields& f, const nlohmann::json& parent, const std::string& path_prefix,
+                                     double* time_input_scale, DiffusionPrediction* prediction);
 
 struct ModelPackManifest {
   static constexpr const char* kFormat = "c2g2-model-pack";

@@ -34,7 +34,6 @@ class GuidedDenoiser {
   torch::Tensor as_eps(const torch::Tensor& guided, const torch::Tensor& x_t, int64_t t) const;
 
   model::LatentDiffusion ldm_;
-  model::NoisePredictor net_;
   torch::Tensor doubled_context_;
   double guidance_;
   int64_t batch_;

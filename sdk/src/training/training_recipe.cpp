@@ -115,10 +115,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       f.number_or(root, "bone_length_loss_weight", "bone_length_loss_weight", 0.0, 100.0, 0.0);
   r.audio_feature_loss_weight =
       f.number_or(root, "audio_feature_loss_weight", "audio_feature_loss_weight", 0.0, 100.0, 0.0);
-  r.time_input_scale = f.number_or(root, "time_input_scale", "time_input_scale", 0.0, 10000.0, 1.0);
-  if (!(r.time_input_scale > 0)) f.bad("time_input_scale", "must be above 0");
-  if (!parse_diffusion_prediction(f.string_or(root, "prediction", "prediction", "epsilon"), &r.prediction))
-    f.bad("prediction", "must be \"epsilon\", \"sample\" or \"velocity\"");
+  read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);
   const std::string q = f.string_or(root, "srd_quantizer", "srd_quantizer", "frozen");
   if (q == "as_run") r.srd_quantizer = SrdQuantizer::kAsRun;
   else if (q != "frozen") f.bad("srd_quantizer", "must be \"frozen\" or \"as_run\"");
