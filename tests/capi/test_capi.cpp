@@ -125,6 +125,9 @@ TEST_F(CApi, DescribesTheModel) {
   EXPECT_EQ(seeds, 4);
   EXPECT_EQ(srd, 1);
   EXPECT_EQ(fps, 15.0);
+  double guidance = 0;
+  ASSERT_C2G2_OK(c2g2_model_guidance_scale(model_.p, &guidance));
+  EXPECT_DOUBLE_EQ(guidance, 1.15);  // the official value the golden pack records
   int64_t parameters = 0;
   const char* manifest = nullptr;
   ASSERT_C2G2_OK(c2g2_model_parameter_count(model_.p, &parameters));
@@ -238,6 +241,41 @@ TEST_F(CApi, SamplerOptionsReachTheSampler) {
   EXPECT_EQ(std::stod(value), 1.0);
   EXPECT_EQ(c2g2_motion_provenance(eta.p, "no_such_key", &value), C2G2_INVALID_ARGUMENT);
   EXPECT_NE(std::string(c2g2_last_error_message()).find("no_such_key"), std::string::npos);
+}
+
+TEST_F(CApi, GuidanceScaleSetsHowMuchTheSpeechSteers) {
+  const std::vector<float> reversed(speech_->rbegin(), speech_->rend());
+  auto run = [&](double guidance, const std::vector<float>& speech) {
+    Session s;
+    make_session(s, 5);
+    EXPECT_EQ(c2g2_session_set_guidance_scale(s.p, guidance), C2G2_OK) << c2g2_last_error_message();
+    EXPECT_EQ(c2g2_session_set_speech_samples(s.p, speech.data(), int64_t(speech.size()), 1, 16000), C2G2_OK);
+    MotionHandle m;
+    EXPECT_EQ(c2g2_session_generate(s.p, m.out(), nullptr), C2G2_OK) << c2g2_last_error_message();
+    const char* value = nullptr;
+    EXPECT_EQ(c2g2_motion_provenance(m.p, "guidance_scale", &value), C2G2_OK);
+    EXPECT_DOUBLE_EQ(std::stod(value), guidance < 0 ? 1.15 : guidance);
+    return dirs_of(m.p);
+  };
+  const std::vector<float> model_own = generate(5);
+  // The model's own scale, given explicitly or restored by a negative value.
+  EXPECT_EQ(run(1.15, *speech_), model_own);
+  EXPECT_EQ(run(-1.0, *speech_), model_own);
+  const std::vector<float> plain = run(1.0, *speech_), strong = run(4.0, *speech_);
+  EXPECT_NE(plain, model_own);
+  EXPECT_NE(strong, model_own);
+  // Other speech moves the motion, unless guidance 0 drops the condition altogether.
+  EXPECT_NE(run(1.15, reversed), model_own);
+  EXPECT_EQ(run(0.0, reversed), run(0.0, *speech_));
+
+  Session s;
+  make_session(s, 5);
+  EXPECT_EQ(c2g2_session_set_guidance_scale(s.p, std::nan("")), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("guidance"), std::string::npos) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_session_set_guidance_scale(s.p, 100.5), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_session_set_guidance_scale(nullptr, 1.0), C2G2_INVALID_ARGUMENT);
+  double unused = 0;
+  EXPECT_EQ(c2g2_model_guidance_scale(nullptr, &unused), C2G2_INVALID_ARGUMENT);
 }
 
 TEST_F(CApi, RealLengthOutputWithAReference) {

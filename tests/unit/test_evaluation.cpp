@@ -55,6 +55,7 @@ TEST_F(Evaluation, HasEveryConditionOfTheTable) {
   EXPECT_EQ(r.clips, 12);
   EXPECT_EQ(r.split, "test");
   EXPECT_EQ(r.sampler, "ddim-3");
+  EXPECT_DOUBLE_EQ(r.guidance_scale, 1.15);  // the pack's, none was asked for
   ASSERT_EQ(r.conditions.size(), 6u);
   for (const char* name : {"ground truth", "vq-vae reconstruction", "model", "mean pose", "random real clip",
                            "model, shuffled audio"})
@@ -98,9 +99,29 @@ TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
   EXPECT_DOUBLE_EQ(j["conditions"][0]["motion_beats_per_clip"].get<double>(),
                    report_->condition("ground truth").motion_beats_per_clip);
   EXPECT_TRUE(j.contains("speaker_decoder_bone_length_error"));
+  EXPECT_DOUBLE_EQ(j["guidance_scale"].get<double>(), 1.15);
   const std::string table = format_evaluation_table(*report_);
   EXPECT_NE(table.find("model, shuffled audio"), std::string::npos);
   EXPECT_NE(table.find("bone lengths"), std::string::npos);
+}
+
+TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
+  EvaluationOptions o;
+  o.generation.sampler = SamplerKind::kDdim;
+  o.generation.steps = 3;
+  o.generation.threads = 1;
+  o.generation.guidance_scale = 0.0;
+  o.diversity_batch = 4;
+  const std::string& d = *dir_;
+  const EvaluationReport r = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  EXPECT_EQ(r.guidance_scale, 0.0);
+  EXPECT_NE(format_evaluation_table(r).find("guidance 0.00"), std::string::npos) << format_evaluation_table(r);
+  // Only the unconditional branch runs, so another clip's audio changes nothing.
+  const auto& own = r.condition("model");
+  const auto& other = r.condition("model, shuffled audio");
+  EXPECT_EQ(own.fgd, other.fgd);
+  EXPECT_EQ(own.motion_beats_per_clip, other.motion_beats_per_clip);
+  EXPECT_NE(own.fgd, report_->condition("model").fgd) << "the pack's own scale gives other motion";
 }
 
 TEST_F(Evaluation, RefusesMismatchedInputs) {

@@ -228,7 +228,7 @@ TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("x_vq.json"), "vqvae", 4), path("x_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
                    test::write_tiny_recipe(path("x_ldm.json"), "ldm", 40,
-                                           R"(, "prediction": "sample", "time_input_scale": 50)"),
+                                           R"(, "prediction": "sample", "time_input_scale": 50, "guidance_scale": 2.5)"),
                    path("x_ldm"), path("x_vq"));
   const std::string log = path("x_ldm/training/ldm_log.csv");
   EXPECT_TRUE(log_column(log, "eps_mse").empty());
@@ -239,6 +239,7 @@ TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   auto model = GestureModel::load(path("x_ldm"));
   EXPECT_EQ(model->manifest().prediction, DiffusionPrediction::kSample);
   EXPECT_EQ(model->manifest().time_input_scale, 50.0);
+  EXPECT_EQ(model->manifest().guidance_scale, 2.5);
   GenerationOptions options;
   options.sampler = SamplerKind::kDdim;
   options.steps = 5;
@@ -247,11 +248,11 @@ TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   EXPECT_EQ(out.unit.frames, 34);
   for (float v : out.unit.dirs) ASSERT_TRUE(std::isfinite(v));
 
-  EXPECT_THROW(parse_training_recipe(read_file(test::write_tiny_recipe(path("x_bad.json"), "ldm", 3,
-                                                                       R"(, "prediction": "x1")"),
-                                               1 << 20),
-                                     "x_bad.json"),
-               Error);
+  for (const char* bad : {R"(, "prediction": "x1")", R"(, "guidance_scale": -1)", R"(, "guidance_scale": 101)"})
+    EXPECT_THROW(parse_training_recipe(read_file(test::write_tiny_recipe(path("x_bad.json"), "ldm", 3, bad), 1 << 20),
+                                       "x_bad.json"),
+                 Error)
+        << bad;
 }
 
 TEST_F(Training, FgdNetworkTrainsAndLoads) {

@@ -29,6 +29,7 @@ struct GenerateArgs {
   uint64_t seed = 10;
   int64_t steps = 0;
   double eta = 0.0;
+  std::optional<double> guidance;
   int64_t reference_frame = 0;
   int threads = 0;
   bool real_length = false, as_run = false, quiet = false, joints = false;
@@ -121,6 +122,7 @@ void run_generate(const GenerateArgs& a) {
   options.sampler = a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm;
   options.steps = a.steps;
   options.ddim_eta = a.eta;
+  options.guidance_scale = a.guidance;
   options.seed = a.seed;
   options.as_run = a.as_run;
   options.threads = a.threads;
@@ -178,6 +180,9 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Reverse steps (default: DDPM the pack's schedule, DDIM 50)")
       ->check(CLI::Range(int64_t(1), int64_t(100000)));
   cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--guidance", a->guidance,
+                  "Classifier-free guidance scale: how strongly the speech steers the motion (default: the model's)")
+      ->check(CLI::Range(0.0, kMaxGuidanceScale));
   cmd->add_flag("--real-length", a->real_length, "Output real-length bone vectors via the speaker decoder");
   cmd->add_option("--reference", a->reference,
                   "Speaker reference: a speaker profile (.json) or a real-length motion (.json/.c2m)");

@@ -64,6 +64,10 @@ class Model(Handle):
         return bool(self._get("model_has_speaker_decoder", ctypes.c_int32))
 
     @property
+    def guidance_scale(self):
+        return self._get("model_guidance_scale", ctypes.c_double)
+
+    @property
     def parameter_count(self):
         return self._get("model_parameter_count", ctypes.c_int64)
 
@@ -156,7 +160,8 @@ class Session(Handle):
         self._model = model  # the C side keeps it alive too; this keeps the Python object
         self._progress = None  # the ctypes callback must outlive the runs
 
-    def configure(self, sampler=None, steps=None, eta=None, seed=None, threads=None, as_run=None, fast_kernels=None):
+    def configure(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
+                  fast_kernels=None):
         lib = _native.lib()
         if sampler is not None:
             if sampler not in SAMPLERS:
@@ -166,6 +171,8 @@ class Session(Handle):
             check(lib.session_set_steps(self, steps))
         if eta is not None:
             check(lib.session_set_ddim_eta(self, eta))
+        if guidance is not None:
+            check(lib.session_set_guidance_scale(self, guidance))
         if seed is not None:
             check(lib.session_set_seed(self, seed))
         if threads is not None:

@@ -144,6 +144,7 @@ class WithModel(unittest.TestCase):
         self.assertTrue(self.model.has_speaker_decoder)
         self.assertGreater(self.model.parameter_count, 1000000)
         self.assertEqual(self.model.manifest["name"], "golden-random-weights")
+        self.assertAlmostEqual(self.model.guidance_scale, 1.15)
 
     def test_generate_is_reproducible_and_inbetween_keeps_the_rest(self):
         s = self.session(5)
@@ -152,6 +153,10 @@ class WithModel(unittest.TestCase):
         self.assertEqual(take.frames, s.take_frame_count)
         self.assertEqual(take.provenance("seed"), "5")
         self.assertEqual(self.session(5).generate()[0].dirs(), take.dirs())
+        stronger, _ = self.session(5).configure(guidance=3.0).generate()
+        self.assertEqual(float(stronger.provenance("guidance_scale")), 3.0)
+        self.assertNotEqual(stronger.dirs(), take.dirs())
+        self.assertEqual(self.session(5).configure(guidance=3.0).configure(guidance=-1).generate()[0].dirs(), take.dirs())
         s.configure(seed=6)
         edited, _ = s.inbetween(take, 40, 60)
         a, b = take.dirs(), edited.dirs()

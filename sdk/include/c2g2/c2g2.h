@@ -173,6 +173,8 @@ C2G2_API c2g2_status c2g2_model_pose_dim(const c2g2_model* model, int32_t* out_p
 C2G2_API c2g2_status c2g2_model_seed_frame_count(const c2g2_model* model, int32_t* out_frames);
 /* 1 when the pack has the speaker-related decoder (real-length output). */
 C2G2_API c2g2_status c2g2_model_has_speaker_decoder(const c2g2_model* model, int32_t* out_has);
+/* The classifier-free guidance scale the pack samples with by default. */
+C2G2_API c2g2_status c2g2_model_guidance_scale(const c2g2_model* model, double* out_scale);
 /* Weights of all networks together. */
 C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t* out_parameters);
 /* The pack's manifest.json as loaded (widths, schedule, defaults, licence,
@@ -246,6 +248,11 @@ C2G2_API c2g2_status c2g2_session_set_sampler(c2g2_session* session, int32_t sam
 C2G2_API c2g2_status c2g2_session_set_steps(c2g2_session* session, int64_t steps);
 /* DDIM eta in [0, 1]: 0 deterministic .. 1 DDPM-like. */
 C2G2_API c2g2_status c2g2_session_set_ddim_eta(c2g2_session* session, double eta);
+/* How strongly the speech steers the motion: classifier-free guidance scale
+ * in [0, 100] (0 ignores the speech, 1 is plain conditional sampling, more
+ * follows it harder); a negative value restores the model's own
+ * (c2g2_model_guidance_scale, the default). */
+C2G2_API c2g2_status c2g2_session_set_guidance_scale(c2g2_session* session, double scale);
 /* Same seed, same options, same speech: the same motion (default 10). */
 C2G2_API c2g2_status c2g2_session_set_seed(c2g2_session* session, uint64_t seed);
 /* Reproduce the official scripts' train-mode behaviour (default 0). */

@@ -113,6 +113,11 @@ C2G2_API c2g2_status c2g2_model_has_speaker_decoder(const c2g2_model* model, int
                       [](const c2g2_model& m) { return m.model->has_speaker_decoder() ? 1 : 0; });
 }
 
+C2G2_API c2g2_status c2g2_model_guidance_scale(const c2g2_model* model, double* out_scale) {
+  return get_property("c2g2_model_guidance_scale", model, "model", out_scale,
+                      [](const c2g2_model& m) { return m.model->manifest().guidance_scale; });
+}
+
 C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t* out_parameters) {
   return get_property("c2g2_model_parameter_count", model, "model", out_parameters,
                       [](const c2g2_model& m) { return m.model->parameter_count(); });

@@ -105,6 +105,17 @@ C2G2_API c2g2_status c2g2_session_set_ddim_eta(c2g2_session* session, double eta
   });
 }
 
+C2G2_API c2g2_status c2g2_session_set_guidance_scale(c2g2_session* session, double scale) {
+  return guarded("c2g2_session_set_guidance_scale", [&] {
+    require_handle(session, "session");
+    if (std::isnan(scale) || scale > kMaxGuidanceScale)
+      fail(ErrorCode::kInvalidArgument, "guidance scale must be in [0, " + std::to_string(kMaxGuidanceScale) +
+                                            "] (negative: the model's own), got " + std::to_string(scale));
+    if (scale < 0.0) session->options.guidance_scale.reset();
+    else session->options.guidance_scale = scale;
+  });
+}
+
 C2G2_API c2g2_status c2g2_session_set_seed(c2g2_session* session, uint64_t seed) {
   return guarded("c2g2_session_set_seed", [&] {
     require_handle(session, "session");

@@ -170,6 +170,7 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.split = o.split;
   report.clips = n;
   report.sampler = sampler_label(*in.pack, o.generation);
+  report.guidance_scale = o.generation.guidance_scale.value_or(in.pack->manifest.guidance_scale);
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
   auto add = [&](const std::string& name, const torch::Tensor& model_space) {
@@ -206,8 +207,9 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
 std::string format_evaluation_table(const EvaluationReport& r) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%s on %lld '%s' clips (sampler %s, FGD network %s)\n", r.model_name.c_str(),
-                static_cast<long long>(r.clips), r.split.c_str(), r.sampler.c_str(), r.fgd_network.c_str());
+  std::snprintf(line, sizeof line, "%s on %lld '%s' clips (sampler %s, guidance %.2f, FGD network %s)\n",
+                r.model_name.c_str(), static_cast<long long>(r.clips), r.split.c_str(), r.sampler.c_str(),
+                r.guidance_scale, r.fgd_network.c_str());
   out += line;
   std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
                 "beats/clip", "Div official", "Div paper");
@@ -242,6 +244,7 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
   j["split"] = r.split;
   j["clips"] = r.clips;
   j["sampler"] = r.sampler;
+  j["guidance_scale"] = r.guidance_scale;
   j["conditions"] = nlohmann::ordered_json::array();
   for (const auto& c : r.conditions)
     j["conditions"].push_back({{"name", c.name},

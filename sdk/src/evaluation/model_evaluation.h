@@ -44,6 +44,7 @@ struct EvaluationReport {
   std::string model_name, fgd_network, split;
   int64_t clips = 0;
   std::string sampler;  // "ddim-50", ...
+  double guidance_scale = 0.0;
   std::vector<ConditionScores> conditions;  // ground truth first
   // Speaker decoder with each clip's frame-0 reference: |length − reference| /
   // reference over every bone and frame; negative without a speaker decoder.

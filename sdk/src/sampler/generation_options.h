@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace c2g2 {
@@ -21,6 +22,7 @@ struct KeyframePin {
 
 constexpr int64_t kDefaultPinRadius = 8;
 constexpr int64_t kMaxPinRadius = 60;
+constexpr double kMaxGuidanceScale = 100.0;
 
 struct GenerationOptions {
   SamplerKind sampler = SamplerKind::kDdpm;
@@ -28,6 +30,9 @@ struct GenerationOptions {
   // uses a fresh linear schedule of S steps (as the official 50-step runs do).
   int64_t steps = 0;
   double ddim_eta = 0.0;
+  // Classifier-free guidance scale; empty = the pack's (manifest
+  // diffusion.guidance_scale). 0 ignores the speech, 1 samples it plainly.
+  std::optional<double> guidance_scale;
   uint64_t seed = 10;
   // The official scripts never call eval(): the audio encoder's BatchNorm then
   // uses batch statistics and the SRD refits its codebook to each batch.

@@ -43,8 +43,11 @@ WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wa
                            const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const auto& d = pack.dims;
-  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run), pack.manifest.guidance_scale,
-                          fast);
+  if (options.guidance_scale && !(*options.guidance_scale >= 0.0 && *options.guidance_scale <= kMaxGuidanceScale))
+    fail(ErrorCode::kInvalidArgument, "guidance scale must be in [0, " + std::to_string(kMaxGuidanceScale) + "], got " +
+                                          std::to_string(*options.guidance_scale));
+  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run),
+                          options.guidance_scale.value_or(pack.manifest.guidance_scale), fast);
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   const int64_t steps = sampler_steps(pack, options);
   const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;

@@ -36,6 +36,7 @@ class LdmTrainer final : public StageTrainer {
     m.null_cond_prob = recipe.null_cond_prob;
     m.time_input_scale = recipe.time_input_scale;
     m.prediction = recipe.prediction;
+    m.guidance_scale = recipe.guidance_scale;
     m.default_steps = std::min<int64_t>(m.default_steps, m.num_steps);
     pack_ = model::ModelPack::create(m);
     pack_->vqvae = from.vqvae;

@@ -80,6 +80,10 @@ struct TrainingRecipe {
   // say what the motion is, almost no weight.
   double time_input_scale = 1.0;
   DiffusionPrediction prediction = DiffusionPrediction::kEpsilon;
+  // ldm: the classifier-free guidance scale the pack samples with by default
+  // (the official 1.15); a property of the trained network, so it is chosen
+  // by evaluating it (c2g2 eval --guidance) and recorded here.
+  double guidance_scale = 1.15;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };

@@ -48,7 +48,7 @@ TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) 
       {{"action", "settings"}, {"sampler", "ddim"}, {"steps", 5}, {"seed", 1}},
       {{"action", "generate"}},
       {{"action", "select"}, {"begin", begin}, {"end", end}},
-      {{"action", "settings"}, {"seed", 2}},
+      {{"action", "settings"}, {"seed", 2}, {"guidance", 2.5}},
       {{"action", "inbetween"}},
       {{"action", "playhead"}, {"frame", 60}},
       {{"action", "layout"}, {"layout", "side_by_side"}},
@@ -73,6 +73,12 @@ TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) 
     if (f < begin - 4 || f >= end + 4) EXPECT_TRUE(same) << "frame " << f << " outside the interval changed";
     if (f >= begin && f < end) EXPECT_FALSE(same) << "frame " << f << " inside the interval was not regenerated";
   }
+
+  // The in-between keeps the guidance scale it was made with; the first take the model's own.
+  std::ifstream session_file(dir + "/session.json");
+  const json session = json::parse(session_file);
+  EXPECT_TRUE(session["takes"][0]["settings"]["guidance_scale"].is_null()) << session.dump();
+  EXPECT_EQ(session["takes"][1]["settings"]["guidance_scale"], 2.5) << session.dump();
 
   // The reloaded session exports the same take.
   std::ifstream a(dir + "/take2.glb", std::ios::binary), b(dir + "/take2_reloaded.glb", std::ios::binary);
@@ -101,6 +107,10 @@ TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
   script = write_script(dir, json::array({{{"action", "generate"}, {"seed", 3}}}));
   EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
   EXPECT_NE(output.find("unknown field 'seed'"), std::string::npos) << output;
+
+  script = write_script(dir, json::array({{{"action", "settings"}, {"guidance", -1}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("guidance must be"), std::string::npos) << output;
 
   script = write_script(dir, json::array({{{"action", "export"}, {"path", "never.glb"}}}));
   EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);

@@ -86,6 +86,9 @@ TEST(Document, RefusesTakesThatDoNotFit) {
   Take bad_eta = make_take("Take 1", kFrames, 1);
   bad_eta.settings.ddim_eta = std::numeric_limits<double>::quiet_NaN();
   expect_refused(document, [&](Document& d) { d.add_take(bad_eta); }, "DDIM eta");
+  Take bad_guidance = make_take("Take 1", kFrames, 1);
+  bad_guidance.settings.guidance_scale = -0.5;
+  expect_refused(document, [&](Document& d) { d.add_take(bad_guidance); }, "guidance scale");
   Take bad_steps = make_take("Take 1", kFrames, 1);
   bad_steps.settings.steps = -1;
   expect_refused(document, [&](Document& d) { d.add_take(bad_steps); }, "sampler steps is outside 0..100000");

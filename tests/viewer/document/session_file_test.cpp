@@ -206,6 +206,23 @@ TEST_F(SessionFile, NamesTheFieldOfAWrongType) {
                               {"takes[0].settings.sampler: unknown sampler 'euler'"});
   expect_damaged_json_refused([](json& root) { root["pins"][1]["pose"][3] = {1.0, 0.0}; },
                               {"pins[1].pose[3]: expected an [x, y, z] vector"});
+  expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = "2"; },
+                              {"takes[1].settings.guidance_scale: expected a number"});
+  expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = 101; },
+                              {"takes[1].settings.guidance_scale"});
+}
+
+TEST_F(SessionFile, ReadsAMissingOrNullGuidanceScaleAsTheModelsOwn) {
+  const Document document = test::full_document(scratch.path());
+  ASSERT_EQ(document.data().takes[1].settings.guidance_scale, 2.5);
+  save_session(document, session_path());
+  json root = json::parse(read_text(session_path()));
+  EXPECT_TRUE(root["takes"][0]["settings"]["guidance_scale"].is_null());
+  root["takes"][1]["settings"].erase("guidance_scale");  // as sessions saved before the field existed
+  write_text(session_path(), root.dump());
+  const Document loaded = load_session(session_path());
+  EXPECT_FALSE(loaded.data().takes[0].settings.guidance_scale);
+  EXPECT_FALSE(loaded.data().takes[1].settings.guidance_scale);
 }
 
 TEST_F(SessionFile, NamesMissingAndUnknownFields) {

@@ -72,6 +72,8 @@ TEST_F(SessionSchema, DocumentsItRejectsTheLoaderRejects) {
       {"steps as a fraction", [](json& d) { d["takes"][0]["settings"]["steps"] = 7.5; }},
       {"an unknown sampler", [](json& d) { d["takes"][0]["settings"]["sampler"] = "euler"; }},
       {"eta above one", [](json& d) { d["takes"][1]["settings"]["ddim_eta"] = 1.5; }},
+      {"a negative guidance scale", [](json& d) { d["takes"][1]["settings"]["guidance_scale"] = -0.5; }},
+      {"guidance as a string", [](json& d) { d["takes"][0]["settings"]["guidance_scale"] = "2"; }},
       {"a negative seed", [](json& d) { d["takes"][0]["settings"]["seed"] = -3; }},
       {"a two-component bone", [](json& d) { d["pins"][0]["pose"][0] = {0.0, 1.0}; }},
       {"a motion frame without a frame", [](json& d) { d["speaker"].erase("frame"); }},

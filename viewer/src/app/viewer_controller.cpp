@@ -39,11 +39,13 @@ void ViewerController::open_model(const std::string& pack_dir) {
   const std::string audio = document().data().audio_path;
   if (!audio.empty()) worker->load_speech(audio);
   const TakeShape shape = worker->take_shape();
-  double fps = 15.0;
+  double fps = 15.0, guidance = 1.15;
   check(c2g2_model_fps(model.get(), &fps), "c2g2_model_fps");
+  check(c2g2_model_guidance_scale(model.get(), &guidance), "c2g2_model_guidance_scale");
   edit("Open model", [&](Document& d) { d.set_model(pack_dir, shape); });
   worker_ = std::move(worker);
   fps_ = fps;
+  model_guidance_scale_ = guidance;
   status_ = "Opened model " + pack_dir;
 }
 
@@ -92,9 +94,11 @@ void ViewerController::load_session(const std::string& path) {
                              " frames, but its speech and model now make takes of " +
                              std::to_string(worker->take_shape().frames));
   auto character = load_character_preview(data.character_path);
-  double fps = 15.0;
+  double fps = 15.0, guidance = 1.15;
   check(c2g2_model_fps(model.get(), &fps), "c2g2_model_fps");
+  check(c2g2_model_guidance_scale(model.get(), &guidance), "c2g2_model_guidance_scale");
   fps_ = fps;
+  model_guidance_scale_ = guidance;
   worker_ = std::move(worker);
   character_ = std::move(character);
   ++character_revision_;

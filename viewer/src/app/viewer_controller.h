@@ -103,6 +103,8 @@ class ViewerController {
   // Take frames (0 without speech or model) and motion frames per second.
   int64_t frame_count() const { return document().data().take_shape.frames; }
   double fps() const { return fps_; }
+  // The guidance scale the open model samples with unless a take's settings say otherwise.
+  double model_guidance_scale() const { return model_guidance_scale_; }
   int64_t playhead_frame() const;
   const WaveformSummary* waveform() const { return waveform_.get(); }
   const std::vector<int64_t>& onset_frames() const { return onset_frames_; }
@@ -128,6 +130,7 @@ class ViewerController {
 
   int32_t threads_;
   double fps_ = 15.0;
+  double model_guidance_scale_ = 1.15;
   History history_;
   std::unique_ptr<GenerationWorker> worker_;
   std::unique_ptr<AudioPlayer> audio_;

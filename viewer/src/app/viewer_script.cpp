@@ -26,7 +26,7 @@ const std::map<std::string, std::set<std::string>>& action_fields() {
       {"open_character", {"path"}},
       {"load_session", {"path"}},
       {"save_session", {"path"}},
-      {"settings", {"sampler", "steps", "seed", "eta"}},
+      {"settings", {"sampler", "steps", "seed", "eta", "guidance"}},
       {"generate", {}},
       {"select", {"begin", "end"}},
       {"inbetween", {}},
@@ -145,6 +145,13 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
       if (!eta.is_number() || eta.get<double>() < 0.0 || eta.get<double>() > 1.0)
         throw std::runtime_error("eta must be a number in [0, 1]");
       c.settings.ddim_eta = eta.get<double>();
+    }
+    if (a.has("guidance")) {
+      const json& g = a.raw("guidance");
+      if (g.is_null()) c.settings.guidance_scale.reset();
+      else if (!g.is_number() || !(g.get<double>() >= 0.0 && g.get<double>() <= kMaxGuidanceScale))
+        throw std::runtime_error("guidance must be a number in [0, 100] or null (the model's own)");
+      else c.settings.guidance_scale = g.get<double>();
     }
     return;
   }

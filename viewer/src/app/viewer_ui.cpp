@@ -160,6 +160,14 @@ void ViewerUi::generation_panel() {
     float eta = static_cast<float>(s.ddim_eta);
     if (ImGui::SliderFloat("DDIM eta", &eta, 0.0f, 1.0f)) s.ddim_eta = eta;
   }
+  float guidance = static_cast<float>(s.guidance_scale.value_or(controller_.model_guidance_scale()));
+  if (ImGui::SliderFloat("Guidance", &guidance, 0.0f, 6.0f, s.guidance_scale ? "%.2f" : "%.2f (model's)",
+                         ImGuiSliderFlags_AlwaysClamp))
+    s.guidance_scale = guidance;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("How strongly the speech steers the motion: 0 ignores it, 1 follows it plainly, more follows it "
+                      "harder. Right-click: the model's own");
+  if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) s.guidance_scale.reset();
   const bool busy = controller_.busy();
   if (busy) {
     ImGui::ProgressBar(controller_.progress(), ImVec2(-1, 0));

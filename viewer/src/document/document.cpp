@@ -40,6 +40,9 @@ void check_settings(const SamplerSettings& settings, const std::string& owner) {
     fail(owner + ": seed " + std::to_string(settings.seed) + " is above " + std::to_string(kMaxSeed));
   if (!std::isfinite(settings.ddim_eta) || settings.ddim_eta < 0.0 || settings.ddim_eta > 1.0)
     fail(owner + ": DDIM eta " + std::to_string(settings.ddim_eta) + " is outside [0, 1]");
+  if (settings.guidance_scale && !(*settings.guidance_scale >= 0.0 && *settings.guidance_scale <= kMaxGuidanceScale))
+    fail(owner + ": guidance scale " + std::to_string(*settings.guidance_scale) + " is outside [0, " +
+         std::to_string(kMaxGuidanceScale) + "]");
 }
 
 void check_take_motion(const MotionHandle& motion, int32_t representation, const TakeShape& shape,
@@ -173,7 +176,8 @@ void check_document(const DocumentData& data) {
 }  // namespace
 
 bool operator==(const SamplerSettings& a, const SamplerSettings& b) {
-  return a.sampler == b.sampler && a.steps == b.steps && a.ddim_eta == b.ddim_eta && a.seed == b.seed;
+  return a.sampler == b.sampler && a.steps == b.steps && a.ddim_eta == b.ddim_eta &&
+         a.guidance_scale == b.guidance_scale && a.seed == b.seed;
 }
 
 bool operator==(const TakeOrigin& a, const TakeOrigin& b) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct SamplerSettings {
   int64_t steps = 50;     // 0: the sampler's default; at most 100000
   double ddim_eta = 0.0;  // [0, 1]; used by DDIM only
   uint64_t seed = 10;  // at most kMaxSeed
+  std::optional<double> guidance_scale;  // [0, kMaxGuidanceScale]; empty: the model's own
 };
 bool operator==(const SamplerSettings& a, const SamplerSettings& b);
 inline bool operator!=(const SamplerSettings& a, const SamplerSettings& b) { return !(a == b); }
@@ -96,6 +98,7 @@ constexpr int64_t kMaxPinRadius = 60;
 constexpr int64_t kDefaultPinRadius = 8;
 // Seeds stay within int64 so every JSON tool reads them back exactly.
 constexpr int64_t kMaxSeed = std::numeric_limits<int64_t>::max();
+constexpr double kMaxGuidanceScale = 100.0;  // c2g2_session_set_guidance_scale's range
 
 // Everything a document holds, as plain data. Document guards its invariants.
 struct DocumentData {

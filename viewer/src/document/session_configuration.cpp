@@ -43,6 +43,7 @@ void configure_session(c2g2_session* session, const c2g2_model* model, const Gen
         "setting the sampler");
   check(c2g2_session_set_steps(session, settings.steps), "setting the sampler steps");
   check(c2g2_session_set_ddim_eta(session, settings.ddim_eta), "setting DDIM eta");
+  check(c2g2_session_set_guidance_scale(session, settings.guidance_scale.value_or(-1.0)), "setting the guidance scale");
   check(c2g2_session_set_seed(session, settings.seed), "setting the seed");
   check(c2g2_session_set_threads(session, job.threads), "setting the thread count");
   check(c2g2_session_clear_pins(session), "clearing the keyframe pins");

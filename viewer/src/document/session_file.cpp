@@ -126,6 +126,7 @@ json take_json(const Take& take, const fs::path& takes_folder, std::set<std::str
        {{"sampler", sampler_name(take.settings.sampler)},
         {"steps", take.settings.steps},
         {"ddim_eta", take.settings.ddim_eta},
+        {"guidance_scale", take.settings.guidance_scale ? json(*take.settings.guidance_scale) : json(nullptr)},
         {"seed", take.settings.seed}}},
       {"origin", origin},
   };
@@ -241,11 +242,14 @@ Sampler read_sampler(const Fields& fields) {
 }
 
 SamplerSettings read_settings(const Fields& fields) {
-  fields.only({"sampler", "steps", "ddim_eta", "seed"});
+  fields.only({"sampler", "steps", "ddim_eta", "guidance_scale", "seed"});
   SamplerSettings settings;
   settings.sampler = read_sampler(fields);
   settings.steps = fields.integer("steps", 0, 100000);
   settings.ddim_eta = fields.number("ddim_eta", 0.0, 1.0);
+  // Absent (sessions saved before it existed) or null: the model's own.
+  if (fields.has("guidance_scale") && !fields.required("guidance_scale").is_null())
+    settings.guidance_scale = fields.number("guidance_scale", 0.0, kMaxGuidanceScale);
   settings.seed = static_cast<uint64_t>(fields.integer("seed", 0, kMaxSeed));
   return settings;
 }
