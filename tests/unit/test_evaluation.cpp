@@ -122,6 +122,8 @@ TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
   EXPECT_EQ(own.fgd, other.fgd);
   EXPECT_EQ(own.motion_beats_per_clip, other.motion_beats_per_clip);
   EXPECT_NE(own.fgd, report_->condition("model").fgd) << "the pack's own scale gives other motion";
+  o.generation.guidance_scale = 101.0;
+  EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
 }
 
 TEST_F(Evaluation, RefusesMismatchedInputs) {

@@ -26,7 +26,7 @@ Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepr
                   {"model", model.manifest().name},
                   {"sampler", options.sampler == SamplerKind::kDdim ? "ddim" : "ddpm"},
                   {"steps", std::to_string(sampler::sampler_steps(model.pack(), options))},
-                  {"guidance_scale", std::to_string(options.guidance_scale.value_or(model.manifest().guidance_scale))},
+                  {"guidance_scale", std::to_string(sampler::sampler_guidance_scale(model.pack(), options))},
                   {"seed", std::to_string(options.seed)},
                   {"as_run", options.as_run ? "true" : "false"}};
   if (options.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(options.ddim_eta);

@@ -170,7 +170,7 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.split = o.split;
   report.clips = n;
   report.sampler = sampler_label(*in.pack, o.generation);
-  report.guidance_scale = o.generation.guidance_scale.value_or(in.pack->manifest.guidance_scale);
+  report.guidance_scale = sampler::sampler_guidance_scale(*in.pack, o.generation);
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
   auto add = [&](const std::string& name, const torch::Tensor& model_space) {

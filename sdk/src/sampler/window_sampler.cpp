@@ -26,6 +26,14 @@ int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& opt
   return pack.manifest.default_sampler == "ddim" ? pack.manifest.default_steps : 50;
 }
 
+double sampler_guidance_scale(const model::ModelPack& pack, const GenerationOptions& options) {
+  const double scale = options.guidance_scale.value_or(pack.manifest.guidance_scale);
+  if (options.guidance_scale && !(scale >= 0.0 && scale <= kMaxGuidanceScale))
+    fail(ErrorCode::kInvalidArgument, "guidance scale must be in [0, " + std::to_string(kMaxGuidanceScale) + "], got " +
+                                          std::to_string(scale));
+  return scale;
+}
+
 std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
                                                         const GenerationOptions& options) {
   if (!options.fast_kernels || !kernels::avx512_kernels()) return nullptr;
@@ -43,11 +51,8 @@ WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wa
                            const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const auto& d = pack.dims;
-  if (options.guidance_scale && !(*options.guidance_scale >= 0.0 && *options.guidance_scale <= kMaxGuidanceScale))
-    fail(ErrorCode::kInvalidArgument, "guidance scale must be in [0, " + std::to_string(kMaxGuidanceScale) + "], got " +
-                                          std::to_string(*options.guidance_scale));
   GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run),
-                          options.guidance_scale.value_or(pack.manifest.guidance_scale), fast);
+                          sampler_guidance_scale(pack, options), fast);
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   const int64_t steps = sampler_steps(pack, options);
   const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;

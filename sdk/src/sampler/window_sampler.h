@@ -46,5 +46,7 @@ torch::Tensor speaker_decode(const model::ModelPack& pack, const torch::Tensor& 
 
 // The number of reverse steps a run with these options takes.
 int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& options);
+// The guidance scale a run uses: the options' or the pack's; out of range fails.
+double sampler_guidance_scale(const model::ModelPack& pack, const GenerationOptions& options);
 
 }  // namespace c2g2::sampler

@@ -26,6 +26,19 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
+// What the controller keeps of a model besides its worker.
+struct ModelFacts {
+  double fps = 15.0;
+  double guidance_scale = 1.15;
+};
+
+ModelFacts read_model_facts(const ModelHandle& model) {
+  ModelFacts facts;
+  check(c2g2_model_fps(model.get(), &facts.fps), "c2g2_model_fps");
+  check(c2g2_model_guidance_scale(model.get(), &facts.guidance_scale), "c2g2_model_guidance_scale");
+  return facts;
+}
+
 }  // namespace
 
 ViewerController::ViewerController(int32_t threads)
@@ -39,13 +52,11 @@ void ViewerController::open_model(const std::string& pack_dir) {
   const std::string audio = document().data().audio_path;
   if (!audio.empty()) worker->load_speech(audio);
   const TakeShape shape = worker->take_shape();
-  double fps = 15.0, guidance = 1.15;
-  check(c2g2_model_fps(model.get(), &fps), "c2g2_model_fps");
-  check(c2g2_model_guidance_scale(model.get(), &guidance), "c2g2_model_guidance_scale");
+  const ModelFacts facts = read_model_facts(model);
   edit("Open model", [&](Document& d) { d.set_model(pack_dir, shape); });
   worker_ = std::move(worker);
-  fps_ = fps;
-  model_guidance_scale_ = guidance;
+  fps_ = facts.fps;
+  model_guidance_scale_ = facts.guidance_scale;
   status_ = "Opened model " + pack_dir;
 }
 
@@ -94,11 +105,9 @@ void ViewerController::load_session(const std::string& path) {
                              " frames, but its speech and model now make takes of " +
                              std::to_string(worker->take_shape().frames));
   auto character = load_character_preview(data.character_path);
-  double fps = 15.0, guidance = 1.15;
-  check(c2g2_model_fps(model.get(), &fps), "c2g2_model_fps");
-  check(c2g2_model_guidance_scale(model.get(), &guidance), "c2g2_model_guidance_scale");
-  fps_ = fps;
-  model_guidance_scale_ = guidance;
+  const ModelFacts facts = read_model_facts(model);
+  fps_ = facts.fps;
+  model_guidance_scale_ = facts.guidance_scale;
   worker_ = std::move(worker);
   character_ = std::move(character);
   ++character_revision_;
