@@ -126,6 +126,22 @@ TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
   EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
 }
 
+TEST_F(Evaluation, StochasticDdimIsNamedInTheReport) {
+  EvaluationOptions o;
+  o.generation.sampler = SamplerKind::kDdim;
+  o.generation.steps = 3;
+  o.generation.ddim_eta = 0.5;
+  o.generation.threads = 1;
+  o.max_clips = 4;
+  o.diversity_batch = 2;
+  const std::string& d = *dir_;
+  const EvaluationReport r = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  EXPECT_EQ(r.sampler, "ddim-3-eta0.5");
+  EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", evaluation_json(r))), "");
+  o.generation.ddim_eta = 1.5;
+  EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
+}
+
 TEST_F(Evaluation, RefusesMismatchedInputs) {
   EvaluationOptions o;
   o.generation.threads = 1;

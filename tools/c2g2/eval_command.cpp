@@ -16,6 +16,7 @@ struct EvalArgs {
   std::string model, fgd, data, json, split = "test", sampler = "ddim";
   int64_t steps = 50, max_clips = 0;
   std::optional<double> guidance;
+  double eta = 0.0;
   uint64_t seed = 10;
   int threads = 0;
   bool quiet = false;
@@ -28,6 +29,7 @@ void run_eval(const EvalArgs& a) {
   options.generation.sampler = a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm;
   options.generation.steps = a.steps;
   options.generation.guidance_scale = a.guidance;
+  options.generation.ddim_eta = a.eta;
   options.generation.seed = a.seed;
   options.generation.threads = a.threads;
   options.seed = a.seed;
@@ -53,6 +55,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "Reverse steps (default 50)")->check(CLI::Range(int64_t(1), int64_t(100000)));
   cmd->add_option("--guidance", a->guidance, "Classifier-free guidance scale (default: the model's)")
       ->check(CLI::Range(0.0, kMaxGuidanceScale));
+  cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic (default) .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", a->seed, "Seed of the sampler and of the baselines' random choices");
   cmd->add_option("--max-clips", a->max_clips, "Evaluate only the first N clips")
       ->check(CLI::Range(int64_t(2), int64_t(1) << 40));

@@ -143,8 +143,12 @@ Sampled sample_clips(const Inputs& in, const std::vector<int64_t>& audio_of, con
 }
 
 std::string sampler_label(const model::ModelPack& pack, const GenerationOptions& g) {
-  return std::string(g.sampler == SamplerKind::kDdim ? "ddim-" : "ddpm-") +
-         std::to_string(sampler::sampler_steps(pack, g));
+  const std::string steps = std::to_string(sampler::sampler_steps(pack, g));
+  if (g.sampler == SamplerKind::kDdpm) return "ddpm-" + steps;
+  if (g.ddim_eta == 0.0) return "ddim-" + steps;
+  char eta[32];
+  std::snprintf(eta, sizeof eta, "%g", g.ddim_eta);
+  return "ddim-" + steps + "-eta" + eta;
 }
 
 }  // namespace

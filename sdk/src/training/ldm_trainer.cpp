@@ -4,6 +4,7 @@
 // embedding with probability null_cond_prob.
 // With audio_feature_loss_weight the first two audio channels are also
 // taught each frame's loudness and its rise.
+#include "core/error.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
 
@@ -59,20 +60,33 @@ class LdmTrainer final : public StageTrainer {
     pack_->vqvae->eval();  // stage 1 stays frozen in evaluation mode
   }
 
-  StageLosses batch_loss(const TrainingClips& batch) override {
-    const auto& d = pack_->dims;
-    const torch::Tensor& x = batch.dir_vec;
-    const int64_t b = x.size(0);
-    torch::Tensor x0, seed_latent;
-    {
-      torch::NoGradGuard no_grad;
-      x0 = pack_->vqvae->encode(x);
+  // The frozen VQ-VAE gives each clip the same latents every epoch: encoded
+  // once here, they save about a sixth of a step.
+  TrainingClips prepare_clips(const TrainingClips& clips) override {
+    constexpr int64_t kChunk = 256;
+    torch::NoGradGuard no_grad;
+    const int64_t seed_frames = pack_->dims.seed_frames;
+    std::vector<torch::Tensor> latents, seed_latents;
+    for (int64_t begin = 0; begin < clips.size(); begin += kChunk) {
+      const torch::Tensor x = clips.dir_vec.slice(0, begin, std::min(clips.size(), begin + kChunk));
+      latents.push_back(pack_->vqvae->encode(x));
       torch::Tensor seed_poses = torch::zeros_like(x);
-      seed_poses.slice(1, 0, d.seed_frames).copy_(x.slice(1, 0, d.seed_frames));
-      seed_latent = pack_->vqvae->encode_seed(seed_poses);
+      seed_poses.slice(1, 0, seed_frames).copy_(x.slice(1, 0, seed_frames));
+      seed_latents.push_back(pack_->vqvae->encode_seed(seed_poses));
     }
+    TrainingClips out = clips;
+    out.latent = torch::cat(latents);
+    out.seed_latent = torch::cat(seed_latents);
+    return out;
+  }
+
+  StageLosses batch_loss(const TrainingClips& batch) override {
+    if (!batch.latent.defined() || !batch.seed_latent.defined())
+      fail(ErrorCode::kInternal, "latent diffusion training: the clips were not prepared (prepare_clips)");
+    const torch::Tensor& x0 = batch.latent;
+    const int64_t b = x0.size(0);
     const torch::Tensor audio = pack_->ldm->audio_encoder(batch.audio);
-    torch::Tensor context = model::LatentDiffusionImpl::assemble_context(seed_latent, audio);
+    torch::Tensor context = model::LatentDiffusionImpl::assemble_context(batch.seed_latent, audio);
     const int64_t steps = pack_->ldm->diffusion_net->var_sched->num_steps;
     torch::Tensor t = torch::randint(1, steps + 1, {b}, torch::kInt64);
     torch::Tensor eps = torch::randn_like(x0);

@@ -34,6 +34,9 @@ class StageTrainer {
   virtual void set_training(bool training) = 0;
   // Whether the batch needs its audio (only the latent diffusion does).
   virtual bool needs_audio() const { return false; }
+  // The clips with what the stage derives from them once per run rather than
+  // every step (the latent diffusion: its frozen VQ-VAE's latents).
+  virtual TrainingClips prepare_clips(const TrainingClips& clips) { return clips; }
   // Called before each training step's batch_loss with the step's index (0-based).
   virtual void begin_step(int64_t /*step*/) {}
   // The loss of one batch; random draws come from torch's global generator,

@@ -19,6 +19,8 @@ TrainingClips TrainingClips::select(const torch::Tensor& rows) const {
   out.real = real.index_select(0, rows);
   if (audio.defined()) out.audio = audio.index_select(0, rows);
   out.speaker = speaker.index_select(0, rows);
+  if (latent.defined()) out.latent = latent.index_select(0, rows);
+  if (seed_latent.defined()) out.seed_latent = seed_latent.index_select(0, rows);
   return out;
 }
 
@@ -28,6 +30,8 @@ TrainingClips TrainingClips::slice(int64_t begin, int64_t end) const {
   out.real = real.slice(0, begin, end);
   if (audio.defined()) out.audio = audio.slice(0, begin, end);
   out.speaker = speaker.slice(0, begin, end);
+  if (latent.defined()) out.latent = latent.slice(0, begin, end);
+  if (seed_latent.defined()) out.seed_latent = seed_latent.slice(0, begin, end);
   return out;
 }
 

@@ -17,6 +17,10 @@ struct TrainingClips {
   torch::Tensor real;     // N × 34 × D, real-length vectors
   torch::Tensor audio;    // N × 36 267 at 16 kHz; undefined when not loaded
   torch::Tensor speaker;  // N, int64
+  // Derived once per run, not read from disk: the frozen VQ-VAE's latents of
+  // dir_vec and of its seed frames (N × 34 × d each), attached by the latent
+  // diffusion stage (StageTrainer::prepare_clips); undefined otherwise.
+  torch::Tensor latent, seed_latent;
 
   int64_t size() const { return dir_vec.defined() ? dir_vec.size(0) : 0; }
   TrainingClips select(const torch::Tensor& rows) const;  // rows: int64 indices

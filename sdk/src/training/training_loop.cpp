@@ -173,14 +173,17 @@ double scheduled_learning_rate(const OptimizerRecipe& o, int64_t step, int64_t t
   return o.lr * (o.final_lr_fraction + (1.0 - o.final_lr_fraction) * cosine);
 }
 
-TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train,
-                               const TrainingClips* validation, const TrainingRunOptions& options) {
-  const int64_t n = train.size(), batch = recipe.batch_size;
+TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train_clips,
+                               const TrainingClips* validation_clips, const TrainingRunOptions& options) {
+  const int64_t n = train_clips.size(), batch = recipe.batch_size;
   if (n < batch)
     fail(ErrorCode::kInvalidArgument, "the training split has " + std::to_string(n) +
                                           " clips, fewer than one batch of " + std::to_string(batch));
-  if (stage.needs_audio() && !train.audio.defined())
+  if (stage.needs_audio() && !train_clips.audio.defined())
     fail(ErrorCode::kInternal, "training: the stage needs audio but the clips were loaded without it");
+  const TrainingClips train = stage.prepare_clips(train_clips);
+  const TrainingClips prepared_validation = validation_clips ? stage.prepare_clips(*validation_clips) : TrainingClips();
+  const TrainingClips* validation = validation_clips ? &prepared_validation : nullptr;
   const int64_t per_epoch = n / batch;  // drop_last, as the official loaders
   TrainingRunReport report;
   report.total_steps = recipe.steps > 0 ? recipe.steps : recipe.epochs * per_epoch;
