@@ -26,11 +26,7 @@ class Evaluation : public ::testing::Test {
     test::train_tiny(TrainingStage::kSpeakerDecoder, data, test::write_tiny_recipe(root + "/srd.json", "srd", 20),
                      root + "/srd", root + "/ldm");
     test::train_tiny(TrainingStage::kFgd, data, test::write_tiny_recipe(root + "/fgd.json", "fgd", 20), root + "/fgd");
-    EvaluationOptions o;
-    o.generation.sampler = SamplerKind::kDdim;
-    o.generation.steps = 3;
-    o.generation.threads = 1;
-    o.diversity_batch = 4;
+    EvaluationOptions o = quick_options();
     int64_t last = 0;
     o.progress = [&last](int64_t done, int64_t total) {
       EXPECT_EQ(done, last + 1);
@@ -43,6 +39,15 @@ class Evaluation : public ::testing::Test {
   static void TearDownTestSuite() {
     delete report_;
     delete dir_;
+  }
+  // DDIM-3 on one thread: what every evaluation here samples with.
+  static EvaluationOptions quick_options() {
+    EvaluationOptions o;
+    o.generation.sampler = SamplerKind::kDdim;
+    o.generation.steps = 3;
+    o.generation.threads = 1;
+    o.diversity_batch = 4;
+    return o;
   }
   static EvaluationReport* report_;
   static std::string* dir_;
@@ -106,12 +111,8 @@ TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
 }
 
 TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
-  EvaluationOptions o;
-  o.generation.sampler = SamplerKind::kDdim;
-  o.generation.steps = 3;
-  o.generation.threads = 1;
+  EvaluationOptions o = quick_options();
   o.generation.guidance_scale = 0.0;
-  o.diversity_batch = 4;
   const std::string& d = *dir_;
   const EvaluationReport r = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
   EXPECT_EQ(r.guidance_scale, 0.0);
@@ -127,11 +128,8 @@ TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
 }
 
 TEST_F(Evaluation, StochasticDdimIsNamedInTheReport) {
-  EvaluationOptions o;
-  o.generation.sampler = SamplerKind::kDdim;
-  o.generation.steps = 3;
+  EvaluationOptions o = quick_options();
   o.generation.ddim_eta = 0.5;
-  o.generation.threads = 1;
   o.max_clips = 4;
   o.diversity_batch = 2;
   const std::string& d = *dir_;
