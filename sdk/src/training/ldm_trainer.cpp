@@ -61,7 +61,7 @@ class LdmTrainer final : public StageTrainer {
   }
 
   // The frozen VQ-VAE gives each clip the same latents every epoch: encoded
-  // once here, they save about a sixth of a step.
+  // once here, they save about 15% of a step.
   TrainingClips prepare_clips(const TrainingClips& clips) override {
     constexpr int64_t kChunk = 256;
     torch::NoGradGuard no_grad;
