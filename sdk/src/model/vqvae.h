@@ -81,6 +81,13 @@ struct VqVaeImpl : torch::nn::Module {
   torch::Tensor encode(const torch::Tensor& x);
   // E(x) alone, the seed-pose conditioning of the diffusion model.
   torch::Tensor encode_seed(const torch::Tensor& x) { return encoder(x); }
+  // encode_seed of a `frames`-long clip made of the B × k × D seed poses
+  // followed by zeros (the mean pose).
+  torch::Tensor encode_seed_frames(const torch::Tensor& seed_poses, int64_t frames) {
+    torch::Tensor clip = torch::zeros({seed_poses.size(0), frames, seed_poses.size(2)}, seed_poses.options());
+    clip.slice(1, 0, seed_poses.size(1)).copy_(seed_poses);
+    return encode_seed(clip);
+  }
   QuantizeResult quantize_latent(const torch::Tensor& latent, NoiseSource* noise = nullptr) {
     return quantize(latent, noise);
   }

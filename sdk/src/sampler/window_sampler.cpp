@@ -10,11 +10,8 @@ namespace c2g2::sampler {
 torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
                              bool as_run) {
   const auto& d = pack.dims;
-  // Seed frames first, the rest zero (= mean pose); the whole 34 frames go
-  // through the frozen encoder alone, without quant_conv.
-  torch::Tensor pre_seq = torch::zeros({1, d.frames, d.pose_dim});
-  pre_seq.slice(1, 0, seed.size(0)).copy_(seed.unsqueeze(0));
-  torch::Tensor seed_latent = pack.vqvae.ptr()->encode_seed(pre_seq);
+  // The whole 34 frames go through the frozen encoder alone, without quant_conv.
+  torch::Tensor seed_latent = pack.vqvae.ptr()->encode_seed_frames(seed.unsqueeze(0), d.frames);
   torch::Tensor audio = pack.ldm.ptr()->audio_encoder->forward(wav, nullptr, /*batch_statistics=*/as_run);
   return model::LatentDiffusionImpl::assemble_context(seed_latent, audio);
 }
