@@ -55,6 +55,14 @@ TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   EXPECT_NE(r.output.find("model, shuffled audio"), std::string::npos) << r.output;
   const auto report = nlohmann::json::parse(read_file(dir + "/report.json", 1 << 20));
   EXPECT_EQ(report["clips"], 8);
+  r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data +
+           " --steps 2 --threads 1 --quiet --max-clips 4 --seed 3 --seeds 2 --json " + dir + "/seeds.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("mean of 2 runs, seeds 3 to 4"), std::string::npos) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir + "/seeds.json", 1 << 20))["seeds"], nlohmann::json::array({3, 4}));
+  r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data + " --seeds 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--seeds"), std::string::npos) << r.output;
 
   // The trained pack drives generate; an untrained one is refused by name.
   r = c2g2("generate --model " + dir + "/ldm --text \"One two three.\" --sampler ddim --steps 2 --threads 1 --quiet "

@@ -61,7 +61,9 @@ TEST_F(Evaluation, HasEveryConditionOfTheTable) {
   EXPECT_EQ(r.split, "test");
   EXPECT_EQ(r.sampler, "ddim-3");
   EXPECT_DOUBLE_EQ(r.guidance_scale, 1.15);  // the pack's, none was asked for
-  ASSERT_EQ(r.conditions.size(), 6u);
+  ASSERT_EQ(r.mean.conditions.size(), 6u);
+  ASSERT_EQ(r.runs.size(), 1u);
+  EXPECT_EQ(r.runs[0].seed, 10u);
   for (const char* name : {"ground truth", "vq-vae reconstruction", "model", "mean pose", "random real clip",
                            "model, shuffled audio"})
     EXPECT_NO_THROW(r.condition(name)) << name;
@@ -80,7 +82,7 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
   EXPECT_NEAR(mean.diversity_paper, 0.0, 1e-5);
   // Real clips of the same split share the ground truth's distribution.
   EXPECT_LT(report_->condition("random real clip").fgd, mean.fgd);
-  for (const auto& c : report_->conditions)
+  for (const auto& c : report_->mean.conditions)
     if (c.name != "mean pose") {
       EXPECT_TRUE(std::isfinite(c.fgd)) << c.name;
       EXPECT_GE(c.fgd, -1e-9) << c.name;
@@ -89,8 +91,8 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
           << c.name;
     }
   EXPECT_GT(report_->condition("model").bc_scored_clips, 0) << "the invariant above is tested on no clip";
-  EXPECT_GE(report_->bone_length_error_mean, 0.0);
-  EXPECT_GE(report_->bone_length_error_max, report_->bone_length_error_mean);
+  EXPECT_GE(report_->mean.bone_length_error_mean, 0.0);
+  EXPECT_GE(report_->mean.bone_length_error_max, report_->mean.bone_length_error_mean);
 }
 
 TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
@@ -137,6 +139,61 @@ TEST_F(Evaluation, StochasticDdimIsNamedInTheReport) {
   EXPECT_EQ(r.sampler, "ddim-3-eta0.5");
   EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", evaluation_json(r))), "");
   o.generation.ddim_eta = 1.5;
+  EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
+}
+
+TEST_F(Evaluation, SeveralSeedsReportEachRunAndTheirMean) {
+  EvaluationOptions o = quick_options();
+  o.max_clips = 4;
+  o.diversity_batch = 2;
+  const std::string& d = *dir_;
+  auto at_seed = [&](uint64_t seed) {
+    EvaluationOptions one = o;
+    one.seed = one.generation.seed = seed;
+    return evaluate_model(d + "/srd", d + "/fgd", d + "/data", one);
+  };
+  const EvaluationReport first = at_seed(10), second = at_seed(11);
+  o.seed_count = 2;
+  int64_t last = 0;
+  o.progress = [&last](int64_t done, int64_t total) {
+    EXPECT_EQ(done, last + 1);
+    EXPECT_EQ(total, 2 * 2 * 4);  // own and shuffled audio at each seed
+    last = done;
+  };
+  const EvaluationReport r = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  EXPECT_EQ(last, 16);
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[0].seed, 10u);
+  EXPECT_EQ(r.runs[1].seed, 11u);
+  // Each run is the one-seed evaluation at its seed; the top level is their mean.
+  for (const char* name : {"model", "model, shuffled audio", "random real clip"}) {
+    EXPECT_EQ(r.runs[0].condition(name).fgd, first.condition(name).fgd) << name;
+    EXPECT_EQ(r.runs[1].condition(name).fgd, second.condition(name).fgd) << name;
+    EXPECT_DOUBLE_EQ(r.condition(name).fgd, 0.5 * (first.condition(name).fgd + second.condition(name).fgd)) << name;
+    EXPECT_DOUBLE_EQ(r.condition(name).diversity_paper,
+                     0.5 * (first.condition(name).diversity_paper + second.condition(name).diversity_paper))
+        << name;
+  }
+  EXPECT_NE(first.condition("model").fgd, second.condition("model").fgd) << "the seeds sample different motion";
+  EXPECT_TRUE(std::isnan(r.condition("mean pose").bc_per_frame));
+  EXPECT_DOUBLE_EQ(r.mean.bone_length_error_mean,
+                   0.5 * (first.mean.bone_length_error_mean + second.mean.bone_length_error_mean));
+  EXPECT_EQ(r.mean.bone_length_error_max,
+            std::max(first.mean.bone_length_error_max, second.mean.bone_length_error_max));
+
+  const auto j = evaluation_json(r);
+  EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", nlohmann::json::parse(j.dump()))), "");
+  EXPECT_EQ(j["seeds"].dump(), "[10,11]");
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["runs"][1]["conditions"][2]["fgd"].get<double>(), second.condition("model").fgd);
+  EXPECT_DOUBLE_EQ(j["conditions"][2]["fgd"].get<double>(), r.condition("model").fgd);
+  EXPECT_FALSE(evaluation_json(first).contains("runs")) << "a one-seed report keeps its old shape";
+  const std::string table = format_evaluation_table(r);
+  EXPECT_NE(table.find("mean of 2 runs, seeds 10 to 11"), std::string::npos) << table;
+  EXPECT_NE(table.find("\n11 "), std::string::npos) << "a line per seed\n" << table;
+
+  o.progress = nullptr;
+  o.seed_count = 0;
   EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
 }
 

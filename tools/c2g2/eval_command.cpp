@@ -14,7 +14,7 @@ namespace {
 
 struct EvalArgs {
   std::string model, fgd, data, json, split = "test", sampler = "ddim";
-  int64_t steps = 50, max_clips = 0;
+  int64_t steps = 50, max_clips = 0, seeds = 1;
   std::optional<double> guidance;
   double eta = 0.0;
   uint64_t seed = 10;
@@ -33,6 +33,7 @@ void run_eval(const EvalArgs& a) {
   options.generation.seed = a.seed;
   options.generation.threads = a.threads;
   options.seed = a.seed;
+  options.seed_count = a.seeds;
   ProgressBar bar("sampling", !a.quiet);
   options.progress = [&bar](int64_t done, int64_t total) { bar.update(done, total); };
   const EvaluationReport report = evaluate_model(a.model, a.fgd, a.data, options);
@@ -57,6 +58,8 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.0, kMaxGuidanceScale));
   cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic (default) .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", a->seed, "Seed of the sampler and of the baselines' random choices");
+  cmd->add_option("--seeds", a->seeds, "Evaluate at N seeds from --seed on and report their mean and each seed's line")
+      ->check(CLI::Range(int64_t(1), kMaxEvaluationSeeds));
   cmd->add_option("--max-clips", a->max_clips, "Evaluate only the first N clips")
       ->check(CLI::Range(int64_t(2), int64_t(1) << 40));
   cmd->add_option("--json", a->json, "Also write the report as JSON");

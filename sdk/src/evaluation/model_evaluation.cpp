@@ -151,9 +151,76 @@ std::string sampler_label(const model::ModelPack& pack, const GenerationOptions&
   return "ddim-" + steps + "-eta" + eta;
 }
 
+// The table at one seed: the model sampled twice (own and shuffled audio),
+// every row scored.
+EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, const EvaluationOptions& o,
+                          int64_t progress_base, int64_t progress_total) {
+  const int64_t n = in.clips.size();
+  EvaluationRun run;
+  run.seed = o.generation.seed;
+  auto add = [&](const std::string& name, const torch::Tensor& model_space) {
+    run.conditions.push_back(score(in, name, model_space, real_features, o));
+  };
+  add("ground truth", in.clips.dir_vec);
+  {
+    auto& vq = *in.pack->vqvae;
+    add("vq-vae reconstruction", vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized));
+  }
+  std::vector<int64_t> own(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
+  Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), progress_base, progress_total);
+  add("model", model.model_space);
+  add("mean pose", torch::zeros_like(in.clips.dir_vec));
+  add("random real clip",
+      in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
+  Sampled shuffled =
+      sample_clips(in, shifted_partners(n, mix_seed(o.seed, 2)), o, false, progress_base + n, progress_total);
+  add("model, shuffled audio", shuffled.model_space);
+
+  if (!model.bone_errors.empty()) {
+    double sum = 0.0, worst = 0.0;
+    for (double e : model.bone_errors) {
+      sum += e;
+      worst = std::max(worst, e);
+    }
+    run.bone_length_error_mean = sum / static_cast<double>(model.bone_errors.size());
+    run.bone_length_error_max = worst;
+  }
+  return run;
+}
+
+EvaluationRun mean_of_runs(const std::vector<EvaluationRun>& runs) {
+  EvaluationRun m = runs.front();
+  const double k = static_cast<double>(runs.size());
+  for (size_t c = 0; c < m.conditions.size(); ++c) {
+    ConditionScores& s = m.conditions[c];
+    s.fgd = s.bc_per_frame = s.bc_per_bone = s.diversity_official = s.diversity_paper = s.motion_beats_per_clip = 0.0;
+    int64_t scored = 0;
+    for (const auto& r : runs) {
+      const ConditionScores& x = r.conditions[c];
+      s.fgd += x.fgd / k;  // NaN in any run stays NaN
+      s.bc_per_frame += x.bc_per_frame / k;
+      s.bc_per_bone += x.bc_per_bone / k;
+      s.diversity_official += x.diversity_official / k;
+      s.diversity_paper += x.diversity_paper / k;
+      s.motion_beats_per_clip += x.motion_beats_per_clip / k;
+      scored += x.bc_scored_clips;
+    }
+    s.bc_scored_clips = scored / static_cast<int64_t>(runs.size());
+  }
+  if (m.bone_length_error_mean >= 0.0) {
+    m.bone_length_error_mean = 0.0;
+    for (const auto& r : runs) {
+      m.bone_length_error_mean += r.bone_length_error_mean / k;
+      m.bone_length_error_max = std::max(m.bone_length_error_max, r.bone_length_error_max);
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
-const ConditionScores& EvaluationReport::condition(const std::string& name) const {
+const ConditionScores& EvaluationRun::condition(const std::string& name) const {
   for (const auto& c : conditions)
     if (c.name == name) return c;
   fail(ErrorCode::kInvalidArgument, "evaluation report: no condition '" + name + "'");
@@ -162,6 +229,9 @@ const ConditionScores& EvaluationReport::condition(const std::string& name) cons
 EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
                                 const EvaluationOptions& o) {
   const auto started = std::chrono::steady_clock::now();
+  if (o.seed_count < 1 || o.seed_count > kMaxEvaluationSeeds)
+    fail(ErrorCode::kInvalidArgument, "eval: the number of seeds must be 1.." + std::to_string(kMaxEvaluationSeeds) +
+                                          ", not " + std::to_string(o.seed_count));
   torch::NoGradGuard no_grad;
   const int threads = o.generation.threads > 0 ? o.generation.threads
                                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -177,33 +247,13 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.guidance_scale = sampler::sampler_guidance_scale(*in.pack, o.generation);
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
-  auto add = [&](const std::string& name, const torch::Tensor& model_space) {
-    report.conditions.push_back(score(in, name, model_space, real_features, o));
-  };
-  add("ground truth", in.clips.dir_vec);
-  {
-    auto& vq = *in.pack->vqvae;
-    add("vq-vae reconstruction", vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized));
+  for (int64_t k = 0; k < o.seed_count; ++k) {
+    EvaluationOptions at = o;
+    at.generation.seed = o.generation.seed + static_cast<uint64_t>(k);
+    at.seed = o.seed + static_cast<uint64_t>(k);
+    report.runs.push_back(run_at_seed(in, real_features, at, 2 * n * k, 2 * n * o.seed_count));
   }
-  std::vector<int64_t> own(static_cast<size_t>(n));
-  for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
-  Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), 0, 2 * n);
-  add("model", model.model_space);
-  add("mean pose", torch::zeros_like(in.clips.dir_vec));
-  add("random real clip",
-      in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
-  Sampled shuffled = sample_clips(in, shifted_partners(n, mix_seed(o.seed, 2)), o, false, n, 2 * n);
-  add("model, shuffled audio", shuffled.model_space);
-
-  if (!model.bone_errors.empty()) {
-    double sum = 0.0, worst = 0.0;
-    for (double e : model.bone_errors) {
-      sum += e;
-      worst = std::max(worst, e);
-    }
-    report.bone_length_error_mean = sum / static_cast<double>(model.bone_errors.size());
-    report.bone_length_error_max = worst;
-  }
+  report.mean = mean_of_runs(report.runs);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
@@ -215,6 +265,12 @@ std::string format_evaluation_table(const EvaluationReport& r) {
                 r.model_name.c_str(), static_cast<long long>(r.clips), r.split.c_str(), r.sampler.c_str(),
                 r.guidance_scale, r.fgd_network.c_str());
   out += line;
+  if (r.runs.size() > 1) {
+    std::snprintf(line, sizeof line, "mean of %zu runs, seeds %llu to %llu\n", r.runs.size(),
+                  static_cast<unsigned long long>(r.runs.front().seed),
+                  static_cast<unsigned long long>(r.runs.back().seed));
+    out += line;
+  }
   std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
                 "beats/clip", "Div official", "Div paper");
   out += line;
@@ -224,22 +280,66 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     else std::snprintf(b, sizeof b, "%.4f", v);
     return std::string(b);
   };
-  for (const auto& c : r.conditions) {
+  for (const auto& c : r.mean.conditions) {
     std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11.2f %12s %12s\n", c.name.c_str(), cell(c.fgd).c_str(),
                   cell(c.bc_per_frame).c_str(), cell(c.bc_per_bone).c_str(), c.motion_beats_per_clip,
                   cell(c.diversity_official).c_str(), cell(c.diversity_paper).c_str());
     out += line;
   }
-  if (r.bone_length_error_mean >= 0.0) {
+  const bool bones = r.mean.bone_length_error_mean >= 0.0;
+  if (bones) {
     std::snprintf(line, sizeof line, "speaker decoder bone lengths vs the reference: mean error %.2f%%, max %.2f%%\n",
-                  100.0 * r.bone_length_error_mean, 100.0 * r.bone_length_error_max);
+                  100.0 * r.mean.bone_length_error_mean, 100.0 * r.mean.bone_length_error_max);
     out += line;
+  }
+  auto fgd_ratio = [](const EvaluationRun& run) { return run.condition("model").fgd / run.condition("mean pose").fgd; };
+  std::snprintf(line, sizeof line, "model FGD / mean-pose FGD: %.4f\n", fgd_ratio(r.mean));
+  out += line;
+  if (r.runs.size() > 1) {
+    std::snprintf(line, sizeof line, "%-6s %10s %11s %10s %13s %11s %10s\n", "seed", "model FGD", "/ mean pose",
+                  "BC frame", "shuffled BC", "bone mean", "bone max");
+    out += line;
+    for (const auto& run : r.runs) {
+      std::snprintf(line, sizeof line, "%-6llu %10s %11s %10s %13s", static_cast<unsigned long long>(run.seed),
+                    cell(run.condition("model").fgd).c_str(), cell(fgd_ratio(run)).c_str(),
+                    cell(run.condition("model").bc_per_frame).c_str(),
+                    cell(run.condition("model, shuffled audio").bc_per_frame).c_str());
+      out += line;
+      if (bones)
+        std::snprintf(line, sizeof line, " %10.2f%% %9.2f%%\n", 100.0 * run.bone_length_error_mean,
+                      100.0 * run.bone_length_error_max);
+      else
+        std::snprintf(line, sizeof line, "\n");
+      out += line;
+    }
   }
   return out;
 }
 
-nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
+namespace {
+
+nlohmann::ordered_json run_json(const EvaluationRun& run) {
   auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+  nlohmann::ordered_json j;
+  j["conditions"] = nlohmann::ordered_json::array();
+  for (const auto& c : run.conditions)
+    j["conditions"].push_back({{"name", c.name},
+                               {"fgd", number(c.fgd)},
+                               {"bc_per_frame", number(c.bc_per_frame)},
+                               {"bc_per_bone", number(c.bc_per_bone)},
+                               {"bc_scored_clips", c.bc_scored_clips},
+                               {"motion_beats_per_clip", c.motion_beats_per_clip},
+                               {"diversity_official", number(c.diversity_official)},
+                               {"diversity_paper", number(c.diversity_paper)}});
+  if (run.bone_length_error_mean >= 0.0)
+    j["speaker_decoder_bone_length_error"] = {{"mean", run.bone_length_error_mean},
+                                              {"max", run.bone_length_error_max}};
+  return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
   nlohmann::ordered_json j;
   j["format"] = "c2g2-evaluation";
   j["format_version"] = 1;
@@ -249,18 +349,17 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
   j["clips"] = r.clips;
   j["sampler"] = r.sampler;
   j["guidance_scale"] = r.guidance_scale;
-  j["conditions"] = nlohmann::ordered_json::array();
-  for (const auto& c : r.conditions)
-    j["conditions"].push_back({{"name", c.name},
-                               {"fgd", number(c.fgd)},
-                               {"bc_per_frame", number(c.bc_per_frame)},
-                               {"bc_per_bone", number(c.bc_per_bone)},
-                               {"bc_scored_clips", c.bc_scored_clips},
-                               {"motion_beats_per_clip", c.motion_beats_per_clip},
-                               {"diversity_official", number(c.diversity_official)},
-                               {"diversity_paper", number(c.diversity_paper)}});
-  if (r.bone_length_error_mean >= 0.0)
-    j["speaker_decoder_bone_length_error"] = {{"mean", r.bone_length_error_mean}, {"max", r.bone_length_error_max}};
+  j.update(run_json(r.mean));
+  if (r.runs.size() > 1) {
+    j["seeds"] = nlohmann::ordered_json::array();
+    j["runs"] = nlohmann::ordered_json::array();
+    for (const auto& run : r.runs) {
+      j["seeds"].push_back(run.seed);
+      nlohmann::ordered_json one = {{"seed", run.seed}};
+      one.update(run_json(run));
+      j["runs"].push_back(one);
+    }
+  }
   j["seconds"] = r.seconds;
   return j;
 }

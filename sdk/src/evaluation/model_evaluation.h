@@ -2,7 +2,8 @@
 // FGD, BC and Diversity for the ground truth, the VQ-VAE's reconstruction,
 // the model, and three baselines (the mean pose, a random real clip, the model
 // given another clip's audio) — plus the speaker decoder's bone-length error.
-// Torch-free interface.
+// Sampler seeds move FGD by more than the gaps between candidate models, so a
+// run can repeat at several seeds and report their mean. Torch-free interface.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,15 +17,20 @@
 
 namespace c2g2 {
 
+constexpr int64_t kMaxEvaluationSeeds = 64;
+
 struct EvaluationOptions {
   std::string split = "test";
   // How the model samples each clip's window: the ground truth's first four
   // frames seed it and the clip's audio conditions it (spec §9.1).
   GenerationOptions generation;
   uint64_t seed = 10;             // baselines' random choices and the Diversity pairs
+  // Runs at seed, seed + 1, ...: each sets the sampler's seed (generation.seed
+  // + k) and the baselines' (seed + k).
+  int64_t seed_count = 1;
   int64_t max_clips = 0;          // 0: every clip of the split
   int64_t diversity_batch = 32;   // batch of the official Diversity's batch shuffle
-  std::function<void(int64_t done, int64_t total)> progress;  // sampled clips
+  std::function<void(int64_t done, int64_t total)> progress;  // sampled clips, over every run
 };
 
 struct ConditionScores {
@@ -40,24 +46,39 @@ struct ConditionScores {
   double motion_beats_per_clip = 0.0;
 };
 
+// The table at one seed.
+struct EvaluationRun {
+  uint64_t seed = 0;  // the sampler's
+  std::vector<ConditionScores> conditions;  // ground truth first
+  // Speaker decoder with each clip's frame-0 reference: |length − reference| /
+  // reference over every bone and frame; negative without a speaker decoder.
+  double bone_length_error_mean = -1.0, bone_length_error_max = -1.0;
+
+  const ConditionScores& condition(const std::string& name) const;
+};
+
 struct EvaluationReport {
   std::string model_name, fgd_network, split;
   int64_t clips = 0;
   std::string sampler;  // "ddim-50", ...
   double guidance_scale = 0.0;
-  std::vector<ConditionScores> conditions;  // ground truth first
-  // Speaker decoder with each clip's frame-0 reference: |length − reference| /
-  // reference over every bone and frame; negative without a speaker decoder.
-  double bone_length_error_mean = -1.0, bone_length_error_max = -1.0;
+  std::vector<EvaluationRun> runs;  // one per seed
+  // The runs' mean: every score averaged (bc_scored_clips rounded down), the
+  // bone error's mean averaged and its max the largest; seed = the first's.
+  EvaluationRun mean;
   double seconds = 0.0;
 
-  const ConditionScores& condition(const std::string& name) const;
+  const ConditionScores& condition(const std::string& name) const { return mean.condition(name); }
 };
 
 EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
                                 const EvaluationOptions& options);
 
+// The mean table; with several runs also a line per seed with the model's
+// FGD (and its ratio to the mean pose's), BC and bone error.
 std::string format_evaluation_table(const EvaluationReport& report);
+// The mean at the top level (as a one-seed report reads); with several runs
+// also "seeds" and each run's table under "runs".
 nlohmann::ordered_json evaluation_json(const EvaluationReport& report);
 
 }  // namespace c2g2
