@@ -115,6 +115,22 @@ TEST_F(Training, ResumedRunEqualsUninterruptedRun) {
   EXPECT_TRUE(same_file(path("ldm_straight/weights.safetensors"), path("ldm_resumed/weights.safetensors")));
 }
 
+TEST_F(Training, ParameterAverageChangesThePackNotTheRunAndResumesExactly) {
+  const std::string plain = test::write_tiny_recipe(path("ema_off.json"), "vqvae", 6);
+  const std::string ema = test::write_tiny_recipe(path("ema_on.json"), "vqvae", 6, R"(, "ema_decay": 0.9)");
+  test::train_tiny(TrainingStage::kVqVae, *data_, plain, path("ema_off"));
+  test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_straight"));
+  // The average is written, but training itself follows the same steps.
+  EXPECT_EQ(log_losses(path("ema_off/training/vqvae_log.csv")), log_losses(path("ema_straight/training/vqvae_log.csv")));
+  EXPECT_FALSE(same_file(path("ema_off/weights.safetensors"), path("ema_straight/weights.safetensors")));
+  test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_resumed"), "", 3);
+  EXPECT_TRUE(test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_resumed")).run.resumed);
+  EXPECT_TRUE(same_file(path("ema_straight/weights.safetensors"), path("ema_resumed/weights.safetensors")));
+  // A checkpoint without an average does not resume a run that keeps one.
+  test::train_tiny(TrainingStage::kVqVae, *data_, plain, path("ema_mixed"), "", 3);
+  EXPECT_THROW(test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_mixed")), Error);
+}
+
 TEST_F(Training, EveryStageLearnsAndThePackGenerates) {
   const TrainOutcome vq =
       test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("vq.json"), "vqvae", 60), path("vq"));

@@ -4,6 +4,7 @@ target_sources(c2g2_core PRIVATE
 target_sources(c2g2_engine PRIVATE
   fgd_trainer.cpp
   ldm_trainer.cpp
+  parameter_average.cpp
   quantizer_state.cpp
   srd_trainer.cpp
   train_model.cpp

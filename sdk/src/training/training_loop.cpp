@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/seed_mix.h"
 #include "io/atomic_file.h"
+#include "training/parameter_average.h"
 
 namespace c2g2 {
 namespace {
@@ -104,8 +105,8 @@ struct LoopState {
 };
 
 void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
-                     const LoopState& state) {
-  torch::serialize::OutputArchive archive, model, optim, extra;
+                     const ParameterAverage* average, const LoopState& state) {
+  torch::serialize::OutputArchive archive, model, optim, extra, averaged;
   archive.write("step", torch::tensor(state.step, torch::kInt64));
   archive.write("interval_sum", torch::tensor(state.interval_sum, torch::kFloat64));
   archive.write("interval_count", torch::tensor(state.interval_count, torch::kInt64));
@@ -115,6 +116,10 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
   archive.write("model", model);
   archive.write("optimizer", optim);
   archive.write("extra", extra);
+  if (average) {
+    average->save(averaged);
+    archive.write("parameter_average", averaged);
+  }
   const std::string tmp = path + ".tmp";
   archive.save_to(tmp);
   std::error_code ec;
@@ -123,8 +128,8 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
 }
 
 LoopState load_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
-                          size_t expected_sums) {
-  torch::serialize::InputArchive archive, model, optim, extra;
+                          ParameterAverage* average, size_t expected_sums) {
+  torch::serialize::InputArchive archive, model, optim, extra, averaged;
   LoopState state;
   try {
     archive.load_from(path);
@@ -143,6 +148,10 @@ LoopState load_checkpoint(const std::string& path, StageTrainer& stage, torch::o
     stage.checkpoint_module().load(model);
     optimizer.load(optim);
     stage.load_extra(extra);
+    if (average) {
+      archive.read("parameter_average", averaged);
+      average->load(averaged);
+    }
   } catch (const c10::Error& e) {
     fail(ErrorCode::kModelIncompatible, path + ": not a checkpoint of this stage and recipe (" +
                                             std::string(e.what_without_backtrace()) + ")");
@@ -196,13 +205,15 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   const OptimizerRecipe& o = recipe.optimizer;
   torch::optim::Adam optimizer(
       params, torch::optim::AdamOptions(o.lr).betas({o.beta1, o.beta2}).weight_decay(o.weight_decay));
+  std::unique_ptr<ParameterAverage> average;
+  if (recipe.ema_decay > 0.0) average = std::make_unique<ParameterAverage>(params, recipe.ema_decay);
 
   const std::vector<std::string> parts = stage.loss_names();
   LoopState state;
   state.interval_sum.assign(parts.size() + 2, 0.0);
   const std::string checkpoint = training_checkpoint_path(options.work_dir, recipe.stage);
   if (options.resume && std::filesystem::exists(checkpoint, ec)) {
-    state = load_checkpoint(checkpoint, stage, optimizer, state.interval_sum.size());
+    state = load_checkpoint(checkpoint, stage, optimizer, average.get(), state.interval_sum.size());
     if (state.step > report.total_steps)
       fail(ErrorCode::kInvalidArgument, checkpoint + ": the checkpoint is at step " + std::to_string(state.step) +
                                             ", past the recipe's " + std::to_string(report.total_steps) + " steps");
@@ -215,7 +226,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   const auto started = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   auto interrupt = [&](bool cancelled) {
-    save_checkpoint(checkpoint, stage, optimizer, state);
+    save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
     if (cancelled) fail(ErrorCode::kCancelled, "training cancelled at step " + std::to_string(state.step) +
                                                    "; resume from " + checkpoint);
   };
@@ -254,6 +265,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     const double grad_norm = o.grad_clip_norm > 0.0 ? torch::nn::utils::clip_grad_norm_(params, o.grad_clip_norm)
                                                     : gradient_norm(params);
     optimizer.step();
+    if (average) average->update(state.step);
 
     state.interval_sum[0] += loss;
     for (size_t i = 0; i < losses.parts.size(); ++i) state.interval_sum[i + 1] += losses.parts[i].item<double>();
@@ -266,7 +278,11 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
       double validation_value = -1.0;
       const bool validate = validation && validation->size() > 0 &&
                             (last || (recipe.validate_every_steps > 0 && state.step % recipe.validate_every_steps == 0));
-      if (validate) validation_value = validation_loss(stage, *validation, batch, recipe.seed);
+      if (validate) {
+        if (average) average->swap();  // the weights the pack will get
+        validation_value = validation_loss(stage, *validation, batch, recipe.seed);
+        if (average) average->swap();
+      }
       std::vector<double> means;
       for (size_t i = 0; i + 1 < state.interval_sum.size(); ++i)
         means.push_back(state.interval_sum[i] / static_cast<double>(state.interval_count));
@@ -279,8 +295,10 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
       if (options.progress)
         options.progress({state.step, report.total_steps, state.step / per_epoch, means[0], seconds()});
     }
-    if (state.step % recipe.checkpoint_every_steps == 0 || last) save_checkpoint(checkpoint, stage, optimizer, state);
+    if (state.step % recipe.checkpoint_every_steps == 0 || last)
+      save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
   }
+  if (average) average->swap();  // the stage writes what is live
   stage.set_training(false);
   report.steps_done = state.step;
   report.finished = true;

@@ -89,7 +89,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
-      "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale"};
+      "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -118,6 +118,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       f.number_or(root, "audio_feature_loss_weight", "audio_feature_loss_weight", 0.0, 100.0, 0.0);
   read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);
   r.guidance_scale = f.number_or(root, "guidance_scale", "guidance_scale", 0.0, kMaxGuidanceScale, 1.15);
+  r.ema_decay = f.number_or(root, "ema_decay", "ema_decay", 0.0, 0.999999, 0.0);
   const std::string q = f.string_or(root, "srd_quantizer", "srd_quantizer", "frozen");
   if (q == "as_run") r.srd_quantizer = SrdQuantizer::kAsRun;
   else if (q != "frozen") f.bad("srd_quantizer", "must be \"frozen\" or \"as_run\"");

@@ -84,6 +84,10 @@ struct TrainingRecipe {
   // (the official 1.15); a property of the trained network, so it is chosen
   // by evaluating it (c2g2 eval --guidance) and recorded here.
   double guidance_scale = 1.15;
+  // Any stage: the pack gets an exponential moving average of the trained
+  // parameters with this decay instead of their last values (0: off, as the
+  // official recipes; parameter_average.h). Validation losses are the average's.
+  double ema_decay = 0.0;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };
