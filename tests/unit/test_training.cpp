@@ -232,6 +232,25 @@ TEST_F(Training, SrdBoneLengthLossIsLoggedAndFalls) {
                Error);
 }
 
+TEST_F(Training, SrdLatentNoiseTrainsADifferentDecoderThatStillLearns) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("n_vq.json"), "vqvae", 4), path("n_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("n_ldm.json"), "ldm", 2),
+                   path("n_ldm"), path("n_vq"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_, test::write_tiny_recipe(path("n_plain.json"), "srd", 30),
+                   path("n_plain"), path("n_ldm"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_,
+                   test::write_tiny_recipe(path("n_noisy.json"), "srd", 30, R"(, "latent_noise": 0.3)"),
+                   path("n_noisy"), path("n_ldm"));
+  EXPECT_FALSE(same_file(path("n_plain/weights.safetensors"), path("n_noisy/weights.safetensors")));
+  const std::vector<double> reconstruction = log_column(path("n_noisy/training/srd_log.csv"), "reconstruction");
+  ASSERT_GE(reconstruction.size(), 2u);
+  EXPECT_LT(reconstruction.back(), reconstruction.front());
+  EXPECT_THROW(parse_training_recipe(
+                   read_file(test::write_tiny_recipe(path("n_bad.json"), "srd", 3, R"(, "latent_noise": -0.1)"), 1 << 20),
+                   "n_bad.json"),
+               Error);
+}
+
 TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("a_vq.json"), "vqvae", 4), path("a_vq"));
   const std::vector<double> features = optional_loss_column(TrainingStage::kLatentDiffusion, "ldm", path("a_vq"),

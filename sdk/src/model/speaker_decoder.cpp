@@ -34,11 +34,12 @@ SpeakerVqVaeImpl::SpeakerVqVaeImpl(const ModelDims& d) : dims(d) {
 }
 
 VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& x, const torch::Tensor& real,
-                                 const torch::Tensor& reference_frame, NoiseSource* noise) {
+                                 const torch::Tensor& reference_frame, NoiseSource* noise, double latent_noise) {
   torch::Tensor latent;
   {
     torch::NoGradGuard no_grad;  // the encoder is frozen during the fine-tune
     latent = encode(x);
+    if (latent_noise > 0.0) latent = latent + latent_noise * latent.std() * torch::randn_like(latent);
   }
   QuantizeResult q = quantize(latent, noise);
   VqVaeLoss l;

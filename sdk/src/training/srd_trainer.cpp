@@ -3,7 +3,8 @@
 // real-length reference. Only the decoder is optimised. The quantiser keeps
 // the VQ-VAE's codebook untouched unless the recipe asks for the official
 // scripts' behaviour (re-initialised from the first batch, EMA-updated). A
-// bone_length_loss_weight adds the mean relative error of the bone lengths.
+// bone_length_loss_weight adds the mean relative error of the bone lengths;
+// latent_noise jitters the latents before quantisation.
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -15,7 +16,9 @@ namespace {
 class SrdTrainer final : public StageTrainer {
  public:
   SrdTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
-      : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun), bone_weight_(recipe.bone_length_loss_weight) {
+      : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun),
+        bone_weight_(recipe.bone_length_loss_weight),
+        latent_noise_(recipe.latent_noise) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.has_srd = true;
@@ -51,7 +54,9 @@ class SrdTrainer final : public StageTrainer {
   StageLosses batch_loss(const TrainingClips& batch) override {
     model::GlobalGeneratorNoise noise;
     torch::Tensor reference = batch.real.select(1, 0);
-    model::VqVaeLoss l = pack_->srd->loss(batch.dir_vec, batch.real, reference, &noise);
+    // Validation scores clean codes: the augmentation is for training only.
+    const double latent_noise = pack_->srd->is_training() ? latent_noise_ : 0.0;
+    model::VqVaeLoss l = pack_->srd->loss(batch.dir_vec, batch.real, reference, &noise, latent_noise);
     torch::Tensor total = l.total;
     std::vector<torch::Tensor> parts = {l.reconstruction.detach(), l.commitment.detach()};
     if (bone_weight_ > 0) {
@@ -71,6 +76,7 @@ class SrdTrainer final : public StageTrainer {
  private:
   bool as_run_;
   double bone_weight_;
+  double latent_noise_;
   std::shared_ptr<model::ModelPack> pack_;
 };
 
