@@ -126,6 +126,26 @@ TEST_F(Training, ParameterAverageChangesThePackNotTheRunAndResumesExactly) {
   test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_resumed"), "", 3);
   EXPECT_TRUE(test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_resumed")).run.resumed);
   EXPECT_TRUE(same_file(path("ema_straight/weights.safetensors"), path("ema_resumed/weights.safetensors")));
+  // The latent diffusion validates with the average and its own BatchNorm
+  // statistics, then puts the live model back: training does not notice.
+  const std::string ldm_plain = test::write_tiny_recipe(path("ema_ldm_off.json"), "ldm", 6, R"(, "validate_every_steps": 2)");
+  const std::string ldm_ema =
+      test::write_tiny_recipe(path("ema_ldm_on.json"), "ldm", 6, R"(, "validate_every_steps": 2, "ema_decay": 0.9)");
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm_plain, path("ema_ldm_off"), path("ema_off"));
+  const TrainOutcome ldm_first =
+      test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm_ema, path("ema_ldm_on"), path("ema_off"));
+  const std::string written = read_file(path("ema_ldm_on/weights.safetensors"), 1 << 30);
+  // Asked again, the finished run writes the same pack and reports the same loss.
+  const TrainOutcome again =
+      test::train_tiny(TrainingStage::kLatentDiffusion, *data_, ldm_ema, path("ema_ldm_on"), path("ema_off"));
+  EXPECT_TRUE(again.run.resumed);
+  EXPECT_EQ(again.run.resumed_from_step, 6);
+  EXPECT_EQ(read_file(path("ema_ldm_on/weights.safetensors"), 1 << 30), written);
+  EXPECT_NEAR(again.run.final_loss, ldm_first.run.final_loss, 1e-6 * ldm_first.run.final_loss);  // from the log
+  EXPECT_NEAR(again.run.validation_loss, ldm_first.run.validation_loss, 1e-9);
+  EXPECT_EQ(log_losses(path("ema_ldm_off/training/ldm_log.csv")), log_losses(path("ema_ldm_on/training/ldm_log.csv")));
+  EXPECT_NE(log_column(path("ema_ldm_off/training/ldm_log.csv"), "validation_loss"),
+            log_column(path("ema_ldm_on/training/ldm_log.csv"), "validation_loss"));
   // A checkpoint without an average does not resume a run that keeps one.
   test::train_tiny(TrainingStage::kVqVae, *data_, plain, path("ema_mixed"), "", 3);
   EXPECT_THROW(test::train_tiny(TrainingStage::kVqVae, *data_, ema, path("ema_mixed")), Error);

@@ -78,6 +78,26 @@ class LdmTrainer final : public StageTrainer {
     return out;
   }
 
+  // The audio encoder's BatchNorm layers are the stage's only statistics.
+  void recompute_statistics(const TrainingClips& train) override {
+    constexpr int64_t kChunk = 64;
+    torch::NoGradGuard no_grad;
+    auto& encoder = *pack_->ldm->audio_encoder;
+    std::vector<std::pair<torch::nn::BatchNorm1dImpl*, c10::optional<double>>> norms;
+    for (auto& m : encoder.modules(/*include_self=*/false))
+      if (auto* bn = m->as<torch::nn::BatchNorm1dImpl>()) {
+        norms.emplace_back(bn, bn->options.momentum());
+        bn->options.momentum(c10::nullopt);  // a cumulative mean over every chunk
+        bn->reset_running_stats();
+      }
+    const bool was_training = encoder.is_training();
+    encoder.train();
+    for (int64_t begin = 0; begin < train.size(); begin += kChunk)
+      encoder.forward(train.audio.slice(0, begin, std::min(train.size(), begin + kChunk)));
+    encoder.train(was_training);
+    for (auto& [bn, momentum] : norms) bn->options.momentum(momentum);
+  }
+
   StageLosses batch_loss(const TrainingClips& batch) override {
     if (!batch.latent.defined() || !batch.seed_latent.defined())
       fail(ErrorCode::kInternal, "latent diffusion training: the clips were not prepared (prepare_clips)");

@@ -37,6 +37,11 @@ class StageTrainer {
   // The clips with what the stage derives from them once per run rather than
   // every step (the latent diffusion: its frozen VQ-VAE's latents).
   virtual TrainingClips prepare_clips(const TrainingClips& clips) { return clips; }
+  // After a parameter average (recipe ema_decay) is swapped in: recomputes the
+  // normalisation statistics for the weights now live, as a plain mean over
+  // `train` (SWA's update_bn), since running statistics gathered by other
+  // weights do not fit them. Stages without BatchNorm leave it empty.
+  virtual void recompute_statistics(const TrainingClips& /*train*/) {}
   // Called before each training step's batch_loss with the step's index (0-based).
   virtual void begin_step(int64_t /*step*/) {}
   // The loss of one batch; random draws come from torch's global generator,

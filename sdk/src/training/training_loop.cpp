@@ -71,6 +71,7 @@ class LossLog {
   void start(int64_t resumed_step) {
     std::string text = resumed_step > 0 ? log_rows_up_to(path_, resumed_step) : std::string();
     if (text.rfind(header_, 0) != 0) text = header_;
+    last_loss_ = last_row_loss(text);
     write_file_atomic(path_, text);
     out_.open(path_, std::ios::app);
     if (!out_) fail(ErrorCode::kIo, path_ + ": cannot append to the training log");
@@ -84,12 +85,40 @@ class LossLog {
     out_ << ',' << format_number(seconds) << '\n';
     out_.flush();
     if (!out_) fail(ErrorCode::kIo, path_ + ": cannot write the training log");
+    last_loss_ = means.empty() ? 0.0 : means[0];
   }
+  double last_loss() const { return last_loss_; }
 
  private:
+  // The "loss" column (the fourth) of the text's last row; 0 without rows.
+  static double last_row_loss(const std::string& text) {
+    const size_t end = text.find_last_not_of('\n');
+    const size_t begin = text.rfind('\n', end);
+    if (end == std::string::npos || begin == std::string::npos) return 0.0;
+    std::istringstream row(text.substr(begin + 1, end - begin));
+    std::string cell;
+    for (int col = 0; std::getline(row, cell, ','); ++col)
+      if (col == 3) return std::strtod(cell.c_str(), nullptr);
+    return 0.0;
+  }
+
+  double last_loss_ = 0.0;
   std::string path_, header_;
   std::ofstream out_;
 };
+
+// The module's buffers, to put back after a validation with the average.
+std::vector<torch::Tensor> copy_buffers(torch::nn::Module& module) {
+  std::vector<torch::Tensor> copies;
+  for (const auto& b : module.buffers()) copies.push_back(b.detach().clone());
+  return copies;
+}
+
+void restore_buffers(torch::nn::Module& module, const std::vector<torch::Tensor>& copies) {
+  torch::NoGradGuard no_grad;
+  auto buffers = module.buffers();
+  for (size_t i = 0; i < buffers.size(); ++i) buffers[i].copy_(copies[i]);
+}
 
 double gradient_norm(const std::vector<torch::Tensor>& params) {
   double sq = 0.0;
@@ -231,6 +260,20 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
                                                    "; resume from " + checkpoint);
   };
 
+  // Scored as the pack will get the weights; with an average the live model is
+  // put back as it was, so training does not notice.
+  auto validate_now = [&] {
+    if (!average) return validation_loss(stage, *validation, batch, recipe.seed);
+    const std::vector<torch::Tensor> live_buffers = copy_buffers(stage.checkpoint_module());
+    average->swap();
+    stage.recompute_statistics(train);
+    const double value = validation_loss(stage, *validation, batch, recipe.seed);
+    average->swap();
+    restore_buffers(stage.checkpoint_module(), live_buffers);
+    return value;
+  };
+  const bool has_validation = validation && validation->size() > 0;
+
   int64_t cached_epoch = -1;
   std::vector<int64_t> order;
   stage.set_training(true);
@@ -276,13 +319,9 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     const bool last = state.step == report.total_steps;
     if (state.step % recipe.log_every_steps == 0 || last) {
       double validation_value = -1.0;
-      const bool validate = validation && validation->size() > 0 &&
-                            (last || (recipe.validate_every_steps > 0 && state.step % recipe.validate_every_steps == 0));
-      if (validate) {
-        if (average) average->swap();  // the weights the pack will get
-        validation_value = validation_loss(stage, *validation, batch, recipe.seed);
-        if (average) average->swap();
-      }
+      const bool validate = has_validation && (last || (recipe.validate_every_steps > 0 &&
+                                                         state.step % recipe.validate_every_steps == 0));
+      if (validate) validation_value = validate_now();
       std::vector<double> means;
       for (size_t i = 0; i + 1 < state.interval_sum.size(); ++i)
         means.push_back(state.interval_sum[i] / static_cast<double>(state.interval_count));
@@ -298,7 +337,15 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     if (state.step % recipe.checkpoint_every_steps == 0 || last)
       save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
   }
-  if (average) average->swap();  // the stage writes what is live
+  if (report.resumed && report.resumed_from_step == report.total_steps) {
+    // A finished run written again: its last logged loss, its validation anew.
+    report.final_loss = log.last_loss();
+    if (has_validation) report.validation_loss = validate_now();
+  }
+  if (average) {  // the stage writes what is live
+    average->swap();
+    stage.recompute_statistics(train);
+  }
   stage.set_training(false);
   report.steps_done = state.step;
   report.finished = true;
