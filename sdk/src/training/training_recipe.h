@@ -70,9 +70,9 @@ struct TrainingRecipe {
   // come out far too long or short.
   double bone_length_loss_weight = 0.0;
   // srd: noise added to the frozen encoder's latents before quantisation, in
-  // standard deviations of the batch's latents. Not in the official recipe
-  // (0): trained on clean codes only, the decoder can make a bone many times
-  // too long for the code sequences a diffusion sample gives it.
+  // standard deviations of the batch's latents, so the decoder also learns
+  // from the neighbouring codes a diffusion sample gives it. Not in the
+  // official recipe (0).
   double latent_noise = 0.0;
   // ldm: weight of a loss that makes the first two audio-encoder channels
   // follow each frame's loudness and its rise. Not in the official recipe
