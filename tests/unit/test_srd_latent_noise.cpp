@@ -17,18 +17,17 @@ TEST(SrdLatentNoise, JittersTheCodesOnlyWhenAsked) {
   }
   const torch::Tensor x = torch::randn({2, 34, 27}), real = torch::randn({2, 34, 27});
   const torch::Tensor reference = real.select(1, 0);
-  auto codes = [&](const model::VqVaeLoss& l) { return l.decoded; };
 
   torch::manual_seed(3);
   const model::VqVaeLoss clean = srd->loss(x, real, reference, nullptr, 0.0);
   const torch::Tensor next_draw = torch::rand({4});
   torch::manual_seed(3);
   EXPECT_TRUE(torch::equal(next_draw, torch::rand({4}))) << "latent_noise 0 drew from the generator";
-  EXPECT_TRUE(torch::equal(codes(clean), codes(srd->loss(x, real, reference, nullptr, 0.0))));
+  EXPECT_TRUE(torch::equal(clean.decoded, srd->loss(x, real, reference, nullptr, 0.0).decoded));
 
   torch::manual_seed(3);
   const model::VqVaeLoss jittered = srd->loss(x, real, reference, nullptr, 1.0);
-  EXPECT_FALSE(torch::equal(codes(clean), codes(jittered)));
+  EXPECT_FALSE(torch::equal(clean.decoded, jittered.decoded)) << "the jittered latents decode the same";
   EXPECT_NE(clean.reconstruction.item<double>(), jittered.reconstruction.item<double>());
 }
 

@@ -153,8 +153,8 @@ std::string sampler_label(const model::ModelPack& pack, const GenerationOptions&
 
 // The table at one seed: the model sampled twice (own and shuffled audio),
 // every row scored.
-EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, const EvaluationOptions& o,
-                          int64_t progress_base, int64_t progress_total) {
+EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, const torch::Tensor& reconstruction,
+                          const EvaluationOptions& o, int64_t progress_base, int64_t progress_total) {
   const int64_t n = in.clips.size();
   EvaluationRun run;
   run.seed = o.generation.seed;
@@ -162,10 +162,7 @@ EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, 
     run.conditions.push_back(score(in, name, model_space, real_features, o));
   };
   add("ground truth", in.clips.dir_vec);
-  {
-    auto& vq = *in.pack->vqvae;
-    add("vq-vae reconstruction", vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized));
-  }
+  add("vq-vae reconstruction", reconstruction);
   std::vector<int64_t> own(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
   Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), progress_base, progress_total);
@@ -247,11 +244,13 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.guidance_scale = sampler::sampler_guidance_scale(*in.pack, o.generation);
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
+  auto& vq = *in.pack->vqvae;  // the same at every seed
+  const torch::Tensor reconstruction = vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized);
   for (int64_t k = 0; k < o.seed_count; ++k) {
     EvaluationOptions at = o;
     at.generation.seed = o.generation.seed + static_cast<uint64_t>(k);
     at.seed = o.seed + static_cast<uint64_t>(k);
-    report.runs.push_back(run_at_seed(in, real_features, at, 2 * n * k, 2 * n * o.seed_count));
+    report.runs.push_back(run_at_seed(in, real_features, reconstruction, at, 2 * n * k, 2 * n * o.seed_count));
   }
   report.mean = mean_of_runs(report.runs);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -68,13 +68,14 @@ class LossLog {
     for (const auto& p : parts) header_ += "," + p;
     header_ += ",grad_norm,validation_loss,seconds\n";
   }
-  void start(int64_t resumed_step) {
+  // Returns the loss of the last row kept (0 without rows).
+  double start(int64_t resumed_step) {
     std::string text = resumed_step > 0 ? log_rows_up_to(path_, resumed_step) : std::string();
     if (text.rfind(header_, 0) != 0) text = header_;
-    last_loss_ = last_row_loss(text);
     write_file_atomic(path_, text);
     out_.open(path_, std::ios::app);
     if (!out_) fail(ErrorCode::kIo, path_ + ": cannot append to the training log");
+    return last_row_loss(text);
   }
   void row(int64_t step, int64_t epoch, double lr, const std::vector<double>& means, double grad_norm,
            double validation, double seconds) {
@@ -85,9 +86,7 @@ class LossLog {
     out_ << ',' << format_number(seconds) << '\n';
     out_.flush();
     if (!out_) fail(ErrorCode::kIo, path_ + ": cannot write the training log");
-    last_loss_ = means.empty() ? 0.0 : means[0];
   }
-  double last_loss() const { return last_loss_; }
 
  private:
   // The "loss" column (the fourth) of the text's last row; 0 without rows.
@@ -102,7 +101,6 @@ class LossLog {
     return 0.0;
   }
 
-  double last_loss_ = 0.0;
   std::string path_, header_;
   std::ofstream out_;
 };
@@ -250,7 +248,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     report.resumed_from_step = state.step;
   }
   LossLog log(training_log_path(options.work_dir, recipe.stage), parts);
-  log.start(state.step);
+  const double logged_loss = log.start(state.step);
 
   const auto started = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
@@ -339,7 +337,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   }
   if (report.resumed && report.resumed_from_step == report.total_steps) {
     // A finished run written again: its last logged loss, its validation anew.
-    report.final_loss = log.last_loss();
+    report.final_loss = logged_loss;
     if (has_validation) report.validation_loss = validate_now();
   }
   if (average) {  // the stage writes what is live
