@@ -46,6 +46,13 @@ TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   ASSERT_EQ(c2g2("train ldm --quiet --data " + data + " --recipe " + ldm + " --out " + dir + "/ldm --from " + dir + "/vq")
                 .exit_code,
             0);
+  const std::string srd =
+      test::write_tiny_recipe(dir + "/srd.json", "srd", 2, R"(, "max_bone_length_ratio": 1.3)");
+  ASSERT_EQ(c2g2("train srd --quiet --data " + data + " --recipe " + srd + " --out " + dir + "/srd --from " + dir + "/ldm")
+                .exit_code,
+            0);
+  r = c2g2("info " + dir + "/srd");
+  EXPECT_NE(r.output.find("bone lengths bounded at x1.3 of the reference"), std::string::npos) << r.output;
   const std::string fgd = test::write_tiny_recipe(dir + "/fgd.json", "fgd", 6);
   ASSERT_EQ(c2g2("train fgd --quiet --data " + data + " --recipe " + fgd + " --out " + dir + "/fgd").exit_code, 0);
 

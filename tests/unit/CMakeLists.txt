@@ -25,6 +25,7 @@ target_compile_definitions(test_training PRIVATE C2G2_RECIPES_DIR="${PROJECT_SOU
 c2g2_add_test(test_training_latents SOURCES test_training_latents.cpp TORCH LABELS unit LIBS c2g2_test_training)
 c2g2_add_test(test_parameter_average SOURCES test_parameter_average.cpp TORCH LABELS unit)
 c2g2_add_test(test_srd_latent_noise SOURCES test_srd_latent_noise.cpp TORCH LABELS unit)
+c2g2_add_test(test_bone_length_bound SOURCES test_bone_length_bound.cpp TORCH LABELS unit)
 c2g2_add_test(test_training_statistics SOURCES test_training_statistics.cpp TORCH LABELS unit LIBS c2g2_test_training)
 c2g2_add_test(test_evaluation SOURCES test_evaluation.cpp ENGINE LABELS unit LIBS c2g2_test_training)
 c2g2_add_test(test_diffusion_parameterisation SOURCES test_diffusion_parameterisation.cpp TORCH LABELS unit)

@@ -197,6 +197,42 @@ TEST_F(Evaluation, SeveralSeedsReportEachRunAndTheirMean) {
   EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
 }
 
+TEST_F(Evaluation, BoneLengthBoundCapsTheErrorAndReportsWhatItMoved) {
+  const std::string& d = *dir_;
+  // The same decoder (same seed and recipe) in a pack that bounds its bones.
+  test::train_tiny(TrainingStage::kSpeakerDecoder, d + "/data",
+                   test::write_tiny_recipe(d + "/srd_bounded.json", "srd", 20, R"(, "max_bone_length_ratio": 1.05)"),
+                   d + "/srd_bounded", d + "/ldm");
+  EvaluationOptions o = quick_options();
+  o.max_clips = 4;
+  o.diversity_batch = 2;
+  o.seed_count = 2;
+  const EvaluationReport plain = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  const EvaluationReport bounded = evaluate_model(d + "/srd_bounded", d + "/fgd", d + "/data", o);
+  ASSERT_GT(plain.mean.bone_length_error_max, 0.05) << "the tiny decoder never leaves the bound: nothing is tested";
+  EXPECT_EQ(plain.max_bone_length_ratio, 0.0);
+  EXPECT_EQ(plain.mean.bone_lengths_bounded, 0.0);
+  EXPECT_EQ(bounded.max_bone_length_ratio, 1.05);
+  EXPECT_LE(bounded.mean.bone_length_error_max, 0.05 + 1e-5);
+  EXPECT_LT(bounded.mean.bone_length_error_mean, plain.mean.bone_length_error_mean);
+  EXPECT_GT(bounded.mean.bone_lengths_bounded, 0.0);
+  EXPECT_LT(bounded.mean.bone_lengths_bounded, 1.0);
+  EXPECT_DOUBLE_EQ(bounded.mean.bone_lengths_bounded,
+                   0.5 * (bounded.runs[0].bone_lengths_bounded + bounded.runs[1].bone_lengths_bounded));
+  EXPECT_EQ(bounded.condition("model").fgd, plain.condition("model").fgd) << "the bound touched the unit motion";
+
+  const auto j = nlohmann::json::parse(evaluation_json(bounded).dump());
+  EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", j)), "");
+  EXPECT_EQ(j["max_bone_length_ratio"], 1.05);
+  EXPECT_DOUBLE_EQ(j["runs"][1]["speaker_decoder_bone_length_error"]["bounded_fraction"].get<double>(),
+                   bounded.runs[1].bone_lengths_bounded);
+  const auto plain_json = evaluation_json(plain);
+  EXPECT_FALSE(plain_json.contains("max_bone_length_ratio"));
+  EXPECT_FALSE(plain_json["speaker_decoder_bone_length_error"].contains("bounded_fraction"));
+  EXPECT_NE(format_evaluation_table(bounded).find("bounds them at x1.05"), std::string::npos)
+      << format_evaluation_table(bounded);
+}
+
 TEST_F(Evaluation, RefusesMismatchedInputs) {
   EvaluationOptions o;
   o.generation.threads = 1;

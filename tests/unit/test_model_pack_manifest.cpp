@@ -93,5 +93,32 @@ TEST(ModelPackManifestSchema, DiffusionParameterisationRoundTripsAndDefaultsToTh
   }
 }
 
+TEST(ModelPackManifestSchema, BoneLengthBoundRoundTripsAndIsAbsentByDefault) {
+  ModelPackManifest m = sample(true);
+  const auto plain = nlohmann::json::parse(model_pack_manifest_to_json(m));
+  EXPECT_FALSE(plain["srd"].contains("max_bone_length_ratio")) << "official packs are unbounded";
+  EXPECT_EQ(parse_model_pack_manifest(plain.dump(), "m.json").srd_max_bone_length_ratio, 0.0);
+
+  m.srd_max_bone_length_ratio = 1.25;
+  const auto doc = nlohmann::json::parse(model_pack_manifest_to_json(m));
+  EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json", doc)), "");
+  EXPECT_EQ(doc["srd"]["max_bone_length_ratio"], 1.25);
+  EXPECT_EQ(parse_model_pack_manifest(doc.dump(), "m.json").srd_max_bone_length_ratio, 1.25);
+
+  for (const nlohmann::json& value : {nlohmann::json(1.0), nlohmann::json(0.5), nlohmann::json("1.25"),
+                                      nlohmann::json(1e9)}) {
+    auto bad = doc;
+    bad["srd"]["max_bone_length_ratio"] = value;
+    EXPECT_FALSE(test::schema_errors("model_pack.schema.json", bad).empty()) << value;
+    try {
+      parse_model_pack_manifest(bad.dump(), "m.json");
+      ADD_FAILURE() << value << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("srd.max_bone_length_ratio"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("m.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace c2g2

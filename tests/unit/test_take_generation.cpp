@@ -157,6 +157,42 @@ TEST(TakeGeneration, RealLengthOutputNeedsASpeakerDecoder) {
   EXPECT_THROW(generate(with, w, o), Error);
 }
 
+// The largest |log(length / reference length)| over a real-length take.
+double worst_log_length_ratio(const Motion& real, const std::vector<float>& reference) {
+  double worst = 0.0;
+  for (int64_t f = 0; f < real.frames; ++f)
+    for (size_t b = 0; b < reference.size(); b += 3) {
+      const float* v = real.dirs.data() + f * 126 + b;
+      const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const double ref = std::sqrt(reference[b] * reference[b] + reference[b + 1] * reference[b + 1] +
+                                   reference[b + 2] * reference[b + 2]);
+      worst = std::max(worst, std::abs(std::log(len / ref)));
+    }
+  return worst;
+}
+
+TEST(TakeGeneration, PackBoneLengthBoundHoldsOverWindowsAndInbetweening) {
+  const Waveform w = speech(6.0);  // 3 windows: the bound must survive their cross-fades
+  GenerationOptions o = fast_options();
+  for (int i = 0; i < 126; ++i) o.reference_frame.push_back(0.05f + 0.01f * static_cast<float>(i % 7));
+  GestureModel plain(random_pack(true));
+  const GenerationResult unbounded = generate(plain, w, o);
+  ASSERT_GT(worst_log_length_ratio(*unbounded.real, o.reference_frame), std::log(1.5))
+      << "the random decoder stays inside the bound: nothing is tested";
+
+  auto pack = random_pack(true);
+  pack->manifest.srd_max_bone_length_ratio = 1.1;
+  GestureModel bounded(pack);
+  const GenerationResult take = generate(bounded, w, o);
+  EXPECT_EQ(take.unit.dirs, unbounded.unit.dirs) << "the bound touched the unit motion";
+  EXPECT_LE(worst_log_length_ratio(*take.real, o.reference_frame), std::log(1.1) + 1e-5);
+  GenerationOptions edit_options = o;
+  edit_options.seed = 2;
+  const GenerationResult edit_real = inbetween(bounded, w, take.unit, 20, 40, edit_options);
+  ASSERT_TRUE(edit_real.real.has_value());
+  EXPECT_LE(worst_log_length_ratio(*edit_real.real, o.reference_frame), std::log(1.1) + 1e-5);
+}
+
 TEST(TakeGeneration, InbetweeningKeepsKnownFramesAndSamplesOnlyTouchedWindows) {
   GestureModel model(random_pack(false));
   const Waveform w = speech(9.0);  // 5 windows, 154 frames

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "engine/gesture_engine.h"
 #include "io/atomic_file.h"
+#include "io/model_pack_manifest.h"
 #include "io/safetensors.h"
 #include "test_paths.h"
 #include "schema_validation.h"
@@ -269,6 +270,23 @@ TEST_F(Training, SrdLatentNoiseTrainsADifferentDecoderThatStillLearns) {
                    read_file(test::write_tiny_recipe(path("n_bad.json"), "srd", 3, R"(, "latent_noise": -0.1)"), 1 << 20),
                    "n_bad.json"),
                Error);
+}
+
+TEST_F(Training, SrdRecipeBoneLengthBoundReachesThePackAndIsChecked) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("l_vq.json"), "vqvae", 4), path("l_vq"));
+  test::train_tiny(TrainingStage::kSpeakerDecoder, *data_,
+                   test::write_tiny_recipe(path("l_srd.json"), "srd", 2, R"(, "max_bone_length_ratio": 1.3)"),
+                   path("l_srd"), path("l_vq"));
+  const std::string manifest = path("l_srd/manifest.json");
+  EXPECT_EQ(parse_model_pack_manifest(read_file(manifest, 1 << 20), manifest).srd_max_bone_length_ratio, 1.3);
+  for (const char* bad : {R"(, "max_bone_length_ratio": 1.0)", R"(, "max_bone_length_ratio": "wide")"}) {
+    try {
+      parse_training_recipe(read_file(test::write_tiny_recipe(path("l_bad.json"), "srd", 3, bad), 1 << 20), "l_bad.json");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("max_bone_length_ratio"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {

@@ -29,7 +29,13 @@ void add_info_command(CLI::App& app) {
                 static_cast<long long>(m.num_steps), m.beta_1, m.beta_T);
     std::printf("prediction     %s, time input %g·β_t\n", diffusion_prediction_name(m.prediction), m.time_input_scale);
     std::printf("guidance       %g (smoothing below t = %lld)\n", m.guidance_scale, static_cast<long long>(m.smoothing_t0));
-    std::printf("speaker (SRD)  %s\n", model->has_speaker_decoder() ? "yes: real-length output available" : "no");
+    if (!model->has_speaker_decoder())
+      std::printf("speaker (SRD)  no\n");
+    else if (m.srd_max_bone_length_ratio > 0.0)
+      std::printf("speaker (SRD)  yes: real-length output available, bone lengths bounded at x%g of the reference\n",
+                  m.srd_max_bone_length_ratio);
+    else
+      std::printf("speaker (SRD)  yes: real-length output available\n");
     std::printf("defaults       %s, %lld steps, seed %llu\n", m.default_sampler.c_str(),
                 static_cast<long long>(m.default_steps), static_cast<unsigned long long>(m.default_seed));
     std::printf("parameters     %lld\n", static_cast<long long>(model->parameter_count()));

@@ -13,6 +13,7 @@
 #include "metrics/beat_consistency.h"
 #include "metrics/diversity.h"
 #include "metrics/frechet_distance.h"
+#include "model/bone_length_bound.h"
 #include "model/fgd_network.h"
 #include "model/model_pack.h"
 #include "sampler/window_sampler.h"
@@ -109,6 +110,7 @@ ConditionScores score(const Inputs& in, const std::string& name, const torch::Te
 struct Sampled {
   torch::Tensor model_space;  // N × 34 × D
   std::vector<double> bone_errors;
+  int64_t bounded_bones = 0;  // lengths on the pack's bound
 };
 
 // One window per clip: seeded by the ground truth's first frames, conditioned
@@ -133,8 +135,12 @@ Sampled sample_clips(const Inputs& in, const std::vector<int64_t>& audio_of, con
       const torch::Tensor real = sampler::speaker_decode(*in.pack, r.latent, reference, o.generation.as_run, noise);
       const torch::Tensor lengths = real.view({d.frames, -1, 3}).norm(2, -1);
       const torch::Tensor ref = reference.view({-1, 3}).norm(2, -1).clamp_min(1e-6);
-      const torch::Tensor error = ((lengths - ref.unsqueeze(0)).abs() / ref.unsqueeze(0)).contiguous();
-      s.bone_errors.insert(s.bone_errors.end(), error.data_ptr<float>(), error.data_ptr<float>() + error.numel());
+      const torch::Tensor ratio = (lengths / ref.unsqueeze(0)).contiguous();
+      const double bound = in.pack->manifest.srd_max_bone_length_ratio;
+      for (const float* x = ratio.data_ptr<float>(); x != ratio.data_ptr<float>() + ratio.numel(); ++x) {
+        s.bone_errors.push_back(std::abs(*x - 1.0));
+        if (bound > 0.0 && model::on_bone_length_bound(*x, bound)) ++s.bounded_bones;
+      }
     }
     if (o.progress) o.progress(progress_base + i + 1, progress_total);
   }
@@ -182,6 +188,8 @@ EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, 
     }
     run.bone_length_error_mean = sum / static_cast<double>(model.bone_errors.size());
     run.bone_length_error_max = worst;
+    run.bone_lengths_bounded =
+        static_cast<double>(model.bounded_bones) / static_cast<double>(model.bone_errors.size());
   }
   return run;
 }
@@ -206,9 +214,10 @@ EvaluationRun mean_of_runs(const std::vector<EvaluationRun>& runs) {
     s.bc_scored_clips = scored / static_cast<int64_t>(runs.size());
   }
   if (m.bone_length_error_mean >= 0.0) {
-    m.bone_length_error_mean = 0.0;
+    m.bone_length_error_mean = m.bone_lengths_bounded = 0.0;
     for (const auto& r : runs) {
       m.bone_length_error_mean += r.bone_length_error_mean / k;
+      m.bone_lengths_bounded += r.bone_lengths_bounded / k;
       m.bone_length_error_max = std::max(m.bone_length_error_max, r.bone_length_error_max);
     }
   }
@@ -242,6 +251,7 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.clips = n;
   report.sampler = sampler_label(*in.pack, o.generation);
   report.guidance_scale = sampler::sampler_guidance_scale(*in.pack, o.generation);
+  if (in.pack->srd) report.max_bone_length_ratio = in.pack->manifest.srd_max_bone_length_ratio;
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
   auto& vq = *in.pack->vqvae;  // the same at every seed
@@ -290,6 +300,11 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     std::snprintf(line, sizeof line, "speaker decoder bone lengths vs the reference: mean error %.2f%%, max %.2f%%\n",
                   100.0 * r.mean.bone_length_error_mean, 100.0 * r.mean.bone_length_error_max);
     out += line;
+    if (r.max_bone_length_ratio > 0.0) {
+      std::snprintf(line, sizeof line, "the pack bounds them at x%g of the reference: %.4f%% of bone lengths moved\n",
+                    r.max_bone_length_ratio, 100.0 * r.mean.bone_lengths_bounded);
+      out += line;
+    }
   }
   auto fgd_ratio = [](const EvaluationRun& run) { return run.condition("model").fgd / run.condition("mean pose").fgd; };
   std::snprintf(line, sizeof line, "model FGD / mean-pose FGD: %.4f\n", fgd_ratio(r.mean));
@@ -317,7 +332,7 @@ std::string format_evaluation_table(const EvaluationReport& r) {
 
 namespace {
 
-nlohmann::ordered_json run_json(const EvaluationRun& run) {
+nlohmann::ordered_json run_json(const EvaluationRun& run, bool bounded) {
   auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
   nlohmann::ordered_json j;
   j["conditions"] = nlohmann::ordered_json::array();
@@ -333,6 +348,7 @@ nlohmann::ordered_json run_json(const EvaluationRun& run) {
   if (run.bone_length_error_mean >= 0.0)
     j["speaker_decoder_bone_length_error"] = {{"mean", run.bone_length_error_mean},
                                               {"max", run.bone_length_error_max}};
+  if (bounded) j["speaker_decoder_bone_length_error"]["bounded_fraction"] = run.bone_lengths_bounded;
   return j;
 }
 
@@ -348,14 +364,16 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
   j["clips"] = r.clips;
   j["sampler"] = r.sampler;
   j["guidance_scale"] = r.guidance_scale;
-  j.update(run_json(r.mean));
+  const bool bounded = r.max_bone_length_ratio > 0.0;
+  if (bounded) j["max_bone_length_ratio"] = r.max_bone_length_ratio;
+  j.update(run_json(r.mean, bounded));
   if (r.runs.size() > 1) {
     j["seeds"] = nlohmann::ordered_json::array();
     j["runs"] = nlohmann::ordered_json::array();
     for (const auto& run : r.runs) {
       j["seeds"].push_back(run.seed);
       nlohmann::ordered_json one = {{"seed", run.seed}};
-      one.update(run_json(run));
+      one.update(run_json(run, bounded));
       j["runs"].push_back(one);
     }
   }

@@ -53,6 +53,8 @@ struct EvaluationRun {
   // Speaker decoder with each clip's frame-0 reference: |length − reference| /
   // reference over every bone and frame; negative without a speaker decoder.
   double bone_length_error_mean = -1.0, bone_length_error_max = -1.0;
+  // With the pack's bone-length bound: the fraction of bone lengths it moved.
+  double bone_lengths_bounded = 0.0;
 
   const ConditionScores& condition(const std::string& name) const;
 };
@@ -62,9 +64,11 @@ struct EvaluationReport {
   int64_t clips = 0;
   std::string sampler;  // "ddim-50", ...
   double guidance_scale = 0.0;
+  double max_bone_length_ratio = 0.0;  // the pack's bound; 0: none
   std::vector<EvaluationRun> runs;  // one per seed
   // The runs' mean: every score averaged (bc_scored_clips rounded down), the
-  // bone error's mean averaged and its max the largest; seed = the first's.
+  // bone error's mean and bounded fraction averaged and its max the largest;
+  // seed = the first's.
   EvaluationRun mean;
   double seconds = 0.0;
 

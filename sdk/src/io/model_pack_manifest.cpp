@@ -92,6 +92,8 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
     const json& srd = f.object(root, "srd", "srd");
     m.has_srd = true;
     m.srd_cond_dim = f.integer(srd, "cond_dim", "srd.cond_dim", 1, 4096);
+    m.srd_max_bone_length_ratio =
+        f.number_or(srd, "max_bone_length_ratio", "srd.max_bone_length_ratio", kMinBoneLengthRatio, 1000.0, 0.0);
   }
 
   m.mean_dir_vec = f.floats(root, "mean_dir_vec", "mean_dir_vec", m.pose_dim);
@@ -135,7 +137,12 @@ std::string model_pack_manifest_to_json(const ModelPackManifest& m) {
                     {"null_cond_prob", m.null_cond_prob},
                     {"time_input_scale", m.time_input_scale},
                     {"prediction", diffusion_prediction_name(m.prediction)}};
-  j["srd"] = m.has_srd ? nlohmann::ordered_json{{"cond_dim", m.srd_cond_dim}} : nlohmann::ordered_json(nullptr);
+  if (m.has_srd) {
+    j["srd"] = {{"cond_dim", m.srd_cond_dim}};
+    if (m.srd_max_bone_length_ratio > 0.0) j["srd"]["max_bone_length_ratio"] = m.srd_max_bone_length_ratio;
+  } else {
+    j["srd"] = nullptr;
+  }
   j["mean_dir_vec"] = m.mean_dir_vec;
   j["sampler_defaults"] = {{"sampler", m.default_sampler},
                            {"steps", m.default_steps},

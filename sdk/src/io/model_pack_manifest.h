@@ -26,6 +26,9 @@ class JsonFields;
 void read_diffusion_parameterisation(const JsonFields& f, const nlohmann::json& parent, const std::string& path_prefix,
                                      double* time_input_scale, DiffusionPrediction* prediction);
 
+// The smallest bone-length bound a pack or recipe may ask for.
+constexpr double kMinBoneLengthRatio = 1.001;
+
 struct ModelPackManifest {
   static constexpr const char* kFormat = "c2g2-model-pack";
   static constexpr int kFormatVersion = 1;
@@ -61,6 +64,9 @@ struct ModelPackManifest {
 
   bool has_srd = false;
   int64_t srd_cond_dim = 64;
+  // Ours (absent: 0, unbounded, as official): the speaker decoder's bone
+  // lengths are clamped to within this factor of the reference frame's.
+  double srd_max_bone_length_ratio = 0.0;
 
   std::vector<float> mean_dir_vec;  // pose_dim values
 

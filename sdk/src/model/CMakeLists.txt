@@ -5,6 +5,7 @@ target_sources(c2g2_engine PRIVATE
   latent_diffusion.cpp
   layers.cpp
   noise_predictor.cpp
+  bone_length_bound.cpp
   model_pack.cpp
   noise_source.cpp
   quantizer.cpp

@@ -184,7 +184,7 @@ torch::Tensor real_length_take(const model::ModelPack& pack, const torch::Tensor
     append_blended(pieces, tail, speaker_decode(pack, latent, ref, options.as_run, noise).squeeze(0));
   }
   pieces.push_back(tail);
-  return torch::cat(pieces);
+  return bound_real_length(pack, torch::cat(pieces).unsqueeze(0), ref).squeeze(0);
 }
 
 // Regenerates the `regenerate` frames of `kept` with `pins` honoured: the
@@ -228,7 +228,7 @@ TakeResult free_take(const model::ModelPack& pack, const Waveform& audio, const 
   result.dir_vec = torch::cat(pieces);
   if (ref) {
     real_pieces.push_back(real_tail);
-    result.real = torch::cat(real_pieces);
+    result.real = bound_real_length(pack, torch::cat(real_pieces).unsqueeze(0), *ref).squeeze(0);
   }
   return result;
 }

@@ -1,6 +1,7 @@
 #include "sampler/window_sampler.h"
 
 #include "core/error.h"
+#include "model/bone_length_bound.h"
 #include "model/quantizer.h"
 #include "sampler/ddim_sampler.h"
 #include "sampler/kernels/kernel_set.h"
@@ -74,11 +75,22 @@ torch::Tensor speaker_decode(const model::ModelPack& pack, const torch::Tensor& 
                              const torch::Tensor& reference_frame, bool as_run, model::NoiseSource& noise) {
   if (!pack.srd) fail(ErrorCode::kInvalidArgument, "model pack '" + pack.manifest.name + "' has no speaker decoder");
   torch::NoGradGuard no_grad;
-  if (!as_run) return pack.srd.ptr()->decode(pack.srd.ptr()->quantize_latent(latent).quantized, reference_frame);
-  // A private train-mode quantiser: initialised from this batch, then used.
-  model::Quantizer refit(pack.dims.codebook_size, pack.dims.latent_dim);
-  refit->train();
-  return pack.srd.ptr()->decode(refit(latent, &noise).quantized, reference_frame);
+  torch::Tensor real;
+  if (!as_run) {
+    real = pack.srd.ptr()->decode(pack.srd.ptr()->quantize_latent(latent).quantized, reference_frame);
+  } else {
+    // A private train-mode quantiser: initialised from this batch, then used.
+    model::Quantizer refit(pack.dims.codebook_size, pack.dims.latent_dim);
+    refit->train();
+    real = pack.srd.ptr()->decode(refit(latent, &noise).quantized, reference_frame);
+  }
+  return bound_real_length(pack, real, reference_frame);
+}
+
+torch::Tensor bound_real_length(const model::ModelPack& pack, const torch::Tensor& real,
+                                const torch::Tensor& reference_frame) {
+  const double bound = pack.manifest.srd_max_bone_length_ratio;
+  return bound > 0.0 ? model::bound_bone_lengths(real, reference_frame, bound) : real;
 }
 
 }  // namespace c2g2::sampler

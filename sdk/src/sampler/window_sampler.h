@@ -41,8 +41,13 @@ WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wa
 // Real-length bone vectors (1×34×D) from a window latent and a reference
 // frame (1×D), through the SRD's own quantiser. In as-run mode the codebook is
 // refitted to this latent first, as the official scripts' train-mode SRD does.
+// A pack with srd.max_bone_length_ratio gets its bone lengths bounded.
 torch::Tensor speaker_decode(const model::ModelPack& pack, const torch::Tensor& latent,
                              const torch::Tensor& reference_frame, bool as_run, model::NoiseSource& noise);
+// The pack's bone-length bound (if any) on real-length frames (1×T×D): takes
+// apply it again after cross-fading windows, which can shorten a bone.
+torch::Tensor bound_real_length(const model::ModelPack& pack, const torch::Tensor& real,
+                                const torch::Tensor& reference_frame);
 
 // The number of reverse steps a run with these options takes.
 int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& options);

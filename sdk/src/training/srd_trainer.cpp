@@ -4,7 +4,8 @@
 // the VQ-VAE's codebook untouched unless the recipe asks for the official
 // scripts' behaviour (re-initialised from the first batch, EMA-updated). A
 // bone_length_loss_weight adds the mean relative error of the bone lengths;
-// latent_noise jitters the latents before quantisation.
+// latent_noise jitters the latents before quantisation. A recipe's
+// max_bone_length_ratio goes to the pack untouched: it bounds generation only.
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -22,6 +23,7 @@ class SrdTrainer final : public StageTrainer {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.has_srd = true;
+    m.srd_max_bone_length_ratio = recipe.max_bone_length_ratio;
     pack_ = model::ModelPack::create(m);
     pack_->vqvae = from.vqvae;
     pack_->ldm = from.ldm;

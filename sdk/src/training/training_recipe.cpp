@@ -89,7 +89,8 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "format", "format_version", "name", "description", "stage", "model", "optimizer", "batch_size", "epochs",
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
-      "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise"};
+      "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise",
+      "max_bone_length_ratio"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -115,6 +116,8 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   r.bone_length_loss_weight =
       f.number_or(root, "bone_length_loss_weight", "bone_length_loss_weight", 0.0, 100.0, 0.0);
   r.latent_noise = f.number_or(root, "latent_noise", "latent_noise", 0.0, 10.0, 0.0);
+  r.max_bone_length_ratio =
+      f.number_or(root, "max_bone_length_ratio", "max_bone_length_ratio", kMinBoneLengthRatio, 1000.0, 0.0);
   r.audio_feature_loss_weight =
       f.number_or(root, "audio_feature_loss_weight", "audio_feature_loss_weight", 0.0, 100.0, 0.0);
   read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);

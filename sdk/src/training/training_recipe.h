@@ -74,6 +74,10 @@ struct TrainingRecipe {
   // from the neighbouring codes a diffusion sample gives it. Not in the
   // official recipe (0).
   double latent_noise = 0.0;
+  // srd: the pack's bound on its bone lengths, as a factor of the reference
+  // frame's (ModelPackManifest::srd_max_bone_length_ratio; 0: none). It acts
+  // when the pack generates, not in training.
+  double max_bone_length_ratio = 0.0;
   // ldm: weight of a loss that makes the first two audio-encoder channels
   // follow each frame's loudness and its rise. Not in the official recipe
   // (0): trained from the ε loss alone, the raw-waveform encoder learns too
