@@ -15,7 +15,8 @@ TEST(SrdLatentNoise, JittersTheCodesOnlyWhenAsked) {
     torch::NoGradGuard no_grad;
     srd->quantize->codebook.normal_();
   }
-  const torch::Tensor x = torch::randn({2, 34, 27}), real = torch::randn({2, 34, 27});
+  const torch::Tensor real = torch::randn({2, 34, 27});
+  const torch::Tensor x = srd->encode(torch::randn({2, 34, 27})).detach();
   const torch::Tensor reference = real.select(1, 0);
 
   torch::manual_seed(3);

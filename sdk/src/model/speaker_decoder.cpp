@@ -33,13 +33,12 @@ SpeakerVqVaeImpl::SpeakerVqVaeImpl(const ModelDims& d) : dims(d) {
   post_quant_conv = register_module("post_quant_conv", FrameConv(d.latent_dim));
 }
 
-VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& x, const torch::Tensor& real,
+VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& clean_latent, const torch::Tensor& real,
                                  const torch::Tensor& reference_frame, NoiseSource* noise, double latent_noise) {
-  torch::Tensor latent;
-  {
-    torch::NoGradGuard no_grad;  // the encoder is frozen during the fine-tune
-    latent = encode(x);
-    if (latent_noise > 0.0) latent = latent + latent_noise * latent.std() * torch::randn_like(latent);
+  torch::Tensor latent = clean_latent;
+  if (latent_noise > 0.0) {
+    torch::NoGradGuard no_grad;
+    latent = latent + latent_noise * latent.std() * torch::randn_like(latent);
   }
   QuantizeResult q = quantize(latent, noise);
   VqVaeLoss l;

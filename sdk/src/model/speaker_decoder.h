@@ -37,12 +37,14 @@ struct SpeakerVqVaeImpl : torch::nn::Module {
   torch::Tensor decode_codes(const torch::Tensor& code_idx, const torch::Tensor& reference_frame) {
     return decode(quantize->dequantize(code_idx), reference_frame);
   }
-  // Official fine-tune objective: mean |s − SRD(z_q, s_0)| + commitment.
-  // latent_noise > 0 (ours, a training augmentation): Gaussian noise of that
-  // many standard deviations of the batch's latents is added before
-  // quantisation, so the decoder also learns from the neighbouring codes a
-  // diffusion sample lands on (torch's global generator draws it).
-  VqVaeLoss loss(const torch::Tensor& x, const torch::Tensor& real, const torch::Tensor& reference_frame,
+  // Official fine-tune objective: mean |s − SRD(z_q, s_0)| + commitment, for
+  // `latent` = encode(x) of the clips (the encoder is frozen, so training
+  // encodes every clip once). latent_noise > 0 (ours, a training
+  // augmentation): Gaussian noise of that many standard deviations of the
+  // batch's latents is added before quantisation, so the decoder also learns
+  // from the neighbouring codes a diffusion sample lands on (torch's global
+  // generator draws it).
+  VqVaeLoss loss(const torch::Tensor& latent, const torch::Tensor& real, const torch::Tensor& reference_frame,
                  NoiseSource* noise = nullptr, double latent_noise = 0.0);
 
   ModelDims dims;

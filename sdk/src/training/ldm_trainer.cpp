@@ -63,18 +63,13 @@ class LdmTrainer final : public StageTrainer {
   // The frozen VQ-VAE gives each clip the same latents every epoch: encoded
   // once here, they save 56–61 ms of a step at batch 64 on 2 cores.
   TrainingClips prepare_clips(const TrainingClips& clips) override {
-    constexpr int64_t kChunk = 256;
-    torch::NoGradGuard no_grad;
+    auto& vq = *pack_->vqvae;
     const int64_t seed_frames = pack_->dims.seed_frames;
-    std::vector<torch::Tensor> latents, seed_latents;
-    for (int64_t begin = 0; begin < clips.size(); begin += kChunk) {
-      const torch::Tensor x = clips.dir_vec.slice(0, begin, std::min(clips.size(), begin + kChunk));
-      latents.push_back(pack_->vqvae->encode(x));
-      seed_latents.push_back(pack_->vqvae->encode_seed_frames(x.slice(1, 0, seed_frames), x.size(1)));
-    }
     TrainingClips out = clips;
-    out.latent = torch::cat(latents);
-    out.seed_latent = torch::cat(seed_latents);
+    out.latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) { return vq.encode(x); });
+    out.seed_latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) {
+      return vq.encode_seed_frames(x.slice(1, 0, seed_frames), x.size(1));
+    });
     return out;
   }
 

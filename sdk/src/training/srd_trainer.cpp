@@ -6,6 +6,7 @@
 // bone_length_loss_weight adds the mean relative error of the bone lengths;
 // latent_noise jitters the latents before quantisation. A recipe's
 // max_bone_length_ratio goes to the pack untouched: it bounds generation only.
+#include "core/error.h"
 #include "model/noise_source.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
@@ -48,6 +49,13 @@ class SrdTrainer final : public StageTrainer {
   torch::nn::Module& checkpoint_module() override { return *pack_->srd; }
   void save_extra(torch::serialize::OutputArchive& a) override { save_quantizer_state(a, *pack_->srd->quantize); }
   void load_extra(torch::serialize::InputArchive& a) override { load_quantizer_state(a, *pack_->srd->quantize); }
+  // The frozen encoder gives each clip the same latent every epoch.
+  TrainingClips prepare_clips(const TrainingClips& clips) override {
+    auto& srd = *pack_->srd;
+    TrainingClips out = clips;
+    out.latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) { return srd.encode(x); });
+    return out;
+  }
   void set_training(bool training) override {
     pack_->srd->train(training);
     if (!as_run_) pack_->srd->quantize->eval();
@@ -58,7 +66,9 @@ class SrdTrainer final : public StageTrainer {
     torch::Tensor reference = batch.real.select(1, 0);
     // Validation scores clean codes: the augmentation is for training only.
     const double latent_noise = pack_->srd->is_training() ? latent_noise_ : 0.0;
-    model::VqVaeLoss l = pack_->srd->loss(batch.dir_vec, batch.real, reference, &noise, latent_noise);
+    if (!batch.latent.defined())
+      fail(ErrorCode::kInternal, "speaker decoder training: the clips were not prepared (prepare_clips)");
+    model::VqVaeLoss l = pack_->srd->loss(batch.latent, batch.real, reference, &noise, latent_noise);
     torch::Tensor total = l.total;
     std::vector<torch::Tensor> parts = {l.reconstruction.detach(), l.commitment.detach()};
     if (bone_weight_ > 0) {

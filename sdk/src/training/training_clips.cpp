@@ -13,6 +13,15 @@ torch::Tensor floats_to_tensor(std::vector<float>& values, std::vector<int64_t> 
 
 }  // namespace
 
+torch::Tensor encode_frozen(const torch::Tensor& x, const std::function<torch::Tensor(const torch::Tensor&)>& encode) {
+  constexpr int64_t kChunk = 256;
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> parts;
+  for (int64_t begin = 0; begin < x.size(0); begin += kChunk)
+    parts.push_back(encode(x.slice(0, begin, std::min(x.size(0), begin + kChunk))));
+  return torch::cat(parts);
+}
+
 TrainingClips TrainingClips::select(const torch::Tensor& rows) const {
   TrainingClips out;
   out.dir_vec = dir_vec.index_select(0, rows);

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,9 @@ struct TrainingClips {
   torch::Tensor audio;    // N × 36 267 at 16 kHz; undefined when not loaded
   torch::Tensor speaker;  // N, int64
   // Derived once per run, not read from disk: the frozen VQ-VAE's latents of
-  // dir_vec and of its seed frames (N × 34 × d each), attached by the latent
-  // diffusion stage (StageTrainer::prepare_clips); undefined otherwise.
+  // dir_vec (latent diffusion, speaker decoder) and of its seed frames
+  // (latent diffusion), N × 34 × d each, attached by the stage
+  // (StageTrainer::prepare_clips); undefined otherwise.
   torch::Tensor latent, seed_latent;
 
   int64_t size() const { return dir_vec.defined() ? dir_vec.size(0) : 0; }
@@ -31,6 +33,11 @@ struct TrainingClips {
 // is read only when asked for.
 TrainingClips load_training_clips(const std::string& dataset_dir, const ClipDatasetIndex& index,
                                   const std::string& split, bool with_audio);
+
+// `encode` applied without gradients to the clips `x` (N × …) in chunks of
+// 256, concatenated: how the stages that train on a frozen VQ-VAE encode
+// every clip once per run instead of in every step.
+torch::Tensor encode_frozen(const torch::Tensor& x, const std::function<torch::Tensor(const torch::Tensor&)>& encode);
 
 // A permutation of 0..n−1 that depends only on (seed, epoch), so a resumed
 // run visits the clips in the same order as an uninterrupted one.
