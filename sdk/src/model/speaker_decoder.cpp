@@ -33,14 +33,14 @@ SpeakerVqVaeImpl::SpeakerVqVaeImpl(const ModelDims& d) : dims(d) {
   post_quant_conv = register_module("post_quant_conv", FrameConv(d.latent_dim));
 }
 
-VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& clean_latent, const torch::Tensor& real,
+VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& latent, const torch::Tensor& real,
                                  const torch::Tensor& reference_frame, NoiseSource* noise, double latent_noise) {
-  torch::Tensor latent = clean_latent;
+  torch::Tensor z = latent;
   if (latent_noise > 0.0) {
     torch::NoGradGuard no_grad;
-    latent = latent + latent_noise * latent.std() * torch::randn_like(latent);
+    z = z + latent_noise * z.std() * torch::randn_like(z);
   }
-  QuantizeResult q = quantize(latent, noise);
+  QuantizeResult q = quantize(z, noise);
   VqVaeLoss l;
   l.decoded = decode(q.quantized, reference_frame);
   l.reconstruction = (real - l.decoded).abs().mean();
