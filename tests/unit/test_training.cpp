@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/error.h"
@@ -295,6 +296,61 @@ TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
                                                             "audio_feature_loss_weight", "audio_features", 40);
   ASSERT_GE(features.size(), 2u);
   EXPECT_LT(features.back(), 0.5 * features.front()) << "audio features did not learn loudness";
+}
+
+// The weights under `prefix` in a pack's safetensors, by name.
+std::map<std::string, std::vector<float>> weights_under(const std::string& pack, const std::string& prefix) {
+  const SafetensorsFile file = SafetensorsFile::open(pack + "/weights.safetensors");
+  std::map<std::string, std::vector<float>> out;
+  for (const TensorView& t : file.tensors())
+    if (t.name.rfind(prefix, 0) == 0 && t.dtype == DType::kF32) out[t.name] = file.floats(t.name);
+  return out;
+}
+
+TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("f_vq.json"), "vqvae", 4), path("f_vq"));
+  // With a constant learning rate the first 4 steps of every run below are the same.
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("f_four.json"), "ldm", 4, R"(, "audio_feature_loss_weight": 1)"),
+                   path("f_four"), path("f_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("f_plain.json"), "ldm", 10, R"(, "audio_feature_loss_weight": 1)"),
+                   path("f_plain"), path("f_vq"));
+  const std::string frozen = test::write_tiny_recipe(
+      path("f_frozen.json"), "ldm", 10, R"(, "audio_feature_loss_weight": 1, "audio_encoder_steps": 4, "validate_every_steps": 2)");
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, frozen, path("f_frozen"), path("f_vq"));
+
+  // The encoder (weights and BatchNorm statistics) is where it was after its 4 steps.
+  const auto encoder_after_four = weights_under(path("f_four"), "audio_encoder.");
+  ASSERT_FALSE(encoder_after_four.empty());
+  EXPECT_EQ(weights_under(path("f_frozen"), "audio_encoder."), encoder_after_four);
+  EXPECT_NE(weights_under(path("f_plain"), "audio_encoder."), encoder_after_four);
+  EXPECT_NE(weights_under(path("f_frozen"), "diffusion_net."), weights_under(path("f_four"), "diffusion_net."));
+  // Up to the freeze the log is the plain run's, then it parts from it.
+  const auto plain_log = log_losses(path("f_plain/training/ldm_log.csv"));
+  const auto frozen_log = log_losses(path("f_frozen/training/ldm_log.csv"));
+  ASSERT_EQ(frozen_log.size(), 5u);
+  EXPECT_EQ(std::vector<std::vector<double>>(frozen_log.begin(), frozen_log.begin() + 2),
+            std::vector<std::vector<double>>(plain_log.begin(), plain_log.begin() + 2));
+  EXPECT_NE(frozen_log.back(), plain_log.back());
+  for (double v : log_column(path("f_frozen/training/ldm_log.csv"), "validation_loss")) EXPECT_TRUE(std::isfinite(v));
+
+  // Interrupted before the freeze and again after it, the run ends bit-identical.
+  for (int64_t stop : {3, 6}) test::train_tiny(TrainingStage::kLatentDiffusion, *data_, frozen, path("f_resumed"), path("f_vq"), stop);
+  EXPECT_TRUE(test::train_tiny(TrainingStage::kLatentDiffusion, *data_, frozen, path("f_resumed"), path("f_vq")).run.resumed);
+  EXPECT_TRUE(same_file(path("f_frozen/weights.safetensors"), path("f_resumed/weights.safetensors")));
+  EXPECT_EQ(log_losses(path("f_frozen/training/ldm_log.csv")), log_losses(path("f_resumed/training/ldm_log.csv")));
+
+  // A weight average would move the frozen encoder, so the recipe refuses both.
+  try {
+    parse_training_recipe(read_file(test::write_tiny_recipe(path("f_bad.json"), "ldm", 6,
+                                                            R"(, "audio_encoder_steps": 2, "ema_decay": 0.9)"),
+                                    1 << 20),
+                          "f_bad.json");
+    ADD_FAILURE() << "audio_encoder_steps with ema_decay was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("audio_encoder_steps"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {

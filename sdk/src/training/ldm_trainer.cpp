@@ -3,7 +3,9 @@
 // WavEncoder(audio)], the whole context replaced by the learned null
 // embedding with probability null_cond_prob.
 // With audio_feature_loss_weight the first two audio channels are also
-// taught each frame's loudness and its rise.
+// taught each frame's loudness and its rise. With audio_encoder_steps the
+// audio encoder freezes after that many steps and its features of every clip
+// are computed once.
 #include "core/error.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
@@ -26,7 +28,9 @@ torch::Tensor audio_frame_targets(const torch::Tensor& audio, int64_t frames) {
 class LdmTrainer final : public StageTrainer {
  public:
   LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
-      : null_prob_(recipe.null_cond_prob), audio_weight_(recipe.audio_feature_loss_weight) {
+      : null_prob_(recipe.null_cond_prob),
+        audio_weight_(recipe.audio_feature_loss_weight),
+        audio_encoder_steps_(recipe.audio_encoder_steps) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.diff_hidden = recipe.widths.diff_hidden;
@@ -58,6 +62,19 @@ class LdmTrainer final : public StageTrainer {
   void set_training(bool training) override {
     pack_->ldm->train(training);
     pack_->vqvae->eval();  // stage 1 stays frozen in evaluation mode
+    if (audio_frozen_) pack_->ldm->audio_encoder->eval();
+  }
+
+  int64_t freeze_step() const override { return audio_encoder_steps_; }
+  // Without gradients Adam leaves the encoder's weights alone: an undefined
+  // gradient is skipped, where a zero one would still move them by momentum.
+  void freeze() override {
+    audio_frozen_ = true;
+    pack_->ldm->audio_encoder->eval();
+    for (auto& p : pack_->ldm->audio_encoder->parameters()) {
+      p.set_requires_grad(false);
+      p.mutable_grad() = torch::Tensor();
+    }
   }
 
   // The frozen VQ-VAE gives each clip the same latents every epoch: encoded
@@ -70,6 +87,10 @@ class LdmTrainer final : public StageTrainer {
     out.seed_latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) {
       return vq.encode_seed_frames(x.slice(1, 0, seed_frames), x.size(1));
     });
+    if (audio_frozen_)
+      out.audio_features = encode_frozen(clips.audio, [&](const torch::Tensor& a) {
+        return pack_->ldm->audio_encoder->forward(a);
+      });
     return out;
   }
 
@@ -98,7 +119,8 @@ class LdmTrainer final : public StageTrainer {
       fail(ErrorCode::kInternal, "latent diffusion training: the clips were not prepared (prepare_clips)");
     const torch::Tensor& x0 = batch.latent;
     const int64_t b = x0.size(0);
-    const torch::Tensor audio = pack_->ldm->audio_encoder(batch.audio);
+    const torch::Tensor audio =
+        batch.audio_features.defined() ? batch.audio_features : pack_->ldm->audio_encoder(batch.audio);
     torch::Tensor context = model::LatentDiffusionImpl::assemble_context(batch.seed_latent, audio);
     const int64_t steps = pack_->ldm->diffusion_net->var_sched->num_steps;
     torch::Tensor t = torch::randint(1, steps + 1, {b}, torch::kInt64);
@@ -118,6 +140,8 @@ class LdmTrainer final : public StageTrainer {
  private:
   double null_prob_;
   double audio_weight_;
+  int64_t audio_encoder_steps_;
+  bool audio_frozen_ = false;
   std::shared_ptr<model::ModelPack> pack_;
 };
 

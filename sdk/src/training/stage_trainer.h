@@ -37,6 +37,11 @@ class StageTrainer {
   // The clips with what the stage derives from them once per run rather than
   // every step (the latent diffusion: its frozen VQ-VAE's latents).
   virtual TrainingClips prepare_clips(const TrainingClips& clips) { return clips; }
+  // The step from which part of the stage stays fixed (0: none). At its start,
+  // or on resuming past it, the loop calls freeze() and then prepare_clips
+  // again, so the stage can derive once what its frozen part computes.
+  virtual int64_t freeze_step() const { return 0; }
+  virtual void freeze() {}
   // After a parameter average (recipe ema_decay) is swapped in: recomputes the
   // normalisation statistics for the weights now live, as a plain mean over
   // `train` (SWA's update_bn), since running statistics gathered by other

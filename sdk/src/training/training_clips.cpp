@@ -30,6 +30,7 @@ TrainingClips TrainingClips::select(const torch::Tensor& rows) const {
   out.speaker = speaker.index_select(0, rows);
   if (latent.defined()) out.latent = latent.index_select(0, rows);
   if (seed_latent.defined()) out.seed_latent = seed_latent.index_select(0, rows);
+  if (audio_features.defined()) out.audio_features = audio_features.index_select(0, rows);
   return out;
 }
 
@@ -41,6 +42,7 @@ TrainingClips TrainingClips::slice(int64_t begin, int64_t end) const {
   out.speaker = speaker.slice(0, begin, end);
   if (latent.defined()) out.latent = latent.slice(0, begin, end);
   if (seed_latent.defined()) out.seed_latent = seed_latent.slice(0, begin, end);
+  if (audio_features.defined()) out.audio_features = audio_features.slice(0, begin, end);
   return out;
 }
 

@@ -23,6 +23,9 @@ struct TrainingClips {
   // (latent diffusion), N × 34 × d each, attached by the stage
   // (StageTrainer::prepare_clips); undefined otherwise.
   torch::Tensor latent, seed_latent;
+  // The frozen audio encoder's features of audio, N × 34 × c (latent
+  // diffusion with recipe audio_encoder_steps, once it has frozen).
+  torch::Tensor audio_features;
 
   int64_t size() const { return dir_vec.defined() ? dir_vec.size(0) : 0; }
   TrainingClips select(const torch::Tensor& rows) const;  // rows: int64 indices

@@ -217,8 +217,8 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
                                           " clips, fewer than one batch of " + std::to_string(batch));
   if (stage.needs_audio() && !train_clips.audio.defined())
     fail(ErrorCode::kInternal, "training: the stage needs audio but the clips were loaded without it");
-  const TrainingClips train = stage.prepare_clips(train_clips);
-  const TrainingClips prepared_validation = validation_clips ? stage.prepare_clips(*validation_clips) : TrainingClips();
+  TrainingClips train = stage.prepare_clips(train_clips);
+  TrainingClips prepared_validation = validation_clips ? stage.prepare_clips(*validation_clips) : TrainingClips();
   const TrainingClips* validation = validation_clips ? &prepared_validation : nullptr;
   const int64_t per_epoch = n / batch;  // drop_last, as the official loaders
   TrainingRunReport report;
@@ -272,10 +272,21 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   };
   const bool has_validation = validation && validation->size() > 0;
 
+  bool frozen = false;
+  auto freeze_when_due = [&] {
+    if (frozen || stage.freeze_step() <= 0 || state.step < stage.freeze_step()) return;
+    stage.freeze();
+    train = stage.prepare_clips(train_clips);
+    if (validation_clips) prepared_validation = stage.prepare_clips(*validation_clips);
+    stage.set_training(true);
+    frozen = true;
+  };
+
   int64_t cached_epoch = -1;
   std::vector<int64_t> order;
   stage.set_training(true);
   while (state.step < report.total_steps) {
+    freeze_when_due();
     if (options.cancel && options.cancel->load() != 0) interrupt(true);
     if (options.stop_after_steps > 0 && state.step >= options.stop_after_steps) {
       interrupt(false);
@@ -335,6 +346,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     if (state.step % recipe.checkpoint_every_steps == 0 || last)
       save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
   }
+  freeze_when_due();  // a resumed finished run validates as it ended
   if (report.resumed && report.resumed_from_step == report.total_steps) {
     // A finished run written again: its last logged loss, its validation anew.
     report.final_loss = logged_loss;

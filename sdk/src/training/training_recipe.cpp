@@ -90,7 +90,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
       "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise",
-      "max_bone_length_ratio"};
+      "max_bone_length_ratio", "audio_encoder_steps"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -120,9 +120,12 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       f.number_or(root, "max_bone_length_ratio", "max_bone_length_ratio", kMinBoneLengthRatio, 1000.0, 0.0);
   r.audio_feature_loss_weight =
       f.number_or(root, "audio_feature_loss_weight", "audio_feature_loss_weight", 0.0, 100.0, 0.0);
+  r.audio_encoder_steps = f.integer_or(root, "audio_encoder_steps", "audio_encoder_steps", 1, kMaxSteps, 0);
   read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);
   r.guidance_scale = f.number_or(root, "guidance_scale", "guidance_scale", 0.0, kMaxGuidanceScale, 1.15);
   r.ema_decay = f.number_or(root, "ema_decay", "ema_decay", 0.0, 0.999999, 0.0);
+  if (r.audio_encoder_steps > 0 && r.ema_decay > 0.0)
+    f.bad("audio_encoder_steps", "cannot be combined with ema_decay (the average would move the frozen encoder)");
   const std::string q = f.string_or(root, "srd_quantizer", "srd_quantizer", "frozen");
   if (q == "as_run") r.srd_quantizer = SrdQuantizer::kAsRun;
   else if (q != "frozen") f.bad("srd_quantizer", "must be \"frozen\" or \"as_run\"");

@@ -83,6 +83,11 @@ struct TrainingRecipe {
   // (0): trained from the ε loss alone, the raw-waveform encoder learns too
   // slowly for a short run, and the noise predictor learns to ignore it.
   double audio_feature_loss_weight = 0.0;
+  // ldm: train the audio encoder for this many first steps only, then freeze
+  // it (its weights and BatchNorm statistics) and compute its features of
+  // every clip once, so the remaining steps train the noise predictor alone
+  // at about half the cost. Not in the official recipe (0: trained to the end).
+  int64_t audio_encoder_steps = 0;
   // ldm: the noise predictor's time input scale and what it predicts. Not in
   // the official recipe (1, ε): the raw β_t barely tells the network the noise
   // level, and the ε loss gives the noisy steps, where only the condition can
