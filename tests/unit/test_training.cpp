@@ -333,7 +333,9 @@ TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
   EXPECT_EQ(std::vector<std::vector<double>>(frozen_log.begin(), frozen_log.begin() + 2),
             std::vector<std::vector<double>>(plain_log.begin(), plain_log.begin() + 2));
   EXPECT_NE(frozen_log.back(), plain_log.back());
-  for (double v : log_column(path("f_frozen/training/ldm_log.csv"), "validation_loss")) EXPECT_TRUE(std::isfinite(v));
+  const std::vector<double> validation = log_column(path("f_frozen/training/ldm_log.csv"), "validation_loss");
+  ASSERT_EQ(validation.size(), 5u);
+  for (double v : validation) EXPECT_TRUE(std::isfinite(v));
 
   // Interrupted before the freeze and again after it, the run ends bit-identical.
   for (int64_t stop : {3, 6}) test::train_tiny(TrainingStage::kLatentDiffusion, *data_, frozen, path("f_resumed"), path("f_vq"), stop);

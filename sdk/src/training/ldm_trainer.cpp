@@ -78,16 +78,19 @@ class LdmTrainer final : public StageTrainer {
   }
 
   // The frozen VQ-VAE gives each clip the same latents every epoch: encoded
-  // once here, they save 56–61 ms of a step at batch 64 on 2 cores.
+  // once here, they save 56–61 ms of a step at batch 64 on 2 cores. Called
+  // again after the freeze, it adds the audio features and keeps the latents.
   TrainingClips prepare_clips(const TrainingClips& clips) override {
     auto& vq = *pack_->vqvae;
     const int64_t seed_frames = pack_->dims.seed_frames;
     TrainingClips out = clips;
-    out.latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) { return vq.encode(x); });
-    out.seed_latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) {
-      return vq.encode_seed_frames(x.slice(1, 0, seed_frames), x.size(1));
-    });
-    if (audio_frozen_)
+    if (!out.latent.defined()) {
+      out.latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) { return vq.encode(x); });
+      out.seed_latent = encode_frozen(clips.dir_vec, [&](const torch::Tensor& x) {
+        return vq.encode_seed_frames(x.slice(1, 0, seed_frames), x.size(1));
+      });
+    }
+    if (audio_frozen_ && !out.audio_features.defined())
       out.audio_features = encode_frozen(clips.audio, [&](const torch::Tensor& a) {
         return pack_->ldm->audio_encoder->forward(a);
       });

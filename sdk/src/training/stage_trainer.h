@@ -38,8 +38,9 @@ class StageTrainer {
   // every step (the latent diffusion: its frozen VQ-VAE's latents).
   virtual TrainingClips prepare_clips(const TrainingClips& clips) { return clips; }
   // The step from which part of the stage stays fixed (0: none). At its start,
-  // or on resuming past it, the loop calls freeze() and then prepare_clips
-  // again, so the stage can derive once what its frozen part computes.
+  // or on resuming past it, the loop calls freeze() and then prepare_clips on
+  // the clips it prepared before, which adds once what the frozen part
+  // computes and keeps what they already have.
   virtual int64_t freeze_step() const { return 0; }
   virtual void freeze() {}
   // After a parameter average (recipe ema_decay) is swapped in: recomputes the

@@ -276,9 +276,8 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   auto freeze_when_due = [&] {
     if (frozen || stage.freeze_step() <= 0 || state.step < stage.freeze_step()) return;
     stage.freeze();
-    train = stage.prepare_clips(train_clips);
-    if (validation_clips) prepared_validation = stage.prepare_clips(*validation_clips);
-    stage.set_training(true);
+    train = stage.prepare_clips(train);
+    if (validation_clips) prepared_validation = stage.prepare_clips(prepared_validation);
     frozen = true;
   };
 
