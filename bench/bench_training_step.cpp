@@ -1,7 +1,8 @@
 // Training cost on the CPU: one diffusion training step of the default model's
 // widths (audio encoder, noise predictor, backward, Adam) at batch 32 and 64,
 // also with the audio encoder frozen (recipe audio_encoder_steps: its features
-// computed once), and the audio encoder alone, for 1 and 2 threads. The weights and data are random: the cost does not
+// computed once) and with the noise predictor under bfloat16 autocast (recipe
+// noise_predictor_precision), and the audio encoder alone, for 1 and 2 threads. The weights and data are random: the cost does not
 // depend on their values.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
@@ -10,6 +11,7 @@
 
 #include "model/audio_encoder.h"
 #include "model/latent_diffusion.h"
+#include "training/bfloat16_autocast.h"
 
 namespace c2g2 {
 namespace {
@@ -19,12 +21,14 @@ void label(benchmark::State& state, const std::string& what, int threads) {
   state.counters["threads"] = threads;
 }
 
-// Args: batch, threads, whether the audio encoder trains. The default recipe's widths: latent 64, noise
+// Args: batch, threads, whether the audio encoder trains, whether the noise
+// predictor runs under bfloat16 autocast. The default recipe's widths: latent 64, noise
 // predictor 128 wide with 3 + 3 blocks and 4 heads; x0 prediction.
 void BM_LdmTrainingStep(benchmark::State& state) {
   const int64_t batch = state.range(0);
   const int threads = static_cast<int>(state.range(1));
   const bool encoder_trains = state.range(2) != 0;
+  const bool bfloat16 = state.range(3) != 0;
   torch::set_num_threads(threads);
   torch::manual_seed(2);
   model::ModelDims d = model::ModelDims::ted_expressive();
@@ -51,15 +55,22 @@ void BM_LdmTrainingStep(benchmark::State& state) {
     const torch::Tensor features = encoder_trains ? ldm->audio_encoder(audio) : frozen_features;
     const torch::Tensor context = model::LatentDiffusionImpl::assemble_context(seed, features);
     const torch::Tensor t = torch::randint(1, 501, {batch}, torch::kInt64);
-    const torch::Tensor loss = ldm->loss(x0, context, t, torch::randn_like(x0), torch::rand({batch}) < 0.1);
+    torch::Tensor loss;
+    {
+      Bfloat16Autocast autocast(bfloat16);
+      loss = ldm->loss(x0, context, t, torch::randn_like(x0), torch::rand({batch}) < 0.1);
+    }
     adam.zero_grad();
     loss.backward();
     adam.step();
   }
   state.counters["clips/s"] = benchmark::Counter(static_cast<double>(batch * state.iterations()), benchmark::Counter::kIsRate);
-  label(state, "batch " + std::to_string(batch) + (encoder_trains ? "" : ", audio encoder frozen"), threads);
+  label(state,
+        "batch " + std::to_string(batch) + (encoder_trains ? "" : ", audio encoder frozen") +
+            (bfloat16 ? ", noise predictor bfloat16" : ""),
+        threads);
 }
-BENCHMARK(BM_LdmTrainingStep)->ArgsProduct({{32, 64}, {1, 2}, {1, 0}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LdmTrainingStep)->ArgsProduct({{32, 64}, {1, 2}, {1, 0}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Args: threads. The raw-waveform audio encoder alone, forward and backward
 // at batch 64: the part of a step the strided convolutions take.

@@ -1,6 +1,7 @@
 // Training: every stage runs from files to a pack that loads, an interrupted
 // and resumed run ends bit-identical to an uninterrupted one, losses fall,
 // the SRD quantiser stays frozen unless asked, and bad requests fail clearly.
+#include <ATen/autocast_mode.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -352,6 +353,49 @@ TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
     ADD_FAILURE() << "audio_encoder_steps with ema_decay was accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("audio_encoder_steps"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("b_vq.json"), "vqvae", 4), path("b_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("b_f32.json"), "ldm", 6),
+                   path("b_f32"), path("b_vq"));
+  const std::string bf16 =
+      test::write_tiny_recipe(path("b_bf16.json"), "ldm", 6, R"(, "noise_predictor_precision": "bfloat16_autocast")");
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, bf16, path("b_bf16"), path("b_vq"));
+  EXPECT_FALSE(at::autocast::is_cpu_enabled()) << "autocast left on after training";
+
+  // The same run to bfloat16's precision: every logged loss close, none exactly the same.
+  const auto f32_log = log_losses(path("b_f32/training/ldm_log.csv"));
+  const auto bf16_log = log_losses(path("b_bf16/training/ldm_log.csv"));
+  ASSERT_EQ(bf16_log.size(), 3u);
+  ASSERT_EQ(f32_log.size(), bf16_log.size());
+  for (size_t row = 0; row < f32_log.size(); ++row) {
+    ASSERT_FALSE(bf16_log[row].empty());
+    EXPECT_NE(bf16_log[row][0], f32_log[row][0]) << "row " << row << ": autocast changed nothing";
+    EXPECT_NEAR(bf16_log[row][0], f32_log[row][0], 0.03 * f32_log[row][0]) << "row " << row;
+  }
+  // The pack's weights stay float32, the same tensors as the float32 run's.
+  const auto f32_weights = weights_under(path("b_f32"), "diffusion_net.");
+  const auto bf16_weights = weights_under(path("b_bf16"), "diffusion_net.");
+  ASSERT_FALSE(bf16_weights.empty());
+  ASSERT_EQ(bf16_weights.size(), f32_weights.size());
+  for (const auto& [name, values] : f32_weights) EXPECT_EQ(bf16_weights.at(name).size(), values.size()) << name;
+
+  // Resumed runs start with autocast's weight cache empty, so a stale cache in
+  // the uninterrupted run would part them.
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, bf16, path("b_resumed"), path("b_vq"), 3);
+  EXPECT_TRUE(test::train_tiny(TrainingStage::kLatentDiffusion, *data_, bf16, path("b_resumed"), path("b_vq")).run.resumed);
+  EXPECT_TRUE(same_file(path("b_bf16/weights.safetensors"), path("b_resumed/weights.safetensors")));
+
+  try {
+    parse_training_recipe(read_file(test::write_tiny_recipe(path("b_bad.json"), "ldm", 6,
+                                                            R"(, "noise_predictor_precision": "float16")"),
+                                    1 << 20),
+                          "b_bad.json");
+    ADD_FAILURE() << "noise_predictor_precision float16 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("noise_predictor_precision"), std::string::npos) << e.what();
   }
 }
 

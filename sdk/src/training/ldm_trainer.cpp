@@ -5,8 +5,10 @@
 // With audio_feature_loss_weight the first two audio channels are also
 // taught each frame's loudness and its rise. With audio_encoder_steps the
 // audio encoder freezes after that many steps and its features of every clip
-// are computed once.
+// are computed once. With noise_predictor_precision bfloat16_autocast the
+// noise predictor's forward pass runs under bfloat16 autocast.
 #include "core/error.h"
+#include "training/bfloat16_autocast.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
 
@@ -30,7 +32,8 @@ class LdmTrainer final : public StageTrainer {
   LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
       : null_prob_(recipe.null_cond_prob),
         audio_weight_(recipe.audio_feature_loss_weight),
-        audio_encoder_steps_(recipe.audio_encoder_steps) {
+        audio_encoder_steps_(recipe.audio_encoder_steps),
+        bfloat16_(recipe.bfloat16_noise_predictor) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.diff_hidden = recipe.widths.diff_hidden;
@@ -129,7 +132,11 @@ class LdmTrainer final : public StageTrainer {
     torch::Tensor t = torch::randint(1, steps + 1, {b}, torch::kInt64);
     torch::Tensor eps = torch::randn_like(x0);
     torch::Tensor drop = torch::rand({b}) < null_prob_;
-    torch::Tensor loss = pack_->ldm->loss(x0, context, t, eps, drop);
+    torch::Tensor loss;
+    {
+      Bfloat16Autocast autocast(bfloat16_);  // the audio encoder above stays float32
+      loss = pack_->ldm->loss(x0, context, t, eps, drop);
+    }
     if (audio_weight_ <= 0) return {loss, {loss.detach()}};
     torch::Tensor features =
         torch::mse_loss(audio.slice(2, 0, 2), audio_frame_targets(batch.audio, audio.size(1)));
@@ -144,6 +151,7 @@ class LdmTrainer final : public StageTrainer {
   double null_prob_;
   double audio_weight_;
   int64_t audio_encoder_steps_;
+  bool bfloat16_;
   bool audio_frozen_ = false;
   std::shared_ptr<model::ModelPack> pack_;
 };

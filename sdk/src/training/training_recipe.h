@@ -88,6 +88,11 @@ struct TrainingRecipe {
   // every clip once, so the remaining steps train the noise predictor alone
   // at about half the cost. Not in the official recipe (0: trained to the end).
   int64_t audio_encoder_steps = 0;
+  // ldm: run the noise predictor's forward pass under bfloat16 autocast (its
+  // matrix products in bfloat16 on the CPU's AMX/AVX-512 units, weights,
+  // optimiser and loss in float32), which cuts a step by about a third. Not in
+  // the official recipe (false: float32 throughout).
+  bool bfloat16_noise_predictor = false;
   // ldm: the noise predictor's time input scale and what it predicts. Not in
   // the official recipe (1, ε): the raw β_t barely tells the network the noise
   // level, and the ε loss gives the noisy steps, where only the condition can
