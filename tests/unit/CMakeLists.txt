@@ -23,6 +23,7 @@ c2g2_add_test(test_synthetic_dataset SOURCES test_synthetic_dataset.cpp LABELS u
 c2g2_add_test(test_training SOURCES test_training.cpp ENGINE LABELS unit LIBS c2g2_test_training)
 target_compile_definitions(test_training PRIVATE C2G2_RECIPES_DIR="${PROJECT_SOURCE_DIR}/recipes")
 c2g2_add_test(test_training_latents SOURCES test_training_latents.cpp TORCH LABELS unit LIBS c2g2_test_training)
+c2g2_add_test(test_audio_front_end SOURCES test_audio_front_end.cpp TORCH LABELS unit)
 c2g2_add_test(test_parameter_average SOURCES test_parameter_average.cpp TORCH LABELS unit)
 c2g2_add_test(test_srd_latent_noise SOURCES test_srd_latent_noise.cpp TORCH LABELS unit)
 c2g2_add_test(test_bone_length_bound SOURCES test_bone_length_bound.cpp TORCH LABELS unit)

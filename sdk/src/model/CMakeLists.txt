@@ -1,5 +1,7 @@
 target_sources(c2g2_engine PRIVATE
   audio_encoder.cpp
+  audio_front_end.cpp
+  audio_front_end_kernels.cpp
   bone_length_bound.cpp
   fgd_autoencoder.cpp
   fgd_network.cpp
@@ -14,3 +16,6 @@ target_sources(c2g2_engine PRIVATE
   variance_schedule.cpp
   vqvae.cpp
 )
+# The front end's loops carry their own AVX-512 clones; -O3 vectorises them.
+set_source_files_properties(audio_front_end_kernels.cpp TARGET_DIRECTORY c2g2_engine PROPERTIES
+  COMPILE_OPTIONS "-O3" SKIP_PRECOMPILE_HEADERS ON)

@@ -1,5 +1,7 @@
 #include "model/audio_encoder.h"
 
+#include "model/audio_front_end.h"
+
 namespace c2g2::model {
 
 AudioEncoderImpl::AudioEncoderImpl() {
@@ -17,11 +19,15 @@ AudioEncoderImpl::AudioEncoderImpl() {
 
 torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block,
                                         bool batch_statistics) {
-  torch::Tensor h = wav.unsqueeze(1);
+  // Layers 0-3 (first block, second convolution) as one operation.
+  torch::Tensor h = audio_front_end(wav, *feat_extractor->ptr(0)->as<torch::nn::Conv1dImpl>(),
+                                    *feat_extractor->ptr(1)->as<torch::nn::BatchNorm1dImpl>(),
+                                    *feat_extractor->ptr(3)->as<torch::nn::Conv1dImpl>(), batch_statistics);
+  constexpr size_t kAfterFrontEnd = 4;
   const size_t last = feat_extractor->size() - 1;
-  size_t i = 0;
-  for (auto& layer : *feat_extractor) {
-    if (i++ == last && after_third_block) *after_third_block = h;
+  for (size_t i = kAfterFrontEnd; i <= last; ++i) {
+    torch::nn::AnyModule& layer = *(feat_extractor->begin() + static_cast<std::ptrdiff_t>(i));
+    if (i == last && after_third_block) *after_third_block = h;
     auto* bn = layer.ptr()->as<torch::nn::BatchNorm1dImpl>();
     if (bn && batch_statistics)
       h = torch::batch_norm(h, bn->weight, bn->bias, {}, {}, /*training=*/true, bn->options.momentum().value(),
