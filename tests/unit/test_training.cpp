@@ -308,6 +308,16 @@ std::map<std::string, std::vector<float>> weights_under(const std::string& pack,
   return out;
 }
 
+// A tiny diffusion recipe with `extra` fields is refused, the error naming `field`.
+void expect_refused(const std::string& recipe_path, const std::string& extra, const std::string& field) {
+  try {
+    parse_training_recipe(read_file(test::write_tiny_recipe(recipe_path, "ldm", 6, extra), 1 << 20), recipe_path);
+    ADD_FAILURE() << extra << " was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("f_vq.json"), "vqvae", 4), path("f_vq"));
   // With a constant learning rate the first 4 steps of every run below are the same.
@@ -345,15 +355,7 @@ TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
   EXPECT_EQ(log_losses(path("f_frozen/training/ldm_log.csv")), log_losses(path("f_resumed/training/ldm_log.csv")));
 
   // A weight average would move the frozen encoder, so the recipe refuses both.
-  try {
-    parse_training_recipe(read_file(test::write_tiny_recipe(path("f_bad.json"), "ldm", 6,
-                                                            R"(, "audio_encoder_steps": 2, "ema_decay": 0.9)"),
-                                    1 << 20),
-                          "f_bad.json");
-    ADD_FAILURE() << "audio_encoder_steps with ema_decay was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("audio_encoder_steps"), std::string::npos) << e.what();
-  }
+  expect_refused(path("f_bad.json"), R"(, "audio_encoder_steps": 2, "ema_decay": 0.9)", "audio_encoder_steps");
 }
 
 TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
@@ -388,15 +390,7 @@ TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
   EXPECT_TRUE(test::train_tiny(TrainingStage::kLatentDiffusion, *data_, bf16, path("b_resumed"), path("b_vq")).run.resumed);
   EXPECT_TRUE(same_file(path("b_bf16/weights.safetensors"), path("b_resumed/weights.safetensors")));
 
-  try {
-    parse_training_recipe(read_file(test::write_tiny_recipe(path("b_bad.json"), "ldm", 6,
-                                                            R"(, "noise_predictor_precision": "float16")"),
-                                    1 << 20),
-                          "b_bad.json");
-    ADD_FAILURE() << "noise_predictor_precision float16 was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("noise_predictor_precision"), std::string::npos) << e.what();
-  }
+  expect_refused(path("b_bad.json"), R"(, "noise_predictor_precision": "float16")", "noise_predictor_precision");
 }
 
 TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {

@@ -16,6 +16,7 @@ target_sources(c2g2_engine PRIVATE
   variance_schedule.cpp
   vqvae.cpp
 )
-# The front end's loops carry their own AVX-512 clones; -O3 vectorises them.
+# The front end's loops carry their own AVX-512 clones (whose 64-byte vectors
+# never cross a call, so GCC's ABI note does not apply).
 set_source_files_properties(audio_front_end_kernels.cpp TARGET_DIRECTORY c2g2_engine PROPERTIES
-  COMPILE_OPTIONS "-O3" SKIP_PRECOMPILE_HEADERS ON)
+  COMPILE_OPTIONS "-O3;-Wno-psabi" SKIP_PRECOMPILE_HEADERS ON)

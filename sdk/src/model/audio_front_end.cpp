@@ -89,7 +89,11 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     const torch::Tensor gy1 = grad_outputs[0].contiguous();
     const int64_t clips = wav.size(0), samples = wav.size(1), n0 = y0.size(1), n1 = gy1.size(2);
 
-    torch::Tensor gz = torch::empty_like(y0);
+    // The gradient at the BatchNorm's output lives only in this call: a buffer
+    // kept per thread spares a fresh 32 MB (at batch 64) and its page faults.
+    static thread_local std::vector<float> gz_buffer;
+    gz_buffer.resize(static_cast<size_t>(y0.numel()));
+    float* gz = gz_buffer.data();
     torch::Tensor gw1 = torch::zeros({clips, k::kChannels1, k::kWindow1});
     torch::Tensor gb1 = torch::zeros({clips, k::kChannels1});
     std::vector<double> gz_sums(clips * k::kChannels0, 0.0), gz_xhat_sums(clips * k::kChannels0, 0.0);
@@ -97,7 +101,7 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
       for (int64_t b = begin; b < end; ++b)
         k::second_conv_backward(floats(y0) + b * n0 * k::kChannels0, samples, floats(scale), floats(shift),
                                 floats(mean), floats(rstd), floats(w1_rows), floats(gy1) + b * k::kChannels1 * n1,
-                                floats(gz) + b * n0 * k::kChannels0, floats(gw1) + b * k::kChannels1 * k::kWindow1,
+                                gz + b * n0 * k::kChannels0, floats(gw1) + b * k::kChannels1 * k::kWindow1,
                                 floats(gb1) + b * k::kChannels1, &gz_sums[b * k::kChannels0],
                                 &gz_xhat_sums[b * k::kChannels0]);
     });
@@ -113,7 +117,7 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     at::parallel_for(0, clips, 1, [&](int64_t begin, int64_t end) {
       for (int64_t b = begin; b < end; ++b)
         k::first_conv_backward(floats(wav) + b * samples, samples, floats(y0) + b * n0 * k::kChannels0,
-                               floats(gz) + b * n0 * k::kChannels0, floats(mean), floats(rstd), floats(gamma),
+                               gz + b * n0 * k::kChannels0, floats(mean), floats(rstd), floats(gamma),
                                floats(gz_mean), floats(gz_xhat_mean), floats(gw0) + b * k::kTaps * k::kChannels0,
                                floats(gb0) + b * k::kChannels0);
     });
