@@ -2,6 +2,7 @@
 
 #include <ATen/Parallel.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "core/error.h"
@@ -17,14 +18,17 @@ using torch::autograd::variable_list;
 float* floats(torch::Tensor& t) { return t.data_ptr<float>(); }
 const float* floats(const torch::Tensor& t) { return t.data_ptr<float>(); }
 
-// Per-clip partial sums (clips run in parallel) added up in double.
-torch::Tensor channel_total(const std::vector<double>& parts, int64_t clips, int64_t channels, double divisor = 1.0) {
-  torch::Tensor out = torch::empty({channels});
-  for (int64_t c = 0; c < channels; ++c) {
-    double total = 0.0;
-    for (int64_t b = 0; b < clips; ++b) total += parts[b * channels + c];
-    floats(out)[c] = static_cast<float>(total / divisor);
-  }
+// Per-clip partial sums (clips run in parallel) added up in double, per channel.
+std::vector<double> channel_totals(const std::vector<double>& parts, int64_t clips, int64_t channels) {
+  std::vector<double> totals(channels, 0.0);
+  for (int64_t b = 0; b < clips; ++b)
+    for (int64_t c = 0; c < channels; ++c) totals[c] += parts[b * channels + c];
+  return totals;
+}
+
+torch::Tensor float_tensor(const std::vector<double>& values, double scale = 1.0) {
+  torch::Tensor out = torch::empty({static_cast<int64_t>(values.size())});
+  for (size_t i = 0; i < values.size(); ++i) floats(out)[i] = static_cast<float>(values[i] * scale);
   return out;
 }
 
@@ -45,12 +49,21 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     std::vector<double> sums(clips * k::kChannels0, 0.0), squares(clips * k::kChannels0, 0.0);
     at::parallel_for(0, clips, 1, [&](int64_t begin, int64_t end) {
       for (int64_t b = begin; b < end; ++b)
-        k::first_conv_forward(floats(wav) + b * samples, samples, floats(w0_taps), floats(b0), floats(y0) + b * n0 * k::kChannels0,
-                              &sums[b * k::kChannels0], &squares[b * k::kChannels0]);
+        k::first_conv_forward(floats(wav) + b * samples, samples, floats(w0_taps), floats(b0),
+                              floats(y0) + b * n0 * k::kChannels0, &sums[b * k::kChannels0],
+                              &squares[b * k::kChannels0]);
     });
+    // Mean and biased variance in double: E[y²] − E[y]² in float loses the
+    // variance when the mean is large.
     const double count = static_cast<double>(clips * n0);
-    torch::Tensor batch_mean = channel_total(sums, clips, k::kChannels0, count);
-    torch::Tensor batch_var = (channel_total(squares, clips, k::kChannels0, count) - batch_mean * batch_mean).clamp_min(0);
+    std::vector<double> mean_values = channel_totals(sums, clips, k::kChannels0);
+    std::vector<double> var_values = channel_totals(squares, clips, k::kChannels0);
+    for (int64_t c = 0; c < k::kChannels0; ++c) {
+      mean_values[c] /= count;
+      var_values[c] = std::max(0.0, var_values[c] / count - mean_values[c] * mean_values[c]);
+    }
+    const torch::Tensor batch_mean = float_tensor(mean_values);
+    const torch::Tensor batch_var = float_tensor(var_values);
     const torch::Tensor mean = batch_stats ? batch_mean : running_mean.detach().contiguous();
     const torch::Tensor var = batch_stats ? batch_var : running_var.detach().contiguous();
     const torch::Tensor rstd = torch::rsqrt(var + eps);
@@ -71,7 +84,7 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     ctx->saved_data["scale"] = scale;
     ctx->saved_data["shift"] = shift;
     ctx->saved_data["batch_stats"] = batch_stats;
-    torch::Tensor unbiased_var = batch_var * (count / std::max(1.0, count - 1.0));
+    torch::Tensor unbiased_var = float_tensor(var_values, count / std::max(1.0, count - 1.0));
     ctx->mark_non_differentiable({batch_mean, unbiased_var});
     return {y1, batch_mean, unbiased_var};
   }
@@ -105,8 +118,8 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
                                 floats(gb1) + b * k::kChannels1, &gz_sums[b * k::kChannels0],
                                 &gz_xhat_sums[b * k::kChannels0]);
     });
-    const torch::Tensor grad_beta = channel_total(gz_sums, clips, k::kChannels0);
-    const torch::Tensor grad_gamma = channel_total(gz_xhat_sums, clips, k::kChannels0);
+    const torch::Tensor grad_beta = float_tensor(channel_totals(gz_sums, clips, k::kChannels0));
+    const torch::Tensor grad_gamma = float_tensor(channel_totals(gz_xhat_sums, clips, k::kChannels0));
     // With batch statistics the mean and variance depend on every frame too.
     const double count = static_cast<double>(clips * n0);
     const torch::Tensor gz_mean = batch_stats ? grad_beta / count : torch::zeros({k::kChannels0});
