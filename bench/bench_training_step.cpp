@@ -2,8 +2,9 @@
 // widths (audio encoder, noise predictor, backward, Adam) at batch 32 and 64,
 // also with the audio encoder frozen (recipe audio_encoder_steps: its features
 // computed once) and with the noise predictor under bfloat16 autocast (recipe
-// noise_predictor_precision), and the audio encoder alone, for 1 and 2 threads. The weights and data are random: the cost does not
-// depend on their values.
+// noise_predictor_precision), and the audio encoder alone, for 1 and 2
+// threads. The weights and data are random: the cost does not depend on their
+// values.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
@@ -22,8 +23,8 @@ void label(benchmark::State& state, const std::string& what, int threads) {
 }
 
 // Args: batch, threads, whether the audio encoder trains, whether the noise
-// predictor runs under bfloat16 autocast. The default recipe's widths: latent 64, noise
-// predictor 128 wide with 3 + 3 blocks and 4 heads; x0 prediction.
+// predictor runs under bfloat16 autocast. The default recipe's widths: latent
+// 64, noise predictor 128 wide with 3 + 3 blocks and 4 heads; x0 prediction.
 void BM_LdmTrainingStep(benchmark::State& state) {
   const int64_t batch = state.range(0);
   const int threads = static_cast<int>(state.range(1));
@@ -70,7 +71,10 @@ void BM_LdmTrainingStep(benchmark::State& state) {
             (bfloat16 ? ", noise predictor bfloat16" : ""),
         threads);
 }
-BENCHMARK(BM_LdmTrainingStep)->ArgsProduct({{32, 64}, {1, 2}, {1, 0}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LdmTrainingStep)
+    ->ArgsProduct({{32, 64}, {1, 2}, {1, 0}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Args: threads. The raw-waveform audio encoder alone, forward and backward
 // at batch 64: the part of a step the strided convolutions take.

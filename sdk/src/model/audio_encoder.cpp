@@ -1,6 +1,7 @@
 #include "model/audio_encoder.h"
 
 #include "model/audio_front_end.h"
+#include "model/audio_front_end_kernels.h"
 
 namespace c2g2::model {
 
@@ -8,13 +9,17 @@ AudioEncoderImpl::AudioEncoderImpl() {
   using torch::nn::BatchNorm1d;
   using torch::nn::Conv1d;
   using torch::nn::Conv1dOptions;
-  auto lrelu = [] { return torch::nn::LeakyReLU(torch::nn::LeakyReLUOptions().negative_slope(0.3)); };
+  namespace k = kernels;  // the first block and second convolution are the fused front end's
+  auto lrelu = [] { return torch::nn::LeakyReLU(torch::nn::LeakyReLUOptions().negative_slope(k::kLeakySlope)); };
   feat_extractor = register_module(
       "feat_extractor",
-      torch::nn::Sequential(Conv1d(Conv1dOptions(1, 16, 15).stride(5).padding(1600)), BatchNorm1d(16), lrelu(),
-                            Conv1d(Conv1dOptions(16, 32, 15).stride(6)), BatchNorm1d(32), lrelu(),
-                            Conv1d(Conv1dOptions(32, 64, 15).stride(6)), BatchNorm1d(64), lrelu(),
-                            Conv1d(Conv1dOptions(64, 32, 15).stride(6))));
+      torch::nn::Sequential(
+          Conv1d(Conv1dOptions(1, k::kChannels0, k::kTaps).stride(k::kStride0).padding(k::kPadding0)),
+          BatchNorm1d(k::kChannels0), lrelu(),
+          Conv1d(Conv1dOptions(k::kChannels0, k::kChannels1, k::kTaps).stride(k::kStride1)),
+          BatchNorm1d(k::kChannels1), lrelu(),
+          Conv1d(Conv1dOptions(k::kChannels1, 64, 15).stride(6)), BatchNorm1d(64), lrelu(),
+          Conv1d(Conv1dOptions(64, 32, 15).stride(6))));
 }
 
 torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block,

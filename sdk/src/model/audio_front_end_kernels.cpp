@@ -21,7 +21,8 @@ C2G2_INLINE Vec16 load16(const float* p) {
   return v;
 }
 C2G2_INLINE void store16(float* p, Vec16 v) { __builtin_memcpy(p, &v, sizeof v); }
-C2G2_INLINE Vec16 leaky_relu(Vec16 u) { return u > Vec16{} ? u : u * kLeakySlope; }
+constexpr float kSlope = static_cast<float>(kLeakySlope);  // as libtorch applies it to float32
+C2G2_INLINE Vec16 leaky_relu(Vec16 u) { return u > Vec16{} ? u : u * kSlope; }
 
 // Partial sums are kept in float over this many frames, then added in double.
 constexpr int64_t kSumBlock = 256;
@@ -159,7 +160,7 @@ void second_conv_backward(const float* y0, int64_t samples, const float* scale, 
     for (int64_t t = begin; t < std::min(n0, begin + kSumBlock); ++t) {
       const Vec16 y = load16(y0 + t * kChannels0);
       Vec16 g = load16(gz + t * kChannels0);
-      g = y * s + b > Vec16{} ? g : g * kLeakySlope;
+      g = y * s + b > Vec16{} ? g : g * kSlope;
       store16(gz + t * kChannels0, g);
       block_gz += g;
       block_gz_xhat += g * ((y - m) * r);

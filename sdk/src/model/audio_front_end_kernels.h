@@ -3,7 +3,7 @@
 // kept channels-last so that each frame's 16 channels are one vector, and the
 // BatchNorm and LeakyReLU between the two convolutions are applied on the fly
 // instead of in passes of their own over the largest tensor of the encoder.
-// No torch here; each function is compiled for AVX-512 and for plain x86-64,
+// The encoder builds its layers from these constants. No torch here; each function is compiled for AVX-512 and for plain x86-64,
 // and the loader picks the one the CPU runs.
 #pragma once
 
@@ -18,7 +18,7 @@ inline constexpr int64_t kChannels0 = 16;
 inline constexpr int64_t kStride1 = 6;     // second convolution: 16 → 32 channels
 inline constexpr int64_t kChannels1 = 32;
 inline constexpr int64_t kWindow1 = kTaps * kChannels0;  // one output frame's inputs, contiguous channels-last
-inline constexpr float kLeakySlope = 0.3f;
+inline constexpr double kLeakySlope = 0.3;  // of every LeakyReLU in the encoder
 
 inline int64_t frames0(int64_t samples) { return (samples + 2 * kPadding0 - kTaps) / kStride0 + 1; }
 inline int64_t frames1(int64_t samples) { return (frames0(samples) - kTaps) / kStride1 + 1; }
