@@ -3,7 +3,9 @@
 
 #include <filesystem>
 
+#include "dataset/clip_dataset.h"
 #include "io/atomic_file.h"
+#include "io/model_pack_manifest.h"
 #include "run_command.h"
 #include "test_paths.h"
 #include "tiny_training.h"
@@ -26,6 +28,21 @@ TEST(TrainingCli, CorpusWritesADataset) {
   EXPECT_NE(again.exit_code, 0) << "a used directory is refused";
 }
 
+// --mean-from: the clips live in a model pack's space, so they can train its later stages.
+TEST(TrainingCli, CorpusSubtractsAModelPacksMeanPose) {
+  const std::string dir = test::temp_dir("cli_corpus_mean");
+  const std::string small = " --seed 3 --speakers 1 --takes 1 --min-sentences 2 --max-sentences 2 --quiet";
+  auto r = c2g2("corpus --out " + dir + "/data --mean-from " + C2G2_DEFAULT_MODEL_DIR + small);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_clip_dataset_index(dir + "/data").mean_dir_vec,
+            read_model_pack_manifest(C2G2_DEFAULT_MODEL_DIR).mean_dir_vec);
+
+  r = c2g2("corpus --out " + dir + "/none --mean-from " + dir + "/nowhere" + small);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(dir + "/nowhere: not a model pack directory"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/none/takes"));
+}
+
 TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   const std::string dir = test::temp_dir("cli_train");
   const std::string data = test::make_tiny_dataset(dir + "/data", 24, 4, 8);
@@ -37,6 +54,13 @@ TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("resumed from step 4"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir + "/vq/weights.safetensors"));
+
+  // The synthetic corpus is ted_expressive; this pack's mean is ted_gesture's.
+  r = c2g2("corpus --out " + dir + "/corpus --speakers 1 --takes 1 --quiet --mean-from " + dir + "/vq");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("vq/manifest.json: the mean pose has 27 values; skeleton ted_expressive needs 126"),
+            std::string::npos)
+      << r.output;
 
   r = c2g2("train ldm --data " + data + " --recipe " + vq + " --out " + dir + "/bad --from " + dir + "/vq");
   EXPECT_EQ(r.exit_code, 1);

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "dataset/clip_dataset.h"
+#include "motion/skeleton.h"
 #include "synthetic/synthetic_dataset.h"
 #include "test_paths.h"
 
@@ -118,6 +119,7 @@ TEST(SyntheticDataset, BuildsAVerifiedDatasetWithHeldOutTakesForEverySpeaker) {
   EXPECT_EQ(corpus.at("min_gap_s").get<double>(), options.corpus.min_gap_s);
   EXPECT_EQ(corpus.at("max_gap_s").get<double>(), options.corpus.max_gap_s);
   EXPECT_EQ(corpus.at("takes_dir").get<std::string>(), dir + "/takes");
+  EXPECT_EQ(corpus.at("mean_dir_vec").get<std::string>(), "computed from these clips");
   EXPECT_EQ(index.provenance.at("sampling").at("kept").get<int64_t>(), index.clip_count());  // the builder's record
 }
 
@@ -155,6 +157,43 @@ TEST(SyntheticDataset, SameSeedGivesIdenticalClipsAcrossProcesses) {
   }
 }
 
+// A given mean (here the official constant, which differs from these clips'
+// own) replaces the computed one: the index stores it, every clip has it
+// subtracted, and the provenance says where it came from.
+TEST(SyntheticDataset, SubtractsAGivenMeanPoseInsteadOfComputingOne) {
+  const std::string dir = test::temp_dir("synthetic_dataset_given_mean") + "/ds";
+  SyntheticDatasetOptions options = small_options();
+  options.mean_dir_vec = skeleton_spec(SkeletonKind::kTedExpressive).mean_dir_vec;
+  options.mean_dir_vec_from = "official constant";
+  build_synthetic_dataset(options, dir);
+
+  ASSERT_NO_THROW(verify_clip_dataset(dir));
+  const ClipDatasetIndex index = read_clip_dataset_index(dir);
+  EXPECT_EQ(index.mean_dir_vec, options.mean_dir_vec);
+  EXPECT_EQ(index.provenance.at("synthetic_corpus").at("mean_dir_vec").get<std::string>(),
+            "given, from official constant");
+  const size_t frame_values = size_t(index.spec().dir_vec_width());
+  std::vector<double> own_sum(frame_values, 0.0);
+  float worst = 0.0f;
+  for (const ClipShard& shard : read_shards(dir, index))
+    for (size_t at = 0; at < shard.real.size(); at += 3) {
+      const float* v = shard.real.data() + at;
+      const double norm = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+      for (size_t k = 0; k < 3; ++k) {
+        const float unit = float(v[k] / norm), mean = options.mean_dir_vec[(at + k) % frame_values];
+        worst = std::max(worst, std::fabs(unit - mean - shard.dir_vec[at + k]));
+        own_sum[(at + k) % frame_values] += unit;
+      }
+    }
+  EXPECT_LT(worst, 1e-5f);
+  // The clips' own mean is elsewhere, so a computed mean would have failed the check above.
+  const double frames = double(index.clip_count() * kWindowFrames);
+  double own_gap = 0.0;
+  for (size_t i = 0; i < frame_values; ++i)
+    own_gap = std::max(own_gap, std::fabs(own_sum[i] / frames - options.mean_dir_vec[i]));
+  EXPECT_GT(own_gap, 0.05);
+}
+
 TEST(SyntheticDataset, RefusesAUsedDirectoryAndBadOptionsBeforeGenerating) {
   const std::string dir = test::temp_dir("synthetic_dataset_used");
   fs::create_directories(dir + "/old");
@@ -171,6 +210,25 @@ TEST(SyntheticDataset, RefusesAUsedDirectoryAndBadOptionsBeforeGenerating) {
   bad.corpus.speakers = 0;
   EXPECT_THROW(build_synthetic_dataset(bad, test::temp_dir("synthetic_dataset_bad") + "/ds"), Error);
   EXPECT_THROW(build_synthetic_dataset(small_options(), ""), Error);
+
+  // A given mean that does not fit the skeleton is refused, naming where it came from.
+  const std::vector<float> official = skeleton_spec(SkeletonKind::kTedExpressive).mean_dir_vec;
+  std::vector<float> nan_mean = official;
+  nan_mean[7] = std::nanf("");
+  for (const std::vector<float>& mean : {std::vector<float>(official.begin(), official.end() - 3), nan_mean}) {
+    SyntheticDatasetOptions given = small_options();
+    given.mean_dir_vec = mean;
+    given.mean_dir_vec_from = "pack/manifest.json";
+    const std::string out = test::temp_dir("synthetic_dataset_bad_mean") + "/ds";
+    try {
+      build_synthetic_dataset(given, out);
+      FAIL() << "a mean pose of " << mean.size() << " values was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+      EXPECT_NE(std::string(e.what()).find("pack/manifest.json: the mean pose"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out + "/takes"));
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.h"
+#include "io/model_pack_manifest.h"
 #include "progress_bar.h"
 #include "synthetic/synthetic_dataset.h"
 
@@ -12,7 +13,7 @@ namespace c2g2::cli {
 namespace {
 
 struct CorpusArgs {
-  std::string out, takes_dir;
+  std::string out, takes_dir, mean_from;
   CorpusOptions corpus;
   bool quiet = false;
 };
@@ -21,6 +22,11 @@ void run_corpus(const CorpusArgs& a) {
   SyntheticDatasetOptions options;
   options.corpus = a.corpus;
   options.takes_dir = a.takes_dir;
+  if (!a.mean_from.empty()) {
+    const ModelPackManifest pack = read_model_pack_manifest(a.mean_from);
+    options.mean_dir_vec = pack.mean_dir_vec;
+    options.mean_dir_vec_from = model_pack_paths(a.mean_from).manifest;
+  }
   ProgressBar bar("synthesising takes", !a.quiet);
   options.progress = [&bar](int64_t done, int64_t total) { bar.update(done, total); };
   const DatasetBuildReport report = build_synthetic_dataset(options, a.out);
@@ -44,6 +50,9 @@ void add_corpus_command(CLI::App& app) {
   cmd->add_option("--takes", a->corpus.takes_per_speaker, "Takes per speaker")->check(CLI::Range(1, 10000));
   cmd->add_option("--min-sentences", a->corpus.min_sentences, "Sentences per take, at least")->check(CLI::Range(1, 100));
   cmd->add_option("--max-sentences", a->corpus.max_sentences, "Sentences per take, at most")->check(CLI::Range(1, 100));
+  cmd->add_option("--mean-from", a->mean_from,
+                  "Subtract this model pack's mean pose instead of computing one, so the clips can train its "
+                  "later stages (e.g. a larger corpus for the diffusion stage)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar or summary");
   cmd->callback([a] { run_corpus(*a); });
 }

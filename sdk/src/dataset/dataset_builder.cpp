@@ -69,7 +69,10 @@ DatasetBuildReport build_clip_dataset(const std::vector<DatasetTake>& takes, con
   }
   const SkeletonSpec& spec = motions.front().spec();
   std::vector<float> mean = spec.mean_dir_vec;
-  if (options.mean_source == MeanDirVecSource::kComputed) {
+  if (options.mean_source == MeanDirVecSource::kComputed && !options.computed_mean.empty()) {
+    check_mean_dir_vec(options.computed_mean, spec, dir);
+    mean = options.computed_mean;
+  } else if (options.mean_source == MeanDirVecSource::kComputed) {
     MeanDirVecAccumulator accumulator(spec);
     for (size_t t = 0; t < takes.size(); ++t)
       for (int64_t start : windows[t])

@@ -26,6 +26,10 @@ struct DatasetTake {
 
 struct DatasetBuildOptions {
   MeanDirVecSource mean_source = MeanDirVecSource::kOfficial;
+  // With kComputed: empty computes the mean from the kept clips; set, it is
+  // another dataset's computed mean (bones × 3 values, e.g. a model pack's),
+  // so that the clips live in that model's space and can train it further.
+  std::vector<float> computed_mean;
   int64_t clips_per_shard = ClipDatasetWriter::kDefaultClipsPerShard;
   AudioLoadOptions audio;
 };
@@ -41,8 +45,10 @@ struct DatasetBuildReport {
 // same frames in two splits.
 std::string default_split(size_t take_index);
 
-// All takes must import to one skeleton. With kComputed the mean is taken
-// over the kept clips (all splits) before anything is written.
+// All takes must import to one skeleton. With kComputed and no
+// computed_mean the mean is taken over the kept clips (all splits) before
+// anything is written; a computed_mean that does not fit the skeleton is
+// refused (check_mean_dir_vec) before anything is written.
 DatasetBuildReport build_clip_dataset(const std::vector<DatasetTake>& takes, const std::string& dir,
                                       const DatasetBuildOptions& options = {});
 

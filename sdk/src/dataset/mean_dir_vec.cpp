@@ -1,5 +1,7 @@
 #include "dataset/mean_dir_vec.h"
 
+#include <cmath>
+
 #include "core/error.h"
 #include "motion/dir_vec.h"
 
@@ -31,6 +33,16 @@ std::vector<float> MeanDirVecAccumulator::mean() const {
   std::vector<float> out(sum_.size());
   for (size_t i = 0; i < sum_.size(); ++i) out[i] = static_cast<float>(sum_[i] / double(frames_));
   return out;
+}
+
+void check_mean_dir_vec(const std::vector<float>& mean, const SkeletonSpec& spec, const std::string& label) {
+  if (mean.size() != size_t(spec.dir_vec_width()))
+    fail(ErrorCode::kInvalidArgument, label + ": the mean pose has " + std::to_string(mean.size()) +
+                                          " values; skeleton " + spec.name + " needs " +
+                                          std::to_string(spec.dir_vec_width()));
+  for (size_t i = 0; i < mean.size(); ++i)
+    if (!std::isfinite(mean[i]))
+      fail(ErrorCode::kInvalidArgument, label + ": the mean pose's value " + std::to_string(i) + " is not finite");
 }
 
 }  // namespace c2g2

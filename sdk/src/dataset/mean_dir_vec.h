@@ -34,4 +34,8 @@ class MeanDirVecAccumulator {
   int64_t frames_ = 0;
 };
 
+// A mean taken from elsewhere (another dataset, a model pack) must fit
+// `spec`: bones × 3 finite values. Throws kInvalidArgument naming `label`.
+void check_mean_dir_vec(const std::vector<float>& mean, const SkeletonSpec& spec, const std::string& label);
+
 }  // namespace c2g2

@@ -1,9 +1,11 @@
 #include "io/model_pack_manifest.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/json_fields.h"
 #include "motion/skeleton.h"
 
@@ -155,6 +157,15 @@ std::string model_pack_manifest_to_json(const ModelPackManifest& m) {
 
 ModelPackPaths model_pack_paths(const std::string& pack_dir) {
   return {pack_dir + "/manifest.json", pack_dir + "/weights.safetensors"};
+}
+
+ModelPackManifest read_model_pack_manifest(const std::string& pack_dir) {
+  constexpr uint64_t kMaxManifestBytes = 16 << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(pack_dir, ec))
+    fail(ErrorCode::kIo, pack_dir + ": not a model pack directory (expected manifest.json and weights.safetensors)");
+  const std::string path = model_pack_paths(pack_dir).manifest;
+  return parse_model_pack_manifest(read_file(path, kMaxManifestBytes), path);
 }
 
 }  // namespace c2g2

@@ -88,4 +88,8 @@ struct ModelPackPaths {
 };
 ModelPackPaths model_pack_paths(const std::string& pack_dir);
 
+// The manifest of the pack in `pack_dir`, without its weights (kIo when the
+// directory or file is missing; parse errors name manifest.json).
+ModelPackManifest read_model_pack_manifest(const std::string& pack_dir);
+
 }  // namespace c2g2

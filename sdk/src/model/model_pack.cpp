@@ -11,7 +11,6 @@ namespace c2g2::model {
 namespace {
 
 const std::vector<std::string> kUnexecuted = {"encoder.mid.", "decoder.mid.", "loss.discriminator."};
-constexpr uint64_t kMaxManifestBytes = 16 << 20;
 
 std::shared_ptr<ModelPack> load_from(const ModelPackManifest& manifest, const SafetensorsFile& weights) {
   auto pack = ModelPack::create(manifest);
@@ -60,13 +59,8 @@ std::shared_ptr<ModelPack> ModelPack::create(const ModelPackManifest& manifest) 
 }
 
 std::shared_ptr<ModelPack> load_model_pack(const std::string& pack_dir) {
-  std::error_code ec;
-  if (!std::filesystem::is_directory(pack_dir, ec))
-    fail(ErrorCode::kIo, pack_dir + ": not a model pack directory (expected manifest.json and weights.safetensors)");
-  const ModelPackPaths paths = model_pack_paths(pack_dir);
-  const ModelPackManifest manifest =
-      parse_model_pack_manifest(read_file(paths.manifest, kMaxManifestBytes), paths.manifest);
-  return load_from(manifest, SafetensorsFile::open(paths.weights));
+  const ModelPackManifest manifest = read_model_pack_manifest(pack_dir);
+  return load_from(manifest, SafetensorsFile::open(model_pack_paths(pack_dir).weights));
 }
 
 std::shared_ptr<ModelPack> load_model_pack_from_memory(const std::string& manifest_json, std::string weights,

@@ -5,7 +5,9 @@
 
 #include "core/error.h"
 #include "dataset/clip_dataset.h"
+#include "dataset/mean_dir_vec.h"
 #include "io/atomic_file.h"
+#include "motion/skeleton.h"
 #include "synthetic/take_writer.h"
 
 namespace c2g2 {
@@ -18,7 +20,11 @@ namespace fs = std::filesystem;
 // moved up (a rename within the same directory tree).
 constexpr const char* kStagingDir = ".clips-partial";
 
-nlohmann::ordered_json corpus_provenance(const CorpusOptions& o, const std::string& takes_dir) {
+nlohmann::ordered_json corpus_provenance(const SyntheticDatasetOptions& options, const std::string& takes_dir) {
+  const CorpusOptions& o = options.corpus;
+  const std::string mean = options.mean_dir_vec.empty() ? "computed from these clips"
+                           : options.mean_dir_vec_from.empty() ? "given"
+                                                               : "given, from " + options.mean_dir_vec_from;
   return {{"generator", "c2g2 build_synthetic_dataset"},
           {"note", "procedural stand-in for motion capture; not real human motion"},
           {"seed", o.seed},
@@ -28,7 +34,8 @@ nlohmann::ordered_json corpus_provenance(const CorpusOptions& o, const std::stri
           {"max_sentences", o.max_sentences},
           {"min_gap_s", o.min_gap_s},
           {"max_gap_s", o.max_gap_s},
-          {"takes_dir", takes_dir}};
+          {"takes_dir", takes_dir},
+          {"mean_dir_vec", mean}};
 }
 
 void move_file(const fs::path& from, const fs::path& to) {
@@ -46,6 +53,9 @@ DatasetBuildReport build_synthetic_dataset(const SyntheticDatasetOptions& option
   std::error_code ec;
   if (fs::exists(dataset_dir, ec) && !fs::is_empty(dataset_dir, ec))
     fail(ErrorCode::kInvalidArgument, dataset_dir + ": the dataset directory exists and is not empty");
+  if (!options.mean_dir_vec.empty())
+    check_mean_dir_vec(options.mean_dir_vec, skeleton_spec(SkeletonKind::kTedExpressive),
+                       options.mean_dir_vec_from.empty() ? dataset_dir : options.mean_dir_vec_from);
   const std::string takes_dir = options.takes_dir.empty() ? dataset_dir + "/takes" : options.takes_dir;
 
   const std::vector<SyntheticSpeaker> speakers = corpus_speakers(options.corpus);
@@ -64,11 +74,12 @@ DatasetBuildReport build_synthetic_dataset(const SyntheticDatasetOptions& option
 
   DatasetBuildOptions build;
   build.mean_source = MeanDirVecSource::kComputed;
+  build.computed_mean = options.mean_dir_vec;
   build.clips_per_shard = options.clips_per_shard;
   const fs::path dir(dataset_dir), staging = dir / kStagingDir;
   DatasetBuildReport report = build_clip_dataset(takes, staging.string(), build);
   for (const ClipShardInfo& shard : report.index.shards) move_file(staging / shard.file, dir / shard.file);
-  report.index.provenance["synthetic_corpus"] = corpus_provenance(options.corpus, takes_dir);
+  report.index.provenance["synthetic_corpus"] = corpus_provenance(options, takes_dir);
   // dataset.json last, as the writer does: without it the directory is an unfinished build.
   write_file_atomic((dir / kClipDatasetIndexFile).string(), encode_clip_dataset_index(report.index).dump(1) + "\n");
   // The dataset is complete; an empty staging folder left behind harms nothing.
