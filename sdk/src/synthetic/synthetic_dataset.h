@@ -1,9 +1,9 @@
 // A training clip dataset (docs/formats/clip_dataset.md) made from a freshly
 // generated synthetic corpus: every take is written as a take folder
 // (take_writer.h) and then cut into clips by build_clip_dataset with the mean
-// computed from the data, or a given one. Takes are generated one at a time, so memory holds
-// one take's speech plus the motions the dataset builder keeps (~0.5 KB per
-// frame), not the corpus.
+// computed from the data, or a given one. Takes are generated one at a time,
+// so memory holds one take's speech plus the motions the dataset builder
+// keeps (~0.5 KB per frame), not the corpus.
 //
 // Splits are the builder's default, by position in the take list: of every
 // ten takes the 9th goes to val, the 10th to test. Takes are listed
