@@ -393,6 +393,37 @@ TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
   expect_refused(path("b_bad.json"), R"(, "noise_predictor_precision": "float16")", "noise_predictor_precision");
 }
 
+// Population standard deviation of the values.
+double standard_deviation(const std::vector<float>& v) {
+  double sum = 0.0, sq = 0.0;
+  for (float x : v) sum += x;
+  const double mean = sum / static_cast<double>(v.size());
+  for (float x : v) sq += (x - mean) * (x - mean);
+  return std::sqrt(sq / static_cast<double>(v.size()));
+}
+
+TEST_F(Training, LdmEmbeddingInitStdScalesThePositionalEmbeddingAndNullCondition) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("e_vq.json"), "vqvae", 4), path("e_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("e_one.json"), "ldm", 2),
+                   path("e_one"), path("e_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("e_small.json"), "ldm", 2, R"(, "embedding_init_std": 0.02)"),
+                   path("e_small"), path("e_vq"));
+  for (const std::string name : {"diffusion_net.net.pos_embedding", "null_cond_emb"}) {
+    const std::vector<float> one = weights_under(path("e_one"), name).at(name);
+    const std::vector<float> small = weights_under(path("e_small"), name).at(name);
+    ASSERT_EQ(one.size(), small.size()) << name;
+    // Two steps move them little: the official start stays N(0, 1), the scaled one near 0.02.
+    EXPECT_GT(standard_deviation(one), 0.8) << name;
+    EXPECT_LT(standard_deviation(small), 0.05) << name;
+    EXPECT_GT(standard_deviation(small), 0.005) << name;
+  }
+  // Other weights start from the same draws.
+  EXPECT_EQ(weights_under(path("e_one"), "vqvae."), weights_under(path("e_small"), "vqvae."));
+
+  expect_refused(path("e_bad.json"), R"(, "embedding_init_std": -1)", "embedding_init_std");
+}
+
 TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("x_vq.json"), "vqvae", 4), path("x_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_,

@@ -6,7 +6,9 @@
 // taught each frame's loudness and its rise. With audio_encoder_steps the
 // audio encoder freezes after that many steps and its features of every clip
 // are computed once. With noise_predictor_precision bfloat16_autocast the
-// noise predictor's forward pass runs under bfloat16 autocast.
+// noise predictor's forward pass runs under bfloat16 autocast. With
+// embedding_init_std its positional embedding and the null condition start
+// as that multiple of their N(0, 1) draw.
 #include "core/error.h"
 #include "training/bfloat16_autocast.h"
 #include "training/stage_factory.h"
@@ -47,6 +49,11 @@ class LdmTrainer final : public StageTrainer {
     m.guidance_scale = recipe.guidance_scale;
     m.default_steps = std::min<int64_t>(m.default_steps, m.num_steps);
     pack_ = model::ModelPack::create(m);
+    {
+      torch::NoGradGuard no_grad;
+      pack_->ldm->diffusion_net->net->pos_embedding.mul_(recipe.embedding_init_std);
+      pack_->ldm->null_cond_emb.mul_(recipe.embedding_init_std);
+    }
     pack_->vqvae = from.vqvae;
     pack_->srd = from.srd;
     pack_->vqvae->eval();

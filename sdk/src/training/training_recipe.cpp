@@ -90,7 +90,8 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "steps", "seed", "checkpoint_every_steps", "log_every_steps", "validate_every_steps", "null_cond_prob",
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
       "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise",
-      "max_bone_length_ratio", "audio_encoder_steps", "noise_predictor_precision"};
+      "max_bone_length_ratio", "audio_encoder_steps", "noise_predictor_precision",
+      "embedding_init_std"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -124,6 +125,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   const std::string precision = f.string_or(root, "noise_predictor_precision", "noise_predictor_precision", "float32");
   if (precision == "bfloat16_autocast") r.bfloat16_noise_predictor = true;
   else if (precision != "float32") f.bad("noise_predictor_precision", "must be \"float32\" or \"bfloat16_autocast\"");
+  r.embedding_init_std = f.number_or(root, "embedding_init_std", "embedding_init_std", 0.0, 10.0, 1.0);
   read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);
   r.guidance_scale = f.number_or(root, "guidance_scale", "guidance_scale", 0.0, kMaxGuidanceScale, 1.15);
   r.ema_decay = f.number_or(root, "ema_decay", "ema_decay", 0.0, 0.999999, 0.0);

@@ -93,6 +93,10 @@ struct TrainingRecipe {
   // optimiser and loss in float32), which cuts a step by about a third. Not in
   // the official recipe (false: float32 throughout).
   bool bfloat16_noise_predictor = false;
+  // ldm: the noise predictor's positional embedding and the null condition
+  // start as this times their N(0, 1) draw. They barely move in training, so
+  // at 1 (the official start) every seed keeps its own random pattern.
+  double embedding_init_std = 1.0;
   // ldm: the noise predictor's time input scale and what it predicts. Not in
   // the official recipe (1, ε): the raw β_t barely tells the network the noise
   // level, and the ε loss gives the noisy steps, where only the condition can
