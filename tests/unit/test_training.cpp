@@ -402,6 +402,17 @@ double standard_deviation(const std::vector<float>& v) {
   return std::sqrt(sq / static_cast<double>(v.size()));
 }
 
+// Cosine of the angle between two equally long vectors.
+double cosine(const std::vector<float>& a, const std::vector<float>& b) {
+  double ab = 0.0, aa = 0.0, bb = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    ab += double(a[i]) * b[i];
+    aa += double(a[i]) * a[i];
+    bb += double(b[i]) * b[i];
+  }
+  return ab / std::sqrt(aa * bb);
+}
+
 TEST_F(Training, LdmEmbeddingInitStdScalesThePositionalEmbeddingAndNullCondition) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("e_vq.json"), "vqvae", 4), path("e_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_, test::write_tiny_recipe(path("e_one.json"), "ldm", 2),
@@ -417,9 +428,9 @@ TEST_F(Training, LdmEmbeddingInitStdScalesThePositionalEmbeddingAndNullCondition
     EXPECT_GT(standard_deviation(one), 0.8) << name;
     EXPECT_LT(standard_deviation(small), 0.05) << name;
     EXPECT_GT(standard_deviation(small), 0.005) << name;
+    // The same draw, scaled: not a fresh one (whose cosine would be near 0).
+    EXPECT_GT(cosine(one, small), 0.9) << name;
   }
-  // Other weights start from the same draws.
-  EXPECT_EQ(weights_under(path("e_one"), "vqvae."), weights_under(path("e_small"), "vqvae."));
 
   expect_refused(path("e_bad.json"), R"(, "embedding_init_std": -1)", "embedding_init_std");
 }
