@@ -435,6 +435,31 @@ TEST_F(Training, LdmEmbeddingInitStdScalesThePositionalEmbeddingAndNullCondition
   expect_refused(path("e_bad.json"), R"(, "embedding_init_std": -1)", "embedding_init_std");
 }
 
+TEST_F(Training, LdmSinusoidalPositionalEmbeddingStartsAsSinAndCosOfTheFrame) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("p_vq.json"), "vqvae", 4), path("p_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_,
+                   test::write_tiny_recipe(path("p_sin.json"), "ldm", 2, R"(, "positional_embedding_init": "sinusoidal")"),
+                   path("p_sin"), path("p_vq"));
+  const std::string name = "diffusion_net.net.pos_embedding";
+  const std::vector<float> positions = weights_under(path("p_sin"), name).at(name);
+  const size_t width = 32;  // the tiny recipe's diff_hidden
+  ASSERT_EQ(positions.size(), 34 * width);
+  // Two steps at lr 0.002 move a value by well under 0.05.
+  const double root2 = std::sqrt(2.0);
+  for (size_t i = 0; i < width; i += 2) {
+    EXPECT_NEAR(positions[i], 0.0, 0.05) << "frame 0, sin " << i;
+    EXPECT_NEAR(positions[i + 1], root2, 0.05) << "frame 0, cos " << i;
+  }
+  EXPECT_NEAR(positions[width], root2 * std::sin(1.0), 0.05) << "frame 1, fastest sin";
+  EXPECT_NEAR(positions[width + 1], root2 * std::cos(1.0), 0.05) << "frame 1, fastest cos";
+  EXPECT_NEAR(positions[33 * width], root2 * std::sin(33.0), 0.05) << "frame 33, fastest sin";
+  EXPECT_NEAR(positions[34 * width - 1], root2, 0.05) << "frame 33, slowest cos";
+  // The null condition keeps its N(0, 1) draw.
+  EXPECT_GT(standard_deviation(weights_under(path("p_sin"), "null_cond_emb").at("null_cond_emb")), 0.8);
+
+  expect_refused(path("p_bad.json"), R"(, "positional_embedding_init": "learned")", "positional_embedding_init");
+}
+
 TEST_F(Training, LdmSamplePredictionReachesThePackAndGenerates) {
   test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("x_vq.json"), "vqvae", 4), path("x_vq"));
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_,

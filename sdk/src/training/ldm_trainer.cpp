@@ -8,7 +8,10 @@
 // are computed once. With noise_predictor_precision bfloat16_autocast the
 // noise predictor's forward pass runs under bfloat16 autocast. With
 // embedding_init_std its positional embedding and the null condition start
-// as that multiple of their N(0, 1) draw.
+// as that multiple of their N(0, 1) draw; with positional_embedding_init
+// sinusoidal the positional embedding starts as sin/cos of the frame index.
+#include <cmath>
+
 #include "core/error.h"
 #include "training/bfloat16_autocast.h"
 #include "training/stage_factory.h"
@@ -27,6 +30,17 @@ torch::Tensor audio_frame_targets(const torch::Tensor& audio, int64_t frames) {
   torch::Tensor level = (torch::log(windows.pow(2).mean(-1) + 1e-5) + 8.0) / 4.0;
   torch::Tensor rise = torch::relu(level - torch::cat({level.slice(1, 0, 1), level.slice(1, 0, -1)}, 1));
   return torch::stack({level, 2.0 * rise}, -1);
+}
+
+// 1 × frames × width: sin and cos of the frame index at geometric
+// frequencies (Vaswani et al. 2017), times √2 so that the values have the
+// standard deviation of the official N(0, 1) start.
+torch::Tensor sinusoidal_positions(int64_t frames, int64_t width) {
+  torch::Tensor t = torch::arange(frames, torch::kFloat32).unsqueeze(1);
+  torch::Tensor pair = torch::arange(0, width, 2, torch::kFloat32);
+  torch::Tensor angle = t * torch::exp(pair * (-std::log(10000.0) / static_cast<double>(width)));
+  torch::Tensor table = torch::stack({torch::sin(angle), torch::cos(angle)}, -1).reshape({frames, width});
+  return (table * std::sqrt(2.0)).unsqueeze(0);
 }
 
 class LdmTrainer final : public StageTrainer {
@@ -51,7 +65,10 @@ class LdmTrainer final : public StageTrainer {
     pack_ = model::ModelPack::create(m);
     {
       torch::NoGradGuard no_grad;
-      pack_->ldm->diffusion_net->net->pos_embedding.mul_(recipe.embedding_init_std);
+      torch::Tensor& positions = pack_->ldm->diffusion_net->net->pos_embedding;
+      if (recipe.sinusoidal_positional_embedding)
+        positions.copy_(sinusoidal_positions(positions.size(1), positions.size(2)));
+      positions.mul_(recipe.embedding_init_std);
       pack_->ldm->null_cond_emb.mul_(recipe.embedding_init_std);
     }
     pack_->vqvae = from.vqvae;

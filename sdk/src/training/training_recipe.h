@@ -97,6 +97,10 @@ struct TrainingRecipe {
   // start as this times their N(0, 1) draw. They barely move in training, so
   // at 1 (the official start) every seed keeps its own random pattern.
   double embedding_init_std = 1.0;
+  // ldm: the positional embedding's start: the official N(0, 1) draw, or
+  // sin/cos of the frame index (as in the original Transformer, scaled to the
+  // same standard deviation), the same for every seed and smooth in time.
+  bool sinusoidal_positional_embedding = false;
   // ldm: the noise predictor's time input scale and what it predicts. Not in
   // the official recipe (1, ε): the raw β_t barely tells the network the noise
   // level, and the ε loss gives the noisy steps, where only the condition can
