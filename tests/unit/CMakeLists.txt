@@ -30,3 +30,4 @@ c2g2_add_test(test_bone_length_bound SOURCES test_bone_length_bound.cpp TORCH LA
 c2g2_add_test(test_training_statistics SOURCES test_training_statistics.cpp TORCH LABELS unit LIBS c2g2_test_training)
 c2g2_add_test(test_evaluation SOURCES test_evaluation.cpp ENGINE LABELS unit LIBS c2g2_test_training)
 c2g2_add_test(test_diffusion_parameterisation SOURCES test_diffusion_parameterisation.cpp TORCH LABELS unit)
+c2g2_add_test(test_transformer_dropout SOURCES test_transformer_dropout.cpp TORCH LABELS unit)

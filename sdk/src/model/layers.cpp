@@ -64,8 +64,11 @@ TransformerBlockImpl::TransformerBlockImpl(int64_t dim, int64_t heads, double ml
 }
 
 torch::Tensor TransformerBlockImpl::forward(torch::Tensor x) {
-  x = x + attn(norm1(x));
-  return x + mlp(norm2(x));
+  const bool drop = residual_dropout > 0.0 && is_training();
+  torch::Tensor h = attn(norm1(x));
+  x = x + (drop ? torch::dropout(h, residual_dropout, true) : h);
+  h = mlp(norm2(x));
+  return x + (drop ? torch::dropout(h, residual_dropout, true) : h);
 }
 
 LinearIdentityLinearImpl::LinearIdentityLinearImpl(int64_t in, int64_t mid, int64_t out) {

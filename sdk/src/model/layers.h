@@ -61,6 +61,9 @@ struct TransformerBlockImpl : torch::nn::Module {
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
   Attention attn{nullptr};
   Mlp mlp{nullptr};
+  // In training mode only: dropout on the attention and MLP outputs before
+  // they join the residual stream. Not in the official model (0).
+  double residual_dropout = 0.0;
 };
 TORCH_MODULE(TransformerBlock);
 

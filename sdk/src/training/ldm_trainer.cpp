@@ -10,6 +10,8 @@
 // embedding_init_std its positional embedding and the null condition start
 // as that multiple of their N(0, 1) draw; with positional_embedding_init
 // sinusoidal the positional embedding starts as sin/cos of the frame index.
+// With noise_predictor_dropout its transformer blocks drop out part of what
+// they add to the residual stream in training.
 #include <cmath>
 
 #include "core/error.h"
@@ -71,6 +73,8 @@ class LdmTrainer final : public StageTrainer {
       positions.mul_(recipe.embedding_init_std);
       pack_->ldm->null_cond_emb.mul_(recipe.embedding_init_std);
     }
+    for (auto& m : pack_->ldm->diffusion_net->net->modules(/*include_self=*/false))
+      if (auto* block = m->as<model::TransformerBlockImpl>()) block->residual_dropout = recipe.noise_predictor_dropout;
     pack_->vqvae = from.vqvae;
     pack_->srd = from.srd;
     pack_->vqvae->eval();

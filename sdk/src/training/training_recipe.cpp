@@ -91,7 +91,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
       "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise",
       "max_bone_length_ratio", "audio_encoder_steps", "noise_predictor_precision",
-      "embedding_init_std", "positional_embedding_init"};
+      "embedding_init_std", "positional_embedding_init", "noise_predictor_dropout"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -129,6 +129,8 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   const std::string positions = f.string_or(root, "positional_embedding_init", "positional_embedding_init", "normal");
   if (positions == "sinusoidal") r.sinusoidal_positional_embedding = true;
   else if (positions != "normal") f.bad("positional_embedding_init", "must be \"normal\" or \"sinusoidal\"");
+  r.noise_predictor_dropout =
+      f.number_or(root, "noise_predictor_dropout", "noise_predictor_dropout", 0.0, 0.9, 0.0);
   read_diffusion_parameterisation(f, root, "", &r.time_input_scale, &r.prediction);
   r.guidance_scale = f.number_or(root, "guidance_scale", "guidance_scale", 0.0, kMaxGuidanceScale, 1.15);
   r.ema_decay = f.number_or(root, "ema_decay", "ema_decay", 0.0, 0.999999, 0.0);

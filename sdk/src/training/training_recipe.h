@@ -101,6 +101,10 @@ struct TrainingRecipe {
   // sin/cos of the frame index (as in the original Transformer, scaled to the
   // same standard deviation), the same for every seed and smooth in time.
   bool sinusoidal_positional_embedding = false;
+  // ldm: dropout on the noise predictor's attention and MLP outputs in
+  // training, against overfitting the few clips of a small corpus. Not in the
+  // official recipe (0).
+  double noise_predictor_dropout = 0.0;
   // ldm: the noise predictor's time input scale and what it predicts. Not in
   // the official recipe (1, ε): the raw β_t barely tells the network the noise
   // level, and the ε loss gives the noisy steps, where only the condition can
