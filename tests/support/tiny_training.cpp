@@ -19,7 +19,9 @@ std::string make_tiny_dataset(const std::string& dir, int train_clips, int val_c
     const double phase = 0.37 * i, length = i % 2 ? 1.0 : 1.3;
     for (int f = 0; f < 34; ++f)
       for (int b = 0; b < bones; ++b) {
-        const double a = phase + 0.2 * f + 0.5 * b;
+        // Neighbouring bones swing against each other at a varying speed, so
+        // the ground truth has motion beats (BC is defined on it).
+        const double a = phase + 0.2 * f + 0.5 * b + 0.3 * std::sin(0.9 * f + b);
         const double v[3] = {std::cos(a) * 0.6, std::sin(a) * 0.6 - 0.5, 0.4 + 0.1 * b};
         const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         for (int k = 0; k < 3; ++k) c.real.push_back(static_cast<float>(v[k] / n * length * (1 + 0.1 * b)));

@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "dataset/clip_dataset.h"
 #include "evaluation/model_evaluation.h"
+#include "metrics/beat_consistency.h"
 #include "schema_validation.h"
 #include "test_paths.h"
 #include "tiny_training.h"
@@ -76,6 +78,7 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
   const auto& mean = report_->condition("mean pose");
   EXPECT_GT(mean.fgd, 0.0);
   EXPECT_TRUE(std::isnan(mean.bc_per_frame)) << "a motionless clip has no motion beat";
+  EXPECT_TRUE(std::isnan(mean.bc_per_frame_other_audio));
   EXPECT_EQ(mean.bc_scored_clips, 0);
   EXPECT_EQ(mean.motion_beats_per_clip, 0.0);
   EXPECT_NEAR(mean.diversity_official, 0.0, 1e-5);  // identical clips: identical features
@@ -95,6 +98,41 @@ TEST_F(Evaluation, RowsBehaveAsTheirDefinitions) {
   EXPECT_GE(report_->mean.bone_length_error_max, report_->mean.bone_length_error_mean);
 }
 
+// The other-audio column scores clip i's motion against clip i + k's audio
+// (cyclically) for one k; it is not the clip's own.
+TEST_F(Evaluation, OtherAudioBcScoresEachClipAgainstAnotherClipsSpeech) {
+  const std::string data = *dir_ + "/data";
+  const ClipDatasetIndex index = read_clip_dataset_index(data);
+  std::vector<float> unit, audio;  // the test clips in shard order, as eval reads them
+  for (size_t s = 0; s < index.shards.size(); ++s)
+    if (index.shards[s].split == "test") {
+      const ClipShard shard = read_clip_shard(data, index, s);
+      unit.insert(unit.end(), shard.dir_vec.begin(), shard.dir_vec.end());
+      audio.insert(audio.end(), shard.audio.begin(), shard.audio.end());
+    }
+  const size_t width = index.mean_dir_vec.size();
+  for (size_t v = 0; v < unit.size(); ++v) unit[v] += index.mean_dir_vec[v % width];
+  const int64_t n = report_->clips;
+  const int64_t frames = static_cast<int64_t>(unit.size() / width) / n;
+  const int64_t samples = static_cast<int64_t>(audio.size()) / n;
+  ASSERT_EQ(static_cast<size_t>(frames * n) * width, unit.size());
+  auto bc_shifted = [&](int64_t k) {
+    metrics::BeatConsistencyOptions o = metrics::official_bc_options(index.skeleton);
+    o.normalization = metrics::BcNormalization::kPerFrame;
+    metrics::BeatConsistency bc(o);
+    for (int64_t i = 0; i < n; ++i)
+      bc.add_sample(unit.data() + static_cast<size_t>(i * frames) * width, frames,
+                    audio.data() + ((i + k) % n) * samples, samples);
+    return bc.value();
+  };
+  const auto& gt = report_->condition("ground truth");
+  EXPECT_DOUBLE_EQ(gt.bc_per_frame, bc_shifted(0));
+  int matches = 0;
+  for (int64_t k = 1; k < n; ++k) matches += bc_shifted(k) == gt.bc_per_frame_other_audio;
+  EXPECT_GE(matches, 1) << "the ground truth against another clip's audio, shifted by one offset";
+  EXPECT_NE(gt.bc_per_frame_other_audio, gt.bc_per_frame);
+}
+
 TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
   const auto j = evaluation_json(*report_);
   EXPECT_EQ(j["format"], "c2g2-evaluation");
@@ -105,10 +143,14 @@ TEST_F(Evaluation, JsonAndTableCarryTheNumbers) {
   EXPECT_TRUE(j["conditions"][3]["bc_per_frame"].is_null());
   EXPECT_DOUBLE_EQ(j["conditions"][0]["motion_beats_per_clip"].get<double>(),
                    report_->condition("ground truth").motion_beats_per_clip);
+  EXPECT_DOUBLE_EQ(j["conditions"][0]["bc_per_frame_other_audio"].get<double>(),
+                   report_->condition("ground truth").bc_per_frame_other_audio);
+  EXPECT_TRUE(j["conditions"][3]["bc_per_frame_other_audio"].is_null());
   EXPECT_TRUE(j.contains("speaker_decoder_bone_length_error"));
   EXPECT_DOUBLE_EQ(j["guidance_scale"].get<double>(), 1.15);
   const std::string table = format_evaluation_table(*report_);
   EXPECT_NE(table.find("model, shuffled audio"), std::string::npos);
+  EXPECT_NE(table.find("other audio"), std::string::npos);
   EXPECT_NE(table.find("bone lengths"), std::string::npos);
 }
 
@@ -124,6 +166,10 @@ TEST_F(Evaluation, GuidanceZeroMakesTheModelIgnoreTheSpeech) {
   const auto& other = r.condition("model, shuffled audio");
   EXPECT_EQ(own.fgd, other.fgd);
   EXPECT_EQ(own.motion_beats_per_clip, other.motion_beats_per_clip);
+  // The shuffled row's other-audio score is its motion against the audio it
+  // was given, so with the speech ignored it is the model row's.
+  EXPECT_EQ(own.bc_per_frame_other_audio, other.bc_per_frame_other_audio);
+  EXPECT_EQ(own.bc_per_frame, other.bc_per_frame);
   EXPECT_NE(own.fgd, report_->condition("model").fgd) << "the pack's own scale gives other motion";
   o.generation.guidance_scale = 101.0;
   EXPECT_THROW(evaluate_model(d + "/srd", d + "/fgd", d + "/data", o), Error);
@@ -172,6 +218,10 @@ TEST_F(Evaluation, SeveralSeedsReportEachRunAndTheirMean) {
     EXPECT_DOUBLE_EQ(r.condition(name).fgd, 0.5 * (first.condition(name).fgd + second.condition(name).fgd)) << name;
     EXPECT_DOUBLE_EQ(r.condition(name).diversity_paper,
                      0.5 * (first.condition(name).diversity_paper + second.condition(name).diversity_paper))
+        << name;
+    EXPECT_DOUBLE_EQ(r.condition(name).bc_per_frame_other_audio,
+                     0.5 * (first.condition(name).bc_per_frame_other_audio +
+                            second.condition(name).bc_per_frame_other_audio))
         << name;
   }
   EXPECT_NE(first.condition("model").fgd, second.condition("model").fgd) << "the seeds sample different motion";

@@ -189,6 +189,13 @@ TEST_F(Training, EveryStageLearnsAndThePackGenerates) {
   EXPECT_EQ(model->manifest().diff_hidden, 32);
   EXPECT_TRUE(model->manifest().provenance["training"].contains("vqvae"));
   EXPECT_TRUE(model->manifest().provenance["training"].contains("srd"));
+  for (const char* stage : {"vq", "ldm", "srd"}) {
+    const std::string manifest = path(std::string(stage) + "/manifest.json");
+    EXPECT_EQ(test::joined(test::schema_errors("model_pack.schema.json",
+                                               nlohmann::json::parse(read_file(manifest, 1 << 20)))),
+              "")
+        << manifest;
+  }
   options.reference_frame.assign(27, 0.0f);
   for (int b = 0; b < 9; ++b) options.reference_frame[static_cast<size_t>(3 * b + 2)] = 1.0f;
   const GenerationResult out = generate(*model, speech, options);

@@ -73,8 +73,9 @@ std::vector<int64_t> random_partners(int64_t n, uint64_t seed) {
   return p;
 }
 
+// Clip i's motion against the audio of clip audio_of[i].
 double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::BcNormalization normalization,
-                        int64_t* scored, double* beats_per_clip) {
+                        const std::vector<int64_t>& audio_of, int64_t* scored, double* beats_per_clip) {
   metrics::BeatConsistencyOptions o = metrics::official_bc_options(in.index.skeleton);
   o.normalization = normalization;
   metrics::BeatConsistency bc(o);
@@ -82,24 +83,27 @@ double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::Bc
   const torch::Tensor audio = in.clips.audio.contiguous();
   const int64_t frames = u.size(1), samples = audio.size(1);
   for (int64_t i = 0; i < u.size(0); ++i)
-    bc.add_sample(u[i].data_ptr<float>(), frames, audio[i].data_ptr<float>(), samples);
+    bc.add_sample(u[i].data_ptr<float>(), frames, audio[audio_of[static_cast<size_t>(i)]].data_ptr<float>(), samples);
   if (scored) *scored = bc.scored_samples();
   if (beats_per_clip)
     *beats_per_clip = static_cast<double>(bc.motion_beat_count()) / static_cast<double>(bc.samples_added());
   return bc.scored_samples() > 0 ? bc.value() : kNaN;
 }
 
+// `own` maps every clip to itself, `other` to the shuffled-audio row's partner.
 ConditionScores score(const Inputs& in, const std::string& name, const torch::Tensor& model_space,
-                      const torch::Tensor& real_features, const EvaluationOptions& o) {
+                      const torch::Tensor& real_features, const std::vector<int64_t>& own,
+                      const std::vector<int64_t>& other, const EvaluationOptions& o) {
   ConditionScores s;
   s.name = name;
   const torch::Tensor features = in.fgd->features(model_space).contiguous();
   const int64_t n = features.size(0), f = features.size(1);
   s.fgd = metrics::frechet_distance(features.data_ptr<float>(), n, real_features.data_ptr<float>(), n, f);
   const torch::Tensor unit = model_space + in.mean.view({1, 1, -1});
-  s.bc_per_frame =
-      beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, &s.bc_scored_clips, &s.motion_beats_per_clip);
-  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, nullptr, nullptr);
+  s.bc_per_frame = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, own, &s.bc_scored_clips,
+                                    &s.motion_beats_per_clip);
+  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, own, nullptr, nullptr);
+  s.bc_per_frame_other_audio = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, other, nullptr, nullptr);
   s.diversity_official =
       metrics::official_diversity(features.data_ptr<float>(), n, f, std::min(o.diversity_batch, n), o.seed);
   s.diversity_paper =
@@ -164,20 +168,20 @@ EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, 
   const int64_t n = in.clips.size();
   EvaluationRun run;
   run.seed = o.generation.seed;
+  std::vector<int64_t> own(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
+  const std::vector<int64_t> partners = shifted_partners(n, mix_seed(o.seed, 2));
   auto add = [&](const std::string& name, const torch::Tensor& model_space) {
-    run.conditions.push_back(score(in, name, model_space, real_features, o));
+    run.conditions.push_back(score(in, name, model_space, real_features, own, partners, o));
   };
   add("ground truth", in.clips.dir_vec);
   add("vq-vae reconstruction", reconstruction);
-  std::vector<int64_t> own(static_cast<size_t>(n));
-  for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
   Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), progress_base, progress_total);
   add("model", model.model_space);
   add("mean pose", torch::zeros_like(in.clips.dir_vec));
   add("random real clip",
       in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
-  Sampled shuffled =
-      sample_clips(in, shifted_partners(n, mix_seed(o.seed, 2)), o, false, progress_base + n, progress_total);
+  Sampled shuffled = sample_clips(in, partners, o, false, progress_base + n, progress_total);
   add("model, shuffled audio", shuffled.model_space);
 
   if (!model.bone_errors.empty()) {
@@ -199,13 +203,15 @@ EvaluationRun mean_of_runs(const std::vector<EvaluationRun>& runs) {
   const double k = static_cast<double>(runs.size());
   for (size_t c = 0; c < m.conditions.size(); ++c) {
     ConditionScores& s = m.conditions[c];
-    s.fgd = s.bc_per_frame = s.bc_per_bone = s.diversity_official = s.diversity_paper = s.motion_beats_per_clip = 0.0;
+    s.fgd = s.bc_per_frame = s.bc_per_bone = s.bc_per_frame_other_audio = s.diversity_official = s.diversity_paper =
+        s.motion_beats_per_clip = 0.0;
     int64_t scored = 0;
     for (const auto& r : runs) {
       const ConditionScores& x = r.conditions[c];
       s.fgd += x.fgd / k;  // NaN in any run stays NaN
       s.bc_per_frame += x.bc_per_frame / k;
       s.bc_per_bone += x.bc_per_bone / k;
+      s.bc_per_frame_other_audio += x.bc_per_frame_other_audio / k;
       s.diversity_official += x.diversity_official / k;
       s.diversity_paper += x.diversity_paper / k;
       s.motion_beats_per_clip += x.motion_beats_per_clip / k;
@@ -280,8 +286,8 @@ std::string format_evaluation_table(const EvaluationReport& r) {
                   static_cast<unsigned long long>(r.runs.back().seed));
     out += line;
   }
-  std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11s %12s %12s\n", "", "FGD", "BC frame", "BC bone",
-                "beats/clip", "Div official", "Div paper");
+  std::snprintf(line, sizeof line, "%-24s %12s %10s %12s %10s %11s %12s %12s\n", "", "FGD", "BC frame",
+                "other audio", "BC bone", "beats/clip", "Div official", "Div paper");
   out += line;
   auto cell = [](double v) {
     char b[32];
@@ -290,9 +296,10 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     return std::string(b);
   };
   for (const auto& c : r.mean.conditions) {
-    std::snprintf(line, sizeof line, "%-24s %12s %10s %10s %11.2f %12s %12s\n", c.name.c_str(), cell(c.fgd).c_str(),
-                  cell(c.bc_per_frame).c_str(), cell(c.bc_per_bone).c_str(), c.motion_beats_per_clip,
-                  cell(c.diversity_official).c_str(), cell(c.diversity_paper).c_str());
+    std::snprintf(line, sizeof line, "%-24s %12s %10s %12s %10s %11.2f %12s %12s\n", c.name.c_str(),
+                  cell(c.fgd).c_str(), cell(c.bc_per_frame).c_str(), cell(c.bc_per_frame_other_audio).c_str(),
+                  cell(c.bc_per_bone).c_str(), c.motion_beats_per_clip, cell(c.diversity_official).c_str(),
+                  cell(c.diversity_paper).c_str());
     out += line;
   }
   const bool bones = r.mean.bone_length_error_mean >= 0.0;
@@ -341,6 +348,7 @@ nlohmann::ordered_json run_json(const EvaluationRun& run, bool bounded) {
                                {"fgd", number(c.fgd)},
                                {"bc_per_frame", number(c.bc_per_frame)},
                                {"bc_per_bone", number(c.bc_per_bone)},
+                               {"bc_per_frame_other_audio", number(c.bc_per_frame_other_audio)},
                                {"bc_scored_clips", c.bc_scored_clips},
                                {"motion_beats_per_clip", c.motion_beats_per_clip},
                                {"diversity_official", number(c.diversity_official)},

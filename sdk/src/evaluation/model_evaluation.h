@@ -38,6 +38,11 @@ struct ConditionScores {
   double fgd = 0.0;
   double bc_per_frame = 0.0;  // NaN when no clip had a motion beat
   double bc_per_bone = 0.0;
+  // Per-frame variant, each clip's motion scored against another clip's audio
+  // (the pairing the shuffled-audio row is conditioned on): what BC gives
+  // this motion whatever the speech, so BC frame minus this is what the
+  // row's own audio adds. NaN when no clip had a motion beat.
+  double bc_per_frame_other_audio = 0.0;
   double diversity_official = 0.0;
   double diversity_paper = 0.0;
   int64_t bc_scored_clips = 0;  // per-frame variant

@@ -22,8 +22,7 @@ class VqVaeTrainer final : public StageTrainer {
     m.latent_dim = recipe.widths.latent_dim;
     m.codebook_size = recipe.widths.codebook_size;
     m.mean_dir_vec = dataset.mean_dir_vec;
-    m.provenance = nlohmann::json::object();
-    m.provenance["dataset"] = provenance;
+    m.provenance = {{"source", "trained with c2g2 train"}, {"dataset", provenance}};
     m.licence = "as the training data";
     pack_ = model::ModelPack::create(m);
   }
