@@ -9,8 +9,9 @@
 
 namespace c2g2::test {
 
-// A small TED Gesture dataset: smooth swinging bones whose swing follows the
-// loudness of a tone burst, two speakers with different bone lengths.
+// A small TED Gesture dataset: smooth swinging bones over a gated tone (the
+// motion does not depend on the sound), two speakers with different bone
+// lengths.
 std::string make_tiny_dataset(const std::string& dir, int train_clips, int val_clips, int test_clips) {
   const SkeletonSpec& spec = skeleton_spec(SkeletonKind::kTedGesture);
   const int bones = spec.bone_count();
