@@ -8,6 +8,7 @@
 #include <limits>
 #include <thread>
 
+#include "audio/waveform.h"
 #include "core/error.h"
 #include "core/seed_mix.h"
 #include "metrics/beat_consistency.h"
@@ -32,6 +33,9 @@ struct Inputs {
   ClipDatasetIndex index;
   TrainingClips clips;
   torch::Tensor mean;  // D
+  // Each clip's audio onsets (BC's audio side): the same for every row, so
+  // found once.
+  std::vector<std::vector<double>> onsets;
 };
 
 Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
@@ -51,6 +55,11 @@ Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, cons
   if (o.max_clips > 0 && o.max_clips < in.clips.size()) in.clips = in.clips.slice(0, o.max_clips);
   if (in.clips.size() < 2) fail(ErrorCode::kInvalidArgument, data_dir + ": eval needs at least 2 clips in '" + o.split + "'");
   in.mean = torch::tensor(in.index.mean_dir_vec);
+  const metrics::OnsetSettings settings =
+      metrics::librosa_onset_settings(metrics::official_bc_options(in.index.skeleton).librosa, kSpeechSampleRate);
+  const torch::Tensor audio = in.clips.audio.contiguous();
+  for (int64_t i = 0; i < audio.size(0); ++i)
+    in.onsets.push_back(metrics::onset_times(audio[i].data_ptr<float>(), audio.size(1), settings));
   return in;
 }
 
@@ -73,17 +82,21 @@ std::vector<int64_t> random_partners(int64_t n, uint64_t seed) {
   return p;
 }
 
-// Clip i's motion against the audio of clip audio_of[i].
-double beat_consistency(const Inputs& in, const torch::Tensor& unit, metrics::BcNormalization normalization,
-                        const std::vector<int64_t>& audio_of, int64_t* scored, double* beats_per_clip) {
-  metrics::BeatConsistencyOptions o = metrics::official_bc_options(in.index.skeleton);
-  o.normalization = normalization;
-  metrics::BeatConsistency bc(o);
+// Each clip's motion beat times.
+std::vector<std::vector<double>> motion_beat_times(const Inputs& in, const torch::Tensor& unit,
+                                                   metrics::BcNormalization normalization) {
   const torch::Tensor u = unit.contiguous();
-  const torch::Tensor audio = in.clips.audio.contiguous();
-  const int64_t frames = u.size(1), samples = audio.size(1);
+  std::vector<std::vector<double>> beats;
   for (int64_t i = 0; i < u.size(0); ++i)
-    bc.add_sample(u[i].data_ptr<float>(), frames, audio[audio_of[static_cast<size_t>(i)]].data_ptr<float>(), samples);
+    beats.push_back(metrics::motion_beats(in.index.skeleton, u[i].data_ptr<float>(), u.size(1), normalization).times);
+  return beats;
+}
+
+// Clip i's beats against the onsets of clip audio_of[i].
+double beat_consistency(const Inputs& in, const std::vector<std::vector<double>>& beats,
+                        const std::vector<int64_t>& audio_of, int64_t* scored, double* beats_per_clip) {
+  metrics::BeatConsistency bc(metrics::official_bc_options(in.index.skeleton));
+  for (size_t i = 0; i < beats.size(); ++i) bc.add_times(beats[i], in.onsets[static_cast<size_t>(audio_of[i])]);
   if (scored) *scored = bc.scored_samples();
   if (beats_per_clip)
     *beats_per_clip = static_cast<double>(bc.motion_beat_count()) / static_cast<double>(bc.samples_added());
@@ -100,10 +113,11 @@ ConditionScores score(const Inputs& in, const std::string& name, const torch::Te
   const int64_t n = features.size(0), f = features.size(1);
   s.fgd = metrics::frechet_distance(features.data_ptr<float>(), n, real_features.data_ptr<float>(), n, f);
   const torch::Tensor unit = model_space + in.mean.view({1, 1, -1});
-  s.bc_per_frame = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, own, &s.bc_scored_clips,
-                                    &s.motion_beats_per_clip);
-  s.bc_per_bone = beat_consistency(in, unit, metrics::BcNormalization::kPerBone, own, nullptr, nullptr);
-  s.bc_per_frame_other_audio = beat_consistency(in, unit, metrics::BcNormalization::kPerFrame, other, nullptr, nullptr);
+  const auto frame_beats = motion_beat_times(in, unit, metrics::BcNormalization::kPerFrame);
+  s.bc_per_frame = beat_consistency(in, frame_beats, own, &s.bc_scored_clips, &s.motion_beats_per_clip);
+  s.bc_per_frame_other_audio = beat_consistency(in, frame_beats, other, nullptr, nullptr);
+  s.bc_per_bone = beat_consistency(in, motion_beat_times(in, unit, metrics::BcNormalization::kPerBone), own, nullptr,
+                                   nullptr);
   s.diversity_official =
       metrics::official_diversity(features.data_ptr<float>(), n, f, std::min(o.diversity_batch, n), o.seed);
   s.diversity_paper =
