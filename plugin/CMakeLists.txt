@@ -1,6 +1,7 @@
 # c2g2_plugin: puts generated motion on a user's character. Retargeting onto
 # glTF skeletons, glTF / BVH export, the built-in mannequin and PNG previews.
-# Torch-free by design: it links c2g2_core only, never c2g2_engine.
+# Torch-free by design: it includes no torch header and no offline header
+# (sdk/offline); it links c2g2_runtime for formats and motion.
 #
 #   src/character/  target skeletons: joints, rest pose, forward kinematics
 #   src/gltf/       reading characters and clips, writing animated .glb/.gltf
@@ -9,6 +10,7 @@
 #   src/mannequin/  the default character, made by code
 #   src/preview/    PNG preview of chosen frames (CPU rasteriser)
 #   src/pipeline/   motion file + character → output files, for the CLI
+#   src/plugin_capi/ the plugin's part of the C ABI (include/c2g2/c2g2_plugin.h)
 
 add_library(c2g2_plugin STATIC
   src/character/character_skeleton.cpp
@@ -32,7 +34,7 @@ add_library(c2g2_plugin STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/retarget_presets_data.cpp
 )
 target_include_directories(c2g2_plugin PUBLIC src)
-target_link_libraries(c2g2_plugin PUBLIC c2g2_core glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
+target_link_libraries(c2g2_plugin PUBLIC c2g2_runtime glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
 
 # The presets of assets_schema/retarget_maps/ are compiled in, so --preset
 # works wherever the binary is; the files stay the editable source.
@@ -45,8 +47,9 @@ add_custom_command(
   COMMENT "Embedding retarget map presets")
 
 # The plugin's part of the C ABI (include/c2g2/c2g2_plugin.h), built into
-# libc2g2.so (sdk/src/capi).
-target_sources(c2g2_capi PRIVATE src/capi/capi_character.cpp src/capi/capi_retarget_map.cpp src/capi/capi_clip.cpp)
+# libc2g2.so (sdk/runtime/capi).
+target_sources(c2g2_capi PRIVATE src/plugin_capi/capi_character.cpp src/plugin_capi/capi_retarget_map.cpp
+                                 src/plugin_capi/capi_clip.cpp)
 target_include_directories(c2g2_capi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(c2g2_capi PRIVATE c2g2_plugin)
 add_subdirectory(examples)

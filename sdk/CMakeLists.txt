@@ -1,27 +1,24 @@
-# c2g2_core: everything that needs no libtorch (file formats, audio, motion).
-# c2g2_engine: the models and samplers; the only target that includes torch
-# headers, which it keeps private behind torch-free interfaces.
-# Each folder under src/ lists its own sources.
+# The SDK is two libraries, one folder each:
+#   runtime/  c2g2_runtime: what runs inside a game (formats, audio, motion,
+#             the networks, the samplers, the engine, the C ABI). libtorch is
+#             private to it; only model/, sampler/ and engine/*.cpp include
+#             torch headers. libc2g2.so (runtime/capi) links it and the plugin.
+#   offline/  c2g2_offline: training, datasets, the synthetic corpus
+#             (espeak-ng), mocap import (libzip), evaluation and metrics, for
+#             the command line and tests. Never linked into libc2g2.so.
+# No runtime or plugin file may include an offline header; the build checks it
+# (cmake/CheckRuntimeIncludes.cmake) before compiling the runtime.
 
-add_library(c2g2_core STATIC)
-target_include_directories(c2g2_core PUBLIC src include)
-target_link_libraries(c2g2_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+# c2g2_sources(TARGET [TORCH] files...): adds a folder's sources; only TORCH
+# ones compile with the shared torch precompiled header.
+function(c2g2_sources target)
+  cmake_parse_arguments(S "TORCH" "" "" ${ARGN})
+  target_sources(${target} PRIVATE ${S_UNPARSED_ARGUMENTS})
+  if(NOT S_TORCH)
+    set_source_files_properties(${S_UNPARSED_ARGUMENTS} TARGET_DIRECTORY ${target} PROPERTIES
+      SKIP_PRECOMPILE_HEADERS ON)
+  endif()
+endfunction()
 
-add_library(c2g2_engine STATIC)
-target_include_directories(c2g2_engine PUBLIC src include)
-target_link_libraries(c2g2_engine PUBLIC c2g2_core PRIVATE c2g2_torch)
-target_precompile_headers(c2g2_engine PRIVATE <torch/torch.h>)
-
-add_subdirectory(src/io)
-add_subdirectory(src/audio)
-add_subdirectory(src/motion)
-add_subdirectory(src/metrics)
-add_subdirectory(src/mocap)
-add_subdirectory(src/dataset)
-add_subdirectory(src/model)
-add_subdirectory(src/sampler)
-add_subdirectory(src/training)
-add_subdirectory(src/evaluation)
-add_subdirectory(src/engine)
-add_subdirectory(src/synthetic)
-add_subdirectory(src/capi)
+add_subdirectory(runtime)
+add_subdirectory(offline)

@@ -2,15 +2,18 @@
 # assets (needs ../shared/assets), slow (minutes), tool (runs an executable).
 include(C2g2DiscoverTests)
 
-# c2g2_add_test(NAME SOURCES ... [ENGINE] [TORCH] [LABELS ...] [LIBS ...])
-# Links c2g2_core; ENGINE adds the models/samplers, TORCH also lets the test
-# include torch headers (through a shared precompiled header).
+# c2g2_add_test(NAME SOURCES ... [OFFLINE] [TORCH] [LABELS ...] [LIBS ...])
+# Links c2g2_runtime; OFFLINE adds c2g2_offline (training, datasets, corpus,
+# mocap, metrics), TORCH lets the test include torch headers (through a
+# shared precompiled header). A test that calls no torch code does not load
+# libtorch (--as-needed).
 function(c2g2_add_test name)
-  cmake_parse_arguments(T "ENGINE;TORCH" "" "SOURCES;LABELS;LIBS" ${ARGN})
+  cmake_parse_arguments(T "OFFLINE;TORCH" "" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE c2g2_core c2g2_test_support GTest::gtest GTest::gtest_main ${T_LIBS})
-  if(T_ENGINE OR T_TORCH)
-    target_link_libraries(${name} PRIVATE c2g2_engine)
+  target_link_libraries(${name} PRIVATE c2g2_runtime c2g2_test_support GTest::gtest GTest::gtest_main ${T_LIBS})
+  target_link_options(${name} PRIVATE LINKER:--as-needed)
+  if(T_OFFLINE)
+    target_link_libraries(${name} PRIVATE c2g2_offline)
   endif()
   if(T_TORCH)
     target_link_libraries(${name} PRIVATE c2g2_torch)
@@ -21,7 +24,7 @@ endfunction()
 
 add_library(c2g2_test_support STATIC support/test_paths.cpp support/schema_validation.cpp support/run_command.cpp)
 target_include_directories(c2g2_test_support PUBLIC support)
-target_link_libraries(c2g2_test_support PUBLIC c2g2_core GTest::gtest PRIVATE valijson)
+target_link_libraries(c2g2_test_support PUBLIC c2g2_runtime GTest::gtest PRIVATE valijson)
 # Defaults for where ../shared lives; the environment variables override them.
 target_compile_definitions(c2g2_test_support PRIVATE
   C2G2_DEFAULT_GOLDEN_DIR="${C2G2_GOLDEN_DIR}" C2G2_DEFAULT_ASSETS_DIR="${C2G2_ASSETS_DIR}"
@@ -34,14 +37,15 @@ target_precompile_headers(c2g2_test_torch_pch PRIVATE <torch/torch.h> <gtest/gte
 
 # Tiny datasets and recipes for tests that train.
 add_library(c2g2_test_training STATIC support/tiny_training.cpp)
-target_link_libraries(c2g2_test_training PUBLIC c2g2_engine c2g2_test_support)
+target_link_libraries(c2g2_test_training PUBLIC c2g2_offline c2g2_test_support)
 
 # Golden model packs for torch-using tests.
 add_library(c2g2_test_golden_pack STATIC support/golden_pack.cpp)
-target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_engine c2g2_test_support PRIVATE c2g2_torch)
+target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_runtime c2g2_test_support PRIVATE c2g2_torch)
 target_precompile_headers(c2g2_test_golden_pack REUSE_FROM c2g2_test_torch_pch)
 
-add_subdirectory(unit)
+add_subdirectory(runtime)
+add_subdirectory(offline)
 add_subdirectory(conformance)
 add_subdirectory(tools)
 if(C2G2_BUILD_PLUGIN)

@@ -76,3 +76,21 @@ LD_PRELOAD=\"$0\" LSAN_OPTIONS=exitcode=23 \"$2\" \"$3\" \"$1\" \"$4\""
   set_tests_properties(capi_engine_host_no_leaks PROPERTIES FIXTURES_REQUIRED capi_golden_pack SKIP_RETURN_CODE 77
                        LABELS "tool;golden" TIMEOUT 600)
 endif()
+
+# The runtime stands apart from the offline tools: libc2g2.so links no
+# offline library and holds no offline code, and the build's include check
+# (cmake/CheckRuntimeIncludes.cmake) refuses a runtime file that includes an
+# offline header.
+find_program(C2G2_READELF readelf)
+if(C2G2_READELF)
+  add_test(NAME capi_library_is_runtime_only
+           COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:c2g2_capi> -DREADELF=${C2G2_READELF}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/runtime_only_library.cmake)
+  set_tests_properties(capi_library_is_runtime_only PROPERTIES LABELS "unit")
+endif()
+add_test(NAME runtime_include_check_refuses_offline_headers
+         COMMAND ${CMAKE_COMMAND} "-DFOLDERS=${C2G2_OFFLINE_FOLDERS}"
+                 -DROOTS=${CMAKE_CURRENT_SOURCE_DIR}/offline_include_fixture
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake)
+set_tests_properties(runtime_include_check_refuses_offline_headers PROPERTIES
+                     LABELS "unit" PASS_REGULAR_EXPRESSION "bad_runtime_file.cpp: #include \"training/")

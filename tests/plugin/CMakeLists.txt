@@ -1,7 +1,7 @@
 # plugin/: retargeting, glTF / BVH export, mannequin, previews. Tests marked
 # assets read the characters in ../shared/assets/characters and skip without them.
 add_library(c2g2_plugin_test_support STATIC plugin_test_support.cpp)
-target_link_libraries(c2g2_plugin_test_support PUBLIC c2g2_plugin c2g2_test_support)
+target_link_libraries(c2g2_plugin_test_support PUBLIC c2g2_plugin c2g2_offline c2g2_test_support)
 
 c2g2_add_test(test_retarget_map SOURCES test_retarget_map.cpp LABELS unit LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_retarget_characters SOURCES test_retarget_characters.cpp LABELS unit assets LIBS c2g2_plugin_test_support)
@@ -25,7 +25,7 @@ target_compile_definitions(test_retarget_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FIL
 add_dependencies(test_retarget_cli c2g2)
 
 # `c2g2 generate --character` end to end on the golden pack.
-c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp ENGINE LABELS tool golden assets
+c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp LABELS tool golden assets
               LIBS c2g2_plugin_test_support c2g2_test_golden_pack)
 target_compile_definitions(test_generate_character_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_generate_character_cli c2g2)

@@ -1,8 +1,8 @@
 # The c2g2 command line, driven end to end.
-c2g2_add_test(test_cli SOURCES test_cli.cpp ENGINE LABELS tool golden assets LIBS c2g2_test_golden_pack)
+c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool golden assets LIBS c2g2_test_golden_pack)
 target_compile_definitions(test_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_cli c2g2)
-c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp ENGINE LABELS tool LIBS c2g2_test_training)
+c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS tool LIBS c2g2_test_training)
 target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>"
                            C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 add_dependencies(test_training_cli c2g2)

@@ -111,7 +111,7 @@ def random_motion_ae(pose_dim, latent_dim, seed):
 
 
 # ---------------------------------------------------------------------------
-# The SDK's encoder (sdk/src/model/fgd_autoencoder.cpp), in plain torch, from our key names
+# The SDK's encoder (sdk/runtime/model/fgd_autoencoder.cpp), in plain torch, from our key names
 
 def our_features(w, clips):
     """conv/BN/LeakyReLU(0.2) x 3, conv, flatten, Linear BN Linear BN Linear; eval mode."""

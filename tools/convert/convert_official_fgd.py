@@ -4,7 +4,7 @@
 The official TED Expressive evaluator is HA2G's motion autoencoder: a torch.save'd dict
 with 'pose_dim' (126), 'latent_dim' and 'motion_ae', the MotionAE state dict. Its encoder
 (PoseEncoderConv, spec section 9.2) is the FGD feature network; this tool stores it under the
-names that `c2g2 eval --fgd DIR` loads (sdk/src/model/fgd_autoencoder.cpp):
+names that `c2g2 eval --fgd DIR` loads (sdk/runtime/model/fgd_autoencoder.cpp):
 
   official (motion_ae)               ours (weights.safetensors)
   encoder.net.{0,1,2}.0.*            encoder.net.{0,1,2}.conv.*    Conv1d k3 s1, k3 s1, k4 s2

@@ -45,7 +45,7 @@ AUDIO_SAMPLES = 36267  # round(34/15 * 16000)
 MEAN_TOLERANCE = 1e-4  # float32 rounding of caches built in float64 stays far below this
 
 # Bone pairs (parent, child) in direction-vector order, by joint count
-# (sdk/src/motion/ted_*_tables.cpp hold the same tables).
+# (sdk/runtime/motion/ted_*_tables.cpp hold the same tables).
 SKELETONS = {
     43: ("ted_expressive", [
         (0, 1), (1, 2), (1, 3), (2, 4), (4, 6), (6, 8), (8, 9), (9, 10), (6, 11), (11, 12), (12, 13), (6, 14),

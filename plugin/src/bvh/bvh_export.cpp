@@ -8,7 +8,7 @@
 #include <glm/gtx/euler_angles.hpp>
 
 #include "core/error.h"
-#include "mocap/rotations.h"
+#include "motion/rotations.h"
 #include "retarget/source_drivers.h"
 
 namespace c2g2 {

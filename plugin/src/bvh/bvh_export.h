@@ -1,5 +1,5 @@
 // BVH export, read back by common tools (Blender, MotionBuilder) and by the
-// SDK's own reader (sdk/src/mocap/bvh_reader.h): centimetres, y up, the
+// SDK's own reader (sdk/offline/mocap/bvh_reader.h): centimetres, y up, the
 // character facing +z; rotation channels "Zrotation Xrotation Yrotation"
 // (R = Rz · Rx · Ry, degrees), unwrapped so no channel jumps by 360°.
 //

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "mocap/rotations.h"
+#include "motion/rotations.h"
 #include "retarget/pose_layering.h"
 
 namespace c2g2 {

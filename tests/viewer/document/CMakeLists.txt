@@ -13,18 +13,18 @@ target_compile_definitions(c2g2_viewer_document_test_support PRIVATE
 set(document_test_libs c2g2_viewer_document_test_support c2g2_viewer_document nlohmann_json::nlohmann_json)
 
 c2g2_viewer_add_test(viewer_document_test
-  SOURCES sdk_handles_test.cpp document_test.cpp history_test.cpp
+  SOURCES test_sdk_handles.cpp test_document.cpp test_history.cpp
   LABELS document
   LIBS ${document_test_libs})
 
 c2g2_viewer_add_test(viewer_session_file_test
-  SOURCES session_file_test.cpp session_schema_test.cpp
+  SOURCES test_session_file.cpp test_session_schema.cpp
   LABELS document
   LIBS ${document_test_libs} valijson)
 target_compile_definitions(viewer_session_file_test PRIVATE
   C2G2_SESSION_SCHEMA="${C2G2_VIEWER_ROOT}/assets_schema/viewer_session.schema.json")
 
 c2g2_viewer_add_test(viewer_generation_worker_test
-  SOURCES generation_worker_test.cpp
+  SOURCES test_generation_worker.cpp
   LABELS document
   LIBS ${document_test_libs})

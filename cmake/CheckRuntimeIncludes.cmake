@@ -1,0 +1,20 @@
+# cmake -DFOLDERS="a;b" -DROOTS="dir;dir" [-DSTAMP=file] -P CheckRuntimeIncludes.cmake
+# Fails, naming each file and line, when a file under ROOTS includes a header
+# of one of the offline FOLDERS ("training/...", "mocap/...").
+list(JOIN FOLDERS "|" alternatives)
+set(bad "")
+foreach(root IN LISTS ROOTS)
+  file(GLOB_RECURSE files ${root}/*.h ${root}/*.hpp ${root}/*.cpp ${root}/*.c)
+  foreach(f IN LISTS files)
+    file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<](${alternatives})/")
+    foreach(line IN LISTS lines)
+      string(APPEND bad "\n  ${f}: ${line}")
+    endforeach()
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "runtime code includes offline headers (sdk/offline is not part of libc2g2.so):${bad}")
+endif()
+if(STAMP)
+  file(TOUCH ${STAMP})
+endif()

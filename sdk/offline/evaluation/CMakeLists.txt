@@ -1,0 +1,2 @@
+# `c2g2 eval`: the paper's table for a pack on a dataset split.
+c2g2_sources(c2g2_offline TORCH model_evaluation.cpp)

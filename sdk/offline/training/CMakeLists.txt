@@ -1,0 +1,14 @@
+# The training loop, recipes, checkpoints and one trainer per stage.
+c2g2_sources(c2g2_offline TORCH
+  fgd_trainer.cpp
+  ldm_trainer.cpp
+  parameter_average.cpp
+  quantizer_state.cpp
+  srd_trainer.cpp
+  train_model.cpp
+  trained_pack.cpp
+  training_clips.cpp
+  training_loop.cpp
+  training_recipe.cpp
+  vqvae_trainer.cpp
+)

@@ -1,0 +1,15 @@
+# Skeleton tables, direction-vector maths, rotations, motion files.
+c2g2_sources(c2g2_runtime
+  crc32.cpp
+  dir_vec.cpp
+  motion.cpp
+  motion_c2m.cpp
+  motion_io.cpp
+  motion_json.cpp
+  provenance_json.cpp
+  rotations.cpp
+  skeleton.cpp
+  speaker_profile.cpp
+  ted_expressive_tables.cpp
+  ted_gesture_tables.cpp
+)

@@ -1,8 +1,0 @@
-# Training-clip datasets: sampling takes into clips, the dataset files.
-target_sources(c2g2_core PRIVATE
-  clip_dataset.cpp
-  clip_dataset_writer.cpp
-  clip_sampler.cpp
-  dataset_builder.cpp
-  mean_dir_vec.cpp
-)

@@ -1,0 +1,2 @@
+# Tests of sdk/runtime/sampler/: takes: windows, repainting, pins.
+c2g2_add_test(test_take_generation SOURCES test_take_generation.cpp TORCH LABELS unit)
