@@ -1,9 +1,10 @@
-# cmake -DFOLDERS="a;b" -DROOTS="dir;dir" [-DSTAMP=file] -P CheckRuntimeIncludes.cmake
+# cmake -DFOLDERS=a,b -DROOTS=dir,dir [-DSTAMP=file] -P CheckRuntimeIncludes.cmake
 # Fails, naming each file and line, when a file under ROOTS includes a header
 # of one of the offline FOLDERS ("training/...", "mocap/...").
-list(JOIN FOLDERS "|" alternatives)
+string(REPLACE "," "|" alternatives "${FOLDERS}")
+string(REPLACE "," ";" roots "${ROOTS}")
 set(bad "")
-foreach(root IN LISTS ROOTS)
+foreach(root IN LISTS roots)
   file(GLOB_RECURSE files ${root}/*.h ${root}/*.hpp ${root}/*.cpp ${root}/*.c)
   foreach(f IN LISTS files)
     file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<](${alternatives})/")

@@ -14,15 +14,18 @@ file(GLOB_RECURSE c2g2_runtime_files CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/plugin/src/*.h ${PROJECT_SOURCE_DIR}/plugin/src/*.cpp
      ${PROJECT_SOURCE_DIR}/plugin/include/*.h)
 set(c2g2_include_stamp ${CMAKE_CURRENT_BINARY_DIR}/runtime_includes.checked)
+# The script takes its lists comma-separated (a ";" would split the command).
+string(REPLACE ";" "," c2g2_folders_arg "${c2g2_offline_folders}")
+set(c2g2_roots_arg
+    "${CMAKE_CURRENT_SOURCE_DIR},${PROJECT_SOURCE_DIR}/sdk/include,${PROJECT_SOURCE_DIR}/plugin/src,${PROJECT_SOURCE_DIR}/plugin/include")
 add_custom_command(OUTPUT ${c2g2_include_stamp}
-  COMMAND ${CMAKE_COMMAND} "-DFOLDERS=${c2g2_offline_folders}"
-          "-DROOTS=${CMAKE_CURRENT_SOURCE_DIR};${PROJECT_SOURCE_DIR}/sdk/include;${PROJECT_SOURCE_DIR}/plugin/src;${PROJECT_SOURCE_DIR}/plugin/include"
+  COMMAND ${CMAKE_COMMAND} -DFOLDERS=${c2g2_folders_arg} -DROOTS=${c2g2_roots_arg}
           -DSTAMP=${c2g2_include_stamp} -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake
   DEPENDS ${c2g2_runtime_files} ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake
-  COMMENT "Checking that the runtime and the plugin include no offline header")
+  COMMENT "Checking that the runtime and the plugin include no offline header" VERBATIM)
 add_custom_target(c2g2_runtime_include_check DEPENDS ${c2g2_include_stamp})
 add_dependencies(c2g2_runtime c2g2_runtime_include_check)
-set(C2G2_OFFLINE_FOLDERS "${c2g2_offline_folders}" CACHE INTERNAL "sdk/offline's folders, for the include check")
+set(C2G2_OFFLINE_FOLDERS "${c2g2_folders_arg}" CACHE INTERNAL "sdk/offline's folders, for the include check")
 
 add_subdirectory(io)
 add_subdirectory(audio)

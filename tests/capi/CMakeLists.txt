@@ -89,7 +89,7 @@ if(C2G2_READELF)
   set_tests_properties(capi_library_is_runtime_only PROPERTIES LABELS "unit")
 endif()
 add_test(NAME runtime_include_check_refuses_offline_headers
-         COMMAND ${CMAKE_COMMAND} "-DFOLDERS=${C2G2_OFFLINE_FOLDERS}"
+         COMMAND ${CMAKE_COMMAND} -DFOLDERS=${C2G2_OFFLINE_FOLDERS}
                  -DROOTS=${CMAKE_CURRENT_SOURCE_DIR}/offline_include_fixture
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake)
 set_tests_properties(runtime_include_check_refuses_offline_headers PROPERTIES
