@@ -94,3 +94,18 @@ add_test(NAME runtime_include_check_refuses_offline_headers
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake)
 set_tests_properties(runtime_include_check_refuses_offline_headers PROPERTIES
                      LABELS "unit" PASS_REGULAR_EXPRESSION "bad_runtime_file.cpp: #include \"training/")
+
+# A C program built against the frozen structs of an earlier header runs
+# against this library (older, smaller struct sizes keep working).
+add_executable(test_capi_frozen_abi test_capi_frozen_abi.c)
+set_target_properties(test_capi_frozen_abi PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(test_capi_frozen_abi PRIVATE -Wall -Wextra -pedantic -Werror)
+target_include_directories(test_capi_frozen_abi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_capi_frozen_abi PRIVATE c2g2_capi m)
+add_test(NAME capi_frozen_abi COMMAND test_capi_frozen_abi ${PROJECT_SOURCE_DIR}/models/default)
+set_tests_properties(capi_frozen_abi PROPERTIES LABELS "unit")
+
+# Run options, option limits and cancellation through the C ABI, on the
+# shipped model.
+c2g2_add_test(test_capi_run_options SOURCES test_capi_run_options.cpp LABELS unit LIBS c2g2_capi)
+target_compile_definitions(test_capi_run_options PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")

@@ -29,6 +29,23 @@ C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, struct_size) == 0, export_
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, reserved) == 4, export_reserved);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, animation_name) == 8 || sizeof(void*) != 8, export_name);
 C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_export_options) == 16 || sizeof(void*) != 8, export_sizeof);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, struct_size) == 0, run_struct_size);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, sampler) == 8, run_sampler);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, threads) == 12, run_threads);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, steps) == 16, run_steps);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, ddim_eta) == 24, run_eta);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, guidance_scale) == 32, run_guidance);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, seed) == 40, run_seed);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, as_run) == 48, run_as_run);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, fast_kernels) == 52, run_fast_kernels);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, pin_radius) == 56, run_pin_radius);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_run_options) == 64, run_sizeof);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_sampler) == 8, limits_sampler);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_ddpm_steps) == 16, limits_ddpm_steps);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_ddim_eta) == 48, limits_eta);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_seed) == 80, limits_seed);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, max_pin_radius) == 104, limits_pin_radius);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_option_limits) == 112, limits_sizeof);
 
 static int failures = 0;
 
@@ -56,6 +73,21 @@ static void versions(void) {
   CHECK(c2g2_abi_version() == C2G2_ABI_VERSION);
   CHECK(strcmp(c2g2_version_string(), "0.1.0") == 0 || c2g2_version_number() != 1000);
   CHECK(C2G2_CHECK_ABI() == C2G2_OK);
+  /* Every growing struct: its own size and an older, smaller one are taken,
+   * a newer (larger) one or an unknown struct is refused. */
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, sizeof(c2g2_run_options)) == C2G2_OK);
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, offsetof(c2g2_run_options, pin_radius)) == C2G2_OK);
+  EXPECT_ERROR(c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, sizeof(c2g2_run_options) + 8), C2G2_INVALID_ARGUMENT,
+               "newer");
+  EXPECT_ERROR(c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, 4), C2G2_INVALID_ARGUMENT, "c2g2_run_options");
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_OPTION_LIMITS, sizeof(c2g2_option_limits)) == C2G2_OK);
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_RETARGET_OPTIONS, sizeof(c2g2_retarget_options)) == C2G2_OK);
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_RETARGET_OPTIONS, offsetof(c2g2_retarget_options, weight)) == C2G2_OK);
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options)) == C2G2_OK);
+  EXPECT_ERROR(c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options) + 8),
+               C2G2_INVALID_ARGUMENT, "c2g2_export_options");
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_MODEL_READER, sizeof(c2g2_model_reader)) == C2G2_OK);
+  EXPECT_ERROR(c2g2_check_struct_size(99, 8), C2G2_INVALID_ARGUMENT, "struct id 99");
   EXPECT_ERROR(c2g2_check_abi(C2G2_ABI_VERSION + 1, sizeof(c2g2_model_reader)), C2G2_INVALID_ARGUMENT, "ABI");
   EXPECT_ERROR(c2g2_check_abi(C2G2_ABI_VERSION, sizeof(c2g2_model_reader) - 4), C2G2_INVALID_ARGUMENT,
                "c2g2_model_reader");

@@ -1,5 +1,6 @@
 # Tests of sdk/runtime/, one folder per source folder.
 add_subdirectory(audio)
+add_subdirectory(engine)
 add_subdirectory(io)
 add_subdirectory(model)
 add_subdirectory(motion)

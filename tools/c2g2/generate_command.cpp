@@ -12,7 +12,7 @@
 #include "audio/speech_audio.h"
 #include "commands.h"
 #include "core/error.h"
-#include "engine/gesture_engine.h"
+#include "engine/gesture_session.h"
 #include "motion/motion_io.h"
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
@@ -22,35 +22,20 @@
 namespace c2g2::cli {
 namespace {
 
+// Unset options take the model pack's sampler_defaults.
 struct GenerateArgs {
-  std::string model, audio, text, out, sampler = "ddpm", reference, seed_poses, inbetween, keep, character, preview;
+  std::string model, audio, text, out, reference, seed_poses, inbetween, keep, character, preview;
+  std::optional<std::string> sampler;
   std::vector<std::string> pins;
   int64_t pin_radius = kDefaultPinRadius;
-  uint64_t seed = 10;
+  std::optional<uint64_t> seed;
   int64_t steps = 0;
-  double eta = 0.0;
+  std::optional<double> eta;
   std::optional<double> guidance;
   int64_t reference_frame = 0;
   int threads = 0;
   bool real_length = false, as_run = false, quiet = false, joints = false;
 };
-
-std::vector<float> reference_from(const std::string& path, int64_t frame, const GestureModel& model) {
-  const SpeakerProfile speaker = read_speaker_reference(path, frame);
-  if (speaker.skeleton != model.skeleton())
-    fail(ErrorCode::kInvalidArgument, path + ": skeleton " + skeleton_spec(speaker.skeleton).name +
-                                          " does not match the model's " + model.manifest().skeleton);
-  return speaker.bone_vectors;
-}
-
-std::vector<float> seed_poses_from(const std::string& path, const GestureModel& model) {
-  const Motion m = read_motion(path);
-  const int64_t seeds = model.manifest().n_pre_poses;
-  if (m.representation != DirRepresentation::kUnit || m.skeleton != model.skeleton() || m.frames < seeds)
-    fail(ErrorCode::kInvalidArgument, path + ": seed poses must be a unit " + model.manifest().skeleton +
-                                          " motion of at least " + std::to_string(seeds) + " frames");
-  return {m.dirs.begin(), m.dirs.begin() + static_cast<std::ptrdiff_t>(seeds * model.manifest().pose_dim)};
-}
 
 std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
   const size_t colon = text.find(':');
@@ -66,9 +51,15 @@ std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
   fail(ErrorCode::kInvalidArgument, "--inbetween expects FIRST:END frame numbers (END exclusive), got '" + text + "'");
 }
 
+struct PinArgument {
+  int64_t frame = 0;
+  std::string path;
+  int64_t source_frame = 0;
+};
+
 // --pin FRAME:FILE[:SOURCE_FRAME]: the take's frame FRAME pinned to frame
 // SOURCE_FRAME (default 0) of a unit motion file.
-KeyframePin parse_pin(const std::string& text, const GestureModel& model) {
+PinArgument parse_pin(const std::string& text) {
   const size_t first = text.find(':');
   const size_t last = text.rfind(':');
   auto number = [&](const std::string& digits) -> std::optional<int64_t> {
@@ -76,23 +67,28 @@ KeyframePin parse_pin(const std::string& text, const GestureModel& model) {
     return std::stoll(digits);
   };
   std::optional<int64_t> frame = first == std::string::npos ? std::nullopt : number(text.substr(0, first));
-  std::string path = first == std::string::npos ? "" : text.substr(first + 1);
-  int64_t source = 0;
+  PinArgument pin;
+  pin.path = first == std::string::npos ? "" : text.substr(first + 1);
   if (last != first) {
     if (const auto n = number(text.substr(last + 1))) {
-      source = *n;
-      path = text.substr(first + 1, last - first - 1);
+      pin.source_frame = *n;
+      pin.path = text.substr(first + 1, last - first - 1);
     }
   }
-  if (!frame || path.empty())
+  if (!frame || pin.path.empty())
     fail(ErrorCode::kInvalidArgument, "--pin expects FRAME:FILE[:SOURCE_FRAME], got '" + text + "'");
-  const Motion m = read_motion(path);
-  if (m.representation != DirRepresentation::kUnit || m.skeleton != model.skeleton())
-    fail(ErrorCode::kInvalidArgument, path + ": a pin must come from a unit " + model.manifest().skeleton + " motion");
-  if (source >= m.frames)
-    fail(ErrorCode::kInvalidArgument, path + ": has " + std::to_string(m.frames) + " frames, no frame " + std::to_string(source));
-  const auto width = static_cast<std::ptrdiff_t>(model.manifest().pose_dim);
-  return {*frame, std::vector<float>(m.dirs.begin() + source * width, m.dirs.begin() + (source + 1) * width)};
+  pin.frame = *frame;
+  return pin;
+}
+
+// Runs `set` and puts `path` in front of what it refuses.
+template <class Set>
+void from_file(const std::string& path, Set&& set) {
+  try {
+    set();
+  } catch (const Error& e) {
+    fail(e.code(), path + ": " + e.what());
+  }
 }
 
 // $C2G2_MODEL, else the default model of the source tree this binary was built from.
@@ -118,34 +114,42 @@ void run_generate(const GenerateArgs& a) {
   if (!a.quiet)
     for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
 
-  GenerationOptions options;
-  options.sampler = a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm;
-  options.steps = a.steps;
-  options.ddim_eta = a.eta;
-  options.guidance_scale = a.guidance;
-  options.seed = a.seed;
-  options.as_run = a.as_run;
-  options.threads = a.threads;
+  GestureSession session(std::move(model));
+  session.set_speech(std::move(speech.waveform));
+  if (a.sampler) session.set_sampler(*a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm);
+  session.set_steps(a.steps);
+  if (a.eta) session.set_ddim_eta(*a.eta);
+  session.set_guidance_scale(a.guidance);
+  if (a.seed) session.set_seed(*a.seed);
+  session.set_as_run(a.as_run);
+  session.set_threads(a.threads);
+  session.set_pin_radius(a.pin_radius);
   if (a.real_length) {
     if (a.reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
-    options.reference_frame = reference_from(a.reference, a.reference_frame, *model);
+    SpeakerProfile speaker = read_speaker_reference(a.reference, a.reference_frame);
+    speaker.name = a.reference;
+    session.set_reference(speaker);
   }
-  if (!a.seed_poses.empty()) options.seed_poses = seed_poses_from(a.seed_poses, *model);
-  for (const std::string& pin : a.pins) options.pins.push_back(parse_pin(pin, *model));
-  std::sort(options.pins.begin(), options.pins.end(),
-            [](const KeyframePin& x, const KeyframePin& y) { return x.frame < y.frame; });
-  options.pin_radius = a.pin_radius;
+  if (!a.seed_poses.empty()) {
+    const Motion seeds = read_motion(a.seed_poses);
+    from_file(a.seed_poses, [&] { session.set_seed_poses_from_motion(seeds); });
+  }
+  for (const std::string& text : a.pins) {
+    const PinArgument pin = parse_pin(text);
+    const Motion source = read_motion(pin.path);
+    from_file(pin.path, [&] { session.set_pin_from_motion(pin.frame, source, pin.source_frame); });
+  }
   ProgressBar bar(a.inbetween.empty() ? "generating" : "in-betweening", !a.quiet);
-  options.progress = [&bar](int64_t done, int64_t total) { return bar.update(done, total); };
+  const RunProgress progress = [&bar](int64_t done, int64_t total) { return bar.update(done, total); };
 
   GenerationResult result;
   if (!a.inbetween.empty()) {
     if (a.keep.empty()) fail(ErrorCode::kInvalidArgument, "--inbetween needs --keep FILE (the take to keep)");
     const auto [begin, end] = parse_interval(a.inbetween);
-    result = inbetween(*model, speech.waveform, read_motion(a.keep), begin, end, options);
+    result = session.inbetween(read_motion(a.keep), begin, end, nullptr, progress);
   } else {
     if (!a.keep.empty()) fail(ErrorCode::kInvalidArgument, "--keep is only used with --inbetween");
-    result = generate(*model, speech.waveform, options);
+    result = session.generate(nullptr, progress);
   }
   bar.finish();
   Motion& motion = a.real_length ? *result.real : result.unit;
@@ -161,7 +165,7 @@ void run_generate(const GenerateArgs& a) {
   if (!a.quiet)
     std::fprintf(stderr, "c2g2: wrote %s: %lld frames (%.2f s at %g fps), %s, %zu window(s) sampled, %d thread(s)\n",
                  a.out.c_str(), static_cast<long long>(motion.frames), motion.frames / motion.fps, motion.fps,
-                 representation_name(motion.representation), result.sampled_windows.size(), compute_threads());
+                 representation_name(motion.representation), result.sampled_windows.size(), result.threads);
 }
 
 }  // namespace
@@ -175,14 +179,13 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
   cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
   cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");
-  cmd->add_option("--seed", a->seed, "Random seed (same seed, same motion)");
-  cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast)")->check(CLI::IsMember({"ddpm", "ddim"}));
-  cmd->add_option("--steps", a->steps, "Reverse steps (default: DDPM the pack's schedule, DDIM 50)")
-      ->check(CLI::Range(int64_t(1), int64_t(100000)));
-  cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like")->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
+  cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast) (default: the model's)")
+      ->check(CLI::IsMember({"ddpm", "ddim"}));
+  cmd->add_option("--steps", a->steps, "Reverse steps (default: DDPM the pack's schedule, DDIM 50)");
+  cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like (default: the model's)");
   cmd->add_option("--guidance", a->guidance,
-                  "Classifier-free guidance scale: how strongly the speech steers the motion (default: the model's)")
-      ->check(CLI::Range(0.0, kMaxGuidanceScale));
+                  "Classifier-free guidance scale: how strongly the speech steers the motion (default: the model's)");
   cmd->add_flag("--real-length", a->real_length, "Output real-length bone vectors via the speaker decoder");
   cmd->add_option("--reference", a->reference,
                   "Speaker reference: a speaker profile (.json) or a real-length motion (.json/.c2m)");
@@ -193,9 +196,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--pin", a->pins,
                   "FRAME:FILE[:SOURCE_FRAME]: the take passes exactly through frame SOURCE_FRAME (default 0) of a "
                   "unit motion file at FRAME; repeatable");
-  cmd->add_option("--pin-radius", a->pin_radius, "Frames on each side of a pin regenerated to lead into it")
-      ->check(CLI::Range(int64_t{1}, kMaxPinRadius));
-  cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--pin-radius", a->pin_radius, "Frames on each side of a pin regenerated to lead into it (default 8)");
+  cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)");
   cmd->add_flag("--as-run", a->as_run,
                 "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");
   cmd->add_flag("--joints", a->joints, "Also store joint positions in the output");

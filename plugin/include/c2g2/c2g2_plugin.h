@@ -93,7 +93,8 @@ C2G2_API c2g2_status c2g2_retarget_map_name(const c2g2_retarget_map* map, const 
 /* ---- Retargeting -------------------------------------------------------- */
 
 /* Passed by pointer; initialise with c2g2_retarget_options_init, then change
- * fields. Fields are only ever added at the end (struct_size tells which). */
+ * fields. Fields are only ever added at the end: a smaller (older)
+ * struct_size gets the defaults of the fields it lacks. */
 typedef struct c2g2_retarget_options {
   uint32_t struct_size;  /* sizeof(c2g2_retarget_options) */
   uint32_t reserved;     /* 0 */
@@ -167,6 +168,17 @@ C2G2_API c2g2_status c2g2_clip_export_preview_png(const c2g2_clip* clip, const c
                                                   size_t frame_count);
 /* The generated TED skeleton itself as BVH (no character). */
 C2G2_API c2g2_status c2g2_motion_export_ted_bvh(const c2g2_motion* motion, const char* path);
+
+/* C2G2_CHECK_ABI() with this header included also checks its structs. */
+static inline c2g2_status c2g2_plugin_check_abi_structs_(void) {
+  c2g2_status status = c2g2_check_abi_structs_();
+  if (status == C2G2_OK)
+    status = c2g2_check_struct_size(C2G2_STRUCT_RETARGET_OPTIONS, sizeof(c2g2_retarget_options));
+  if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options));
+  return status;
+}
+#undef C2G2_CHECK_ABI
+#define C2G2_CHECK_ABI() c2g2_plugin_check_abi_structs_()
 
 #ifdef __cplusplus
 }

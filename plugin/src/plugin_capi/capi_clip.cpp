@@ -11,6 +11,7 @@
 #include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
+#include "capi/capi_structs.h"
 #include "plugin_capi/plugin_handles.h"
 #include "gltf/gltf_animation_export.h"
 #include "io/atomic_file.h"
@@ -23,26 +24,21 @@ using namespace c2g2::capi;
 
 namespace {
 
-// Options a caller passed, after checking their size; the defaults otherwise.
+// Options a caller passed (of any size this library takes: the fields an
+// older struct lacks keep their defaults); the defaults without options.
 c2g2_retarget_options retarget_options_from(const c2g2_retarget_options* given) {
   c2g2_retarget_options o;
   c2g2_retarget_options_init(&o);
-  if (!given) return o;
-  if (given->struct_size != sizeof(c2g2_retarget_options))
-    fail(ErrorCode::kInvalidArgument, "options->struct_size is " + std::to_string(given->struct_size) +
-                                          ", expected sizeof(c2g2_retarget_options) = " +
-                                          std::to_string(sizeof(c2g2_retarget_options)));
-  return *given;
+  return given ? read_struct(*given, o, C2G2_STRUCT_RETARGET_OPTIONS, "options") : o;
 }
 
 AnimationExportOptions export_options_from(const c2g2_export_options* given) {
   AnimationExportOptions o;
   if (!given) return o;
-  if (given->struct_size != sizeof(c2g2_export_options))
-    fail(ErrorCode::kInvalidArgument, "options->struct_size is " + std::to_string(given->struct_size) +
-                                          ", expected sizeof(c2g2_export_options) = " +
-                                          std::to_string(sizeof(c2g2_export_options)));
-  if (given->animation_name) o.name = given->animation_name;
+  c2g2_export_options defaults;
+  c2g2_export_options_init(&defaults);
+  const c2g2_export_options e = read_struct(*given, defaults, C2G2_STRUCT_EXPORT_OPTIONS, "options");
+  if (e.animation_name) o.name = e.animation_name;
   if (o.name.empty()) fail(ErrorCode::kInvalidArgument, "options->animation_name is empty");
   return o;
 }

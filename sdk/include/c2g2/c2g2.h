@@ -8,10 +8,12 @@
  *   c2g2_session* session = NULL;
  *   c2g2_motion* take = NULL;
  *   if (c2g2_model_load_from_file("pack.c2g2", &model) != C2G2_OK) puts(c2g2_last_error_message());
+ *   c2g2_run_options options;
+ *   c2g2_run_options_init(&options);
+ *   options.sampler = C2G2_SAMPLER_DDIM;
  *   c2g2_session_create(model, &session);
- *   c2g2_session_set_sampler(session, C2G2_SAMPLER_DDIM);
  *   c2g2_session_set_speech_file(session, "speech.wav");
- *   c2g2_session_generate(session, &take, NULL);
+ *   c2g2_session_generate_with_options(session, &options, &take, NULL);
  *   c2g2_motion_write_file(take, "take.json", 0);
  *   c2g2_motion_destroy(take);
  *   c2g2_session_destroy(session);
@@ -42,6 +44,13 @@
  *   valid as long as the object that returned them (or, for the last error,
  *   until the next failing call on that thread). Nothing is returned by value
  *   except scalars and pointers.
+ *
+ * GROWING STRUCTS
+ *   Every struct starts with uint32_t struct_size. Fields are only ever added
+ *   at the end: a program built against an older header passes its smaller
+ *   struct_size and the library defaults the fields it lacks. A struct_size
+ *   larger than the library knows (a newer header) is refused, as
+ *   C2G2_CHECK_ABI() tells at start-up.
  *
  * CALLBACKS
  *   Every callback takes a void* user_data last (so static functions work, as
@@ -88,9 +97,20 @@ C2G2_API int32_t c2g2_version_number(void);
 C2G2_API int32_t c2g2_abi_version(void);
 
 /* Whether the header a program was compiled with matches the library:
- * C2G2_OK, or C2G2_INVALID_ARGUMENT naming what differs. Use C2G2_CHECK_ABI(). */
+ * C2G2_OK, or C2G2_INVALID_ARGUMENT naming what differs. Use C2G2_CHECK_ABI(),
+ * which checks the ABI version and every public struct. */
 C2G2_API c2g2_status c2g2_check_abi(int32_t abi_version, size_t sizeof_model_reader);
-#define C2G2_CHECK_ABI() c2g2_check_abi(C2G2_ABI_VERSION, sizeof(c2g2_model_reader))
+
+/* The public structs, for c2g2_check_struct_size. */
+#define C2G2_STRUCT_MODEL_READER 0
+#define C2G2_STRUCT_RUN_OPTIONS 1
+#define C2G2_STRUCT_OPTION_LIMITS 2
+#define C2G2_STRUCT_RETARGET_OPTIONS 3 /* c2g2/c2g2_plugin.h */
+#define C2G2_STRUCT_EXPORT_OPTIONS 4   /* c2g2/c2g2_plugin.h */
+/* C2G2_OK when the library takes a struct of `struct_size` bytes (its own
+ * size or an older, smaller one); C2G2_INVALID_ARGUMENT naming the struct
+ * otherwise. */
+C2G2_API c2g2_status c2g2_check_struct_size(int32_t struct_id, size_t struct_size);
 
 /* ---- Errors ------------------------------------------------------------- */
 
@@ -124,10 +144,10 @@ C2G2_API void c2g2_set_log_callback(c2g2_log_fn callback, void* user_data);
 
 /* ---- Compute ------------------------------------------------------------ */
 
-/* Intra-op threads for all computation in the process (0 = all cores, the
- * initial setting), used by every session that has no count of its own.
- * libtorch keeps one setting per process: a run applies its session's count
- * when it starts. */
+/* The compute threads of every session that has no count of its own
+ * (0 = all cores, the initial setting). A run uses its count on the thread
+ * that calls it and restores that thread's count afterwards, so sessions
+ * with different counts may generate at the same time on different threads. */
 C2G2_API c2g2_status c2g2_set_compute_threads(int32_t threads);
 
 /* ---- Models ------------------------------------------------------------- */
@@ -181,6 +201,33 @@ C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t
  * provenance; assets_schema/model_pack.schema.json). Owned by the model. */
 C2G2_API c2g2_status c2g2_model_manifest_json(const c2g2_model* model, const char** out_json);
 
+/* The range every generation option is checked against and the value a run
+ * uses when the option is left at its default, for this model (the DDIM step
+ * limit and the defaults come from the pack's schedule and sampler_defaults).
+ * Set struct_size (c2g2_option_limits_init does) and call
+ * c2g2_model_option_limits; only the fields struct_size covers are written. */
+typedef struct c2g2_option_limits {
+  uint32_t struct_size; /* sizeof(c2g2_option_limits) */
+  uint32_t reserved;    /* 0 */
+  int32_t default_sampler;       /* the pack's sampler_defaults.sampler */
+  int32_t max_threads;           /* threads: 0 (all cores) .. max_threads */
+  int64_t default_ddpm_steps;    /* DDPM steps when steps is 0 */
+  int64_t max_ddpm_steps;        /* DDPM: 1 .. max (other counts than the pack's schedule re-space it) */
+  int64_t default_ddim_steps;    /* DDIM steps when steps is 0 */
+  int64_t max_ddim_steps;        /* DDIM: 1 .. the pack's schedule length */
+  double default_ddim_eta;       /* the pack's sampler_defaults.ddim_eta */
+  double max_ddim_eta;           /* eta: 0 .. max */
+  double default_guidance_scale; /* the pack's (c2g2_model_guidance_scale) */
+  double max_guidance_scale;     /* guidance: 0 .. max */
+  uint64_t default_seed;         /* the pack's sampler_defaults.seed */
+  int64_t default_pin_radius;
+  int64_t min_pin_radius;
+  int64_t max_pin_radius;
+} c2g2_option_limits;
+
+C2G2_API void c2g2_option_limits_init(c2g2_option_limits* limits);
+C2G2_API c2g2_status c2g2_model_option_limits(const c2g2_model* model, c2g2_option_limits* out_limits);
+
 /* ---- Motions ------------------------------------------------------------ */
 
 typedef struct c2g2_motion c2g2_motion;
@@ -231,8 +278,12 @@ C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const cha
 
 typedef struct c2g2_session c2g2_session;
 
-#define C2G2_SAMPLER_DDPM 0 /* the official sampler (pack's schedule, 500 steps) */
-#define C2G2_SAMPLER_DDIM 1 /* the fast sampler (50 steps by default) */
+#define C2G2_SAMPLER_DEFAULT (-1) /* the pack's sampler_defaults.sampler */
+#define C2G2_SAMPLER_DDPM 0       /* the official sampler (pack's schedule, 500 steps) */
+#define C2G2_SAMPLER_DDIM 1       /* the fast sampler (50 steps by default) */
+
+/* A seed meaning "the pack's sampler_defaults.seed". */
+#define C2G2_SEED_DEFAULT UINT64_MAX
 
 /* Called once per sampler step with the steps done and the total over the
  * whole run; return non-zero to cancel (the run then returns C2G2_CANCELLED). */
@@ -242,22 +293,46 @@ C2G2_API c2g2_status c2g2_session_create(const c2g2_model* model, c2g2_session**
 /* Must not run while the session is generating on another thread. */
 C2G2_API void c2g2_session_destroy(c2g2_session* session);
 
-/* Options; each keeps its value for every later run of the session. */
+/* The options of one run, passed by pointer to the *_with_options runs.
+ * Initialise with c2g2_run_options_init (every field at its default: the
+ * pack's sampler_defaults, the model's guidance), then change fields. The
+ * limits are those of c2g2_model_option_limits; a run checks them before it
+ * samples anything. */
+typedef struct c2g2_run_options {
+  uint32_t struct_size;  /* sizeof(c2g2_run_options) */
+  uint32_t reserved;     /* 0 */
+  int32_t sampler;       /* C2G2_SAMPLER_DDPM, C2G2_SAMPLER_DDIM or C2G2_SAMPLER_DEFAULT */
+  int32_t threads;       /* 1 .. max_threads, 0 = all cores, -1 (default) = c2g2_set_compute_threads */
+  int64_t steps;         /* 0 (default) = the sampler's default steps */
+  double ddim_eta;       /* 0 deterministic .. 1 DDPM-like; negative (default) = the pack's */
+  double guidance_scale; /* 0 ignores the speech, 1 plain conditional; negative (default) = the model's */
+  uint64_t seed;         /* same seed, options and speech: the same motion; C2G2_SEED_DEFAULT = the pack's */
+  int32_t as_run;        /* 1 reproduces the official scripts' train-mode behaviour (default 0) */
+  int32_t fast_kernels;  /* the fused AVX-512 noise-predictor kernels where available (default 1) */
+  int64_t pin_radius;    /* frames on each side of a pin that are regenerated; 0 (default) = 8 */
+} c2g2_run_options;
+
+C2G2_API void c2g2_run_options_init(c2g2_run_options* options);
+
+/* Sticky options: each keeps its value for every later run of the session
+ * that passes no c2g2_run_options. */
 C2G2_API c2g2_status c2g2_session_set_sampler(c2g2_session* session, int32_t sampler);
-/* 0 = the default (DDPM: the pack's schedule; DDIM: 50); 1 .. 100000. */
+/* 0 = the default (c2g2_model_option_limits); DDPM 1 .. 100000, DDIM 1 ..
+ * the pack's schedule length (checked by the run, which knows the sampler). */
 C2G2_API c2g2_status c2g2_session_set_steps(c2g2_session* session, int64_t steps);
-/* DDIM eta in [0, 1]: 0 deterministic .. 1 DDPM-like. */
+/* DDIM eta in [0, 1]: 0 deterministic .. 1 DDPM-like; negative = the pack's. */
 C2G2_API c2g2_status c2g2_session_set_ddim_eta(c2g2_session* session, double eta);
 /* How strongly the speech steers the motion: classifier-free guidance scale
  * in [0, 100] (0 ignores the speech, 1 is plain conditional sampling, more
  * follows it harder); a negative value restores the model's own
  * (c2g2_model_guidance_scale, the default). */
 C2G2_API c2g2_status c2g2_session_set_guidance_scale(c2g2_session* session, double scale);
-/* Same seed, same options, same speech: the same motion (default 10). */
+/* Same seed, same options, same speech: the same motion (default: the
+ * pack's sampler_defaults.seed, also for C2G2_SEED_DEFAULT). */
 C2G2_API c2g2_status c2g2_session_set_seed(c2g2_session* session, uint64_t seed);
 /* Reproduce the official scripts' train-mode behaviour (default 0). */
 C2G2_API c2g2_status c2g2_session_set_as_run(c2g2_session* session, int32_t as_run);
-/* Intra-op threads of this session's runs: 1 .. 1024, 0 = all cores,
+/* Compute threads of this session's runs: 1 .. 1024, 0 = all cores,
  * -1 (the default) = the process setting of c2g2_set_compute_threads. */
 C2G2_API c2g2_status c2g2_session_set_threads(c2g2_session* session, int32_t threads);
 /* The fused AVX-512 noise-predictor kernels where available (default 1). */
@@ -303,6 +378,14 @@ C2G2_API c2g2_status c2g2_session_generate(c2g2_session* session, c2g2_motion** 
  * next to the interval blend. Outputs as for generate. */
 C2G2_API c2g2_status c2g2_session_inbetween(c2g2_session* session, const c2g2_motion* keep, int64_t begin,
                                             int64_t end, c2g2_motion** out_unit, c2g2_motion** out_real);
+/* The same runs with this run's options instead of the sticky ones; the
+ * session's speech, seed poses, reference and pins are used as for the runs
+ * above. `options` NULL: the sticky options. */
+C2G2_API c2g2_status c2g2_session_generate_with_options(c2g2_session* session, const c2g2_run_options* options,
+                                                        c2g2_motion** out_unit, c2g2_motion** out_real);
+C2G2_API c2g2_status c2g2_session_inbetween_with_options(c2g2_session* session, const c2g2_run_options* options,
+                                                         const c2g2_motion* keep, int64_t begin, int64_t end,
+                                                         c2g2_motion** out_unit, c2g2_motion** out_real);
 
 /* ---- Keyframe pins ------------------------------------------------------ */
 
@@ -339,11 +422,22 @@ C2G2_API c2g2_status c2g2_session_copy_speech(const c2g2_session* session, float
 C2G2_API c2g2_status c2g2_detect_onsets(const float* samples, int64_t count, int32_t sample_rate, double* dst,
                                         size_t capacity, size_t* written);
 
-/* Asks the session's current run to stop: it returns C2G2_CANCELLED within
- * one sampler step. When no run is going on, the next run stops at its first
- * step. The request is used up by the run it stops. Callable from any
- * thread, at any time while the session exists. */
+/* Asks the session's run in flight to stop: it returns C2G2_CANCELLED within
+ * one sampler step. A cancel when no run is going on does nothing, so it
+ * never stops a later run. Callable from any thread, at any time while the
+ * session exists. */
 C2G2_API c2g2_status c2g2_session_cancel(c2g2_session* session);
+
+/* Checks the ABI version and the size of every struct of this header (and,
+ * where c2g2/c2g2_plugin.h is included, of the plugin's) against the library:
+ * C2G2_OK, or the first failing status with its message. */
+static inline c2g2_status c2g2_check_abi_structs_(void) {
+  c2g2_status status = c2g2_check_abi(C2G2_ABI_VERSION, sizeof(c2g2_model_reader));
+  if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, sizeof(c2g2_run_options));
+  if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_OPTION_LIMITS, sizeof(c2g2_option_limits));
+  return status;
+}
+#define C2G2_CHECK_ABI() c2g2_check_abi_structs_()
 
 #ifdef __cplusplus
 }

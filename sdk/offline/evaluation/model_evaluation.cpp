@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <thread>
 
 #include "audio/waveform.h"
 #include "core/error.h"
@@ -135,22 +134,22 @@ struct Sampled {
 // on the audio of clip audio_of[i]. With `reference` the speaker decoder's
 // bone lengths are compared with each clip's frame-0 reference.
 Sampled sample_clips(const Inputs& in, const std::vector<int64_t>& audio_of, const EvaluationOptions& o,
-                     bool measure_bones, int64_t progress_base, int64_t progress_total) {
+                     const GenerationPlan& plan, bool measure_bones, int64_t progress_base, int64_t progress_total) {
   torch::NoGradGuard no_grad;
   const auto& d = in.pack->dims;
   const int64_t n = in.clips.size();
-  auto fast = sampler::make_fast_predictor(*in.pack, o.generation);
+  const sampler::SamplerRun run(*in.pack, plan);
   std::vector<torch::Tensor> out;
   Sampled s;
   for (int64_t i = 0; i < n; ++i) {
-    model::SeededNoise noise(mix_seed(o.generation.seed, static_cast<uint64_t>(i)));
+    model::SeededNoise noise(mix_seed(plan.seed, static_cast<uint64_t>(i)));
     const torch::Tensor wav = in.clips.audio[audio_of[static_cast<size_t>(i)]].unsqueeze(0);
     const torch::Tensor seed = in.clips.dir_vec[i].slice(0, 0, d.seed_frames);
-    sampler::WindowResult r = sampler::sample_window(*in.pack, wav, seed, o.generation, noise, fast.get());
+    sampler::WindowResult r = sampler::sample_window(run, wav, seed, noise);
     out.push_back(r.dir_vec[0]);
     if (measure_bones) {
       const torch::Tensor reference = in.clips.real[i][0].unsqueeze(0);
-      const torch::Tensor real = sampler::speaker_decode(*in.pack, r.latent, reference, o.generation.as_run, noise);
+      const torch::Tensor real = sampler::speaker_decode(*in.pack, r.latent, reference, plan.as_run, noise);
       const torch::Tensor lengths = real.view({d.frames, -1, 3}).norm(2, -1);
       const torch::Tensor ref = reference.view({-1, 3}).norm(2, -1).clamp_min(1e-6);
       const torch::Tensor ratio = (lengths / ref.unsqueeze(0)).contiguous();
@@ -166,8 +165,8 @@ Sampled sample_clips(const Inputs& in, const std::vector<int64_t>& audio_of, con
   return s;
 }
 
-std::string sampler_label(const model::ModelPack& pack, const GenerationOptions& g) {
-  const std::string steps = std::to_string(sampler::sampler_steps(pack, g));
+std::string sampler_label(const GenerationPlan& g) {
+  const std::string steps = std::to_string(g.steps);
   if (g.sampler == SamplerKind::kDdpm) return "ddpm-" + steps;
   if (g.ddim_eta == 0.0) return "ddim-" + steps;
   char eta[32];
@@ -178,10 +177,11 @@ std::string sampler_label(const model::ModelPack& pack, const GenerationOptions&
 // The table at one seed: the model sampled twice (own and shuffled audio),
 // every row scored.
 EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, const torch::Tensor& reconstruction,
-                          const EvaluationOptions& o, int64_t progress_base, int64_t progress_total) {
+                          const EvaluationOptions& o, const GenerationPlan& plan, int64_t progress_base,
+                          int64_t progress_total) {
   const int64_t n = in.clips.size();
   EvaluationRun run;
-  run.seed = o.generation.seed;
+  run.seed = plan.seed;
   std::vector<int64_t> own(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i) own[static_cast<size_t>(i)] = i;
   const std::vector<int64_t> partners = shifted_partners(n, mix_seed(o.seed, 2));
@@ -190,12 +190,12 @@ EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, 
   };
   add("ground truth", in.clips.dir_vec);
   add("vq-vae reconstruction", reconstruction);
-  Sampled model = sample_clips(in, own, o, static_cast<bool>(in.pack->srd), progress_base, progress_total);
+  Sampled model = sample_clips(in, own, o, plan, static_cast<bool>(in.pack->srd), progress_base, progress_total);
   add("model", model.model_space);
   add("mean pose", torch::zeros_like(in.clips.dir_vec));
   add("random real clip",
       in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
-  Sampled shuffled = sample_clips(in, partners, o, false, progress_base + n, progress_total);
+  Sampled shuffled = sample_clips(in, partners, o, plan, false, progress_base + n, progress_total);
   add("model, shuffled audio", shuffled.model_space);
 
   if (!model.bone_errors.empty()) {
@@ -259,18 +259,20 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
     fail(ErrorCode::kInvalidArgument, "eval: the number of seeds must be 1.." + std::to_string(kMaxEvaluationSeeds) +
                                           ", not " + std::to_string(o.seed_count));
   torch::NoGradGuard no_grad;
-  const int threads = o.generation.threads > 0 ? o.generation.threads
-                                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  torch::set_num_threads(threads);
+  check_threads(o.generation.threads);
+  torch::set_num_threads(resolved_threads(o.generation.threads));
   Inputs in = load_inputs(pack_dir, fgd_dir, data_dir, o);
+  // Each clip is one window, seeded by its own first frames.
+  const GenerationPlan plan =
+      plan_generation(in.pack->manifest, static_cast<bool>(in.pack->srd), o.generation, in.pack->dims.frames);
   const int64_t n = in.clips.size();
   EvaluationReport report;
   report.model_name = in.pack->manifest.name;
   report.fgd_network = in.fgd->manifest.name;
   report.split = o.split;
   report.clips = n;
-  report.sampler = sampler_label(*in.pack, o.generation);
-  report.guidance_scale = sampler::sampler_guidance_scale(*in.pack, o.generation);
+  report.sampler = sampler_label(plan);
+  report.guidance_scale = plan.guidance_scale;
   if (in.pack->srd) report.max_bone_length_ratio = in.pack->manifest.srd_max_bone_length_ratio;
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
@@ -278,9 +280,11 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   const torch::Tensor reconstruction = vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized);
   for (int64_t k = 0; k < o.seed_count; ++k) {
     EvaluationOptions at = o;
-    at.generation.seed = o.generation.seed + static_cast<uint64_t>(k);
     at.seed = o.seed + static_cast<uint64_t>(k);
-    report.runs.push_back(run_at_seed(in, real_features, reconstruction, at, 2 * n * k, 2 * n * o.seed_count));
+    GenerationPlan at_plan = plan;
+    at_plan.seed = plan.seed + static_cast<uint64_t>(k);
+    report.runs.push_back(
+        run_at_seed(in, real_features, reconstruction, at, at_plan, 2 * n * k, 2 * n * o.seed_count));
   }
   report.mean = mean_of_runs(report.runs);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -14,10 +14,13 @@ add_library(c2g2_capi SHARED
   capi_session.cpp
   capi_pins.cpp
   capi_onsets.cpp
+  capi_structs.cpp
 )
 target_include_directories(c2g2_capi PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/sdk/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The struct table knows the plugin's structs too (header facts only).
+target_include_directories(c2g2_capi PRIVATE ${PROJECT_SOURCE_DIR}/plugin/include)
 target_link_libraries(c2g2_capi PRIVATE c2g2_runtime)
 # The name an installed package gives it, for in-tree users (viewer/).
 add_library(c2g2::c2g2 ALIAS c2g2_capi)

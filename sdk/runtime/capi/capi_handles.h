@@ -1,18 +1,16 @@
 // The C ABI's handles of sdk/include/c2g2/c2g2.h: thin wrappers over the
-// engine's objects, each with a type tag that require_handle() checks.
+// engine's objects (a session wraps a GestureSession), each with a type tag
+// that require_handle() checks.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 
-#include "audio/waveform.h"
 #include "c2g2/c2g2.h"
 #include "engine/gesture_engine.h"
+#include "engine/gesture_session.h"
 #include "motion/motion.h"
-#include "sampler/generation_options.h"
 
 struct c2g2_model {
   static constexpr uint32_t kTag = 0x6d6f646c;  // "modl"
@@ -32,14 +30,11 @@ struct c2g2_motion {
 struct c2g2_session {
   static constexpr uint32_t kTag = 0x73657373;  // "sess"
   static constexpr const char* kTypeName = "c2g2_session";
+  explicit c2g2_session(std::shared_ptr<const c2g2::GestureModel> model) : session(std::move(model)) {}
   uint32_t tag = kTag;
-  std::shared_ptr<const c2g2::GestureModel> model;
-  c2g2::GenerationOptions options;  // `progress` and `threads` are set per run
-  int32_t threads = -1;             // -1: the process setting (c2g2_set_compute_threads)
-  std::optional<c2g2::Waveform> speech;
+  c2g2::GestureSession session;
   c2g2_progress_fn progress = nullptr;
   void* progress_user_data = nullptr;
-  std::atomic<bool> cancel_requested{false};
 };
 
 namespace c2g2::capi {

@@ -1,12 +1,16 @@
 // c2g2_model_*: loading model packs from a directory, from memory and through
 // a user reader, and what a host needs to know about a loaded model.
+#include <cstring>
 #include <string>
 
 #include "c2g2/c2g2.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
+#include "capi/capi_structs.h"
+#include "core/limits.h"
 #include "engine/gesture_engine.h"
 #include "io/model_pack_manifest.h"
+#include "sampler/generation_plan.h"
 
 using namespace c2g2;
 using namespace c2g2::capi;
@@ -68,10 +72,7 @@ C2G2_API c2g2_status c2g2_model_load_from_reader(const c2g2_model_reader* reader
   return guarded("c2g2_model_load_from_reader", [&] {
     require(reader, "reader");
     require(out_model, "out_model");
-    if (reader->struct_size != sizeof(c2g2_model_reader))
-      fail(ErrorCode::kInvalidArgument, "reader->struct_size is " + std::to_string(reader->struct_size) +
-                                            ", expected sizeof(c2g2_model_reader) = " +
-                                            std::to_string(sizeof(c2g2_model_reader)));
+    require_struct_size(reader->struct_size, C2G2_STRUCT_MODEL_READER, "reader");
     require(reader->size, "reader->size");
     require(reader->read, "reader->read");
     const std::string name = label ? label : "model pack from a reader";
@@ -121,6 +122,37 @@ C2G2_API c2g2_status c2g2_model_guidance_scale(const c2g2_model* model, double* 
 C2G2_API c2g2_status c2g2_model_parameter_count(const c2g2_model* model, int64_t* out_parameters) {
   return get_property("c2g2_model_parameter_count", model, "model", out_parameters,
                       [](const c2g2_model& m) { return m.model->parameter_count(); });
+}
+
+C2G2_API void c2g2_option_limits_init(c2g2_option_limits* limits) {
+  if (!limits) return;
+  std::memset(limits, 0, sizeof *limits);
+  limits->struct_size = sizeof *limits;
+}
+
+C2G2_API c2g2_status c2g2_model_option_limits(const c2g2_model* model, c2g2_option_limits* out_limits) {
+  return guarded("c2g2_model_option_limits", [&] {
+    require_handle(model, "model");
+    require(out_limits, "out_limits");
+    const OptionDefaults d = option_defaults(model->model->manifest());
+    c2g2_option_limits l;
+    c2g2_option_limits_init(&l);
+    l.default_sampler = d.sampler == SamplerKind::kDdim ? C2G2_SAMPLER_DDIM : C2G2_SAMPLER_DDPM;
+    l.max_threads = kMaxThreads;
+    l.default_ddpm_steps = d.ddpm_steps;
+    l.max_ddpm_steps = kMaxSteps;
+    l.default_ddim_steps = d.ddim_steps;
+    l.max_ddim_steps = d.max_ddim_steps;
+    l.default_ddim_eta = d.ddim_eta;
+    l.max_ddim_eta = kMaxDdimEta;
+    l.default_guidance_scale = d.guidance_scale;
+    l.max_guidance_scale = kMaxGuidanceScale;
+    l.default_seed = d.seed;
+    l.default_pin_radius = kDefaultPinRadius;
+    l.min_pin_radius = kMinPinRadius;
+    l.max_pin_radius = kMaxPinRadius;
+    write_struct(out_limits, l, C2G2_STRUCT_OPTION_LIMITS, "out_limits");
+  });
 }
 
 C2G2_API c2g2_status c2g2_model_manifest_json(const c2g2_model* model, const char** out_json) {

@@ -1,12 +1,11 @@
-// Versions, the ABI check and the process-wide compute thread setting.
-#include <atomic>
+// Versions, the ABI checks and the compute threads of sessions that set none.
 #include <string>
 
 #include "c2g2/c2g2.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
-#include "capi/capi_threads.h"
-#include "engine/gesture_engine.h"
+#include "capi/capi_structs.h"
+#include "engine/gesture_session.h"
 
 namespace c2g2::capi {
 namespace {
@@ -22,12 +21,7 @@ static_assert(C2G2_INVALID_ARGUMENT == int(ErrorCode::kInvalidArgument) && C2G2_
 constexpr const char* kVersion =
     C2G2_STR(C2G2_VERSION_MAJOR) "." C2G2_STR(C2G2_VERSION_MINOR) "." C2G2_STR(C2G2_VERSION_PATCH);
 
-std::atomic<int> g_compute_threads{0};
-
 }  // namespace
-
-int process_compute_threads() { return g_compute_threads.load(); }
-
 }  // namespace c2g2::capi
 
 using namespace c2g2;
@@ -45,18 +39,18 @@ C2G2_API c2g2_status c2g2_check_abi(int32_t abi_version, size_t sizeof_model_rea
       fail(ErrorCode::kInvalidArgument, "the program was built for C2G2 ABI " + std::to_string(abi_version) +
                                             ", this library has ABI " + std::to_string(C2G2_ABI_VERSION) + " (" +
                                             kVersion + ")");
-    if (sizeof_model_reader != sizeof(c2g2_model_reader))
-      fail(ErrorCode::kInvalidArgument, "c2g2_model_reader is " + std::to_string(sizeof_model_reader) +
-                                            " bytes in the program but " + std::to_string(sizeof(c2g2_model_reader)) +
-                                            " in the library: mixed headers and library");
+    require_struct_size(sizeof_model_reader, C2G2_STRUCT_MODEL_READER, "c2g2_model_reader");
   });
+}
+
+C2G2_API c2g2_status c2g2_check_struct_size(int32_t struct_id, size_t struct_size) {
+  return guarded("c2g2_check_struct_size",
+                 [&] { require_struct_size(struct_size, struct_id, struct_layout(struct_id).name); });
 }
 
 C2G2_API c2g2_status c2g2_set_compute_threads(int32_t threads) {
   return guarded("c2g2_set_compute_threads", [&] {
-    require_range(threads, 0, 1024, "threads");
-    set_compute_threads(threads);
-    g_compute_threads.store(threads);
+    set_default_session_threads(threads);
   });
 }
 

@@ -2,18 +2,16 @@
 
 #include <torch/torch.h>
 
-#include <thread>
-
+#include "audio/audio_windows.h"
 #include "core/error.h"
 #include "model/model_pack.h"
 #include "sampler/take_generator.h"
-#include "sampler/window_sampler.h"
 
 namespace c2g2 {
 namespace {
 
 Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepresentation representation,
-                 const GenerationOptions& options, const std::string& mode) {
+                 const GenerationPlan& plan, const std::string& mode) {
   Motion m;
   m.skeleton = model.skeleton();
   m.representation = representation;
@@ -23,29 +21,38 @@ Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepr
   m.dirs.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
   m.provenance = {{"generator", "c2g2 " + mode},
                   {"model", model.manifest().name},
-                  {"sampler", options.sampler == SamplerKind::kDdim ? "ddim" : "ddpm"},
-                  {"steps", std::to_string(sampler::sampler_steps(model.pack(), options))},
-                  {"guidance_scale", std::to_string(sampler::sampler_guidance_scale(model.pack(), options))},
-                  {"seed", std::to_string(options.seed)},
-                  {"as_run", options.as_run ? "true" : "false"}};
-  if (options.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(options.ddim_eta);
+                  {"sampler", plan.sampler == SamplerKind::kDdim ? "ddim" : "ddpm"},
+                  {"steps", std::to_string(plan.steps)},
+                  {"guidance_scale", std::to_string(plan.guidance_scale)},
+                  {"seed", std::to_string(plan.seed)},
+                  {"as_run", plan.as_run ? "true" : "false"}};
+  if (plan.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(plan.ddim_eta);
   return m;
 }
 
-GenerationResult package(const GestureModel& model, const sampler::TakeResult& take, const GenerationOptions& options,
+GenerationResult package(const GestureModel& model, const sampler::TakeResult& take, const GenerationPlan& plan,
                          const std::string& mode) {
   GenerationResult r;
   torch::Tensor unit = take.dir_vec + model.pack().mean_dir_vec;
-  r.unit = to_motion(model, unit, DirRepresentation::kUnit, options, mode);
-  if (take.real) r.real = to_motion(model, *take.real, DirRepresentation::kRealLength, options, mode);
+  r.unit = to_motion(model, unit, DirRepresentation::kUnit, plan, mode);
+  if (take.real) r.real = to_motion(model, *take.real, DirRepresentation::kRealLength, plan, mode);
   r.sampled_windows = take.sampled_windows;
+  r.threads = plan.threads;
   return r;
 }
 
-// libtorch starts with one intra-op thread here; every run sets the count
-// explicitly (0 = all cores).
-struct ThreadScope {
-  explicit ThreadScope(const GenerationOptions& o) { set_compute_threads(o.threads); }
+// A run computes with its plan's thread count on the calling thread (libtorch
+// keeps the count per thread under OpenMP) and gives the thread its own count
+// back afterwards, so concurrent sessions each keep theirs.
+class ComputeThreadsScope {
+ public:
+  explicit ComputeThreadsScope(int threads) : previous_(at::get_num_threads()) { at::set_num_threads(threads); }
+  ~ComputeThreadsScope() { at::set_num_threads(previous_); }
+  ComputeThreadsScope(const ComputeThreadsScope&) = delete;
+  ComputeThreadsScope& operator=(const ComputeThreadsScope&) = delete;
+
+ private:
+  int previous_;
 };
 
 }  // namespace
@@ -76,32 +83,37 @@ int64_t GestureModel::parameter_count() const {
   return n;
 }
 
-GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+  if (speech.sample_rate != kSpeechSampleRate)
+    fail(ErrorCode::kInvalidArgument, "audio must be 16 kHz mono (got " + std::to_string(speech.sample_rate) + " Hz)");
+  if (speech.samples.empty()) fail(ErrorCode::kInvalidArgument, "audio is empty");
   require_trained_diffusion(model.manifest(), "model pack '" + model.manifest().name + "'");
-  ThreadScope threads(options);
-  return package(model, sampler::generate_take(model.pack(), speech, options), options, "generate");
+  return plan_generation(model.manifest(), model.has_speaker_decoder(), options,
+                         take_frame_count(window_count(speech.size())));
+}
+
+GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+  const GenerationPlan plan = plan_run(model, speech, options);
+  ComputeThreadsScope threads(plan.threads);
+  return package(model, sampler::generate_take(model.pack(), speech, plan, options.progress), plan, "generate");
 }
 
 GenerationResult inbetween(const GestureModel& model, const Waveform& speech, const Motion& keep, int64_t begin,
                            int64_t end, const GenerationOptions& options) {
-  require_trained_diffusion(model.manifest(), "model pack '" + model.manifest().name + "'");
-  ThreadScope threads(options);
+  const GenerationPlan plan = plan_run(model, speech, options);
   keep.validate("kept motion");
   if (keep.skeleton != model.skeleton() || keep.representation != DirRepresentation::kUnit)
     fail(ErrorCode::kInvalidArgument, "the kept motion must be a unit-length " + model.manifest().skeleton +
                                           " motion (as written by c2g2 generate)");
+  ComputeThreadsScope threads(plan.threads);
   torch::Tensor kept = torch::from_blob(const_cast<float*>(keep.dirs.data()), {keep.frames, model.manifest().pose_dim},
                                         torch::kFloat32)
                            .clone() -
                        model.pack().mean_dir_vec;
-  auto r = package(model, sampler::inbetween_take(model.pack(), speech, kept, begin, end, options), options, "inbetween");
+  auto r = package(model, sampler::inbetween_take(model.pack(), speech, kept, begin, end, plan, options.progress), plan,
+                   "inbetween");
   r.unit.provenance["inbetween"] = std::to_string(begin) + ":" + std::to_string(end);
   return r;
-}
-
-void set_compute_threads(int threads) {
-  const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  at::set_num_threads(n);
 }
 
 int compute_threads() { return at::get_num_threads(); }

@@ -1,6 +1,7 @@
 // The SDK's C++ entry point, free of torch types: load a model pack, turn
-// 16 kHz speech into a take, regenerate an interval of a take. The C ABI and
-// the command line are thin layers over this.
+// 16 kHz speech into a take, regenerate an interval of a take. Each run
+// checks its options once into a GenerationPlan before sampling. The C ABI and
+// the command line reach these through GestureSession (engine/gesture_session.h).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include "audio/waveform.h"
 #include "io/model_pack_manifest.h"
 #include "motion/motion.h"
-#include "sampler/generation_options.h"
+#include "sampler/generation_plan.h"
 
 namespace c2g2 {
 
@@ -42,7 +43,12 @@ struct GenerationResult {
   Motion unit;                 // unit direction vectors, mean pose added back
   std::optional<Motion> real;  // real-length bone vectors (with a reference frame)
   std::vector<int64_t> sampled_windows;
+  int threads = 0;  // the compute threads the run used
 };
+
+// `options` checked against this model and the take of `speech` (16 kHz mono,
+// not empty).
+GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options);
 
 GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options);
 
@@ -51,8 +57,8 @@ GenerationResult generate(const GestureModel& model, const Waveform& speech, con
 GenerationResult inbetween(const GestureModel& model, const Waveform& speech, const Motion& keep, int64_t begin,
                            int64_t end, const GenerationOptions& options);
 
-// Intra-op threads for all computation in this process (0 = hardware cores).
-void set_compute_threads(int threads);
+// The calling thread's compute threads (libtorch's intra-op count), which a
+// run sets to its plan's for its duration and then restores.
 int compute_threads();
 
 }  // namespace c2g2

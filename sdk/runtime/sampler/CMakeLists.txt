@@ -6,7 +6,6 @@ c2g2_sources(c2g2_runtime TORCH
   reverse_step.cpp
   keyframe_pins.cpp
   take_generator.cpp
-  take_layout.cpp
   window_sampler.cpp
   kernels/aligned_buffer.cpp
   kernels/kernel_set.cpp
@@ -14,6 +13,8 @@ c2g2_sources(c2g2_runtime TORCH
   kernels/portable_kernels.cpp
   kernels/thread_team.cpp
 )
+# The plan and the take's layout are torch-free.
+c2g2_sources(c2g2_runtime generation_plan.cpp repaint_regions.cpp take_layout.cpp)
 # The kernels include no torch headers (and the torch PCH is built without the
 # AVX-512 flags).
 set_source_files_properties(

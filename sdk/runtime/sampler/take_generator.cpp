@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/seed_mix.h"
 #include "sampler/keyframe_pins.h"
+#include "sampler/repaint_regions.h"
 #include "sampler/take_layout.h"
 #include "sampler/window_sampler.h"
 
@@ -18,40 +19,27 @@ torch::Tensor window_audio(const Waveform& audio, int64_t window) {
   return torch::from_blob(samples.data(), {1, static_cast<int64_t>(samples.size())}, torch::kFloat32).clone();
 }
 
-torch::Tensor initial_seed(const model::ModelPack& pack, const GenerationOptions& options) {
+torch::Tensor initial_seed(const model::ModelPack& pack, const GenerationPlan& plan) {
   const auto& d = pack.dims;
-  if (options.seed_poses.empty()) return torch::zeros({d.seed_frames, d.pose_dim});  // the mean pose
-  if (static_cast<int64_t>(options.seed_poses.size()) != d.seed_frames * d.pose_dim)
-    fail(ErrorCode::kInvalidArgument, "seed poses must be " + std::to_string(d.seed_frames) + " frames × " +
-                                          std::to_string(d.pose_dim) + " values, got " +
-                                          std::to_string(options.seed_poses.size()));
-  torch::Tensor unit = torch::tensor(options.seed_poses).view({d.seed_frames, d.pose_dim});
-  if (!torch::isfinite(unit).all().item<bool>()) fail(ErrorCode::kInvalidArgument, "seed poses contain NaN or Inf");
-  return unit - pack.mean_dir_vec;
+  if (plan.seed_poses.empty()) return torch::zeros({d.seed_frames, d.pose_dim});  // the mean pose
+  return torch::tensor(plan.seed_poses).view({d.seed_frames, d.pose_dim}) - pack.mean_dir_vec;
 }
 
-std::optional<torch::Tensor> reference(const model::ModelPack& pack, const GenerationOptions& options) {
-  if (options.reference_frame.empty()) return std::nullopt;
-  if (!pack.srd)
-    fail(ErrorCode::kInvalidArgument, "real-length output needs a speaker decoder, and model pack '" +
-                                          pack.manifest.name + "' has none");
-  if (static_cast<int64_t>(options.reference_frame.size()) != pack.dims.pose_dim)
-    fail(ErrorCode::kInvalidArgument, "the reference frame must have " + std::to_string(pack.dims.pose_dim) +
-                                          " values, got " + std::to_string(options.reference_frame.size()));
-  torch::Tensor ref = torch::tensor(options.reference_frame).view({1, pack.dims.pose_dim});
-  if (!torch::isfinite(ref).all().item<bool>()) fail(ErrorCode::kInvalidArgument, "the reference frame contains NaN or Inf");
-  return ref;
+std::optional<torch::Tensor> reference(const model::ModelPack& pack, const GenerationPlan& plan) {
+  if (plan.reference_frame.empty()) return std::nullopt;
+  return torch::tensor(plan.reference_frame).view({1, pack.dims.pose_dim});
 }
 
 // Progress over all windows of a run, and cancellation.
+// `offset` steps come before this part of the run, `total` over the whole run.
 struct RunProgress {
-  const GenerationOptions& options;
-  int64_t steps_per_window, windows;
+  const ProgressFn& progress;
+  int64_t steps_per_window, offset, total;
   StepHooks hooks_for(int64_t index) const {
     StepHooks h;
-    if (options.progress)
+    if (progress)
       h.progress = [this, index](int64_t done, int64_t) {
-        return options.progress(index * steps_per_window + done, windows * steps_per_window);
+        return progress(offset + index * steps_per_window + done, total);
       };
     return h;
   }
@@ -72,13 +60,6 @@ void append_blended(std::vector<torch::Tensor>& pieces, torch::Tensor& tail, con
   tail = window.slice(0, kWindowFrames - kOverlapFrames, kWindowFrames);
 }
 
-void check_audio(const Waveform& audio) {
-  if (audio.sample_rate != kSpeechSampleRate)
-    fail(ErrorCode::kInvalidArgument, "audio must be 16 kHz mono (got " + std::to_string(audio.sample_rate) + " Hz)");
-  if (audio.samples.empty()) fail(ErrorCode::kInvalidArgument, "audio is empty");
-}
-
-
 // Frames of a repaint: `regenerate` marks the frames the sampler makes anew;
 // every other frame of `known` is ground truth.
 struct RepaintResult {
@@ -88,34 +69,19 @@ struct RepaintResult {
   std::vector<int64_t> sampled_windows;
 };
 
-std::vector<int64_t> windows_to_repaint(const std::vector<bool>& regenerate, int64_t windows) {
-  std::vector<int64_t> touched;
-  const int64_t frames = static_cast<int64_t>(regenerate.size());
-  for (int64_t w = 0; w < windows; ++w) {
-    const int64_t first = window_first_frame(w);
-    for (int64_t f = first; f < std::min(frames, first + kWindowFrames); ++f)
-      if (regenerate[static_cast<size_t>(f)]) {
-        touched.push_back(w);
-        break;
-      }
-  }
-  return touched;
-}
-
-RepaintResult repaint_take(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& known,
-                           const std::vector<bool>& regenerate, const GenerationOptions& options) {
+RepaintResult repaint_take(const SamplerRun& run, const Waveform& audio, const torch::Tensor& known,
+                           const std::vector<bool>& regenerate, const RunProgress& progress) {
+  const model::ModelPack& pack = run.pack();
   const auto& d = pack.dims;
   const int64_t windows = window_count(audio.size());
   const int64_t frames = known.size(0);
   const std::vector<int64_t> touched = windows_to_repaint(regenerate, windows);
-  const RunProgress progress{options, sampler_steps(pack, options), static_cast<int64_t>(touched.size())};
   std::vector<float> known_flags(static_cast<size_t>(frames));
   for (size_t f = 0; f < known_flags.size(); ++f) known_flags[f] = regenerate[f] ? 0.f : 1.f;
   const torch::Tensor known_mask = torch::tensor(known_flags);
   RepaintResult result{known.clone(), known.clone(), std::vector<torch::Tensor>(windows), {}};
   torch::Tensor previous_raw;
   int64_t previous_window = -2;
-  const auto fast = make_fast_predictor(pack, options);
   for (size_t i = 0; i < touched.size(); ++i) {
     const int64_t w = touched[i];
     const int64_t first = window_first_frame(w);
@@ -126,9 +92,9 @@ RepaintResult repaint_take(const model::ModelPack& pack, const Waveform& audio, 
     // Window 0 keeps the take's own first frames as its seed; later windows
     // use the current (possibly regenerated) frames before them.
     torch::Tensor seed = result.out.slice(0, first, first + kSeedFrames);
-    model::SeededNoise noise(window_noise_seed(options.seed, w));
+    model::SeededNoise noise(window_noise_seed(run.plan().seed, w));
     const StepHooks hooks = progress.hooks_for(static_cast<int64_t>(i));
-    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), &target, &hooks);
+    WindowResult win = sample_window(run, window_audio(audio, w), seed, noise, &target, &hooks);
     torch::Tensor raw = win.dir_vec.squeeze(0);
     result.window_latents[w] = win.latent;
     for (int64_t j = 0; j < kWindowFrames; ++j) {
@@ -172,7 +138,7 @@ void fade_into_kept(torch::Tensor& out, const RepaintResult& repaint, const torc
 // otherwise the VQ-VAE latent of the take's frames.
 torch::Tensor real_length_take(const model::ModelPack& pack, const torch::Tensor& take,
                                const std::vector<torch::Tensor>& window_latents, const torch::Tensor& ref,
-                               const GenerationOptions& options) {
+                               const GenerationPlan& plan) {
   std::vector<torch::Tensor> pieces;
   torch::Tensor tail;
   for (int64_t w = 0; w < static_cast<int64_t>(window_latents.size()); ++w) {
@@ -180,8 +146,8 @@ torch::Tensor real_length_take(const model::ModelPack& pack, const torch::Tensor
     torch::Tensor latent = window_latents[w].defined()
                                ? window_latents[w]
                                : pack.vqvae.ptr()->encode(take.slice(0, first, first + kWindowFrames).unsqueeze(0));
-    model::SeededNoise noise(window_noise_seed(options.seed, w) ^ 0x5eed);
-    append_blended(pieces, tail, speaker_decode(pack, latent, ref, options.as_run, noise).squeeze(0));
+    model::SeededNoise noise(window_noise_seed(plan.seed, w) ^ 0x5eed);
+    append_blended(pieces, tail, speaker_decode(pack, latent, ref, plan.as_run, noise).squeeze(0));
   }
   pieces.push_back(tail);
   return bound_real_length(pack, torch::cat(pieces).unsqueeze(0), ref).squeeze(0);
@@ -189,39 +155,39 @@ torch::Tensor real_length_take(const model::ModelPack& pack, const torch::Tensor
 
 // Regenerates the `regenerate` frames of `kept` with `pins` honoured: the
 // repaint, the fades into kept frames, the exact hit at each pin.
-TakeResult repaint_with_pins(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& kept,
+TakeResult repaint_with_pins(const SamplerRun& run, const Waveform& audio, const torch::Tensor& kept,
                              const std::vector<bool>& regenerate, const std::vector<KeyframePin>& pins,
-                             const GenerationOptions& options) {
-  const auto ref = reference(pack, options);
-  RepaintResult repaint = repaint_take(pack, audio, with_pins_written(kept, pins, pack.mean_dir_vec), regenerate, options);
+                             const RunProgress& progress) {
+  const model::ModelPack& pack = run.pack();
+  const auto ref = reference(pack, run.plan());
+  RepaintResult repaint = repaint_take(run, audio, with_pins_written(kept, pins, pack.mean_dir_vec), regenerate, progress);
   TakeResult result;
   result.dir_vec = repaint.out;
   fade_into_kept(result.dir_vec, repaint, kept, regenerate, pins);
-  apply_pins(result.dir_vec, repaint.decoded, regenerate, pins, options.pin_radius, pack.mean_dir_vec);
+  apply_pins(result.dir_vec, repaint.decoded, regenerate, pins, run.plan().pin_radius, pack.mean_dir_vec);
   result.sampled_windows = repaint.sampled_windows;
-  if (ref) result.real = real_length_take(pack, result.dir_vec, repaint.window_latents, *ref, options);
+  if (ref) result.real = real_length_take(pack, result.dir_vec, repaint.window_latents, *ref, run.plan());
   return result;
 }
 
 // The autoregressive take without pins.
-TakeResult free_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options,
-                     bool with_real) {
+TakeResult free_take(const SamplerRun& run, const Waveform& audio, bool with_real, const RunProgress& progress) {
+  const model::ModelPack& pack = run.pack();
+  const GenerationPlan& plan = run.plan();
   const int64_t windows = window_count(audio.size());
-  const auto ref = with_real ? reference(pack, options) : std::nullopt;
-  const RunProgress progress{options, sampler_steps(pack, options), windows};
-  torch::Tensor seed = initial_seed(pack, options);
-  const auto fast = make_fast_predictor(pack, options);
+  const auto ref = with_real ? reference(pack, plan) : std::nullopt;
+  torch::Tensor seed = initial_seed(pack, plan);
   std::vector<torch::Tensor> pieces, real_pieces;
   torch::Tensor tail, real_tail;
   TakeResult result;
   for (int64_t w = 0; w < windows; ++w) {
-    model::SeededNoise noise(window_noise_seed(options.seed, w));
+    model::SeededNoise noise(window_noise_seed(plan.seed, w));
     const StepHooks hooks = progress.hooks_for(w);
-    WindowResult win = sample_window(pack, window_audio(audio, w), seed, options, noise, fast.get(), nullptr, &hooks);
+    WindowResult win = sample_window(run, window_audio(audio, w), seed, noise, nullptr, &hooks);
     torch::Tensor frames = win.dir_vec.squeeze(0);
     seed = frames.slice(0, kWindowFrames - kSeedFrames, kWindowFrames);  // raw, before blending
     append_blended(pieces, tail, frames);
-    if (ref) append_blended(real_pieces, real_tail, speaker_decode(pack, win.latent, *ref, options.as_run, noise).squeeze(0));
+    if (ref) append_blended(real_pieces, real_tail, speaker_decode(pack, win.latent, *ref, plan.as_run, noise).squeeze(0));
     result.sampled_windows.push_back(w);
   }
   pieces.push_back(tail);
@@ -237,49 +203,40 @@ TakeResult free_take(const model::ModelPack& pack, const Waveform& audio, const 
 
 uint64_t window_noise_seed(uint64_t seed, int64_t window) { return mix_seed(seed, static_cast<uint64_t>(window)); }
 
-TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, const GenerationOptions& options) {
+TakeResult generate_take(const model::ModelPack& pack, const Waveform& audio, const GenerationPlan& plan,
+                         const ProgressFn& progress) {
   torch::NoGradGuard no_grad;
-  check_audio(audio);
-  const int64_t frames = take_frame_count(window_count(audio.size()));
-  const std::vector<KeyframePin> pins = checked_pins(options, frames, pack.dims.pose_dim, 0, frames);
-  if (pins.empty()) return free_take(pack, audio, options, true);
-  // A free take first, then the frames around each pin repainted into it.
-  reference(pack, options);  // refuse a bad reference before sampling anything
-  GenerationOptions first_pass = options;
+  const SamplerRun run(pack, plan);
   const int64_t windows = window_count(audio.size());
-  const std::vector<bool> regenerate = pin_regions(pins, options.pin_radius, frames);
+  if (plan.pins.empty()) return free_take(run, audio, true, RunProgress{progress, plan.steps, 0, windows * plan.steps});
+  // A free take first, then the frames around each pin repainted into it.
+  const std::vector<bool> regenerate = pin_regions(plan.pins, plan.pin_radius, plan.take_frames);
   const int64_t pin_windows = static_cast<int64_t>(windows_to_repaint(regenerate, windows).size());
-  const int64_t steps = sampler_steps(pack, options);
-  if (options.progress)
-    first_pass.progress = [&](int64_t done, int64_t) { return options.progress(done, (windows + pin_windows) * steps); };
-  TakeResult free = free_take(pack, audio, first_pass, false);
-  GenerationOptions second_pass = options;
-  if (options.progress)
-    second_pass.progress = [&](int64_t done, int64_t) {
-      return options.progress(windows * steps + done, (windows + pin_windows) * steps);
-    };
-  TakeResult pinned = repaint_with_pins(pack, audio, free.dir_vec, regenerate, pins, second_pass);
+  const int64_t total = (windows + pin_windows) * plan.steps;
+  TakeResult free = free_take(run, audio, false, RunProgress{progress, plan.steps, 0, total});
+  TakeResult pinned = repaint_with_pins(run, audio, free.dir_vec, regenerate, plan.pins,
+                                        RunProgress{progress, plan.steps, windows * plan.steps, total});
   pinned.sampled_windows = free.sampled_windows;
   return pinned;
 }
 
 TakeResult inbetween_take(const model::ModelPack& pack, const Waveform& audio, const torch::Tensor& existing,
-                          int64_t begin, int64_t end, const GenerationOptions& options) {
+                          int64_t begin, int64_t end, const GenerationPlan& plan, const ProgressFn& progress) {
   torch::NoGradGuard no_grad;
-  check_audio(audio);
   const auto& d = pack.dims;
-  const int64_t frames = take_frame_count(window_count(audio.size()));
+  const int64_t frames = plan.take_frames;
   if (existing.dim() != 2 || existing.size(0) != frames || existing.size(1) != d.pose_dim)
     fail(ErrorCode::kInvalidArgument, "the kept motion has " + std::to_string(existing.size(0)) +
                                           " frames, but this audio makes a take of " + std::to_string(frames));
   if (begin < 0 || end > frames || begin >= end)
     fail(ErrorCode::kInvalidArgument, "interval " + std::to_string(begin) + ":" + std::to_string(end) +
                                           " is empty or outside the take's " + std::to_string(frames) + " frames");
-  const std::vector<KeyframePin> pins = checked_pins(options, frames, d.pose_dim, begin, end);
-  std::vector<bool> regenerate(static_cast<size_t>(frames), false);
-  for (int64_t f = begin; f < end; ++f) regenerate[static_cast<size_t>(f)] = true;
-  for (const KeyframePin& pin : pins) regenerate[static_cast<size_t>(pin.frame)] = false;
-  return repaint_with_pins(pack, audio, existing, regenerate, pins, options);
+  const SamplerRun run(pack, plan);
+  const std::vector<KeyframePin> pins = pins_within(plan.pins, begin, end);
+  const std::vector<bool> regenerate = interval_region(begin, end, pins, frames);
+  const int64_t touched = static_cast<int64_t>(windows_to_repaint(regenerate, window_count(audio.size())).size());
+  return repaint_with_pins(run, audio, existing, regenerate, pins,
+                           RunProgress{progress, plan.steps, 0, touched * plan.steps});
 }
 
 }  // namespace c2g2::sampler

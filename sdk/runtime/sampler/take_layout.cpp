@@ -15,13 +15,4 @@ int64_t windows_for_frames(int64_t frames) {
 
 int64_t owning_window(int64_t frame, int64_t windows) { return std::min(frame / kStrideFrames, windows - 1); }
 
-std::vector<int64_t> windows_touching(int64_t begin, int64_t end, int64_t windows) {
-  std::vector<int64_t> out;
-  for (int64_t w = 0; w < windows; ++w) {
-    const int64_t first = window_first_frame(w);
-    if (first < end && first + kWindowFrames > begin) out.push_back(w);
-  }
-  return out;
-}
-
 }  // namespace c2g2::sampler

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include "audio/audio_windows.h"
 
@@ -25,7 +24,5 @@ constexpr float crossfade_previous_weight(int64_t j) { return static_cast<float>
 // The window whose output a frame is taken from after blending: frames of an
 // overlap belong to the later window.
 int64_t owning_window(int64_t frame, int64_t windows);
-// Windows containing any frame of [begin, end).
-std::vector<int64_t> windows_touching(int64_t begin, int64_t end, int64_t windows);
 
 }  // namespace c2g2::sampler

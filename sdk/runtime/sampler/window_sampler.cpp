@@ -17,26 +17,12 @@ torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& 
   return model::LatentDiffusionImpl::assemble_context(seed_latent, audio);
 }
 
-int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& options) {
-  if (options.steps < 0) fail(ErrorCode::kInvalidArgument, "steps must be positive");
-  if (options.steps > 0) return options.steps;
-  if (options.sampler == SamplerKind::kDdpm) return pack.manifest.num_steps;
-  return pack.manifest.default_sampler == "ddim" ? pack.manifest.default_steps : 50;
-}
+namespace {
 
-double sampler_guidance_scale(const model::ModelPack& pack, const GenerationOptions& options) {
-  const double scale = options.guidance_scale.value_or(pack.manifest.guidance_scale);
-  if (options.guidance_scale && !(scale >= 0.0 && scale <= kMaxGuidanceScale))
-    fail(ErrorCode::kInvalidArgument, "guidance scale must be in [0, " + std::to_string(kMaxGuidanceScale) + "], got " +
-                                          std::to_string(scale));
-  return scale;
-}
-
-std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
-                                                        const GenerationOptions& options) {
-  if (!options.fast_kernels || !kernels::avx512_kernels()) return nullptr;
+std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack, const GenerationPlan& plan) {
+  if (!plan.fast_kernels || !kernels::avx512_kernels()) return nullptr;
   try {
-    return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{options.threads});
+    return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{plan.threads});
   } catch (const Error& e) {
     // Widths the kernels do not tile (heads under 32 channels): the libtorch path serves them.
     if (e.code() != ErrorCode::kModelIncompatible) throw;
@@ -44,28 +30,36 @@ std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& 
   }
 }
 
-WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
-                           const GenerationOptions& options, model::NoiseSource& noise, FastNoisePredictor* fast,
-                           const RepaintTarget* repaint, const StepHooks* hooks) {
+}  // namespace
+
+SamplerRun::SamplerRun(const model::ModelPack& pack, const GenerationPlan& plan)
+    : pack_(pack), plan_(plan), fast_(make_fast_predictor(pack, plan)) {
+  if (plan.sampler == SamplerKind::kDdpm && plan.steps != pack.ldm.ptr()->diffusion_net->var_sched->num_steps)
+    respaced_ = model::VarianceSchedule(plan.steps, pack.manifest.beta_1, pack.manifest.beta_T);
+}
+
+SamplerRun::~SamplerRun() = default;
+
+const model::VarianceScheduleImpl& SamplerRun::schedule() const {
+  return respaced_ ? *respaced_ : *pack_.ldm.ptr()->diffusion_net->var_sched;
+}
+
+WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
+                           model::NoiseSource& noise, const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
+  const model::ModelPack& pack = run.pack();
+  const GenerationPlan& plan = run.plan();
   const auto& d = pack.dims;
-  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, options.as_run),
-                          sampler_guidance_scale(pack, options), fast);
+  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, plan.as_run), plan.guidance_scale,
+                          run.fast_predictor());
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
-  const int64_t steps = sampler_steps(pack, options);
-  const auto& schedule = *pack.ldm.ptr()->diffusion_net->var_sched;
   WindowResult r;
-  if (options.sampler == SamplerKind::kDdim) {
-    r.latent = sample_ddim(denoiser, schedule, shape, steps, options.ddim_eta, noise, repaint, hooks);
+  if (plan.sampler == SamplerKind::kDdim) {
+    r.latent = sample_ddim(denoiser, run.schedule(), shape, plan.steps, plan.ddim_eta, noise, repaint, hooks);
   } else {
     DdpmOptions ddpm;
     ddpm.smoothing_t0 = pack.manifest.smoothing_t0;
-    if (steps == schedule.num_steps) {
-      r.latent = sample_ddpm(denoiser, schedule, shape, noise, ddpm, repaint, hooks);
-    } else {
-      model::VarianceSchedule respaced(steps, pack.manifest.beta_1, pack.manifest.beta_T);
-      r.latent = sample_ddpm(denoiser, *respaced, shape, noise, ddpm, repaint, hooks);
-    }
+    r.latent = sample_ddpm(denoiser, run.schedule(), shape, noise, ddpm, repaint, hooks);
   }
   r.dir_vec = pack.vqvae.ptr()->decode(pack.vqvae.ptr()->quantize_latent(r.latent).quantized);
   return r;

@@ -12,7 +12,7 @@
 #include "model/noise_source.h"
 #include "sampler/ddpm_sampler.h"
 #include "sampler/fast_noise_predictor.h"
-#include "sampler/generation_options.h"
+#include "sampler/generation_plan.h"
 #include "sampler/step_observer.h"
 
 namespace c2g2::sampler {
@@ -26,16 +26,30 @@ struct WindowResult {
 torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
                              bool as_run);
 
-// The fused noise predictor for a run with these options, or null when the
-// libtorch modules are to be used (fast_kernels off, or a CPU without
-// AVX-512, where the portable kernels would be slower than libtorch).
-std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack,
-                                                        const GenerationOptions& options);
+// What a run builds once from its plan and reuses for every window: the
+// fused noise predictor (null when the libtorch modules are to be used:
+// fast_kernels off, or a CPU without AVX-512, where the portable kernels
+// would be slower than libtorch) and, for DDPM with a step count other than
+// the pack's schedule, the re-spaced schedule.
+class SamplerRun {
+ public:
+  SamplerRun(const model::ModelPack& pack, const GenerationPlan& plan);
+  ~SamplerRun();
 
-// `fast` (optional) is reused across the windows of a run.
-WindowResult sample_window(const model::ModelPack& pack, const torch::Tensor& wav, const torch::Tensor& seed,
-                           const GenerationOptions& options, model::NoiseSource& noise,
-                           FastNoisePredictor* fast = nullptr, const RepaintTarget* repaint = nullptr,
+  const model::ModelPack& pack() const { return pack_; }
+  const GenerationPlan& plan() const { return plan_; }
+  FastNoisePredictor* fast_predictor() const { return fast_.get(); }
+  const model::VarianceScheduleImpl& schedule() const;
+
+ private:
+  const model::ModelPack& pack_;
+  const GenerationPlan& plan_;
+  std::unique_ptr<FastNoisePredictor> fast_;
+  model::VarianceSchedule respaced_{nullptr};
+};
+
+WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
+                           model::NoiseSource& noise, const RepaintTarget* repaint = nullptr,
                            const StepHooks* hooks = nullptr);
 
 // Real-length bone vectors (1×34×D) from a window latent and a reference
@@ -48,10 +62,5 @@ torch::Tensor speaker_decode(const model::ModelPack& pack, const torch::Tensor& 
 // apply it again after cross-fading windows, which can shorten a bone.
 torch::Tensor bound_real_length(const model::ModelPack& pack, const torch::Tensor& real,
                                 const torch::Tensor& reference_frame);
-
-// The number of reverse steps a run with these options takes.
-int64_t sampler_steps(const model::ModelPack& pack, const GenerationOptions& options);
-// The guidance scale a run uses: the options' or the pack's; out of range fails.
-double sampler_guidance_scale(const model::ModelPack& pack, const GenerationOptions& options);
 
 }  // namespace c2g2::sampler

@@ -71,9 +71,6 @@ TEST(TakeLayout, FrameCountsWindowsAndCrossfade) {
   EXPECT_EQ(sampler::owning_window(29, 3), 0);
   EXPECT_EQ(sampler::owning_window(30, 3), 1);  // overlap frames belong to the later window
   EXPECT_EQ(sampler::owning_window(93, 3), 2);
-  EXPECT_EQ(sampler::windows_touching(40, 70, 4), (std::vector<int64_t>{1, 2}));
-  EXPECT_EQ(sampler::windows_touching(31, 33, 4), (std::vector<int64_t>{0, 1}));
-  EXPECT_EQ(sampler::windows_touching(0, 5, 4), (std::vector<int64_t>{0}));
 }
 
 TEST(VarianceSchedule, OfficialLinearScheduleConstants) {

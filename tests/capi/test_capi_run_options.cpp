@@ -1,0 +1,167 @@
+// The per-run options struct, the option limits and cancellation through the
+// C ABI, on the shipped model with generated speech.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "c2g2/c2g2.h"
+
+namespace {
+
+#define ASSERT_C2G2_OK(call) ASSERT_EQ((call), C2G2_OK) << c2g2_last_error_message()
+
+std::string last_error() { return c2g2_last_error_message(); }
+
+class RunOptions : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { ASSERT_C2G2_OK(c2g2_model_load_from_file(C2G2_DEFAULT_MODEL_DIR, &model_)); }
+  static void TearDownTestSuite() {
+    c2g2_model_destroy(model_);
+    model_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_C2G2_OK(c2g2_session_create(model_, &session_));
+    std::vector<float> speech(2 * 16000);
+    for (size_t i = 0; i < speech.size(); ++i)
+      speech[i] = float(0.3 * std::sin(2 * M_PI * 4.0 * i / 16000.0) * std::sin(2 * M_PI * 170.0 * i / 16000.0));
+    ASSERT_C2G2_OK(c2g2_session_set_speech_samples(session_, speech.data(), int64_t(speech.size()), 1, 16000));
+  }
+  void TearDown() override { c2g2_session_destroy(session_); }
+
+  static c2g2_run_options fast() {
+    c2g2_run_options o;
+    c2g2_run_options_init(&o);
+    o.sampler = C2G2_SAMPLER_DDIM;
+    o.steps = 2;
+    return o;
+  }
+
+  // The run's provenance entry `key`, or the error message.
+  std::string run(const c2g2_run_options* options, const char* key) {
+    c2g2_motion* take = nullptr;
+    if (c2g2_session_generate_with_options(session_, options, &take, nullptr) != C2G2_OK) return "error: " + last_error();
+    const char* value = nullptr;
+    std::string out = c2g2_motion_provenance(take, key, &value) == C2G2_OK ? value : "no " + std::string(key);
+    c2g2_motion_destroy(take);
+    return out;
+  }
+
+  static c2g2_model* model_;
+  c2g2_session* session_ = nullptr;
+};
+c2g2_model* RunOptions::model_ = nullptr;
+
+TEST_F(RunOptions, InitSetsEveryFieldToItsDefault) {
+  c2g2_run_options o;
+  std::memset(&o, 0x55, sizeof o);
+  c2g2_run_options_init(&o);
+  EXPECT_EQ(o.struct_size, sizeof o);
+  EXPECT_EQ(o.sampler, C2G2_SAMPLER_DEFAULT);
+  EXPECT_EQ(o.threads, -1);
+  EXPECT_EQ(o.steps, 0);
+  EXPECT_LT(o.ddim_eta, 0.0);
+  EXPECT_LT(o.guidance_scale, 0.0);
+  EXPECT_EQ(o.seed, C2G2_SEED_DEFAULT);
+  EXPECT_EQ(o.as_run, 0);
+  EXPECT_EQ(o.fast_kernels, 1);
+  EXPECT_EQ(o.pin_radius, 0);
+}
+
+TEST_F(RunOptions, LimitsComeFromThePackAndTheSdk) {
+  c2g2_option_limits l;
+  c2g2_option_limits_init(&l);
+  ASSERT_C2G2_OK(c2g2_model_option_limits(model_, &l));
+  double guidance = 0.0;
+  ASSERT_C2G2_OK(c2g2_model_guidance_scale(model_, &guidance));
+  EXPECT_EQ(l.default_sampler, C2G2_SAMPLER_DDPM);  // models/default's sampler_defaults
+  EXPECT_EQ(l.default_ddpm_steps, 500);
+  EXPECT_EQ(l.max_ddim_steps, 500);
+  EXPECT_EQ(l.default_ddim_steps, 50);
+  EXPECT_EQ(l.max_ddpm_steps, 100000);
+  EXPECT_EQ(l.default_seed, 10u);
+  EXPECT_DOUBLE_EQ(l.default_guidance_scale, guidance);
+  EXPECT_DOUBLE_EQ(l.max_guidance_scale, 100.0);
+  EXPECT_DOUBLE_EQ(l.max_ddim_eta, 1.0);
+  EXPECT_EQ(l.min_pin_radius, 1);
+  EXPECT_EQ(l.max_pin_radius, 60);
+  EXPECT_EQ(l.default_pin_radius, 8);
+  EXPECT_EQ(l.max_threads, 1024);
+  l.struct_size = sizeof l + 8;
+  EXPECT_EQ(c2g2_model_option_limits(model_, &l), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("newer"), std::string::npos) << last_error();
+}
+
+TEST_F(RunOptions, ARunsOptionsReplaceTheStickyOnesForThatRunOnly) {
+  ASSERT_C2G2_OK(c2g2_session_set_sampler(session_, C2G2_SAMPLER_DDIM));
+  ASSERT_C2G2_OK(c2g2_session_set_steps(session_, 3));
+  ASSERT_C2G2_OK(c2g2_session_set_seed(session_, 1));
+  c2g2_run_options o = fast();
+  o.seed = 2;
+  EXPECT_EQ(run(&o, "seed"), "2");
+  EXPECT_EQ(run(&o, "steps"), "2");
+  EXPECT_EQ(run(nullptr, "seed"), "1") << "NULL options: the sticky ones";
+  EXPECT_EQ(run(nullptr, "steps"), "3");
+  o.seed = C2G2_SEED_DEFAULT;
+  EXPECT_EQ(run(&o, "seed"), "10") << "the pack's sampler_defaults.seed";
+}
+
+TEST_F(RunOptions, ARunChecksItsOptionsBeforeSampling) {
+  c2g2_run_options o = fast();
+  o.steps = 501;  // DDIM is bound by the pack's 500-step schedule
+  EXPECT_NE(run(&o, "seed").find("DDIM takes 1 to 500 steps"), std::string::npos);
+  o = fast();
+  o.guidance_scale = std::nan("");
+  EXPECT_NE(run(&o, "seed").find("guidance_scale is NaN"), std::string::npos);
+  o = fast();
+  o.sampler = 7;
+  EXPECT_NE(run(&o, "seed").find("sampler"), std::string::npos);
+  o = fast();
+  o.pin_radius = 61;
+  EXPECT_NE(run(&o, "seed").find("pin radius"), std::string::npos);
+  o = fast();
+  o.struct_size = sizeof o + 8;
+  EXPECT_NE(run(&o, "seed").find("newer"), std::string::npos);
+}
+
+TEST_F(RunOptions, AnOlderSmallerStructGetsTheDefaultsOfWhatItLacks) {
+  c2g2_run_options o = fast();
+  o.struct_size = offsetof(c2g2_run_options, seed);
+  o.seed = 3;  // outside the older struct: the pack's seed is used
+  EXPECT_EQ(run(&o, "seed"), "10");
+  o.struct_size = sizeof o;
+  EXPECT_EQ(run(&o, "seed"), "3");
+}
+
+TEST_F(RunOptions, ACancelBetweenRunsDoesNotStopTheNextRun) {
+  c2g2_run_options o = fast();
+  ASSERT_C2G2_OK(c2g2_session_cancel(session_));
+  EXPECT_EQ(run(&o, "seed"), "10");
+  ASSERT_C2G2_OK(c2g2_session_cancel(session_));
+  EXPECT_EQ(run(&o, "seed"), "10");
+}
+
+TEST_F(RunOptions, ACancelFromTheProgressCallbackStopsThatRunOnly) {
+  struct Shared {
+    c2g2_session* session;
+  } shared{session_};
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(
+      session_,
+      [](int64_t done, int64_t, void* user) -> int32_t {
+        if (done == 1) c2g2_session_cancel(static_cast<Shared*>(user)->session);
+        return 0;
+      },
+      &shared));
+  c2g2_run_options o = fast();
+  o.steps = 4;
+  c2g2_motion* take = nullptr;
+  EXPECT_EQ(c2g2_session_generate_with_options(session_, &o, &take, nullptr), C2G2_CANCELLED);
+  EXPECT_EQ(take, nullptr);
+  ASSERT_C2G2_OK(c2g2_session_set_progress_callback(session_, nullptr, nullptr));
+  EXPECT_EQ(run(&o, "steps"), "4") << "the next run is not cancelled";
+}
+
+}  // namespace
