@@ -22,8 +22,18 @@ if(C2G2_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# TorchConfig puts its flags on the imported target; we only need them on the
-# few private targets that include torch headers.
+# c2g2_torch_headers: what code that includes torch headers compiles with
+# (include paths, the C++ ABI flag, definitions), without the link. The SDK's
+# static libraries compile with it only; libtorch is linked where a binary
+# that runs torch code is made (libc2g2.so, the CLI, benchmarks, the tests
+# marked TORCH), so a torch-free test of a library never loads libtorch
+# (whose CMake package forces it onto every executable that links it).
+add_library(c2g2_torch_headers INTERFACE)
+target_include_directories(c2g2_torch_headers SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
+target_compile_options(c2g2_torch_headers INTERFACE $<TARGET_PROPERTY:torch,INTERFACE_COMPILE_OPTIONS>)
+if(TARGET torch_cpu)
+  target_compile_definitions(c2g2_torch_headers INTERFACE $<TARGET_PROPERTY:torch_cpu,INTERFACE_COMPILE_DEFINITIONS>)
+endif()
+# c2g2_torch: the headers and the link.
 add_library(c2g2_torch INTERFACE)
-target_link_libraries(c2g2_torch INTERFACE ${TORCH_LIBRARIES})
-target_include_directories(c2g2_torch SYSTEM INTERFACE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(c2g2_torch INTERFACE c2g2_torch_headers ${TORCH_LIBRARIES})

@@ -4,14 +4,13 @@ include(C2g2DiscoverTests)
 
 # c2g2_add_test(NAME SOURCES ... [OFFLINE] [TORCH] [LABELS ...] [LIBS ...])
 # Links c2g2_runtime; OFFLINE adds c2g2_offline (training, datasets, corpus,
-# mocap, metrics), TORCH lets the test include torch headers (through a
-# shared precompiled header). A test that calls no torch code does not load
-# libtorch (--as-needed).
+# mocap, metrics); TORCH links libtorch, for tests that run the models,
+# samplers or trainers (and lets them include torch headers through a shared
+# precompiled header). Without TORCH a test never loads libtorch.
 function(c2g2_add_test name)
   cmake_parse_arguments(T "OFFLINE;TORCH" "" "SOURCES;LABELS;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE c2g2_runtime c2g2_test_support GTest::gtest GTest::gtest_main ${T_LIBS})
-  target_link_options(${name} PRIVATE LINKER:--as-needed)
   if(T_OFFLINE)
     target_link_libraries(${name} PRIVATE c2g2_offline)
   endif()
@@ -37,11 +36,11 @@ target_precompile_headers(c2g2_test_torch_pch PRIVATE <torch/torch.h> <gtest/gte
 
 # Tiny datasets and recipes for tests that train.
 add_library(c2g2_test_training STATIC support/tiny_training.cpp)
-target_link_libraries(c2g2_test_training PUBLIC c2g2_offline c2g2_test_support)
+target_link_libraries(c2g2_test_training PUBLIC c2g2_offline c2g2_test_support c2g2_torch)
 
 # Golden model packs for torch-using tests.
 add_library(c2g2_test_golden_pack STATIC support/golden_pack.cpp)
-target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_runtime c2g2_test_support PRIVATE c2g2_torch)
+target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_runtime c2g2_test_support c2g2_torch)
 target_precompile_headers(c2g2_test_golden_pack REUSE_FROM c2g2_test_torch_pch)
 
 add_subdirectory(runtime)

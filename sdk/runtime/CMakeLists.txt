@@ -1,7 +1,7 @@
 # c2g2_runtime: everything a game process runs. Each folder lists its sources.
 add_library(c2g2_runtime STATIC)
 target_include_directories(c2g2_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/include)
-target_link_libraries(c2g2_runtime PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads PRIVATE c2g2_torch)
+target_link_libraries(c2g2_runtime PUBLIC nlohmann_json::nlohmann_json glm::glm Threads::Threads PRIVATE c2g2_torch_headers)
 target_precompile_headers(c2g2_runtime PRIVATE <torch/torch.h>)
 
 # The runtime and the plugin never include offline headers.

@@ -39,13 +39,16 @@ TEST_P(PublicHeader, IsPlainC) {
     EXPECT_FALSE(std::regex_search(code, std::regex(std::string("\\b") + word + "\\b")))
         << GetParam() << " uses '" << word << "'";
   EXPECT_NE(code.find("extern \"C\" {"), std::string::npos);
-  // Every function is exported and returns a scalar or a pointer, never a struct.
-  const std::regex declaration_re(R"(\n(\w[^\n(]*?)\bc2g2_[a-z0-9_]+\()");
+  // Every function is exported and returns a scalar or a pointer, never a
+  // struct; the only others are the static inline helpers behind
+  // C2G2_CHECK_ABI() (named with a trailing underscore, never exported).
+  const std::regex declaration_re(R"(\n(\w[^\n(]*?)\b(c2g2_[a-z0-9_]+)\()");
   const std::regex allowed_re(R"(C2G2_API (void|c2g2_status|int32_t|const char\*) )");
   int declarations = 0;
   for (auto it = std::sregex_iterator(code.begin(), code.end(), declaration_re); it != std::sregex_iterator(); ++it) {
-    const std::string head = (*it)[1];
+    const std::string head = (*it)[1], name = (*it)[2];
     if (head.rfind("typedef", 0) == 0 || head.rfind("#", 0) == 0) continue;
+    if (head == "static inline c2g2_status " && name.back() == '_') continue;
     ++declarations;
     EXPECT_TRUE(std::regex_match(head, allowed_re)) << GetParam() << ": '" << head << "'";
   }

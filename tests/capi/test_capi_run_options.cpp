@@ -37,6 +37,7 @@ class RunOptions : public ::testing::Test {
     c2g2_run_options_init(&o);
     o.sampler = C2G2_SAMPLER_DDIM;
     o.steps = 2;
+    o.threads = 1;  // spinning thread teams are slow on a loaded machine
     return o;
   }
 
@@ -99,6 +100,7 @@ TEST_F(RunOptions, ARunsOptionsReplaceTheStickyOnesForThatRunOnly) {
   ASSERT_C2G2_OK(c2g2_session_set_sampler(session_, C2G2_SAMPLER_DDIM));
   ASSERT_C2G2_OK(c2g2_session_set_steps(session_, 3));
   ASSERT_C2G2_OK(c2g2_session_set_seed(session_, 1));
+  ASSERT_C2G2_OK(c2g2_session_set_threads(session_, 1));
   c2g2_run_options o = fast();
   o.seed = 2;
   EXPECT_EQ(run(&o, "seed"), "2");

@@ -21,7 +21,7 @@ target_include_directories(c2g2_capi PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The struct table knows the plugin's structs too (header facts only).
 target_include_directories(c2g2_capi PRIVATE ${PROJECT_SOURCE_DIR}/plugin/include)
-target_link_libraries(c2g2_capi PRIVATE c2g2_runtime)
+target_link_libraries(c2g2_capi PRIVATE c2g2_runtime c2g2_torch)
 # The name an installed package gives it, for in-tree users (viewer/).
 add_library(c2g2::c2g2 ALIAS c2g2_capi)
 target_compile_definitions(c2g2_capi PRIVATE C2G2_BUILD INTERFACE C2G2_SHARED)

@@ -140,7 +140,7 @@ C2G2_API c2g2_status c2g2_model_option_limits(const c2g2_model* model, c2g2_opti
     l.default_sampler = d.sampler == SamplerKind::kDdim ? C2G2_SAMPLER_DDIM : C2G2_SAMPLER_DDPM;
     l.max_threads = kMaxThreads;
     l.default_ddpm_steps = d.ddpm_steps;
-    l.max_ddpm_steps = kMaxSteps;
+    l.max_ddpm_steps = kMaxSamplerSteps;
     l.default_ddim_steps = d.ddim_steps;
     l.max_ddim_steps = d.max_ddim_steps;
     l.default_ddim_eta = d.ddim_eta;

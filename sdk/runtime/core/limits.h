@@ -7,13 +7,13 @@
 
 namespace c2g2 {
 
-constexpr int64_t kMaxSteps = 100000;       // DDPM re-spaces its schedule to any count up to this
-constexpr int64_t kDefaultDdimSteps = 50;   // unless the pack's sampler_defaults choose DDIM
+constexpr int64_t kMaxSamplerSteps = 100000;  // DDPM re-spaces its schedule to any count up to this
+constexpr int64_t kDefaultDdimSteps = 50;      // unless the pack's sampler_defaults choose DDIM
 constexpr double kMaxDdimEta = 1.0;
 constexpr double kMaxGuidanceScale = 100.0;
 constexpr int64_t kMinPinRadius = 1;
 constexpr int64_t kMaxPinRadius = 60;
-constexpr int64_t kDefaultPinRadius = 8;    // about half a second at 15 fps
+constexpr int64_t kDefaultPinRadius = 8;  // about half a second at 15 fps
 constexpr int kMaxThreads = 1024;
 
 }  // namespace c2g2

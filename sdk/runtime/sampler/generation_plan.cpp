@@ -57,8 +57,8 @@ OptionDefaults option_defaults(const ModelPackManifest& m) {
 }
 
 void check_steps(int64_t steps) {
-  if (steps < 0 || steps > kMaxSteps)
-    bad("steps must be in [1, " + std::to_string(kMaxSteps) + "] (0: the default), got " + std::to_string(steps));
+  if (steps < 0 || steps > kMaxSamplerSteps)
+    bad("steps must be in [1, " + std::to_string(kMaxSamplerSteps) + "] (0: the default), got " + std::to_string(steps));
 }
 
 void check_ddim_eta(double eta) {

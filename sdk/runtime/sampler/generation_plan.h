@@ -49,7 +49,7 @@ GenerationPlan plan_generation(const ModelPackManifest& manifest, bool has_speak
                                const GenerationOptions& options, int64_t take_frames);
 
 // The checks of single options, as the plan runs them.
-void check_steps(int64_t steps);  // 0 (default) .. kMaxSteps
+void check_steps(int64_t steps);  // 0 (default) .. kMaxSamplerSteps
 void check_ddim_eta(double eta);
 void check_guidance_scale(double scale);
 void check_pin_radius(int64_t radius);

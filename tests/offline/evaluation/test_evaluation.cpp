@@ -195,7 +195,8 @@ TEST_F(Evaluation, SeveralSeedsReportEachRunAndTheirMean) {
   const std::string& d = *dir_;
   auto at_seed = [&](uint64_t seed) {
     EvaluationOptions one = o;
-    one.seed = one.generation.seed = seed;
+    one.seed = seed;
+    one.generation.seed = seed;
     return evaluate_model(d + "/srd", d + "/fgd", d + "/data", one);
   };
   const EvaluationReport first = at_seed(10), second = at_seed(11);

@@ -38,6 +38,7 @@ class Session : public ::testing::Test {
     s->set_speech(speech());
     s->set_sampler(SamplerKind::kDdim);
     s->set_steps(3);
+    s->set_threads(1);  // spinning thread teams are slow on a loaded machine
     return s;
   }
 
@@ -91,6 +92,7 @@ TEST_F(Session, AnUnsetSessionSamplesWithThePacksDefaults) {
   GestureSession s(model_);
   s.set_speech(speech());
   s.set_steps(2);  // the pack's DDPM, re-spaced to two steps
+  s.set_threads(1);
   const GenerationResult r = s.generate();
   EXPECT_EQ(r.unit.provenance.at("sampler"), model_->manifest().default_sampler);
   EXPECT_EQ(r.unit.provenance.at("seed"), std::to_string(model_->manifest().default_seed));
@@ -103,6 +105,7 @@ TEST_F(Session, ARunsOwnSettingsReplaceTheStickyOnes) {
   run.sampler = SamplerKind::kDdim;
   run.steps = 2;
   run.seed = 5;
+  run.threads = 1;
   const GenerationResult a = s->generate(&run);
   EXPECT_EQ(a.unit.provenance.at("steps"), "2");
   EXPECT_EQ(a.unit.provenance.at("seed"), "5");

@@ -90,7 +90,7 @@ TEST(GenerationPlan, DdimStepsAreBoundByThePacksSchedule) {
   expect_refused(o, "DDIM takes 1 to 500 steps");
   o.sampler = SamplerKind::kDdpm;  // DDPM re-spaces to any count up to the limit
   EXPECT_EQ(plan(o).steps, 501);
-  o.steps = kMaxSteps + 1;
+  o.steps = kMaxSamplerSteps + 1;
   expect_refused(o, "steps must be in");
   o.steps = -1;
   expect_refused(o, "steps must be in");
