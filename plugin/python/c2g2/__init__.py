@@ -5,6 +5,7 @@
     session = c2g2.Session(model).configure(sampler="ddim", seed=3)
     session.set_speech_file("speech.wav")
     take, _ = session.generate()
+    faster, _ = session.generate(options=c2g2.RunOptions(sampler="ddim", steps=10))
     clip = c2g2.retarget(c2g2.Character.mannequin(), take)
     rotations, translations = clip.sample_pose(1.5)
     clip.export("talking.glb")
@@ -14,10 +15,11 @@ loader's search path. Failing calls raise C2g2Error with the library's message.
 """
 from .errors import C2g2Error, CancelledError
 from .plugin import CLAMP, LOOP, Character, Clip, RetargetMap, export_ted_bvh, retarget, retarget_presets
-from .sdk import C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, Session, detect_onsets, set_compute_threads, version
+from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, detect_onsets, set_compute_threads,
+                  version)
 
 __all__ = [
     "C2g2Error", "CancelledError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
-    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "Session", "detect_onsets", "set_compute_threads",
+    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "detect_onsets", "set_compute_threads",
     "version",
 ]

@@ -10,6 +10,9 @@ import os
 # The ABI this binding mirrors; checked against the library on load.
 ABI_VERSION = 1
 
+# c2g2_check_struct_size's ids (C2G2_STRUCT_*).
+STRUCT_MODEL_READER, STRUCT_RUN_OPTIONS, STRUCT_OPTION_LIMITS, STRUCT_RETARGET_OPTIONS, STRUCT_EXPORT_OPTIONS = range(5)
+
 c_status = ctypes.c_int32
 c_handle = ctypes.c_void_p
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p)
@@ -24,6 +27,43 @@ class ModelReader(ctypes.Structure):
         ("size", ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_char_p, ctypes.c_void_p)),
         ("read", ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_char_p, ctypes.c_uint64, ctypes.c_void_p, ctypes.c_size_t,
                                   ctypes.c_void_p)),
+    ]
+
+
+class RunOptions(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("sampler", ctypes.c_int32),
+        ("threads", ctypes.c_int32),
+        ("steps", ctypes.c_int64),
+        ("ddim_eta", ctypes.c_double),
+        ("guidance_scale", ctypes.c_double),
+        ("seed", ctypes.c_uint64),
+        ("as_run", ctypes.c_int32),
+        ("fast_kernels", ctypes.c_int32),
+        ("pin_radius", ctypes.c_int64),
+    ]
+
+
+class OptionLimits(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("default_sampler", ctypes.c_int32),
+        ("max_threads", ctypes.c_int32),
+        ("default_ddpm_steps", ctypes.c_int64),
+        ("max_ddpm_steps", ctypes.c_int64),
+        ("default_ddim_steps", ctypes.c_int64),
+        ("max_ddim_steps", ctypes.c_int64),
+        ("default_ddim_eta", ctypes.c_double),
+        ("max_ddim_eta", ctypes.c_double),
+        ("default_guidance_scale", ctypes.c_double),
+        ("max_guidance_scale", ctypes.c_double),
+        ("default_seed", ctypes.c_uint64),
+        ("default_pin_radius", ctypes.c_int64),
+        ("min_pin_radius", ctypes.c_int64),
+        ("max_pin_radius", ctypes.c_int64),
     ]
 
 
@@ -55,6 +95,7 @@ _PROTOTYPES = {
     "version_number": (_i32, []),
     "abi_version": (_i32, []),
     "check_abi": (c_status, [_i32, _sz]),
+    "check_struct_size": (c_status, [_i32, _sz]),
     "last_error_message": (_str, []),
     "status_string": (_str, [c_status]),
     "set_log_callback": (None, [LOG_FN, _vptr]),
@@ -72,6 +113,8 @@ _PROTOTYPES = {
     "model_parameter_count": (c_status, [c_handle, P(_i64)]),
     "model_guidance_scale": (c_status, [c_handle, P(_dbl)]),
     "model_manifest_json": (c_status, [c_handle, P(_str)]),
+    "option_limits_init": (None, [P(OptionLimits)]),
+    "model_option_limits": (c_status, [c_handle, P(OptionLimits)]),
     "motion_create": (c_status, [_str, _i32, _dbl, _i64, _fptr, _sz, P(c_handle)]),
     "motion_read_file": (c_status, [_str, P(c_handle)]),
     "motion_decode": (c_status, [_vptr, _sz, _i32, P(c_handle)]),
@@ -89,6 +132,7 @@ _PROTOTYPES = {
     "motion_provenance": (c_status, [c_handle, _str, P(_str)]),
     "motion_joint_parents": (c_status, [c_handle, P(_i32), _sz, P(_sz)]),
     "session_create": (c_status, [c_handle, P(c_handle)]),
+    "run_options_init": (None, [P(RunOptions)]),
     "session_destroy": (None, [c_handle]),
     "session_set_sampler": (c_status, [c_handle, _i32]),
     "session_set_steps": (c_status, [c_handle, _i64]),
@@ -111,6 +155,9 @@ _PROTOTYPES = {
     "session_take_frame_count": (c_status, [c_handle, P(_i64)]),
     "session_generate": (c_status, [c_handle, P(c_handle), P(c_handle)]),
     "session_inbetween": (c_status, [c_handle, c_handle, _i64, _i64, P(c_handle), P(c_handle)]),
+    "session_generate_with_options": (c_status, [c_handle, P(RunOptions), P(c_handle), P(c_handle)]),
+    "session_inbetween_with_options": (c_status, [c_handle, P(RunOptions), c_handle, _i64, _i64, P(c_handle),
+                                                  P(c_handle)]),
     "session_cancel": (c_status, [c_handle]),
     "session_set_pin": (c_status, [c_handle, _i64, _fptr, _sz]),
     "session_set_pin_from_motion": (c_status, [c_handle, _i64, c_handle, _i64]),
@@ -190,7 +237,13 @@ def lib():
         if not path:
             raise OSError("libc2g2 not found: set C2G2_LIBRARY to the path of libc2g2.so")
         loaded = _Library(path)
-        if loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader)) != 0:
+        # What C2G2_CHECK_ABI() checks for a C program: the version and every struct.
+        status = loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader))
+        for struct_id, struct in ((STRUCT_RUN_OPTIONS, RunOptions), (STRUCT_OPTION_LIMITS, OptionLimits),
+                                  (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions)):
+            if status == 0:
+                status = loaded.check_struct_size(struct_id, ctypes.sizeof(struct))
+        if status != 0:
             raise OSError("%s: %s" % (path, loaded.last_error_message().decode("utf-8", "replace")))
         _lib = loaded
     return _lib

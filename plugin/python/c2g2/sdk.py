@@ -1,6 +1,7 @@
 """Models, sessions and motions (c2g2.h)."""
 import ctypes
 import json
+import types
 
 from . import _native
 from ._handle import Handle, copy_array, floats, out_handle, text
@@ -9,6 +10,39 @@ from .errors import check
 SAMPLERS = {"ddpm": 0, "ddim": 1}
 UNIT, REAL_LENGTH = 0, 1
 JSON, C2M = 0, 1
+
+
+def _sampler_id(sampler):
+    if sampler not in SAMPLERS:
+        raise ValueError("sampler must be one of %s, got %r" % (", ".join(SAMPLERS), sampler))
+    return SAMPLERS[sampler]
+
+
+class RunOptions:
+    """The options of one run (Session.generate / inbetween `options=`): the
+    keywords of Session.configure plus pin_radius; None keeps a field at its
+    default (the pack's sampler_defaults, the model's guidance)."""
+
+    def __init__(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
+                 fast_kernels=None, pin_radius=None):
+        self.struct = _native.RunOptions()
+        _native.lib().run_options_init(ctypes.byref(self.struct))
+        fields = {"sampler": None if sampler is None else _sampler_id(sampler), "steps": steps, "ddim_eta": eta,
+                  "guidance_scale": guidance, "seed": seed, "threads": threads,
+                  "as_run": None if as_run is None else int(bool(as_run)),
+                  "fast_kernels": None if fast_kernels is None else int(bool(fast_kernels)), "pin_radius": pin_radius}
+        for name, value in fields.items():
+            if value is not None:
+                setattr(self.struct, name, value)
+
+
+def _run_options(options):
+    """The ctypes pointer for a run: None (the sticky options) or a RunOptions."""
+    if options is None:
+        return None
+    if not isinstance(options, RunOptions):
+        raise TypeError("options must be a c2g2.RunOptions, got %r" % type(options).__name__)
+    return ctypes.byref(options.struct)
 
 
 def version():
@@ -75,6 +109,17 @@ class Model(Handle):
     def manifest(self):
         """manifest.json as a dict."""
         return json.loads(self._get("model_manifest_json", ctypes.c_char_p).decode())
+
+    def option_limits(self):
+        """Every run option's range and default for this model (c2g2_option_limits's fields;
+        default_sampler as a name of SAMPLERS)."""
+        limits = _native.OptionLimits()
+        _native.lib().option_limits_init(ctypes.byref(limits))
+        check(_native.lib().model_option_limits(self, ctypes.byref(limits)))
+        values = {name: getattr(limits, name) for name, _ in limits._fields_ if name not in ("struct_size", "reserved")}
+        names = {v: k for k, v in SAMPLERS.items()}
+        values["default_sampler"] = names.get(values["default_sampler"], values["default_sampler"])
+        return types.SimpleNamespace(**values)
 
 
 class Motion(Handle):
@@ -164,9 +209,7 @@ class Session(Handle):
                   fast_kernels=None):
         lib = _native.lib()
         if sampler is not None:
-            if sampler not in SAMPLERS:
-                raise ValueError("sampler must be one of %s, got %r" % (", ".join(SAMPLERS), sampler))
-            check(lib.session_set_sampler(self, SAMPLERS[sampler]))
+            check(lib.session_set_sampler(self, _sampler_id(sampler)))
         if steps is not None:
             check(lib.session_set_steps(self, steps))
         if eta is not None:
@@ -220,15 +263,18 @@ class Session(Handle):
         check(_native.lib().session_take_frame_count(self, ctypes.byref(n)))
         return n.value
 
-    def generate(self):
-        """(unit Motion, real-length Motion or None)."""
+    def generate(self, options=None):
+        """(unit Motion, real-length Motion or None); `options` (a RunOptions)
+        replaces the configure()d options for this run only."""
         unit, real = out_handle(), out_handle()
-        check(_native.lib().session_generate(self, ctypes.byref(unit), ctypes.byref(real)))
+        check(_native.lib().session_generate_with_options(self, _run_options(options), ctypes.byref(unit),
+                                                          ctypes.byref(real)))
         return Motion(unit.value), (Motion(real.value) if real.value else None)
 
-    def inbetween(self, keep, begin, end):
+    def inbetween(self, keep, begin, end, options=None):
         unit, real = out_handle(), out_handle()
-        check(_native.lib().session_inbetween(self, keep, begin, end, ctypes.byref(unit), ctypes.byref(real)))
+        check(_native.lib().session_inbetween_with_options(self, _run_options(options), keep, begin, end,
+                                                           ctypes.byref(unit), ctypes.byref(real)))
         return Motion(unit.value), (Motion(real.value) if real.value else None)
 
     def cancel(self):

@@ -41,9 +41,10 @@ set_target_properties(c2g2_capi PROPERTIES
 # Installation (component c2g2): the library, both public headers, a CMake
 # package (find_package(c2g2) -> c2g2::c2g2) and a pkg-config file.
 include(CMakePackageConfigHelpers)
-set(c2g2_capi_headers ${PROJECT_SOURCE_DIR}/sdk/include/c2g2/c2g2.h)
+set(c2g2_capi_headers ${PROJECT_SOURCE_DIR}/sdk/include/c2g2/c2g2.h ${PROJECT_SOURCE_DIR}/sdk/include/c2g2/c2g2.hpp)
 if(C2G2_BUILD_PLUGIN)
-  list(APPEND c2g2_capi_headers ${PROJECT_SOURCE_DIR}/plugin/include/c2g2/c2g2_plugin.h)
+  list(APPEND c2g2_capi_headers ${PROJECT_SOURCE_DIR}/plugin/include/c2g2/c2g2_plugin.h
+       ${PROJECT_SOURCE_DIR}/plugin/include/c2g2/c2g2_plugin.hpp)
 endif()
 install(TARGETS c2g2_capi EXPORT c2g2Targets COMPONENT c2g2
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

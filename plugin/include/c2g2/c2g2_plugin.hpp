@@ -1,0 +1,230 @@
+// c2g2_plugin.hpp: the C++17 wrapper of c2g2_plugin.h, in the style of
+// c2g2.hpp (move-only owners, c2g2::Error, std::vector results).
+//
+//   c2g2::Character hero = c2g2::Character::mannequin();
+//   c2g2::Clip clip = c2g2::retarget(hero, take.unit);
+//   std::vector<float> rotations, translations;
+//   each engine frame: clip.sample_pose(t, C2G2_PLAYBACK_LOOP, rotations, translations);
+//   clip.export_file("hero_talking.glb");
+#ifndef C2G2_C2G2_PLUGIN_HPP
+#define C2G2_C2G2_PLUGIN_HPP
+
+#include <string>
+#include <vector>
+
+#include "c2g2/c2g2.hpp"
+#include "c2g2/c2g2_plugin.h"
+
+namespace c2g2 {
+
+// check_abi and the plugin's structs.
+inline void check_plugin_abi() { check(c2g2_plugin_check_abi_structs_()); }
+
+// c2g2_retarget_options / c2g2_export_options at their defaults.
+struct RetargetOptions : c2g2_retarget_options {
+  RetargetOptions() noexcept : c2g2_retarget_options() { c2g2_retarget_options_init(this); }
+};
+struct ExportOptions : c2g2_export_options {
+  ExportOptions() noexcept : c2g2_export_options() { c2g2_export_options_init(this); }
+};
+
+namespace detail {
+// The strings of an indexed list: count(owner..., &n), name(owner..., i, &name).
+template <typename Count, typename Name>
+std::vector<std::string> names(Count&& count, Name&& name) {
+  int32_t n = 0;
+  check(count(&n));
+  std::vector<std::string> out;
+  out.reserve(size_t(n > 0 ? n : 0));
+  for (int32_t i = 0; i < n; ++i) {
+    const char* value = nullptr;
+    check(name(i, &value));
+    out.push_back(text(value));
+  }
+  return out;
+}
+}  // namespace detail
+
+class Character;
+
+inline std::vector<std::string> retarget_presets() {
+  return detail::names([](int32_t* n) { return c2g2_retarget_preset_count(n); },
+                       [](int32_t i, const char** name) { return c2g2_retarget_preset_name(i, name); });
+}
+
+class RetargetMap {
+ public:
+  RetargetMap() = default;
+  explicit RetargetMap(c2g2_retarget_map* adopted) noexcept : map_(adopted) {}
+
+  static RetargetMap preset(const std::string& name) {
+    c2g2_retarget_map* map = nullptr;
+    check(c2g2_retarget_map_from_preset(name.c_str(), &map));
+    return RetargetMap(map);
+  }
+  static RetargetMap load_file(const std::string& path) {
+    c2g2_retarget_map* map = nullptr;
+    check(c2g2_retarget_map_load_file(path.c_str(), &map));
+    return RetargetMap(map);
+  }
+  static RetargetMap decode(const std::string& json, const char* label = nullptr) {
+    c2g2_retarget_map* map = nullptr;
+    check(c2g2_retarget_map_decode(json.data(), json.size(), label, &map));
+    return RetargetMap(map);
+  }
+  // From the character's joint names alone.
+  static RetargetMap detect(const Character& character);
+
+  std::string name() const {
+    const char* name = nullptr;
+    check(c2g2_retarget_map_name(get(), &name));
+    return detail::text(name);
+  }
+
+  c2g2_retarget_map* get() const noexcept { return map_.get(); }
+  c2g2_retarget_map* release() noexcept { return map_.release(); }
+  explicit operator bool() const noexcept { return bool(map_); }
+
+ private:
+  detail::Owner<c2g2_retarget_map, c2g2_retarget_map_destroy> map_;
+};
+
+class Character {
+ public:
+  Character() = default;
+  explicit Character(c2g2_character* adopted) noexcept : character_(adopted) {}
+
+  static Character load_file(const std::string& path) {
+    c2g2_character* character = nullptr;
+    check(c2g2_character_load_file(path.c_str(), &character));
+    return Character(character);
+  }
+  static Character load_glb(const void* data, size_t size, const char* label = nullptr) {
+    c2g2_character* character = nullptr;
+    check(c2g2_character_load_glb(data, size, label, &character));
+    return Character(character);
+  }
+  static Character mannequin(bool with_mesh = true) {
+    c2g2_character* character = nullptr;
+    check(c2g2_character_create_mannequin(with_mesh ? 1 : 0, &character));
+    return Character(character);
+  }
+
+  int32_t joint_count() const {
+    int32_t joints = 0;
+    check(c2g2_character_joint_count(get(), &joints));
+    return joints;
+  }
+  std::vector<std::string> joint_names() const {
+    return detail::names([&](int32_t* n) { return c2g2_character_joint_count(get(), n); },
+                         [&](int32_t i, const char** name) { return c2g2_character_joint_name(get(), i, name); });
+  }
+  int32_t joint_parent(int32_t joint) const {
+    int32_t parent = -1;
+    check(c2g2_character_joint_parent(get(), joint, &parent));
+    return parent;
+  }
+  int32_t find_joint(const std::string& name) const {
+    int32_t joint = -1;
+    check(c2g2_character_find_joint(get(), name.c_str(), &joint));
+    return joint;
+  }
+  std::vector<std::string> clip_names() const {
+    return detail::names([&](int32_t* n) { return c2g2_character_clip_count(get(), n); },
+                         [&](int32_t i, const char** name) { return c2g2_character_clip_name(get(), i, name); });
+  }
+  std::vector<uint8_t> encode_glb() const {
+    return detail::query_then_fill<uint8_t>([&](uint8_t* dst, size_t capacity, size_t* written) {
+      return c2g2_character_encode_glb(get(), dst, capacity, written);
+    });
+  }
+  // The character's bone lengths as a speaker reference for Session::set_reference.
+  // `map` null: detected.
+  std::vector<float> speaker_reference(const Model& model, const RetargetMap* map = nullptr,
+                                       bool normalize = true) const {
+    return detail::query_then_fill<float>([&](float* dst, size_t capacity, size_t* written) {
+      return c2g2_character_speaker_reference(get(), map ? map->get() : nullptr, model.get(), normalize ? 1 : 0, dst,
+                                              capacity, written);
+    });
+  }
+
+  c2g2_character* get() const noexcept { return character_.get(); }
+  c2g2_character* release() noexcept { return character_.release(); }
+  explicit operator bool() const noexcept { return bool(character_); }
+
+ private:
+  detail::Owner<c2g2_character, c2g2_character_destroy> character_;
+};
+
+inline RetargetMap RetargetMap::detect(const Character& character) {
+  c2g2_retarget_map* map = nullptr;
+  check(c2g2_retarget_map_detect(character.get(), &map));
+  return RetargetMap(map);
+}
+
+class Clip {
+ public:
+  Clip() = default;
+  explicit Clip(c2g2_clip* adopted) noexcept : clip_(adopted) {}
+
+  int64_t frame_count() const { return value<int64_t>(c2g2_clip_frame_count); }
+  double fps() const { return value<double>(c2g2_clip_fps); }
+  double duration() const { return value<double>(c2g2_clip_duration); }
+  int32_t joint_count() const { return value<int32_t>(c2g2_clip_joint_count); }
+  std::string report() const { return detail::text(value<const char*>(c2g2_clip_report)); }
+
+  // The local pose at `time_s`: joints × 4 rotation floats (x, y, z, w) and
+  // joints × 3 translation floats. The vectors are resized, so reusing them
+  // every engine frame allocates nothing after the first.
+  void sample_pose(double time_s, int32_t playback, std::vector<float>& rotations,
+                   std::vector<float>& translations) const {
+    const size_t joints = size_t(joint_count());
+    rotations.resize(4 * joints);
+    translations.resize(3 * joints);
+    check(c2g2_clip_sample_pose(get(), time_s, playback, rotations.data(), rotations.size(), translations.data(),
+                                translations.size()));
+  }
+
+  void export_file(const std::string& path, const ExportOptions& options = ExportOptions()) const {
+    check(c2g2_clip_export_file(get(), path.c_str(), &options));
+  }
+  std::vector<uint8_t> encode_glb(const ExportOptions& options = ExportOptions()) const {
+    return detail::query_then_fill<uint8_t>([&](uint8_t* dst, size_t capacity, size_t* written) {
+      return c2g2_clip_encode_glb(get(), &options, dst, capacity, written);
+    });
+  }
+  // Empty `frames`: four frames spread over the take.
+  void export_preview_png(const std::string& path, const std::vector<int64_t>& frames = {}) const {
+    check(c2g2_clip_export_preview_png(get(), path.c_str(), frames.empty() ? nullptr : frames.data(), frames.size()));
+  }
+
+  c2g2_clip* get() const noexcept { return clip_.get(); }
+  c2g2_clip* release() noexcept { return clip_.release(); }
+  explicit operator bool() const noexcept { return bool(clip_); }
+
+ private:
+  template <typename T>
+  T value(c2g2_status (*getter)(const c2g2_clip*, T*)) const {
+    T out{};
+    check(getter(get(), &out));
+    return out;
+  }
+
+  detail::Owner<c2g2_clip, c2g2_clip_destroy> clip_;
+};
+
+// `motion` on `character`; `map` null: detected from the joint names.
+inline Clip retarget(const Character& character, const Motion& motion, const RetargetOptions& options = RetargetOptions(),
+                     const RetargetMap* map = nullptr) {
+  c2g2_clip* clip = nullptr;
+  check(c2g2_retarget(character.get(), map ? map->get() : nullptr, motion.get(), &options, &clip));
+  return Clip(clip);
+}
+
+inline void export_ted_bvh(const Motion& motion, const std::string& path) {
+  check(c2g2_motion_export_ted_bvh(motion.get(), path.c_str()));
+}
+
+}  // namespace c2g2
+
+#endif  // C2G2_C2G2_PLUGIN_HPP
