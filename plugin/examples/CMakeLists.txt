@@ -8,3 +8,11 @@ target_compile_options(engine_host PRIVATE -Wall -Wextra)
 target_include_directories(engine_host PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(engine_host PRIVATE ${CMAKE_DL_LIBS} m)
 add_dependencies(engine_host c2g2_capi)
+
+# engine_host_cpp: the same take through the header-only C++ wrapper
+# (c2g2/c2g2_plugin.hpp), linked against libc2g2.so like any application;
+# tests/capi/test_engine_host_cpp.cpp runs it on the shipped model.
+add_executable(engine_host_cpp engine_host.cpp)
+target_compile_features(engine_host_cpp PRIVATE cxx_std_17)
+target_compile_options(engine_host_cpp PRIVATE -Wall -Wextra)
+target_link_libraries(engine_host_cpp PRIVATE c2g2_capi)

@@ -31,6 +31,19 @@ if(TARGET engine_host)
   add_dependencies(test_engine_host engine_host c2g2_capi)
 endif()
 
+if(TARGET engine_host_cpp)
+  c2g2_add_test(test_engine_host_cpp SOURCES test_engine_host_cpp.cpp LABELS tool LIBS c2g2_capi)
+  target_compile_definitions(test_engine_host_cpp PRIVATE C2G2_ENGINE_HOST_CPP="$<TARGET_FILE:engine_host_cpp>"
+                                                          C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
+  add_dependencies(test_engine_host_cpp engine_host_cpp)
+endif()
+
+# The header-only C++ wrapper (c2g2.hpp, c2g2_plugin.hpp) on the shipped model.
+if(TARGET c2g2_plugin)
+  c2g2_add_test(test_capi_cpp_wrapper SOURCES test_capi_cpp_wrapper.cpp LABELS unit LIBS c2g2_capi)
+  target_compile_definitions(test_capi_cpp_wrapper PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
+endif()
+
 # plugin/python: the ctypes binding's own tests, on a golden pack written by
 # the fixture (they skip the generation tests without ../shared/golden, and
 # exit 77 when the library is missing).
@@ -43,10 +56,20 @@ if(C2G2_CAPI_PYTHON AND TARGET c2g2_plugin)
   add_test(NAME capi_python_binding
            COMMAND ${C2G2_CAPI_PYTHON} ${PROJECT_SOURCE_DIR}/plugin/python/tests/test_c2g2.py -v)
   set_tests_properties(capi_python_binding PROPERTIES
-                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2"
+                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2;C2G2_DEFAULT_MODEL=${PROJECT_SOURCE_DIR}/models/default"
                        FIXTURES_REQUIRED capi_golden_pack
                        SKIP_RETURN_CODE 77
                        LABELS "unit;golden")
+endif()
+# The binding's prototypes and structs against the headers' C2G2_API
+# declarations: fails when a function is added, removed or changes arity on
+# one side only. Reads text only (no library, no model).
+if(C2G2_CAPI_PYTHON)
+  add_test(NAME capi_python_binding_matches_headers
+           COMMAND ${C2G2_CAPI_PYTHON} ${PROJECT_SOURCE_DIR}/plugin/python/tests/test_binding_matches_headers.py -v)
+  set_tests_properties(capi_python_binding_matches_headers PROPERTIES
+                       ENVIRONMENT "C2G2_HEADER=${PROJECT_SOURCE_DIR}/sdk/include/c2g2/c2g2.h;C2G2_PLUGIN_HEADER=${PROJECT_SOURCE_DIR}/plugin/include/c2g2/c2g2_plugin.h"
+                       LABELS "unit")
 endif()
 
 # Install into a fresh prefix, then build an out-of-tree project against it

@@ -16,6 +16,7 @@
 #include "c2g2/c2g2_plugin.h"
 
 namespace c2g2 {
+inline namespace cxx {
 
 // check_abi and the plugin's structs.
 inline void check_plugin_abi() { check(c2g2_plugin_check_abi_structs_()); }
@@ -225,6 +226,7 @@ inline void export_ted_bvh(const Motion& motion, const std::string& path) {
   check(c2g2_motion_export_ted_bvh(motion.get(), path.c_str()));
 }
 
+}  // namespace cxx
 }  // namespace c2g2
 
 #endif  // C2G2_C2G2_PLUGIN_HPP

@@ -2,7 +2,8 @@
 
 C2G2_LIBRARY names the library (exit 77, skipped, when it is missing);
 C2G2_TEST_PACK a model pack directory for the generation tests (skipped
-without one). Run with /usr/bin/python3.
+without one); C2G2_DEFAULT_MODEL the shipped models/default for the run
+options and option limits. Run with /usr/bin/python3.
 """
 import ctypes
 import math
@@ -216,6 +217,59 @@ class WithModel(unittest.TestCase):
         canceller.join()
         s.set_progress(None)
         self.assertIsNotNone(s.generate()[0])
+
+
+DEFAULT_MODEL = os.environ.get("C2G2_DEFAULT_MODEL", "")
+
+
+@unittest.skipUnless(DEFAULT_MODEL and os.path.isdir(DEFAULT_MODEL), "C2G2_DEFAULT_MODEL does not name models/default")
+class RunOptionsAndLimits(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.model = c2g2.Model.load(DEFAULT_MODEL)
+        cls.speech = speech(2.0)
+
+    def session(self):
+        s = c2g2.Session(self.model).configure(sampler="ddim", steps=3, seed=1, threads=1)
+        s.set_speech_samples(self.speech)
+        return s
+
+    def test_option_limits_come_from_the_pack(self):
+        limits = self.model.option_limits()
+        defaults = self.model.manifest["sampler_defaults"]
+        self.assertEqual(limits.default_sampler, defaults["sampler"])
+        self.assertEqual(limits.default_seed, defaults["seed"])
+        self.assertEqual(limits.max_ddim_steps, 500)  # the pack's schedule length
+        self.assertAlmostEqual(limits.default_guidance_scale, self.model.guidance_scale)
+        self.assertEqual((limits.min_pin_radius, limits.default_pin_radius, limits.max_pin_radius), (1, 8, 60))
+        self.assertNotIn("struct_size", vars(limits))
+
+    def test_run_options_apply_to_one_run(self):
+        s = self.session()
+        fast = c2g2.RunOptions(sampler="ddim", steps=2, seed=4, threads=1)
+        take, _ = s.generate(options=fast)
+        self.assertEqual((take.provenance("seed"), take.provenance("steps")), ("4", "2"))
+        sticky, _ = s.generate()
+        self.assertEqual((sticky.provenance("seed"), sticky.provenance("steps")), ("1", "3"))
+        self.assertEqual(s.generate(options=fast)[0].dirs(), take.dirs())
+        pack_seed = c2g2.RunOptions(sampler="ddim", steps=2, threads=1)
+        self.assertEqual(s.generate(options=pack_seed)[0].provenance("seed"),
+                         str(self.model.option_limits().default_seed))
+        edited, _ = s.inbetween(take, 10, 20, options=c2g2.RunOptions(sampler="ddim", steps=2, seed=9, threads=1))
+        self.assertEqual(edited.provenance("seed"), "9")
+        self.assertEqual(edited.dirs()[:4 * 126], take.dirs()[:4 * 126])
+
+    def test_out_of_range_options_are_refused_with_the_limit(self):
+        s = self.session()
+        too_many = self.model.option_limits().max_ddim_steps + 1
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            s.generate(options=c2g2.RunOptions(sampler="ddim", steps=too_many))
+        self.assertEqual(caught.exception.status, 1)
+        self.assertIn("DDIM takes 1 to 500 steps", str(caught.exception))
+        with self.assertRaises(ValueError):
+            c2g2.RunOptions(sampler="euler")
+        with self.assertRaises(TypeError):
+            s.generate(options={"steps": 2})
 
 
 if __name__ == "__main__":

@@ -30,6 +30,10 @@
 #include "c2g2/c2g2.h"
 
 namespace c2g2 {
+// The wrapper's own inline namespace: users write c2g2::Model, while its
+// symbols stay apart from the SDK's internal c2g2:: types (c2g2::Error,
+// c2g2::Motion, ...) in programs that also link the runtime statically.
+inline namespace cxx {
 
 // A failing C call: status() is its c2g2_status, what() the calling thread's
 // last error message, copied when the call failed.
@@ -374,6 +378,7 @@ class Session {
   detail::Owner<c2g2_session, c2g2_session_destroy> session_;
 };
 
+}  // namespace cxx
 }  // namespace c2g2
 
 #endif  // C2G2_C2G2_HPP
