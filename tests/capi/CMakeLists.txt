@@ -79,6 +79,7 @@ if(TARGET c2g2_plugin AND C2G2_PKG_CONFIG)
   add_test(NAME capi_out_of_tree_consumer
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DCC=${CMAKE_C_COMPILER}
+                   -DCXX=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
   set_tests_properties(capi_out_of_tree_consumer PROPERTIES LABELS "tool" TIMEOUT 300)
 endif()

@@ -1,7 +1,7 @@
 # ctest -P script: installs the c2g2 component of the build into a fresh
 # prefix, then builds tests/capi/consumer against it twice, once through
 # find_package(c2g2) and once through pkg-config, and runs both programs.
-#   -DBUILD_DIR= -DWORK_DIR= -DSOURCE_DIR= (tests/capi/consumer) -DCC=
+#   -DBUILD_DIR= -DWORK_DIR= -DSOURCE_DIR= (tests/capi/consumer) -DCC= [-DCXX=]
 foreach(var BUILD_DIR WORK_DIR SOURCE_DIR CC)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "consumer_test.cmake: -D${var}= is required")
@@ -19,6 +19,18 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component c2g2)
+
+# The C++ wrapper headers are installed beside the C ones and compile from
+# the prefix alone (-DCXX= given).
+foreach(header c2g2.h c2g2.hpp c2g2_plugin.h c2g2_plugin.hpp)
+  if(NOT EXISTS ${prefix}/include/c2g2/${header})
+    message(FATAL_ERROR "install: include/c2g2/${header} is missing")
+  endif()
+endforeach()
+if(DEFINED CXX)
+  file(WRITE ${WORK_DIR}/wrapper.cpp "#include <c2g2/c2g2_plugin.hpp>\nint main() { c2g2::check_plugin_abi(); }\n")
+  run(${CXX} -std=c++17 -fsyntax-only -I${prefix}/include ${WORK_DIR}/wrapper.cpp)
+endif()
 
 # find_package(c2g2)
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/cmake-build -DCMAKE_PREFIX_PATH=${prefix}
