@@ -92,6 +92,32 @@ TEST_F(ViewerControllerTest, APinnedTakePassesThroughThePinnedPose) {
   EXPECT_THROW(controller_->remove_pin(65), std::runtime_error);
 }
 
+TEST_F(ViewerControllerTest, TheOpenModelsLimitsAreOfferedAndARunRefusesWhatExceedsThem) {
+  EXPECT_FALSE(ViewerController(1).option_limits()) << "no model, no limits";
+  ASSERT_TRUE(controller_->option_limits());
+  const c2g2_option_limits limits = *controller_->option_limits();
+  EXPECT_EQ(limits.max_ddim_steps, 500);  // models/default's schedule
+  EXPECT_EQ(limits.default_pin_radius, 8);
+  EXPECT_EQ(controller_->document().data().pin_radius, 0) << "the model's default until changed";
+
+  // The document takes what its format allows; the SDK names the model's limit.
+  controller_->set_pin_radius(limits.max_pin_radius + 1);
+  controller_->generate();
+  std::optional<std::string> error = controller_->wait();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("pin radius"), std::string::npos) << *error;
+  controller_->undo();
+  controller_->settings.steps = limits.max_ddim_steps + 1;
+  controller_->generate();
+  error = controller_->wait();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("DDIM takes 1 to 500 steps"), std::string::npos) << *error;
+  EXPECT_TRUE(controller_->document().data().takes.empty());
+  controller_->settings.steps = 5;
+  generate();
+  EXPECT_EQ(controller_->document().data().takes.size(), 1u);
+}
+
 TEST_F(ViewerControllerTest, TheCharactersBoneLengthsGiveRealLengthOutput) {
   SpeakerChoice speaker;
   speaker.kind = SpeakerChoice::Kind::kCharacterBones;

@@ -38,7 +38,7 @@ TEST(Document, StartsEmptyWithTheSdkDefaults) {
   const Document document;
   EXPECT_TRUE(document.data().takes.empty());
   EXPECT_EQ(document.data().current_take, kNoTake);
-  EXPECT_EQ(document.data().pin_radius, 8);
+  EXPECT_EQ(document.data().pin_radius, 0) << "the model's default";
   EXPECT_EQ(document.data().speaker.kind, SpeakerChoice::Kind::kNone);
   EXPECT_NO_THROW(Document(document.data()));
 }
@@ -91,10 +91,15 @@ TEST(Document, RefusesTakesThatDoNotFit) {
   expect_refused(document, [&](Document& d) { d.add_take(bad_guidance); }, "guidance scale");
   Take bad_steps = make_take("Take 1", kFrames, 1);
   bad_steps.settings.steps = -1;
-  expect_refused(document, [&](Document& d) { d.add_take(bad_steps); }, "sampler steps is outside 0..100000");
+  expect_refused(document, [&](Document& d) { d.add_take(bad_steps); }, "-1 sampler steps is negative");
   Take bad_seed = make_take("Take 1", kFrames, 1);
   bad_seed.settings.seed = uint64_t{1} << 63;
   expect_refused(document, [&](Document& d) { d.add_take(bad_seed); }, "seed 9223372036854775808 is above");
+  // The model's ranges are the run's to check: a take made with another model's may be kept.
+  Take many_steps = make_take("Take 1", kFrames, 1);
+  many_steps.settings.steps = 100001;
+  many_steps.settings.guidance_scale = 150.0;
+  EXPECT_NO_THROW(document.add_take(many_steps));
 }
 
 TEST(Document, ChecksTheOriginOfInbetweens) {
@@ -201,12 +206,14 @@ TEST(Document, MovesAndRemovesPins) {
   EXPECT_TRUE(document.data().pins.empty());
 }
 
-TEST(Document, PinRadiusStaysInTheSdkRange) {
+TEST(Document, PinRadiusIsTheModelsDefaultOrAFrameCount) {
   Document document;
   document.set_pin_radius(1);
-  document.set_pin_radius(60);
-  expect_refused(document, [](Document& d) { d.set_pin_radius(0); }, "pin radius 0 is outside 1..60");
-  expect_refused(document, [](Document& d) { d.set_pin_radius(61); }, "pin radius 61");
+  document.set_pin_radius(0);
+  // The model's upper bound is not the document's to know: the run checks it.
+  document.set_pin_radius(61);
+  EXPECT_EQ(document.data().pin_radius, 61);
+  expect_refused(document, [](Document& d) { d.set_pin_radius(-1); }, "pin radius -1 is negative");
 }
 
 TEST(Document, SpeakerChoicesCarryWhatTheyNeed) {
@@ -286,8 +293,8 @@ TEST(Document, ConstructionFromDataChecksEveryInvariant) {
   too_long.take_shape.frames = kMaxTakeFrames + 1;
   expect_invalid(too_long, "540001 frames is outside");
   DocumentData radius = good;
-  radius.pin_radius = 0;
-  expect_invalid(radius, "pin radius 0");
+  radius.pin_radius = -3;
+  expect_invalid(radius, "pin radius -3");
 }
 
 TEST(Document, ComparesMotionsByContent) {

@@ -23,6 +23,12 @@ const std::string kSpeech = std::string(C2G2_TEST_ASSETS_DIR) + "/speech/jfk/jfk
 
 SamplerSettings fast_settings(uint64_t seed) { return SamplerSettings{Sampler::kDdim, 5, 0.0, seed}; }
 
+std::string provenance(const MotionHandle& motion, const char* key) {
+  const char* value = nullptr;
+  check(c2g2_motion_provenance(motion.get(), key, &value), std::string("provenance ") + key);
+  return value;
+}
+
 class GenerationWorkerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -154,6 +160,36 @@ TEST_F(GenerationWorkerTest, CancelEndsALongJobPromptly) {
   // Neither that request nor one made while idle stops the next job.
   worker_->cancel();
   EXPECT_NE(generate(4), kNoTake);
+}
+
+TEST_F(GenerationWorkerTest, ACancelAfterTheLastStepDoesNotStopTheNextJob) {
+  // A cancel that reaches the SDK when its run has no step left (or none in
+  // flight) stops nothing later: the worker keeps its one session.
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    worker_->start(make_generate_job(document_, fast_settings(seed), nullptr, 1));
+    const auto deadline = Clock::now() + std::chrono::seconds(60);
+    while (worker_->progress() < 1.0f && Clock::now() < deadline) std::this_thread::yield();
+    worker_->cancel();
+    const GenerationResult late = wait_for_result();
+    EXPECT_NE(late.status, GenerationResult::Status::kFailed) << late.error;
+    EXPECT_NE(generate(seed + 10), kNoTake) << "a late cancel stopped the next job";
+  }
+}
+
+TEST_F(GenerationWorkerTest, RunsWithTheJobsOptionsAndTheSdkRefusesWhatTheModelDoesNot) {
+  GenerationJob job = make_generate_job(document_, SamplerSettings{Sampler::kDdim, 3, 0.0, 21, 2.0}, nullptr, 1);
+  worker_->start(job);
+  const GenerationResult made = wait_for_result();
+  ASSERT_EQ(made.status, GenerationResult::Status::kFinished) << made.error;
+  EXPECT_EQ(provenance(made.take.unit, "seed"), "21");
+  EXPECT_EQ(provenance(made.take.unit, "steps"), "3");
+  EXPECT_EQ(std::stod(provenance(made.take.unit, "guidance_scale")), 2.0);
+
+  job.settings.steps = 501;  // the document allows it; the default model's DDIM does not
+  worker_->start(job);
+  const GenerationResult refused = wait_for_result();
+  ASSERT_EQ(refused.status, GenerationResult::Status::kFailed);
+  EXPECT_NE(refused.error.find("DDIM takes 1 to 500 steps"), std::string::npos) << refused.error;
 }
 
 TEST_F(GenerationWorkerTest, DestroyingTheWorkerStopsItsJob) {

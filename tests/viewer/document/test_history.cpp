@@ -57,7 +57,7 @@ TEST(History, AnEditAfterUndoDropsTheRedoTail) {
   EXPECT_EQ(history.document().data().takes.size(), 1u);
   EXPECT_EQ(history.document().data().pin_radius, 4);
   history.undo();
-  EXPECT_EQ(history.document().data().pin_radius, kDefaultPinRadius);
+  EXPECT_EQ(history.document().data().pin_radius, 0);  // the model's default
   EXPECT_EQ(history.document().data().takes.size(), 1u);
 }
 

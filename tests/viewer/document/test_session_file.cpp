@@ -208,8 +208,27 @@ TEST_F(SessionFile, NamesTheFieldOfAWrongType) {
                               {"pins[1].pose[3]: expected an [x, y, z] vector"});
   expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = "2"; },
                               {"takes[1].settings.guidance_scale: expected a number"});
-  expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = 101; },
-                              {"takes[1].settings.guidance_scale"});
+  expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = -1; },
+                              {"takes[1].settings.guidance_scale: value -1 is not at least 0"});
+  expect_damaged_json_refused([](json& root) { root["pin_radius"] = -1; }, {"pin_radius: -1 is outside 0.."});
+}
+
+TEST_F(SessionFile, LeavesTheModelsOptionRangesToTheRun) {
+  // A file is read without its model, so it is checked as a format only; a
+  // run refuses what the model's c2g2_option_limits do not allow.
+  save_session(test::full_document(scratch.path()), session_path());
+  json root = json::parse(read_text(session_path()));
+  root["takes"][1]["settings"]["guidance_scale"] = 101;
+  root["takes"][1]["settings"]["steps"] = 501;
+  root["pin_radius"] = 61;
+  write_text(session_path(), root.dump());
+  const Document loaded = load_session(session_path());
+  EXPECT_EQ(loaded.data().takes[1].settings.guidance_scale, 101.0);
+  EXPECT_EQ(loaded.data().takes[1].settings.steps, 501);
+  EXPECT_EQ(loaded.data().pin_radius, 61);
+  root["pin_radius"] = 0;  // the model's default
+  write_text(session_path(), root.dump());
+  EXPECT_EQ(load_session(session_path()).data().pin_radius, 0);
 }
 
 TEST_F(SessionFile, ReadsAMissingOrNullGuidanceScaleAsTheModelsOwn) {

@@ -29,13 +29,14 @@ std::string extension_of(const std::string& path) {
 // What the controller keeps of a model besides its worker.
 struct ModelFacts {
   double fps = 15.0;
-  double guidance_scale = 1.15;
+  c2g2_option_limits limits{};
 };
 
 ModelFacts read_model_facts(const ModelHandle& model) {
   ModelFacts facts;
   check(c2g2_model_fps(model.get(), &facts.fps), "c2g2_model_fps");
-  check(c2g2_model_guidance_scale(model.get(), &facts.guidance_scale), "c2g2_model_guidance_scale");
+  c2g2_option_limits_init(&facts.limits);
+  check(c2g2_model_option_limits(model.get(), &facts.limits), "c2g2_model_option_limits");
   return facts;
 }
 
@@ -56,7 +57,7 @@ void ViewerController::open_model(const std::string& pack_dir) {
   edit("Open model", [&](Document& d) { d.set_model(pack_dir, shape); });
   worker_ = std::move(worker);
   fps_ = facts.fps;
-  model_guidance_scale_ = facts.guidance_scale;
+  option_limits_ = facts.limits;
   status_ = "Opened model " + pack_dir;
 }
 
@@ -107,7 +108,7 @@ void ViewerController::load_session(const std::string& path) {
   auto character = load_character_preview(data.character_path);
   const ModelFacts facts = read_model_facts(model);
   fps_ = facts.fps;
-  model_guidance_scale_ = facts.guidance_scale;
+  option_limits_ = facts.limits;
   worker_ = std::move(worker);
   character_ = std::move(character);
   ++character_revision_;

@@ -103,8 +103,9 @@ class ViewerController {
   // Take frames (0 without speech or model) and motion frames per second.
   int64_t frame_count() const { return document().data().take_shape.frames; }
   double fps() const { return fps_; }
-  // The guidance scale the open model samples with unless a take's settings say otherwise.
-  double model_guidance_scale() const { return model_guidance_scale_; }
+  // The open model's option ranges and defaults (c2g2_model_option_limits):
+  // what the UI offers; empty without a model.
+  const std::optional<c2g2_option_limits>& option_limits() const { return option_limits_; }
   int64_t playhead_frame() const;
   const WaveformSummary* waveform() const { return waveform_.get(); }
   const std::vector<int64_t>& onset_frames() const { return onset_frames_; }
@@ -130,7 +131,7 @@ class ViewerController {
 
   int32_t threads_;
   double fps_ = 15.0;
-  double model_guidance_scale_ = 1.15;
+  std::optional<c2g2_option_limits> option_limits_;
   History history_;
   std::unique_ptr<GenerationWorker> worker_;
   std::unique_ptr<AudioPlayer> audio_;

@@ -138,7 +138,8 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
       if (s != "ddim" && s != "ddpm") throw std::runtime_error("sampler must be ddim or ddpm, got '" + s + "'");
       c.settings.sampler = s == "ddim" ? Sampler::kDdim : Sampler::kDdpm;
     }
-    c.settings.steps = a.integer("steps", 0, 100000, c.settings.steps);
+    // Upper bounds are the model's: the run refuses what exceeds them, with the SDK's message.
+    c.settings.steps = a.integer("steps", 0, INT64_MAX, c.settings.steps);
     c.settings.seed = uint64_t(a.integer("seed", 0, kMaxSeed, int64_t(c.settings.seed)));
     if (a.has("eta")) {
       const json& eta = a.raw("eta");
@@ -149,8 +150,8 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
     if (a.has("guidance")) {
       const json& g = a.raw("guidance");
       if (g.is_null()) c.settings.guidance_scale.reset();
-      else if (!g.is_number() || !(g.get<double>() >= 0.0 && g.get<double>() <= kMaxGuidanceScale))
-        throw std::runtime_error("guidance must be a number in [0, 100] or null (the model's own)");
+      else if (!g.is_number() || !(g.get<double>() >= 0.0))
+        throw std::runtime_error("guidance must be a number of at least 0, or null (the model's own)");
       else c.settings.guidance_scale = g.get<double>();
     }
     return;
@@ -175,7 +176,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
     return c.pin_take_pose(frame, take, a.integer("source_frame", 0, c.frame_count() - 1, frame));
   }
   if (name == "remove_pin") return c.remove_pin(a.integer("frame", 0, INT64_MAX));
-  if (name == "pin_radius") return c.set_pin_radius(a.integer("frames", kMinPinRadius, kMaxPinRadius));
+  if (name == "pin_radius") return c.set_pin_radius(a.integer("frames", 0, INT64_MAX));  // 0: the model's default
   if (name == "speaker") {
     SpeakerChoice s;
     s.kind = speaker_kind_named(a.required_string("kind"));

@@ -4,17 +4,26 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace c2g2::viewer {
 namespace {
 
 constexpr float kPanelWidth = 330.0f;
-constexpr int64_t kMaxDdimSteps = 500;  // what the SDK's DDIM sampler accepts
+// The guidance slider's span: where the useful scales lie (scripts may go on to the model's maximum).
+constexpr double kGuidanceSliderMax = 6.0;
 
-const char* sampler_name(Sampler s) { return s == Sampler::kDdpm ? "DDPM (official, 500 steps)" : "DDIM (fast)"; }
+using Limits = std::optional<c2g2_option_limits>;
+
+std::string sampler_name(Sampler s, const Limits& limits) {
+  if (s == Sampler::kDdim) return "DDIM (fast)";
+  return limits ? "DDPM (official, " + std::to_string(limits->default_ddpm_steps) + " steps)" : "DDPM (official)";
+}
 
 const char* layout_name(ViewportLayout layout) {
   switch (layout) {
@@ -146,23 +155,32 @@ void ViewerUi::sources_panel() {
 void ViewerUi::generation_panel() {
   if (!ImGui::CollapsingHeader("Generate", ImGuiTreeNodeFlags_DefaultOpen)) return;
   SamplerSettings& s = controller_.settings;
-  if (ImGui::BeginCombo("Sampler", sampler_name(s.sampler))) {
+  // The open model's ranges and defaults; without a model only the format's bounds.
+  const Limits& limits = controller_.option_limits();
+  if (ImGui::BeginCombo("Sampler", sampler_name(s.sampler, limits).c_str())) {
     for (Sampler option : {Sampler::kDdim, Sampler::kDdpm})
-      if (ImGui::Selectable(sampler_name(option), s.sampler == option)) s.sampler = option;
+      if (ImGui::Selectable(sampler_name(option, limits).c_str(), s.sampler == option)) s.sampler = option;
     ImGui::EndCombo();
   }
   ImGui::InputScalar("Steps", ImGuiDataType_S64, &s.steps);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the sampler's default (DDPM 500, DDIM 50); DDIM takes at most 500");
-  s.steps = std::clamp<int64_t>(s.steps, 0, s.sampler == Sampler::kDdim ? kMaxDdimSteps : 100000);
+  if (limits && ImGui::IsItemHovered())
+    ImGui::SetTooltip("0: the sampler's default (DDPM %lld, DDIM %lld); this model's DDIM takes at most %lld",
+                      static_cast<long long>(limits->default_ddpm_steps),
+                      static_cast<long long>(limits->default_ddim_steps),
+                      static_cast<long long>(limits->max_ddim_steps));
+  const int64_t max_steps =
+      !limits ? INT64_MAX : s.sampler == Sampler::kDdim ? limits->max_ddim_steps : limits->max_ddpm_steps;
+  s.steps = std::clamp<int64_t>(s.steps, 0, max_steps);
   ImGui::InputScalar("Seed", ImGuiDataType_U64, &s.seed);
   s.seed = std::min<uint64_t>(s.seed, uint64_t(kMaxSeed));
   if (s.sampler == Sampler::kDdim) {
     float eta = static_cast<float>(s.ddim_eta);
     if (ImGui::SliderFloat("DDIM eta", &eta, 0.0f, 1.0f)) s.ddim_eta = eta;
   }
-  float guidance = static_cast<float>(s.guidance_scale.value_or(controller_.model_guidance_scale()));
-  if (ImGui::SliderFloat("Guidance", &guidance, 0.0f, 6.0f, s.guidance_scale ? "%.2f" : "%.2f (model's)",
-                         ImGuiSliderFlags_AlwaysClamp))
+  const double guidance_max = limits ? std::min(kGuidanceSliderMax, limits->max_guidance_scale) : kGuidanceSliderMax;
+  float guidance = static_cast<float>(s.guidance_scale.value_or(limits ? limits->default_guidance_scale : 0.0));
+  if (ImGui::SliderFloat("Guidance", &guidance, 0.0f, static_cast<float>(guidance_max),
+                         s.guidance_scale ? "%.2f" : "%.2f (model's)", ImGuiSliderFlags_AlwaysClamp))
     s.guidance_scale = guidance;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("How strongly the speech steers the motion: 0 ignores it, 1 follows it plainly, more follows it "
@@ -241,9 +259,18 @@ void ViewerUi::pins_panel() {
     if (ImGui::SmallButton("Remove")) act([&] { controller_.remove_pin(pin.first); });
     ImGui::PopID();
   }
-  int64_t radius = d.pin_radius;
-  if (ImGui::InputScalar("Radius (frames)", ImGuiDataType_S64, &radius) && radius != d.pin_radius)
-    act([&] { controller_.set_pin_radius(std::clamp<int64_t>(radius, kMinPinRadius, kMaxPinRadius)); });
+  // 0 in the document is the model's default; the field shows the radius a run uses.
+  const Limits& limits = controller_.option_limits();
+  const int64_t shown = d.pin_radius == 0 && limits ? limits->default_pin_radius : d.pin_radius;
+  int64_t radius = shown;
+  if (ImGui::InputScalar("Radius (frames)", ImGuiDataType_S64, &radius) && radius != shown)
+    act([&] {
+      controller_.set_pin_radius(limits ? std::clamp(radius, limits->min_pin_radius, limits->max_pin_radius)
+                                        : std::max<int64_t>(radius, 0));
+    });
+  if (limits && ImGui::IsItemHovered())
+    ImGui::SetTooltip("Frames regenerated on each side of a pin: %lld .. %lld for this model",
+                      static_cast<long long>(limits->min_pin_radius), static_cast<long long>(limits->max_pin_radius));
   if (d.current_take == kNoTake) {
     ImGui::TextDisabled("Generate a take to pin its poses");
     return;

@@ -34,15 +34,13 @@ void check_take_name(const std::string& name) {
 void check_settings(const SamplerSettings& settings, const std::string& owner) {
   if (settings.sampler != Sampler::kDdpm && settings.sampler != Sampler::kDdim)
     fail(owner + ": unknown sampler " + std::to_string(static_cast<int>(settings.sampler)));
-  if (settings.steps < 0 || settings.steps > 100000)
-    fail(owner + ": " + std::to_string(settings.steps) + " sampler steps is outside 0..100000");
+  if (settings.steps < 0) fail(owner + ": " + std::to_string(settings.steps) + " sampler steps is negative");
   if (settings.seed > static_cast<uint64_t>(kMaxSeed))
     fail(owner + ": seed " + std::to_string(settings.seed) + " is above " + std::to_string(kMaxSeed));
   if (!std::isfinite(settings.ddim_eta) || settings.ddim_eta < 0.0 || settings.ddim_eta > 1.0)
     fail(owner + ": DDIM eta " + std::to_string(settings.ddim_eta) + " is outside [0, 1]");
-  if (settings.guidance_scale && !(*settings.guidance_scale >= 0.0 && *settings.guidance_scale <= kMaxGuidanceScale))
-    fail(owner + ": guidance scale " + std::to_string(*settings.guidance_scale) + " is outside [0, " +
-         std::to_string(kMaxGuidanceScale) + "]");
+  if (settings.guidance_scale && !(std::isfinite(*settings.guidance_scale) && *settings.guidance_scale >= 0.0))
+    fail(owner + ": guidance scale " + std::to_string(*settings.guidance_scale) + " is not a number of at least 0");
 }
 
 void check_take_motion(const MotionHandle& motion, int32_t representation, const TakeShape& shape,
@@ -112,9 +110,7 @@ void check_pin(int64_t frame, const Pose& pose, const TakeShape& shape) {
 }
 
 void check_pin_radius(int64_t frames) {
-  if (frames < kMinPinRadius || frames > kMaxPinRadius)
-    fail("pin radius " + std::to_string(frames) + " is outside " + std::to_string(kMinPinRadius) + ".." +
-         std::to_string(kMaxPinRadius) + " frames");
+  if (frames < 0) fail("pin radius " + std::to_string(frames) + " is negative (0 is the model's default)");
 }
 
 void check_speaker(const SpeakerChoice& speaker) {

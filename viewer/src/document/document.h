@@ -26,10 +26,12 @@ enum class Sampler { kDdpm, kDdim };
 // The sampler options a take was made with.
 struct SamplerSettings {
   Sampler sampler = Sampler::kDdim;
-  int64_t steps = 50;     // 0: the sampler's default; at most 100000
+  // The upper bounds of steps and guidance are the model's (c2g2_option_limits):
+  // the UI keeps to them and a run refuses what exceeds them.
+  int64_t steps = 50;     // 0: the sampler's default
   double ddim_eta = 0.0;  // [0, 1]; used by DDIM only
   uint64_t seed = 10;  // at most kMaxSeed
-  std::optional<double> guidance_scale;  // [0, kMaxGuidanceScale]; empty: the model's own
+  std::optional<double> guidance_scale;  // at least 0; empty: the model's own
 };
 bool operator==(const SamplerSettings& a, const SamplerSettings& b);
 inline bool operator!=(const SamplerSettings& a, const SamplerSettings& b) { return !(a == b); }
@@ -88,17 +90,14 @@ inline bool operator==(const TakeShape& a, const TakeShape& b) {
 }
 inline bool operator!=(const TakeShape& a, const TakeShape& b) { return !(a == b); }
 
-// Limits that keep a document (and a session file) a sane size.
+// Limits that keep a document (and a session file) a sane size. The ranges
+// of the generation options are not among them: they are the model's.
 constexpr size_t kMaxTakes = 1000;
 constexpr int64_t kMaxTakeFrames = 540000;  // ten hours at 15 fps, the motion format's limit
 constexpr int32_t kMaxPoseDim = 3000;
 constexpr size_t kMaxTakeNameBytes = 128;
-constexpr int64_t kMinPinRadius = 1;
-constexpr int64_t kMaxPinRadius = 60;
-constexpr int64_t kDefaultPinRadius = 8;
 // Seeds stay within int64 so every JSON tool reads them back exactly.
 constexpr int64_t kMaxSeed = std::numeric_limits<int64_t>::max();
-constexpr double kMaxGuidanceScale = 100.0;  // c2g2_session_set_guidance_scale's range
 
 // Everything a document holds, as plain data. Document guards its invariants.
 struct DocumentData {
@@ -111,7 +110,7 @@ struct DocumentData {
   TakeId current_take = kNoTake;
   TakeId comparison_take = kNoTake;  // shown beside the current take; kNoTake: none
   std::map<int64_t, Pose> pins;      // frame → pose, as given (the SDK hits it exactly)
-  int64_t pin_radius = kDefaultPinRadius;
+  int64_t pin_radius = 0;  // 0: the model's default; else its range (c2g2_option_limits)
   SpeakerChoice speaker;
 };
 
@@ -151,7 +150,7 @@ class Document {
   void move_pin(int64_t from_frame, int64_t to_frame);
   void remove_pin(int64_t frame);
   void clear_pins();
-  void set_pin_radius(int64_t frames);
+  void set_pin_radius(int64_t frames);  // 0: the model's default
 
   void set_speaker(SpeakerChoice speaker);
 

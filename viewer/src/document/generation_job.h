@@ -17,9 +17,9 @@ struct GenerationJob {
   std::string audio_path;       // the speech; the worker decodes it once per file
   int64_t expected_frames = 0;  // the document's take length; 0: not checked
   SamplerSettings settings;
-  int32_t threads = 1;  // c2g2_session_set_threads: 1 .. 1024, 0 = all cores
+  int32_t threads = 1;  // c2g2_run_options::threads: 0 = all cores
   std::map<int64_t, Pose> pins;
-  int64_t pin_radius = kDefaultPinRadius;
+  int64_t pin_radius = 0;  // 0: the model's default
   SpeakerChoice speaker;
   CharacterHandle character;  // whose bone lengths, for SpeakerChoice::Kind::kCharacterBones
   std::string take_name;      // the name the new take gets

@@ -22,10 +22,10 @@ std::string job_description(const GenerationJob& job) {
 
 }  // namespace
 
-GenerationWorker::GenerationWorker(ModelHandle model) : model_(std::move(model)) {
+GenerationWorker::GenerationWorker(ModelHandle model)
+    : model_(std::move(model)), session_(model_ ? create_session(model_) : nullptr) {
   if (!model_) throw std::runtime_error("the generation worker needs a model");
   check(c2g2_model_pose_dim(model_.get(), &pose_dim_), "reading the model's pose_dim");
-  session_ = create_session(model_);
   check(c2g2_session_set_progress_callback(session_.get(), on_progress, this), "setting the progress callback");
   thread_ = std::thread(&GenerationWorker::thread_main, this);
 }
@@ -35,11 +35,8 @@ GenerationWorker::~GenerationWorker() {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
     cancel_requested_ = true;
-    if (in_flight_ && !cancel_sent_) {
-      c2g2_session_cancel(session_.get());
-      cancel_sent_ = true;
-    }
   }
+  c2g2_session_cancel(session_.get());
   wake_.notify_all();
   thread_.join();
 }
@@ -84,7 +81,7 @@ void GenerationWorker::start(GenerationJob job) {
     if (busy_) throw std::runtime_error("a generation job is already running");
     busy_ = true;
     pending_ = std::move(job);
-    cancel_requested_ = cancel_sent_ = false;
+    cancel_requested_ = false;
     steps_done_ = 0;
     steps_total_ = 0;
   }
@@ -98,13 +95,12 @@ float GenerationWorker::progress() const {
 }
 
 void GenerationWorker::cancel() {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(mutex_);  // so no later job's run can be the one stopped
   if (!busy_ || result_) return;
   cancel_requested_ = true;
-  if (in_flight_ && !cancel_sent_) {
-    c2g2_session_cancel(session_.get());
-    cancel_sent_ = true;
-  }
+  // Stops the run in flight; between runs (or after the last step) it does
+  // nothing, and the job then ends as cancelled through cancel_requested_.
+  c2g2_session_cancel(session_.get());
 }
 
 std::optional<GenerationResult> GenerationWorker::poll() {
@@ -141,32 +137,19 @@ GenerationResult GenerationWorker::run(const GenerationJob& job) {
                                " frames, the document's have " + std::to_string(job.expected_frames) +
                                " (has the file changed?)");
     configure_session(session_.get(), model_.get(), job);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (cancel_requested_) return cancelled_result();
-      in_flight_ = true;
-    }
+    const c2g2_run_options options = run_options(job);
+    if (cancel_requested_) return cancelled_result();
     c2g2_motion* unit = nullptr;
     c2g2_motion* real = nullptr;
     const c2g2_status status =
         job.kind == GenerationJob::Kind::kGenerate
-            ? c2g2_session_generate(session_.get(), &unit, &real)
-            : c2g2_session_inbetween(session_.get(), job.source_unit.get(), job.begin, job.end, &unit, &real);
+            ? c2g2_session_generate_with_options(session_.get(), &options, &unit, &real)
+            : c2g2_session_inbetween_with_options(session_.get(), &options, job.source_unit.get(), job.begin, job.end,
+                                                  &unit, &real);
     const std::string message = status == C2G2_OK ? "" : c2g2_last_error_message();
     MotionHandle unit_motion = adopt(unit);
     MotionHandle real_motion = real ? adopt(real) : MotionHandle();
-    bool cancelled = false;
-    bool stale_cancel = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      in_flight_ = false;
-      cancelled = cancel_requested_ || status == C2G2_CANCELLED;
-      // A request that arrived after the run's last step is still pending
-      // and would stop the next run at its first step.
-      stale_cancel = cancel_sent_ && status != C2G2_CANCELLED;
-    }
-    if (stale_cancel) replace_session();
-    if (cancelled) return cancelled_result();
+    if (cancel_requested_ || status == C2G2_CANCELLED) return cancelled_result();
     if (status != C2G2_OK) throw std::runtime_error(job_description(job) + ": " + message);
 
     steps_total_ = std::max<int64_t>(steps_total_.load(), 1);  // a finished job reads as complete
@@ -210,19 +193,12 @@ void GenerationWorker::use_speech(const std::string& path) {
   take_frames_ = frames;
 }
 
-void GenerationWorker::replace_session() {
-  SessionHandle fresh = create_session(model_);
-  check(c2g2_session_set_progress_callback(fresh.get(), on_progress, this), "setting the progress callback");
-  std::lock_guard<std::mutex> lock(mutex_);
-  session_ = std::move(fresh);
-  speech_path_.clear();  // the next job gives the fresh session its speech
-}
-
 int32_t GenerationWorker::on_progress(int64_t done, int64_t total, void* user_data) {
   auto* worker = static_cast<GenerationWorker*>(user_data);
   worker->steps_total_ = total;
   worker->steps_done_ = done;
-  return 0;  // cancellation goes through c2g2_session_cancel
+  // Also stops a run that began just after a cancel() found none in flight.
+  return worker->cancel_requested_ ? 1 : 0;
 }
 
 }  // namespace c2g2::viewer

@@ -59,26 +59,25 @@ class GenerationWorker {
   void thread_main();
   GenerationResult run(const GenerationJob& job);
   void use_speech(const std::string& path);
-  void replace_session();
   static int32_t on_progress(int64_t done, int64_t total, void* user_data);
 
   const ModelHandle model_;
   int32_t pose_dim_ = 0;
-  SessionHandle session_;  // used only by whoever holds busy_ (the thread during a job)
+  // Used only by whoever holds busy_ (the thread during a job), except for
+  // c2g2_session_cancel, which any thread may call at any time.
+  const SessionHandle session_;
 
-  mutable std::mutex mutex_;  // guards everything below, and the decision to call c2g2_session_cancel
+  mutable std::mutex mutex_;  // guards everything below but the atomics
   std::condition_variable wake_;
   std::optional<GenerationJob> pending_;
   std::optional<GenerationResult> result_;
   bool stopping_ = false;
-  bool in_flight_ = false;     // the sampler is running on session_
-  bool cancel_requested_ = false;
-  bool cancel_sent_ = false;   // c2g2_session_cancel was called for this job
   std::string speech_path_;
   std::shared_ptr<const std::vector<float>> speech_samples_;
   int64_t take_frames_ = 0;
 
   std::atomic<bool> busy_{false};
+  std::atomic<bool> cancel_requested_{false};  // for the job of the current busy_ period
   std::atomic<int64_t> steps_done_{0};
   std::atomic<int64_t> steps_total_{0};
   std::thread thread_;  // last: starts after everything it uses exists

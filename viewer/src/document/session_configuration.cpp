@@ -37,20 +37,25 @@ void set_speaker_reference(c2g2_session* session, const c2g2_model* model, const
 
 }  // namespace
 
-void configure_session(c2g2_session* session, const c2g2_model* model, const GenerationJob& job) {
+c2g2_run_options run_options(const GenerationJob& job) {
   const SamplerSettings& settings = job.settings;
-  check(c2g2_session_set_sampler(session, settings.sampler == Sampler::kDdpm ? C2G2_SAMPLER_DDPM : C2G2_SAMPLER_DDIM),
-        "setting the sampler");
-  check(c2g2_session_set_steps(session, settings.steps), "setting the sampler steps");
-  check(c2g2_session_set_ddim_eta(session, settings.ddim_eta), "setting DDIM eta");
-  check(c2g2_session_set_guidance_scale(session, settings.guidance_scale.value_or(-1.0)), "setting the guidance scale");
-  check(c2g2_session_set_seed(session, settings.seed), "setting the seed");
-  check(c2g2_session_set_threads(session, job.threads), "setting the thread count");
+  c2g2_run_options options;
+  c2g2_run_options_init(&options);
+  options.sampler = settings.sampler == Sampler::kDdpm ? C2G2_SAMPLER_DDPM : C2G2_SAMPLER_DDIM;
+  options.steps = settings.steps;
+  options.ddim_eta = settings.ddim_eta;
+  if (settings.guidance_scale) options.guidance_scale = *settings.guidance_scale;
+  options.seed = settings.seed;
+  options.threads = job.threads;
+  options.pin_radius = job.pin_radius;
+  return options;
+}
+
+void configure_session(c2g2_session* session, const c2g2_model* model, const GenerationJob& job) {
   check(c2g2_session_clear_pins(session), "clearing the keyframe pins");
   for (const auto& [frame, pose] : job.pins)
     check(c2g2_session_set_pin(session, frame, pose.data(), pose.size()),
           "pinning frame " + std::to_string(frame));
-  check(c2g2_session_set_pin_radius(session, job.pin_radius), "setting the pin radius");
   set_speaker_reference(session, model, job);
 }
 

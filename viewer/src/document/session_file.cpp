@@ -187,12 +187,15 @@ class Fields {
     return integer_value(required(key), field(key), min, max);
   }
 
-  double number(const std::string& key, double min, double max) const {
+  // A finite number in [min, max] (no upper bound when max is infinite).
+  double number(const std::string& key, double min, double max = std::numeric_limits<double>::infinity()) const {
     const json& value = required(key);
     if (!value.is_number()) fail_field(key, "expected a number, got " + describe(value));
     const double number = value.get<double>();
+    const std::string range = std::isinf(max) ? "at least " + json(min).dump()
+                                              : "in [" + json(min).dump() + ", " + json(max).dump() + "]";
     if (!std::isfinite(number) || number < min || number > max)
-      fail_field(key, "value " + value.dump() + " is outside [" + json(min).dump() + ", " + json(max).dump() + "]");
+      fail_field(key, "value " + value.dump() + " is not " + range);
     return number;
   }
 
@@ -245,11 +248,12 @@ SamplerSettings read_settings(const Fields& fields) {
   fields.only({"sampler", "steps", "ddim_eta", "guidance_scale", "seed"});
   SamplerSettings settings;
   settings.sampler = read_sampler(fields);
-  settings.steps = fields.integer("steps", 0, 100000);
+  // Only what the format allows: the model's ranges are checked by the run.
+  settings.steps = fields.integer("steps", 0, std::numeric_limits<int64_t>::max());
   settings.ddim_eta = fields.number("ddim_eta", 0.0, 1.0);
   // Absent (sessions saved before it existed) or null: the model's own.
   if (fields.has("guidance_scale") && !fields.required("guidance_scale").is_null())
-    settings.guidance_scale = fields.number("guidance_scale", 0.0, kMaxGuidanceScale);
+    settings.guidance_scale = fields.number("guidance_scale", 0.0);
   settings.seed = static_cast<uint64_t>(fields.integer("seed", 0, kMaxSeed));
   return settings;
 }
@@ -379,7 +383,7 @@ DocumentData read_document(const json& root, const std::string& file, const fs::
     if (data.pins.count(frame)) pin.fail_field("frame", "a second pin at frame " + std::to_string(frame));
     data.pins[frame] = read_pose(pin.required("pose"), file, pin.field("pose"), data.take_shape.pose_dim);
   }
-  data.pin_radius = fields.integer("pin_radius", kMinPinRadius, kMaxPinRadius);
+  data.pin_radius = fields.integer("pin_radius", 0, std::numeric_limits<int64_t>::max());
   data.speaker = read_speaker(fields.object("speaker"), folder);
   return data;
 }
