@@ -53,10 +53,9 @@ inline std::vector<std::string> retarget_presets() {
                        [](int32_t i, const char** name) { return c2g2_retarget_preset_name(i, name); });
 }
 
-class RetargetMap {
+class RetargetMap : public detail::Handle<c2g2_retarget_map, c2g2_retarget_map_destroy> {
  public:
-  RetargetMap() = default;
-  explicit RetargetMap(c2g2_retarget_map* adopted) noexcept : map_(adopted) {}
+  using Handle::Handle;
 
   static RetargetMap preset(const std::string& name) {
     c2g2_retarget_map* map = nullptr;
@@ -76,24 +75,12 @@ class RetargetMap {
   // From the character's joint names alone.
   static RetargetMap detect(const Character& character);
 
-  std::string name() const {
-    const char* name = nullptr;
-    check(c2g2_retarget_map_name(get(), &name));
-    return detail::text(name);
-  }
-
-  c2g2_retarget_map* get() const noexcept { return map_.get(); }
-  c2g2_retarget_map* release() noexcept { return map_.release(); }
-  explicit operator bool() const noexcept { return bool(map_); }
-
- private:
-  detail::Owner<c2g2_retarget_map, c2g2_retarget_map_destroy> map_;
+  std::string name() const { return detail::text(detail::value(c2g2_retarget_map_name, get())); }
 };
 
-class Character {
+class Character : public detail::Handle<c2g2_character, c2g2_character_destroy> {
  public:
-  Character() = default;
-  explicit Character(c2g2_character* adopted) noexcept : character_(adopted) {}
+  using Handle::Handle;
 
   static Character load_file(const std::string& path) {
     c2g2_character* character = nullptr;
@@ -111,11 +98,7 @@ class Character {
     return Character(character);
   }
 
-  int32_t joint_count() const {
-    int32_t joints = 0;
-    check(c2g2_character_joint_count(get(), &joints));
-    return joints;
-  }
+  int32_t joint_count() const { return detail::value(c2g2_character_joint_count, get()); }
   std::vector<std::string> joint_names() const {
     return detail::names([&](int32_t* n) { return c2g2_character_joint_count(get(), n); },
                          [&](int32_t i, const char** name) { return c2g2_character_joint_name(get(), i, name); });
@@ -148,13 +131,6 @@ class Character {
                                               capacity, written);
     });
   }
-
-  c2g2_character* get() const noexcept { return character_.get(); }
-  c2g2_character* release() noexcept { return character_.release(); }
-  explicit operator bool() const noexcept { return bool(character_); }
-
- private:
-  detail::Owner<c2g2_character, c2g2_character_destroy> character_;
 };
 
 inline RetargetMap RetargetMap::detect(const Character& character) {
@@ -163,16 +139,15 @@ inline RetargetMap RetargetMap::detect(const Character& character) {
   return RetargetMap(map);
 }
 
-class Clip {
+class Clip : public detail::Handle<c2g2_clip, c2g2_clip_destroy> {
  public:
-  Clip() = default;
-  explicit Clip(c2g2_clip* adopted) noexcept : clip_(adopted) {}
+  using Handle::Handle;
 
-  int64_t frame_count() const { return value<int64_t>(c2g2_clip_frame_count); }
-  double fps() const { return value<double>(c2g2_clip_fps); }
-  double duration() const { return value<double>(c2g2_clip_duration); }
-  int32_t joint_count() const { return value<int32_t>(c2g2_clip_joint_count); }
-  std::string report() const { return detail::text(value<const char*>(c2g2_clip_report)); }
+  int64_t frame_count() const { return detail::value(c2g2_clip_frame_count, get()); }
+  double fps() const { return detail::value(c2g2_clip_fps, get()); }
+  double duration() const { return detail::value(c2g2_clip_duration, get()); }
+  int32_t joint_count() const { return detail::value(c2g2_clip_joint_count, get()); }
+  std::string report() const { return detail::text(detail::value(c2g2_clip_report, get())); }
 
   // The local pose at `time_s`: joints × 4 rotation floats (x, y, z, w) and
   // joints × 3 translation floats. The vectors are resized, so reusing them
@@ -198,20 +173,6 @@ class Clip {
   void export_preview_png(const std::string& path, const std::vector<int64_t>& frames = {}) const {
     check(c2g2_clip_export_preview_png(get(), path.c_str(), frames.empty() ? nullptr : frames.data(), frames.size()));
   }
-
-  c2g2_clip* get() const noexcept { return clip_.get(); }
-  c2g2_clip* release() noexcept { return clip_.release(); }
-  explicit operator bool() const noexcept { return bool(clip_); }
-
- private:
-  template <typename T>
-  T value(c2g2_status (*getter)(const c2g2_clip*, T*)) const {
-    T out{};
-    check(getter(get(), &out));
-    return out;
-  }
-
-  detail::Owner<c2g2_clip, c2g2_clip_destroy> clip_;
 };
 
 // `motion` on `character`; `map` null: detected from the joint names.

@@ -124,16 +124,22 @@ class WithoutModel(unittest.TestCase):
         self.assertIn("broken.json", str(caught.exception))
 
 
-PACK = os.environ.get("C2G2_TEST_PACK", "")
+def pack_tests(variable, seconds):
+    """A TestCase base on the pack the environment `variable` names (skipped
+    without one), with `seconds` of speech."""
+    pack = os.environ.get(variable, "")
+
+    @unittest.skipUnless(pack and os.path.isdir(pack), "%s does not name a model pack" % variable)
+    class OnPack(unittest.TestCase):
+        @classmethod
+        def setUpClass(cls):
+            cls.model = c2g2.Model.load(pack)
+            cls.speech = speech(seconds)
+
+    return OnPack
 
 
-@unittest.skipUnless(PACK and os.path.isdir(PACK), "C2G2_TEST_PACK does not name a model pack")
-class WithModel(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.model = c2g2.Model.load(PACK)
-        cls.speech = speech()
-
+class WithModel(pack_tests("C2G2_TEST_PACK", 5.0)):
     def session(self, seed):
         s = c2g2.Session(self.model).configure(sampler="ddim", steps=4, seed=seed, threads=1)
         s.set_speech_samples(self.speech)
@@ -219,16 +225,7 @@ class WithModel(unittest.TestCase):
         self.assertIsNotNone(s.generate()[0])
 
 
-DEFAULT_MODEL = os.environ.get("C2G2_DEFAULT_MODEL", "")
-
-
-@unittest.skipUnless(DEFAULT_MODEL and os.path.isdir(DEFAULT_MODEL), "C2G2_DEFAULT_MODEL does not name models/default")
-class RunOptionsAndLimits(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.model = c2g2.Model.load(DEFAULT_MODEL)
-        cls.speech = speech(2.0)
-
+class RunOptionsAndLimits(pack_tests("C2G2_DEFAULT_MODEL", 2.0)):
     def session(self):
         s = c2g2.Session(self.model).configure(sampler="ddim", steps=3, seed=1, threads=1)
         s.set_speech_samples(self.speech)

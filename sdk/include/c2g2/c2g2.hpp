@@ -61,6 +61,20 @@ struct Deleter {
 template <typename T, void (*Destroy)(T*)>
 using Owner = std::unique_ptr<T, Deleter<T, Destroy>>;
 
+// The move-only owner of one C object, the base of the wrapper classes.
+template <typename T, void (*Destroy)(T*)>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(T* adopted) noexcept : owner_(adopted) {}
+  T* get() const noexcept { return owner_.get(); }
+  T* release() noexcept { return owner_.release(); }
+  explicit operator bool() const noexcept { return bool(owner_); }
+
+ private:
+  Owner<T, Destroy> owner_;
+};
+
 // The "call with NULL to learn the count, then fill" protocol; `fill` is
 // fill(T* dst, size_t capacity, size_t* written).
 template <typename T, typename Fill>
@@ -74,6 +88,14 @@ std::vector<T> query_then_fill(Fill&& fill) {
 }
 
 inline std::string text(const char* value) { return value ? value : ""; }
+
+// What a C getter getter(object, &out) stores.
+template <typename Object, typename T, typename Handle>
+T value(c2g2_status (*getter)(const Object*, T*), Handle* object) {
+  T out{};
+  check(getter(object, &out));
+  return out;
+}
 
 }  // namespace detail
 
@@ -107,10 +129,9 @@ struct OptionLimits : c2g2_option_limits {
   OptionLimits() noexcept : c2g2_option_limits() { c2g2_option_limits_init(this); }
 };
 
-class Model {
+class Model : public detail::Handle<c2g2_model, c2g2_model_destroy> {
  public:
-  Model() = default;
-  explicit Model(c2g2_model* adopted) noexcept : model_(adopted) {}
+  using Handle::Handle;
 
   static Model load(const std::string& pack_dir) {
     c2g2_model* model = nullptr;
@@ -130,43 +151,25 @@ class Model {
     return Model(model);
   }
 
-  std::string name() const { return text_of(c2g2_model_name); }
-  std::string skeleton() const { return text_of(c2g2_model_skeleton); }
-  std::string manifest_json() const { return text_of(c2g2_model_manifest_json); }
-  double fps() const { return value<double>(c2g2_model_fps); }
-  int32_t pose_dim() const { return value<int32_t>(c2g2_model_pose_dim); }
-  int32_t seed_frame_count() const { return value<int32_t>(c2g2_model_seed_frame_count); }
-  bool has_speaker_decoder() const { return value<int32_t>(c2g2_model_has_speaker_decoder) != 0; }
-  double guidance_scale() const { return value<double>(c2g2_model_guidance_scale); }
-  int64_t parameter_count() const { return value<int64_t>(c2g2_model_parameter_count); }
+  std::string name() const { return detail::text(detail::value(c2g2_model_name, get())); }
+  std::string skeleton() const { return detail::text(detail::value(c2g2_model_skeleton, get())); }
+  std::string manifest_json() const { return detail::text(detail::value(c2g2_model_manifest_json, get())); }
+  double fps() const { return detail::value(c2g2_model_fps, get()); }
+  int32_t pose_dim() const { return detail::value(c2g2_model_pose_dim, get()); }
+  int32_t seed_frame_count() const { return detail::value(c2g2_model_seed_frame_count, get()); }
+  bool has_speaker_decoder() const { return detail::value(c2g2_model_has_speaker_decoder, get()) != 0; }
+  double guidance_scale() const { return detail::value(c2g2_model_guidance_scale, get()); }
+  int64_t parameter_count() const { return detail::value(c2g2_model_parameter_count, get()); }
   OptionLimits option_limits() const {
     OptionLimits limits;
     check(c2g2_model_option_limits(get(), &limits));
     return limits;
   }
-
-  c2g2_model* get() const noexcept { return model_.get(); }
-  c2g2_model* release() noexcept { return model_.release(); }
-  explicit operator bool() const noexcept { return bool(model_); }
-
- private:
-  template <typename T>
-  T value(c2g2_status (*getter)(const c2g2_model*, T*)) const {
-    T out{};
-    check(getter(get(), &out));
-    return out;
-  }
-  std::string text_of(c2g2_status (*getter)(const c2g2_model*, const char**)) const {
-    return detail::text(value<const char*>(getter));
-  }
-
-  detail::Owner<c2g2_model, c2g2_model_destroy> model_;
 };
 
-class Motion {
+class Motion : public detail::Handle<c2g2_motion, c2g2_motion_destroy> {
  public:
-  Motion() = default;
-  explicit Motion(c2g2_motion* adopted) noexcept : motion_(adopted) {}
+  using Handle::Handle;
 
   // `dirs`: frames × pose_dim floats.
   static Motion create(const std::string& skeleton, int32_t representation, double fps, int64_t frames,
@@ -195,12 +198,12 @@ class Motion {
     });
   }
 
-  int64_t frame_count() const { return value<int64_t>(c2g2_motion_frame_count); }
-  double fps() const { return value<double>(c2g2_motion_fps); }
-  int32_t bone_count() const { return value<int32_t>(c2g2_motion_bone_count); }
-  int32_t joint_count() const { return value<int32_t>(c2g2_motion_joint_count); }
-  int32_t representation() const { return value<int32_t>(c2g2_motion_representation); }
-  std::string skeleton() const { return detail::text(value<const char*>(c2g2_motion_skeleton)); }
+  int64_t frame_count() const { return detail::value(c2g2_motion_frame_count, get()); }
+  double fps() const { return detail::value(c2g2_motion_fps, get()); }
+  int32_t bone_count() const { return detail::value(c2g2_motion_bone_count, get()); }
+  int32_t joint_count() const { return detail::value(c2g2_motion_joint_count, get()); }
+  int32_t representation() const { return detail::value(c2g2_motion_representation, get()); }
+  std::string skeleton() const { return detail::text(detail::value(c2g2_motion_skeleton, get())); }
   std::vector<float> dirs() const { return array<float>(c2g2_motion_copy_dirs); }
   std::vector<float> joint_positions() const { return array<float>(c2g2_motion_copy_joint_positions); }
   std::vector<int32_t> joint_parents() const { return array<int32_t>(c2g2_motion_joint_parents); }
@@ -210,24 +213,12 @@ class Motion {
     return detail::text(out);
   }
 
-  c2g2_motion* get() const noexcept { return motion_.get(); }
-  c2g2_motion* release() noexcept { return motion_.release(); }
-  explicit operator bool() const noexcept { return bool(motion_); }
-
  private:
-  template <typename T>
-  T value(c2g2_status (*getter)(const c2g2_motion*, T*)) const {
-    T out{};
-    check(getter(get(), &out));
-    return out;
-  }
   template <typename T>
   std::vector<T> array(c2g2_status (*copy)(const c2g2_motion*, T*, size_t, size_t*)) const {
     return detail::query_then_fill<T>(
         [&](T* dst, size_t capacity, size_t* written) { return copy(get(), dst, capacity, written); });
   }
-
-  detail::Owner<c2g2_motion, c2g2_motion_destroy> motion_;
 };
 
 // What a run makes: the unit motion, and the real-length one when the
@@ -301,8 +292,8 @@ class Session {
     const int64_t frames = channels > 0 ? int64_t(interleaved.size()) / channels : 0;
     check(c2g2_session_set_speech_samples(get(), interleaved.data(), frames, channels, sample_rate));
   }
-  int64_t speech_sample_count() const { return value<int64_t>(c2g2_session_speech_sample_count); }
-  int64_t take_frame_count() const { return value<int64_t>(c2g2_session_take_frame_count); }
+  int64_t speech_sample_count() const { return detail::value(c2g2_session_speech_sample_count, get()); }
+  int64_t take_frame_count() const { return detail::value(c2g2_session_take_frame_count, get()); }
   std::vector<float> speech() const {
     return detail::query_then_fill<float>([&](float* dst, size_t capacity, size_t* written) {
       return c2g2_session_copy_speech(get(), dst, capacity, written);
@@ -364,13 +355,6 @@ class Session {
     if (progress_ && progress_->error) std::rethrow_exception(std::exchange(progress_->error, nullptr));
     check(status);
     return take;
-  }
-
-  template <typename T>
-  T value(c2g2_status (*getter)(const c2g2_session*, T*)) const {
-    T out{};
-    check(getter(get(), &out));
-    return out;
   }
 
   // Declared first, destroyed last: the session never outlives its callback's state.
