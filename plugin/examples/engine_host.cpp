@@ -71,7 +71,8 @@ int run(const std::string& pack, const std::string& out_dir, const std::string& 
     clip.sample_pose(t, C2G2_PLAYBACK_CLAMP, rotations, translations);
     for (size_t q = 0; q < rotations.size(); q += 4) {
       const float* r = &rotations[q];
-      const double norm = std::sqrt(double(r[0]) * r[0] + double(r[1]) * r[1] + double(r[2]) * r[2] + double(r[3]) * r[3]);
+      const double norm =
+          std::sqrt(double(r[0]) * r[0] + double(r[1]) * r[1] + double(r[2]) * r[2] + double(r[3]) * r[3]);
       if (std::fabs(norm - 1.0) > 1e-4) {
         std::fprintf(stderr, "engine_host_cpp: joint %zu at t=%.4f has a quaternion of norm %f\n", q / 4, t, norm);
         return 1;

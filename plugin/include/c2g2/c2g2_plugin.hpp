@@ -58,19 +58,13 @@ class RetargetMap : public detail::Handle<c2g2_retarget_map, c2g2_retarget_map_d
   using Handle::Handle;
 
   static RetargetMap preset(const std::string& name) {
-    c2g2_retarget_map* map = nullptr;
-    check(c2g2_retarget_map_from_preset(name.c_str(), &map));
-    return RetargetMap(map);
+    return detail::make<RetargetMap>(c2g2_retarget_map_from_preset, name.c_str());
   }
   static RetargetMap load_file(const std::string& path) {
-    c2g2_retarget_map* map = nullptr;
-    check(c2g2_retarget_map_load_file(path.c_str(), &map));
-    return RetargetMap(map);
+    return detail::make<RetargetMap>(c2g2_retarget_map_load_file, path.c_str());
   }
   static RetargetMap decode(const std::string& json, const char* label = nullptr) {
-    c2g2_retarget_map* map = nullptr;
-    check(c2g2_retarget_map_decode(json.data(), json.size(), label, &map));
-    return RetargetMap(map);
+    return detail::make<RetargetMap>(c2g2_retarget_map_decode, json.data(), json.size(), label);
   }
   // From the character's joint names alone.
   static RetargetMap detect(const Character& character);
@@ -83,19 +77,13 @@ class Character : public detail::Handle<c2g2_character, c2g2_character_destroy> 
   using Handle::Handle;
 
   static Character load_file(const std::string& path) {
-    c2g2_character* character = nullptr;
-    check(c2g2_character_load_file(path.c_str(), &character));
-    return Character(character);
+    return detail::make<Character>(c2g2_character_load_file, path.c_str());
   }
   static Character load_glb(const void* data, size_t size, const char* label = nullptr) {
-    c2g2_character* character = nullptr;
-    check(c2g2_character_load_glb(data, size, label, &character));
-    return Character(character);
+    return detail::make<Character>(c2g2_character_load_glb, data, size, label);
   }
   static Character mannequin(bool with_mesh = true) {
-    c2g2_character* character = nullptr;
-    check(c2g2_character_create_mannequin(with_mesh ? 1 : 0, &character));
-    return Character(character);
+    return detail::make<Character>(c2g2_character_create_mannequin, with_mesh ? 1 : 0);
   }
 
   int32_t joint_count() const { return detail::value(c2g2_character_joint_count, get()); }
@@ -134,9 +122,7 @@ class Character : public detail::Handle<c2g2_character, c2g2_character_destroy> 
 };
 
 inline RetargetMap RetargetMap::detect(const Character& character) {
-  c2g2_retarget_map* map = nullptr;
-  check(c2g2_retarget_map_detect(character.get(), &map));
-  return RetargetMap(map);
+  return detail::make<RetargetMap>(c2g2_retarget_map_detect, character.get());
 }
 
 class Clip : public detail::Handle<c2g2_clip, c2g2_clip_destroy> {
@@ -176,11 +162,10 @@ class Clip : public detail::Handle<c2g2_clip, c2g2_clip_destroy> {
 };
 
 // `motion` on `character`; `map` null: detected from the joint names.
-inline Clip retarget(const Character& character, const Motion& motion, const RetargetOptions& options = RetargetOptions(),
+inline Clip retarget(const Character& character, const Motion& motion,
+                     const RetargetOptions& options = RetargetOptions(),
                      const RetargetMap* map = nullptr) {
-  c2g2_clip* clip = nullptr;
-  check(c2g2_retarget(character.get(), map ? map->get() : nullptr, motion.get(), &options, &clip));
-  return Clip(clip);
+  return detail::make<Clip>(c2g2_retarget, character.get(), map ? map->get() : nullptr, motion.get(), &options);
 }
 
 inline void export_ted_bvh(const Motion& motion, const std::string& path) {

@@ -20,6 +20,6 @@ from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Sessi
 
 __all__ = [
     "C2g2Error", "CancelledError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
-    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "detect_onsets", "set_compute_threads",
-    "version",
+    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session",
+    "detect_onsets", "set_compute_threads", "version",
 ]

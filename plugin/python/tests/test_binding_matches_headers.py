@@ -91,8 +91,10 @@ def binding_functions(prototypes):
 
 def differences(header, binding):
     """What differs between the header's and the binding's function tables, one line each."""
-    out = ["c2g2_%s: declared in the headers, missing from _native._PROTOTYPES" % n for n in sorted(set(header) - set(binding))]
-    out += ["c2g2_%s: in _native._PROTOTYPES, not declared in the headers" % n for n in sorted(set(binding) - set(header))]
+    out = ["c2g2_%s: declared in the headers, missing from _native._PROTOTYPES" % n
+           for n in sorted(set(header) - set(binding))]
+    out += ["c2g2_%s: in _native._PROTOTYPES, not declared in the headers" % n
+            for n in sorted(set(binding) - set(header))]
     for name in sorted(set(header) & set(binding)):
         (h_void, h_args), (b_void, b_args) = header[name], binding[name]
         if h_args != b_args:
@@ -151,7 +153,8 @@ class BindingMatchesHeaders(unittest.TestCase):
     def test_the_binding_structs_have_the_header_fields_in_order(self):
         structs = struct_fields(self.code)
         self.assertEqual(structs["c2g2_model_reader"], ["struct_size", "reserved", "user_data", "size", "read"])
-        self.assertEqual(sorted(structs), sorted(STRUCTS), "a public struct the binding does not mirror (or the reverse)")
+        self.assertEqual(sorted(structs), sorted(STRUCTS),
+                         "a public struct the binding does not mirror (or the reverse)")
         for name, binding in STRUCTS.items():
             self.assertEqual([field for field, _ in binding._fields_], structs[name], name)
 

@@ -65,6 +65,7 @@ using Owner = std::unique_ptr<T, Deleter<T, Destroy>>;
 template <typename T, void (*Destroy)(T*)>
 class Handle {
  public:
+  using element_type = T;
   Handle() = default;
   explicit Handle(T* adopted) noexcept : owner_(adopted) {}
   T* get() const noexcept { return owner_.get(); }
@@ -88,6 +89,14 @@ std::vector<T> query_then_fill(Fill&& fill) {
 }
 
 inline std::string text(const char* value) { return value ? value : ""; }
+
+// The wrapper of the object create(args..., &out) makes.
+template <typename Wrapper, typename... Params, typename... Args>
+Wrapper make(c2g2_status (*create)(Params...), Args... args) {
+  typename Wrapper::element_type* object = nullptr;
+  check(create(args..., &object));
+  return Wrapper(object);
+}
 
 // What a C getter getter(object, &out) stores.
 template <typename Object, typename T, typename Handle>
@@ -134,21 +143,15 @@ class Model : public detail::Handle<c2g2_model, c2g2_model_destroy> {
   using Handle::Handle;
 
   static Model load(const std::string& pack_dir) {
-    c2g2_model* model = nullptr;
-    check(c2g2_model_load_from_file(pack_dir.c_str(), &model));
-    return Model(model);
+    return detail::make<Model>(c2g2_model_load_from_file, pack_dir.c_str());
   }
   static Model load_from_memory(const std::string& manifest_json, const void* weights, size_t weights_size,
                                 const char* label = nullptr) {
-    c2g2_model* model = nullptr;
-    check(c2g2_model_load_from_memory(manifest_json.data(), manifest_json.size(), weights, weights_size, label,
-                                      &model));
-    return Model(model);
+    return detail::make<Model>(c2g2_model_load_from_memory, manifest_json.data(), manifest_json.size(), weights,
+                               weights_size, label);
   }
   static Model load_from_reader(const c2g2_model_reader& reader, const char* label = nullptr) {
-    c2g2_model* model = nullptr;
-    check(c2g2_model_load_from_reader(&reader, label, &model));
-    return Model(model);
+    return detail::make<Model>(c2g2_model_load_from_reader, &reader, label);
   }
 
   std::string name() const { return detail::text(detail::value(c2g2_model_name, get())); }
@@ -174,19 +177,14 @@ class Motion : public detail::Handle<c2g2_motion, c2g2_motion_destroy> {
   // `dirs`: frames × pose_dim floats.
   static Motion create(const std::string& skeleton, int32_t representation, double fps, int64_t frames,
                        const std::vector<float>& dirs) {
-    c2g2_motion* motion = nullptr;
-    check(c2g2_motion_create(skeleton.c_str(), representation, fps, frames, dirs.data(), dirs.size(), &motion));
-    return Motion(motion);
+    return detail::make<Motion>(c2g2_motion_create, skeleton.c_str(), representation, fps, frames, dirs.data(),
+                                dirs.size());
   }
   static Motion read_file(const std::string& path) {
-    c2g2_motion* motion = nullptr;
-    check(c2g2_motion_read_file(path.c_str(), &motion));
-    return Motion(motion);
+    return detail::make<Motion>(c2g2_motion_read_file, path.c_str());
   }
   static Motion decode(const void* data, size_t size, int32_t format) {
-    c2g2_motion* motion = nullptr;
-    check(c2g2_motion_decode(data, size, format, &motion));
-    return Motion(motion);
+    return detail::make<Motion>(c2g2_motion_decode, data, size, format);
   }
 
   void write_file(const std::string& path, bool include_joints = false) const {
