@@ -18,8 +18,8 @@
 namespace c2g2 {
 inline namespace cxx {
 
-// check_abi and the plugin's structs.
-inline void check_plugin_abi() { check(c2g2_plugin_check_abi_structs_()); }
+// check_abi and the plugin's structs (static for the same reason).
+static inline void check_plugin_abi() { check(c2g2_plugin_check_abi_structs_()); }
 
 // c2g2_retarget_options / c2g2_export_options at their defaults.
 struct RetargetOptions : c2g2_retarget_options {

@@ -99,8 +99,8 @@ Wrapper make(c2g2_status (*create)(Params...), Args... args) {
 }
 
 // What a C getter getter(object, &out) stores.
-template <typename Object, typename T, typename Handle>
-T value(c2g2_status (*getter)(const Object*, T*), Handle* object) {
+template <typename Object, typename T, typename Pointer>
+T value(c2g2_status (*getter)(const Object*, T*), Pointer* object) {
   T out{};
   check(getter(object, &out));
   return out;
@@ -113,7 +113,8 @@ inline int32_t version_number() { return c2g2_version_number(); }
 
 // The ABI version and every struct of c2g2.h against the library (throws on a
 // mismatch). c2g2_plugin.hpp's check_plugin_abi also checks the plugin's.
-inline void check_abi() { check(c2g2_check_abi_structs_()); }
+// static, as the C helper it calls is: each file that uses it gets its own.
+static inline void check_abi() { check(c2g2_check_abi_structs_()); }
 
 inline void set_compute_threads(int32_t threads) { check(c2g2_set_compute_threads(threads)); }
 
