@@ -18,7 +18,7 @@
 
 #include "character/character_skeleton.h"
 #include "motion/motion.h"
-#include "retarget/retargeter.h"
+#include "retarget/retarget_result.h"
 
 namespace c2g2 {
 

@@ -1,5 +1,9 @@
 #include "gltf/gltf_animation_export.h"
 
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
 #include "core/error.h"
 #include "gltf/node_transform.h"
 

@@ -12,7 +12,7 @@
 
 #include "character/character_skeleton.h"
 #include "gltf/gltf_document.h"
-#include "retarget/retargeter.h"
+#include "retarget/retarget_result.h"
 
 namespace c2g2 {
 

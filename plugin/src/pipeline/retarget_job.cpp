@@ -11,6 +11,7 @@
 #include "preview/preview_render.h"
 #include "retarget/pose_layering.h"
 #include "retarget/retarget_presets.h"
+#include "retarget/retargeter.h"
 
 namespace c2g2 {
 namespace {

@@ -16,6 +16,7 @@
 #include "io/atomic_file.h"
 #include "pipeline/retarget_job.h"
 #include "preview/preview_render.h"
+#include "retarget/retargeter.h"
 #include "retarget/source_drivers.h"
 
 using namespace c2g2;

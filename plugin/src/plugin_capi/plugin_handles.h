@@ -10,7 +10,7 @@
 #include "gltf/gltf_character.h"
 #include "retarget/map_detection.h"
 #include "retarget/retarget_map.h"
-#include "retarget/retargeter.h"
+#include "retarget/retarget_result.h"
 
 struct c2g2_character {
   static constexpr uint32_t kTag = 0x63686172;  // "char"

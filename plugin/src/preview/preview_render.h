@@ -11,7 +11,7 @@
 
 #include "character/character_skeleton.h"
 #include "retarget/map_detection.h"
-#include "retarget/retargeter.h"
+#include "retarget/retarget_result.h"
 
 namespace c2g2 {
 

@@ -28,6 +28,7 @@
 #include "character/character_skeleton.h"
 #include "gltf/gltf_clip.h"
 #include "retarget/map_detection.h"
+#include "retarget/retarget_result.h"
 #include "retarget/source_drivers.h"
 
 namespace c2g2 {
@@ -36,21 +37,6 @@ struct RetargetOptions {
   std::string mask = "full";        // see mask_bones()
   double weight = 1.0;              // [0, 1]
   const GltfClip* base_clip = nullptr;  // nullptr: the rest pose
-};
-
-struct RetargetResult {
-  int64_t frames = 0;
-  double fps = 15.0;
-  int joints = 0;
-  std::vector<glm::dquat> rotations;     // frames × joints, local
-  std::vector<glm::dvec3> translations;  // frames × joints, local (rest or base clip)
-  std::vector<char> rotation_animated;     // per joint
-  std::vector<char> translation_animated;  // per joint (base-clip channels)
-
-  const glm::dquat& rotation(int64_t frame, int joint) const { return rotations[size_t(frame) * size_t(joints) + size_t(joint)]; }
-  const glm::dvec3& translation(int64_t frame, int joint) const {
-    return translations[size_t(frame) * size_t(joints) + size_t(joint)];
-  }
 };
 
 // Throws kInvalidArgument for an unknown mask or a weight outside [0, 1].
