@@ -11,11 +11,12 @@ pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 find_package(glm REQUIRED)
-# plugin/: glTF characters and PNG previews.
-find_package(TinyGLTF REQUIRED)
+# plugin/: PNG previews.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(C2G2_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  # An independent glTF reader, to read exports back.
+  find_package(TinyGLTF REQUIRED)
   find_package(valijson REQUIRED)
 endif()
 if(C2G2_BUILD_BENCH)

@@ -4,7 +4,9 @@
 # (sdk/offline); it links c2g2_runtime for formats and motion.
 #
 #   src/character/  target skeletons: joints, rest pose, forward kinematics
-#   src/gltf/       reading characters and clips, writing animated .glb/.gltf
+#   src/gltf/       glTF: the shared reader c2g2_gltf (its own CMakeLists.txt,
+#                   linked by the viewer too); characters and clips from it,
+#                   writing animated .glb/.gltf
 #   src/retarget/   retarget maps, auto-detection, the retargeting solver, masks
 #   src/bvh/        BVH export of the TED and the character skeleton
 #   src/mannequin/  the default character, made by code
@@ -12,13 +14,13 @@
 #   src/pipeline/   motion file + character → output files, for the CLI
 #   src/plugin_capi/ the plugin's part of the C ABI (include/c2g2/c2g2_plugin.h)
 
+add_subdirectory(src/gltf)
+
 add_library(c2g2_plugin STATIC
   src/character/character_skeleton.cpp
-  src/gltf/gltf_document.cpp
   src/gltf/gltf_character.cpp
   src/gltf/gltf_clip.cpp
   src/gltf/gltf_animation_export.cpp
-  src/gltf/node_transform.cpp
   src/retarget/humanoid_bones.cpp
   src/retarget/retarget_map.cpp
   src/retarget/retarget_presets.cpp
@@ -34,7 +36,7 @@ add_library(c2g2_plugin STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/retarget_presets_data.cpp
 )
 target_include_directories(c2g2_plugin PUBLIC src)
-target_link_libraries(c2g2_plugin PUBLIC c2g2_runtime glm::glm PRIVATE TinyGLTF::TinyGLTF PkgConfig::STB)
+target_link_libraries(c2g2_plugin PUBLIC c2g2_gltf c2g2_runtime glm::glm PRIVATE PkgConfig::STB)
 
 # The presets of assets_schema/retarget_maps/ are compiled in, so --preset
 # works wherever the binary is; the files stay the editable source.

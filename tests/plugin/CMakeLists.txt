@@ -14,6 +14,7 @@ target_compile_definitions(c2g2_gltf_validator PRIVATE
   C2G2_GLTF_VALIDATOR_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf_validate.js")
 c2g2_add_test(test_gltf_export SOURCES test_gltf_export.cpp LABELS unit assets tool
               LIBS c2g2_plugin_test_support c2g2_gltf_validator TinyGLTF::TinyGLTF)
+c2g2_add_test(test_gltf_reader SOURCES test_gltf_reader.cpp LABELS unit LIBS c2g2_plugin)
 c2g2_add_test(test_bvh_export SOURCES test_bvh_export.cpp LABELS unit assets LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_mannequin SOURCES test_mannequin.cpp LABELS unit tool LIBS c2g2_plugin_test_support c2g2_gltf_validator)
 c2g2_add_test(test_pose_layering SOURCES test_pose_layering.cpp LABELS unit assets LIBS c2g2_plugin_test_support)

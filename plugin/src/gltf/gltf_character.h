@@ -1,10 +1,12 @@
 // A user's character read from .glb / .gltf: the document to export into, the
 // skeleton to retarget onto and the clips it already has.
 //
-// The skeleton is the first skin's joints (with any plain nodes between them);
-// a file without a skin falls back to every node of its scene, so rigid
-// node hierarchies can be animated too. Node matrices are decomposed; the
-// checks of CharacterSkeleton apply, and every error names the file and node.
+// The skeleton's joints are skeleton_nodes() of the file's hierarchy
+// (gltf_hierarchy.h: the first skin's joints with any plain nodes between
+// them, or every node without a skin), in its parents-first order, so the
+// viewer finds the same joints in the same order. Node matrices are
+// decomposed; the checks of CharacterSkeleton apply, and every error names
+// the file and node.
 #pragma once
 
 #include <string>

@@ -243,6 +243,18 @@ int GltfDocument::append(const char* name, ojson value) {
   return static_cast<int>(json[name].size() - 1);
 }
 
+size_t GltfDocument::count(const char* name) const {
+  const auto found = json.find(name);
+  return found != json.end() && found->is_array() ? found->size() : 0;
+}
+
+const ojson& GltfDocument::item(const char* name, int64_t index, const std::string& where) const {
+  if (index < 0 || uint64_t(index) >= count(name))
+    fail(ErrorCode::kParse, where + " names " + name + "[" + std::to_string(index) + "], but there are " +
+                                std::to_string(count(name)));
+  return json[name][size_t(index)];
+}
+
 GltfContainer gltf_container_for_path(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });

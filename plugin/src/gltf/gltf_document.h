@@ -30,6 +30,13 @@ struct GltfDocument {
   // Appends `value` to the top-level array `name` (created if missing) and
   // returns its index.
   int append(const char* name, nlohmann::ordered_json value);
+
+  // Entries of the top-level array `name`; 0 when it is absent.
+  size_t count(const char* name) const;
+  // Entry `index` of the top-level array `name`. Throws kParse
+  // "<where> names <name>[<index>], but there are <count>" when there is no
+  // such entry.
+  const nlohmann::ordered_json& item(const char* name, int64_t index, const std::string& where) const;
 };
 
 // Throws kParse naming the file for a container it cannot read (bad GLB

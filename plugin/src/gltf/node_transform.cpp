@@ -1,5 +1,6 @@
 #include "gltf/node_transform.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -15,6 +16,7 @@ std::array<double, N> numbers(const nlohmann::ordered_json& node, const char* ke
   for (size_t i = 0; i < N; ++i) {
     if (!v[i].is_number()) fail(ErrorCode::kParse, label + ": " + key + " must hold numbers");
     out[i] = v[i].get<double>();
+    if (!std::isfinite(out[i])) fail(ErrorCode::kParse, label + ": " + key + " must hold finite numbers");
   }
   return out;
 }
@@ -52,7 +54,9 @@ NodeTransform node_transform(const nlohmann::ordered_json& node, const std::stri
   }
   if (node.contains("rotation")) {
     const auto r = numbers<4>(node, "rotation", label);
-    out.rotation = glm::normalize(glm::dquat(r[3], r[0], r[1], r[2]));
+    const glm::dquat q(r[3], r[0], r[1], r[2]);
+    if (!(glm::length(q) > 1e-12)) fail(ErrorCode::kParse, label + ": rotation is zero");
+    out.rotation = glm::normalize(q);
   }
   if (node.contains("scale")) {
     const auto s = numbers<3>(node, "scale", label);
