@@ -29,8 +29,16 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
 find_library(IMGUI_LIBRARY imgui REQUIRED)
-find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_package(glm REQUIRED)
+
+# The glTF character reader is the plugin's c2g2_gltf (torch-free, no SDK
+# internals), so the viewer draws the joints the SDK retargets. In the SDK
+# tree the plugin has defined it; an installed SDK has only the C ABI, so a
+# standalone build compiles it from this source tree (plugin/src/gltf).
+if(NOT TARGET c2g2_gltf)
+  add_subdirectory(${C2G2_VIEWER_ROOT}/plugin/src/gltf ${CMAKE_CURRENT_BINARY_DIR}/c2g2_gltf)
+endif()
 
 # One folder a component: io (file reads and atomic writes), gl (function
 # loading), context (GLFW window or OSMesa), render (character, stick figure,

@@ -1,5 +1,5 @@
-// Loading characters with tinygltf and posing them on the CPU: the same
-// matrices the GPU skins with.
+// Loading characters with the SDK's glTF reader and posing them on the CPU:
+// the same matrices the GPU skins with.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -80,7 +80,7 @@ TEST(CharacterModel, LoadsTheMannequinFromTheSdksGlb) {
   const CharacterModel& model = *mannequin.model;
   EXPECT_EQ(model.skin().joint_nodes.size(), mannequin.joint_names.size());
   EXPECT_FALSE(model.primitives().empty());
-  for (const CharacterPrimitive& primitive : model.primitives()) EXPECT_TRUE(primitive.skinned);
+  for (const GltfPrimitive& primitive : model.primitives()) EXPECT_TRUE(primitive.skinned);
   ASSERT_EQ(model.materials().size(), 3u);
   EXPECT_NEAR(model.materials()[1].base_colour_factor.b, 0.85f, 1e-4f);  // mannequin_left is blue
   const Bounds& bounds = model.rest_bounds();
@@ -95,7 +95,7 @@ TEST(CharacterModel, RestPoseSkinsEveryVertexOntoItself) {
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const CharacterModel& model = *mannequin.model;
   const std::vector<glm::mat4> joints = skin_joint_matrices(model, rest_node_world_matrices(model));
-  for (const CharacterPrimitive& primitive : model.primitives()) {
+  for (const GltfPrimitive& primitive : model.primitives()) {
     for (std::size_t v = 0; v < primitive.vertices.size(); v += 17) {
       const glm::vec3 skinned = skin_position(primitive.vertices[v], joints);
       EXPECT_LT(glm::length(skinned - primitive.vertices[v].position), 1e-4f) << "vertex " << v;
@@ -173,10 +173,11 @@ TEST(CharacterModel, LoadsAMinimalSkinnedGltf) {
 TEST(CharacterModel, BadFilesNameTheFileAndTheProblem) {
   const fs::path dir = scratch_dir();
   const std::string missing = (dir / "absent.glb").string();
-  EXPECT_NE(load_error(missing).find(missing + ": no such file"), std::string::npos) << load_error(missing);
+  EXPECT_NE(load_error(missing).find(missing + ": cannot open"), std::string::npos) << load_error(missing);
 
   std::ofstream(dir / "model.obj") << "v 0 0 0";
-  EXPECT_NE(load_error((dir / "model.obj").string()).find("not a glTF file"), std::string::npos);
+  EXPECT_NE(load_error((dir / "model.obj").string()).find("model.obj: a glTF file must end in .glb or .gltf"),
+            std::string::npos);
 
   std::ofstream(dir / "broken.gltf") << "{\"asset\": ";
   const std::string broken = load_error((dir / "broken.gltf").string());
@@ -199,9 +200,10 @@ TEST(CharacterModel, BadGlbBytesAreRefused) {
   MotionHandle motion = make_test_motion(TestPose::kLeftForearmRaised);
   const PosedCharacter mannequin = make_posed_mannequin(motion.get());
   const std::vector<std::uint8_t> glb = encode_clip_glb(mannequin.clip.get());
-  EXPECT_NE(glb_error({}).find("test.glb: the .glb is empty"), std::string::npos);
+  EXPECT_NE(glb_error({}).find("test.glb: not a GLB file"), std::string::npos) << glb_error({});
   const std::vector<std::uint8_t> truncated(glb.begin(), glb.begin() + glb.size() / 2);
-  EXPECT_NE(glb_error(truncated).find("test.glb: cannot read the .glb"), std::string::npos) << glb_error(truncated);
+  EXPECT_NE(glb_error(truncated).find("test.glb: GLB length field does not match"), std::string::npos)
+      << glb_error(truncated);
   const std::vector<std::uint8_t> garbage(1000, 0x41);
   EXPECT_NE(glb_error(garbage).find("test.glb"), std::string::npos);
 }

@@ -30,7 +30,7 @@ TEST(TexturedCharacterModel, LoadsItsBaseColourTextures) {
   EXPECT_EQ(model.primitives().size(), 3u);
   EXPECT_EQ(model.textures().size(), 3u);  // body, hair and eye base colours
   for (const CharacterTexture& texture : model.textures()) EXPECT_FALSE(texture.image.empty()) << texture.name;
-  for (const CharacterMaterial& material : model.materials()) EXPECT_GE(material.base_colour_texture, 0) << material.name;
+  for (const GltfMaterial& material : model.materials()) EXPECT_GE(material.base_colour_texture, 0) << material.name;
   EXPECT_NEAR(model.rest_bounds().size().y, 1.75f, 0.2f);
   bool noted_missing_normal_map = false;
   for (const std::string& note : model.notes()) noted_missing_normal_map |= note.find("T_Superhero_Male_Normal.png") != std::string::npos;

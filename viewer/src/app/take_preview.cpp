@@ -11,12 +11,15 @@ std::unique_ptr<CharacterPreview> load_character_preview(const std::string& path
   preview->path = path;
   preview->character = load_character(path);
   preview->joint_names = character_joint_names(preview->character.get());
-  size_t size = 0;
-  check(c2g2_character_encode_glb(preview->character.get(), nullptr, 0, &size), "c2g2_character_encode_glb");
-  std::vector<uint8_t> glb(size);
-  check(c2g2_character_encode_glb(preview->character.get(), glb.data(), glb.size(), &size), "c2g2_character_encode_glb");
-  preview->mesh = std::make_shared<const CharacterModel>(
-      CharacterModel::load_glb(glb.data(), glb.size(), path.empty() ? "the built-in mannequin" : path));
+  // A file is drawn as read from disk by the SDK's own glTF reader; the
+  // mannequin is made inside the SDK, so only its .glb crosses the C ABI.
+  if (path.empty()) {
+    const std::vector<std::uint8_t> glb = encode_character_glb(preview->character.get());
+    preview->mesh =
+        std::make_shared<const CharacterModel>(CharacterModel::load_glb(glb.data(), glb.size(), "the built-in mannequin"));
+  } else {
+    preview->mesh = std::make_shared<const CharacterModel>(CharacterModel::load_file(path));
+  }
   return preview;
 }
 

@@ -1,8 +1,7 @@
 # c2g2_viewer_render: the viewport renderer (skinned character, TED stick
 # figure, grid) drawing into FBOs, plus PNG read-back. OpenGL through
-# c2g2_viewer_gl only; the SDK through its public C headers only.
-find_package(glm REQUIRED)
-find_package(TinyGLTF REQUIRED)  # Debian's shared libtinygltf (its images decode through libstb)
+# c2g2_viewer_gl only; the SDK through its public C headers only, characters
+# read with the plugin's torch-free glTF reader (c2g2_gltf).
 find_library(STB_LIBRARY stb REQUIRED)
 
 add_library(c2g2_viewer_render STATIC
@@ -22,7 +21,7 @@ add_library(c2g2_viewer_render STATIC
   stick_figure_renderer.cpp
   viewport_renderer.cpp)
 target_link_libraries(c2g2_viewer_render
-  PUBLIC c2g2_viewer_gl c2g2_viewer_io c2g2::c2g2 glm::glm
-  PRIVATE TinyGLTF::TinyGLTF ${STB_LIBRARY})
-target_include_directories(c2g2_viewer_render PRIVATE ${STB_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
+  PUBLIC c2g2_viewer_gl c2g2_viewer_io c2g2::c2g2 c2g2_gltf glm::glm
+  PRIVATE ${STB_LIBRARY})
+target_include_directories(c2g2_viewer_render PRIVATE ${STB_INCLUDE_DIR})
 target_compile_options(c2g2_viewer_render PRIVATE -Wall -Wextra)

@@ -27,7 +27,7 @@ std::vector<glm::mat4> world_from_locals(const CharacterModel& model, const std:
 std::vector<glm::mat4> rest_locals(const CharacterModel& model) {
   std::vector<glm::mat4> locals;
   locals.reserve(model.nodes().size());
-  for (const CharacterNode& node : model.nodes()) locals.push_back(compose(node.translation, node.rotation, node.scale));
+  for (const GltfNode& node : model.nodes()) locals.push_back(glm::mat4(node.rest.matrix()));
   return locals;
 }
 
@@ -40,15 +40,18 @@ bool finite(const float* values, int count) {
 
 }  // namespace
 
-PoseBinding::PoseBinding(const CharacterModel& model, const std::vector<std::string>& joint_names) {
-  nodes_.reserve(joint_names.size());
-  for (std::size_t joint = 0; joint < joint_names.size(); ++joint) {
-    const int node = model.find_node(joint_names[joint]);
-    if (node < 0) {
-      throw std::runtime_error(model.label() + ": no node is named '" + joint_names[joint] + "' (joint " +
-                               std::to_string(joint) + " of the character's skeleton)");
+PoseBinding::PoseBinding(const CharacterModel& model, const std::vector<std::string>& joint_names)
+    : nodes_(skeleton_nodes(model.hierarchy())) {
+  for (std::size_t joint = 0; joint < joint_names.size() && joint < nodes_.size(); ++joint) {
+    const std::string name = joint_name(model.hierarchy(), nodes_[joint]);
+    if (name != joint_names[joint]) {
+      throw std::runtime_error(model.label() + ": joint " + std::to_string(joint) + " of the character's skeleton is '" +
+                               joint_names[joint] + "', but the file's is '" + name + "'");
     }
-    nodes_.push_back(node);
+  }
+  if (joint_names.size() != nodes_.size()) {
+    throw std::runtime_error(model.label() + ": the character's skeleton has " + std::to_string(joint_names.size()) +
+                             " joints, the file's " + std::to_string(nodes_.size()));
   }
 }
 
@@ -73,14 +76,14 @@ std::vector<glm::mat4> posed_node_world_matrices(const CharacterModel& model, co
   }
   for (std::size_t joint = 0; joint < joints; ++joint) {
     const int node_index = binding.node_of_joint(joint);
-    const CharacterNode& node = model.nodes()[node_index];
+    const GltfNode& node = model.nodes()[node_index];
     const float* q = &pose.rotations[joint * 4];
     if (!finite(q, 4)) throw std::runtime_error(model.label() + ": the pose's rotation of '" + node.name + "' is not finite");
     glm::quat rotation(q[3], q[0], q[1], q[2]);
     const float length = glm::length(rotation);
     if (length < 1e-6f) throw std::runtime_error(model.label() + ": the pose's rotation of '" + node.name + "' is zero");
     rotation /= length;
-    glm::vec3 translation = node.translation;
+    glm::vec3 translation(node.rest.translation);
     if (!pose.translations.empty()) {
       const float* t = &pose.translations[joint * 3];
       if (!finite(t, 3)) {
@@ -88,13 +91,13 @@ std::vector<glm::mat4> posed_node_world_matrices(const CharacterModel& model, co
       }
       translation = glm::vec3(t[0], t[1], t[2]);
     }
-    locals[node_index] = compose(translation, rotation, node.scale);
+    locals[node_index] = compose(translation, rotation, glm::vec3(node.rest.scale));
   }
   return world_from_locals(model, locals);
 }
 
 std::vector<glm::mat4> skin_joint_matrices(const CharacterModel& model, const std::vector<glm::mat4>& node_world) {
-  const CharacterSkin& skin = model.skin();
+  const GltfMeshSkin& skin = model.skin();
   std::vector<glm::mat4> matrices(skin.joint_nodes.size());
   for (std::size_t joint = 0; joint < skin.joint_nodes.size(); ++joint) {
     matrices[joint] = node_world.at(skin.joint_nodes[joint]) * skin.inverse_bind_matrices[joint];
@@ -102,7 +105,7 @@ std::vector<glm::mat4> skin_joint_matrices(const CharacterModel& model, const st
   return matrices;
 }
 
-glm::vec3 skin_position(const CharacterVertex& vertex, const std::vector<glm::mat4>& joint_matrices) {
+glm::vec3 skin_position(const GltfVertex& vertex, const std::vector<glm::mat4>& joint_matrices) {
   glm::mat4 blended(0.0f);
   for (int i = 0; i < 4; ++i) blended += joint_matrices.at(vertex.joints[i]) * vertex.weights[i];
   return glm::vec3(blended * glm::vec4(vertex.position, 1.0f));

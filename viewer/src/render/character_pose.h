@@ -23,13 +23,15 @@ struct CharacterPose {
   bool empty() const { return rotations.empty(); }
 };
 
-// Which node of the model each of the c2g2 character's joints drives,
-// matched by name (c2g2_character_joint_name).
+// Which node of the model each of the c2g2 character's joints drives. The SDK
+// makes its joints from the same file with the same reader, so joint i is
+// skeleton_nodes()[i] (gltf/gltf_hierarchy.h); the names
+// (c2g2_character_joint_name) only confirm that the two belong together.
 class PoseBinding {
  public:
   PoseBinding() = default;
-  // Throws std::runtime_error naming the model and the first joint it has
-  // no node for.
+  // Throws std::runtime_error naming the model and the first joint whose
+  // name differs, or both joint counts.
   PoseBinding(const CharacterModel& model, const std::vector<std::string>& joint_names);
 
   std::size_t joint_count() const { return nodes_.size(); }
@@ -53,7 +55,7 @@ std::vector<glm::mat4> posed_node_world_matrices(const CharacterModel& model, co
 std::vector<glm::mat4> skin_joint_matrices(const CharacterModel& model, const std::vector<glm::mat4>& node_world);
 
 // Where linear blend skinning puts a vertex (the GPU does the same).
-glm::vec3 skin_position(const CharacterVertex& vertex, const std::vector<glm::mat4>& joint_matrices);
+glm::vec3 skin_position(const GltfVertex& vertex, const std::vector<glm::mat4>& joint_matrices);
 
 }  // namespace c2g2::viewer
 

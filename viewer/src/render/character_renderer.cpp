@@ -46,29 +46,29 @@ CharacterRenderer::CharacterRenderer(std::shared_ptr<const CharacterModel> model
     throw std::runtime_error(model_->label() + ": " + std::to_string(model_->skin().joint_nodes.size()) +
                              " skin joints are more than this GPU's " + std::to_string(max_texture_size_));
   }
-  for (const CharacterPrimitive& primitive : model_->primitives()) {
+  for (const GltfPrimitive& primitive : model_->primitives()) {
     GpuPrimitive gpu;
     glGenVertexArrays(1, &gpu.vertex_array);
     glGenBuffers(1, &gpu.vertex_buffer);
     glGenBuffers(1, &gpu.index_buffer);
     glBindVertexArray(gpu.vertex_array);
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vertex_buffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(primitive.vertices.size() * sizeof(CharacterVertex)),
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(primitive.vertices.size() * sizeof(GltfVertex)),
                  primitive.vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.index_buffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(primitive.indices.size() * sizeof(std::uint32_t)),
                  primitive.indices.data(), GL_STATIC_DRAW);
-    const GLsizei stride = sizeof(CharacterVertex);
+    const GLsizei stride = sizeof(GltfVertex);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(CharacterVertex, position)));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GltfVertex, position)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(CharacterVertex, normal)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GltfVertex, normal)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(CharacterVertex, uv)));
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GltfVertex, uv)));
     glEnableVertexAttribArray(3);
-    glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, stride, reinterpret_cast<const void*>(offsetof(CharacterVertex, joints)));
+    glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, stride, reinterpret_cast<const void*>(offsetof(GltfVertex, joints)));
     glEnableVertexAttribArray(4);
-    glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(CharacterVertex, weights)));
+    glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(GltfVertex, weights)));
     glBindVertexArray(0);
     gpu.index_count = static_cast<GLsizei>(primitive.indices.size());
     primitives_.push_back(gpu);
@@ -129,18 +129,18 @@ void CharacterRenderer::draw(const glm::mat4& view_projection, const SceneLighti
 }
 
 void CharacterRenderer::draw_primitives(bool blended, const std::vector<glm::mat4>& node_world) {
-  const std::vector<CharacterPrimitive>& primitives = model_->primitives();
+  const std::vector<GltfPrimitive>& primitives = model_->primitives();
   for (std::size_t i = 0; i < primitives.size(); ++i) {
-    const CharacterPrimitive& primitive = primitives[i];
-    const CharacterMaterial& material = model_->material_of(primitive);
-    if ((material.alpha_mode == AlphaMode::kBlend) != blended) continue;
+    const GltfPrimitive& primitive = primitives[i];
+    const GltfMaterial& material = model_->material_of(primitive);
+    if ((material.alpha_mode == GltfAlphaMode::kBlend) != blended) continue;
     if (material.double_sided) glDisable(GL_CULL_FACE);
     else glEnable(GL_CULL_FACE);
     glUniform1i(program_.uniform("u_skinned"), primitive.skinned ? 1 : 0);
     const glm::mat4 model = primitive.skinned ? glm::mat4(1.0f) : node_world[primitive.node];
     glUniformMatrix4fv(program_.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model));
     glUniform4fv(program_.uniform("u_base_colour"), 1, glm::value_ptr(material.base_colour_factor));
-    glUniform1f(program_.uniform("u_alpha_cutoff"), material.alpha_mode == AlphaMode::kMask ? material.alpha_cutoff : -1.0f);
+    glUniform1f(program_.uniform("u_alpha_cutoff"), material.alpha_mode == GltfAlphaMode::kMask ? material.alpha_cutoff : -1.0f);
     const bool textured = material.base_colour_texture >= 0;
     glUniform1i(program_.uniform("u_has_texture"), textured ? 1 : 0);
     glActiveTexture(GL_TEXTURE0 + kBaseColourUnit);

@@ -70,13 +70,31 @@ StickFigureMotion stick_figure_motion(const c2g2_motion* motion) {
   return result;
 }
 
-std::vector<std::uint8_t> encode_clip_glb(const c2g2_clip* clip) {
+namespace {
+
+// A C ABI call that writes bytes, asked for the size first.
+template <typename Encode>
+std::vector<std::uint8_t> encoded_bytes(Encode encode, const char* call) {
   size_t size = 0;
-  check(c2g2_clip_encode_glb(clip, nullptr, nullptr, 0, &size), "c2g2_clip_encode_glb");
+  check(encode(nullptr, 0, &size), call);
   std::vector<std::uint8_t> bytes(size);
-  check(c2g2_clip_encode_glb(clip, nullptr, bytes.data(), bytes.size(), &size), "c2g2_clip_encode_glb");
+  check(encode(bytes.data(), bytes.size(), &size), call);
   bytes.resize(size);
   return bytes;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_clip_glb(const c2g2_clip* clip) {
+  return encoded_bytes([clip](void* dst, size_t capacity, size_t* written) {
+    return c2g2_clip_encode_glb(clip, nullptr, dst, capacity, written);
+  }, "c2g2_clip_encode_glb");
+}
+
+std::vector<std::uint8_t> encode_character_glb(const c2g2_character* character) {
+  return encoded_bytes([character](void* dst, size_t capacity, size_t* written) {
+    return c2g2_character_encode_glb(character, dst, capacity, written);
+  }, "c2g2_character_encode_glb");
 }
 
 }  // namespace c2g2::viewer

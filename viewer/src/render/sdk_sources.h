@@ -1,5 +1,6 @@
 // What the renderer reads from the SDK (public C ABI only): a character's
-// joint names, a clip's pose at a time, a motion's joints, a clip as .glb.
+// joint names, a clip's pose at a time, a motion's joints, a clip or a
+// character as .glb.
 // Every function throws std::runtime_error with the SDK's last error message.
 #ifndef C2G2_VIEWER_RENDER_SDK_SOURCES_H
 #define C2G2_VIEWER_RENDER_SDK_SOURCES_H
@@ -28,6 +29,10 @@ StickFigureMotion stick_figure_motion(const c2g2_motion* motion);
 // c2g2_clip_encode_glb: the clip's character (mesh included) with the clip,
 // ready for CharacterModel::load_glb.
 std::vector<std::uint8_t> encode_clip_glb(const c2g2_clip* clip);
+
+// c2g2_character_encode_glb: the character as loaded, for
+// CharacterModel::load_glb (the built-in mannequin has no file to read).
+std::vector<std::uint8_t> encode_character_glb(const c2g2_character* character);
 
 }  // namespace c2g2::viewer
 
