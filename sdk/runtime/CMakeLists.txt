@@ -19,7 +19,8 @@ add_custom_command(OUTPUT ${c2g2_include_stamp}
           "-DROOTS=${CMAKE_CURRENT_SOURCE_DIR};${PROJECT_SOURCE_DIR}/sdk/include;${PROJECT_SOURCE_DIR}/plugin/src;${PROJECT_SOURCE_DIR}/plugin/include"
           -DSTAMP=${c2g2_include_stamp} -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake
   DEPENDS ${c2g2_runtime_files} ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeIncludes.cmake
-  COMMENT "Checking that the runtime and the plugin include no offline header")
+  COMMENT "Checking that the runtime and the plugin include no offline header"
+  VERBATIM)
 add_custom_target(c2g2_runtime_include_check DEPENDS ${c2g2_include_stamp})
 add_dependencies(c2g2_runtime c2g2_runtime_include_check)
 set(C2G2_OFFLINE_FOLDERS "${c2g2_offline_folders}" CACHE INTERNAL "sdk/offline's folders, for the include check")
