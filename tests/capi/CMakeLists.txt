@@ -1,5 +1,7 @@
 # The C ABI (libc2g2.so): a C99 client of both headers, the C++ contract
-# tests on a real model, the plugin part, and the exported symbol table.
+# tests on a real model (the shipped models/default), the plugin part, and
+# the exported symbol table.
+set(c2g2_capi_test_pack ${PROJECT_SOURCE_DIR}/models/default)
 
 # C99, pedantic: catches any C++-ism or non-C99 construct in the headers.
 add_executable(test_capi_c test_capi_c.c)
@@ -13,7 +15,7 @@ endif()
 add_test(NAME capi_c_contract COMMAND test_capi_c)
 set_tests_properties(capi_c_contract PROPERTIES LABELS "unit")
 
-c2g2_add_test(test_capi SOURCES test_capi.cpp LABELS unit golden LIBS c2g2_capi c2g2_test_golden_pack)
+c2g2_add_test(test_capi SOURCES test_capi.cpp LABELS unit LIBS c2g2_capi)
 target_compile_definitions(test_capi PRIVATE C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>")
 
 c2g2_add_test(test_capi_headers SOURCES test_capi_headers.cpp LABELS unit)
@@ -25,28 +27,22 @@ if(TARGET c2g2_plugin)
 endif()
 
 if(TARGET engine_host)
-  c2g2_add_test(test_engine_host SOURCES test_engine_host.cpp LABELS tool golden LIBS c2g2_test_golden_pack)
+  c2g2_add_test(test_engine_host SOURCES test_engine_host.cpp LABELS tool)
   target_compile_definitions(test_engine_host PRIVATE C2G2_ENGINE_HOST="$<TARGET_FILE:engine_host>"
                                                       C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>")
   add_dependencies(test_engine_host engine_host c2g2_capi)
 endif()
 
-# plugin/python: the ctypes binding's own tests, on a golden pack written by
-# the fixture (they skip the generation tests without ../shared/golden, and
-# exit 77 when the library is missing).
+# plugin/python: the ctypes binding's own tests, on the shipped model pack
+# (they exit 77, skipped, when the library is missing).
 find_program(C2G2_CAPI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(C2G2_CAPI_PYTHON AND TARGET c2g2_plugin)
-  add_executable(capi_write_golden_pack write_golden_pack.cpp)
-  target_link_libraries(capi_write_golden_pack PRIVATE c2g2_test_golden_pack)
-  add_test(NAME capi_golden_pack COMMAND capi_write_golden_pack ${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2)
-  set_tests_properties(capi_golden_pack PROPERTIES FIXTURES_SETUP capi_golden_pack LABELS "unit;golden")
   add_test(NAME capi_python_binding
            COMMAND ${C2G2_CAPI_PYTHON} ${PROJECT_SOURCE_DIR}/plugin/python/tests/test_c2g2.py -v)
   set_tests_properties(capi_python_binding PROPERTIES
-                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2"
-                       FIXTURES_REQUIRED capi_golden_pack
+                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${c2g2_capi_test_pack}"
                        SKIP_RETURN_CODE 77
-                       LABELS "unit;golden")
+                       LABELS "unit")
 endif()
 
 # Install into a fresh prefix, then build an out-of-tree project against it
@@ -61,20 +57,17 @@ if(TARGET c2g2_plugin AND C2G2_PKG_CONFIG)
 endif()
 
 # LeakSanitizer over a whole generate / in-between / retarget / sample /
-# export cycle: engine_host with liblsan preloaded (no instrumented rebuild
-# needed; LSan replaces the allocator). Any leak fails the test (exit 23);
-# without the golden pack it is skipped (77).
+# export cycle on the shipped model pack: engine_host with liblsan preloaded
+# (no instrumented rebuild needed; LSan replaces the allocator). Any leak
+# fails the test (exit 23).
 execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=liblsan.so OUTPUT_VARIABLE c2g2_liblsan
                 OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(TARGET engine_host AND TARGET capi_write_golden_pack AND EXISTS "${c2g2_liblsan}")
-  set(c2g2_leak_pack ${CMAKE_CURRENT_BINARY_DIR}/golden.c2g2)
+if(TARGET engine_host AND EXISTS "${c2g2_liblsan}")
   add_test(NAME capi_engine_host_no_leaks
-           COMMAND sh -c "[ -d \"$1\" ] || { echo 'no golden pack: skipped'; exit 77; }; \
-LD_PRELOAD=\"$0\" LSAN_OPTIONS=exitcode=23 \"$2\" \"$3\" \"$1\" \"$4\""
-                   ${c2g2_liblsan} ${c2g2_leak_pack} $<TARGET_FILE:engine_host> $<TARGET_FILE:c2g2_capi>
+           COMMAND sh -c "LD_PRELOAD=\"$0\" LSAN_OPTIONS=exitcode=23 \"$1\" \"$2\" \"$3\" \"$4\""
+                   ${c2g2_liblsan} $<TARGET_FILE:engine_host> $<TARGET_FILE:c2g2_capi> ${c2g2_capi_test_pack}
                    ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(capi_engine_host_no_leaks PROPERTIES FIXTURES_REQUIRED capi_golden_pack SKIP_RETURN_CODE 77
-                       LABELS "tool;golden" TIMEOUT 600)
+  set_tests_properties(capi_engine_host_no_leaks PROPERTIES LABELS "tool" TIMEOUT 600)
 endif()
 
 # The runtime stands apart from the offline tools: libc2g2.so links no

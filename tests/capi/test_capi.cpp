@@ -1,8 +1,8 @@
-// The C ABI (libc2g2.so) on a real model pack built from the golden weights:
+// The C ABI (libc2g2.so) on the shipped model pack (models/default):
 // loading three ways, generation, real-length output, in-betweening, threads
 // (one model, four sessions), cancellation from another thread, objects made
 // and freed on another thread, the per-thread last error, and the dynamic
-// symbol table. Skips without ../shared/golden.
+// symbol table. Needs nothing from ../shared.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,9 +21,9 @@
 #include "c2g2/c2g2.h"
 #include "c2g2/c2g2_plugin.h"
 #include "motion/skeleton.h"
-#include "golden_pack.h"
-#include "io/safetensors.h"
+#include "io/model_pack_manifest.h"
 #include "run_command.h"
+#include "test_data.h"
 #include "test_paths.h"
 
 namespace {
@@ -74,13 +74,10 @@ std::string read_bytes(const std::string& path) {
 class CApi : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::string golden = c2g2::test::golden_dir();
-    if (golden.empty()) return;
-    pack_ = new std::string(c2g2::test::write_golden_pack(golden));
+    pack_ = new std::string(c2g2::test::default_model_dir());
     speech_ = new std::vector<float>(test_speech());
   }
   void SetUp() override {
-    if (!pack_) GTEST_SKIP() << "golden data not found: set C2G2_GOLDEN_DIR to ../shared/golden";
     ASSERT_C2G2_OK(c2g2_model_load_from_file(pack_->c_str(), model_.out()));
   }
 
@@ -109,6 +106,7 @@ std::string* CApi::pack_ = nullptr;
 std::vector<float>* CApi::speech_ = nullptr;
 
 TEST_F(CApi, DescribesTheModel) {
+  const c2g2::ModelPackManifest pack = c2g2::read_model_pack_manifest(*pack_);
   const char* name = nullptr;
   const char* skeleton = nullptr;
   int32_t pose_dim = 0, seeds = 0, srd = 0;
@@ -119,7 +117,7 @@ TEST_F(CApi, DescribesTheModel) {
   ASSERT_C2G2_OK(c2g2_model_seed_frame_count(model_.p, &seeds));
   ASSERT_C2G2_OK(c2g2_model_has_speaker_decoder(model_.p, &srd));
   ASSERT_C2G2_OK(c2g2_model_fps(model_.p, &fps));
-  EXPECT_STREQ(name, "golden-random-weights");
+  EXPECT_EQ(name, pack.name);
   EXPECT_STREQ(skeleton, "ted_expressive");
   EXPECT_EQ(pose_dim, 126);
   EXPECT_EQ(seeds, 4);
@@ -127,13 +125,13 @@ TEST_F(CApi, DescribesTheModel) {
   EXPECT_EQ(fps, 15.0);
   double guidance = 0;
   ASSERT_C2G2_OK(c2g2_model_guidance_scale(model_.p, &guidance));
-  EXPECT_DOUBLE_EQ(guidance, 1.15);  // the official value the golden pack records
+  EXPECT_DOUBLE_EQ(guidance, pack.guidance_scale);  // the value the pack records
   int64_t parameters = 0;
   const char* manifest = nullptr;
   ASSERT_C2G2_OK(c2g2_model_parameter_count(model_.p, &parameters));
   ASSERT_C2G2_OK(c2g2_model_manifest_json(model_.p, &manifest));
   EXPECT_GT(parameters, 1000000);
-  EXPECT_NE(std::string(manifest).find("\"golden-random-weights\""), std::string::npos) << manifest;
+  EXPECT_NE(std::string(manifest).find("\"" + pack.name + "\""), std::string::npos) << manifest;
   EXPECT_NE(std::string(manifest).find("\"ted_expressive\""), std::string::npos) << manifest;
 }
 
@@ -197,7 +195,7 @@ TEST_F(CApi, FileMemoryAndReaderLoadsGiveTheSameModel) {
     std::memcpy(dst, f->data() + offset, n);
     return int64_t(n);
   };
-  ASSERT_C2G2_OK(c2g2_model_load_from_reader(&reader, "pak:golden", from_reader.out()));
+  ASSERT_C2G2_OK(c2g2_model_load_from_reader(&reader, "pak:default", from_reader.out()));
   const std::vector<float> a = generate(7), b = generate(7, from_memory.p), c = generate(7, from_reader.p);
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);
@@ -245,6 +243,10 @@ TEST_F(CApi, SamplerOptionsReachTheSampler) {
 
 TEST_F(CApi, GuidanceScaleSetsHowMuchTheSpeechSteers) {
   const std::vector<float> reversed(speech_->rbegin(), speech_->rend());
+  double own = 0;  // the model's own scale
+  ASSERT_C2G2_OK(c2g2_model_guidance_scale(model_.p, &own));
+  ASSERT_NE(own, 1.0);
+  ASSERT_NE(own, 4.0);
   auto run = [&](double guidance, const std::vector<float>& speech) {
     Session s;
     make_session(s, 5);
@@ -254,18 +256,18 @@ TEST_F(CApi, GuidanceScaleSetsHowMuchTheSpeechSteers) {
     EXPECT_EQ(c2g2_session_generate(s.p, m.out(), nullptr), C2G2_OK) << c2g2_last_error_message();
     const char* value = nullptr;
     EXPECT_EQ(c2g2_motion_provenance(m.p, "guidance_scale", &value), C2G2_OK);
-    EXPECT_DOUBLE_EQ(std::stod(value), guidance < 0 ? 1.15 : guidance);
+    EXPECT_DOUBLE_EQ(std::stod(value), guidance < 0 ? own : guidance);
     return dirs_of(m.p);
   };
   const std::vector<float> model_own = generate(5);
   // The model's own scale, given explicitly or restored by a negative value.
-  EXPECT_EQ(run(1.15, *speech_), model_own);
+  EXPECT_EQ(run(own, *speech_), model_own);
   EXPECT_EQ(run(-1.0, *speech_), model_own);
   const std::vector<float> plain = run(1.0, *speech_), strong = run(4.0, *speech_);
   EXPECT_NE(plain, model_own);
   EXPECT_NE(strong, model_own);
   // Other speech moves the motion, unless guidance 0 drops the condition altogether.
-  EXPECT_NE(run(1.15, reversed), model_own);
+  EXPECT_NE(run(own, reversed), model_own);
   EXPECT_EQ(run(0.0, reversed), run(0.0, *speech_));
 
   Session s;
@@ -279,8 +281,7 @@ TEST_F(CApi, GuidanceScaleSetsHowMuchTheSpeechSteers) {
 }
 
 TEST_F(CApi, RealLengthOutputWithAReference) {
-  const std::vector<float> ref =
-      c2g2::SafetensorsFile::open(c2g2::test::golden_dir() + "/sampler_500.safetensors").floats("input.real_ref_frame");
+  const std::vector<float> ref = c2g2::test::speaker_reference_frame();
   Session s;
   make_session(s, 2);
   EXPECT_EQ(c2g2_session_set_reference(s.p, ref.data(), 3), C2G2_INVALID_ARGUMENT);

@@ -1,20 +1,18 @@
 // plugin/examples/engine_host.c end to end: dlopen libc2g2.so, generate,
-// in-between, retarget, sample the pose at 60 Hz, export. Skips without
-// ../shared/golden (it needs a model pack).
+// in-between, retarget, sample the pose at 60 Hz, export, on the shipped
+// model pack.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
 
-#include "golden_pack.h"
 #include "run_command.h"
 #include "test_paths.h"
 
 namespace {
 
 TEST(EngineHost, DrivesAWholeTakeThroughDlopen) {
-  C2G2_GOLDEN_OR_SKIP(golden);
-  const std::string pack = c2g2::test::write_golden_pack(golden);
+  const std::string pack = c2g2::test::default_model_dir();
   const std::string out = c2g2::test::temp_dir("engine_host");
   const c2g2::test::CommandRun r = c2g2::test::run_command(
       std::string(C2G2_ENGINE_HOST) + " " + C2G2_CAPI_LIBRARY + " " + c2g2::test::shell_quote(pack) + " " +

@@ -1,5 +1,7 @@
 # plugin/: retargeting, glTF / BVH export, mannequin, previews. Tests marked
-# assets read the characters in ../shared/assets/characters and skip without them.
+# assets read the characters in ../shared/assets/characters and skip without
+# them; where an executable mixes both, those tests have ThirdParty in their
+# names and the others use the built-in mannequin.
 add_library(c2g2_plugin_test_support STATIC plugin_test_support.cpp)
 target_link_libraries(c2g2_plugin_test_support PUBLIC c2g2_plugin c2g2_offline c2g2_test_support)
 
@@ -12,20 +14,20 @@ target_link_libraries(c2g2_gltf_validator PUBLIC c2g2_plugin_test_support nlohma
 target_compile_definitions(c2g2_gltf_validator PRIVATE
   C2G2_GLTF_VALIDATOR_DIR="${PROJECT_SOURCE_DIR}/tools/node_modules/gltf-validator"
   C2G2_GLTF_VALIDATOR_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/gltf_validate.js")
-c2g2_add_test(test_gltf_export SOURCES test_gltf_export.cpp LABELS unit assets tool
+c2g2_add_test(test_gltf_export SOURCES test_gltf_export.cpp LABELS unit tool TEST_LABELS ThirdParty assets
               LIBS c2g2_plugin_test_support c2g2_gltf_validator TinyGLTF::TinyGLTF)
-c2g2_add_test(test_bvh_export SOURCES test_bvh_export.cpp LABELS unit assets LIBS c2g2_plugin_test_support)
+c2g2_add_test(test_bvh_export SOURCES test_bvh_export.cpp LABELS unit TEST_LABELS ThirdParty assets LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_mannequin SOURCES test_mannequin.cpp LABELS unit tool LIBS c2g2_plugin_test_support c2g2_gltf_validator)
-c2g2_add_test(test_pose_layering SOURCES test_pose_layering.cpp LABELS unit assets LIBS c2g2_plugin_test_support)
+c2g2_add_test(test_pose_layering SOURCES test_pose_layering.cpp LABELS unit TEST_LABELS ThirdParty assets LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_retarget_job SOURCES test_retarget_job.cpp LABELS unit LIBS c2g2_plugin_test_support PkgConfig::STB)
 
 # `c2g2 retarget` end to end; needs the c2g2 binary (which links libtorch).
-c2g2_add_test(test_retarget_cli SOURCES test_retarget_cli.cpp LABELS tool assets LIBS c2g2_plugin_test_support)
+c2g2_add_test(test_retarget_cli SOURCES test_retarget_cli.cpp LABELS tool TEST_LABELS ThirdParty assets LIBS c2g2_plugin_test_support)
 target_compile_definitions(test_retarget_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_retarget_cli c2g2)
 
-# `c2g2 generate --character` end to end on the golden pack.
-c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp LABELS tool golden assets
-              LIBS c2g2_plugin_test_support c2g2_test_golden_pack)
+# `c2g2 generate --character` end to end on the shipped model pack.
+c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp LABELS tool TEST_LABELS ThirdParty assets
+              LIBS c2g2_plugin_test_support c2g2_test_speech)
 target_compile_definitions(test_generate_character_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_generate_character_cli c2g2)

@@ -5,6 +5,7 @@
 
 #include "bvh/bvh_export.h"
 #include "gltf/gltf_character.h"
+#include "mannequin/mannequin.h"
 #include "mocap/bvh_reader.h"
 #include "plugin_test_support.h"
 #include "retarget/retarget_presets.h"
@@ -60,23 +61,35 @@ TEST(BvhExport, TedSkeletonReproducesEveryGeneratedBoneDirection) {
   EXPECT_LT(worst, 0.01);
 }
 
-TEST(BvhExport, CharacterSkeletonMatchesTheRetargetedPose) {
+// The character's BVH, read back, puts every joint where the retargeted pose
+// puts it (centimetres).
+void expect_bvh_matches_the_retargeted_pose(const GltfCharacter& ch, const BoundRetargetMap& map, const std::string& label) {
+  const RetargetResult r = retarget(source_drivers(test::generated_take()), ch.skeleton, map);
+  const Bvh bvh = parse_bvh(encode_character_bvh(ch.skeleton, r, map.metres_per_unit), label);
+  ASSERT_EQ(bvh.frames, r.frames);
+  const std::vector<double> pos = bvh_world_positions(bvh);
+  double worst = 0;
+  for (int64_t f = 0; f < r.frames; ++f) {
+    const std::vector<glm::dvec3> expected = test::world_positions(ch.skeleton, r, f);
+    for (int j = 0; j < ch.skeleton.joint_count(); ++j)
+      worst = std::max(worst, glm::length(at(pos, bvh.joints.size(), f, bvh_joint(bvh, ch.skeleton.joints[size_t(j)].name)) -
+                                          100.0 * expected[size_t(j)]));
+  }
+  EXPECT_LT(worst, 0.01) << label << ": worst joint position error, cm";
+}
+
+TEST(BvhExport, MannequinSkeletonMatchesTheRetargetedPose) {
+  const GltfCharacter ch = default_character();
+  expect_bvh_matches_the_retargeted_pose(
+      ch, bind_retarget_map(detect_retarget_map(ch.skeleton), ch.skeleton, nullptr, "mannequin"), "mannequin");
+}
+
+TEST(BvhExport, ThirdPartyCharacterSkeletonsMatchTheRetargetedPose) {
   C2G2_ASSETS_OR_SKIP(assets);
   for (const auto& c : test::test_characters()) {
     const GltfCharacter ch = read_gltf_character(assets + "/characters/" + c.name + "/" + c.file);
-    const BoundRetargetMap map = bind_retarget_map(retarget_preset(c.preset), ch.skeleton, &ch.document.json, c.name);
-    const RetargetResult r = retarget(source_drivers(test::generated_take()), ch.skeleton, map);
-    const Bvh bvh = parse_bvh(encode_character_bvh(ch.skeleton, r, map.metres_per_unit), c.name);
-    ASSERT_EQ(bvh.frames, r.frames);
-    const std::vector<double> pos = bvh_world_positions(bvh);
-    double worst = 0;
-    for (int64_t f = 0; f < r.frames; ++f) {
-      const std::vector<glm::dvec3> expected = test::world_positions(ch.skeleton, r, f);
-      for (int j = 0; j < ch.skeleton.joint_count(); ++j)
-        worst = std::max(worst, glm::length(at(pos, bvh.joints.size(), f, bvh_joint(bvh, ch.skeleton.joints[size_t(j)].name)) -
-                                            100.0 * expected[size_t(j)]));
-    }
-    EXPECT_LT(worst, 0.01) << c.name << ": worst joint position error, cm";
+    expect_bvh_matches_the_retargeted_pose(
+        ch, bind_retarget_map(retarget_preset(c.preset), ch.skeleton, &ch.document.json, c.name), c.name);
   }
 }
 

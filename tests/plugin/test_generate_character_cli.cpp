@@ -1,12 +1,19 @@
-// `c2g2 generate ... --out FILE.glb`: speech straight onto a character, on a
-// pack built from the golden weights (the README's main command).
+// `c2g2 generate ... --out FILE.glb`: speech straight onto a character (the
+// README's main command), on the shipped model pack with speech spoken by
+// espeak-ng. The built-in mannequin, also as a user's file, needs nothing
+// from ../shared; one test animates a third-party character from
+// ../shared/assets.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "audio/audio_windows.h"
+#include "audio/speech_audio.h"
 #include "gltf/gltf_character.h"
-#include "golden_pack.h"
+#include "gltf/gltf_document.h"
+#include "mannequin/mannequin.h"
 #include "run_command.h"
+#include "spoken_speech.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -17,25 +24,17 @@ namespace fs = std::filesystem;
 class GenerateCharacter : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::string golden = test::golden_dir(), assets = test::assets_dir();
-    if (golden.empty() || assets.empty()) return;
-    pack_ = new std::string(test::write_golden_pack(golden));
-    assets_ = new std::string(assets);
+    audio_ = new std::string(test::spoken_wav(test::kShortSentence));
     work_ = new std::string(test::temp_dir("generate_character"));
   }
-  void SetUp() override {
-    if (!pack_) GTEST_SKIP() << "needs ../shared/golden and ../shared/assets";
-  }
   static test::CommandRun generate(const std::string& args) {
-    return test::run_command(std::string(C2G2_CLI_PATH) + " generate --model " + *pack_ + " --audio " + *assets_ +
-                             "/speech/jfk/jfk.wav --sampler ddim --steps 4 --quiet " + args);
+    return test::run_command(std::string(C2G2_CLI_PATH) + " generate --model " + test::default_model_dir() +
+                             " --audio " + *audio_ + " --sampler ddim --steps 4 --quiet " + args);
   }
-  static std::string* pack_;
-  static std::string* assets_;
+  static std::string* audio_;
   static std::string* work_;
 };
-std::string* GenerateCharacter::pack_ = nullptr;
-std::string* GenerateCharacter::assets_ = nullptr;
+std::string* GenerateCharacter::audio_ = nullptr;
 std::string* GenerateCharacter::work_ = nullptr;
 
 TEST_F(GenerateCharacter, WritesTheAnimatedMannequinAndAPreview) {
@@ -44,13 +43,30 @@ TEST_F(GenerateCharacter, WritesTheAnimatedMannequinAndAPreview) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const GltfCharacter back = read_gltf_character(out);
   ASSERT_EQ(back.clips.size(), 1u);
-  EXPECT_GT(back.clips[0].duration, 5.0);  // the JFK clip is 11 s
+  // The whole take, which covers the speech.
+  const int64_t samples = load_speech(*audio_).waveform.size();
+  EXPECT_NEAR(back.clips[0].duration, double(take_frame_count(window_count(samples)) - 1) / 15.0, 1e-3);
+  EXPECT_GE(back.clips[0].duration, double(samples) / 16000.0 - 1.0 / 15.0);
   EXPECT_GT(fs::file_size(png), 1000u);
 }
 
-TEST_F(GenerateCharacter, AnimatesAUsersCharacter) {
+// A user's .glb that already has a clip: the mannequin animated once, then
+// animated again as a user's character, keeps its clip and gains ours.
+TEST_F(GenerateCharacter, AnimatesAUsersCharacterAndKeepsItsClips) {
+  const std::string first = *work_ + "/user.glb", out = *work_ + "/user_animated.gltf";
+  test::CommandRun r = generate("--out " + first);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = generate("--seed 2 --character " + first + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const GltfCharacter back = read_gltf_character(out);
+  ASSERT_EQ(back.clips.size(), 2u);  // the one it had, and ours
+  EXPECT_EQ(back.skeleton.joint_count(), read_gltf_character(first).skeleton.joint_count());
+}
+
+TEST_F(GenerateCharacter, AnimatesAThirdPartyCharacter) {
+  C2G2_ASSETS_OR_SKIP(assets);
   const std::string out = *work_ + "/michelle.gltf";
-  const test::CommandRun r = generate("--character " + *assets_ + "/characters/mixamo_michelle/Michelle.glb --out " + out);
+  const test::CommandRun r = generate("--character " + assets + "/characters/mixamo_michelle/Michelle.glb --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_gltf_character(out).clips.size(), 3u);  // its SambaDance and TPose, and ours
 }
@@ -59,10 +75,13 @@ TEST_F(GenerateCharacter, CharacterProblemsFailBeforeSampling) {
   test::CommandRun r = generate("--character " + *work_ + "/absent.glb --out " + *work_ + "/x.glb");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("absent.glb"), std::string::npos) << r.output;
-  r = generate("--character " + *assets_ + "/characters/rpm_brunette/brunette-t.glb --out " + *work_ + "/x.json");
+  const std::string character = *work_ + "/mannequin.glb";
+  write_gltf_document(character, mannequin_document());
+  r = generate("--character " + character + " --out " + *work_ + "/x.json");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("--character and --preview need a .glb, .gltf or .bvh --out"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(*work_ + "/x.glb"));
+  EXPECT_FALSE(fs::exists(*work_ + "/x.json"));
 }
 
 }  // namespace

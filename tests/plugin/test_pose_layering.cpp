@@ -1,6 +1,7 @@
 // Body-part masks and blending onto the rest pose or onto an existing clip.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
@@ -83,44 +84,88 @@ TEST(PoseLayering, AWeightBlendsBetweenTheBaseAndTheGesture) {
   }
 }
 
-TEST(PoseLayering, GesturesLayerOverAnExistingClipAndRideOnItsHips) {
-  C2G2_ASSETS_OR_SKIP(assets);
-  const GltfCharacter ch = read_gltf_character(assets + "/characters/mixamo_michelle/Michelle.glb");
-  const BoundRetargetMap map = bind_retarget_map(retarget_preset("mixamo"), ch.skeleton, &ch.document.json, "michelle");
-  const GltfClip& samba = find_clip(ch.clips, "SambaDance", "michelle");
+// Layers the generated take over `base` (a clip of `ch`) with the upper-body
+// mask: legs and hips follow the clip exactly, the hips' translation
+// included, and the arms follow the generated directions in the frame of the
+// moving hips. Returns the largest turn of the hips from their rest, degrees.
+double expect_gestures_ride_on(const GltfCharacter& ch, const BoundRetargetMap& map, const GltfClip& base) {
   RetargetOptions o;
   o.mask = "upper";
-  o.base_clip = &samba;
+  o.base_clip = &base;
   const Motion& take = test::generated_take();
   const RetargetResult r = retarget(source_drivers(take), ch.skeleton, map, o);
-  // Legs and hips follow the dance exactly, the hips' translation included.
   std::vector<glm::dquat> rot = ch.skeleton.rest_rotations();
   std::vector<glm::dvec3> tr;
   for (const CharacterJoint& j : ch.skeleton.joints) tr.push_back(j.translation);
   const int hips = map[B::kHips], knee = map[B::kLeftLowerLeg];
   EXPECT_TRUE(r.translation_animated[size_t(hips)]);
   EXPECT_TRUE(r.rotation_animated[size_t(knee)]);
+  double hips_travel = 0;
   for (int64_t f = 0; f < r.frames; f += 7) {
     std::vector<glm::dquat> fr = rot;
     std::vector<glm::dvec3> ft = tr;
-    sample_clip(samba, double(f) / 15.0, fr, ft);
+    sample_clip(base, double(f) / 15.0, fr, ft);
     EXPECT_LT(turn_degrees(r.rotation(f, knee), fr[size_t(knee)]), 1e-9);
     EXPECT_LT(glm::length(r.translation(f, hips) - ft[size_t(hips)]), 1e-9);
+    hips_travel = std::max(hips_travel, glm::length(ft[size_t(hips)] - tr[size_t(hips)]));
   }
-  // The arms follow the generated directions in the frame of the dancing hips.
+  EXPECT_GT(hips_travel, 0.0) << "the base clip does not move the hips";
   std::vector<glm::dquat> rest_rot, world_rot;
   std::vector<glm::dvec3> rest_pos;
   ch.skeleton.rest_pose(rest_rot, rest_pos);
   const std::vector<float> joints = take.joint_positions();
   auto ted = [&](int64_t f, const char* n) { return test::ted_joint(take, joints, f, n); };
-  double worst = 0;
+  double worst = 0, hips_turn_worst = 0;
   for (int64_t f = 0; f < r.frames; ++f) {
     const std::vector<glm::dvec3> pos = test::world_positions(ch.skeleton, r, f, &world_rot);
     const glm::dquat hips_turn = world_rot[size_t(hips)] * glm::inverse(rest_rot[size_t(hips)]);
+    hips_turn_worst = std::max(hips_turn_worst, turn_degrees(hips_turn, glm::dquat(1, 0, 0, 0)));
     const glm::dvec3 expected = hips_turn * (map.character_frame * (ted(f, "left_wrist") - ted(f, "left_elbow")));
     worst = std::max(worst, test::degrees_between(expected, pos[size_t(map[B::kLeftHand])] - pos[size_t(map[B::kLeftLowerArm])]));
   }
   EXPECT_LE(worst, 3.0);
+  return hips_turn_worst;
+}
+
+// A clip made here for the mannequin: the hips sway, bob and turn, the left
+// knee bends, over 2 s.
+GltfClip mannequin_sway(const GltfCharacter& ch, const BoundRetargetMap& map) {
+  GltfClip clip;
+  clip.name = "Sway";
+  ClipChannel hips_move, hips_turn, knee;
+  hips_move.joint = hips_turn.joint = map[B::kHips];
+  knee.joint = map[B::kLeftLowerLeg];
+  hips_move.path = ClipChannel::Path::kTranslation;
+  const glm::dvec3 hips_rest = ch.skeleton.joints[size_t(map[B::kHips])].translation;
+  const glm::dquat hips_rest_rot = ch.skeleton.joints[size_t(map[B::kHips])].rotation;
+  const glm::dquat knee_rest = ch.skeleton.joints[size_t(map[B::kLeftLowerLeg])].rotation;
+  auto push_quat = [](ClipChannel& c, const glm::dquat& q) {
+    for (double v : {q.x, q.y, q.z, q.w}) c.values.push_back(float(v));
+  };
+  for (int k = 0; k <= 8; ++k) {
+    const double t = 0.25 * k, phase = 2 * M_PI * t / 2.0;
+    for (ClipChannel* c : {&hips_move, &hips_turn, &knee}) c->times.push_back(float(t));
+    const glm::dvec3 p = hips_rest + glm::dvec3(0.08 * std::sin(phase), 0.03 * std::sin(2 * phase), 0.0);
+    for (double v : {p.x, p.y, p.z}) hips_move.values.push_back(float(v));
+    push_quat(hips_turn, glm::angleAxis(glm::radians(25.0) * std::sin(phase), glm::dvec3(0, 1, 0)) * hips_rest_rot);
+    push_quat(knee, glm::angleAxis(glm::radians(30.0) * (1 - std::cos(phase)), glm::dvec3(1, 0, 0)) * knee_rest);
+  }
+  clip.channels = {hips_move, hips_turn, knee};
+  clip.duration = 2.0;
+  return clip;
+}
+
+TEST(PoseLayering, GesturesLayerOverAClipAndRideOnItsHips) {
+  const Rig s;
+  const double hips_turn = expect_gestures_ride_on(s.character, s.map, mannequin_sway(s.character, s.map));
+  EXPECT_GT(hips_turn, 10.0) << "the clip should turn the hips";
+}
+
+TEST(PoseLayering, GesturesLayerOverAThirdPartyCharactersDanceAndRideOnItsHips) {
+  C2G2_ASSETS_OR_SKIP(assets);
+  const GltfCharacter ch = read_gltf_character(assets + "/characters/mixamo_michelle/Michelle.glb");
+  const BoundRetargetMap map = bind_retarget_map(retarget_preset("mixamo"), ch.skeleton, &ch.document.json, "michelle");
+  expect_gestures_ride_on(ch, map, find_clip(ch.clips, "SambaDance", "michelle"));
 }
 
 }  // namespace

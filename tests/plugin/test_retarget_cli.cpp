@@ -30,7 +30,7 @@ TEST(RetargetCli, WritesTheMannequinAnimationWithBvhAndPreview) {
   EXPECT_GT(fs::file_size(dir + "/take.png"), 1000u);
 }
 
-TEST(RetargetCli, PutsTheMotionOnAMixamoCharacterAsBvh) {
+TEST(RetargetCli, PutsTheMotionOnAThirdPartyMixamoCharacterAsBvh) {
   C2G2_ASSETS_OR_SKIP(assets);
   const std::string dir = test::temp_dir("retarget_cli_assets");
   const std::string motion = dir + "/take.json";

@@ -20,6 +20,8 @@ std::string existing_dir(const char* env_var, const char* fallback) {
 std::string golden_dir() { return existing_dir("C2G2_GOLDEN_DIR", C2G2_DEFAULT_GOLDEN_DIR); }
 std::string assets_dir() { return existing_dir("C2G2_ASSETS_DIR", C2G2_DEFAULT_ASSETS_DIR); }
 
+std::string default_model_dir() { return C2G2_DEFAULT_MODEL_DIR; }
+
 // Removes the directories handed out by temp_dir() when the test binary exits.
 struct TempDirs {
   std::vector<std::filesystem::path> dirs;

@@ -16,6 +16,11 @@ std::string assets_dir();
 // A fresh empty directory under the build's temp area, removed at exit.
 std::string temp_dir(const std::string& tag);
 
+// The model pack the repository ships (models/default, trained by this SDK):
+// the model for tests that need a trained pack but do not compare with the
+// official numbers.
+std::string default_model_dir();
+
 }  // namespace c2g2::test
 
 #define C2G2_GOLDEN_OR_SKIP(var)                                                                 \

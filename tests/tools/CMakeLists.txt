@@ -1,5 +1,5 @@
 # The c2g2 command line, driven end to end.
-c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool golden assets LIBS c2g2_test_golden_pack)
+c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool LIBS c2g2_test_speech)
 target_compile_definitions(test_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_cli c2g2)
 c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS tool LIBS c2g2_test_training)
@@ -29,7 +29,7 @@ add_test(NAME convert_official_checkpoint
          COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_checkpoint.py")
 set_tests_properties(convert_official_checkpoint PROPERTIES
                      LABELS "tool;golden"
-                     ENVIRONMENT "C2G2_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
+                     ENVIRONMENT "C2G2_DEFAULT_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
                      SKIP_RETURN_CODE 77
                      TIMEOUT 900)
 

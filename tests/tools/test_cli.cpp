@@ -1,4 +1,5 @@
-// The c2g2 command line end to end, on a pack built from the golden weights.
+// The c2g2 command line end to end, on the shipped model pack (models/default)
+// with speech spoken by espeak-ng: nothing from ../shared.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -6,11 +7,12 @@
 
 #include "audio/audio_windows.h"
 #include "audio/speech_audio.h"
-#include "golden_pack.h"
 #include "io/atomic_file.h"
-#include "io/safetensors.h"
+#include "io/model_pack_manifest.h"
 #include "motion/motion_io.h"
 #include "run_command.h"
+#include "spoken_speech.h"
+#include "test_data.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -22,14 +24,9 @@ test::CommandRun run(const std::string& args) { return test::run_command(std::st
 class Cli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::string golden = test::golden_dir(), assets = test::assets_dir();
-    if (golden.empty() || assets.empty()) return;
-    pack_ = new std::string(test::write_golden_pack(golden));
-    audio_ = new std::string(assets + "/speech/jfk/jfk.wav");
+    pack_ = new std::string(test::default_model_dir());
+    audio_ = new std::string(test::spoken_wav(test::kLongerSentence));
     work_ = new std::string(test::temp_dir("cli"));
-  }
-  void SetUp() override {
-    if (!pack_) GTEST_SKIP() << "needs ../shared/golden and ../shared/assets";
   }
   static std::string* pack_;
   static std::string* audio_;
@@ -43,9 +40,13 @@ std::string* Cli::work_ = nullptr;
 TEST_F(Cli, InfoDescribesThePack) {
   test::CommandRun r = run("info " + *pack_);
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  const ModelPackManifest m = read_model_pack_manifest(*pack_);
   EXPECT_NE(r.output.find("ted_expressive"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("golden-random-weights"), std::string::npos);
-  EXPECT_NE(r.output.find("1024 x 128"), std::string::npos);
+  EXPECT_NE(r.output.find("name           " + m.name + "\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("codebook " + std::to_string(m.codebook_size) + " x " + std::to_string(m.latent_dim)),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("speaker (SRD)  yes"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, GeneratesATakeCoveringTheSpeech) {
@@ -56,6 +57,7 @@ TEST_F(Cli, GeneratesATakeCoveringTheSpeech) {
   const Motion m = read_motion(out);
   const int64_t samples = load_speech(*audio_).waveform.size();
   EXPECT_EQ(m.frames, take_frame_count(window_count(samples)));
+  EXPECT_GE(m.frames, 94) << "the test speech should span three windows";
   EXPECT_EQ(m.skeleton, SkeletonKind::kTedExpressive);
   EXPECT_EQ(m.representation, DirRepresentation::kUnit);
   EXPECT_EQ(m.provenance.at("sampler"), "ddim");
@@ -75,7 +77,7 @@ TEST_F(Cli, RealLengthOutputFromAReferenceFrame) {
   Motion ref;
   ref.representation = DirRepresentation::kRealLength;
   ref.frames = 1;
-  ref.dirs = SafetensorsFile::open(test::golden_dir() + "/sampler_500.safetensors").floats("input.real_ref_frame");
+  ref.dirs = test::speaker_reference_frame();
   const std::string ref_path = *work_ + "/speaker.json", out = *work_ + "/real.json";
   write_motion(ref_path, ref);
   test::CommandRun r = run("generate " + fast() + " --real-length --reference " + ref_path + " --out " + out);

@@ -32,7 +32,10 @@ import torch
 REPO = Path(__file__).resolve().parents[2]
 CONVERTER = REPO / "tools" / "convert" / "convert_official_checkpoint.py"
 SCHEMA = REPO / "assets_schema" / "model_pack.schema.json"
-GOLDEN = Path(os.environ.get("C2G2_GOLDEN_DIR") or REPO.parent / "shared" / "golden")
+# C2G2_GOLDEN_DIR from the environment, else the build's default (ctest passes
+# the C2G2_GOLDEN_DIR CMake option as C2G2_DEFAULT_GOLDEN_DIR), else ../shared.
+GOLDEN = Path(os.environ.get("C2G2_GOLDEN_DIR") or os.environ.get("C2G2_DEFAULT_GOLDEN_DIR")
+              or REPO.parent / "shared" / "golden")
 SKIPPED = 77  # ctest SKIP_RETURN_CODE
 GOLDEN_FILES = ("manifest_vqvae.json", "manifest_srd.json", "manifest_pose_latent_diffusion.json",
                 "sampler_500.safetensors")

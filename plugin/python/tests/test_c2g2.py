@@ -5,6 +5,7 @@ C2G2_TEST_PACK a model pack directory for the generation tests (skipped
 without one). Run with /usr/bin/python3.
 """
 import ctypes
+import json
 import math
 import os
 import sys
@@ -143,8 +144,10 @@ class WithModel(unittest.TestCase):
         self.assertEqual(self.model.pose_dim, 126)
         self.assertTrue(self.model.has_speaker_decoder)
         self.assertGreater(self.model.parameter_count, 1000000)
-        self.assertEqual(self.model.manifest["name"], "golden-random-weights")
-        self.assertAlmostEqual(self.model.guidance_scale, 1.15)
+        with open(os.path.join(PACK, "manifest.json")) as f:
+            manifest = json.load(f)
+        self.assertEqual(self.model.manifest["name"], manifest["name"])
+        self.assertAlmostEqual(self.model.guidance_scale, manifest["diffusion"]["guidance_scale"])
 
     def test_generate_is_reproducible_and_inbetween_keeps_the_rest(self):
         s = self.session(5)

@@ -1,6 +1,7 @@
-// The viewer's controller on the real default model and speech: generate,
-// in-between a selection, undo/redo, keyframe pins, the speaker choice, the
-// timeline's view of the document, export and sessions. No GL needed.
+// The viewer's controller on the real default model and 5 s of speech-like
+// sound made by the test: generate, in-between a selection, undo/redo,
+// keyframe pins, the speaker choice, the timeline's view of the document,
+// export and sessions. No GL, no ../shared needed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,15 +14,15 @@
 namespace c2g2::viewer {
 namespace {
 
-using testing::asset;
 using testing::default_model_dir;
 using testing::fresh_dir;
 
 class ViewerControllerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    speech_ = asset("speech/jfk/jfk.wav");
-    if (speech_.empty()) GTEST_SKIP() << "needs ../shared/assets";
+    speech_ = testing::speech_like_wav(fresh_dir(std::string("controller_speech_") +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name()),
+                                       5.0);
     controller_ = std::make_unique<ViewerController>(1);
     controller_->open_model(default_model_dir());
     controller_->open_audio(speech_);
@@ -45,7 +46,7 @@ float max_difference(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 TEST_F(ViewerControllerTest, GeneratesAndInbetweensASelectionIntoANewTake) {
-  ASSERT_GT(controller_->frame_count(), 100);
+  ASSERT_GE(controller_->frame_count(), 94);  // three windows
   ASSERT_NE(controller_->waveform(), nullptr);
   EXPECT_FALSE(controller_->onset_frames().empty()) << "speech has onsets";
   generate();

@@ -1,13 +1,15 @@
 // c2g2-viewer --headless --script: a scripted in-betweening session whose
 // exported glTF changes only inside the interval and its blend frames, a
-// screenshot of the whole UI compared with a golden, sessions saved and
-// reloaded, and scripts with mistakes refused with the action named.
+// screenshot of the whole UI (compared with a golden on the JFK recording of
+// ../shared/assets), sessions saved and reloaded, and scripts with mistakes
+// refused with the action named.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "golden_image.h"
 #include "render/png_file.h"
@@ -38,10 +40,11 @@ bool frame_equal(const testing::ExportedChannel& a, const testing::ExportedChann
   return true;
 }
 
-TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) {
-  const std::string speech = asset("speech/jfk/jfk.wav");
-  if (speech.empty()) GTEST_SKIP() << "needs ../shared/assets";
-  const std::string dir = fresh_dir("headless_inbetween");
+// A scripted session on `speech`: generate, select [45, 75), in-between it
+// with another seed and guidance, screenshot the side-by-side layout, export
+// both takes, save and reload the session, export again. Checks the exports
+// and the session file; returns the screenshot's path ("" on failure).
+std::string run_inbetween_session(const std::string& speech, const std::string& dir) {
   const int64_t begin = 45, end = 75;
   const std::string script = write_script(dir, json::array({
       {{"action", "open_audio"}, {"path", speech}},
@@ -60,13 +63,16 @@ TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) 
       {{"action", "export"}, {"path", "take2_reloaded.glb"}},
   }));
   std::string output;
-  ASSERT_EQ(run_viewer(script, dir, output), 0) << output;
+  const int code = run_viewer(script, dir, output);
+  EXPECT_EQ(code, 0) << output;
+  if (code != 0) return "";
 
   const auto before = testing::read_exported_animation(dir + "/take1.glb", "Take 1");
   const auto after = testing::read_exported_animation(dir + "/take2.glb", "Take 1 in-between 1");
-  ASSERT_EQ(before.frames, after.frames);
-  ASSERT_EQ(before.channels.size(), after.channels.size());
-  ASSERT_GT(before.frames, end + 10);
+  EXPECT_EQ(before.frames, after.frames);
+  EXPECT_EQ(before.channels.size(), after.channels.size());
+  EXPECT_GT(before.frames, end + 10);
+  if (before.frames != after.frames || before.channels.size() != after.channels.size()) return "";
   for (int64_t f = 0; f < before.frames; ++f) {
     bool same = true;
     for (size_t c = 0; c < before.channels.size(); ++c) same = same && frame_equal(before.channels[c], after.channels[c], f);
@@ -83,11 +89,37 @@ TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) 
   // The reloaded session exports the same take.
   std::ifstream a(dir + "/take2.glb", std::ios::binary), b(dir + "/take2_reloaded.glb", std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
+  return dir + "/inbetween.png";
+}
 
-  // The whole UI, headless: menus, panels, the character with the stick
-  // figure beside it, and the timeline with both takes.
-  const RgbaImage shot = read_png_file(dir + "/inbetween.png");
-  const auto result = testing::check_golden(shot, std::string(C2G2_TEST_SOURCE_DIR) + "/tests/viewer/app/golden/inbetween_ui.png",
+TEST(ViewerHeadless, AScriptedInbetweenChangesOnlyTheIntervalOfTheExportedGltf) {
+  const std::string dir = fresh_dir("headless_inbetween");
+  const std::string shot = run_inbetween_session(testing::speech_like_wav(dir, 5.0), dir);
+  ASSERT_FALSE(shot.empty());
+  // The whole UI, headless: a drawn frame of the requested size, not a cleared buffer.
+  const RgbaImage image = read_png_file(shot);
+  EXPECT_EQ(image.width, 960);
+  EXPECT_EQ(image.height, 600);
+  std::set<uint32_t> colours;
+  for (size_t i = 0; i < image.pixel_count(); i += 7) {
+    const uint8_t* p = image.pixels.data() + i * 4;
+    colours.insert(uint32_t(p[0]) << 16 | uint32_t(p[1]) << 8 | p[2]);
+  }
+  EXPECT_GT(colours.size(), 50u) << "the screenshot looks blank";
+}
+
+// The same session on the JFK recording of ../shared/assets, whose UI
+// screenshot (menus, panels, the character with the stick figure beside it,
+// the timeline with both takes and the recording's waveform) is compared
+// with a golden image.
+TEST(ViewerHeadless, AScriptedInbetweenOnAThirdPartyRecordingDrawsTheGoldenUi) {
+  const std::string speech = asset("speech/jfk/jfk.wav");
+  if (speech.empty()) GTEST_SKIP() << "needs ../shared/assets";
+  const std::string dir = fresh_dir("headless_inbetween_jfk");
+  const std::string shot = run_inbetween_session(speech, dir);
+  ASSERT_FALSE(shot.empty());
+  const auto result = testing::check_golden(read_png_file(shot),
+                                            std::string(C2G2_TEST_SOURCE_DIR) + "/tests/viewer/app/golden/inbetween_ui.png",
                                             testing::GoldenTolerance{32, 0.02}, dir, "inbetween_ui");
   EXPECT_TRUE(result.passed()) << result.message;
 }

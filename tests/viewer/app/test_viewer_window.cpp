@@ -15,9 +15,8 @@ namespace {
 TEST(ViewerWindow, OpensUnderXvfbAndTakesAScreenshot) {
   std::string output;
   if (testing::run_command("command -v xvfb-run", output) != 0) GTEST_SKIP() << "xvfb-run is not installed";
-  const std::string speech = testing::asset("speech/jfk/jfk.wav");
-  if (speech.empty()) GTEST_SKIP() << "needs ../shared/assets";
   const std::string dir = testing::fresh_dir("window");
+  const std::string speech = testing::speech_like_wav(dir, 3.0);
   const std::string shot = dir + "/window.png";
   const int code = testing::run_command(
       std::string("xvfb-run -a -s '-screen 0 1280x800x24' \"") + C2G2_VIEWER_EXE + "\" --threads 1 --model \"" +

@@ -9,13 +9,21 @@
 #include <filesystem>
 #include <memory>
 
+#include "../viewer_test_data.h"
+
 namespace c2g2::viewer::testing {
 
 std::string default_model_dir() { return std::string(C2G2_TEST_SOURCE_DIR) + "/models/default"; }
 
 std::string asset(const std::string& relative) {
-  const std::string path = std::string(C2G2_TEST_ASSETS_DIR) + "/" + relative;
+  const std::string path = shared_assets_dir() + "/" + relative;
   return std::filesystem::exists(path) ? path : std::string();
+}
+
+std::string speech_like_wav(const std::string& dir, double seconds) {
+  const std::string path = dir + "/speech.wav";
+  write_speech_like_wav(path, seconds);
+  return path;
 }
 
 std::string fresh_dir(const std::string& name) {

@@ -1,5 +1,7 @@
 // Shared by the viewer app tests: where the default model, speech and
-// characters are, and reading an exported glTF animation back.
+// characters are, and reading an exported glTF animation back. The tests
+// make the speech they need (speech_like_wav); only the tests on the
+// third-party recordings and characters read ../shared/assets.
 #pragma once
 
 #include <string>
@@ -8,8 +10,11 @@
 namespace c2g2::viewer::testing {
 
 std::string default_model_dir();
-// ../shared/assets/<relative>, or "" when the assets are absent.
+// ../shared/assets/<relative> (C2G2_ASSETS_DIR in the environment names
+// ../shared/assets), or "" when the assets are absent.
 std::string asset(const std::string& relative);
+// Writes `seconds` of speech-like sound as DIR/speech.wav and returns its path.
+std::string speech_like_wav(const std::string& dir, double seconds);
 // A fresh folder under the test binary dir.
 std::string fresh_dir(const std::string& name);
 

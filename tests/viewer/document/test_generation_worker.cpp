@@ -1,5 +1,5 @@
 // The background generation worker on the real default model with 3 s of
-// real speech, DDIM 5 steps on one thread.
+// speech-like sound made by the test, DDIM 5 steps on one thread.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,6 +10,7 @@
 
 #include "document/generation_worker.h"
 #include "document/motion_data.h"
+#include "../viewer_test_data.h"
 #include "document_test_support.h"
 
 namespace c2g2::viewer {
@@ -19,7 +20,6 @@ using Clock = std::chrono::steady_clock;
 using test::ScratchFolder;
 
 const std::string kModelDir = std::string(C2G2_TEST_SOURCE_DIR) + "/models/default";
-const std::string kSpeech = std::string(C2G2_TEST_ASSETS_DIR) + "/speech/jfk/jfk.wav";
 
 SamplerSettings fast_settings(uint64_t seed) { return SamplerSettings{Sampler::kDdim, 5, 0.0, seed}; }
 
@@ -32,9 +32,8 @@ class GenerationWorkerTest : public ::testing::Test {
 
   void SetUp() override {
     if (!model_) GTEST_SKIP() << "no default model at " << kModelDir;
-    if (!std::filesystem::exists(kSpeech)) GTEST_SKIP() << "no speech asset at " << kSpeech;
     speech_ = scratch_.file("speech_3s.wav");
-    test::write_wav_prefix(kSpeech, speech_, 3.0);
+    testing::write_speech_like_wav(speech_, 3.0);
     worker_ = std::make_unique<GenerationWorker>(model_);
     worker_->load_speech(speech_);
     document_.set_model(kModelDir, worker_->take_shape());
@@ -91,7 +90,7 @@ TEST_F(GenerationWorkerTest, GeneratesATakeAsLongAsTheSpeech) {
   worker_->start(make_generate_job(document_, fast_settings(7), nullptr, 1));
   EXPECT_TRUE(worker_->busy());
   EXPECT_THROW(worker_->start(make_generate_job(document_, fast_settings(8), nullptr, 1)), std::runtime_error);
-  EXPECT_THROW(worker_->load_speech(kSpeech), std::runtime_error);
+  EXPECT_THROW(worker_->load_speech(speech_), std::runtime_error);
   const GenerationResult result = wait_for_result();
   EXPECT_FALSE(worker_->busy());
   ASSERT_EQ(result.status, GenerationResult::Status::kFinished) << result.error;

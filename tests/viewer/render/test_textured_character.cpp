@@ -4,14 +4,15 @@
 
 #include <filesystem>
 
+#include "../viewer_test_data.h"
 #include "render_golden_test.h"
 #include "test_scenes.h"
 
 namespace c2g2::viewer::testing {
 namespace {
 
-const std::string kSuperhero = std::string(C2G2_TEST_ASSETS_DIR) +
-                               "/characters/quaternius_superhero_male/Superhero_Male_FullBody.gltf";
+const std::string kSuperhero =
+    shared_assets_dir() + "/characters/quaternius_superhero_male/Superhero_Male_FullBody.gltf";
 
 class TexturedCharacter : public RenderGoldenTest {
  protected:
