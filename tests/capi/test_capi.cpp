@@ -528,9 +528,11 @@ TEST_F(CApi, ACharactersOwnBoneLengthsMakeASpeakerReference) {
     EXPECT_NEAR(length(normalized, b) / length(metres, b), length(normalized, 0) / length(metres, 0), 1e-4f);
   }
   EXPECT_NEAR(total, canonical, 1e-3);
-  // Each bone points along the mean pose.
+  // Each bone points along the model's mean pose.
+  const std::vector<float> mean = c2g2::read_model_pack_manifest(*pack_).mean_dir_vec;
+  ASSERT_EQ(mean.size(), 126u);
   for (size_t b = 0; b < 42; ++b) {
-    const float* m = spec.mean_dir_vec.data() + 3 * b;
+    const float* m = mean.data() + 3 * b;
     const float cosine = (m[0] * metres[3 * b] + m[1] * metres[3 * b + 1] + m[2] * metres[3 * b + 2]) /
                          (std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]) * length(metres, b));
     EXPECT_GT(cosine, 0.999f) << "bone " << b;
