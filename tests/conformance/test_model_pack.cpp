@@ -131,21 +131,31 @@ TEST(ModelPackLoading, OfficialCheckpointLayoutLoadsStrictly) {
   expect_failure(official_layout_weights(dir, "", "", "vqvae.quantize.codebook"), "vqvae.quantize.codebook");
 }
 
-TEST(ModelPackLoading, SaveAndLoadRoundTripPreservesOutputs) {
-  C2G2_GOLDEN_OR_SKIP(dir);
+// Saves `original`, loads it back and checks that the VQ-VAE and the audio
+// encoder give bit-identical outputs.
+void expect_save_and_load_round_trip(model::ModelPack& original) {
   torch::NoGradGuard no_grad;
-  auto original = test::golden_model_pack(dir);
   const std::string pack_dir = test::temp_dir("pack") + "/p";
-  model::save_model_pack(*original, pack_dir);
+  model::save_model_pack(original, pack_dir);
   auto loaded = model::load_model_pack(pack_dir);
-  EXPECT_EQ(loaded->manifest.name, original->manifest.name);
-  EXPECT_EQ(loaded->manifest.mean_dir_vec, original->manifest.mean_dir_vec);
+  EXPECT_EQ(loaded->manifest.name, original.manifest.name);
+  EXPECT_EQ(loaded->manifest.mean_dir_vec, original.manifest.mean_dir_vec);
   torch::Tensor x = torch::randn({1, 34, 126}) * 0.1;
   EXPECT_TRUE(test::all_close(loaded->vqvae->decode(loaded->vqvae->quantize_latent(loaded->vqvae->encode(x)).quantized),
-                              original->vqvae->decode(original->vqvae->quantize_latent(original->vqvae->encode(x)).quantized),
+                              original.vqvae->decode(original.vqvae->quantize_latent(original.vqvae->encode(x)).quantized),
                               0, 0));
   torch::Tensor wav = torch::randn({1, 36267}) * 0.1;
-  EXPECT_TRUE(test::all_close(loaded->ldm->audio_encoder(wav), original->ldm->audio_encoder(wav), 0, 0));
+  EXPECT_TRUE(test::all_close(loaded->ldm->audio_encoder(wav), original.ldm->audio_encoder(wav), 0, 0));
+}
+
+TEST(ModelPackLoading, SaveAndLoadRoundTripPreservesOutputs) {
+  C2G2_GOLDEN_OR_SKIP(dir);
+  expect_save_and_load_round_trip(*test::golden_model_pack(dir));
+}
+
+// The same on the shipped pack (models/default), which needs no ../shared.
+TEST(ModelPackLoading, TheShippedPacksSaveAndLoadRoundTripPreservesOutputs) {
+  expect_save_and_load_round_trip(*model::load_model_pack(test::default_model_dir()));
 }
 
 TEST(ModelPackLoading, BadPacksGiveClearErrors) {
