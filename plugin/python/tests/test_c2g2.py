@@ -134,6 +134,7 @@ def pack_tests(variable, seconds):
     class OnPack(unittest.TestCase):
         @classmethod
         def setUpClass(cls):
+            cls.pack = pack
             cls.model = c2g2.Model.load(pack)
             cls.speech = speech(seconds)
 
@@ -151,7 +152,7 @@ class WithModel(pack_tests("C2G2_TEST_PACK", 5.0)):
         self.assertEqual(self.model.pose_dim, 126)
         self.assertTrue(self.model.has_speaker_decoder)
         self.assertGreater(self.model.parameter_count, 1000000)
-        with open(os.path.join(PACK, "manifest.json")) as f:
+        with open(os.path.join(self.pack, "manifest.json")) as f:
             manifest = json.load(f)
         self.assertEqual(self.model.manifest["name"], manifest["name"])
         self.assertAlmostEqual(self.model.guidance_scale, manifest["diffusion"]["guidance_scale"])
