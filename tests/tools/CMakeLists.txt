@@ -1,8 +1,10 @@
 # The c2g2 command line, driven end to end.
-c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool LIBS c2g2_test_speech)
+c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool TEST_LABELS "^Cli.(Pins|SameSeed|Inbetween|BadInputs)" slow
+              LIBS c2g2_test_speech)
 target_compile_definitions(test_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_cli c2g2)
-c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS tool LIBS c2g2_test_training)
+c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS tool TEST_LABELS "^TrainingCli.TrainsResumes" slow
+              LIBS c2g2_test_training)
 target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>"
                            C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 add_dependencies(test_training_cli c2g2)
@@ -28,7 +30,7 @@ endif()
 add_test(NAME convert_official_checkpoint
          COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_checkpoint.py")
 set_tests_properties(convert_official_checkpoint PROPERTIES
-                     LABELS "tool;golden"
+                     LABELS "tool;golden;slow"
                      ENVIRONMENT "C2G2_DEFAULT_GOLDEN_DIR=${C2G2_GOLDEN_DIR};C2G2_CLI=$<TARGET_FILE:c2g2>"
                      SKIP_RETURN_CODE 77
                      TIMEOUT 900)
@@ -37,7 +39,7 @@ set_tests_properties(convert_official_checkpoint PROPERTIES
 # evaluator checkpoint the test builds, against the repository's models/default.
 add_test(NAME convert_official_fgd
          COMMAND "${C2G2_TOOLS_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_convert_official_fgd.py")
-set_tests_properties(convert_official_fgd PROPERTIES LABELS "tool" TIMEOUT 600)
+set_tests_properties(convert_official_fgd PROPERTIES LABELS "tool;slow" TIMEOUT 600)
 
 # A few seconds: converts small derived-cache LMDBs the test writes itself;
 # skipped (77) when python3-lmdb is not installed.

@@ -15,7 +15,7 @@ target_compile_definitions(c2g2_viewer_app_test_support PRIVATE
 c2g2_viewer_add_test(viewer_app_controller_test SOURCES test_viewer_controller.cpp
   LABELS app LIBS c2g2_viewer_app c2g2_viewer_app_test_support)
 c2g2_viewer_add_test(viewer_app_headless_test SOURCES test_viewer_headless.cpp
-  LABELS app tool TEST_LABELS ThirdParty assets
+  LABELS app tool TEST_LABELS ThirdParty assets "^ViewerHeadless.ScriptMistakes" slow
   LIBS c2g2_viewer_app_test_support c2g2_viewer_golden_image nlohmann_json::nlohmann_json)
 c2g2_viewer_add_test(viewer_app_window_test SOURCES test_viewer_window.cpp
   LABELS app tool LIBS c2g2_viewer_app_test_support c2g2_viewer_render)
