@@ -713,34 +713,8 @@ TEST_F(CApi, ErrorsAreClearAndPerThread) {
   EXPECT_EQ(here, c2g2_last_error_message());
 }
 
-// A mono 16-bit PCM WAV file of `samples` at 16 kHz.
-std::string wav_bytes(const std::vector<float>& samples) {
-  auto u32 = [](std::string& s, uint32_t v) {
-    for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
-  };
-  auto u16 = [](std::string& s, uint16_t v) {
-    s.push_back(char(v & 0xff));
-    s.push_back(char(v >> 8));
-  };
-  const uint32_t data_bytes = uint32_t(samples.size() * 2);
-  std::string w = "RIFF";
-  u32(w, 36 + data_bytes);
-  w += "WAVEfmt ";
-  u32(w, 16);
-  u16(w, 1);  // PCM
-  u16(w, 1);  // mono
-  u32(w, 16000);
-  u32(w, 32000);
-  u16(w, 2);
-  u16(w, 16);
-  w += "data";
-  u32(w, data_bytes);
-  for (float v : samples) u16(w, uint16_t(int16_t(std::lround(v * 32767.0f))));
-  return w;
-}
-
 TEST_F(CApi, SpeechFromAFileAndFromMemoryAgree) {
-  const std::string wav = wav_bytes(*speech_);
+  const std::string wav = c2g2::test::wav_pcm16_bytes(*speech_);
   const std::string path = c2g2::test::temp_dir("capi_speech") + "/speech.wav";
   {
     std::ofstream out(path, std::ios::binary);
