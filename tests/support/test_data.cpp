@@ -3,22 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <stdexcept>
 
 #include "motion/skeleton.h"
 
 namespace c2g2::test {
-
-std::vector<float> speech_like_signal(double seconds) {
-  std::vector<float> s(static_cast<size_t>(seconds * 16000));
-  for (size_t i = 0; i < s.size(); ++i) {
-    const double t = double(i) / 16000.0;
-    const double envelope = 0.5 + 0.5 * std::sin(2 * M_PI * 4.0 * t);
-    s[i] = float(0.3 * envelope * std::sin(2 * M_PI * (140.0 + 40.0 * std::sin(t)) * t));
-  }
-  return s;
-}
 
 std::string wav_pcm16_bytes(const std::vector<float>& samples, int sample_rate) {
   auto u32 = [](std::string& s, uint32_t v) {
@@ -43,13 +31,6 @@ std::string wav_pcm16_bytes(const std::vector<float>& samples, int sample_rate) 
   u32(w, data_bytes);
   for (float v : samples) u16(w, uint16_t(int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f))));
   return w;
-}
-
-std::string write_wav_file(const std::string& path, const std::vector<float>& samples, int sample_rate) {
-  std::ofstream out(path, std::ios::binary);
-  out << wav_pcm16_bytes(samples, sample_rate);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  return path;
 }
 
 std::vector<float> speaker_reference_frame(double scale) {
