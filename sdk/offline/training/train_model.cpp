@@ -1,10 +1,10 @@
 #include "training/train_model.h"
 
 #include <filesystem>
-#include <thread>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "sampler/generation_plan.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
 #include "training/training_loop.h"
@@ -60,7 +60,7 @@ TrainOutcome train_stage(const TrainRequest& r) {
                                           " stage, not " + training_stage_name(r.stage));
   if (r.out_dir.empty()) fail(ErrorCode::kInvalidArgument, "training needs an output directory");
   const ClipDatasetIndex index = read_clip_dataset_index(r.data_dir);
-  const int threads = r.threads > 0 ? r.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolved_threads(r.threads);
   torch::set_num_threads(threads);
 
   const nlohmann::json provenance = dataset_provenance(r.data_dir, index);

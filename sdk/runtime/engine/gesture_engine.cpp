@@ -83,10 +83,14 @@ int64_t GestureModel::parameter_count() const {
   return n;
 }
 
-GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+void check_speech(const Waveform& speech) {
   if (speech.sample_rate != kSpeechSampleRate)
     fail(ErrorCode::kInvalidArgument, "audio must be 16 kHz mono (got " + std::to_string(speech.sample_rate) + " Hz)");
   if (speech.samples.empty()) fail(ErrorCode::kInvalidArgument, "audio is empty");
+}
+
+GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
+  check_speech(speech);
   require_trained_diffusion(model.manifest(), "model pack '" + model.manifest().name + "'");
   return plan_generation(model.manifest(), model.has_speaker_decoder(), options,
                          take_frame_count(window_count(speech.size())));

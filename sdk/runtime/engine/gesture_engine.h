@@ -46,8 +46,10 @@ struct GenerationResult {
   int threads = 0;  // the compute threads the run used
 };
 
-// `options` checked against this model and the take of `speech` (16 kHz mono,
-// not empty).
+// Throws kInvalidArgument unless `speech` is 16 kHz mono and not empty.
+void check_speech(const Waveform& speech);
+
+// `options` checked against this model and the take of `speech`.
 GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options);
 
 GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options);

@@ -46,9 +46,7 @@ GestureSession::GestureSession(std::shared_ptr<const GestureModel> model) : mode
 }
 
 void GestureSession::set_speech(Waveform speech) {
-  if (speech.sample_rate != kSpeechSampleRate)
-    fail(ErrorCode::kInvalidArgument, "speech must be 16 kHz mono (got " + std::to_string(speech.sample_rate) + " Hz)");
-  if (speech.samples.empty()) fail(ErrorCode::kInvalidArgument, "the speech is empty");
+  check_speech(speech);
   speech_ = std::move(speech);
 }
 

@@ -7,10 +7,10 @@
 #include <cstring>
 #include <iterator>
 #include <string>
-#include <thread>
 
 #include "core/error.h"
 #include "model/noise_predictor.h"
+#include "sampler/generation_plan.h"
 
 namespace c2g2::sampler {
 namespace {
@@ -50,13 +50,11 @@ AlignedFloats copy_floats(const torch::Tensor& t) {
   return out;
 }
 
-int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
-
 }  // namespace
 
 FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, const FastNoisePredictorOptions& options)
     : kernels_(kernels::select_kernels(options.allow_avx512)),
-      team_(options.threads > 0 ? options.threads : hardware_threads()) {
+      team_(resolved_threads(options.threads)) {
   auto norm = [](const torch::nn::LayerNorm& ln) {
     return Norm{copy_floats(ln->weight), copy_floats(ln->bias), static_cast<float>(ln->options.eps())};
   };
