@@ -8,3 +8,6 @@
 add_library(c2g2_robustness_support STATIC file_state.cpp)
 target_include_directories(c2g2_robustness_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c2g2_robustness_support PUBLIC GTest::gtest)
+
+c2g2_add_test(test_json_nesting SOURCES test_json_nesting.cpp OFFLINE TORCH LABELS robustness unit
+              LIBS c2g2_robustness_support c2g2_plugin c2g2_capi)

@@ -6,7 +6,7 @@
 #
 # In the SDK tree the plugin adds this folder. A standalone viewer build
 # (viewer/CMakeLists.txt) has only the installed C ABI, so it adds this folder
-# from the same source tree and the SDK's file helpers are compiled in here.
+# from the same source tree.
 add_library(c2g2_gltf STATIC
   gltf_document.cpp
   node_transform.cpp
@@ -17,10 +17,9 @@ add_library(c2g2_gltf STATIC
 get_filename_component(c2g2_plugin_src_dir ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 target_include_directories(c2g2_gltf PUBLIC ${c2g2_plugin_src_dir})
 target_link_libraries(c2g2_gltf PUBLIC nlohmann_json::nlohmann_json glm::glm)
-if(TARGET c2g2_file_io)
-  target_link_libraries(c2g2_gltf PUBLIC c2g2_file_io)
-else()
-  get_filename_component(c2g2_sdk_runtime_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../../sdk/runtime ABSOLUTE)
-  target_sources(c2g2_gltf PRIVATE ${c2g2_sdk_runtime_dir}/io/atomic_file.cpp)
-  target_include_directories(c2g2_gltf PUBLIC ${c2g2_sdk_runtime_dir})
+# A standalone viewer build has no SDK tree targets: it builds the SDK's file
+# helpers (c2g2_file_io) from the same source tree.
+if(NOT TARGET c2g2_file_io)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/../../../sdk/runtime/io/file_io_library.cmake)
 endif()
+target_link_libraries(c2g2_gltf PUBLIC c2g2_file_io)

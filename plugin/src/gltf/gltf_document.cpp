@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 
 namespace c2g2 {
 namespace {
@@ -108,13 +109,9 @@ const char* image_mime_type(const std::string& file) {
 }
 
 ojson parse_json(const std::string& text, const std::string& label) {
-  try {
-    ojson doc = ojson::parse(text);
-    if (!doc.is_object()) fail(ErrorCode::kParse, label + ": the glTF JSON is not an object");
-    return doc;
-  } catch (const nlohmann::json::exception& e) {
-    fail(ErrorCode::kParse, label + ": invalid glTF JSON: " + e.what());
-  }
+  ojson doc = parse_ordered_json_document(text, label);
+  if (!doc.is_object()) fail(ErrorCode::kParse, label + ": the glTF JSON is not an object");
+  return doc;
 }
 
 // Checks every bufferView against the (single) buffer it now refers to.

@@ -5,6 +5,7 @@
 
 #include "c2g2/c2g2_plugin.h"
 #include "capi/capi_guard.h"
+#include "io/json_document.h"
 #include "plugin_capi/plugin_handles.h"
 #include "retarget/retarget_presets.h"
 
@@ -67,13 +68,7 @@ C2G2_API c2g2_status c2g2_retarget_map_decode(const char* json, size_t size, con
     const std::string name = label ? label : "retarget map buffer";
     if (size > RetargetMap::kMaxFileBytes)
       fail(ErrorCode::kInvalidArgument, name + ": " + std::to_string(size) + " bytes is larger than a retarget map may be");
-    nlohmann::json doc;
-    try {
-      doc = nlohmann::json::parse(json, json + size);
-    } catch (const nlohmann::json::exception& e) {
-      fail(ErrorCode::kParse, name + ": not JSON: " + e.what());
-    }
-    *out_map = new_map_handle(parse_retarget_map(doc, name));
+    *out_map = new_map_handle(parse_retarget_map(parse_json_document(std::string_view(json, size), name), name));
   });
 }
 

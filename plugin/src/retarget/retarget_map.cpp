@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 
 namespace c2g2 {
 namespace {
@@ -160,13 +161,7 @@ RetargetMap parse_retarget_map(const json& doc, const std::string& label) {
 
 RetargetMap read_retarget_map(const std::string& path) {
   const std::string text = read_file(path, RetargetMap::kMaxFileBytes);
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, path + ": invalid JSON: " + e.what());
-  }
-  return parse_retarget_map(doc, path);
+  return parse_retarget_map(parse_json_document(text, path), path);
 }
 
 }  // namespace c2g2

@@ -9,6 +9,7 @@
 #include "audio/waveform.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/safetensors.h"
 #include "motion/motion.h"
 
@@ -231,13 +232,7 @@ ClipDatasetIndex parse_clip_dataset_index(const json& doc, const std::string& la
 ClipDatasetIndex read_clip_dataset_index(const std::string& dir) {
   const std::string path = dir + "/" + kClipDatasetIndexFile;
   const std::string bytes = read_file(path, ClipDatasetIndex::kMaxIndexBytes);
-  json doc;
-  try {
-    doc = json::parse(bytes);
-  } catch (const json::parse_error& e) {
-    fail(ErrorCode::kParse, path + ": not valid JSON (" + e.what() + ")");
-  }
-  return parse_clip_dataset_index(doc, path);
+  return parse_clip_dataset_index(parse_json_document(bytes, path), path);
 }
 
 ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index, size_t shard) {

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "motion/rotations.h"
 #include "motion/skeleton.h"
 
@@ -203,13 +204,7 @@ JointMap parse_joint_map(const json& doc, const std::string& label) {
 }
 
 JointMap read_joint_map(const std::string& path) {
-  json doc;
-  try {
-    doc = json::parse(read_file(path, JointMap::kMaxFileBytes));
-  } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, path + ": not valid JSON (" + e.what() + ")");
-  }
-  return parse_joint_map(doc, path);
+  return parse_joint_map(parse_json_document(read_file(path, JointMap::kMaxFileBytes), path), path);
 }
 
 BoundJointMap::BoundJointMap(const JointMap& map, const SourceSkeleton& skeleton) : map_(map) {

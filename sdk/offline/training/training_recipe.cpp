@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/json_fields.h"
 #include "sampler/generation_options.h"
 
@@ -73,12 +74,7 @@ std::optional<TrainingStage> find_training_stage(const std::string& name) {
 }
 
 TrainingRecipe parse_training_recipe(const std::string& text, const std::string& label) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const std::exception& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
+  const json root = parse_json_document(text, label);
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": a recipe must be a JSON object");
   JsonFields f(label);
   if (f.string(root, "format", "format") != TrainingRecipe::kFormat)

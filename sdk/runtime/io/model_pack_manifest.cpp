@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/json_fields.h"
 #include "motion/skeleton.h"
 
@@ -36,12 +37,7 @@ void read_diffusion_parameterisation(const JsonFields& f, const json& parent, co
 }
 
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const std::exception& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
+  const json root = parse_json_document(text, label);
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": the manifest must be a JSON object");
   JsonFields f(label);
   if (f.string(root, "format", "format") != ModelPackManifest::kFormat)

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 
 namespace c2g2 {
 namespace {
@@ -72,12 +73,8 @@ SafetensorsFile SafetensorsFile::from_bytes(std::string bytes, const std::string
   for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | static_cast<uint8_t>(bytes[i]);
   if (header_len > kMaxHeaderBytes || header_len > bytes.size() - 8)
     bad("header length " + std::to_string(header_len) + " exceeds the file size " + std::to_string(bytes.size()));
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_len));
-  } catch (const std::exception& e) {
-    bad(std::string("header is not JSON (") + e.what() + ")");
-  }
+  const nlohmann::json header =
+      parse_json_document(std::string_view(bytes).substr(8, static_cast<size_t>(header_len)), label + ": header");
   if (!header.is_object()) bad("header is not a JSON object");
   const uint64_t data_begin = 8 + header_len;
   const uint64_t data_size = bytes.size() - data_begin;

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/json_fields.h"
 #include "io/safetensors.h"
 #include "model/state_dict.h"
@@ -20,12 +21,7 @@ std::string weights_path(const std::string& dir) {
 }
 
 FgdNetworkManifest parse_manifest(const std::string& text, const std::string& label) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json root = parse_json_document(text, label);
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": must be a JSON object");
   JsonFields f(label);
   if (f.string(root, "format", "format") != FgdNetworkManifest::kFormat)

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "io/json_document.h"
 #include "motion/crc32.h"
 #include "motion/motion_io.h"
 #include "motion/provenance_json.h"
@@ -136,12 +137,8 @@ Motion decode_motion_c2m(const std::string& bytes, const std::string& label) {
   for (uint64_t i = kHeaderBytes + provenance_bytes; i < payload_at; ++i)
     if (bytes[i] != '\0') bad("padding after the provenance is not zero");
 
-  nlohmann::json provenance;
-  try {
-    provenance = nlohmann::json::parse(bytes.begin() + kHeaderBytes, bytes.begin() + kHeaderBytes + provenance_bytes);
-  } catch (const nlohmann::json::exception& e) {
-    bad(std::string("provenance is not JSON (") + e.what() + ")");
-  }
+  const nlohmann::json provenance = parse_json_document(
+      std::string_view(bytes).substr(kHeaderBytes, provenance_bytes), label + ": provenance");
   motion.provenance = detail::provenance_from_json(provenance, label, "provenance");
   motion.dirs.resize(values);
   for (uint64_t i = 0; i < values; ++i) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "io/json_document.h"
 #include "motion/motion_io.h"
 #include "motion/provenance_json.h"
 
@@ -205,13 +206,7 @@ std::string encode_motion_json(const Motion& motion, const MotionWriteOptions& o
 
 Motion decode_motion_json(const std::string& text, const std::string& label) {
   const Reader r(label);
-  const json doc = [&] {
-    try {
-      return json::parse(text);
-    } catch (const json::exception& e) {
-      r.bad(std::string("not valid JSON (") + e.what() + ")");
-    }
-  }();
+  const json doc = parse_json_document(text, label);
   if (!doc.is_object()) r.bad(std::string("a motion file must hold a JSON object, got ") + doc.type_name());
   for (const auto& [key, value] : doc.items())
     if (!kKnownFields.count(key)) r.bad("unknown field '" + key + "'");

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "motion/motion_io.h"
 
 namespace c2g2 {
@@ -62,12 +63,7 @@ std::string encode_speaker_profile(const SpeakerProfile& profile) {
 }
 
 SpeakerProfile decode_speaker_profile(const std::string& text, const std::string& label) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
+  nlohmann::json j = parse_json_document(text, label);
   auto bad = [&](const std::string& why) { fail(ErrorCode::kParse, label + ": " + why); };
   if (!j.is_object() || j.value("format", "") != SpeakerProfile::kFormat)
     bad(std::string("not a speaker profile (\"format\" must be \"") + SpeakerProfile::kFormat + "\")");
@@ -103,6 +99,7 @@ SpeakerProfile read_speaker_profile(const std::string& path) {
 SpeakerProfile read_speaker_reference(const std::string& path, int64_t frame) {
   if (motion_format_for_path(path) == MotionFileFormat::kJson) {
     const std::string text = read_file(path, kMaxMotionJsonBytes);
+    check_json_depth(text, path);
     nlohmann::json head = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (head.is_object() && head.value("format", "") == SpeakerProfile::kFormat) {
       if (frame != 0) fail(ErrorCode::kInvalidArgument, path + ": a speaker profile has one frame; frame must be 0");

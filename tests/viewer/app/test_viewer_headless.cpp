@@ -152,6 +152,11 @@ TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
   std::ofstream(dir + "/truncated.json") << "{\"format\": \"c2g2-viewer-script\", \"actions\": [";
   EXPECT_EQ(run_viewer(dir + "/truncated.json", dir + "/out", output), 1);
   EXPECT_NE(output.find("truncated.json: not valid JSON"), std::string::npos) << output;
+
+  std::ofstream(dir + "/deep.json") << "{\"format\": \"c2g2-viewer-script\", \"actions\": "
+                                    << std::string(100000, '[') << std::string(100000, ']') << "}";
+  EXPECT_EQ(run_viewer(dir + "/deep.json", dir + "/out", output), 1);
+  EXPECT_NE(output.find("deep.json: JSON nests deeper than 64 levels"), std::string::npos) << output;
 }
 
 }  // namespace

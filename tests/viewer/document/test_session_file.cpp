@@ -168,6 +168,14 @@ TEST_F(SessionFile, RefusesAbsurdlyLargeFiles) {
   expect_load_error({"more than the limit"});
 }
 
+// 0.2 MB of brackets once overflowed the stack when the error path dumped the
+// value; the depth is now refused before parsing.
+TEST_F(SessionFile, RefusesDeeplyNestedJson) {
+  write_text(session_path(), "{\"format\": \"c2g2-viewer-session\", \"takes\": " + std::string(100000, '[') +
+                                 std::string(100000, ']') + "}");
+  expect_load_error({"nests deeper than 64 levels"});
+}
+
 TEST_F(SessionFile, RefusesNonFiniteNumbers) {
   save_session(test::full_document(scratch.path()), session_path());
   std::string text = read_text(session_path());

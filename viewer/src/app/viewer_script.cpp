@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/file_io.h"
+#include "io/json_document.h"
 #include "render/png_file.h"
 
 namespace c2g2::viewer {
@@ -49,11 +50,7 @@ const std::map<std::string, std::set<std::string>>& action_fields() {
 json read_script(const std::string& path) {
   const std::string text = read_file_limited(path, kMaxScriptBytes);
   if (text.empty()) throw std::runtime_error(path + ": the script is empty");
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  }
+  return parse_json_document(text, path);
 }
 
 // One action's fields, read with checks whose messages the runner prefixes

@@ -13,5 +13,5 @@ add_library(c2g2_viewer_document STATIC
 target_include_directories(c2g2_viewer_document PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(c2g2_viewer_document
   PUBLIC c2g2::c2g2 Threads::Threads
-  PRIVATE c2g2_viewer_io nlohmann_json::nlohmann_json)
+  PRIVATE c2g2_viewer_io c2g2_file_io)
 target_compile_options(c2g2_viewer_document PRIVATE -Wall -Wextra -Wpedantic)

@@ -10,6 +10,7 @@
 
 #include "io/file_io.h"
 #include "document/motion_data.h"
+#include "io/json_document.h"
 
 namespace c2g2::viewer {
 namespace {
@@ -438,12 +439,7 @@ void save_session(const Document& document, const std::string& session_path) {
 Document load_session(const std::string& session_path) {
   const std::string text = read_file_limited(session_path, kMaxSessionFileBytes);
   if (text.empty()) throw std::runtime_error(session_path + ": the file is empty");
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& error) {
-    throw std::runtime_error(session_path + ": not valid JSON (truncated or damaged?): " + error.what());
-  }
+  const json root = parse_json_document(text, session_path);
   const fs::path folder = normal_absolute(session_path).parent_path();
   DocumentData data = read_document(root, session_path, folder);
   try {
