@@ -32,6 +32,12 @@ std::string read_member(zip_t* archive, zip_uint64_t index, const std::string& l
   if (st.size > NpzFile::kMaxMemberBytes)
     fail(ErrorCode::kParse, label + ": " + std::to_string(st.size) + " bytes is more than the limit of " +
                                 std::to_string(NpzFile::kMaxMemberBytes));
+  if (!(st.valid & ZIP_STAT_COMP_SIZE))
+    fail(ErrorCode::kParse, label + ": cannot read its compressed size (" + zip_strerror(archive) + ")");
+  if (st.size > NpzFile::kInflationAllowanceBytes && st.size / NpzFile::kMaxInflationRatio > st.comp_size)
+    fail(ErrorCode::kParse, label + ": " + std::to_string(st.comp_size) + " compressed bytes claim to inflate to " +
+                                std::to_string(st.size) + ", more than " +
+                                std::to_string(NpzFile::kMaxInflationRatio) + " times as many");
   std::unique_ptr<zip_file_t, ZipFileCloser> file(zip_fopen_index(archive, index, 0));
   if (!file) fail(ErrorCode::kParse, label + ": cannot open (" + zip_strerror(archive) + ")");
   std::string bytes(static_cast<size_t>(st.size), '\0');

@@ -14,6 +14,11 @@ namespace c2g2 {
 struct NpzFile {
   static constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
   static constexpr uint64_t kMaxMemberBytes = uint64_t(4) << 30;
+  // A deflated member may inflate to at most 64 times its compressed size
+  // (real pose arrays shrink 1.1-3x; a zero-filled "zip bomb" 1000x), or to
+  // 64 MiB whatever it compresses to, so refusing one never allocates more.
+  static constexpr uint64_t kMaxInflationRatio = 64;
+  static constexpr uint64_t kInflationAllowanceBytes = uint64_t(64) << 20;
 
   std::vector<std::string> keys;         // every member, ".npy" removed, archive order
   std::map<std::string, NpyArray> arrays;  // only the keys asked for that exist

@@ -1,5 +1,6 @@
 // c2g2_model_*: loading model packs from a directory, from memory and through
 // a user reader, and what a host needs to know about a loaded model.
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "core/limits.h"
 #include "engine/gesture_engine.h"
 #include "io/model_pack_manifest.h"
+#include "io/safetensors.h"
 #include "sampler/generation_plan.h"
 
 using namespace c2g2;
@@ -17,21 +19,30 @@ using namespace c2g2::capi;
 
 namespace {
 
-// One file of a pack through the user's reader, checked at every step.
-std::string read_through(const c2g2_model_reader& reader, const char* name, const std::string& label) {
+// One file of a pack through the user's reader, checked at every step. The
+// size the reader announces is checked against the file's limit, and the
+// buffer grows with the bytes that actually arrive, so a reader that claims
+// gigabytes and delivers nothing costs nothing.
+std::string read_through(const c2g2_model_reader& reader, const char* name, uint64_t max_bytes,
+                         const std::string& label) {
+  constexpr uint64_t kChunkBytes = uint64_t(16) << 20;
   const int64_t size = reader.size(name, reader.user_data);
   if (size < 0) fail(ErrorCode::kIo, label + ": the reader has no " + name);
+  if (static_cast<uint64_t>(size) > max_bytes)
+    fail(ErrorCode::kInvalidArgument, label + ": the reader announces " + std::to_string(size) + " bytes of " + name +
+                                          ", more than the limit of " + std::to_string(max_bytes));
   std::string bytes;
-  bytes.resize(static_cast<size_t>(size));
   uint64_t at = 0;
   while (at < static_cast<uint64_t>(size)) {
-    const size_t want = static_cast<size_t>(static_cast<uint64_t>(size) - at);
+    const size_t want = static_cast<size_t>(std::min(static_cast<uint64_t>(size) - at, kChunkBytes));
+    bytes.resize(static_cast<size_t>(at) + want);
     const int64_t got = reader.read(name, at, &bytes[static_cast<size_t>(at)], want, reader.user_data);
     if (got < 0) fail(ErrorCode::kIo, label + ": the reader failed reading " + name + " at byte " + std::to_string(at));
     if (got == 0 || static_cast<uint64_t>(got) > want)
       fail(ErrorCode::kIo, label + ": the reader returned " + std::to_string(got) + " bytes of " + name + " at byte " +
                                std::to_string(at) + " (" + std::to_string(want) + " expected)");
     at += static_cast<uint64_t>(got);
+    bytes.resize(static_cast<size_t>(at));
   }
   return bytes;
 }
@@ -76,8 +87,8 @@ C2G2_API c2g2_status c2g2_model_load_from_reader(const c2g2_model_reader* reader
     require(reader->size, "reader->size");
     require(reader->read, "reader->read");
     const std::string name = label ? label : "model pack from a reader";
-    std::string manifest = read_through(*reader, "manifest.json", name);
-    std::string weights = read_through(*reader, "weights.safetensors", name);
+    std::string manifest = read_through(*reader, "manifest.json", ModelPackManifest::kMaxFileBytes, name);
+    std::string weights = read_through(*reader, "weights.safetensors", SafetensorsFile::kMaxFileBytes, name);
     *out_model = new_model_handle(GestureModel::load_from_memory(manifest, std::move(weights), name));
   });
 }

@@ -37,6 +37,9 @@ void read_diffusion_parameterisation(const JsonFields& f, const json& parent, co
 }
 
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
+  if (text.size() > ModelPackManifest::kMaxFileBytes)
+    fail(ErrorCode::kParse, label + ": " + std::to_string(text.size()) + " bytes is more than a manifest may be (" +
+                                std::to_string(ModelPackManifest::kMaxFileBytes) + ")");
   const json root = parse_json_document(text, label);
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": the manifest must be a JSON object");
   JsonFields f(label);
@@ -156,12 +159,11 @@ ModelPackPaths model_pack_paths(const std::string& pack_dir) {
 }
 
 ModelPackManifest read_model_pack_manifest(const std::string& pack_dir) {
-  constexpr uint64_t kMaxManifestBytes = 16 << 20;
   std::error_code ec;
   if (!std::filesystem::is_directory(pack_dir, ec))
     fail(ErrorCode::kIo, pack_dir + ": not a model pack directory (expected manifest.json and weights.safetensors)");
   const std::string path = model_pack_paths(pack_dir).manifest;
-  return parse_model_pack_manifest(read_file(path, kMaxManifestBytes), path);
+  return parse_model_pack_manifest(read_file(path, ModelPackManifest::kMaxFileBytes), path);
 }
 
 void require_trained_diffusion(const ModelPackManifest& manifest, const std::string& label) {

@@ -32,6 +32,7 @@ constexpr double kMinBoneLengthRatio = 1.001;
 struct ModelPackManifest {
   static constexpr const char* kFormat = "c2g2-model-pack";
   static constexpr int kFormatVersion = 1;
+  static constexpr uint64_t kMaxFileBytes = uint64_t(16) << 20;
 
   std::string name;
   std::string skeleton;  // "ted_expressive" | "ted_gesture"

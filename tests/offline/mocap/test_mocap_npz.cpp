@@ -154,6 +154,25 @@ TEST(Npz, RejectsDamagedArchives) {
   }
 }
 
+// A deflated member of zeros claiming 1000 times its compressed size is
+// refused from the archive's directory, before anything is inflated (it once
+// grew a 1.9 MB file to 7.6 GB resident).
+TEST(Npz, RefusesMembersThatInflateTooFar) {
+  const std::string path = test::temp_dir("npz_bomb") + "/bomb.npz";
+  const int64_t frames = (NpzFile::kInflationAllowanceBytes / (165 * 8)) + 1;
+  write_npz(path, {{"poses.npy", npy("<f8", "(" + std::to_string(frames) + ", 165)",
+                                     std::string(static_cast<size_t>(frames) * 165 * 8, '\0'))}},
+            /*deflate=*/true);
+  try {
+    read_npz(path, {"poses"});
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kParse);
+    EXPECT_NE(std::string(e.what()).find(path + ":poses.npy"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 64 times as many"), std::string::npos) << e.what();
+  }
+}
+
 // ---------------------------------------------------------------- SMPL-X
 
 const SkeletonSpec& ted() { return skeleton_spec(SkeletonKind::kTedExpressive); }
