@@ -9,6 +9,11 @@
 #include <string>
 
 #include "c2g2/c2g2.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/json_document.h"
+#include "io/model_pack_manifest.h"
+#include "test_paths.h"
 
 namespace c2g2 {
 namespace {
@@ -74,6 +79,23 @@ TEST(ModelReaderSizes, AClaimOfAGigabyteThatDeliversNothingCostsNothing) {
   const std::string message = load_error(weights);
   EXPECT_NE(message.find("returned 0 bytes of weights.safetensors at byte 100"), std::string::npos) << message;
   EXPECT_LT(peak_resident_bytes() - before, int64_t(64) << 20) << "bytes of peak resident growth";
+}
+
+// An 8 MB model name used to be accepted, carried into every motion's
+// provenance and blamed on the output file when that refused it.
+TEST(ManifestSizes, StringFieldsLongerThanTheLimitNameTheField) {
+  const std::string path = test::default_model_dir() + "/manifest.json";
+  nlohmann::json doc = parse_json_document(read_file(path, ModelPackManifest::kMaxFileBytes), path);
+  doc["name"] = std::string(8 << 20, 'x');
+  try {
+    parse_model_pack_manifest(doc.dump(), "huge.json");
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.json: field 'name' is 8388608 bytes long, more than 4096"),
+              std::string::npos) << e.what();
+  }
+  doc["name"] = std::string(4096, 'x');
+  EXPECT_EQ(parse_model_pack_manifest(doc.dump(), "long.json").name.size(), 4096u);
 }
 
 }  // namespace

@@ -26,10 +26,16 @@ class JsonFields {
     if (!v.is_object()) bad(path, "must be an object");
     return v;
   }
+  // Names, identifiers and paths: a string field longer than this is damage,
+  // and it would otherwise travel on into every motion's provenance.
+  static constexpr size_t kMaxStringBytes = 4096;
   std::string string(const json& parent, const std::string& key, const std::string& path) const {
     const json& v = present(parent, key, path);
     if (!v.is_string()) bad(path, "must be a string");
-    return v.get<std::string>();
+    const auto& text = v.get_ref<const std::string&>();
+    if (text.size() > kMaxStringBytes)
+      bad(path, "is " + std::to_string(text.size()) + " bytes long, more than " + std::to_string(kMaxStringBytes));
+    return text;
   }
   int64_t integer(const json& parent, const std::string& key, const std::string& path, int64_t lo, int64_t hi) const {
     const json& v = present(parent, key, path);
