@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "evaluation/model_evaluation.h"
 #include "io/atomic_file.h"
+#include "io/output_location.h"
 #include "progress_bar.h"
 
 namespace c2g2::cli {
@@ -23,6 +24,7 @@ struct EvalArgs {
 };
 
 void run_eval(const EvalArgs& a) {
+  if (!a.json.empty()) check_output_location(a.json);  // before the sampling, not after
   EvaluationOptions options;
   options.split = a.split;
   options.max_clips = a.max_clips;

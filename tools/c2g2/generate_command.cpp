@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "core/error.h"
 #include "engine/gesture_session.h"
+#include "io/output_location.h"
 #include "motion/motion_io.h"
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
@@ -105,7 +106,9 @@ void run_generate(const GenerateArgs& a) {
   job.character = a.character;
   job.out = a.out;
   job.preview = a.preview;
-  if (animate) check_retarget_job(job);  // a bad character fails before the sampling
+  // A bad character or output location fails before the sampling.
+  if (animate) check_retarget_job(job);
+  else check_output_location(a.out);
   if (a.audio.empty() == a.text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
   auto model = GestureModel::load(a.model.empty() ? default_model_dir() : a.model);
   SpeechAudio speech;

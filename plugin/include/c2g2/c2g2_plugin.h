@@ -47,8 +47,25 @@ typedef struct c2g2_clip c2g2_clip;
 
 /* ---- Characters --------------------------------------------------------- */
 
-/* A .glb or .gltf file (the first skin's joints; without a skin, every node). */
+/* A .glb or .gltf file (the first skin's joints; without a skin, every node).
+ * A .gltf's buffer and image URIs must name regular files inside its folder;
+ * C2G2_INVALID_ARGUMENT names the file and the URI otherwise. */
 C2G2_API c2g2_status c2g2_character_load_file(const char* path, c2g2_character** out_character);
+/* How a character file is read. Passed by pointer; initialise with
+ * c2g2_character_load_options_init, then change fields. Fields are only ever
+ * added at the end: a smaller (older) struct_size gets the defaults of the
+ * fields it lacks. */
+typedef struct c2g2_character_load_options {
+  uint32_t struct_size;       /* sizeof(c2g2_character_load_options) */
+  uint32_t reserved;          /* 0 */
+  int32_t allow_outside_uris; /* 1: a .gltf's buffer and image URIs may name files outside its folder (absolute
+                                 paths, `..`, links); default 0 refuses them. Only regular files are ever read. */
+} c2g2_character_load_options;
+
+C2G2_API void c2g2_character_load_options_init(c2g2_character_load_options* options);
+/* As c2g2_character_load_file; `options` NULL: the defaults. */
+C2G2_API c2g2_status c2g2_character_load_file_with_options(const char* path, const c2g2_character_load_options* options,
+                                                           c2g2_character** out_character);
 /* A .glb in memory (copied). `label` names it in messages (may be NULL). */
 C2G2_API c2g2_status c2g2_character_load_glb(const void* data, size_t size, const char* label,
                                              c2g2_character** out_character);
@@ -175,6 +192,8 @@ static inline c2g2_status c2g2_plugin_check_abi_structs_(void) {
   if (status == C2G2_OK)
     status = c2g2_check_struct_size(C2G2_STRUCT_RETARGET_OPTIONS, sizeof(c2g2_retarget_options));
   if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options));
+  if (status == C2G2_OK)
+    status = c2g2_check_struct_size(C2G2_STRUCT_CHARACTER_LOAD_OPTIONS, sizeof(c2g2_character_load_options));
   return status;
 }
 #undef C2G2_CHECK_ABI

@@ -21,12 +21,15 @@ inline namespace cxx {
 // check_abi and the plugin's structs (static for the same reason).
 static inline void check_plugin_abi() { check(c2g2_plugin_check_abi_structs_()); }
 
-// c2g2_retarget_options / c2g2_export_options at their defaults.
+// c2g2_retarget_options / c2g2_export_options / c2g2_character_load_options at their defaults.
 struct RetargetOptions : c2g2_retarget_options {
   RetargetOptions() noexcept : c2g2_retarget_options() { c2g2_retarget_options_init(this); }
 };
 struct ExportOptions : c2g2_export_options {
   ExportOptions() noexcept : c2g2_export_options() { c2g2_export_options_init(this); }
+};
+struct CharacterLoadOptions : c2g2_character_load_options {
+  CharacterLoadOptions() noexcept : c2g2_character_load_options() { c2g2_character_load_options_init(this); }
 };
 
 namespace detail {
@@ -76,8 +79,8 @@ class Character : public detail::Handle<c2g2_character, c2g2_character_destroy> 
  public:
   using Handle::Handle;
 
-  static Character load_file(const std::string& path) {
-    return detail::make<Character>(c2g2_character_load_file, path.c_str());
+  static Character load_file(const std::string& path, const CharacterLoadOptions& options = CharacterLoadOptions()) {
+    return detail::make<Character>(c2g2_character_load_file_with_options, path.c_str(), &options);
   }
   static Character load_glb(const void* data, size_t size, const char* label = nullptr) {
     return detail::make<Character>(c2g2_character_load_glb, data, size, label);

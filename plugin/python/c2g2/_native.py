@@ -11,7 +11,8 @@ import os
 ABI_VERSION = 1
 
 # c2g2_check_struct_size's ids (C2G2_STRUCT_*).
-STRUCT_MODEL_READER, STRUCT_RUN_OPTIONS, STRUCT_OPTION_LIMITS, STRUCT_RETARGET_OPTIONS, STRUCT_EXPORT_OPTIONS = range(5)
+(STRUCT_MODEL_READER, STRUCT_RUN_OPTIONS, STRUCT_OPTION_LIMITS, STRUCT_RETARGET_OPTIONS, STRUCT_EXPORT_OPTIONS,
+ STRUCT_CHARACTER_LOAD_OPTIONS) = range(6)
 
 c_status = ctypes.c_int32
 c_handle = ctypes.c_void_p
@@ -82,6 +83,14 @@ class ExportOptions(ctypes.Structure):
         ("struct_size", ctypes.c_uint32),
         ("reserved", ctypes.c_uint32),
         ("animation_name", ctypes.c_char_p),
+    ]
+
+
+class CharacterLoadOptions(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("allow_outside_uris", ctypes.c_int32),
     ]
 
 
@@ -169,6 +178,8 @@ _PROTOTYPES = {
     "detect_onsets": (c_status, [_fptr, _i64, _i32, P(_dbl), _sz, P(_sz)]),
     # c2g2_plugin.h
     "character_load_file": (c_status, [_str, P(c_handle)]),
+    "character_load_options_init": (None, [P(CharacterLoadOptions)]),
+    "character_load_file_with_options": (c_status, [_str, P(CharacterLoadOptions), P(c_handle)]),
     "character_load_glb": (c_status, [_vptr, _sz, _str, P(c_handle)]),
     "character_create_mannequin": (c_status, [_i32, P(c_handle)]),
     "character_destroy": (None, [c_handle]),
@@ -240,7 +251,8 @@ def lib():
         # What C2G2_CHECK_ABI() checks for a C program: the version and every struct.
         status = loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader))
         for struct_id, struct in ((STRUCT_RUN_OPTIONS, RunOptions), (STRUCT_OPTION_LIMITS, OptionLimits),
-                                  (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions)):
+                                  (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions),
+                                  (STRUCT_CHARACTER_LOAD_OPTIONS, CharacterLoadOptions)):
             if status == 0:
                 status = loaded.check_struct_size(struct_id, ctypes.sizeof(struct))
         if status != 0:

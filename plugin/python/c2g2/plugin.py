@@ -18,9 +18,13 @@ class Character(Handle):
     _destroy = "character_destroy"
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path, allow_outside_uris=False):
+        """allow_outside_uris: a .gltf may name buffer and image files outside its folder."""
+        options = _native.CharacterLoadOptions()
+        _native.lib().character_load_options_init(ctypes.byref(options))
+        options.allow_outside_uris = 1 if allow_outside_uris else 0
         h = out_handle()
-        check(_native.lib().character_load_file(text(str(path)), ctypes.byref(h)))
+        check(_native.lib().character_load_file_with_options(text(str(path)), ctypes.byref(options), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod

@@ -127,6 +127,8 @@ GltfCharacter load_gltf_character(GltfDocument document, const std::string& labe
   return out;
 }
 
-GltfCharacter read_gltf_character(const std::string& path) { return load_gltf_character(read_gltf_document(path), path); }
+GltfCharacter read_gltf_character(const std::string& path, const GltfReadOptions& options) {
+  return load_gltf_character(read_gltf_document(path, options), path);
+}
 
 }  // namespace c2g2

@@ -26,7 +26,7 @@ struct GltfCharacter {
   std::vector<GltfClip> clips;
 };
 
-GltfCharacter read_gltf_character(const std::string& path);
+GltfCharacter read_gltf_character(const std::string& path, const GltfReadOptions& options = {});
 // From a document already in memory (the built-in mannequin, tests).
 GltfCharacter load_gltf_character(GltfDocument document, const std::string& label);
 

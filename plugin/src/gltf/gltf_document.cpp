@@ -133,8 +133,31 @@ void pad_to(std::vector<uint8_t>& bin, size_t alignment) {
   while (bin.size() % alignment) bin.push_back(0);
 }
 
+bool lies_inside(const fs::path& file, const fs::path& folder) {
+  const fs::path inside = fs::weakly_canonical(file), base = fs::weakly_canonical(folder);
+  return std::mismatch(base.begin(), base.end(), inside.begin(), inside.end()).first == base.end();
+}
+
+// The file a (non-data) URI names, refused when the options forbid it or when
+// it exists and is not a regular file. `where` names the glTF file and entry.
+fs::path referenced_file(const std::string& uri, const std::string& where, const std::string& source_dir,
+                         const GltfReadOptions& options) {
+  const fs::path relative(percent_decode(uri));
+  const fs::path file = relative.is_absolute() ? relative : fs::path(source_dir) / relative;
+  const std::string named = where + " uri \"" + uri + "\"";
+  if (!options.allow_outside_folder && (relative.is_absolute() || !lies_inside(file, source_dir)))
+    fail(ErrorCode::kInvalidArgument, named + " points outside the character's folder " + source_dir +
+                                          " (only allowed when the caller allows outside URIs)");
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (fs::is_directory(status)) fail(ErrorCode::kInvalidArgument, named + " names a folder, not a file");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    fail(ErrorCode::kInvalidArgument, named + " names a device or special file, not a regular file");
+  return file;
+}
+
 // Joins every buffer of a .gltf into one and moves image files into it.
-GltfDocument normalise_gltf(ojson json, const std::string& path) {
+GltfDocument normalise_gltf(ojson json, const std::string& path, const GltfReadOptions& options) {
   GltfDocument doc;
   doc.source_dir = fs::absolute(fs::path(path)).parent_path().string();
   std::vector<size_t> starts;
@@ -148,8 +171,9 @@ GltfDocument normalise_gltf(ojson json, const std::string& path) {
       if (is_data_uri(uri)) {
         bytes = data_uri_bytes(uri, where);
       } else {
-        const std::string file = (fs::path(doc.source_dir) / percent_decode(uri)).string();
-        const std::string text = read_file(file, GltfDocument::kMaxFileBytes);
+        const fs::path file = referenced_file(uri, where, doc.source_dir, options);
+        if (!fs::exists(file)) fail(ErrorCode::kParse, where + " uri \"" + uri + "\": no such file " + file.string());
+        const std::string text = read_file(file.string(), GltfDocument::kMaxFileBytes);
         bytes.assign(text.begin(), text.end());
       }
       if (bytes.size() < b.value("byteLength", uint64_t(0)))
@@ -171,7 +195,8 @@ GltfDocument normalise_gltf(ojson json, const std::string& path) {
   doc.json = std::move(json);
   if (!doc.bin.empty()) doc.json["buffers"] = ojson::array({ojson{{"byteLength", doc.bin.size()}}});
   if (doc.json.contains("images")) {
-    for (auto& image : doc.json["images"]) {
+    for (size_t i = 0; i < doc.json["images"].size(); ++i) {
+      auto& image = doc.json["images"][i];
       if (!image.contains("uri")) continue;
       const std::string uri = image["uri"].get<std::string>();
       std::vector<uint8_t> bytes;
@@ -180,7 +205,7 @@ GltfDocument normalise_gltf(ojson json, const std::string& path) {
         bytes = data_uri_bytes(uri, path);
         mime = uri.substr(5, uri.find(';') - 5);
       } else {
-        const fs::path file = fs::path(doc.source_dir) / percent_decode(uri);
+        const fs::path file = referenced_file(uri, path + ": images[" + std::to_string(i) + "]", doc.source_dir, options);
         const char* type = image_mime_type(file.string());
         if (!type || !fs::is_regular_file(file)) continue;  // stays a URI (see header)
         const std::string text = read_file(file.string(), GltfDocument::kMaxFileBytes);
@@ -299,10 +324,10 @@ GltfDocument decode_glb(const std::string& bytes, const std::string& label) {
   return doc;
 }
 
-GltfDocument read_gltf_document(const std::string& path) {
+GltfDocument read_gltf_document(const std::string& path, const GltfReadOptions& options) {
   const std::string bytes = read_file(path, GltfDocument::kMaxFileBytes);
   if (gltf_container_for_path(path) == GltfContainer::kGlb) return decode_glb(bytes, path);
-  return normalise_gltf(parse_json(bytes, path), path);
+  return normalise_gltf(parse_json(bytes, path), path, options);
 }
 
 std::string encode_glb(const GltfDocument& doc, const std::string& output_dir) {
@@ -332,15 +357,16 @@ std::string encode_gltf_text(const GltfDocument& doc, const std::string& output_
   return json.dump(1) + "\n";
 }
 
-void write_gltf_document(const std::string& path, const GltfDocument& doc) {
+std::string encode_gltf_document(const std::string& path, const GltfDocument& doc) {
   const std::string dir = output_dir_of(path);
-  if (gltf_container_for_path(path) == GltfContainer::kGlb) {
-    const std::string bytes = encode_glb(doc, dir);
-    if (bytes.size() > GltfDocument::kMaxFileBytes) fail(ErrorCode::kInvalidArgument, path + ": the glTF would exceed 1 GiB");
-    write_file_atomic(path, bytes);
-  } else {
-    write_file_atomic(path, encode_gltf_text(doc, dir));
-  }
+  if (gltf_container_for_path(path) == GltfContainer::kGltf) return encode_gltf_text(doc, dir);
+  std::string bytes = encode_glb(doc, dir);
+  if (bytes.size() > GltfDocument::kMaxFileBytes) fail(ErrorCode::kInvalidArgument, path + ": the glTF would exceed 1 GiB");
+  return bytes;
+}
+
+void write_gltf_document(const std::string& path, const GltfDocument& doc) {
+  write_file_atomic(path, encode_gltf_document(path, doc));
 }
 
 }  // namespace c2g2

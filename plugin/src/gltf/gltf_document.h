@@ -39,14 +39,25 @@ struct GltfDocument {
   const nlohmann::ordered_json& item(const char* name, int64_t index, const std::string& where) const;
 };
 
+// Which files a .gltf's buffer and image URIs may name. By default only files
+// inside the character's folder: an absolute URI, or one that climbs out of the
+// folder (through `..` or a link), is refused. Device files, pipes, sockets and
+// folders are refused always: a URI must name a regular file.
+struct GltfReadOptions {
+  bool allow_outside_folder = false;  // for trusted assets that share files between folders
+};
+
 // Throws kParse naming the file for a container it cannot read (bad GLB
-// header or chunks, JSON errors, buffers out of range or missing).
-GltfDocument read_gltf_document(const std::string& path);
+// header or chunks, JSON errors, buffers out of range or missing), and
+// kInvalidArgument naming the file and the URI for a URI the options refuse.
+GltfDocument read_gltf_document(const std::string& path, const GltfReadOptions& options = {});
 GltfDocument decode_glb(const std::string& bytes, const std::string& label);
 
 // .glb or .gltf by extension (case-insensitive; anything else is an error),
 // written atomically.
 void write_gltf_document(const std::string& path, const GltfDocument& doc);
+// The bytes write_gltf_document writes to `path`.
+std::string encode_gltf_document(const std::string& path, const GltfDocument& doc);
 std::string encode_glb(const GltfDocument& doc, const std::string& output_dir);
 std::string encode_gltf_text(const GltfDocument& doc, const std::string& output_dir);
 

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "gltf/gltf_character.h"
 #include "io/atomic_file.h"
+#include "io/output_location.h"
 #include "mannequin/mannequin.h"
 #include "preview/preview_render.h"
 #include "retarget/pose_layering.h"
@@ -33,6 +34,9 @@ void check(const RetargetJob& job) {
     fail(ErrorCode::kInvalidArgument, job.ted_bvh + ": the TED skeleton BVH must end in .bvh");
   if (!job.preview.empty() && extension(job.preview) != ".png")
     fail(ErrorCode::kInvalidArgument, job.preview + ": the preview must end in .png");
+  for (const std::string* path : {&job.out, &job.ted_bvh, &job.preview})
+    if (!path->empty()) check_output_location(*path);
+  check_distinct_outputs({job.out, job.ted_bvh, job.preview});
 }
 
 RetargetMap choose_map(const RetargetJob& job, const CharacterSkeleton& skeleton) {
@@ -88,32 +92,28 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion)
   options.base_clip = p.base_clip();
   const RetargetResult result = retarget(source_drivers(motion), character.skeleton, map, options);
 
-  // Everything is encoded before the first file is written.
-  std::vector<std::pair<std::string, std::string>> files;
-  GltfDocument doc;
-  const bool gltf_out = extension(job.out) != ".bvh";
-  if (gltf_out) {
-    doc = character.document;
-    add_animation(doc, character.skeleton, result, job.animation);
+  // Every file is staged before the first one replaces its target.
+  StagedFiles files;
+  RetargetJobReport report;
+  report.map = map.report;
+  auto stage = [&](const std::string& path, const std::string& bytes) {
+    files.stage(path, bytes);
+    report.written.push_back(path);
+  };
+  if (extension(job.out) == ".bvh") {
+    stage(job.out, encode_character_bvh(character.skeleton, result, map.metres_per_unit));
   } else {
-    files.emplace_back(job.out, encode_character_bvh(character.skeleton, result, map.metres_per_unit));
+    GltfDocument doc = character.document;
+    add_animation(doc, character.skeleton, result, job.animation);
+    stage(job.out, encode_gltf_document(job.out, doc));
   }
-  if (!job.ted_bvh.empty()) files.emplace_back(job.ted_bvh, encode_ted_bvh(motion));
+  if (!job.ted_bvh.empty()) stage(job.ted_bvh, encode_ted_bvh(motion));
   if (!job.preview.empty()) {
     PreviewOptions preview;
     preview.frames = job.preview_frames;
-    files.emplace_back(job.preview, encode_png(render_preview(character.skeleton, map, result, preview)));
+    stage(job.preview, encode_png(render_preview(character.skeleton, map, result, preview)));
   }
-  RetargetJobReport report;
-  report.map = map.report;
-  if (gltf_out) {
-    write_gltf_document(job.out, doc);
-    report.written.push_back(job.out);
-  }
-  for (const auto& [path, bytes] : files) {
-    write_file_atomic(path, bytes);
-    report.written.push_back(path);
-  }
+  files.commit();
   return report;
 }
 

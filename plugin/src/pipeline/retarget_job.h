@@ -38,13 +38,16 @@ struct RetargetJobReport {
 bool is_retarget_output(const std::string& path);
 
 // Everything run_retarget_job checks before it needs the motion: options,
-// extensions, the character and its map. For callers that make the motion
+// extensions, output locations (each folder writable, no two outputs the same
+// file), the character and its map. For callers that make the motion
 // at some cost and want to fail first.
 void check_retarget_job(const RetargetJob& job);
 
-// Checks the job before any work (as above), then writes every output
-// atomically. Throws kInvalidArgument / kParse / kIo
-// naming the file at fault; on an error no output file is left half written.
+// Checks the job before any work (as above), then writes its outputs all or
+// none: each is staged beside its target and all are moved into place only
+// when every one was written. Throws kInvalidArgument / kParse / kIo naming
+// the file at fault; on an error every existing file is left as it was and no
+// temporary remains.
 RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion);
 
 }  // namespace c2g2

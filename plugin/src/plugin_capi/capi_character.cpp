@@ -1,9 +1,11 @@
 // c2g2_character_*: characters from glTF files, from memory, or the built-in
 // mannequin, and their joints and clips.
+#include <cstring>
 #include <string>
 
 #include "c2g2/c2g2_plugin.h"
 #include "capi/capi_buffers.h"
+#include "capi/capi_structs.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "plugin_capi/plugin_handles.h"
@@ -33,10 +35,26 @@ void require_index(int64_t index, int64_t count, const char* name) {
 extern "C" {
 
 C2G2_API c2g2_status c2g2_character_load_file(const char* path, c2g2_character** out_character) {
-  return guarded("c2g2_character_load_file", [&] {
+  return c2g2_character_load_file_with_options(path, nullptr, out_character);
+}
+
+C2G2_API void c2g2_character_load_options_init(c2g2_character_load_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof *options);
+  options->struct_size = sizeof *options;
+}
+
+C2G2_API c2g2_status c2g2_character_load_file_with_options(const char* path, const c2g2_character_load_options* options,
+                                                           c2g2_character** out_character) {
+  return guarded("c2g2_character_load_file_with_options", [&] {
     require(path, "path");
     require(out_character, "out_character");
-    *out_character = new_character_handle(read_gltf_character(path));
+    c2g2_character_load_options o;
+    c2g2_character_load_options_init(&o);
+    if (options) o = read_struct(*options, o, C2G2_STRUCT_CHARACTER_LOAD_OPTIONS, "options");
+    GltfReadOptions read;
+    read.allow_outside_folder = o.allow_outside_uris != 0;
+    *out_character = new_character_handle(read_gltf_character(path, read));
   });
 }
 

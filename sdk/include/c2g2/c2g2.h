@@ -107,6 +107,7 @@ C2G2_API c2g2_status c2g2_check_abi(int32_t abi_version, size_t sizeof_model_rea
 #define C2G2_STRUCT_OPTION_LIMITS 2
 #define C2G2_STRUCT_RETARGET_OPTIONS 3 /* c2g2/c2g2_plugin.h */
 #define C2G2_STRUCT_EXPORT_OPTIONS 4   /* c2g2/c2g2_plugin.h */
+#define C2G2_STRUCT_CHARACTER_LOAD_OPTIONS 5 /* c2g2/c2g2_plugin.h */
 /* C2G2_OK when the library takes a struct of `struct_size` bytes (its own
  * size or an older, smaller one); C2G2_INVALID_ARGUMENT naming the struct
  * otherwise. */

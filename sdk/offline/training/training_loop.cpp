@@ -147,11 +147,15 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
     average->save(averaged);
     archive.write("parameter_average", averaged);
   }
-  const std::string tmp = path + ".tmp";
-  archive.save_to(tmp);
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) fail(ErrorCode::kIo, path + ": cannot write the checkpoint: " + ec.message());
+  // Serialised in memory, then written by the atomic writer: a full disk is a
+  // kIo error naming the file, never an exception out of libtorch's writer,
+  // and the previous checkpoint stays whole.
+  std::string bytes;
+  archive.save_to([&bytes](const void* data, size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+    return size;
+  });
+  write_file_atomic(path, bytes);
 }
 
 LoopState load_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,

@@ -19,9 +19,11 @@ const StructLayout kLayouts[] = {
     {"c2g2_option_limits", kHeader, sizeof(c2g2_option_limits)},
     {"c2g2_retarget_options", kHeader, sizeof(c2g2_retarget_options)},
     {"c2g2_export_options", kHeader, sizeof(c2g2_export_options)},
+    {"c2g2_character_load_options", kHeader, sizeof(c2g2_character_load_options)},
 };
 static_assert(C2G2_STRUCT_MODEL_READER == 0 && C2G2_STRUCT_RUN_OPTIONS == 1 && C2G2_STRUCT_OPTION_LIMITS == 2 &&
-                  C2G2_STRUCT_RETARGET_OPTIONS == 3 && C2G2_STRUCT_EXPORT_OPTIONS == 4,
+                  C2G2_STRUCT_RETARGET_OPTIONS == 3 && C2G2_STRUCT_EXPORT_OPTIONS == 4 &&
+                  C2G2_STRUCT_CHARACTER_LOAD_OPTIONS == 5,
               "kLayouts follows the C2G2_STRUCT_* ids");
 
 }  // namespace
