@@ -35,7 +35,7 @@ struct GenerateArgs {
   std::optional<double> guidance;
   int64_t reference_frame = 0;
   int threads = 0;
-  bool real_length = false, as_run = false, quiet = false, joints = false;
+  bool real_length = false, as_run = false, quiet = false, joints = false, allow_outside_uris = false;
 };
 
 std::pair<int64_t, int64_t> parse_interval(const std::string& text) {
@@ -104,6 +104,7 @@ void run_generate(const GenerateArgs& a) {
     fail(ErrorCode::kInvalidArgument, "--character and --preview need a .glb, .gltf or .bvh --out");
   RetargetJob job;
   job.character = a.character;
+  job.character_files.allow_outside_folder = a.allow_outside_uris;
   job.out = a.out;
   job.preview = a.preview;
   // A bad character or output location fails before the sampling.
@@ -181,6 +182,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--text", a->text, "Instead of --audio: text spoken by the built-in espeak-ng voice");
   cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
   cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
+  cmd->add_flag("--allow-outside-uris", a->allow_outside_uris,
+                "Let a .gltf character's buffer and image URIs name files outside its folder");
   cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
   cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast) (default: the model's)")

@@ -42,6 +42,8 @@ void add_retarget_command(CLI::App& app) {
   for (const std::string& p : retarget_preset_names()) presets += (presets.empty() ? "" : ", ") + p;
   cmd->add_option("--motion", *motion, "Motion file (.json / .c2m), TED Expressive or TED Gesture")->required();
   cmd->add_option("--character", job->character, "Rigged humanoid (.glb / .gltf); default: the built-in mannequin");
+  cmd->add_flag("--allow-outside-uris", job->character_files.allow_outside_folder,
+                "Let a .gltf character's buffer and image URIs name files outside its folder");
   cmd->add_option("--map", job->map_file, "Retarget map file (assets_schema/retarget_map.schema.json)");
   cmd->add_option("--preset", job->preset, "Retarget map preset: " + presets + " (default: detect from joint names)");
   cmd->add_option("--mask", job->mask, "Body parts to animate: full, upper, arms, hands, head")->capture_default_str();

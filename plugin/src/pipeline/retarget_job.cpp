@@ -56,7 +56,7 @@ struct Prepared {
 Prepared prepare(const RetargetJob& job) {
   check(job);
   Prepared p;
-  p.character = job.character.empty() ? default_character(!job.skeleton_only) : read_gltf_character(job.character);
+  p.character = job.character.empty() ? default_character(!job.skeleton_only) : read_gltf_character(job.character, job.character_files);
   const std::string label = job.character.empty() ? "built-in mannequin" : job.character;
   p.map = bind_retarget_map(choose_map(job, p.character.skeleton), p.character.skeleton, &p.character.document.json, label);
   if (!p.character.skinned) p.map.report.notes.push_back("no skin: the node hierarchy is animated as the skeleton");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gltf/gltf_animation_export.h"
+#include "gltf/gltf_document.h"
 #include "motion/motion.h"
 #include "retarget/map_detection.h"
 
@@ -15,6 +16,7 @@ namespace c2g2 {
 
 struct RetargetJob {
   std::string character;    // .glb / .gltf; empty: the built-in mannequin
+  GltfReadOptions character_files;  // which files a .gltf character's URIs may name
   bool skeleton_only = false;  // without a character: the mannequin's skeleton, no mesh
   std::string map_file;     // at most one of map_file and preset; neither: auto-detect
   std::string preset;

@@ -1,5 +1,6 @@
 #include "app/viewer_script.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -115,9 +116,15 @@ SpeakerChoice::Kind speaker_kind_named(const std::string& name) {
 struct Paths {
   fs::path input_dir, out_dir;
   std::string in(const std::string& p) const { return p.empty() || fs::path(p).is_absolute() ? p : (input_dir / p).string(); }
+  // A script writes only under the output folder: no absolute path, no `..`.
   std::string out(const std::string& p) const {
     if (p.empty()) throw std::runtime_error("path is empty");
-    return fs::path(p).is_absolute() ? p : (out_dir / p).string();
+    const fs::path path(p);
+    const bool climbs = std::any_of(path.begin(), path.end(), [](const fs::path& part) { return part == ".."; });
+    if (path.is_absolute() || climbs)
+      throw std::runtime_error("path '" + p + "' must stay inside the output folder " + out_dir.string() +
+                               " (no absolute path, no '..')");
+    return (out_dir / path).string();
   }
 };
 
@@ -200,14 +207,17 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
     }
     return;
   }
+  // Output paths are checked first, before a take is looked up or a frame drawn.
   if (name == "export") {
+    const std::string path = paths.out(a.required_string("path"));
     const TakeId take = a.has("take") ? take_named(c, a.string("take")) : c.document().data().current_take;
     if (take == kNoTake) throw std::runtime_error("there is no take to export");
-    return c.export_take(take, paths.out(a.required_string("path")));
+    return c.export_take(take, path);
   }
   if (name == "screenshot") {
+    const std::string path = paths.out(a.required_string("path"));
     const int width = int(a.integer("width", 64, 8192, 1280)), height = int(a.integer("height", 64, 8192, 800));
-    return write_png_file(paths.out(a.required_string("path")), screenshot(width, height));
+    return write_png_file(path, screenshot(width, height));
   }
 }
 

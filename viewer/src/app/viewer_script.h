@@ -17,7 +17,8 @@ namespace c2g2::viewer {
 using ScreenshotFn = std::function<RgbaImage(int width, int height)>;
 
 // Runs every action of the script file. Paths to read are relative to the
-// script's folder, paths to write relative to `out_dir`. Throws
+// script's folder, paths to write relative to `out_dir` and inside it (an
+// absolute path or one with `..` is refused). Throws
 // std::runtime_error naming the script, the action's index and the problem
 // ("demo.json: actions[3] (inbetween): select the frames ... first").
 // `log` receives one line per action done.
