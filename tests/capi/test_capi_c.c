@@ -86,6 +86,9 @@ static void versions(void) {
   CHECK(c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options)) == C2G2_OK);
   EXPECT_ERROR(c2g2_check_struct_size(C2G2_STRUCT_EXPORT_OPTIONS, sizeof(c2g2_export_options) + 8),
                C2G2_INVALID_ARGUMENT, "c2g2_export_options");
+  CHECK(c2g2_check_struct_size(C2G2_STRUCT_CHARACTER_LOAD_OPTIONS, sizeof(c2g2_character_load_options)) == C2G2_OK);
+  EXPECT_ERROR(c2g2_check_struct_size(C2G2_STRUCT_CHARACTER_LOAD_OPTIONS, sizeof(c2g2_character_load_options) + 4),
+               C2G2_INVALID_ARGUMENT, "c2g2_character_load_options");
   CHECK(c2g2_check_struct_size(C2G2_STRUCT_MODEL_READER, sizeof(c2g2_model_reader)) == C2G2_OK);
   EXPECT_ERROR(c2g2_check_struct_size(99, 8), C2G2_INVALID_ARGUMENT, "struct id 99");
   EXPECT_ERROR(c2g2_check_abi(C2G2_ABI_VERSION + 1, sizeof(c2g2_model_reader)), C2G2_INVALID_ARGUMENT, "ABI");

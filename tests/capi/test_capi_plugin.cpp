@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -110,6 +111,60 @@ TEST_F(CApiPlugin, ACharacterEncodesAsGlbAndLoadsBack) {
   EXPECT_EQ(joints, joints_);
   c2g2_character_destroy(again);
   EXPECT_EQ(c2g2_character_encode_glb(character_, glb.data(), 10, &size), C2G2_INVALID_ARGUMENT);
+}
+
+// The glb's JSON chunk as a .gltf whose buffer is the file `uri`, and its BIN
+// chunk written at `bin_path`.
+void split_glb_as_gltf(const std::vector<char>& glb, const std::string& gltf_path, const std::string& uri,
+                       const std::string& bin_path) {
+  auto u32 = [&](size_t at) {
+    uint32_t v;
+    std::memcpy(&v, glb.data() + at, 4);
+    return v;
+  };
+  const uint32_t json_size = u32(12);
+  std::string json(glb.data() + 20, json_size);
+  const size_t bin_at = 20 + json_size + 8;
+  std::ofstream(bin_path, std::ios::binary).write(glb.data() + bin_at, std::streamsize(u32(20 + json_size)));
+  const size_t buffer = json.find("\"buffers\":[{");
+  ASSERT_NE(buffer, std::string::npos);
+  json.insert(buffer + 12, "\"uri\":\"" + uri + "\",");
+  std::ofstream(gltf_path) << json;
+}
+
+TEST_F(CApiPlugin, OutsideUrisAreRefusedUnlessTheLoadOptionsAllowThem) {
+  size_t size = 0;
+  ASSERT_C2G2_OK(c2g2_character_encode_glb(character_, nullptr, 0, &size));
+  std::vector<char> glb(size);
+  ASSERT_C2G2_OK(c2g2_character_encode_glb(character_, glb.data(), glb.size(), &size));
+  const std::string dir = c2g2::test::temp_dir("capi_outside_uris");
+  std::filesystem::create_directory(dir + "/hero");
+  split_glb_as_gltf(glb, dir + "/hero/hero.gltf", "../hero.bin", dir + "/hero.bin");
+
+  c2g2_character* loaded = nullptr;
+  EXPECT_EQ(c2g2_character_load_file((dir + "/hero/hero.gltf").c_str(), &loaded), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find(dir + "/hero/hero.gltf: buffers[0] uri \"../hero.bin\" points outside"), std::string::npos)
+      << last_error();
+  c2g2_character_load_options options;
+  c2g2_character_load_options_init(&options);
+  EXPECT_EQ(options.allow_outside_uris, 0);
+  options.allow_outside_uris = 1;
+  ASSERT_C2G2_OK(c2g2_character_load_file_with_options((dir + "/hero/hero.gltf").c_str(), &options, &loaded));
+  int32_t joints = 0;
+  ASSERT_C2G2_OK(c2g2_character_joint_count(loaded, &joints));
+  EXPECT_EQ(joints, joints_);
+  c2g2_character_destroy(loaded);
+  loaded = nullptr;
+
+  // An older program's struct (the header only) gets the default: refused.
+  options.struct_size = 8;
+  EXPECT_EQ(c2g2_character_load_file_with_options((dir + "/hero/hero.gltf").c_str(), &options, &loaded),
+            C2G2_INVALID_ARGUMENT);
+  options.struct_size = sizeof options + 4;
+  EXPECT_EQ(c2g2_character_load_file_with_options((dir + "/hero/hero.gltf").c_str(), &options, &loaded),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("c2g2_character_load_options"), std::string::npos) << last_error();
+  EXPECT_EQ(loaded, nullptr);
 }
 
 TEST_F(CApiPlugin, PresetsAreListedAndUnknownOnesNamed) {
@@ -298,6 +353,7 @@ TEST_F(CApiPlugin, BadCharactersAndHandlesAreRefused) {
   c2g2_retarget_map_destroy(nullptr);
   c2g2_retarget_options_init(nullptr);
   c2g2_export_options_init(nullptr);
+  c2g2_character_load_options_init(nullptr);
 }
 
 }  // namespace

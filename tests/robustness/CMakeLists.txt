@@ -8,3 +8,27 @@
 add_library(c2g2_robustness_support STATIC file_state.cpp)
 target_include_directories(c2g2_robustness_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(c2g2_robustness_support PUBLIC GTest::gtest)
+
+if(TARGET c2g2_plugin_test_support)
+  # Outputs all or nothing, output locations checked before the work, a full
+  # disk (through the c2g2 command line).
+  c2g2_add_test(test_outputs SOURCES test_outputs.cpp LABELS robustness tool
+                LIBS c2g2_robustness_support c2g2_plugin_test_support)
+  # glTF URIs inside the character's folder, viewer scripts writing under --out.
+  c2g2_add_test(test_paths SOURCES test_paths.cpp LABELS robustness unit TEST_LABELS "CommandLine|ViewerScript" tool
+                LIBS c2g2_robustness_support c2g2_plugin_test_support)
+  foreach(test test_outputs test_paths)
+    target_compile_definitions(${test} PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
+    add_dependencies(${test} c2g2)
+  endforeach()
+  if(TARGET c2g2-viewer)
+    target_compile_definitions(test_paths PRIVATE C2G2_VIEWER_EXE="$<TARGET_FILE:c2g2-viewer>")
+    add_dependencies(test_paths c2g2-viewer)
+  endif()
+endif()
+
+# A disk that fills during training (through c2g2 train).
+c2g2_add_test(test_checkpoint_full_disk SOURCES test_checkpoint_full_disk.cpp OFFLINE LABELS robustness tool
+              LIBS c2g2_robustness_support c2g2_test_training)
+target_compile_definitions(test_checkpoint_full_disk PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
+add_dependencies(test_checkpoint_full_disk c2g2)
