@@ -18,6 +18,7 @@ if(TARGET c2g2_plugin_test_support)
   c2g2_add_test(test_paths SOURCES test_paths.cpp LABELS robustness unit TEST_LABELS "CommandLine|ViewerScript" tool
                 LIBS c2g2_robustness_support c2g2_plugin_test_support)
   foreach(test test_outputs test_paths)
+    target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugin)
     target_compile_definitions(${test} PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
     add_dependencies(${test} c2g2)
   endforeach()
@@ -28,7 +29,7 @@ if(TARGET c2g2_plugin_test_support)
 endif()
 
 # A disk that fills during training (through c2g2 train).
-c2g2_add_test(test_checkpoint_full_disk SOURCES test_checkpoint_full_disk.cpp OFFLINE LABELS robustness tool
+c2g2_add_test(test_checkpoint_full_disk SOURCES test_checkpoint_full_disk.cpp OFFLINE LABELS robustness tool slow
               LIBS c2g2_robustness_support c2g2_test_training)
 target_compile_definitions(test_checkpoint_full_disk PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_checkpoint_full_disk c2g2)
