@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "c2g2/c2g2_plugin.hpp"
+#include "test_paths.h"
 
 namespace {
 
@@ -245,6 +247,21 @@ TEST_F(CppWrapper, RetargetsOntoTheMannequinAndSamplesAPose) {
   const c2g2::Error refused = error_of([&] { c2g2::retarget(mannequin, take.unit, tentacles); });
   EXPECT_EQ(refused.status(), C2G2_INVALID_ARGUMENT);
   EXPECT_NE(std::string(refused.what()).find("tentacles"), std::string::npos) << refused.what();
+}
+
+// Character::load_file passes its options (c2g2_character_load_options) on.
+TEST(CppWrapperCharacter, LoadsAFileWithOrWithoutLoadOptions) {
+  const c2g2::CharacterLoadOptions defaults;
+  EXPECT_EQ(defaults.struct_size, sizeof(c2g2_character_load_options));
+  EXPECT_EQ(defaults.allow_outside_uris, 0);
+  const std::string path = c2g2::test::temp_dir("cpp_wrapper_character") + "/mannequin.glb";
+  const std::vector<uint8_t> glb = c2g2::Character::mannequin().encode_glb();
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(glb.data()), std::streamsize(glb.size()));
+  c2g2::CharacterLoadOptions trusted;
+  trusted.allow_outside_uris = 1;
+  EXPECT_EQ(c2g2::Character::load_file(path).joint_count(), c2g2::Character::load_file(path, trusted).joint_count());
+  const c2g2::Error missing = error_of([&] { c2g2::Character::load_file(path + ".absent", trusted); });
+  EXPECT_EQ(missing.status(), C2G2_IO);
 }
 
 }  // namespace

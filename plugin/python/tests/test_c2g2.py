@@ -116,6 +116,26 @@ class WithoutModel(unittest.TestCase):
         self.assertEqual(glb[:4], b"glTF")
         self.assertEqual(c2g2.Character.from_glb(glb).joint_names(), mannequin.joint_names())
 
+    def test_outside_uris_need_allow_outside_uris(self):
+        glb = c2g2.Character.mannequin().encode_glb()
+        json_size = int.from_bytes(glb[12:16], "little")
+        gltf = json.loads(glb[20:20 + json_size])
+        bin_size = int.from_bytes(glb[20 + json_size:24 + json_size], "little")
+        gltf["buffers"][0]["uri"] = "../hero.bin"
+        with tempfile.TemporaryDirectory() as d:
+            os.mkdir(os.path.join(d, "hero"))
+            with open(os.path.join(d, "hero.bin"), "wb") as f:
+                f.write(glb[28 + json_size:28 + json_size + bin_size])
+            path = os.path.join(d, "hero", "hero.gltf")
+            with open(path, "w") as f:
+                json.dump(gltf, f)
+            with self.assertRaises(c2g2.C2g2Error) as caught:
+                c2g2.Character.load(path)
+            self.assertEqual(caught.exception.status, 1)
+            self.assertIn('uri "../hero.bin" points outside', str(caught.exception))
+            self.assertEqual(c2g2.Character.load(path, allow_outside_uris=True).joint_count,
+                             c2g2.Character.mannequin().joint_count)
+
     def test_maps_from_presets_json_and_detection(self):
         self.assertEqual(c2g2.RetargetMap.preset("mixamo").name, "mixamo")
         detected = c2g2.RetargetMap.detect(c2g2.Character.mannequin())
