@@ -15,7 +15,7 @@ if(TARGET c2g2_plugin_test_support)
   c2g2_add_test(test_outputs SOURCES test_outputs.cpp LABELS robustness tool
                 LIBS c2g2_robustness_support c2g2_plugin_test_support)
   # glTF URIs inside the character's folder, viewer scripts writing under --out.
-  c2g2_add_test(test_paths SOURCES test_paths.cpp LABELS robustness unit TEST_LABELS "CommandLine|ViewerScript" tool
+  c2g2_add_test(test_paths SOURCES test_paths.cpp LABELS robustness unit TEST_LABELS "CommandLine|ViewerScript" tool "ViewerScript" slow
                 LIBS c2g2_robustness_support c2g2_plugin_test_support)
   foreach(test test_outputs test_paths)
     target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugin)
