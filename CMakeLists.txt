@@ -17,6 +17,9 @@ option(C2G2_BUILD_TESTS "Build the test suite" ON)
 option(C2G2_BUILD_BENCH "Build the benchmarks" ON)
 option(C2G2_BUILD_PLUGIN "Build plugin/ (retargeting, glTF/BVH export)" ON)
 option(C2G2_BUILD_VIEWER "Build viewer/ (needs the plugin)" ON)
+# A build of its own (docs/fuzzing.md): only fuzz/'s libFuzzer harnesses and
+# the torch-free readers they drive, instrumented; needs clang.
+option(C2G2_BUILD_FUZZERS "Build only the libFuzzer harnesses (fuzz/, clang)" OFF)
 set(C2G2_GOLDEN_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/golden" CACHE PATH
     "Official-implementation reference tensors (tests skip when absent)")
 set(C2G2_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets" CACHE PATH
@@ -29,6 +32,10 @@ if(CCACHE_PROGRAM)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+if(C2G2_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+  return()
+endif()
 include(C2g2Dependencies)
 
 add_subdirectory(sdk)

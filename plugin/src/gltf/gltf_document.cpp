@@ -302,7 +302,11 @@ GltfDocument decode_glb(const std::string& bytes, const std::string& label) {
 GltfDocument read_gltf_document(const std::string& path) {
   const std::string bytes = read_file(path, GltfDocument::kMaxFileBytes);
   if (gltf_container_for_path(path) == GltfContainer::kGlb) return decode_glb(bytes, path);
-  return normalise_gltf(parse_json(bytes, path), path);
+  return decode_gltf_text(bytes, path);
+}
+
+GltfDocument decode_gltf_text(const std::string& text, const std::string& path) {
+  return normalise_gltf(parse_json(text, path), path);
 }
 
 std::string encode_glb(const GltfDocument& doc, const std::string& output_dir) {

@@ -43,6 +43,8 @@ struct GltfDocument {
 // header or chunks, JSON errors, buffers out of range or missing).
 GltfDocument read_gltf_document(const std::string& path);
 GltfDocument decode_glb(const std::string& bytes, const std::string& label);
+// A .gltf's JSON text; relative URIs are resolved from `path`'s folder.
+GltfDocument decode_gltf_text(const std::string& text, const std::string& path);
 
 // .glb or .gltf by extension (case-insensitive; anything else is an error),
 // written atomically.

@@ -158,15 +158,18 @@ RetargetMap parse_retarget_map(const json& doc, const std::string& label) {
   return map;
 }
 
-RetargetMap read_retarget_map(const std::string& path) {
-  const std::string text = read_file(path, RetargetMap::kMaxFileBytes);
+RetargetMap decode_retarget_map(const std::string& text, const std::string& label) {
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, path + ": invalid JSON: " + e.what());
+    fail(ErrorCode::kParse, label + ": invalid JSON: " + e.what());
   }
-  return parse_retarget_map(doc, path);
+  return parse_retarget_map(doc, label);
+}
+
+RetargetMap read_retarget_map(const std::string& path) {
+  return decode_retarget_map(read_file(path, RetargetMap::kMaxFileBytes), path);
 }
 
 }  // namespace c2g2

@@ -55,6 +55,7 @@ TwistSource default_twist_source(HumanoidBone bone);
 // reject and for what it cannot express (unknown bone names, up parallel to
 // forward, a bone listed twice).
 RetargetMap parse_retarget_map(const nlohmann::json& doc, const std::string& label);
+RetargetMap decode_retarget_map(const std::string& text, const std::string& label);
 RetargetMap read_retarget_map(const std::string& path);
 
 }  // namespace c2g2

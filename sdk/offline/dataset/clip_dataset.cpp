@@ -228,24 +228,30 @@ ClipDatasetIndex parse_clip_dataset_index(const json& doc, const std::string& la
   return index;
 }
 
-ClipDatasetIndex read_clip_dataset_index(const std::string& dir) {
-  const std::string path = dir + "/" + kClipDatasetIndexFile;
-  const std::string bytes = read_file(path, ClipDatasetIndex::kMaxIndexBytes);
+ClipDatasetIndex decode_clip_dataset_index(const std::string& text, const std::string& label) {
   json doc;
   try {
-    doc = json::parse(bytes);
+    doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    fail(ErrorCode::kParse, path + ": not valid JSON (" + e.what() + ")");
+    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
-  return parse_clip_dataset_index(doc, path);
+  return parse_clip_dataset_index(doc, label);
+}
+
+ClipDatasetIndex read_clip_dataset_index(const std::string& dir) {
+  const std::string path = dir + "/" + kClipDatasetIndexFile;
+  return decode_clip_dataset_index(read_file(path, ClipDatasetIndex::kMaxIndexBytes), path);
 }
 
 ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index, size_t shard) {
   if (shard >= index.shards.size())
     fail(ErrorCode::kInvalidArgument, dir + ": no shard " + std::to_string(shard) + " (the dataset has " +
                                           std::to_string(index.shards.size()) + ")");
-  const ClipShardInfo& info = index.shards[shard];
-  SafetensorsFile file = SafetensorsFile::open(dir + "/" + info.file);
+  return decode_clip_shard(SafetensorsFile::open(dir + "/" + index.shards[shard].file), index, shard);
+}
+
+ClipShard decode_clip_shard(const SafetensorsFile& file, const ClipDatasetIndex& index, size_t shard) {
+  const ClipShardInfo& info = index.shards.at(shard);
   const auto& meta = file.metadata();
   const auto format = meta.find("format");
   const auto split = meta.find("split");

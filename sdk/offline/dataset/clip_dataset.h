@@ -16,6 +16,8 @@
 
 namespace c2g2 {
 
+class SafetensorsFile;
+
 constexpr const char* kClipDatasetFormat = "c2g2-clip-dataset";
 constexpr const char* kClipShardFormat = "c2g2-clip-dataset-shard";
 constexpr int kClipDatasetVersion = 1;
@@ -60,10 +62,15 @@ bool is_valid_split_name(const std::string& name);
 nlohmann::ordered_json encode_clip_dataset_index(const ClipDatasetIndex& index);
 // `label` names the source in errors.
 ClipDatasetIndex parse_clip_dataset_index(const nlohmann::json& doc, const std::string& label);
+// dataset.json's text.
+ClipDatasetIndex decode_clip_dataset_index(const std::string& text, const std::string& label);
 ClipDatasetIndex read_clip_dataset_index(const std::string& dir);
 
 // Shard `shard` of the index: shapes, counts, ids and finiteness checked.
 ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index, size_t shard);
+// The same checks on a shard file already open, as the index's shard `shard`
+// (which must exist).
+ClipShard decode_clip_shard(const SafetensorsFile& file, const ClipDatasetIndex& index, size_t shard);
 // Reads every shard; throws on the first problem.
 void verify_clip_dataset(const std::string& dir);
 

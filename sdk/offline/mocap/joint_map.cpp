@@ -202,15 +202,17 @@ JointMap parse_joint_map(const json& doc, const std::string& label) {
   return map;
 }
 
-JointMap read_joint_map(const std::string& path) {
+JointMap decode_joint_map(const std::string& text, const std::string& label) {
   json doc;
   try {
-    doc = json::parse(read_file(path, JointMap::kMaxFileBytes));
+    doc = json::parse(text);
   } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, path + ": not valid JSON (" + e.what() + ")");
+    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
-  return parse_joint_map(doc, path);
+  return parse_joint_map(doc, label);
 }
+
+JointMap read_joint_map(const std::string& path) { return decode_joint_map(read_file(path, JointMap::kMaxFileBytes), path); }
 
 BoundJointMap::BoundJointMap(const JointMap& map, const SourceSkeleton& skeleton) : map_(map) {
   if (map.rules.size() != static_cast<size_t>(ted().joint_count()))

@@ -57,6 +57,7 @@ struct JointMap {
 // forward, blend weights that do not sum to 1, a mean_hand rule on a joint
 // that is not a finger).
 JointMap parse_joint_map(const nlohmann::json& doc, const std::string& label);
+JointMap decode_joint_map(const std::string& text, const std::string& label);
 JointMap read_joint_map(const std::string& path);
 
 // A map bound to one source skeleton: joint names resolved to indices.
