@@ -1,0 +1,11 @@
+// A clip dataset's dataset.json text.
+#include "dataset/clip_dataset.h"
+#include "fuzz_input.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  c2g2::fuzz::read_or_refuse([&] {
+    const c2g2::ClipDatasetIndex index = c2g2::decode_clip_dataset_index(c2g2::fuzz::input_bytes(data, size), "dataset.json");
+    index.split_counts();
+  });
+  return 0;
+}

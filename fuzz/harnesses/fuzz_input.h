@@ -1,0 +1,28 @@
+// What every harness shares: libFuzzer's bytes as the std::string the
+// readers take, and the rule being tested: a reader refuses bad input with
+// c2g2::Error (the C ABI turns it into a status code). Anything else that
+// escapes (another exception, a crash, a sanitizer report) is a finding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/error.h"
+
+namespace c2g2::fuzz {
+
+inline std::string input_bytes(const uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// Runs `read`; a c2g2::Error is the expected refusal.
+template <class Read>
+void read_or_refuse(Read&& read) {
+  try {
+    read();
+  } catch (const Error&) {
+  }
+}
+
+}  // namespace c2g2::fuzz
