@@ -79,3 +79,8 @@ foreach(name ${C2G2_FUZZ_HARNESSES})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+
+# The seed corpora's writer (tools/fuzz.sh runs it into build-fuzz/corpus).
+add_executable(c2g2-fuzz-seeds seed_writer.cpp ${plugin}/mannequin/mannequin.cpp)
+target_link_libraries(c2g2-fuzz-seeds PRIVATE c2g2_fuzz_readers)
+set_target_properties(c2g2-fuzz-seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
