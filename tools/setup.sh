@@ -16,6 +16,7 @@ PACKAGES=(
   xvfb xauth
   libespeak-ng-dev espeak-ng-data
   nodejs
+  clang libclang-rt-dev
 )
 # Debian's nodejs ships npm separately; NodeSource's includes it.
 command -v npm >/dev/null || PACKAGES+=(npm)
