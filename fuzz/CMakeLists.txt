@@ -22,8 +22,9 @@ set(c2g2_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-
 add_compile_options(-g -O1 -fsanitize=fuzzer-no-link ${c2g2_sanitizers})
 add_link_options(${c2g2_sanitizers})
 
-# The glTF container and hierarchy reader as the viewer builds it standalone
-# (its own copy of the SDK's file helpers, since c2g2_file_io is not here).
+# The glTF container and hierarchy reader, and the SDK's file helpers and
+# depth-checked JSON parsing (c2g2_file_io) it brings, as the viewer's
+# standalone build makes them.
 add_subdirectory(${PROJECT_SOURCE_DIR}/plugin/src/gltf ${CMAKE_CURRENT_BINARY_DIR}/c2g2_gltf)
 
 set(runtime ${PROJECT_SOURCE_DIR}/sdk/runtime)

@@ -20,6 +20,7 @@
 #include "dataset/clip_dataset.h"
 #include "gltf/gltf_character.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/model_pack_manifest.h"
 #include "io/safetensors.h"
 #include "mannequin/mannequin.h"
@@ -217,15 +218,15 @@ int main(int argc, char** argv) {
 
     const ClipDatasetIndex index = one_shard_index();
     seed("clip_dataset_index", "dataset.json", encode_clip_dataset_index(index).dump(2),
-         [](const std::string& b) { decode_clip_dataset_index(b, "seed"); });
+         [](const std::string& b) { parse_clip_dataset_index(parse_json_document(b, "seed"), "seed"); });
     seed("clip_shard", "clips-00000.safetensors", clip_shard_bytes(), [&](const std::string& b) {
       decode_clip_shard(SafetensorsFile::from_bytes(b, "seed"), index, 0);
     });
 
     seed("model_pack_manifest", "manifest.json", read_file((root / "models/default/manifest.json").string(), 1 << 20),
          [](const std::string& b) { parse_model_pack_manifest(b, "seed"); });
-    seed_files("retarget_map", root / "assets_schema/retarget_maps", [](const std::string& b) { decode_retarget_map(b, "seed"); });
-    seed_files("joint_map", root / "assets_schema/joint_maps", [](const std::string& b) { decode_joint_map(b, "seed"); });
+    seed_files("retarget_map", root / "assets_schema/retarget_maps", [](const std::string& b) { parse_retarget_map(parse_json_document(b, "seed"), "seed"); });
+    seed_files("joint_map", root / "assets_schema/joint_maps", [](const std::string& b) { parse_joint_map(parse_json_document(b, "seed"), "seed"); });
     for (const char* recipes : {"recipes/default", "recipes/official"})
       seed_files("training_recipe", root / recipes, [](const std::string& b) { parse_training_recipe(b, "seed"); });
 

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 
 namespace c2g2 {
 namespace {
@@ -158,18 +159,9 @@ RetargetMap parse_retarget_map(const json& doc, const std::string& label) {
   return map;
 }
 
-RetargetMap decode_retarget_map(const std::string& text, const std::string& label) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, label + ": invalid JSON: " + e.what());
-  }
-  return parse_retarget_map(doc, label);
-}
-
 RetargetMap read_retarget_map(const std::string& path) {
-  return decode_retarget_map(read_file(path, RetargetMap::kMaxFileBytes), path);
+  const std::string text = read_file(path, RetargetMap::kMaxFileBytes);
+  return parse_retarget_map(parse_json_document(text, path), path);
 }
 
 }  // namespace c2g2

@@ -9,6 +9,7 @@
 #include "audio/waveform.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "io/safetensors.h"
 #include "motion/motion.h"
 
@@ -228,19 +229,10 @@ ClipDatasetIndex parse_clip_dataset_index(const json& doc, const std::string& la
   return index;
 }
 
-ClipDatasetIndex decode_clip_dataset_index(const std::string& text, const std::string& label) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
-  return parse_clip_dataset_index(doc, label);
-}
-
 ClipDatasetIndex read_clip_dataset_index(const std::string& dir) {
   const std::string path = dir + "/" + kClipDatasetIndexFile;
-  return decode_clip_dataset_index(read_file(path, ClipDatasetIndex::kMaxIndexBytes), path);
+  const std::string bytes = read_file(path, ClipDatasetIndex::kMaxIndexBytes);
+  return parse_clip_dataset_index(parse_json_document(bytes, path), path);
 }
 
 ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index, size_t shard) {

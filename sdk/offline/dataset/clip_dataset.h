@@ -62,8 +62,6 @@ bool is_valid_split_name(const std::string& name);
 nlohmann::ordered_json encode_clip_dataset_index(const ClipDatasetIndex& index);
 // `label` names the source in errors.
 ClipDatasetIndex parse_clip_dataset_index(const nlohmann::json& doc, const std::string& label);
-// dataset.json's text.
-ClipDatasetIndex decode_clip_dataset_index(const std::string& text, const std::string& label);
 ClipDatasetIndex read_clip_dataset_index(const std::string& dir);
 
 // Shard `shard` of the index: shapes, counts, ids and finiteness checked.

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/json_document.h"
 #include "motion/rotations.h"
 #include "motion/skeleton.h"
 
@@ -202,17 +203,9 @@ JointMap parse_joint_map(const json& doc, const std::string& label) {
   return map;
 }
 
-JointMap decode_joint_map(const std::string& text, const std::string& label) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
-  }
-  return parse_joint_map(doc, label);
+JointMap read_joint_map(const std::string& path) {
+  return parse_joint_map(parse_json_document(read_file(path, JointMap::kMaxFileBytes), path), path);
 }
-
-JointMap read_joint_map(const std::string& path) { return decode_joint_map(read_file(path, JointMap::kMaxFileBytes), path); }
 
 BoundJointMap::BoundJointMap(const JointMap& map, const SourceSkeleton& skeleton) : map_(map) {
   if (map.rules.size() != static_cast<size_t>(ted().joint_count()))
