@@ -11,3 +11,5 @@ target_link_libraries(c2g2_robustness_support PUBLIC GTest::gtest)
 
 c2g2_add_test(test_json_nesting SOURCES test_json_nesting.cpp OFFLINE TORCH LABELS robustness unit
               LIBS c2g2_robustness_support c2g2_plugin c2g2_capi)
+c2g2_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp OFFLINE
+              LIBS c2g2_plugin LABELS robustness unit)

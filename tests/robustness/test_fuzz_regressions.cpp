@@ -1,0 +1,42 @@
+// Inputs the fuzz harnesses (fuzz/, docs/fuzzing.md) found, minimised: each
+// once escaped its reader as something other than a c2g2::Error (or worse).
+// Each test feeds the bytes to the same entry point its harness drives and
+// asserts the reader's refusal names the input and the problem.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "dataset/clip_dataset.h"
+#include "io/json_document.h"
+
+namespace c2g2 {
+namespace {
+
+// Runs `read` and returns the c2g2::Error's message; fails the test when the
+// input is accepted.
+template <class Read>
+std::string refusal(Read&& read, ErrorCode code = ErrorCode::kParse) {
+  try {
+    read();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return {};
+}
+
+// fuzz_clip_dataset_index: a number beyond double's range is not a
+// json::parse_error but a json::out_of_range, which once escaped the index
+// reader's catch.
+TEST(FuzzRegressions, ClipDatasetIndexWithANumberTooLargeForADouble) {
+  const std::string message = refusal([] {
+    parse_clip_dataset_index(parse_json_document(R"({"format": 1.1e3080})", "dataset.json"), "dataset.json");
+  });
+  EXPECT_NE(message.find("dataset.json: not valid JSON"), std::string::npos) << message;
+  EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace c2g2
