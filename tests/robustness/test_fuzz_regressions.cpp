@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "dataset/clip_dataset.h"
+#include "gltf/gltf_document.h"
 #include "io/json_document.h"
 
 namespace c2g2 {
@@ -36,6 +37,15 @@ TEST(FuzzRegressions, ClipDatasetIndexWithANumberTooLargeForADouble) {
   });
   EXPECT_NE(message.find("dataset.json: not valid JSON"), std::string::npos) << message;
   EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
+}
+
+// fuzz_gltf_character: a .gltf buffer (or image) whose uri is not a string
+// escaped as nlohmann's type_error.
+TEST(FuzzRegressions, GltfWithAUriThatIsNotAString) {
+  std::string message = refusal([] { decode_gltf_text(R"({"buffers": [{"uri": 5}]})", "/nonexistent/c.gltf"); });
+  EXPECT_NE(message.find("/nonexistent/c.gltf: buffers[0] has no uri string"), std::string::npos) << message;
+  message = refusal([] { decode_gltf_text(R"({"images": [{"uri": []}]})", "/nonexistent/c.gltf"); });
+  EXPECT_NE(message.find("/nonexistent/c.gltf: an image's uri is not a string"), std::string::npos) << message;
 }
 
 }  // namespace

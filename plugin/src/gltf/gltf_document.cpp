@@ -139,7 +139,7 @@ GltfDocument normalise_gltf(ojson json, const std::string& path) {
     for (size_t i = 0; i < json["buffers"].size(); ++i) {
       const ojson& b = json["buffers"][i];
       const std::string where = path + ": buffers[" + std::to_string(i) + "]";
-      if (!b.contains("uri")) fail(ErrorCode::kParse, where + " has no uri");
+      if (!b.contains("uri") || !b["uri"].is_string()) fail(ErrorCode::kParse, where + " has no uri string");
       const std::string uri = b["uri"].get<std::string>();
       std::vector<uint8_t> bytes;
       if (is_data_uri(uri)) {
@@ -170,6 +170,7 @@ GltfDocument normalise_gltf(ojson json, const std::string& path) {
   if (doc.json.contains("images")) {
     for (auto& image : doc.json["images"]) {
       if (!image.contains("uri")) continue;
+      if (!image["uri"].is_string()) fail(ErrorCode::kParse, path + ": an image's uri is not a string");
       const std::string uri = image["uri"].get<std::string>();
       std::vector<uint8_t> bytes;
       std::string mime;
