@@ -37,3 +37,5 @@ c2g2_add_test(test_checkpoint_full_disk SOURCES test_checkpoint_full_disk.cpp OF
               LIBS c2g2_robustness_support c2g2_test_training)
 target_compile_definitions(test_checkpoint_full_disk PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_checkpoint_full_disk c2g2)
+c2g2_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp OFFLINE
+              LIBS c2g2_plugin LABELS robustness unit)

@@ -162,7 +162,7 @@ GltfDocument normalise_gltf(ojson json, const std::string& path, const GltfReadO
     for (size_t i = 0; i < json["buffers"].size(); ++i) {
       const ojson& b = json["buffers"][i];
       const std::string where = path + ": buffers[" + std::to_string(i) + "]";
-      if (!b.contains("uri")) fail(ErrorCode::kParse, where + " has no uri");
+      if (!b.contains("uri") || !b["uri"].is_string()) fail(ErrorCode::kParse, where + " has no uri string");
       const std::string uri = b["uri"].get<std::string>();
       std::vector<uint8_t> bytes;
       if (is_data_uri(uri)) {
@@ -195,6 +195,7 @@ GltfDocument normalise_gltf(ojson json, const std::string& path, const GltfReadO
     for (size_t i = 0; i < doc.json["images"].size(); ++i) {
       auto& image = doc.json["images"][i];
       if (!image.contains("uri")) continue;
+      if (!image["uri"].is_string()) fail(ErrorCode::kParse, path + ": an image's uri is not a string");
       const std::string uri = image["uri"].get<std::string>();
       std::vector<uint8_t> bytes;
       std::string mime;
@@ -285,7 +286,9 @@ GltfContainer gltf_container_for_path(const std::string& path) {
   fail(ErrorCode::kInvalidArgument, path + ": a glTF file must end in .glb or .gltf");
 }
 
-GltfDocument decode_glb(const std::string& bytes, const std::string& label) {
+namespace {
+
+GltfDocument decode_glb_container(const std::string& bytes, const std::string& label) {
   if (bytes.size() < 20 || read_u32(bytes, 0) != kGlbMagic) fail(ErrorCode::kParse, label + ": not a GLB file (bad magic)");
   if (read_u32(bytes, 4) != 2) fail(ErrorCode::kParse, label + ": GLB version " + std::to_string(read_u32(bytes, 4)) + " (only 2 is glTF 2.0)");
   if (read_u32(bytes, 8) != bytes.size()) fail(ErrorCode::kParse, label + ": GLB length field does not match the file size");
@@ -321,10 +324,31 @@ GltfDocument decode_glb(const std::string& bytes, const std::string& label) {
   return doc;
 }
 
+// The readers index the JSON by the glTF schema's types; a field of another
+// type (a number for an array, a string for an offset) is a damaged file.
+template <class Read>
+GltfDocument json_types_checked(const std::string& label, Read read) {
+  try {
+    return read();
+  } catch (const nlohmann::json::exception& e) {
+    fail(ErrorCode::kParse, label + ": a glTF field has the wrong type (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+GltfDocument decode_glb(const std::string& bytes, const std::string& label) {
+  return json_types_checked(label, [&] { return decode_glb_container(bytes, label); });
+}
+
+GltfDocument decode_gltf_text(const std::string& text, const std::string& path, const GltfReadOptions& options) {
+  return json_types_checked(path, [&] { return normalise_gltf(parse_json(text, path), path, options); });
+}
+
 GltfDocument read_gltf_document(const std::string& path, const GltfReadOptions& options) {
   const std::string bytes = read_file(path, GltfDocument::kMaxFileBytes);
   if (gltf_container_for_path(path) == GltfContainer::kGlb) return decode_glb(bytes, path);
-  return normalise_gltf(parse_json(bytes, path), path, options);
+  return decode_gltf_text(bytes, path, options);
 }
 
 std::string encode_glb(const GltfDocument& doc, const std::string& output_dir) {

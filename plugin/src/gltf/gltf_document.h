@@ -52,6 +52,8 @@ struct GltfReadOptions {
 // kInvalidArgument naming the file and the URI for a URI the options refuse.
 GltfDocument read_gltf_document(const std::string& path, const GltfReadOptions& options = {});
 GltfDocument decode_glb(const std::string& bytes, const std::string& label);
+// A .gltf's JSON text; relative URIs are resolved from `path`'s folder.
+GltfDocument decode_gltf_text(const std::string& text, const std::string& path, const GltfReadOptions& options = {});
 
 // .glb or .gltf by extension (case-insensitive; anything else is an error),
 // written atomically.

@@ -239,8 +239,11 @@ ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index,
   if (shard >= index.shards.size())
     fail(ErrorCode::kInvalidArgument, dir + ": no shard " + std::to_string(shard) + " (the dataset has " +
                                           std::to_string(index.shards.size()) + ")");
-  const ClipShardInfo& info = index.shards[shard];
-  SafetensorsFile file = SafetensorsFile::open(dir + "/" + info.file);
+  return decode_clip_shard(SafetensorsFile::open(dir + "/" + index.shards[shard].file), index, shard);
+}
+
+ClipShard decode_clip_shard(const SafetensorsFile& file, const ClipDatasetIndex& index, size_t shard) {
+  const ClipShardInfo& info = index.shards.at(shard);
   const auto& meta = file.metadata();
   const auto format = meta.find("format");
   const auto split = meta.find("split");

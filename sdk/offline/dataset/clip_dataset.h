@@ -16,6 +16,8 @@
 
 namespace c2g2 {
 
+class SafetensorsFile;
+
 constexpr const char* kClipDatasetFormat = "c2g2-clip-dataset";
 constexpr const char* kClipShardFormat = "c2g2-clip-dataset-shard";
 constexpr int kClipDatasetVersion = 1;
@@ -64,6 +66,9 @@ ClipDatasetIndex read_clip_dataset_index(const std::string& dir);
 
 // Shard `shard` of the index: shapes, counts, ids and finiteness checked.
 ClipShard read_clip_shard(const std::string& dir, const ClipDatasetIndex& index, size_t shard);
+// The same checks on a shard file already open, as the index's shard `shard`
+// (which must exist).
+ClipShard decode_clip_shard(const SafetensorsFile& file, const ClipDatasetIndex& index, size_t shard);
 // Reads every shard; throws on the first problem.
 void verify_clip_dataset(const std::string& dir);
 
