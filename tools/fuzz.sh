@@ -32,14 +32,13 @@ nice -n 5 cmake --build "$build" --parallel "$(nproc)" >/dev/null
 [[ $corpus == "$build/smoke" ]] && rm -rf "$corpus"
 "$build/bin/c2g2-fuzz-seeds" . "$corpus"
 
-# harness → dictionary and options of its own. The .npz archive's input is
-# capped: a deflated member inflates about a thousandfold.
+# harness → dictionary and options of its own.
 declare -A dict=(
   [model_pack_manifest]=model_pack [motion_json]=motion [seed_pose_pin]=motion [retarget_map]=retarget_map
   [speaker_profile]=speaker [training_recipe]=training_recipe [clip_dataset_index]=clip_dataset
   [joint_map]=joint_map [bvh]=bvh [gltf_character]=gltf [safetensors]=safetensors [clip_shard]=safetensors
   [npy]=npy [npz_smplx]=npy)
-declare -A extra=([npz_smplx]="-max_len=16384")
+declare -A extra=()
 
 if (($#)); then
   harnesses=("$@")
