@@ -3,33 +3,55 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "motion/skeleton.h"
 
 namespace c2g2::test {
 
-std::string wav_pcm16_bytes(const std::vector<float>& samples, int sample_rate) {
-  auto u32 = [](std::string& s, uint32_t v) {
-    for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
-  };
-  auto u16 = [](std::string& s, uint16_t v) {
-    s.push_back(char(v & 0xff));
-    s.push_back(char(v >> 8));
-  };
-  const uint32_t data_bytes = uint32_t(samples.size() * 2);
+namespace {
+
+void put_u32(std::string& s, uint32_t v) {
+  for (int i = 0; i < 4; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
+}
+void put_u16(std::string& s, uint16_t v) {
+  s.push_back(char(v & 0xff));
+  s.push_back(char(v >> 8));
+}
+
+// A mono WAV file's header: `format` 1 (PCM) or 3 (IEEE float).
+std::string wav_header(uint16_t format, uint16_t bytes_per_sample, int sample_rate, size_t samples) {
+  const uint32_t data_bytes = uint32_t(samples * bytes_per_sample);
   std::string w = "RIFF";
-  u32(w, 36 + data_bytes);
+  put_u32(w, 36 + data_bytes);
   w += "WAVEfmt ";
-  u32(w, 16);
-  u16(w, 1);  // PCM
-  u16(w, 1);  // mono
-  u32(w, uint32_t(sample_rate));
-  u32(w, uint32_t(sample_rate) * 2);
-  u16(w, 2);
-  u16(w, 16);
+  put_u32(w, 16);
+  put_u16(w, format);
+  put_u16(w, 1);  // mono
+  put_u32(w, uint32_t(sample_rate));
+  put_u32(w, uint32_t(sample_rate) * bytes_per_sample);
+  put_u16(w, bytes_per_sample);
+  put_u16(w, uint16_t(8 * bytes_per_sample));
   w += "data";
-  u32(w, data_bytes);
-  for (float v : samples) u16(w, uint16_t(int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f))));
+  put_u32(w, data_bytes);
+  return w;
+}
+
+}  // namespace
+
+std::string wav_pcm16_bytes(const std::vector<float>& samples, int sample_rate) {
+  std::string w = wav_header(1, 2, sample_rate, samples.size());
+  for (float v : samples) put_u16(w, uint16_t(int16_t(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f))));
+  return w;
+}
+
+std::string wav_float32_bytes(const std::vector<float>& samples, int sample_rate) {
+  std::string w = wav_header(3, 4, sample_rate, samples.size());
+  for (float v : samples) {
+    uint32_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    put_u32(w, bits);
+  }
   return w;
 }
 

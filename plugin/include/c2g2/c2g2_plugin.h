@@ -141,7 +141,9 @@ C2G2_API c2g2_status c2g2_clip_sample_pose(const c2g2_clip* clip, double time_s,
  * character lacks (fingers, eyes) keep the skeleton's own proportions.
  * `normalize` 1 scales the result so its summed length equals the skeleton's
  * reconstruction lengths (spec §2.2), which keeps it in the range models are
- * trained on whatever the character's units; 0 keeps the character's units. */
+ * trained on whatever the character's units; 0 keeps the character's units,
+ * which must then be metres: a bone longer than 10 units is refused
+ * (C2G2_INVALID_ARGUMENT), as c2g2_session_set_reference would refuse it. */
 C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* character, const c2g2_retarget_map* map,
                                                       const c2g2_model* model, int32_t normalize, float* dst,
                                                       size_t capacity, size_t* written);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "retarget/humanoid_bones.h"
 
 namespace c2g2 {
@@ -74,6 +75,15 @@ std::vector<float> character_speaker_reference(const CharacterSkeleton& skeleton
   const double scale = normalize ? canonical / total : 1.0;
   std::vector<float> out(bones * 3);
   for (size_t b = 0; b < bones; ++b) {
+    // A reference this long would be refused by the session; say why here,
+    // before the float conversion of an absurd length.
+    if (!(length[b] * scale <= kMaxBoneLength))
+      fail(ErrorCode::kInvalidArgument, "the character's " + spec.joint_names[size_t(spec.bones[b].parent)] + " → " +
+                                            spec.joint_names[size_t(spec.bones[b].child)] + " bone is " +
+                                            std::to_string(length[b] * scale) +
+                                            " scene units long, more than a speaker bone's limit of " +
+                                            std::to_string(int(kMaxBoneLength)) +
+                                            " m (a character in centimetres needs normalize)");
     glm::dvec3 dir(mean_dir_vec[3 * b], mean_dir_vec[3 * b + 1], mean_dir_vec[3 * b + 2]);
     dir = glm::length(dir) > 1e-9 ? glm::normalize(dir) : glm::dvec3(0, 1, 0);
     for (int k = 0; k < 3; ++k) out[3 * b + size_t(k)] = static_cast<float>(dir[k] * length[b] * scale);

@@ -139,7 +139,8 @@ C2G2_API const char* c2g2_status_string(c2g2_status status);
  * that calls into the library, so it must be thread-safe. */
 typedef void (*c2g2_log_fn)(int32_t level, const char* message, void* user_data);
 /* Process-wide. NULL restores the default, which writes warnings and errors
- * to stderr. Thread-safe. Warnings include clipped or near-silent speech. */
+ * to stderr. Thread-safe. Warnings include clipped or near-silent speech
+ * and samples beyond full scale. */
 C2G2_API void c2g2_set_log_callback(c2g2_log_fn callback, void* user_data);
 
 /* ---- Compute ------------------------------------------------------------ */
@@ -239,7 +240,8 @@ typedef struct c2g2_motion c2g2_motion;
 #define C2G2_MOTION_FORMAT_C2M 1  /* compact binary, for long clips */
 
 /* From `frames` × pose_dim floats (frames × bones × xyz, row-major), copied.
- * `skeleton` is "ted_expressive" or "ted_gesture". */
+ * `skeleton` is "ted_expressive" or "ted_gesture"; `fps` in [1, 1000]; every
+ * value finite and within ±10000 (docs/formats/motion.md). */
 C2G2_API c2g2_status c2g2_motion_create(const char* skeleton, int32_t representation, double fps, int64_t frames,
                                         const float* dirs, size_t count, c2g2_motion** out_motion);
 /* .json or .c2m, by extension. */
@@ -361,7 +363,10 @@ C2G2_API c2g2_status c2g2_session_set_progress_callback(c2g2_session* session, c
 C2G2_API c2g2_status c2g2_session_set_speech_file(c2g2_session* session, const char* path);
 /* An encoded file in memory (WAV, FLAC, OGG, ...). */
 C2G2_API c2g2_status c2g2_session_set_speech_encoded(c2g2_session* session, const void* data, size_t size);
-/* `frames` frames of `channels` interleaved float samples in [-1, 1]. */
+/* `frames` frames of `channels` interleaved float samples in [-1, 1]. A NaN
+ * or infinite sample is refused (C2G2_INVALID_ARGUMENT, naming its frame and
+ * channel); finite samples beyond [-1, 1] are clipped to it, with a warning
+ * through the log callback. */
 C2G2_API c2g2_status c2g2_session_set_speech_samples(c2g2_session* session, const float* interleaved, int64_t frames,
                                                      int32_t channels, int32_t sample_rate);
 /* Samples of the speech at 16 kHz mono. */

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "mocap/bvh_reader.h"
 #include "mocap/resample.h"
 #include "mocap/smplx_npz.h"
@@ -25,9 +26,9 @@ struct Source {
 };
 
 void check_options(const MocapImportOptions& o) {
-  if (!(o.target_fps > 0 && o.target_fps <= Motion::kMaxFps))
-    fail(ErrorCode::kInvalidArgument, "mocap import: target_fps " + std::to_string(o.target_fps) +
-                                          " is outside (0, " + std::to_string(Motion::kMaxFps) + "]");
+  if (!(o.target_fps >= kMinMotionFps && o.target_fps <= kMaxMotionFps))
+    fail(ErrorCode::kInvalidArgument, "mocap import: target_fps " + std::to_string(o.target_fps) + " is outside [" +
+                                          std::to_string(kMinMotionFps) + ", " + std::to_string(kMaxMotionFps) + "]");
   if (!(o.source_fps >= 0 && std::isfinite(o.source_fps)))
     fail(ErrorCode::kInvalidArgument, "mocap import: source_fps must be 0 (the file's) or positive");
   const size_t bones = static_cast<size_t>(skeleton_spec(SkeletonKind::kTedExpressive).bone_count());

@@ -10,5 +10,6 @@ c2g2_sources(c2g2_runtime
   sound_file.cpp
   speech_audio.cpp
   speech_converter.cpp
+  waveform.cpp
 )
 target_link_libraries(c2g2_runtime PRIVATE PkgConfig::SNDFILE PkgConfig::SAMPLERATE)

@@ -26,13 +26,18 @@ struct AudioReport {
   double original_duration_seconds = 0;
   // Over the decoded input samples of every channel, before mixing.
   double clipped_fraction = 0;
+  // Decoded samples beyond [-1, 1] (a float file may hold any finite value),
+  // clipped to it, and the largest magnitude among them.
+  int64_t out_of_range_samples = 0;
+  double out_of_range_peak = 0;
   // Over the 16 kHz mono result.
   float peak = 0;
   double rms = 0;
   bool is_silent = false;
 };
 
-// One line per noteworthy finding (silence, clipping), each naming the source.
+// One line per noteworthy finding (silence, clipping, samples beyond full
+// scale), each naming the source.
 std::vector<std::string> audio_warnings(const AudioReport& report);
 
 }  // namespace c2g2

@@ -77,6 +77,14 @@ void SpeechConverter::push_block(const float* interleaved, int64_t frames) {
                                               (std::isnan(v) ? "NaN" : "infinite"));
       }
       if (std::fabs(v) >= clip_threshold_) ++clipped_;
+      // A float file may hold any finite value; beyond full scale it is
+      // clipped (and reported) before it reaches the filters and the model.
+      if (std::fabs(v) > 1.0f) {
+        ++out_of_range_;
+        out_of_range_peak_ = std::max(out_of_range_peak_, static_cast<double>(std::fabs(v)));
+        sum += v > 0 ? 1.0 : -1.0;
+        continue;
+      }
       sum += v;
     }
     mono_[static_cast<size_t>(f)] = static_cast<float>(sum / channels_);
@@ -103,6 +111,8 @@ SpeechAudio SpeechConverter::finish(const std::string& format) {
   r.original_frames = frames_;
   r.original_duration_seconds = static_cast<double>(frames_) / sample_rate_;
   r.clipped_fraction = static_cast<double>(clipped_) / (static_cast<double>(frames_) * channels_);
+  r.out_of_range_samples = out_of_range_;
+  r.out_of_range_peak = out_of_range_peak_;
   double energy = 0;
   for (const float v : samples_) {
     r.peak = std::max(r.peak, std::fabs(v));

@@ -1,5 +1,6 @@
 // Turns interleaved float audio of any rate and channel count, fed in blocks,
-// into the 16 kHz mono waveform: checks every sample, averages the channels,
+// into the 16 kHz mono waveform: checks every sample (NaN and Inf refused,
+// values beyond [-1, 1] clipped to it), averages the channels,
 // resamples, and gathers the AudioReport on the way.
 #pragma once
 
@@ -44,6 +45,8 @@ class SpeechConverter {
   std::vector<float> samples_;
   int64_t frames_ = 0;
   int64_t clipped_ = 0;
+  int64_t out_of_range_ = 0;
+  double out_of_range_peak_ = 0;
 };
 
 }  // namespace c2g2

@@ -1,6 +1,8 @@
-// The ranges every generation option is checked against, in one place: the
-// plan (sampler/generation_plan.h) checks them, c2g2_model_option_limits
-// reports them, and the CLI's and the viewer's controls take them from there.
+// The ranges every generation option and every value that enters the SDK is
+// checked against, in one place: the plan (sampler/generation_plan.h) checks
+// the options, c2g2_model_option_limits reports them, and the CLI's and the
+// viewer's controls take them from there; the readers of packs, motions,
+// speakers and speech check the value bounds below.
 #pragma once
 
 #include <cstdint>
@@ -15,5 +17,34 @@ constexpr int64_t kMinPinRadius = 1;
 constexpr int64_t kMaxPinRadius = 60;
 constexpr int64_t kDefaultPinRadius = 8;  // about half a second at 15 fps
 constexpr int kMaxThreads = 1024;
+
+// Value bounds. Each is far beyond any real value and far below where float32
+// arithmetic overflows, so a damaged or hostile value is refused where it
+// enters instead of turning into NaN motion after the whole sampling.
+
+// A unit-space bone vector that steers the model (seed poses, pins, the mean
+// pose): the model's own vectors are about 1 long (the shipped pack's mean
+// pose: 0.6 to 1).
+constexpr double kMaxDirectionLength = 10.0;
+// A real-length bone vector (speaker profiles and reference frames), in
+// metres: no human bone is 10 m, and a reference given in centimetres is
+// refused instead of being read as a giant.
+constexpr double kMaxBoneLength = 10.0;
+// Below this a bone vector has no direction (pins, speaker bones).
+constexpr double kMinBoneVectorLength = 1e-6;
+// Any value of a motion (a unit or real-length bone vector component): joint
+// positions, sums of up to 42 such vectors, stay far from float32 overflow.
+constexpr double kMaxMotionValue = 1e4;
+// A motion's frame rate, so that every key time frame / fps is finite and
+// keys stay at least 1 ms apart.
+constexpr double kMinMotionFps = 1.0;
+constexpr double kMaxMotionFps = 1000.0;
+// A weight or buffer of a model pack: the shipped pack's largest is 4.3, a
+// running statistic a few thousand; a bit flip in a float32 exponent gives
+// 1e30 and more.
+constexpr double kMaxWeightMagnitude = 1e10;
+// A 16 kHz speech sample given to a run: the loaders clip decoded audio to
+// [-1, 1], and resampling overshoots that by a few percent at most.
+constexpr double kMaxSpeechSample = 4.0;
 
 }  // namespace c2g2

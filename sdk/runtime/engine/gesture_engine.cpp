@@ -27,6 +27,12 @@ Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepr
                   {"seed", std::to_string(plan.seed)},
                   {"as_run", plan.as_run ? "true" : "false"}};
   if (plan.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(plan.ddim_eta);
+  // The last line of defence: every input was checked where it entered, so
+  // NaN or absurd output is the model's fault, not the output file's.
+  if (auto problem = m.first_problem())
+    fail(ErrorCode::kModelIncompatible, "model pack '" + model.manifest().name + "' produced an unusable " +
+                                            representation_name(representation) + " motion (" + *problem +
+                                            "); its weights or statistics are damaged");
   return m;
 }
 
@@ -87,6 +93,7 @@ void check_speech(const Waveform& speech) {
   if (speech.sample_rate != kSpeechSampleRate)
     fail(ErrorCode::kInvalidArgument, "audio must be 16 kHz mono (got " + std::to_string(speech.sample_rate) + " Hz)");
   if (speech.samples.empty()) fail(ErrorCode::kInvalidArgument, "audio is empty");
+  check_samples(speech.samples.data(), speech.size(), speech.sample_rate, "audio");
 }
 
 GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {

@@ -46,7 +46,8 @@ struct GenerationResult {
   int threads = 0;  // the compute threads the run used
 };
 
-// Throws kInvalidArgument unless `speech` is 16 kHz mono and not empty.
+// Throws kInvalidArgument unless `speech` is 16 kHz mono, not empty, and
+// every sample finite and within ±kMaxSpeechSample (audio/waveform.h).
 void check_speech(const Waveform& speech);
 
 // `options` checked against this model and the take of `speech`.

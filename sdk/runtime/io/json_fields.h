@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/float32.h"
 
 namespace c2g2 {
 
@@ -46,16 +48,17 @@ class JsonFields {
     if (!std::isfinite(x) || x < lo || x > hi) bad(path, "is out of range");
     return x;
   }
-  // An array of exactly `count` finite numbers.
+  // An array of exactly `count` finite numbers in float32's range.
   std::vector<float> floats(const json& parent, const std::string& key, const std::string& path, int64_t count) const {
     const json& v = present(parent, key, path);
     if (!v.is_array()) bad(path, "must be an array");
     if (static_cast<int64_t>(v.size()) != count)
       bad(path, "has " + std::to_string(v.size()) + " values, expected " + std::to_string(count));
     std::vector<float> out;
-    for (const json& x : v) {
-      if (!x.is_number() || !std::isfinite(x.get<double>())) bad(path, "must hold finite numbers");
-      out.push_back(x.get<float>());
+    for (size_t i = 0; i < v.size(); ++i) {
+      const std::optional<float> x = v[i].is_number() ? to_float32(v[i].get<double>()) : std::nullopt;
+      if (!x) bad(path, "must hold finite float32 numbers; element " + std::to_string(i) + " is " + v[i].dump());
+      out.push_back(*x);
     }
     return out;
   }

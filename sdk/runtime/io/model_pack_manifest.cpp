@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
+#include "motion/bone_vector_check.h"
 #include "motion/skeleton.h"
 
 namespace c2g2 {
@@ -33,6 +35,13 @@ void read_diffusion_parameterisation(const JsonFields& f, const json& parent, co
       return;
     }
   f.bad(prediction_path, "must be \"epsilon\", \"sample\" or \"velocity\"");
+}
+
+std::vector<float> read_mean_dir_vec(const JsonFields& f, const json& root, int64_t pose_dim) {
+  std::vector<float> mean = f.floats(root, "mean_dir_vec", "mean_dir_vec", pose_dim);
+  if (auto problem = bone_vector_problem(mean.data(), mean.size(), mean.size() / 3, {0.0, kMaxDirectionLength}))
+    f.bad("mean_dir_vec", "is not a mean pose: " + *problem);
+  return mean;
 }
 
 ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::string& label) {
@@ -98,7 +107,7 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
         f.number_or(srd, "max_bone_length_ratio", "srd.max_bone_length_ratio", kMinBoneLengthRatio, 1000.0, 0.0);
   }
 
-  m.mean_dir_vec = f.floats(root, "mean_dir_vec", "mean_dir_vec", m.pose_dim);
+  m.mean_dir_vec = read_mean_dir_vec(f, root, m.pose_dim);
 
   const json& defaults = f.object(root, "sampler_defaults", "sampler_defaults");
   m.default_sampler = f.string(defaults, "sampler", "sampler_defaults.sampler");

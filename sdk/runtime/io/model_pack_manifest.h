@@ -26,6 +26,11 @@ class JsonFields;
 void read_diffusion_parameterisation(const JsonFields& f, const nlohmann::json& parent, const std::string& path_prefix,
                                      double* time_input_scale, DiffusionPrediction* prediction);
 
+// The "mean_dir_vec" field of `root` (a pack's or an FGD network's
+// manifest): pose_dim float32 values whose bone vectors are each at most
+// kMaxDirectionLength long (core/limits.h), as a mean of unit vectors is.
+std::vector<float> read_mean_dir_vec(const JsonFields& f, const nlohmann::json& root, int64_t pose_dim);
+
 // The smallest bone-length bound a pack or recipe may ask for.
 constexpr double kMinBoneLengthRatio = 1.001;
 

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/json_fields.h"
+#include "io/model_pack_manifest.h"
 #include "io/safetensors.h"
 #include "model/state_dict.h"
 #include "motion/skeleton.h"
@@ -42,7 +43,7 @@ FgdNetworkManifest parse_manifest(const std::string& text, const std::string& la
     f.bad("pose_dim", "does not match the skeleton");
   m.frames = f.integer(root, "frames", "frames", 16, 4096);
   m.feature_dim = f.integer(root, "feature_dim", "feature_dim", 1, 4096);
-  m.mean_dir_vec = f.floats(root, "mean_dir_vec", "mean_dir_vec", m.pose_dim);
+  m.mean_dir_vec = read_mean_dir_vec(f, root, m.pose_dim);
   if (root.contains("provenance")) m.provenance = f.object(root, "provenance", "provenance");
   return m;
 }

@@ -1,8 +1,14 @@
 #include "model/state_dict.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <optional>
+#include <utility>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace c2g2::model {
 namespace {
@@ -23,6 +29,45 @@ torch::ScalarType scalar_type(const TensorView& view, const std::string& label) 
   fail(ErrorCode::kModelIncompatible, label + ": tensor '" + view.name + "' has an unsupported dtype");
 }
 
+// The index and value of the first element of a float tensor that is NaN,
+// infinite or beyond kMaxWeightMagnitude. One pass without branches per block
+// (a few ms for the shipped pack): a bit flip in an exponent would otherwise
+// surface as NaN motion only after the whole sampling.
+template <typename T>
+std::optional<std::pair<int64_t, double>> first_unusable(const TensorView& view) {
+  constexpr int64_t kBlock = 4096;
+  const auto value = [&](int64_t i) {
+    T v;
+    std::memcpy(&v, view.data + i * sizeof(T), sizeof(T));
+    return v;
+  };
+  const int64_t n = view.numel();
+  for (int64_t begin = 0; begin < n; begin += kBlock) {
+    const int64_t end = std::min(n, begin + kBlock);
+    bool usable = true;
+    for (int64_t i = begin; i < end; ++i) usable &= std::fabs(value(i)) <= T(kMaxWeightMagnitude);  // false for NaN
+    if (usable) continue;
+    for (int64_t i = begin; i < end; ++i)
+      if (!(std::fabs(value(i)) <= T(kMaxWeightMagnitude))) return std::pair<int64_t, double>(i, value(i));
+  }
+  return std::nullopt;
+}
+
+// The models hold F32 weights and I64 counters; F64 is checked alike.
+void check_values(const TensorView& view, const std::string& label) {
+  const auto bad = view.dtype == DType::kF32   ? first_unusable<float>(view)
+                   : view.dtype == DType::kF64 ? first_unusable<double>(view)
+                                               : std::nullopt;
+  if (!bad) return;
+  char value[64];
+  if (std::isfinite(bad->second))
+    std::snprintf(value, sizeof value, "%g, beyond the limit of ±%g", bad->second, kMaxWeightMagnitude);
+  else
+    std::snprintf(value, sizeof value, "%s", std::isnan(bad->second) ? "NaN" : "infinite");
+  fail(ErrorCode::kParse, label + ": tensor '" + view.name + "' element " + std::to_string(bad->first) + " is " +
+                              value + " (the weights file is damaged)");
+}
+
 void copy_into(torch::Tensor& target, const TensorView& view, const std::string& label) {
   const torch::ScalarType type = scalar_type(view, label);
   if (target.scalar_type() != type || target.sizes() != at::IntArrayRef(view.shape))
@@ -30,6 +75,7 @@ void copy_into(torch::Tensor& target, const TensorView& view, const std::string&
          label + ": tensor '" + view.name + "' is " + dtype_name(view.dtype) + " " + view.shape_string() +
              ", the model expects " + std::string(c10::toString(target.scalar_type())) + " " +
              c10::str(target.sizes()));
+  check_values(view, label);
   torch::NoGradGuard no_grad;
   target.copy_(tensor_from_view(view));
 }

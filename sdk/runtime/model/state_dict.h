@@ -1,6 +1,8 @@
 // Loads module parameters and buffers from safetensors by their official
 // state-dict names, strictly: every tensor the module has must be present with
-// the same shape and dtype, and every tensor under the prefix must be used.
+// the same shape and dtype, every float value finite and within
+// kMaxWeightMagnitude (core/limits.h; kParse otherwise), and every tensor
+// under the prefix must be used.
 #pragma once
 
 #include <torch/torch.h>

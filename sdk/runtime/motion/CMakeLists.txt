@@ -1,5 +1,6 @@
 # Skeleton tables, direction-vector maths, rotations, motion files.
 c2g2_sources(c2g2_runtime
+  bone_vector_check.cpp
   crc32.cpp
   dir_vec.cpp
   motion.cpp

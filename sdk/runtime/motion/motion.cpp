@@ -1,11 +1,22 @@
 #include "motion/motion.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace c2g2 {
+namespace {
+
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+}  // namespace
 
 const char* representation_name(DirRepresentation representation) {
   return representation == DirRepresentation::kUnit ? "unit" : "real_length";
@@ -22,7 +33,9 @@ std::optional<std::string> Motion::first_problem() const {
     return "invalid skeleton kind " + std::to_string(static_cast<int>(skeleton));
   if (representation != DirRepresentation::kUnit && representation != DirRepresentation::kRealLength)
     return "invalid representation " + std::to_string(static_cast<int>(representation));
-  if (!(fps > 0 && fps <= kMaxFps)) return "fps " + std::to_string(fps) + " is outside (0, 1000]";
+  if (!(fps >= kMinMotionFps && fps <= kMaxMotionFps))
+    return "fps " + short_number(fps) + " is outside [" + std::to_string(int(kMinMotionFps)) + ", " +
+           std::to_string(int(kMaxMotionFps)) + "]";
   if (frames < 1) return "a motion needs at least one frame (frames is " + std::to_string(frames) + ")";
   if (frames > kMaxFrames)
     return std::to_string(frames) + " frames is more than the limit of " + std::to_string(kMaxFrames) +
@@ -33,9 +46,12 @@ std::optional<std::string> Motion::first_problem() const {
            " values, expected frames × bones × 3 = " + std::to_string(frames) + " × " + std::to_string(width / 3) +
            " × 3";
   for (size_t i = 0; i < dirs.size(); ++i)
-    if (!std::isfinite(dirs[i]))
+    if (!(std::fabs(dirs[i]) <= kMaxMotionValue))
       return "dirs value at frame " + std::to_string(i / width) + ", bone " + std::to_string(i % width / 3) +
-             ", axis " + "xyz"[i % 3] + " is " + (std::isnan(dirs[i]) ? "NaN" : "infinite");
+             ", axis " + "xyz"[i % 3] + " is " +
+             (std::isnan(dirs[i])   ? std::string("NaN")
+              : std::isinf(dirs[i]) ? std::string("infinite")
+                                    : short_number(dirs[i]) + ", beyond the limit of ±" + short_number(kMaxMotionValue));
   size_t provenance_bytes = 0;
   for (const auto& [key, value] : provenance) {
     if (key.empty()) return std::string("provenance has an empty key");

@@ -21,7 +21,6 @@ std::optional<DirRepresentation> find_representation(const std::string& name);
 
 struct Motion {
   static constexpr int64_t kMaxFrames = int64_t(10) * 3600 * 15;  // 10 hours at 15 fps
-  static constexpr double kMaxFps = 1000.0;
   static constexpr size_t kMaxProvenanceBytes = size_t(1) << 20;  // keys + values
 
   SkeletonKind skeleton = SkeletonKind::kTedExpressive;
@@ -32,8 +31,9 @@ struct Motion {
   std::map<std::string, std::string> provenance;
 
   const SkeletonSpec& spec() const { return skeleton_spec(skeleton); }
-  // Describes the first inconsistency (sizes, non-finite values, limits,
-  // provenance that is not UTF-8), or nothing when the motion is usable.
+  // Describes the first inconsistency (sizes, non-finite values, values or
+  // an fps outside the bounds of core/limits.h, provenance that is not
+  // UTF-8), or nothing when the motion is usable.
   std::optional<std::string> first_problem() const;
   // Throws kInvalidArgument "<label>: <problem>".
   void validate(const std::string& label) const;

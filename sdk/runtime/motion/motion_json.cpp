@@ -7,6 +7,8 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/float32.h"
+#include "core/limits.h"
 #include "motion/motion_io.h"
 #include "motion/provenance_json.h"
 
@@ -39,17 +41,6 @@ const char* space_note(DirRepresentation representation) {
                "joint[child] = joint[parent] + bone length * vector, root at the origin"
              : "real-length bone offsets joint[child] - joint[parent] (no normalisation, no mean subtraction); "
                "joint[child] = joint[parent] + multiplier * vector, root at the origin";
-}
-
-// A double rounded to the nearest float32, or nothing when it rounds to
-// infinity. Spelled out because a C++ cast of an out-of-range value is
-// undefined, and the shortest decimal of FLT_MAX lies just above it.
-std::optional<float> to_float32(double d) {
-  constexpr double kMax = std::numeric_limits<float>::max();
-  constexpr double kRoundsToInfinity = kMax + 0x1p103;  // FLT_MAX plus half an ulp
-  if (std::fabs(d) <= kMax) return static_cast<float>(d);
-  if (std::fabs(d) < kRoundsToInfinity) return static_cast<float>(std::copysign(kMax, d));
-  return std::nullopt;
 }
 
 // The shortest decimal that reads back as this exact float. The reader parses
@@ -231,8 +222,9 @@ Motion decode_motion_json(const std::string& text, const std::string& label) {
   const SkeletonSpec& spec = motion.spec();
 
   motion.fps = r.number_field(doc, "fps");
-  if (!(motion.fps > 0 && motion.fps <= Motion::kMaxFps))
-    r.bad("fps " + doc.at("fps").dump() + " is outside (0, " + std::to_string(int(Motion::kMaxFps)) + "]");
+  if (!(motion.fps >= kMinMotionFps && motion.fps <= kMaxMotionFps))
+    r.bad("fps " + doc.at("fps").dump() + " is outside [" + std::to_string(int(kMinMotionFps)) + ", " +
+          std::to_string(int(kMaxMotionFps)) + "]");
   motion.frames = r.integer_field(doc, "frames");
   if (motion.frames < 1 || motion.frames > Motion::kMaxFrames)
     r.bad("frames " + std::to_string(motion.frames) + " is outside [1, " + std::to_string(Motion::kMaxFrames) + "]");

@@ -1,10 +1,12 @@
 #include "motion/speaker_profile.h"
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/float32.h"
+#include "core/limits.h"
 #include "io/atomic_file.h"
+#include "motion/bone_vector_check.h"
 #include "motion/motion_io.h"
 
 namespace c2g2 {
@@ -14,21 +16,18 @@ constexpr uint64_t kMaxProfileBytes = 1 << 20;
 
 }  // namespace
 
-void SpeakerProfile::validate(const std::string& label) const {
+std::optional<std::string> SpeakerProfile::first_problem() const {
   const SkeletonSpec& spec = skeleton_spec(skeleton);
   const size_t expected = static_cast<size_t>(spec.bone_count()) * 3;
   if (bone_vectors.size() != expected)
-    fail(ErrorCode::kInvalidArgument, label + ": a " + spec.name + " speaker needs " + std::to_string(spec.bone_count()) +
-                                          " bone vectors, got " + std::to_string(bone_vectors.size() / 3.0));
-  for (int b = 0; b < spec.bone_count(); ++b) {
-    const float* v = &bone_vectors[static_cast<size_t>(b) * 3];
-    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      fail(ErrorCode::kInvalidArgument, label + ": bone " + std::to_string(b) + " is not finite");
-    if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] < 1e-12f)
-      fail(ErrorCode::kInvalidArgument, label + ": bone " + std::to_string(b) + " (" +
-                                            spec.joint_names[static_cast<size_t>(spec.bones[b].child)] +
-                                            ") has zero length");
-  }
+    return "a " + spec.name + " speaker needs " + std::to_string(spec.bone_count()) + " bone vectors, got " +
+           std::to_string(bone_vectors.size() / 3.0);
+  return bone_vector_problem(bone_vectors.data(), bone_vectors.size(), expected / 3,
+                             {kMinBoneVectorLength, kMaxBoneLength});
+}
+
+void SpeakerProfile::validate(const std::string& label) const {
+  if (auto problem = first_problem()) fail(ErrorCode::kInvalidArgument, label + ": " + *problem);
 }
 
 SpeakerProfile speaker_from_motion(const Motion& motion, int64_t frame, const std::string& label) {
@@ -86,9 +85,13 @@ SpeakerProfile decode_speaker_profile(const std::string& text, const std::string
     const auto& v = j["bone_vectors"][b];
     if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
       bad("bone_vectors[" + std::to_string(b) + "] must be an array of 3 numbers");
-    for (int k = 0; k < 3; ++k) p.bone_vectors.push_back(v[k].get<float>());
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<float> x = to_float32(v[k].get<double>());
+      if (!x) bad("bone " + std::to_string(b) + " holds " + v[k].dump() + ", outside the float32 range");
+      p.bone_vectors.push_back(*x);
+    }
   }
-  p.validate(label);
+  if (auto problem = p.first_problem()) bad(*problem);
   return p;
 }
 

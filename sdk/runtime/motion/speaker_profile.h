@@ -4,6 +4,7 @@
 // skeleton's bones; saved as JSON (assets_schema/speaker.schema.json).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,13 @@ struct SpeakerProfile {
 
   std::string name;
   SkeletonKind skeleton = SkeletonKind::kTedExpressive;
-  std::vector<float> bone_vectors;  // bones × 3, parent → child, real length
+  std::vector<float> bone_vectors;  // bones × 3, parent → child, real length in metres
 
-  // Throws kInvalidArgument naming `label` when sizes or values are unusable
-  // (wrong count, NaN/Inf, a zero-length bone).
+  // Describes the first unusable size or value (wrong count, NaN/Inf, a bone
+  // shorter than kMinBoneVectorLength or longer than kMaxBoneLength,
+  // core/limits.h), or nothing.
+  std::optional<std::string> first_problem() const;
+  // Throws kInvalidArgument "<label>: <problem>".
   void validate(const std::string& label) const;
 };
 

@@ -1,10 +1,10 @@
 #include "sampler/generation_plan.h"
 
-#include <cmath>
 #include <string>
 #include <thread>
 
 #include "core/error.h"
+#include "motion/bone_vector_check.h"
 
 namespace c2g2 {
 namespace {
@@ -17,6 +17,8 @@ std::string number(double v) {
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;
 }
+
+size_t bones_of(const ModelPackManifest& m) { return static_cast<size_t>(m.pose_dim / 3); }
 
 SamplerKind sampler_named(const std::string& name) { return name == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm; }
 
@@ -87,8 +89,8 @@ void check_seed_poses(const ModelPackManifest& m, const std::vector<float>& pose
   if (poses.size() != expected)
     bad("seed poses must be " + std::to_string(m.n_pre_poses) + " frames × " + std::to_string(m.pose_dim) + " = " +
         std::to_string(expected) + " values, got " + std::to_string(poses.size()));
-  for (float v : poses)
-    if (!std::isfinite(v)) bad("seed poses contain NaN or Inf");
+  if (auto problem = bone_vector_problem(poses.data(), poses.size(), bones_of(m), {0.0, kMaxDirectionLength}))
+    bad("seed poses: " + *problem);
 }
 
 void check_reference_frame(const ModelPackManifest& m, bool has_speaker_decoder, const std::vector<float>& bones) {
@@ -99,18 +101,17 @@ void check_reference_frame(const ModelPackManifest& m, bool has_speaker_decoder,
   if (static_cast<int64_t>(bones.size()) != m.pose_dim)
     bad("the reference must be " + std::to_string(m.pose_dim) +
         " values (one frame of real-length bone vectors), got " + std::to_string(bones.size()));
-  for (float v : bones)
-    if (!std::isfinite(v)) bad("the reference frame contains NaN or Inf");
+  if (auto problem =
+          bone_vector_problem(bones.data(), bones.size(), bones_of(m), {kMinBoneVectorLength, kMaxBoneLength}))
+    bad("the reference frame: " + *problem);
 }
 
 void check_pin_pose(const ModelPackManifest& m, const std::vector<float>& pose, const std::string& name) {
   if (static_cast<int64_t>(pose.size()) != m.pose_dim)
     bad(name + " has " + std::to_string(pose.size()) + " values, expected pose_dim = " + std::to_string(m.pose_dim));
-  for (size_t b = 0; b + 2 < pose.size(); b += 3) {
-    const float x = pose[b], y = pose[b + 1], z = pose[b + 2];
-    const float length = std::sqrt(x * x + y * y + z * z);
-    if (!std::isfinite(length) || length < 1e-6f) bad(name + ": bone " + std::to_string(b / 3) + " is zero or not finite");
-  }
+  if (auto problem =
+          bone_vector_problem(pose.data(), pose.size(), bones_of(m), {kMinBoneVectorLength, kMaxDirectionLength}))
+    bad(name + ": " + *problem);
 }
 
 int resolved_threads(int threads) {

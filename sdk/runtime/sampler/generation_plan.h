@@ -24,9 +24,10 @@ struct GenerationPlan {
   int threads = 1;  // ≥ 1
   int64_t pin_radius = kDefaultPinRadius;
   int64_t take_frames = 0;
-  std::vector<float> seed_poses;       // empty (the mean pose) or seed frames × pose_dim finite values
-  std::vector<KeyframePin> pins;       // inside the take, ascending, one per frame, no zero or non-finite bone
-  std::vector<float> reference_frame;  // empty or pose_dim finite values; the pack has a speaker decoder
+  // Bone vectors within the bounds of core/limits.h (motion/bone_vector_check.h).
+  std::vector<float> seed_poses;       // empty (the mean pose) or seed frames × pose_dim, each ≤ 10 long
+  std::vector<KeyframePin> pins;       // inside the take, ascending, one per frame, bones 1e-6 to 10 long
+  std::vector<float> reference_frame;  // empty or pose_dim, bones 1e-6 to 10 m; the pack has a speaker decoder
 };
 
 // What a run uses for an option left at its default, and the pack-dependent
@@ -57,8 +58,8 @@ void check_threads(int threads);  // 0 (all cores) .. kMaxThreads
 void check_seed_poses(const ModelPackManifest& manifest, const std::vector<float>& poses);
 void check_reference_frame(const ModelPackManifest& manifest, bool has_speaker_decoder,
                            const std::vector<float>& bone_vectors);
-// A pin's pose: pose_dim values, no zero-length or non-finite bone. `name`
-// leads the message ("the pin at frame 12").
+// A pin's pose: pose_dim values, every bone finite, 1e-6 to
+// kMaxDirectionLength long. `name` leads the message ("the pin at frame 12").
 void check_pin_pose(const ModelPackManifest& manifest, const std::vector<float>& pose, const std::string& name);
 
 // Threads a run with `threads` (0 = all cores) computes with.

@@ -1,0 +1,35 @@
+#include "motion/bone_vector_check.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace c2g2 {
+namespace {
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+std::optional<std::string> bone_vector_problem(const float* values, size_t count, size_t bones,
+                                               const BoneVectorBounds& bounds) {
+  for (size_t at = 0; at + 2 < count; at += 3) {
+    const size_t vector = at / 3;
+    const std::string name = "bone " + std::to_string(vector % bones) +
+                             (count > bones * 3 ? " of frame " + std::to_string(vector / bones) : std::string());
+    const float* v = values + at;
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+      return name + " is " + (std::isnan(v[0]) || std::isnan(v[1]) || std::isnan(v[2]) ? "NaN" : "infinite");
+    // In double: the squares of large floats overflow float32.
+    const double length = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+    if (length < bounds.min_length) return name + " has zero length (" + number(length) + ")";
+    if (length > bounds.max_length)
+      return name + " is " + number(length) + " long, more than the limit of " + number(bounds.max_length);
+  }
+  return std::nullopt;
+}
+
+}  // namespace c2g2
