@@ -130,17 +130,12 @@ TEST(BadValues, C2mWithADenormalFrameRateIsRefused) {
   EXPECT_EQ(decode_motion_c2m(c2m_with_fps(1.0), "m.c2m").fps, 1.0);
 }
 
-TEST(BadValues, MotionJsonWithAbsurdValuesOrFrameRateIsRefused) {
-  const std::string dir = test::temp_dir("values_json");
+TEST(BadValues, MotionJsonWithADenormalFrameRateIsRefused) {
+  const std::string path = test::temp_dir("values_json") + "/fps.json";
   nlohmann::json doc = nlohmann::json::parse(encode_motion_json(small_motion()));
   doc["fps"] = 5e-324;
-  test::write_bytes(dir + "/fps.json", doc.dump());
-  expect_message(refusal([&] { read_motion(dir + "/fps.json"); }), ErrorCode::kParse, {dir + "/fps.json", "fps"});
-  doc["fps"] = 15;
-  doc["dirs"][2][5][1] = 3e38;
-  test::write_bytes(dir + "/huge.json", doc.dump());
-  expect_message(refusal([&] { read_motion(dir + "/huge.json"); }), ErrorCode::kParse,
-                 {dir + "/huge.json", "frame 2, bone 5, axis y", "beyond the limit of ±10000"});
+  test::write_bytes(path, doc.dump());
+  expect_message(refusal([&] { read_motion(path); }), ErrorCode::kParse, {path, "fps 5e-324", "outside [1, 1000]"});
 }
 
 TEST(BadValues, MotionsAreCheckedBeforeTheyAreWritten) {
@@ -148,11 +143,12 @@ TEST(BadValues, MotionsAreCheckedBeforeTheyAreWritten) {
   const test::FolderSnapshot folder(dir);
   Motion m = small_motion();
   m.fps = 5e-324;
-  expect_message(refusal([&] { write_motion(dir + "/out.c2m", m); }), ErrorCode::kInvalidArgument, {"fps"});
+  expect_message(refusal([&] { write_motion(dir + "/out.c2m", m); }), ErrorCode::kInvalidArgument,
+                 {"fps 4.94066e-324", "outside [1, 1000]"});
   m.fps = 15;
-  m.dirs[4] = -kHuge;
+  m.dirs[4] = -kNaN;
   expect_message(refusal([&] { write_motion(dir + "/out.json", m); }), ErrorCode::kInvalidArgument,
-                 {"frame 0, bone 1, axis y"});
+                 {"frame 0, bone 1, axis y", "NaN"});
   EXPECT_TRUE(folder.added().empty());
 }
 

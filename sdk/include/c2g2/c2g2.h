@@ -241,7 +241,7 @@ typedef struct c2g2_motion c2g2_motion;
 
 /* From `frames` × pose_dim floats (frames × bones × xyz, row-major), copied.
  * `skeleton` is "ted_expressive" or "ted_gesture"; `fps` in [1, 1000]; every
- * value finite and within ±10000 (docs/formats/motion.md). */
+ * value finite (docs/formats/motion.md). */
 C2G2_API c2g2_status c2g2_motion_create(const char* skeleton, int32_t representation, double fps, int64_t frames,
                                         const float* dirs, size_t count, c2g2_motion** out_motion);
 /* .json or .c2m, by extension. */

@@ -32,9 +32,6 @@ constexpr double kMaxDirectionLength = 10.0;
 constexpr double kMaxBoneLength = 10.0;
 // Below this a bone vector has no direction (pins, speaker bones).
 constexpr double kMinBoneVectorLength = 1e-6;
-// Any value of a motion (a unit or real-length bone vector component): joint
-// positions, sums of up to 42 such vectors, stay far from float32 overflow.
-constexpr double kMaxMotionValue = 1e4;
 // A motion's frame rate, so that every key time frame / fps is finite and
 // keys stay at least 1 ms apart.
 constexpr double kMinMotionFps = 1.0;

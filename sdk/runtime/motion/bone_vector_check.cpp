@@ -25,7 +25,9 @@ std::optional<std::string> bone_vector_problem(const float* values, size_t count
       return name + " is " + (std::isnan(v[0]) || std::isnan(v[1]) || std::isnan(v[2]) ? "NaN" : "infinite");
     // In double: the squares of large floats overflow float32.
     const double length = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
-    if (length < bounds.min_length) return name + " has zero length (" + number(length) + ")";
+    if (length < bounds.min_length)
+      return name + " is zero length or nearly (" + number(length) + " long, less than " + number(bounds.min_length) +
+             ": it has no direction)";
     if (length > bounds.max_length)
       return name + " is " + number(length) + " long, more than the limit of " + number(bounds.max_length);
   }

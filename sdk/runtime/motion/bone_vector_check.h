@@ -16,7 +16,8 @@ struct BoneVectorBounds {
 
 // The first vector of `values` (`count` floats, frames × bones × 3) that is not
 // finite or whose length lies outside `bounds`, described as
-// "bone 5 of frame 2 is NaN" / "bone 5 is 3e+38 long, more than 10"; nothing
+// "bone 5 of frame 2 is NaN" / "bone 5 is 3e+38 long, more than the limit
+// of 10"; nothing
 // when every vector is usable. `bones` names frames when `count` holds several.
 std::optional<std::string> bone_vector_problem(const float* values, size_t count, size_t bones,
                                                const BoneVectorBounds& bounds);

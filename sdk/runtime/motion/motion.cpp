@@ -46,12 +46,9 @@ std::optional<std::string> Motion::first_problem() const {
            " values, expected frames × bones × 3 = " + std::to_string(frames) + " × " + std::to_string(width / 3) +
            " × 3";
   for (size_t i = 0; i < dirs.size(); ++i)
-    if (!(std::fabs(dirs[i]) <= kMaxMotionValue))
+    if (!std::isfinite(dirs[i]))
       return "dirs value at frame " + std::to_string(i / width) + ", bone " + std::to_string(i % width / 3) +
-             ", axis " + "xyz"[i % 3] + " is " +
-             (std::isnan(dirs[i])   ? std::string("NaN")
-              : std::isinf(dirs[i]) ? std::string("infinite")
-                                    : short_number(dirs[i]) + ", beyond the limit of ±" + short_number(kMaxMotionValue));
+             ", axis " + "xyz"[i % 3] + " is " + (std::isnan(dirs[i]) ? "NaN" : "infinite");
   size_t provenance_bytes = 0;
   for (const auto& [key, value] : provenance) {
     if (key.empty()) return std::string("provenance has an empty key");

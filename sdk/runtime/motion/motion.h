@@ -31,8 +31,8 @@ struct Motion {
   std::map<std::string, std::string> provenance;
 
   const SkeletonSpec& spec() const { return skeleton_spec(skeleton); }
-  // Describes the first inconsistency (sizes, non-finite values, values or
-  // an fps outside the bounds of core/limits.h, provenance that is not
+  // Describes the first inconsistency (sizes, non-finite values, an fps
+  // outside the bounds of core/limits.h, limits, provenance that is not
   // UTF-8), or nothing when the motion is usable.
   std::optional<std::string> first_problem() const;
   // Throws kInvalidArgument "<label>: <problem>".
