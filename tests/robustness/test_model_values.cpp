@@ -54,31 +54,29 @@ void set_weight(const std::string& path, const std::string& tensor, size_t eleme
 
 constexpr const char* kWeight = "vqvae.decoder.conv_out.bias";
 
-class DamagedPack : public ::testing::TestWithParam<std::pair<float, const char*>> {};
-
-TEST_P(DamagedPack, IsRefusedAtLoadNamingTheTensor) {
-  const auto [value, problem] = GetParam();
-  const std::string dir = copy_of_default_pack("values_weights");
-  const std::string weights = dir + "/weights.safetensors";
-  set_weight(weights, kWeight, 17, value);
-  try {
-    model::load_model_pack(dir);
-    FAIL() << "a pack with a weight of " << value << " was loaded";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::kParse);
-    for (const std::string part : {weights, std::string(kWeight), std::string("element 17"), std::string(problem)})
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+TEST(BadValues, DamagedWeightsAreRefusedAtLoadNamingTheTensor) {
+  const std::pair<float, const char*> cases[] = {{std::numeric_limits<float>::quiet_NaN(), "NaN"},
+                                                 {-std::numeric_limits<float>::infinity(), "infinite"},
+                                                 {3e38f, "beyond the limit of ±1e+10"}};
+  for (const auto& [value, problem] : cases) {
+    SCOPED_TRACE(problem);
+    const std::string dir = copy_of_default_pack("values_weights");
+    const std::string weights = dir + "/weights.safetensors";
+    set_weight(weights, kWeight, 17, value);
+    try {
+      model::load_model_pack(dir);
+      ADD_FAILURE() << "a pack with a weight of " << value << " was loaded";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kParse);
+      for (const std::string part : {weights, std::string(kWeight), std::string("element 17"), std::string(problem)})
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+    c2g2_model* model = nullptr;
+    EXPECT_EQ(c2g2_model_load_from_file(dir.c_str(), &model), C2G2_PARSE);
+    EXPECT_EQ(model, nullptr);
+    EXPECT_NE(std::string(c2g2_last_error_message()).find(kWeight), std::string::npos) << c2g2_last_error_message();
   }
-  c2g2_model* model = nullptr;
-  EXPECT_EQ(c2g2_model_load_from_file(dir.c_str(), &model), C2G2_PARSE);
-  EXPECT_EQ(model, nullptr);
-  EXPECT_NE(std::string(c2g2_last_error_message()).find(kWeight), std::string::npos) << c2g2_last_error_message();
 }
-
-INSTANTIATE_TEST_SUITE_P(BadValues, DamagedPack,
-                         ::testing::Values(std::pair{std::numeric_limits<float>::quiet_NaN(), "NaN"},
-                                           std::pair{-std::numeric_limits<float>::infinity(), "infinite"},
-                                           std::pair{3e38f, "beyond the limit of ±1e+10"}));
 
 TEST(BadValues, MeanPoseOf1e39IsRefusedThroughTheCApi) {
   const std::string dir = copy_of_default_pack("values_mean");

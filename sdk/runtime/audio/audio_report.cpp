@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/number_text.h"
+
 namespace c2g2 {
 namespace {
 
@@ -26,12 +28,10 @@ std::vector<std::string> audio_warnings(const AudioReport& report) {
   if (report.is_silent)
     lines.push_back(report.source + ": the audio is silent (RMS " + decibels(report.rms) +
                     "); the generated motion will be rest-like");
-  if (report.out_of_range_samples > 0) {
-    char peak[32];
-    std::snprintf(peak, sizeof peak, "%g", report.out_of_range_peak);
+  if (report.out_of_range_samples > 0)
     lines.push_back(report.source + ": " + std::to_string(report.out_of_range_samples) +
-                    " samples lie beyond full scale [-1, 1] (largest magnitude " + peak + ") and were clipped to it");
-  }
+                    " samples lie beyond full scale [-1, 1] (largest magnitude " +
+                    short_number(report.out_of_range_peak) + ") and were clipped to it");
   if (report.clipped_fraction >= kClipWarningFraction)
     lines.push_back(report.source + ": " + percent(report.clipped_fraction) +
                     " of the samples are clipped (the recording is distorted)");

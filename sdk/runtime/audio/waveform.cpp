@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 
 namespace c2g2 {
 
@@ -12,11 +13,9 @@ void check_samples(const float* samples, int64_t count, int sample_rate, const s
   for (int64_t i = 0; i < count; ++i) {
     const float v = samples[i];
     if (std::fabs(v) <= kMaxSpeechSample) continue;
-    char what[96];
-    if (std::isfinite(v))
-      std::snprintf(what, sizeof what, "%g, beyond the limit of ±%g", v, kMaxSpeechSample);
-    else
-      std::snprintf(what, sizeof what, "%s", std::isnan(v) ? "NaN" : "infinite");
+    const std::string what = std::isnan(v)   ? "NaN"
+                             : std::isinf(v) ? "infinite"
+                                             : short_number(v) + ", beyond the limit of ±" + short_number(kMaxSpeechSample);
     char at[48];
     std::snprintf(at, sizeof at, " (at %.3f s)", static_cast<double>(i) / sample_rate);
     fail(ErrorCode::kInvalidArgument, label + ": sample " + std::to_string(i) + at + " is " + what);

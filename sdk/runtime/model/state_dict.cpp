@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <utility>
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 
 namespace c2g2::model {
 namespace {
@@ -59,11 +59,10 @@ void check_values(const TensorView& view, const std::string& label) {
                    : view.dtype == DType::kF64 ? first_unusable<double>(view)
                                                : std::nullopt;
   if (!bad) return;
-  char value[64];
-  if (std::isfinite(bad->second))
-    std::snprintf(value, sizeof value, "%g, beyond the limit of ±%g", bad->second, kMaxWeightMagnitude);
-  else
-    std::snprintf(value, sizeof value, "%s", std::isnan(bad->second) ? "NaN" : "infinite");
+  const double v = bad->second;
+  const std::string value = std::isnan(v)   ? "NaN"
+                            : std::isinf(v) ? "infinite"
+                                            : short_number(v) + ", beyond the limit of ±" + short_number(kMaxWeightMagnitude);
   fail(ErrorCode::kParse, label + ": tensor '" + view.name + "' element " + std::to_string(bad->first) + " is " +
                               value + " (the weights file is damaged)");
 }

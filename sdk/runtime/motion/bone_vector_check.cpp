@@ -1,18 +1,10 @@
 #include "motion/bone_vector_check.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/number_text.h"
 
 namespace c2g2 {
-namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
-}  // namespace
 
 std::optional<std::string> bone_vector_problem(const float* values, size_t count, size_t bones,
                                                const BoneVectorBounds& bounds) {
@@ -26,10 +18,10 @@ std::optional<std::string> bone_vector_problem(const float* values, size_t count
     // In double: the squares of large floats overflow float32.
     const double length = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
     if (length < bounds.min_length)
-      return name + " is zero length or nearly (" + number(length) + " long, less than " + number(bounds.min_length) +
+      return name + " is zero length or nearly (" + short_number(length) + " long, less than " + short_number(bounds.min_length) +
              ": it has no direction)";
     if (length > bounds.max_length)
-      return name + " is " + number(length) + " long, more than the limit of " + number(bounds.max_length);
+      return name + " is " + short_number(length) + " long, more than the limit of " + short_number(bounds.max_length);
   }
   return std::nullopt;
 }

@@ -1,22 +1,13 @@
 #include "motion/motion.h"
 
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/number_text.h"
 
 namespace c2g2 {
-namespace {
-
-std::string short_number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
-
-}  // namespace
 
 const char* representation_name(DirRepresentation representation) {
   return representation == DirRepresentation::kUnit ? "unit" : "real_length";
