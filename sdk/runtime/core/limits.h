@@ -36,12 +36,11 @@ constexpr double kMinBoneVectorLength = 1e-6;
 // keys stay at least 1 ms apart.
 constexpr double kMinMotionFps = 1.0;
 constexpr double kMaxMotionFps = 1000.0;
-// A weight or buffer of a model pack: the shipped pack's largest is 4.3, a
-// running statistic a few thousand; a bit flip in a float32 exponent gives
-// 1e30 and more.
+// A weight or buffer of a model pack: the shipped pack's largest is 4.3; a
+// bit flip in the top exponent bit of a typical weight gives 1e30 and more.
 constexpr double kMaxWeightMagnitude = 1e10;
 // A 16 kHz speech sample given to a run: the loaders clip decoded audio to
-// [-1, 1], and resampling overshoots that by a few percent at most.
+// [-1, 1], and resampling overshoots that by a few percent near clipping.
 constexpr double kMaxSpeechSample = 4.0;
 
 }  // namespace c2g2
