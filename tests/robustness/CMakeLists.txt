@@ -39,3 +39,7 @@ target_compile_definitions(test_checkpoint_full_disk PRIVATE C2G2_CLI_PATH="$<TA
 add_dependencies(test_checkpoint_full_disk c2g2)
 c2g2_add_test(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp OFFLINE
               LIBS c2g2_plugin LABELS robustness unit)
+c2g2_add_test(test_values SOURCES test_values.cpp LABELS robustness unit LIBS c2g2_robustness_support)
+# Loads models/default, through the C++ loader and the C ABI.
+c2g2_add_test(test_model_values SOURCES test_model_values.cpp TORCH LABELS robustness unit
+              LIBS c2g2_robustness_support c2g2_capi)

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/limits.h"
+#include "core/number_text.h"
 
 namespace c2g2 {
 
@@ -22,7 +24,9 @@ std::optional<std::string> Motion::first_problem() const {
     return "invalid skeleton kind " + std::to_string(static_cast<int>(skeleton));
   if (representation != DirRepresentation::kUnit && representation != DirRepresentation::kRealLength)
     return "invalid representation " + std::to_string(static_cast<int>(representation));
-  if (!(fps > 0 && fps <= kMaxFps)) return "fps " + std::to_string(fps) + " is outside (0, 1000]";
+  if (!(fps >= kMinMotionFps && fps <= kMaxMotionFps))
+    return "fps " + short_number(fps) + " is outside [" + std::to_string(int(kMinMotionFps)) + ", " +
+           std::to_string(int(kMaxMotionFps)) + "]";
   if (frames < 1) return "a motion needs at least one frame (frames is " + std::to_string(frames) + ")";
   if (frames > kMaxFrames)
     return std::to_string(frames) + " frames is more than the limit of " + std::to_string(kMaxFrames) +
