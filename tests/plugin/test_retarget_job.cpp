@@ -134,6 +134,24 @@ TEST(RetargetJob, BadRequestsFailClearlyAndWriteNothing) {
   EXPECT_FALSE(fs::exists(job.out));
 }
 
+// The motion format keeps any float32, but a bone vector of 3e38 (or NaN) has
+// no rotation to give: it is refused naming the motion, not the output file.
+TEST(RetargetJob, MotionsWithUnusableBoneVectorsAreRefusedNamingTheMotion) {
+  const std::string dir = test::temp_dir("job_absurd_motion");
+  RetargetJob job;
+  job.out = dir + "/take.glb";
+  Motion motion = test::generated_take();
+  motion.dirs[3 * 5 + 1] = 3e38f;
+  try {
+    run_retarget_job(job, motion, "absurd.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("absurd.json: bone 5 of frame 0"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(job.out));
+}
+
 TEST(RetargetJob, AwkwardCharactersAreHandledOrRefusedWithAReason) {
   const std::string dir = test::temp_dir("job_characters");
   RetargetJob job;

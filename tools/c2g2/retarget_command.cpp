@@ -58,7 +58,7 @@ void add_retarget_command(CLI::App& app) {
   cmd->add_flag("--quiet", *quiet, "Print nothing but errors");
   cmd->callback([job, motion, frames, quiet] {
     if (!frames->empty()) job->preview_frames = parse_frames(*frames);
-    const RetargetJobReport report = run_retarget_job(*job, read_motion(*motion));
+    const RetargetJobReport report = run_retarget_job(*job, read_motion(*motion), *motion);
     if (!*quiet) std::fputs(report.text().c_str(), stderr);
   });
 }

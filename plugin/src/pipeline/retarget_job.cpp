@@ -81,9 +81,9 @@ std::string RetargetJobReport::text() const {
 
 void check_retarget_job(const RetargetJob& job) { prepare(job); }
 
-RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion) {
+RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion, const std::string& motion_label) {
   const Prepared p = prepare(job);
-  motion.validate("motion");
+  check_retargetable(motion, motion_label);
   const GltfCharacter& character = p.character;
   const BoundRetargetMap& map = p.map;
   RetargetOptions options;

@@ -50,6 +50,8 @@ void check_retarget_job(const RetargetJob& job);
 // when every one was written. Throws kInvalidArgument / kParse / kIo naming
 // the file at fault; on an error every existing file is left as it was and no
 // temporary remains.
-RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion);
+// `motion_label` names the motion in messages.
+RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
+                                   const std::string& motion_label = "motion");
 
 }  // namespace c2g2

@@ -101,7 +101,7 @@ C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_r
     require(out_clip, "out_clip");
     const c2g2_retarget_options o = retarget_options_from(options);
     const GltfCharacter& ch = *character->character;
-    motion->motion.validate("motion");
+    check_retargetable(motion->motion, "motion");
     auto clip = std::make_unique<c2g2_clip>();
     clip->character = character->character;
     clip->map = bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json,

@@ -3,6 +3,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "core/error.h"
+#include "core/limits.h"
+#include "motion/bone_vector_check.h"
+
 namespace c2g2 {
 namespace {
 
@@ -80,6 +84,13 @@ Motion mean_pose_motion(const Motion& like) {
 
 glm::dvec3 ted_to_character_axes(SkeletonKind skeleton, const float* v) {
   return skeleton == SkeletonKind::kTedExpressive ? glm::dvec3(v[0], -v[1], -v[2]) : glm::dvec3(-v[0], -v[1], v[2]);
+}
+
+void check_retargetable(const Motion& motion, const std::string& label) {
+  motion.validate(label);
+  if (const auto problem = bone_vector_problem(motion.dirs.data(), motion.dirs.size(),
+                                               static_cast<size_t>(motion.spec().bone_count()), {0.0, kMaxBoneLength}))
+    fail(ErrorCode::kInvalidArgument, label + ": " + *problem + "; such a motion cannot be retargeted");
 }
 
 SourceDrivers source_drivers(const Motion& motion) {

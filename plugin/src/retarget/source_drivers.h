@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <glm/vec3.hpp>
 #include <vector>
 
@@ -52,5 +53,11 @@ glm::dvec3 ted_to_character_axes(SkeletonKind skeleton, const float* v);
 // A vector too short to have a direction takes the previous frame's (the
 // mean pose's at frame 0), so every value is a unit vector.
 SourceDrivers source_drivers(const Motion& motion);
+
+// Throws kInvalidArgument "<label>: ..." unless `motion` is consistent
+// (Motion::validate) and every bone vector is finite and at most
+// kMaxBoneLength long: the motion format keeps any float32, but a vector of
+// 3e38 has no rotation to give a character.
+void check_retargetable(const Motion& motion, const std::string& label);
 
 }  // namespace c2g2
