@@ -9,6 +9,13 @@ target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FIL
                            C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 add_dependencies(test_training_cli c2g2)
 
+# A short soak: four sessions sharing the shipped model for 25 seconds under
+# random cancels (the full run is eight sessions for ten minutes, see
+# docs/host_safety.md).
+add_test(NAME soak_sessions_short
+         COMMAND c2g2_soak --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 25)
+set_tests_properties(soak_sessions_short PROPERTIES LABELS "tool;slow" TIMEOUT 300)
+
 # tests/tools: tests of the Python tools, run with Debian's interpreter (the one
 # python3-torch and python3-numpy install into), not whichever python3 is on PATH.
 find_program(C2G2_TOOLS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
