@@ -10,10 +10,10 @@ target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FIL
 add_dependencies(test_training_cli c2g2)
 
 # A short soak: four sessions sharing the shipped model for 25 seconds under
-# random cancels (the full run is eight sessions for ten minutes, see
-# docs/host_safety.md).
+# random cancels, memory compared after 15 s of warm-up (the full soak is
+# eight sessions for ten minutes, see docs/host_safety.md).
 add_test(NAME soak_sessions_short
-         COMMAND c2g2_soak --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 25)
+         COMMAND c2g2_soak --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 25 --warmup 15)
 set_tests_properties(soak_sessions_short PROPERTIES LABELS "tool;slow" TIMEOUT 300)
 
 # tests/tools: tests of the Python tools, run with Debian's interpreter (the one

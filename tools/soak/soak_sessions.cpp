@@ -2,12 +2,12 @@
 // generating takes for a fixed time while another thread cancels runs at
 // random points. Uses the C ABI only, as a game linking libc2g2.so does.
 //
-//   c2g2_soak [--model DIR] [--sessions N] [--seconds S] [--steps K] [--seeds K] [--wav FILE]...
+//   c2g2_soak [--model DIR] [--sessions N] [--seconds S] [--warmup S] [--steps K] [--seeds K] [--wav FILE]...
 //
 // Checks: every completed take equals its serial run bit for bit (same
 // speech, options and seed); a cancelled run returns C2G2_CANCELLED with no
 // take and its session generates again afterwards; resident memory does not
-// grow by more than 1% after warm-up. Prints a summary; exit status 1 when a
+// grow by more than 1% after warm-up (default: the first fifth). Prints a summary; exit status 1 when a
 // check fails, 2 when the arguments or the setup are wrong.
 #include <algorithm>
 #include <atomic>
@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <malloc.h>
 #include <mutex>
 #include <random>
 #include <string>
@@ -34,6 +35,7 @@ struct Settings {
   std::string model_dir = C2G2_DEFAULT_MODEL_DIR;
   int sessions = 8;
   double seconds = 600;
+  double warmup = -1;  // negative: a fifth of `seconds`
   int64_t steps = 4;
   int seeds = 3;
   std::vector<std::string> wavs;
@@ -87,12 +89,15 @@ Settings parse(int argc, char** argv) {
     if (arg == "--model") s.model_dir = value;
     else if (arg == "--sessions") s.sessions = std::atoi(value);
     else if (arg == "--seconds") s.seconds = std::atof(value);
+    else if (arg == "--warmup") s.warmup = std::atof(value);
     else if (arg == "--steps") s.steps = std::atoll(value);
     else if (arg == "--seeds") s.seeds = std::atoi(value);
     else if (arg == "--wav") s.wavs.push_back(value);
     else usage_error("unknown option " + arg);
   }
   if (s.sessions < 1 || s.seconds <= 0 || s.steps < 1 || s.seeds < 1) usage_error("counts and times must be positive");
+  if (s.warmup < 0) s.warmup = s.seconds / 5;
+  if (s.warmup >= s.seconds) usage_error("--warmup must be shorter than --seconds");
   return s;
 }
 
@@ -103,6 +108,14 @@ long resident_kb() {
   while (std::getline(status, line))
     if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
   return -1;
+}
+
+// Heap bytes the program holds (glibc's count over all arenas), in kB: tells
+// a leak (this grows) from the allocator touching more of its arenas (RSS
+// grows, this does not).
+long heap_in_use_kb() {
+  const struct mallinfo2 m = mallinfo2();
+  return long((m.uordblks + m.hblkhd) / 1024);
 }
 
 c2g2_run_options run_options(const Settings& s, uint64_t seed) {
@@ -258,21 +271,24 @@ int main(int argc, char** argv) {
   std::thread canceller(cancel_loop, std::cref(sessions), 3 * serial_run, std::cref(stop), std::ref(tally));
 
   // Resident memory, sampled while the sessions run. A sample's value depends
-  // on the runs in flight, so the highest sample of the warm-up (the first
-  // fifth) is compared with the highest of the last fifth.
+  // on the runs in flight, so the highest sample of the warm-up is compared
+  // with the highest after it.
   const auto duration = std::chrono::duration<double>(s.seconds);
-  const auto window = duration / 5;
+  const auto warmup = std::chrono::duration<double>(s.warmup);
   const auto sample_every = std::clamp(duration / 100, std::chrono::duration<double>(0.25),
                                        std::chrono::duration<double>(5.0));
-  long rss_warmup = 0, rss_last = 0, rss_max = 0;
+  long rss_warmup = 0, rss_max = 0, rss_end = 0, heap_warmup = 0, heap_end = 0;
   const Clock::time_point start = Clock::now();
-  for (Clock::time_point now = start; now - start < duration; now = Clock::now()) {
+  while (Clock::now() - start < duration) {
     std::this_thread::sleep_for(sample_every);
-    const long rss = resident_kb();
-    const auto elapsed = Clock::now() - start;
-    if (elapsed <= window) rss_warmup = std::max(rss_warmup, rss);
-    else rss_max = std::max(rss_max, rss);
-    if (elapsed >= duration - window) rss_last = std::max(rss_last, rss);
+    rss_end = resident_kb();
+    heap_end = heap_in_use_kb();
+    if (Clock::now() - start <= warmup) {
+      rss_warmup = std::max(rss_warmup, rss_end);
+      heap_warmup = heap_end;
+    } else {
+      rss_max = std::max(rss_max, rss_end);
+    }
   }
   stop = true;
   canceller.join();
@@ -280,16 +296,18 @@ int main(int argc, char** argv) {
   for (c2g2_session* session : sessions) c2g2_session_destroy(session);
   c2g2_model_destroy(model);
 
-  const double growth = rss_warmup > 0 ? 100.0 * double(rss_last - rss_warmup) / double(rss_warmup) : 0.0;
-  std::printf("c2g2_soak: %d sessions (1 compute thread each), %u hardware threads, %.0f s, DDIM %lld steps, %zu cases\n",
-              s.sessions, std::thread::hardware_concurrency(), s.seconds, static_cast<long long>(s.steps),
+  const double growth = rss_warmup > 0 ? 100.0 * double(rss_max - rss_warmup) / double(rss_warmup) : 0.0;
+  std::printf("c2g2_soak: %d sessions (1 compute thread each), %u hardware threads, %.0f s (%.0f s warm-up), "
+              "DDIM %lld steps, %zu cases\n",
+              s.sessions, std::thread::hardware_concurrency(), s.seconds, s.warmup, static_cast<long long>(s.steps),
               cases.size());
   std::printf("runs: %ld completed, %ld cancelled (%ld cancels issued), %ld completed after a cancel\n",
               tally.completed.load(), tally.cancelled.load(), tally.cancels_issued.load(),
               tally.completed_after_cancel.load());
   std::printf("mismatches: %ld, other failures: %ld\n", tally.mismatches.load(), tally.failures.load());
-  std::printf("rss_kb: warm-up %ld, max after warm-up %ld, end %ld, growth %.2f%%\n", rss_warmup, rss_max, rss_last,
+  std::printf("rss_kb: warm-up %ld, max after warm-up %ld, end %ld, growth %.2f%%\n", rss_warmup, rss_max, rss_end,
               growth);
+  std::printf("heap_in_use_kb: warm-up end %ld, end %ld\n", heap_warmup, heap_end);
 
   bool ok = true;
   auto check = [&](bool passed, const char* what) {
