@@ -1,17 +1,37 @@
 #include "capi/capi_guard.h"
 
+#include <cstring>
+
 namespace c2g2::capi {
 namespace {
 thread_local std::string t_last_error;
-}  // namespace
+// Set instead of t_last_error when the message could not be stored.
+thread_local const char* t_static_error = nullptr;
 
-c2g2_status set_last_error(c2g2_status status, const std::string& message) {
+// Stores "<function>: <prefix><message, up to `length` bytes>".
+c2g2_status record(c2g2_status status, const char* function, const char* prefix, const char* message,
+                   size_t length) noexcept {
   try {
-    t_last_error = message;
+    t_last_error.assign(function).append(": ").append(prefix).append(message, length);
+    t_static_error = nullptr;
   } catch (...) {
-    t_last_error.clear();  // out of memory for the message itself: the status still tells
+    t_static_error = "out of memory (the error message could not be stored)";
   }
   return status;
+}
+}  // namespace
+
+c2g2_status set_last_error(c2g2_status status, const char* function, const char* message) noexcept {
+  return record(status, function, "", message, std::strlen(message));
+}
+
+c2g2_status set_foreign_error(const char* function, const std::exception& e) noexcept {
+  const char* message = e.what();
+  const char* line_end = std::strchr(message, '\n');
+  const size_t length = line_end ? size_t(line_end - message) : std::strlen(message);
+  if (std::strstr(message, "can't allocate memory"))
+    return record(C2G2_OUT_OF_MEMORY, function, "out of memory: ", message, length);
+  return record(C2G2_INTERNAL, function, "internal error: ", message, length);
 }
 
 void require_range(int64_t value, int64_t low, int64_t high, const char* name) {
@@ -24,7 +44,9 @@ void require_range(int64_t value, int64_t low, int64_t high, const char* name) {
 
 extern "C" {
 
-C2G2_API const char* c2g2_last_error_message(void) { return c2g2::capi::t_last_error.c_str(); }
+C2G2_API const char* c2g2_last_error_message(void) {
+  return c2g2::capi::t_static_error ? c2g2::capi::t_static_error : c2g2::capi::t_last_error.c_str();
+}
 
 C2G2_API const char* c2g2_status_string(c2g2_status status) {
   switch (status) {

@@ -4,6 +4,7 @@
 // input into C2G2_INVALID_ARGUMENT with a message naming the argument.
 #pragma once
 
+#include <exception>
 #include <new>
 #include <string>
 
@@ -12,25 +13,35 @@
 
 namespace c2g2::capi {
 
-// Records `message` as the calling thread's last error and returns `status`.
-c2g2_status set_last_error(c2g2_status status, const std::string& message);
+// Records "<function>: <message>" as the calling thread's last error and
+// returns `status`. Never throws: when memory is too short for the message,
+// a static one saying so takes its place.
+c2g2_status set_last_error(c2g2_status status, const char* function, const char* message) noexcept;
+
+// The status and message of an exception from outside the SDK (the standard
+// library, libtorch): C2G2_OUT_OF_MEMORY for libtorch's failed allocations
+// (c10::Error "DefaultCPUAllocator: can't allocate memory: ..." rather than
+// std::bad_alloc), C2G2_INTERNAL otherwise; only the first line of the
+// message (libtorch appends a backtrace).
+c2g2_status set_foreign_error(const char* function, const std::exception& e) noexcept;
 
 // Runs `body`; C2G2_OK when it returns, otherwise the status of what it threw
-// (c2g2::Error by its code, std::bad_alloc as C2G2_OUT_OF_MEMORY, anything
-// else as C2G2_INTERNAL) with its message recorded. `function` prefixes it.
+// (c2g2::Error by its code, std::bad_alloc and torch's allocation failure as
+// C2G2_OUT_OF_MEMORY, anything else as C2G2_INTERNAL) with its message
+// recorded. `function` prefixes it.
 template <class Body>
 c2g2_status guarded(const char* function, Body&& body) noexcept {
   try {
     body();
     return C2G2_OK;
   } catch (const Error& e) {
-    return set_last_error(static_cast<c2g2_status>(e.code()), std::string(function) + ": " + e.what());
+    return set_last_error(static_cast<c2g2_status>(e.code()), function, e.what());
   } catch (const std::bad_alloc&) {
-    return set_last_error(C2G2_OUT_OF_MEMORY, std::string(function) + ": out of memory");
+    return set_last_error(C2G2_OUT_OF_MEMORY, function, "out of memory");
   } catch (const std::exception& e) {
-    return set_last_error(C2G2_INTERNAL, std::string(function) + ": internal error: " + e.what());
+    return set_foreign_error(function, e);
   } catch (...) {
-    return set_last_error(C2G2_INTERNAL, std::string(function) + ": internal error (unknown exception)");
+    return set_last_error(C2G2_INTERNAL, function, "internal error (unknown exception)");
   }
 }
 

@@ -39,7 +39,7 @@ ModelPackManifest parse_model_pack_manifest(const std::string& text, const std::
   json root;
   try {
     root = json::parse(text);
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {  // not std::exception: bad_alloc is no parse error
     fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": the manifest must be a JSON object");

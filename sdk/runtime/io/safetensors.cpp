@@ -75,7 +75,7 @@ SafetensorsFile SafetensorsFile::from_bytes(std::string bytes, const std::string
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_len));
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {  // not std::exception: bad_alloc is no parse error
     bad(std::string("header is not JSON (") + e.what() + ")");
   }
   if (!header.is_object()) bad("header is not a JSON object");

@@ -23,7 +23,7 @@ FgdNetworkManifest parse_manifest(const std::string& text, const std::string& la
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {  // not std::exception: bad_alloc is no parse error
     fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
   if (!root.is_object()) fail(ErrorCode::kParse, label + ": must be a JSON object");

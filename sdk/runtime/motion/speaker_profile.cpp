@@ -65,7 +65,7 @@ SpeakerProfile decode_speaker_profile(const std::string& text, const std::string
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {  // not std::exception: bad_alloc is no parse error
     fail(ErrorCode::kParse, label + ": not valid JSON (" + e.what() + ")");
   }
   auto bad = [&](const std::string& why) { fail(ErrorCode::kParse, label + ": " + why); };
