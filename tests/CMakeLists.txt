@@ -55,6 +55,14 @@ add_library(c2g2_test_golden_pack STATIC support/golden_pack.cpp)
 target_link_libraries(c2g2_test_golden_pack PUBLIC c2g2_runtime c2g2_test_support c2g2_torch)
 target_precompile_headers(c2g2_test_golden_pack REUSE_FROM c2g2_test_torch_pch)
 
+# LeakSanitizer's runtime, for leak checks that preload it into an ordinary
+# build (it replaces the allocator); empty when the compiler has none.
+execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=liblsan.so OUTPUT_VARIABLE c2g2_liblsan
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT EXISTS "${c2g2_liblsan}")
+  set(c2g2_liblsan "")
+endif()
+
 add_subdirectory(runtime)
 add_subdirectory(offline)
 add_subdirectory(conformance)

@@ -96,9 +96,7 @@ endif()
 # export cycle on the shipped model pack: engine_host with liblsan preloaded
 # (no instrumented rebuild needed; LSan replaces the allocator). Any leak
 # fails the test (exit 23).
-execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=liblsan.so OUTPUT_VARIABLE c2g2_liblsan
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(TARGET engine_host AND EXISTS "${c2g2_liblsan}")
+if(TARGET engine_host AND c2g2_liblsan)
   add_test(NAME capi_engine_host_no_leaks
            COMMAND sh -c "LD_PRELOAD=\"$0\" LSAN_OPTIONS=exitcode=23 \"$1\" \"$2\" \"$3\" \"$4\""
                    ${c2g2_liblsan} $<TARGET_FILE:engine_host> $<TARGET_FILE:c2g2_capi> ${c2g2_capi_test_pack}

@@ -9,12 +9,20 @@ target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FIL
                            C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 add_dependencies(test_training_cli c2g2)
 
-# A short soak: four sessions sharing the shipped model for 25 seconds under
-# random cancels, memory compared after 15 s of warm-up (the full soak is
+# A short soak: four sessions sharing the shipped model for 28 seconds under
+# random cancels, memory compared after 20 s of warm-up (the full soak is
 # eight sessions for ten minutes, see docs/host_safety.md).
 add_test(NAME soak_sessions_short
-         COMMAND c2g2_soak --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 25 --warmup 15)
+         COMMAND c2g2_soak --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 28 --warmup 20)
 set_tests_properties(soak_sessions_short PROPERTIES LABELS "tool;slow" TIMEOUT 300)
+# The same with LeakSanitizer preloaded (it replaces the allocator; no
+# instrumented build needed): any leak over the runs and cancels fails it.
+if(c2g2_liblsan)
+  add_test(NAME soak_sessions_no_leaks
+           COMMAND ${CMAKE_COMMAND} -E env LD_PRELOAD=${c2g2_liblsan} LSAN_OPTIONS=exitcode=23
+                   $<TARGET_FILE:c2g2_soak> --model ${PROJECT_SOURCE_DIR}/models/default --sessions 4 --seconds 20)
+  set_tests_properties(soak_sessions_no_leaks PROPERTIES LABELS "tool;slow" TIMEOUT 300)
+endif()
 
 # tests/tools: tests of the Python tools, run with Debian's interpreter (the one
 # python3-torch and python3-numpy install into), not whichever python3 is on PATH.
