@@ -44,12 +44,11 @@ endif()
 c2g2_add_test(test_capi_guard SOURCES test_capi_guard.cpp ${PROJECT_SOURCE_DIR}/sdk/runtime/capi/capi_guard.cpp
               TORCH LABELS unit)
 
-# Host safety: no exit/abort/stdout imports, nothing printed to stdout over a
-# whole cycle and its errors, allocation failure as C2G2_OUT_OF_MEMORY.
+# Host safety: nothing printed to stdout over a whole cycle and its errors,
+# allocation failure as C2G2_OUT_OF_MEMORY.
 if(TARGET c2g2_plugin)
   c2g2_add_test(test_capi_host_safety SOURCES test_capi_host_safety.cpp LABELS unit LIBS c2g2_capi)
-  target_compile_definitions(test_capi_host_safety PRIVATE C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>"
-                             C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
+  target_compile_definitions(test_capi_host_safety PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 endif()
 
 # The header-only C++ wrapper (c2g2.hpp, c2g2_plugin.hpp) on the shipped model.

@@ -757,23 +757,43 @@ TEST_F(CApi, LogCallbackReceivesAudioWarnings) {
   EXPECT_EQ(log.lines.size(), 1u) << "the callback was removed";
 }
 
-TEST(CApiLibrary, ExportsOnlyC2g2Symbols) {
+// The library's dynamic symbols that `nm -D <flags>` lists, without their
+// versions (fopen, not fopen@GLIBC_2.2.5).
+std::vector<std::string> dynamic_symbols(const char* flags) {
   const c2g2::test::CommandRun r =
-      c2g2::test::run_command(std::string("nm -D --defined-only ") + C2G2_CAPI_LIBRARY + " 2>&1");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+      c2g2::test::run_command(std::string("nm -D ") + flags + " " + C2G2_CAPI_LIBRARY + " 2>&1");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> names;
   std::istringstream lines(r.output);
   std::string line;
-  int exported = 0;
   while (std::getline(lines, line)) {
-    std::istringstream fields(line);
-    std::string address, type, name;
-    fields >> address >> type >> name;
-    if (name.empty()) continue;
-    ++exported;
-    EXPECT_EQ(name.rfind("c2g2_", 0), 0u) << "exported symbol outside the C ABI: " << line;
+    const size_t name_begin = line.find_last_of(' ') + 1;
+    if (name_begin > 0 && name_begin < line.size()) names.push_back(line.substr(name_begin, line.find('@') - name_begin));
   }
-  EXPECT_GT(exported, 40);
-  EXPECT_NE(r.output.find(" c2g2_model_load_from_file"), std::string::npos) << r.output;
+  return names;
+}
+
+TEST(CApiLibrary, ExportsOnlyC2g2Symbols) {
+  const std::vector<std::string> exported = dynamic_symbols("--defined-only");
+  for (const std::string& name : exported)
+    EXPECT_EQ(name.rfind("c2g2_", 0), 0u) << "exported symbol outside the C ABI: " << name;
+  EXPECT_GT(exported.size(), 40u);
+  EXPECT_NE(std::find(exported.begin(), exported.end(), "c2g2_model_load_from_file"), exported.end());
+}
+
+// Inside a host the library must not end the process or print to stdout.
+// std::terminate is not among these: the compiler calls it where an
+// exception would leave a noexcept function, which the C ABI's guard rules out.
+TEST(CApiLibrary, ImportsNothingThatExitsAbortsOrPrintsToStdout) {
+  const std::vector<std::string> forbidden = {
+      "exit", "_exit", "_Exit", "abort", "quick_exit", "at_quick_exit", "__assert_fail", "__assert_perror_fail",
+      "printf", "vprintf", "puts", "putchar", "putchar_unlocked", "__printf_chk", "__vprintf_chk", "stdout",
+      "_ZSt4cout", "_ZSt5wcout", "_ZSt4clog", "_ZSt5wclog"};
+  const std::vector<std::string> imported = dynamic_symbols("--undefined-only");
+  for (const std::string& name : imported)
+    EXPECT_EQ(std::find(forbidden.begin(), forbidden.end(), name), forbidden.end()) << "libc2g2.so imports " << name;
+  EXPECT_GT(imported.size(), 50u);
+  EXPECT_NE(std::find(imported.begin(), imported.end(), "fopen"), imported.end()) << "the list holds the imports";
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // What a game needs from a library inside its process, checked on
-// libc2g2.so: it imports nothing that ends the process or prints to stdout,
-// a whole load -> generate -> retarget -> export cycle and its error paths
-// write nothing to stdout, and allocation failure comes back as
-// C2G2_OUT_OF_MEMORY with a message instead of a crash.
+// libc2g2.so: a whole load -> generate -> retarget -> export cycle and its
+// error paths write nothing to stdout, and allocation failure comes back as
+// C2G2_OUT_OF_MEMORY with a message instead of a crash. (That it imports
+// nothing that ends the process or prints to stdout: test_capi.cpp.)
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -13,14 +13,11 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "c2g2/c2g2.h"
 #include "c2g2/c2g2_plugin.h"
-#include "run_command.h"
 #include "test_paths.h"
 
 namespace {
@@ -59,33 +56,6 @@ c2g2_run_options fast_options() {
   o.steps = 2;
   o.threads = 1;
   return o;
-}
-
-// The functions that end a process or write to stdout. std::terminate is
-// not among them: the compiler calls it where an exception would leave a
-// noexcept function, which the C ABI's guard rules out.
-const std::set<std::string> kForbiddenImports = {
-    "exit", "_exit", "_Exit", "abort", "quick_exit", "at_quick_exit", "__assert_fail", "__assert_perror_fail",
-    "printf", "vprintf", "puts", "putchar", "putchar_unlocked", "__printf_chk", "__vprintf_chk", "stdout",
-    "_ZSt4cout", "_ZSt5wcout", "_ZSt4clog", "_ZSt5wclog"};
-
-TEST(HostSafety, LibraryImportsNothingThatExitsAbortsOrPrintsToStdout) {
-  const c2g2::test::CommandRun r =
-      c2g2::test::run_command(std::string("nm -D --undefined-only ") + C2G2_CAPI_LIBRARY + " 2>&1");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream lines(r.output);
-  std::string line;
-  int imports = 0;
-  while (std::getline(lines, line)) {
-    std::istringstream fields(line);
-    std::string type, name;
-    fields >> type >> name;
-    if (name.empty()) continue;
-    ++imports;
-    EXPECT_EQ(kForbiddenImports.count(name.substr(0, name.find('@'))), 0u) << "libc2g2.so imports " << name;
-  }
-  EXPECT_GT(imports, 50) << r.output;
-  EXPECT_NE(r.output.find(" fopen@"), std::string::npos) << "the listing holds the library's imports";
 }
 
 // Runs `body` with file descriptor 1 sent to a file, and returns what was written there.
