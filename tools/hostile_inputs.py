@@ -108,8 +108,9 @@ def json_damage(text, rng, count):
 class Kind:
     """One input kind: how to make a valid file and the command that reads it."""
 
-    def __init__(self, name, suffix, make, command, text):
+    def __init__(self, name, suffix, make, command, text, prepare=lambda: None):
         self.name, self.suffix, self.make, self.command, self.text = name, suffix, make, command, text
+        self.prepare = prepare  # makes what the command needs besides the input, once
 
 
 def make_kinds(c2g2, viewer, work):
@@ -206,20 +207,17 @@ def make_kinds(c2g2, viewer, work):
         Kind("speech audio (WAV)", ".wav", wav, lambda p, d: (["generate", "--audio", str(p), *fast], "output"), False),
         Kind("motion JSON", ".json", unit_json, ret("--motion", "{}"), True),
         Kind("motion .c2m", ".c2m", c2m, ret("--motion", "{}"), False),
-        Kind("character .glb", ".glb", glb, ret("--motion", "{take}", "--character", "{}"), False),
-        Kind("character .gltf", ".gltf", gltf, ret("--motion", "{take}", "--character", "{}"), True),
-        Kind("retarget map", ".json", retarget_map, ret("--motion", "{take}", "--map", "{}"), True),
+        Kind("character .glb", ".glb", glb, ret("--motion", "{take}", "--character", "{}"), False, prepare=unit_json),
+        Kind("character .gltf", ".gltf", gltf, ret("--motion", "{take}", "--character", "{}"), True, prepare=unit_json),
+        Kind("retarget map", ".json", retarget_map, ret("--motion", "{take}", "--map", "{}"), True, prepare=unit_json),
         Kind("speaker profile", ".json", speaker, gen("--real-length", "--reference", "{}"), True),
         Kind("seed poses", ".json", unit_json, gen("--seed-poses", "{}"), True),
         Kind("pin pose", ".json", unit_json, gen("--pin", "10:{}"), True),
         Kind("training recipe", ".json", recipe,
              lambda p, d: (["train", "vqvae", "--data", str(dataset()), "--recipe", str(p), "--stop-after", "1",
-                            "--threads", "1", "--quiet"], "train"), True),
+                            "--threads", "1", "--quiet"], "train"), True, prepare=dataset),
         Kind("viewer script", ".json", script, lambda p, d: ([viewer, "--headless", "--script", str(p)], "viewer"), True),
     ]
-    for k in kinds:
-        k.make()  # fail early, before any case runs
-    dataset()
     return kinds
 
 
@@ -282,6 +280,9 @@ def main():
         kinds = make_kinds(c2g2, viewer, work)
         if args.kinds:
             kinds = [k for k in kinds if any(s in k.name for s in args.kinds.split(","))]
+        for kind in kinds:  # every fixture before any case runs: the cases run in parallel
+            kind.make()
+            kind.prepare()
         cases = []
         for kind in kinds:
             valid = kind.make()

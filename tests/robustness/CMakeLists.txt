@@ -43,3 +43,14 @@ c2g2_add_test(test_values SOURCES test_values.cpp LABELS robustness unit LIBS c2
 # Loads models/default, through the C++ loader and the C ABI.
 c2g2_add_test(test_model_values SOURCES test_model_values.cpp TORCH LABELS robustness unit
               LIBS c2g2_robustness_support c2g2_capi)
+
+# A sample of tools/hostile_inputs.py's campaign (the fast input kinds, a few
+# cases each) through the built c2g2 and c2g2-viewer: no crash, hang, unclear
+# message or partial file.
+find_program(C2G2_ROBUSTNESS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(C2G2_ROBUSTNESS_PYTHON AND TARGET c2g2 AND TARGET c2g2-viewer)
+  add_test(NAME hostile_inputs_sample
+           COMMAND ${C2G2_ROBUSTNESS_PYTHON} ${PROJECT_SOURCE_DIR}/tools/hostile_inputs.py --build ${CMAKE_BINARY_DIR}
+                   --cases-per-kind 5 --jobs 1 --kinds "motion,character,retarget map,viewer script")
+  set_tests_properties(hostile_inputs_sample PROPERTIES LABELS "robustness;tool;slow" TIMEOUT 1500)
+endif()
