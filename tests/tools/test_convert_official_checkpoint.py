@@ -98,7 +98,7 @@ def schema_errors(value, schema, root, where="$"):
     unknown = set(schema) - ANNOTATIONS - {
         "$ref", "type", "enum", "const", "properties", "required", "additionalProperties", "items",
         "minItems", "maxItems", "minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum",
-        "minLength", "pattern", "allOf", "anyOf", "if", "then", "else"}
+        "minLength", "maxLength", "pattern", "allOf", "anyOf", "if", "then", "else"}
     if unknown:
         raise AssertionError(f"test validator does not implement {sorted(unknown)} (at {where})")
     if "$ref" in schema:
@@ -138,6 +138,8 @@ def schema_errors(value, schema, root, where="$"):
     if isinstance(value, str):
         if len(value) < schema.get("minLength", 0):
             errors.append(f"{where}: shorter than {schema['minLength']}")
+        if "maxLength" in schema and len(value) > schema["maxLength"]:
+            errors.append(f"{where}: longer than {schema['maxLength']}")
         if "pattern" in schema and not re.search(schema["pattern"], value):
             errors.append(f"{where}: {value!r} does not match {schema['pattern']}")
     for sub in schema.get("allOf", []):
