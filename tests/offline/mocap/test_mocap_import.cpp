@@ -43,7 +43,7 @@ TEST(MocapResample, InterpolatesAndExtrapolatesLikeTheOfficialCode) {
 }
 
 TEST(MocapResample, CountsMatchNumpyArange) {
-  std::vector<float> v(1064, 0.0f);
+  std::vector<float> v(1065, 0.0f);  // enough for the largest frame count below
   EXPECT_EQ(resample_linear(v.data(), 1064, 1, 1064 / 120.0, 15).frames, 133);  // step 8
   EXPECT_EQ(resample_linear(v.data(), 1063, 1, 1063 / 120.0, 15).frames, 133);
   EXPECT_EQ(resample_linear(v.data(), 1065, 1, 1065 / 120.0, 15).frames, 134);
