@@ -30,6 +30,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(C2g2Dependencies)
+include(C2g2Sanitizers)
 
 add_subdirectory(sdk)
 if(C2G2_BUILD_PLUGIN)

@@ -56,6 +56,13 @@ if(C2G2_CAPI_PYTHON AND TARGET c2g2_plugin)
                        ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_TEST_PACK=${c2g2_capi_test_pack};C2G2_DEFAULT_MODEL=${PROJECT_SOURCE_DIR}/models/default"
                        SKIP_RETURN_CODE 77
                        LABELS "unit")
+  # Under a sanitizer the uninstrumented interpreter loads the sanitizer's
+  # runtime first, as libc2g2.so needs it. Leak checking stays with the C and
+  # C++ tests: at exit the interpreter keeps memory it never frees.
+  if(C2G2_SANITIZER_RUNTIME)
+    set_property(TEST capi_python_binding APPEND PROPERTY ENVIRONMENT_MODIFICATION
+                 "LD_PRELOAD=set:${C2G2_SANITIZER_RUNTIME}" "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 endif()
 # The binding's prototypes and structs against the headers' C2G2_API
 # declarations: fails when a function is added, removed or changes arity on
