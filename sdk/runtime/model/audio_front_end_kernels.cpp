@@ -6,7 +6,13 @@
 // Each function is compiled twice, for AVX-512 and for plain x86-64, and
 // the loader picks the clone the CPU runs. Vec16 is one frame's 16 channels:
 // one zmm register in the AVX-512 clone, four SSE registers in the other.
+// Under ThreadSanitizer only the plain clone is built: gcc instruments the
+// clone resolver, which the loader runs before the TSan runtime is up.
+#if defined(__SANITIZE_THREAD__)
+#define C2G2_FRONT_END_CLONES
+#else
 #define C2G2_FRONT_END_CLONES __attribute__((target_clones("avx512f", "default")))
+#endif
 #define C2G2_INLINE inline __attribute__((always_inline))
 
 namespace c2g2::model::kernels {
