@@ -37,6 +37,7 @@ if(C2G2_BUILD_FUZZERS)
   return()
 endif()
 include(C2g2Dependencies)
+include(C2g2Sanitizers)
 
 add_subdirectory(sdk)
 if(C2G2_BUILD_PLUGIN)
