@@ -314,7 +314,7 @@ TEST(MotionC2m, RejectsCorruptedFields) {
       {seal(patch(good, 32, &nan, 8)), "fps"},
       {seal(patch(good, payload + 8, &fnan, 4)), "frame 0, bone 0, axis z is NaN"},
       {seal(patch(good, payload + 126 * 4 + 12, &finf, 4)), "frame 1, bone 1, axis x is infinite"},
-      {seal(not_json), "provenance is not JSON"},
+      {seal(not_json), "provenance: not valid JSON"},
   };
   for (const Case& c : cases) expect_parse_error([&] { decode_motion_c2m(c.bytes, "bad.c2m"); }, "bad.c2m", c.expect);
 
