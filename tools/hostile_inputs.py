@@ -161,10 +161,12 @@ def make_kinds(c2g2, viewer, work):
         return lambda: (model / name).read_bytes()
 
     def retarget_map():
-        return (ROOT / "assets_schema" / "retarget_maps" / "mixamo.json").read_bytes()
+        return (ROOT / "assets_schema" / "retarget_maps" / "vrm1.json").read_bytes()  # the mannequin's names
 
-    def recipe():
-        return (ROOT / "recipes" / "default" / "vqvae.json").read_bytes()
+    def recipe():  # the shipped VQ-VAE recipe at a batch the two-take dataset can fill
+        recipe = json.loads((ROOT / "recipes" / "default" / "vqvae.json").read_text())
+        recipe.update(batch_size=2, steps=2)
+        return json.dumps(recipe, indent=1).encode()
 
     def dataset():
         path = fixtures / "dataset"

@@ -85,6 +85,8 @@ TrainOutcome train_stage(const TrainRequest& r) {
   TrainingClips validation;
   if (splits.count("val")) validation = load_training_clips(r.data_dir, index, "val", stage->needs_audio());
 
+  require_one_batch(train, recipe, r.data_dir);  // before anything is written
+
   TrainOutcome outcome;
   outcome.work_dir = (fs::path(r.out_dir) / "training").string();
   std::error_code ec;

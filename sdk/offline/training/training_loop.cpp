@@ -213,12 +213,16 @@ double scheduled_learning_rate(const OptimizerRecipe& o, int64_t step, int64_t t
   return o.lr * (o.final_lr_fraction + (1.0 - o.final_lr_fraction) * cosine);
 }
 
+void require_one_batch(const TrainingClips& train_clips, const TrainingRecipe& recipe, const std::string& label) {
+  if (train_clips.size() < recipe.batch_size)
+    fail(ErrorCode::kInvalidArgument, label + ": the training split has " + std::to_string(train_clips.size()) +
+                                          " clips, fewer than one batch of " + std::to_string(recipe.batch_size));
+}
+
 TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train_clips,
                                const TrainingClips* validation_clips, const TrainingRunOptions& options) {
   const int64_t n = train_clips.size(), batch = recipe.batch_size;
-  if (n < batch)
-    fail(ErrorCode::kInvalidArgument, "the training split has " + std::to_string(n) +
-                                          " clips, fewer than one batch of " + std::to_string(batch));
+  require_one_batch(train_clips, recipe, "training");
   if (stage.needs_audio() && !train_clips.audio.defined())
     fail(ErrorCode::kInternal, "training: the stage needs audio but the clips were loaded without it");
   TrainingClips train = stage.prepare_clips(train_clips);

@@ -17,6 +17,10 @@ namespace c2g2 {
 std::string training_log_path(const std::string& work_dir, TrainingStage stage);
 std::string training_checkpoint_path(const std::string& work_dir, TrainingStage stage);
 
+// Throws kInvalidArgument "<label>: the training split has N clips, fewer
+// than one batch of B": checked before anything is written.
+void require_one_batch(const TrainingClips& train_clips, const TrainingRecipe& recipe, const std::string& label);
+
 TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train,
                                const TrainingClips* validation, const TrainingRunOptions& options);
 

@@ -61,10 +61,20 @@ std::string encode_speaker_profile(const SpeakerProfile& profile) {
   return j.dump(1) + "\n";
 }
 
+namespace {
+// Whether `j` says it is a speaker profile; a "format" of another type (null,
+// a number) says it is not.
+bool is_speaker_profile(const nlohmann::json& j) {
+  if (!j.is_object()) return false;
+  const auto format = j.find("format");
+  return format != j.end() && format->is_string() && format->get_ref<const std::string&>() == SpeakerProfile::kFormat;
+}
+}  // namespace
+
 SpeakerProfile decode_speaker_profile(const std::string& text, const std::string& label) {
   nlohmann::json j = parse_json_document(text, label);
   auto bad = [&](const std::string& why) { fail(ErrorCode::kParse, label + ": " + why); };
-  if (!j.is_object() || j.value("format", "") != SpeakerProfile::kFormat)
+  if (!is_speaker_profile(j))
     bad(std::string("not a speaker profile (\"format\" must be \"") + SpeakerProfile::kFormat + "\")");
   if (!j.contains("format_version") || !j["format_version"].is_number_integer() ||
       j["format_version"].get<int64_t>() != SpeakerProfile::kFormatVersion)
@@ -104,7 +114,7 @@ SpeakerProfile read_speaker_reference(const std::string& path, int64_t frame) {
     const std::string text = read_file(path, kMaxMotionJsonBytes);
     check_json_depth(text, path);
     nlohmann::json head = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (head.is_object() && head.value("format", "") == SpeakerProfile::kFormat) {
+    if (is_speaker_profile(head)) {
       if (frame != 0) fail(ErrorCode::kInvalidArgument, path + ": a speaker profile has one frame; frame must be 0");
       return decode_speaker_profile(text, path);
     }

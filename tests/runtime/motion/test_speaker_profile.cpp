@@ -54,6 +54,8 @@ TEST(SpeakerProfile, RejectsUnusableProfiles) {
   bad = doc;
   bad["format"] = "c2g2-motion";
   expect_bad(bad, "not a speaker profile");
+  bad["format"] = nullptr;  // once an internal type error
+  expect_bad(bad, "not a speaker profile");
   EXPECT_THROW(decode_speaker_profile("{", "speaker.json"), Error);
 }
 
