@@ -161,7 +161,11 @@ def make_kinds(c2g2, viewer, work):
         return lambda: (model / name).read_bytes()
 
     def retarget_map():
-        return (ROOT / "assets_schema" / "retarget_maps" / "vrm1.json").read_bytes()  # the mannequin's names
+        # The mixamo preset renamed to the mannequin's joints (the humanoid bone names themselves).
+        preset = json.loads((ROOT / "assets_schema" / "retarget_maps" / "mixamo.json").read_text())
+        preset.update(name="mannequin", naming={"convention": "vrm", "prefix": ""},
+                      bones={bone: bone for bone in preset["bones"]})
+        return json.dumps(preset, indent=1).encode()
 
     def recipe():  # the shipped VQ-VAE recipe at a batch the two-take dataset can fill
         recipe = json.loads((ROOT / "recipes" / "default" / "vqvae.json").read_text())
