@@ -33,6 +33,7 @@ set(plugin ${PROJECT_SOURCE_DIR}/plugin/src)
 add_library(c2g2_fuzz_readers STATIC
   ${runtime}/io/model_pack_manifest.cpp
   ${runtime}/io/safetensors.cpp
+  ${runtime}/motion/bone_vector_check.cpp
   ${runtime}/motion/crc32.cpp
   ${runtime}/motion/dir_vec.cpp
   ${runtime}/motion/motion.cpp
@@ -51,6 +52,7 @@ add_library(c2g2_fuzz_readers STATIC
   ${runtime}/audio/sound_file.cpp
   ${runtime}/audio/speech_audio.cpp
   ${runtime}/audio/speech_converter.cpp
+  ${runtime}/audio/waveform.cpp
   ${runtime}/sampler/generation_plan.cpp
   ${offline}/dataset/clip_dataset.cpp
   ${offline}/dataset/mean_dir_vec.cpp

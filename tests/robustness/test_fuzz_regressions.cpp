@@ -10,6 +10,7 @@
 #include "dataset/clip_dataset.h"
 #include "gltf/gltf_document.h"
 #include "io/json_document.h"
+#include "motion/speaker_profile.h"
 
 namespace c2g2 {
 namespace {
@@ -46,6 +47,14 @@ TEST(FuzzRegressions, GltfWithAUriThatIsNotAString) {
   EXPECT_NE(message.find("/nonexistent/c.gltf: buffers[0] has no uri string"), std::string::npos) << message;
   message = refusal([] { decode_gltf_text(R"({"images": [{"uri": []}]})", "/nonexistent/c.gltf"); });
   EXPECT_NE(message.find("/nonexistent/c.gltf: an image's uri is not a string"), std::string::npos) << message;
+}
+
+// fuzz_speaker_profile (10-minute run): a "format" that is a number made the
+// format check's json::value throw type_error past the reader.
+TEST(FuzzRegressions, SpeakerProfileWhoseFormatIsANumber) {
+  const std::string message =
+      refusal([] { decode_speaker_profile("{\n \"format\": 4444444444444444444444444444}", "speaker.json"); });
+  EXPECT_NE(message.find("speaker.json: not a speaker profile"), std::string::npos) << message;
 }
 
 }  // namespace
