@@ -15,6 +15,7 @@
 #include "mocap/bvh_reader.h"
 #include "pipeline/retarget_job.h"
 #include "plugin_test_support.h"
+#include "schema_validation.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -150,6 +151,15 @@ TEST(RetargetJob, MotionsWithUnusableBoneVectorsAreRefusedNamingTheMotion) {
     EXPECT_NE(std::string(e.what()).find("absurd.json: bone 5 of frame 0"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(job.out));
+}
+
+// A map from a file that fits no joint of the character names the file.
+TEST(RetargetJob, AMapFileThatFitsNoSkeletonIsNamed) {
+  RetargetJob job;
+  job.out = test::temp_dir("job_map_file") + "/take.glb";
+  job.map_file = test::schema_path("retarget_maps/mixamo.json");
+  EXPECT_NE(error_of(job).find("no humanoid skeleton found with map 'mixamo' (" + job.map_file + "): missing"),
+            std::string::npos) << error_of(job);
 }
 
 TEST(RetargetJob, AwkwardCharactersAreHandledOrRefusedWithAReason) {

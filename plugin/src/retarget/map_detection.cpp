@@ -281,7 +281,8 @@ BoundRetargetMap bind_retarget_map(const RetargetMap& map, const CharacterSkelet
     if (s.joint_count() > 12) names += ", ...";
     std::string missing;
     for (const std::string& m : core_missing) missing += (missing.empty() ? "" : ", ") + m;
-    fail(ErrorCode::kInvalidArgument, label + ": no humanoid skeleton found with map '" + map.name + "': missing " + missing +
+    fail(ErrorCode::kInvalidArgument, label + ": no humanoid skeleton found with map '" + map.name + "'" +
+                                          (map.source.empty() ? "" : " (" + map.source + ")") + ": missing " + missing +
                                           " (joints: " + names + "); pass --map FILE or --preset NAME");
   }
 

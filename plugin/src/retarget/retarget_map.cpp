@@ -161,7 +161,9 @@ RetargetMap parse_retarget_map(const json& doc, const std::string& label) {
 
 RetargetMap read_retarget_map(const std::string& path) {
   const std::string text = read_file(path, RetargetMap::kMaxFileBytes);
-  return parse_retarget_map(parse_json_document(text, path), path);
+  RetargetMap map = parse_retarget_map(parse_json_document(text, path), path);
+  map.source = path;
+  return map;
 }
 
 }  // namespace c2g2

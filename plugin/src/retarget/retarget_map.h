@@ -31,6 +31,7 @@ struct RetargetMap {
   static constexpr uint64_t kMaxFileBytes = uint64_t(1) << 20;
 
   std::string name;
+  std::string source;  // the file (or buffer label) it was read from; empty for presets and detected maps
   std::string description;
   std::string convention;  // informative: "mixamo", "unreal", "vrm", "auto", ...
   std::string prefix;      // prepended to every joint name in `bones`

@@ -153,6 +153,10 @@ TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
   EXPECT_EQ(run_viewer(dir + "/truncated.json", dir + "/out", output), 1);
   EXPECT_NE(output.find("truncated.json: not valid JSON"), std::string::npos) << output;
 
+  std::ofstream(dir + "/numeric_format.json") << "{\"format\": 18446744073709551617, \"actions\": []}";
+  EXPECT_EQ(run_viewer(dir + "/numeric_format.json", dir + "/out", output), 1);
+  EXPECT_NE(output.find("numeric_format.json: not a viewer script"), std::string::npos) << output;
+
   std::ofstream(dir + "/deep.json") << "{\"format\": \"c2g2-viewer-script\", \"actions\": "
                                     << std::string(100000, '[') << std::string(100000, ']') << "}";
   EXPECT_EQ(run_viewer(dir + "/deep.json", dir + "/out", output), 1);

@@ -223,7 +223,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
 void run_viewer_script(const std::string& script_path, const std::string& out_dir, ViewerController& controller,
                        const ScreenshotFn& screenshot, const std::function<void(const std::string&)>& log) {
   const json script = read_script(script_path);
-  if (!script.is_object() || script.value("format", "") != kScriptFormat)
+  if (!script.is_object() || !script.contains("format") || script["format"] != kScriptFormat)
     throw std::runtime_error(script_path + ": not a viewer script (format must be \"" + kScriptFormat + "\")");
   if (!script.contains("format_version") || script["format_version"] != 1)
     throw std::runtime_error(script_path + ": format_version must be 1");
