@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "gltf/gltf_json_types.h"
 
 namespace c2g2 {
 namespace {
@@ -121,21 +122,11 @@ std::vector<T> read_values(const AccessorView& v, Component component) {
   return out;
 }
 
-// nlohmann's type errors (a string where a number belongs) become kParse.
-template <typename Read>
-auto guarded_read(const std::string& where, Read read) {
-  try {
-    return read();
-  } catch (const nlohmann::json::exception& e) {
-    fail(ErrorCode::kParse, where + ": malformed accessor: " + e.what());
-  }
-}
-
 }  // namespace
 
 std::vector<float> read_float_accessor(const GltfDocument& doc, int64_t accessor, const char* type,
                                        const std::string& where) {
-  return guarded_read(where, [&] {
+  return json_types_checked(where, [&] {
     const AccessorView v = view_of(doc, accessor, type, where);
     if (v.component_type != kFloat && !v.normalized)
       fail(ErrorCode::kParse, where + " (accessor " + std::to_string(accessor) + ") is not float or normalised integer data");
@@ -150,7 +141,7 @@ std::vector<float> read_float_accessor(const GltfDocument& doc, int64_t accessor
 
 std::vector<uint32_t> read_unsigned_accessor(const GltfDocument& doc, int64_t accessor, const char* type,
                                              const std::string& where) {
-  return guarded_read(where, [&] {
+  return json_types_checked(where, [&] {
     const AccessorView v = view_of(doc, accessor, type, where);
     if (v.component_type != kUnsignedByte && v.component_type != kUnsignedShort && v.component_type != kUnsignedInt)
       fail(ErrorCode::kParse, where + " (accessor " + std::to_string(accessor) + ") must hold unsigned integers");

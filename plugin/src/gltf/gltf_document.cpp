@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "gltf/gltf_json_types.h"
 #include "io/json_document.h"
 
 namespace c2g2 {
@@ -322,17 +323,6 @@ GltfDocument decode_glb_container(const std::string& bytes, const std::string& l
   }
   check_buffer_views(doc, label);
   return doc;
-}
-
-// The readers index the JSON by the glTF schema's types; a field of another
-// type (a number for an array, a string for an offset) is a damaged file.
-template <class Read>
-GltfDocument json_types_checked(const std::string& label, Read read) {
-  try {
-    return read();
-  } catch (const nlohmann::json::exception& e) {
-    fail(ErrorCode::kParse, label + ": a glTF field has the wrong type (" + e.what() + ")");
-  }
 }
 
 }  // namespace
