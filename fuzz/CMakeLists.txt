@@ -30,6 +30,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/plugin/src/gltf ${CMAKE_CURRENT_BINARY_DI
 set(runtime ${PROJECT_SOURCE_DIR}/sdk/runtime)
 set(offline ${PROJECT_SOURCE_DIR}/sdk/offline)
 set(plugin ${PROJECT_SOURCE_DIR}/plugin/src)
+set(viewer ${PROJECT_SOURCE_DIR}/viewer/src)
 add_library(c2g2_fuzz_readers STATIC
   ${runtime}/io/model_pack_manifest.cpp
   ${runtime}/io/safetensors.cpp
@@ -67,15 +68,20 @@ add_library(c2g2_fuzz_readers STATIC
   ${plugin}/gltf/gltf_clip.cpp
   ${plugin}/retarget/humanoid_bones.cpp
   ${plugin}/retarget/retarget_map.cpp
+  # The viewer's session and script readers stop short of the C ABI.
+  ${viewer}/document/session_file_reader.cpp
+  ${viewer}/app/viewer_script_reader.cpp
 )
-target_include_directories(c2g2_fuzz_readers PUBLIC ${runtime} ${offline} ${plugin} ${PROJECT_SOURCE_DIR}/sdk/include)
+target_include_directories(c2g2_fuzz_readers PUBLIC ${runtime} ${offline} ${plugin} ${viewer} ${PROJECT_SOURCE_DIR}/sdk/include
+                           ${PROJECT_SOURCE_DIR}/plugin/include)
 target_link_libraries(c2g2_fuzz_readers PUBLIC c2g2_gltf nlohmann_json::nlohmann_json glm::glm Threads::Threads
                       PkgConfig::SNDFILE PkgConfig::SAMPLERATE PkgConfig::LIBZIP)
 
 # One executable per reader, fuzz_<name> from harnesses/fuzz_<name>.cpp.
 set(C2G2_FUZZ_HARNESSES
   safetensors model_pack_manifest motion_json motion_c2m retarget_map speaker_profile seed_pose_pin
-  training_recipe clip_dataset_index clip_shard bvh joint_map npy npz_smplx gltf_character speech_audio)
+  training_recipe clip_dataset_index clip_shard bvh joint_map npy npz_smplx gltf_character speech_audio
+  viewer_session viewer_script)
 foreach(name ${C2G2_FUZZ_HARNESSES})
   add_executable(fuzz_${name} harnesses/fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE c2g2_fuzz_readers)

@@ -32,6 +32,8 @@
 #include "motion/speaker_profile.h"
 #include "retarget/retarget_map.h"
 #include "training/training_recipe.h"
+#include "app/viewer_script_reader.h"
+#include "document/session_file_reader.h"
 
 namespace fs = std::filesystem;
 using namespace c2g2;
@@ -177,6 +179,43 @@ Frame Time: 0.0333333
 0 91 1 20 10 5 40 0 10
 )";
 
+// A session of two takes (the second an in-between of the first), a pin and a
+// speaker profile, as the viewer saves one (take_shape: 4 frames, 2 bones).
+const char* kViewerSession = R"({
+ "format": "c2g2-viewer-session", "format_version": 1,
+ "audio": "speech.wav", "character": "", "model": "../models/default",
+ "take_shape": {"frames": 4, "pose_dim": 6},
+ "takes": [
+  {"id": 1, "name": "Take 1", "unit_motion": "session.takes/take-1-unit-00ff.c2m", "real_motion": null,
+   "settings": {"sampler": "ddim", "steps": 50, "ddim_eta": 0.0, "guidance_scale": null, "seed": 10},
+   "origin": {"kind": "generated"}},
+  {"id": 2, "name": "Take 2", "unit_motion": "session.takes/take-2-unit-01ff.c2m",
+   "real_motion": "session.takes/take-2-real-02ff.c2m",
+   "settings": {"sampler": "ddpm", "steps": 0, "ddim_eta": 0.5, "guidance_scale": 1.5, "seed": 3},
+   "origin": {"kind": "inbetween", "source_take": 1, "begin": 1, "end": 3}}],
+ "next_take_id": 3, "current_take": 2, "comparison_take": 1,
+ "pins": [{"frame": 2, "pose": [[0, 1, 0], [0.6, 0.8, 0]]}],
+ "pin_radius": 0,
+ "speaker": {"kind": "profile", "path": "speaker.json"}
+})";
+
+// Every kind of action a script may hold.
+const char* kViewerScript = R"({
+ "format": "c2g2-viewer-script", "format_version": 1, "description": "seed",
+ "actions": [
+  {"action": "open_model", "path": "model"}, {"action": "open_audio", "path": "speech.wav"},
+  {"action": "open_character", "path": "character.glb"},
+  {"action": "settings", "sampler": "ddim", "steps": 4, "seed": 1, "eta": 0.5, "guidance": null},
+  {"action": "generate"}, {"action": "select", "begin": 2, "end": 9}, {"action": "inbetween"},
+  {"action": "pin", "frame": 3, "take": "Take 1", "source_frame": 4}, {"action": "remove_pin", "frame": 3},
+  {"action": "pin_radius", "frames": 5}, {"action": "speaker", "kind": "motion_frame", "path": "m.c2m", "frame": 0},
+  {"action": "current_take", "take": "Take 2"}, {"action": "compare", "take": "Take 1"}, {"action": "undo"},
+  {"action": "redo"}, {"action": "playhead", "frame": 7}, {"action": "layout", "layout": "overlaid", "real_length": true},
+  {"action": "save_session", "path": "s.json"}, {"action": "load_session", "path": "s.json"},
+  {"action": "export", "path": "take.glb", "take": "Take 2"},
+  {"action": "screenshot", "path": "ui.png", "width": 640, "height": 400}]
+})";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -252,6 +291,12 @@ int main(int argc, char** argv) {
     seed("speech_audio", "tone.flac", tone(SF_FORMAT_FLAC | SF_FORMAT_PCM_16, 16000, 1), speech);
     seed("speech_audio", "tone.ogg", tone(SF_FORMAT_OGG | SF_FORMAT_VORBIS, 16000, 1), speech);
     seed("speech_audio", "tone.aiff", tone(SF_FORMAT_AIFF | SF_FORMAT_ULAW, 11025, 1), speech);
+
+    seed("viewer_session", "session.json", kViewerSession, [](const std::string& b) {
+      viewer::read_session_data(b, "/seed/session.json", [](const std::string&) { return viewer::MotionHandle(); });
+    });
+    seed("viewer_script", "script.json", kViewerScript,
+         [](const std::string& b) { viewer::read_viewer_script(b, "/seed/script.json"); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "c2g2-fuzz-seeds: %s\n", e.what());
     return 1;

@@ -37,7 +37,7 @@ declare -A dict=(
   [model_pack_manifest]=model_pack [motion_json]=motion [seed_pose_pin]=motion [retarget_map]=retarget_map
   [speaker_profile]=speaker [training_recipe]=training_recipe [clip_dataset_index]=clip_dataset
   [joint_map]=joint_map [bvh]=bvh [gltf_character]=gltf [safetensors]=safetensors [clip_shard]=safetensors
-  [npy]=npy [npz_smplx]=npy)
+  [npy]=npy [npz_smplx]=npy [viewer_session]=viewer [viewer_script]=viewer)
 declare -A extra=()
 
 if (($#)); then

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -16,12 +17,13 @@ inline std::string input_bytes(const uint8_t* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// Runs `read`; a c2g2::Error is the expected refusal.
-template <class Read>
+// Runs `read`; a `Refusal` is the expected way to refuse (the viewer's
+// readers throw std::runtime_error, which c2g2::Error also is).
+template <class Refusal = Error, class Read>
 void read_or_refuse(Read&& read) {
   try {
     read();
-  } catch (const Error&) {
+  } catch (const Refusal&) {
   }
 }
 

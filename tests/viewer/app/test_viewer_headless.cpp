@@ -149,6 +149,13 @@ TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
   EXPECT_NE(output.find("no take"), std::string::npos) << output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/never.glb"));
 
+  // A mistake the format alone shows stops the script before its first action.
+  script = write_script(dir, json::array({{{"action", "screenshot"}, {"path", "first.png"}},
+                                          {{"action", "select"}, {"begin", "two"}, {"end", 9}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[1] (select): begin must be an integer"), std::string::npos) << output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/first.png"));
+
   std::ofstream(dir + "/truncated.json") << "{\"format\": \"c2g2-viewer-script\", \"actions\": [";
   EXPECT_EQ(run_viewer(dir + "/truncated.json", dir + "/out", output), 1);
   EXPECT_NE(output.find("truncated.json: not valid JSON"), std::string::npos) << output;

@@ -9,6 +9,7 @@
 
 #include "document/motion_data.h"
 #include "document/session_file.h"
+#include "document/session_file_reader.h"
 #include "document_test_support.h"
 
 namespace c2g2::viewer {
@@ -280,6 +281,33 @@ TEST_F(SessionFile, NamesAMissingOrCorruptTakeFile) {
                               {"takes[0].unit_motion", "is not a take file"});
   expect_damaged_json_refused([](json& root) { root["takes"][0]["real_motion"] = root["takes"][0]["unit_motion"]; },
                               {"take 1 'Take 1': real-length motion is a unit motion"});
+}
+
+TEST_F(SessionFile, ReadsTakeFilesThroughTheGivenReaderFromTheSessionsFolder) {
+  save_session(test::full_document(scratch.path()), session_path());
+  const json root = saved_json();
+  std::vector<std::string> asked;
+  const DocumentData data = read_session_data(read_text(session_path()), session_path(), [&](const std::string& path) {
+    asked.push_back(path);
+    return read_motion(path);
+  });
+  std::vector<std::string> expected;
+  for (const json& take : root["takes"]) {
+    expected.push_back((fs::path(scratch.path()) / take["unit_motion"].get<std::string>()).lexically_normal().string());
+    if (!take["real_motion"].is_null())
+      expected.push_back((fs::path(scratch.path()) / take["real_motion"].get<std::string>()).lexically_normal().string());
+  }
+  EXPECT_EQ(asked, expected);
+  EXPECT_EQ(data.takes.size(), root["takes"].size());
+
+  // A reader's failure is named with the take's field.
+  try {
+    read_session_data(read_text(session_path()), session_path(),
+                      [](const std::string&) -> MotionHandle { throw std::runtime_error("no motions here"); });
+    ADD_FAILURE() << "the session was read";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("takes[0].unit_motion: no motions here"), std::string::npos) << error.what();
+  }
 }
 
 TEST_F(SessionFile, RefusesPinsOutsideTheTake) {

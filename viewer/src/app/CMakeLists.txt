@@ -5,6 +5,7 @@ add_library(c2g2_viewer_app STATIC
   viewer_controller.cpp
   viewer_ui.cpp
   ui_frames.cpp
+  viewer_script_reader.cpp
   viewer_script.cpp)
 target_include_directories(c2g2_viewer_app PUBLIC ${C2G2_VIEWER_ROOT}/viewer/src)
 target_link_libraries(c2g2_viewer_app

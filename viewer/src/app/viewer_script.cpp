@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <stdexcept>
 
 #include "io/file_io.h"
-#include "io/json_document.h"
+#include "app/viewer_script_reader.h"
 #include "render/png_file.h"
 
 namespace c2g2::viewer {
@@ -17,52 +15,14 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr const char* kScriptFormat = "c2g2-viewer-script";
-constexpr uint64_t kMaxScriptBytes = 4u << 20;
-
-// The fields one action may have, besides "action".
-const std::map<std::string, std::set<std::string>>& action_fields() {
-  static const std::map<std::string, std::set<std::string>> fields = {
-      {"open_model", {"path"}},
-      {"open_audio", {"path"}},
-      {"open_character", {"path"}},
-      {"load_session", {"path"}},
-      {"save_session", {"path"}},
-      {"settings", {"sampler", "steps", "seed", "eta", "guidance"}},
-      {"generate", {}},
-      {"select", {"begin", "end"}},
-      {"inbetween", {}},
-      {"pin", {"frame", "take", "source_frame"}},
-      {"remove_pin", {"frame"}},
-      {"pin_radius", {"frames"}},
-      {"speaker", {"kind", "path", "frame"}},
-      {"current_take", {"take"}},
-      {"compare", {"take"}},
-      {"undo", {}},
-      {"redo", {}},
-      {"playhead", {"frame"}},
-      {"layout", {"layout", "real_length"}},
-      {"export", {"path", "take"}},
-      {"screenshot", {"path", "width", "height"}},
-  };
-  return fields;
-}
-
-json read_script(const std::string& path) {
-  const std::string text = read_file_limited(path, kMaxScriptBytes);
-  if (text.empty()) throw std::runtime_error(path + ": the script is empty");
-  return parse_json_document(text, path);
-}
-
-// One action's fields, read with checks whose messages the runner prefixes
-// with the script and the action.
+// One action's fields, whose types read_viewer_script has checked; the
+// ranges that depend on what the viewer holds are checked here, with
+// messages the runner prefixes with the script and the action.
 class Action {
  public:
   explicit Action(const json& j) : j_(j) {}
   std::string string(const char* key, const std::string& fallback = {}) const {
-    if (!j_.contains(key)) return fallback;
-    if (!j_[key].is_string()) throw std::runtime_error(std::string(key) + " must be a string");
-    return j_[key].get<std::string>();
+    return j_.contains(key) ? j_[key].get<std::string>() : fallback;
   }
   std::string required_string(const char* key) const {
     if (!j_.contains(key)) throw std::runtime_error(std::string(key) + " is missing");
@@ -71,7 +31,6 @@ class Action {
   int64_t integer(const char* key, int64_t low, int64_t high) const {
     if (!j_.contains(key)) throw std::runtime_error(std::string(key) + " is missing");
     const json& v = j_[key];
-    if (!v.is_number_integer()) throw std::runtime_error(std::string(key) + " must be an integer");
     const int64_t n = v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX) ? INT64_MAX : v.get<int64_t>();
     if (n < low || n > high)
       throw std::runtime_error(std::string(key) + " must be in [" + std::to_string(low) + ", " + std::to_string(high) +
@@ -137,25 +96,14 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
   if (name == "load_session") return c.load_session(paths.in(a.required_string("path")));
   if (name == "save_session") return c.save_session(paths.out(a.required_string("path")));
   if (name == "settings") {
-    if (a.has("sampler")) {
-      const std::string s = a.string("sampler");
-      if (s != "ddim" && s != "ddpm") throw std::runtime_error("sampler must be ddim or ddpm, got '" + s + "'");
-      c.settings.sampler = s == "ddim" ? Sampler::kDdim : Sampler::kDdpm;
-    }
+    if (a.has("sampler")) c.settings.sampler = a.string("sampler") == "ddim" ? Sampler::kDdim : Sampler::kDdpm;
     // Upper bounds are the model's: the run refuses what exceeds them, with the SDK's message.
     c.settings.steps = a.integer("steps", 0, INT64_MAX, c.settings.steps);
     c.settings.seed = uint64_t(a.integer("seed", 0, kMaxSeed, int64_t(c.settings.seed)));
-    if (a.has("eta")) {
-      const json& eta = a.raw("eta");
-      if (!eta.is_number() || eta.get<double>() < 0.0 || eta.get<double>() > 1.0)
-        throw std::runtime_error("eta must be a number in [0, 1]");
-      c.settings.ddim_eta = eta.get<double>();
-    }
+    if (a.has("eta")) c.settings.ddim_eta = a.raw("eta").get<double>();
     if (a.has("guidance")) {
       const json& g = a.raw("guidance");
       if (g.is_null()) c.settings.guidance_scale.reset();
-      else if (!g.is_number() || !(g.get<double>() >= 0.0))
-        throw std::runtime_error("guidance must be a number of at least 0, or null (the model's own)");
       else c.settings.guidance_scale = g.get<double>();
     }
     return;
@@ -198,10 +146,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
   if (name == "playhead") return c.seek(double(a.integer("frame", 0, std::max<int64_t>(0, c.frame_count() - 1))) / c.fps());
   if (name == "layout") {
     c.view.layout = layout_named(a.required_string("layout"));
-    if (a.has("real_length")) {
-      if (!a.raw("real_length").is_boolean()) throw std::runtime_error("real_length must be true or false");
-      c.view.real_length = a.raw("real_length").get<bool>();
-    }
+    if (a.has("real_length")) c.view.real_length = a.raw("real_length").get<bool>();
     return;
   }
   // Output paths are checked first, before a take is looked up or a frame drawn.
@@ -222,39 +167,20 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
 
 void run_viewer_script(const std::string& script_path, const std::string& out_dir, ViewerController& controller,
                        const ScreenshotFn& screenshot, const std::function<void(const std::string&)>& log) {
-  const json script = read_script(script_path);
-  if (!script.is_object() || !script.contains("format") || script["format"] != kScriptFormat)
-    throw std::runtime_error(script_path + ": not a viewer script (format must be \"" + kScriptFormat + "\")");
-  if (!script.contains("format_version") || script["format_version"] != 1)
-    throw std::runtime_error(script_path + ": format_version must be 1");
-  for (const auto& [key, value] : script.items())
-    if (key != "format" && key != "format_version" && key != "actions" && key != "description")
-      throw std::runtime_error(script_path + ": unknown field '" + key + "'");
-  if (!script.contains("actions") || !script["actions"].is_array())
-    throw std::runtime_error(script_path + ": actions must be a list");
+  const std::vector<ScriptAction> actions =
+      read_viewer_script(read_file_limited(script_path, kMaxViewerScriptBytes), script_path);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create the output folder (" + ec.message() + ")");
   const Paths paths{fs::absolute(script_path).parent_path(), fs::path(out_dir)};
-  const json& actions = script["actions"];
-  for (size_t i = 0; i < actions.size(); ++i) {
-    const std::string where = script_path + ": actions[" + std::to_string(i) + "]";
-    const json& j = actions[i];
-    if (!j.is_object() || !j.contains("action") || !j["action"].is_string())
-      throw std::runtime_error(where + ": each action is an object with an \"action\" name");
-    const std::string name = j["action"].get<std::string>();
-    const auto known = action_fields().find(name);
-    if (known == action_fields().end()) throw std::runtime_error(where + ": unknown action '" + name + "'");
-    for (const auto& [key, value] : j.items())
-      if (key != "action" && !known->second.count(key))
-        throw std::runtime_error(where + " (" + name + "): unknown field '" + key + "'");
+  for (const ScriptAction& action : actions) {
     const std::string status_before = controller.status();
     try {
-      run_action(name, Action(j), paths, controller, screenshot);
+      run_action(action.name, Action(action.fields), paths, controller, screenshot);
     } catch (const std::exception& e) {
-      throw std::runtime_error(where + " (" + name + "): " + e.what());
+      throw std::runtime_error(action.where + " (" + action.name + "): " + e.what());
     }
-    if (log) log(controller.status() != status_before ? name + ": " + controller.status() : name);
+    if (log) log(controller.status() != status_before ? action.name + ": " + controller.status() : action.name);
   }
 }
 

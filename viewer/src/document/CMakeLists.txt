@@ -6,6 +6,7 @@ add_library(c2g2_viewer_document STATIC
   motion_data.cpp
   document.cpp
   history.cpp
+  session_file_reader.cpp
   session_file.cpp
   generation_job.cpp
   session_configuration.cpp
