@@ -20,18 +20,8 @@ void check_options(const std::string& label, const AudioLoadOptions& options) {
                                           std::to_string(options.max_duration_seconds));
 }
 
-// `code` tells a file's unsupported layout (kParse) from a caller's bad arguments.
-void check_layout(const std::string& label, int sample_rate, int channels, ErrorCode code) {
-  if (sample_rate < kMinInputSampleRate || sample_rate > kMaxInputSampleRate)
-    fail(code, label + ": sample rate " + std::to_string(sample_rate) + " Hz is not supported (" +
-                   std::to_string(kMinInputSampleRate) + " to " + std::to_string(kMaxInputSampleRate) + " Hz)");
-  if (channels < 1 || channels > kMaxInputChannels)
-    fail(code, label + ": " + std::to_string(channels) + " channels are not supported (1 to " +
-                   std::to_string(kMaxInputChannels) + ")");
-}
-
 SpeechAudio decode(SoundFile& file, const AudioLoadOptions& options) {
-  check_layout(file.label(), file.sample_rate(), file.channels(), ErrorCode::kParse);
+  check_audio_layout(file.label(), file.sample_rate(), file.channels(), ErrorCode::kParse);
   SpeechConverter converter(file.label(), file.sample_rate(), file.channels(), file.full_scale(),
                             file.declared_frames(), options);
   const int64_t block = std::max<int64_t>(1, kReadSamples / file.channels());
@@ -42,6 +32,17 @@ SpeechAudio decode(SoundFile& file, const AudioLoadOptions& options) {
 }
 
 }  // namespace
+
+// `code` tells a file's unsupported layout (kParse) from a caller's bad arguments.
+void check_audio_layout(const std::string& label, int sample_rate, int channels, ErrorCode code) {
+  if (sample_rate < kMinInputSampleRate || sample_rate > kMaxInputSampleRate)
+    fail(code, label + ": sample rate " + std::to_string(sample_rate) + " Hz is not supported (" +
+                   std::to_string(kMinInputSampleRate) + " to " + std::to_string(kMaxInputSampleRate) + " Hz)");
+  if (channels < 1 || channels > kMaxInputChannels)
+    fail(code, label + ": " + std::to_string(channels) + " channels are not supported (1 to " +
+                   std::to_string(kMaxInputChannels) + ")");
+}
+
 
 SpeechAudio load_speech(const std::string& path, const AudioLoadOptions& options) {
   check_options(path, options);
@@ -59,7 +60,7 @@ SpeechAudio load_speech_from_memory(const void* data, size_t size, const std::st
 SpeechAudio convert_to_speech(const float* interleaved, int64_t frames, int channels, int sample_rate,
                               const std::string& label, const AudioLoadOptions& options) {
   check_options(label, options);
-  check_layout(label, sample_rate, channels, ErrorCode::kInvalidArgument);
+  check_audio_layout(label, sample_rate, channels, ErrorCode::kInvalidArgument);
   if (frames < 0 || (frames > 0 && !interleaved))
     fail(ErrorCode::kInvalidArgument, label + ": invalid buffer (" + std::to_string(frames) + " frames at " +
                                           (interleaved ? "a valid" : "a null") + " pointer)");

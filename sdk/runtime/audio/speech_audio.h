@@ -11,6 +11,7 @@
 
 #include "audio/audio_report.h"
 #include "audio/waveform.h"
+#include "core/error.h"
 
 namespace c2g2 {
 
@@ -35,6 +36,8 @@ struct SpeechAudio {
 constexpr int kMinInputSampleRate = 1000;
 constexpr int kMaxInputSampleRate = 768000;
 constexpr int kMaxInputChannels = 1024;  // libsndfile's own limit
+// Fails with `code` naming `label` unless the rate and channel count are within the limits above.
+void check_audio_layout(const std::string& label, int sample_rate, int channels, ErrorCode code);
 
 // Errors: kIo (missing or unreadable file), kParse (not audio, unsupported,
 // truncated or damaged), kInvalidArgument (no frames, a NaN or infinite

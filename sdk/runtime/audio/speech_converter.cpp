@@ -60,35 +60,40 @@ void SpeechConverter::push(const float* interleaved, int64_t frames) {
     push_block(interleaved + done * channels_, std::min(block, frames - done));
 }
 
-void SpeechConverter::push_block(const float* interleaved, int64_t frames) {
-  check_duration(frames_ + frames, true);
-  mono_.resize(static_cast<size_t>(frames));
+void mix_to_mono(const float* interleaved, int64_t frames, int channels, int sample_rate, int64_t first_frame,
+                 const std::string& label, double clip_threshold, float* mono, MixCounts& counts) {
   for (int64_t f = 0; f < frames; ++f) {
-    const float* frame = interleaved + f * channels_;
+    const float* frame = interleaved + f * channels;
     double sum = 0;
-    for (int c = 0; c < channels_; ++c) {
+    for (int c = 0; c < channels; ++c) {
       const float v = frame[c];
       // A NaN would spread through the resampling filter into every window.
       if (!std::isfinite(v)) {
-        const int64_t at = frames_ + f;
-        fail(ErrorCode::kInvalidArgument, label_ + ": sample at frame " + std::to_string(at) + " (" +
-                                              seconds_text(static_cast<double>(at) / sample_rate_) + "), channel " +
-                                              std::to_string(c + 1) + " of " + std::to_string(channels_) + " is " +
+        const int64_t at = first_frame + f;
+        fail(ErrorCode::kInvalidArgument, label + ": sample at frame " + std::to_string(at) + " (" +
+                                              seconds_text(static_cast<double>(at) / sample_rate) + "), channel " +
+                                              std::to_string(c + 1) + " of " + std::to_string(channels) + " is " +
                                               (std::isnan(v) ? "NaN" : "infinite"));
       }
-      if (std::fabs(v) >= clip_threshold_) ++clipped_;
-      // A float file may hold any finite value; beyond full scale it is
+      if (std::fabs(v) >= clip_threshold) ++counts.clipped;
+      // A float source may hold any finite value; beyond full scale it is
       // clipped (and reported) before it reaches the filters and the model.
       if (std::fabs(v) > 1.0f) {
-        ++out_of_range_;
-        out_of_range_peak_ = std::max(out_of_range_peak_, static_cast<double>(std::fabs(v)));
+        ++counts.out_of_range;
+        counts.out_of_range_peak = std::max(counts.out_of_range_peak, static_cast<double>(std::fabs(v)));
         sum += v > 0 ? 1.0 : -1.0;
         continue;
       }
       sum += v;
     }
-    mono_[static_cast<size_t>(f)] = static_cast<float>(sum / channels_);
+    mono[f] = static_cast<float>(sum / channels);
   }
+}
+
+void SpeechConverter::push_block(const float* interleaved, int64_t frames) {
+  check_duration(frames_ + frames, true);
+  mono_.resize(static_cast<size_t>(frames));
+  mix_to_mono(interleaved, frames, channels_, sample_rate_, frames_, label_, clip_threshold_, mono_.data(), counts_);
   frames_ += frames;
   if (resampler_)
     resampler_->process(mono_.data(), frames, false, samples_);
@@ -110,9 +115,9 @@ SpeechAudio SpeechConverter::finish(const std::string& format) {
   r.original_channels = channels_;
   r.original_frames = frames_;
   r.original_duration_seconds = static_cast<double>(frames_) / sample_rate_;
-  r.clipped_fraction = static_cast<double>(clipped_) / (static_cast<double>(frames_) * channels_);
-  r.out_of_range_samples = out_of_range_;
-  r.out_of_range_peak = out_of_range_peak_;
+  r.clipped_fraction = static_cast<double>(counts_.clipped) / (static_cast<double>(frames_) * channels_);
+  r.out_of_range_samples = counts_.out_of_range;
+  r.out_of_range_peak = counts_.out_of_range_peak;
   double energy = 0;
   for (const float v : samples_) {
     r.peak = std::max(r.peak, std::fabs(v));

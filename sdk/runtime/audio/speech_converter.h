@@ -17,6 +17,20 @@ namespace c2g2 {
 // ceil(frames * 16000 / sample_rate), the length librosa.resample gives too.
 int64_t speech_length(int64_t frames, int sample_rate);
 
+// What mixing found: samples at or beyond the clip level, beyond full scale.
+struct MixCounts {
+  int64_t clipped = 0;
+  int64_t out_of_range = 0;
+  double out_of_range_peak = 0;
+};
+
+// Averages `frames` interleaved frames of `channels` into `mono`, clipping
+// samples beyond [-1, 1] to it. A NaN or infinite sample is refused
+// (kInvalidArgument naming `label`, its frame, counted from `first_frame`,
+// and channel). `clip_threshold`: the level counted as clipped.
+void mix_to_mono(const float* interleaved, int64_t frames, int channels, int sample_rate, int64_t first_frame,
+                 const std::string& label, double clip_threshold, float* mono, MixCounts& counts);
+
 class SpeechConverter {
  public:
   // `sample_rate` and `channels` must already be validated. `full_scale` is
@@ -44,9 +58,7 @@ class SpeechConverter {
   std::vector<float> mono_;
   std::vector<float> samples_;
   int64_t frames_ = 0;
-  int64_t clipped_ = 0;
-  int64_t out_of_range_ = 0;
-  double out_of_range_peak_ = 0;
+  MixCounts counts_;
 };
 
 }  // namespace c2g2

@@ -15,6 +15,7 @@ enum class ErrorCode {
   kOutOfMemory = 5,
   kCancelled = 6,
   kInternal = 7,
+  kNotReady = 8,  // a live stream asked for a pose it has not computed yet
 };
 
 class Error : public std::runtime_error {

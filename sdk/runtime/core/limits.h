@@ -18,6 +18,19 @@ constexpr int64_t kMaxPinRadius = 60;
 constexpr int64_t kDefaultPinRadius = 8;  // about half a second at 15 fps
 constexpr int kMaxThreads = 1024;
 
+// Live streams (stream/stream_plan.h). A hop emits hop frames and may look
+// lookahead frames further into the speech; together they fit in one window
+// stride (30 frames, 2 s), since each window starts from 4 emitted frames.
+constexpr int64_t kMaxStreamHopFrames = 30;
+constexpr int64_t kDefaultStreamHopFrames = 4;      // 267 ms at 15 fps
+constexpr double kMaxStreamLookaheadSeconds = 2.0;  // less the hop
+constexpr double kDefaultStreamLookaheadSeconds = 0.5;
+constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
+// Poses stay readable this long after they were emitted.
+constexpr double kMinStreamHistorySeconds = 3.0;
+constexpr double kMaxStreamHistorySeconds = 24 * 3600.0;
+constexpr double kDefaultStreamHistorySeconds = 60.0;
+
 // Value bounds. Each is far beyond any real value and far below where float32
 // arithmetic overflows, so a damaged or hostile value is refused where it
 // enters instead of turning into NaN motion after the whole sampling.

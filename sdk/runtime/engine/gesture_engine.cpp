@@ -5,6 +5,7 @@
 #include "audio/audio_windows.h"
 #include "core/error.h"
 #include "model/model_pack.h"
+#include "sampler/compute_threads_scope.h"
 #include "sampler/take_generator.h"
 
 namespace c2g2 {
@@ -46,20 +47,6 @@ GenerationResult package(const GestureModel& model, const sampler::TakeResult& t
   r.threads = plan.threads;
   return r;
 }
-
-// A run computes with its plan's thread count on the calling thread (libtorch
-// keeps the count per thread under OpenMP) and gives the thread its own count
-// back afterwards, so concurrent sessions each keep theirs.
-class ComputeThreadsScope {
- public:
-  explicit ComputeThreadsScope(int threads) : previous_(at::get_num_threads()) { at::set_num_threads(threads); }
-  ~ComputeThreadsScope() { at::set_num_threads(previous_); }
-  ComputeThreadsScope(const ComputeThreadsScope&) = delete;
-  ComputeThreadsScope& operator=(const ComputeThreadsScope&) = delete;
-
- private:
-  int previous_;
-};
 
 }  // namespace
 
@@ -105,7 +92,7 @@ GenerationPlan plan_run(const GestureModel& model, const Waveform& speech, const
 
 GenerationResult generate(const GestureModel& model, const Waveform& speech, const GenerationOptions& options) {
   const GenerationPlan plan = plan_run(model, speech, options);
-  ComputeThreadsScope threads(plan.threads);
+  sampler::ComputeThreadsScope threads(plan.threads);
   return package(model, sampler::generate_take(model.pack(), speech, plan, options.progress), plan, "generate");
 }
 
@@ -116,7 +103,7 @@ GenerationResult inbetween(const GestureModel& model, const Waveform& speech, co
   if (keep.skeleton != model.skeleton() || keep.representation != DirRepresentation::kUnit)
     fail(ErrorCode::kInvalidArgument, "the kept motion must be a unit-length " + model.manifest().skeleton +
                                           " motion (as written by c2g2 generate)");
-  ComputeThreadsScope threads(plan.threads);
+  sampler::ComputeThreadsScope threads(plan.threads);
   torch::Tensor kept = torch::from_blob(const_cast<float*>(keep.dirs.data()), {keep.frames, model.manifest().pose_dim},
                                         torch::kFloat32)
                            .clone() -

@@ -3,6 +3,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include "core/error.h"
+#include "core/seed_mix.h"
 
 namespace c2g2::model {
 
@@ -10,6 +11,18 @@ SeededNoise::SeededNoise(uint64_t seed) : generator_(at::make_generator<at::CPUG
 
 torch::Tensor SeededNoise::randn(at::IntArrayRef shape) {
   return at::randn(shape, generator_, torch::TensorOptions().dtype(torch::kFloat32));
+}
+
+torch::Tensor FrameAnchoredNoise::randn(at::IntArrayRef shape) {
+  const uint64_t draw_seed = mix_seed(seed_, draws_++);
+  const auto options = torch::TensorOptions().dtype(torch::kFloat32);
+  if (shape.size() != 3) return at::randn(shape, at::make_generator<at::CPUGeneratorImpl>(draw_seed), options);
+  torch::Tensor out = torch::empty(shape, options);
+  for (int64_t t = 0; t < shape[1]; ++t) {
+    at::Generator row = at::make_generator<at::CPUGeneratorImpl>(mix_seed(draw_seed, uint64_t(first_frame_ + t)));
+    out.select(1, t).copy_(at::randn({shape[0], shape[2]}, row, options));
+  }
+  return out;
 }
 
 RecordedNoise::RecordedNoise(std::vector<torch::Tensor> draws) : draws_(std::move(draws)) {}

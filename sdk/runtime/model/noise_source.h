@@ -26,6 +26,22 @@ class SeededNoise final : public NoiseSource {
   at::Generator generator_;
 };
 
+// Draws whose frame rows (dimension 1 of a B×T×C draw) depend only on the
+// seed, the draw's number and the row's absolute frame: windows that overlap
+// in time get the same noise where they overlap, so a live stream's windows,
+// one hop apart, agree instead of each drawing afresh. Other shapes are
+// drawn from the seed and the draw's number alone.
+class FrameAnchoredNoise final : public NoiseSource {
+ public:
+  FrameAnchoredNoise(uint64_t seed, int64_t first_frame) : seed_(seed), first_frame_(first_frame) {}
+  torch::Tensor randn(at::IntArrayRef shape) override;
+
+ private:
+  uint64_t seed_;
+  int64_t first_frame_;
+  uint64_t draws_ = 0;
+};
+
 // Torch's global generator, which the training loop seeds at every step.
 class GlobalGeneratorNoise final : public NoiseSource {
  public:

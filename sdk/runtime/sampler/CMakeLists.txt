@@ -7,6 +7,7 @@ c2g2_sources(c2g2_runtime TORCH
   keyframe_pins.cpp
   take_generator.cpp
   window_sampler.cpp
+  rolling_window.cpp
   kernels/aligned_buffer.cpp
   kernels/kernel_set.cpp
   kernels/packed_linear.cpp

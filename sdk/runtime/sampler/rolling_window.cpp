@@ -1,0 +1,61 @@
+#include "sampler/rolling_window.h"
+
+#include "audio/audio_windows.h"
+#include "core/error.h"
+#include "model/model_pack.h"
+#include "sampler/compute_threads_scope.h"
+#include "sampler/window_sampler.h"
+
+namespace c2g2::sampler {
+namespace {
+
+torch::Tensor rows(const std::vector<float>& values, int64_t width) {
+  return torch::from_blob(const_cast<float*>(values.data()), {int64_t(values.size()) / width, width}, torch::kFloat32)
+      .clone();
+}
+
+std::vector<float> values(const torch::Tensor& t) {
+  const torch::Tensor c = t.contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+}  // namespace
+
+RollingSampler::RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan)
+    : pack_(pack), run_(std::make_unique<SamplerRun>(pack, plan)) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor rest = pack_.vqvae.ptr()->encode(torch::zeros({1, kWindowFrames, pack_.dims.pose_dim}));
+  rest_latent_ = values(rest[0][kWindowFrames / 2]);
+}
+
+RollingSampler::~RollingSampler() = default;
+
+int64_t RollingSampler::latent_dim() const { return pack_.dims.latent_dim; }
+
+RollingResult RollingSampler::sample(const RollingWindow& window, const std::function<bool()>& keep_going) const {
+  torch::NoGradGuard no_grad;
+  ComputeThreadsScope threads(run_->plan().threads);
+  const auto& d = pack_.dims;
+  if (window.frames.size() != size_t(kWindowFrames * d.pose_dim) ||
+      window.latents.size() != size_t(kWindowFrames * d.latent_dim) ||
+      window.audio.size() != size_t(kWindowSamples) || window.known < kSeedFrames || window.known > kWindowFrames)
+    fail(ErrorCode::kInternal, "a rolling window of the wrong shape");
+  const torch::Tensor frames = rows(window.frames, d.pose_dim);
+  const torch::Tensor wav = rows(window.audio, kWindowSamples);
+  torch::Tensor mask = torch::zeros({kWindowFrames, 1});
+  mask.slice(0, 0, window.known).fill_(1.0f);
+  RepaintTarget target;
+  target.latent = rows(window.latents, d.latent_dim).unsqueeze(0);
+  target.mask = mask.expand({-1, d.latent_dim});
+  model::FrameAnchoredNoise noise(run_->plan().seed, window.first_frame);
+  StepHooks hooks;
+  if (keep_going) hooks.progress = [&](int64_t, int64_t) { return keep_going(); };
+  const WindowResult sampled =
+      sample_window(*run_, wav, frames.slice(0, 0, kSeedFrames), noise, &target, keep_going ? &hooks : nullptr);
+  // The known frames keep their latents exactly, so their codes do not change.
+  const torch::Tensor latent = target.latent * target.mask + sampled.latent * (1 - target.mask);
+  const torch::Tensor decoded = pack_.vqvae.ptr()->decode(pack_.vqvae.ptr()->quantize_latent(latent).quantized);
+  return {values(decoded[0]), values(latent[0])};
+}
+
+}  // namespace c2g2::sampler

@@ -1,0 +1,69 @@
+// One hop of a live stream (stream/gesture_stream.h): a 34-frame window that
+// ends at the newest audio the hop may use, with the frames already emitted
+// kept as known latents (repainting), its first 4 frames as the seed, and
+// the rest sampled anew. Torch-free header; the sampling is window_sampler's.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "sampler/generation_plan.h"
+
+namespace c2g2::model {
+struct ModelPack;
+}
+
+namespace c2g2::sampler {
+
+class SamplerRun;
+
+// The frames already emitted are kept as the latents they were sampled as,
+// not re-encoded from their decoded poses: the VQ-VAE round trip is lossy, so
+// re-encoding would change their codes and the decoder's view of the past.
+struct RollingWindow {
+  // The window's first frame in the stream (negative before it began): the
+  // noise is anchored to frames (model::FrameAnchoredNoise), so that hops
+  // agree where their windows overlap.
+  int64_t first_frame = 0;
+  // Frames [0, known) are final (emitted, or the rest pose before the stream
+  // began); the rest hold the last hop's provisional guess, or the rest pose.
+  // kWindowFrames × pose_dim, model space (unit − mean).
+  std::vector<float> frames;
+  int64_t known = 0;  // ≥ kSeedFrames
+  // kWindowFrames × latent_dim: rows [0, known) are the known frames'
+  // latents (RollingSampler::rest_latent() before the stream began).
+  std::vector<float> latents;
+  std::vector<float> audio;  // kWindowSamples of 16 kHz speech, zero where there is none
+};
+
+struct RollingResult {
+  std::vector<float> frames;   // kWindowFrames × pose_dim, decoded, model space
+  std::vector<float> latents;  // kWindowFrames × latent_dim, the known rows as given
+};
+
+class RollingSampler {
+ public:
+  // `plan` is kept by reference and must outlive the sampler.
+  RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan);
+  ~RollingSampler();
+  RollingSampler(const RollingSampler&) = delete;
+  RollingSampler& operator=(const RollingSampler&) = delete;
+
+  int64_t latent_dim() const;
+  // The latent of a frame of the rest (mean) pose: an all-rest window's
+  // middle row.
+  const std::vector<float>& rest_latent() const { return rest_latent_; }
+
+  // `keep_going` is asked before every reverse step; false stops the hop
+  // with ErrorCode::kCancelled.
+  RollingResult sample(const RollingWindow& window, const std::function<bool()>& keep_going) const;
+
+ private:
+  const model::ModelPack& pack_;
+  std::unique_ptr<SamplerRun> run_;
+  std::vector<float> rest_latent_;
+};
+
+}  // namespace c2g2::sampler

@@ -1,0 +1,290 @@
+#include "stream/gesture_stream.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "audio/audio_windows.h"
+#include "core/error.h"
+#include "sampler/rolling_window.h"
+#include "sampler/take_layout.h"
+
+namespace c2g2 {
+namespace {
+
+// floor(a / b) for b > 0 and any a.
+int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The first 16 kHz sample of motion frame `frame` (frames before the start are negative).
+int64_t frame_first_sample(int64_t frame) { return floor_div(frame * kSpeechSampleRate, kMotionFps); }
+
+std::string seconds_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", seconds);
+  return text;
+}
+
+// The weight of the last emitted frame's offset from the window's own decode
+// at the i-th new frame: the seam fades out over the overlap frames.
+float join_weight(int64_t i) {
+  return i < sampler::kOverlapFrames ? float(sampler::kOverlapFrames - i) / float(sampler::kOverlapFrames + 1) : 0.0f;
+}
+
+}  // namespace
+
+GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const StreamOptions& options)
+    : model_(model ? std::move(model) : throw Error(ErrorCode::kInvalidArgument, "a stream needs a model")),
+      plan_(plan_stream(model_->manifest(), options)),
+      pose_dim_(model_->manifest().pose_dim),
+      mean_(model_->manifest().mean_dir_vec),
+      sampler_(std::make_unique<sampler::RollingSampler>(model_->pack(), plan_.generation)),
+      latent_dim_(sampler_->latent_dim()) {}
+
+GestureStream::~GestureStream() { stop_worker(); }
+
+void GestureStream::push(const float* interleaved, int64_t frames, int sample_rate, int channels) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    speech_.push(interleaved, frames, sample_rate, channels);
+    stats_.speech_samples = speech_.size();
+  }
+  wake_.notify_all();
+}
+
+void GestureStream::push(const int16_t* interleaved, int64_t frames, int sample_rate, int channels) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    speech_.push(interleaved, frames, sample_rate, channels);
+    stats_.speech_samples = speech_.size();
+  }
+  wake_.notify_all();
+}
+
+void GestureStream::end_speech() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    speech_.finish();
+    speech_ended_ = true;
+    stats_.speech_samples = speech_.size();
+  }
+  wake_.notify_all();
+}
+
+void GestureStream::reset() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++epoch_;
+    speech_.clear();
+    speech_ended_ = false;
+    history_.clear();
+    latent_history_.clear();
+    history_first_ = emitted_ = 0;
+    provisional_.clear();
+    stats_ = {};
+  }
+  wake_.notify_all();
+}
+
+int64_t GestureStream::speech_frames_locked() const {
+  return (speech_.size() * kMotionFps + kSpeechSampleRate - 1) / kSpeechSampleRate;
+}
+
+bool GestureStream::hop_due_locked() const {
+  if (speech_ended_) return emitted_ < speech_frames_locked();
+  const int64_t window_end = emitted_ + plan_.window_reach();
+  return frame_first_sample(window_end - kWindowFrames) + kWindowSamples <= speech_.size();
+}
+
+// What one hop samples, gathered under the lock.
+struct GestureStream::Hop {
+  sampler::RollingWindow window;
+  int64_t first = 0;    // the window's first frame
+  int64_t emitted = 0;  // frames emitted before the hop
+  uint64_t epoch = 0;
+};
+
+bool GestureStream::run_hop() {
+  Hop hop;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!hop_due_locked()) return false;
+    hop.emitted = emitted_;
+    hop.first = emitted_ + plan_.window_reach() - kWindowFrames;
+    hop.epoch = epoch_.load();
+    hop.window.first_frame = hop.first;
+    hop.window.known = emitted_ - hop.first;
+    hop.window.frames.assign(size_t(kWindowFrames * pose_dim_), 0.0f);  // the mean pose before the start
+    hop.window.latents.assign(size_t(kWindowFrames * latent_dim_), 0.0f);
+    const int64_t provisional_frames = int64_t(provisional_.size()) / pose_dim_;
+    for (int64_t j = 0; j < kWindowFrames; ++j) {
+      const int64_t f = hop.first + j;
+      const float* source = nullptr;
+      if (f >= 0 && f < emitted_) source = &history_[size_t((f - history_first_) * pose_dim_)];
+      else if (f >= emitted_ && f - emitted_ < provisional_frames) source = &provisional_[size_t((f - emitted_) * pose_dim_)];
+      else if (f >= emitted_ && emitted_ > 0) source = &history_[size_t((emitted_ - 1 - history_first_) * pose_dim_)];
+      if (source) std::copy(source, source + pose_dim_, hop.window.frames.begin() + j * pose_dim_);
+      if (j >= hop.window.known) continue;
+      const float* latent = f < 0 ? sampler_->rest_latent().data()
+                                  : &latent_history_[size_t((f - history_first_) * latent_dim_)];
+      std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
+    }
+    hop.window.audio.resize(size_t(kWindowSamples));
+    speech_.copy(frame_first_sample(hop.first), kWindowSamples, hop.window.audio.data());
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  sampler::RollingResult sampled;
+  try {
+    sampled = sampler_->sample(hop.window, [&] { return !stop_.load() && epoch_.load() == hop.epoch; });
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::kCancelled) throw;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.cancelled_hops;
+    return false;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  ReadyFn ready;
+  int64_t frames_ready = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (epoch_.load() != hop.epoch) {
+      ++stats_.cancelled_hops;
+      return true;  // reset while the hop ran: the next one starts afresh
+    }
+    const int64_t limit = speech_ended_ ? speech_frames_locked() : hop.emitted + plan_.hop_frames;
+    const int64_t emit = std::min(plan_.hop_frames, limit - hop.emitted);
+    const std::vector<float>& decoded = sampled.frames;
+    const int64_t last_known = hop.window.known - 1;
+    std::vector<float> offset(static_cast<size_t>(pose_dim_));
+    for (int64_t k = 0; k < pose_dim_; ++k)
+      offset[size_t(k)] = hop.window.frames[size_t(last_known * pose_dim_ + k)] - decoded[size_t(last_known * pose_dim_ + k)];
+    provisional_.clear();
+    for (int64_t j = hop.window.known; j < kWindowFrames; ++j) {
+      const int64_t i = j - hop.window.known;
+      std::vector<float>& target = i < emit ? history_ : provisional_;
+      for (int64_t k = 0; k < pose_dim_; ++k)
+        target.push_back(decoded[size_t(j * pose_dim_ + k)] + offset[size_t(k)] * join_weight(i));
+      if (i < emit)
+        latent_history_.insert(latent_history_.end(), sampled.latents.begin() + j * latent_dim_,
+                               sampled.latents.begin() + (j + 1) * latent_dim_);
+    }
+    emitted_ += emit;
+    // Keep the history and at least the window the next hop starts from.
+    const int64_t keep_from = std::max<int64_t>(0, emitted_ - std::max<int64_t>(plan_.history_frames, kWindowFrames));
+    if (keep_from > history_first_) {
+      history_.erase(history_.begin(), history_.begin() + (keep_from - history_first_) * pose_dim_);
+      latent_history_.erase(latent_history_.begin(), latent_history_.begin() + (keep_from - history_first_) * latent_dim_);
+      history_first_ = keep_from;
+    }
+    speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach() - kWindowFrames));
+    ++stats_.hops;
+    stats_.compute_seconds += seconds;
+    stats_.frames_ready = frames_ready = emitted_;
+    ready = ready_;
+  }
+  if (ready) ready(frames_ready);
+  return true;
+}
+
+int64_t GestureStream::process() {
+  if (worker_running())
+    fail(ErrorCode::kInvalidArgument, "the stream's worker thread computes its hops: process() is for streams without one");
+  std::lock_guard<std::mutex> hops(process_mutex_);
+  while (run_hop()) {
+  }
+  return frames_ready();
+}
+
+void GestureStream::start_worker() {
+  std::lock_guard<std::mutex> hops(process_mutex_);
+  if (worker_.joinable()) fail(ErrorCode::kInvalidArgument, "the stream's worker thread is already running");
+  stop_ = false;
+  worker_ = std::thread([this] { worker_loop(); });
+}
+
+void GestureStream::stop_worker() {
+  if (!worker_.joinable()) return;
+  stop_ = true;
+  wake_.notify_all();
+  worker_.join();
+  stop_ = false;
+}
+
+bool GestureStream::worker_running() const { return worker_.joinable(); }
+
+void GestureStream::worker_loop() {
+  // Nothing may escape a thread: a failing hop stops the worker, and the
+  // host sees it as frames that stop coming (and in the log).
+  try {
+    while (!stop_.load()) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return stop_.load() || hop_due_locked(); });
+      }
+      std::lock_guard<std::mutex> hops(process_mutex_);
+      while (!stop_.load() && run_hop()) {
+      }
+    }
+  } catch (...) {
+  }
+}
+
+void GestureStream::set_ready_callback(ReadyFn callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ready_ = std::move(callback);
+}
+
+int64_t GestureStream::frames_ready() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return emitted_;
+}
+
+int64_t GestureStream::first_kept_frame() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return history_first_;
+}
+
+bool GestureStream::finished() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return speech_ended_ && emitted_ >= speech_frames_locked();
+}
+
+void GestureStream::fail_not_ready(int64_t frame, const std::string& what) const {
+  fail(ErrorCode::kNotReady, what + " is not ready yet: frames 0 .. " + std::to_string(emitted_ - 1) + " (to " +
+                                 seconds_text(double(emitted_) / kMotionFps) + ") are");
+}
+
+void GestureStream::read_frame(int64_t frame, float* unit_dirs) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (frame >= emitted_) fail_not_ready(frame, "frame " + std::to_string(frame));
+  if (frame < history_first_)
+    fail(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " is no longer kept (the stream keeps frames " +
+                                          std::to_string(history_first_) + " and later)");
+  const float* f = &history_[size_t((frame - history_first_) * pose_dim_)];
+  for (int64_t k = 0; k < pose_dim_; ++k) unit_dirs[k] = f[k] + mean_[size_t(k)];
+}
+
+void GestureStream::read_time(double seconds, float* unit_dirs) const {
+  if (!std::isfinite(seconds) || seconds < 0)
+    fail(ErrorCode::kInvalidArgument, "time " + std::to_string(seconds) + " s is not a time of the stream");
+  const double position = seconds * kMotionFps;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (position > double(emitted_ - 1)) fail_not_ready(int64_t(position), "time " + seconds_text(seconds));
+  const int64_t frame = int64_t(position);
+  if (frame < history_first_)
+    fail(ErrorCode::kInvalidArgument, "time " + seconds_text(seconds) + " is no longer kept (the stream keeps " +
+                                          seconds_text(double(history_first_) / kMotionFps) + " and later)");
+  const float w = float(position - double(frame));
+  const float* a = &history_[size_t((frame - history_first_) * pose_dim_)];
+  const float* b = frame + 1 < emitted_ ? a + pose_dim_ : a;
+  for (int64_t k = 0; k < pose_dim_; ++k) unit_dirs[k] = a[k] * (1 - w) + b[k] * w + mean_[size_t(k)];
+}
+
+StreamStats GestureStream::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+}  // namespace c2g2

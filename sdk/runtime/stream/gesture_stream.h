@@ -1,0 +1,121 @@
+// A live stream: speech pushed as it arrives, gestures read back a bounded
+// time later. The stream works in hops of plan.hop_frames frames; a hop is
+// due when the speech reaches plan.lookahead_frames past its last frame. Each
+// hop samples one window ending there (sampler/rolling_window.h), with the
+// frames already emitted kept, and emits its frames, blended into the ones
+// before. What is emitted never changes, and it depends only on the speech,
+// the options and the seed: not on chunk sizes, timing or threads.
+//
+// Threads: push and end_speech from one thread (the audio thread), reads
+// from any, and the hops either by the host (process(), e.g. from an engine's
+// job system) or by the stream's own worker (start_worker()). Every member
+// is safe to call from any thread; reset() and the destructor stop a hop in
+// flight within one sampler step.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "engine/gesture_engine.h"
+#include "stream/live_speech.h"
+#include "stream/stream_plan.h"
+
+namespace c2g2 {
+
+namespace sampler {
+class RollingSampler;
+}
+
+struct StreamStats {
+  int64_t hops = 0;                // hops emitted since the start or the last reset
+  int64_t cancelled_hops = 0;      // stopped by reset, stop_worker or destruction
+  double compute_seconds = 0;      // spent sampling those hops
+  int64_t speech_samples = 0;      // 16 kHz samples received
+  int64_t frames_ready = 0;
+};
+
+class GestureStream {
+ public:
+  // Called on the computing thread after a hop with the frames now readable.
+  using ReadyFn = std::function<void(int64_t frames_ready)>;
+
+  GestureStream(std::shared_ptr<const GestureModel> model, const StreamOptions& options);
+  ~GestureStream();
+  GestureStream(const GestureStream&) = delete;
+  GestureStream& operator=(const GestureStream&) = delete;
+
+  const StreamPlan& plan() const { return plan_; }
+  const GestureModel& model() const { return *model_; }
+  int64_t pose_dim() const { return pose_dim_; }
+
+  // Speech in (live_speech.h says what is refused). Never computes.
+  void push(const float* interleaved, int64_t frames, int sample_rate, int channels);
+  void push(const int16_t* interleaved, int64_t frames, int sample_rate, int channels);
+  // The speech is over: the last frames are sampled with silence after it.
+  void end_speech();
+  // Back to the start for the next line: speech, poses and hop count cleared
+  // (a hop in flight is dropped); the options and the worker stay.
+  void reset();
+
+  // Runs every hop that is due on the calling thread; returns the frames
+  // readable. kInvalidArgument while the worker runs.
+  int64_t process();
+  void start_worker();
+  void stop_worker();  // waits for the hop in flight to stop
+  bool worker_running() const;
+
+  // Before start_worker or process; null removes it.
+  void set_ready_callback(ReadyFn callback);
+
+  int64_t frames_ready() const;
+  // The first frame still kept (older ones are dropped after plan.history_frames).
+  int64_t first_kept_frame() const;
+  // end_speech() was called and every frame of the speech is readable.
+  bool finished() const;
+  // Unit direction vectors (pose_dim floats) of frame `frame`, or at
+  // `seconds` (linear between frames). kNotReady past the frames ready,
+  // kInvalidArgument before the frames kept.
+  void read_frame(int64_t frame, float* unit_dirs) const;
+  void read_time(double seconds, float* unit_dirs) const;
+  StreamStats stats() const;
+
+ private:
+  struct Hop;
+  bool hop_due_locked() const;
+  int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
+  bool run_hop();
+  void worker_loop();
+  [[noreturn]] void fail_not_ready(int64_t frame, const std::string& what) const;
+
+  std::shared_ptr<const GestureModel> model_;
+  const StreamPlan plan_;
+  const int64_t pose_dim_;
+  std::vector<float> mean_;
+  std::unique_ptr<sampler::RollingSampler> sampler_;
+  const int64_t latent_dim_;
+
+  mutable std::mutex mutex_;  // everything below but the atomics
+  std::condition_variable wake_;
+  LiveSpeech speech_{"stream speech"};
+  bool speech_ended_ = false;
+  std::vector<float> history_;         // model-space frames [history_first_, emitted_)
+  std::vector<float> latent_history_;  // their sampled latents
+  int64_t history_first_ = 0;
+  int64_t emitted_ = 0;
+  std::vector<float> provisional_;  // the last hop's frames after emitted_
+  StreamStats stats_;
+  ReadyFn ready_;
+
+  std::mutex process_mutex_;  // one hop at a time
+  std::atomic<uint64_t> epoch_{0};  // bumped by reset(): a hop of an older epoch is dropped
+  std::atomic<bool> stop_{false};
+  std::thread worker_;
+};
+
+}  // namespace c2g2

@@ -1,0 +1,41 @@
+// A live stream's options (c2g2_stream_options), checked once against the
+// model into the plan the stream trusts. Torch-free.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "core/limits.h"
+#include "io/model_pack_manifest.h"
+#include "sampler/generation_plan.h"
+
+namespace c2g2 {
+
+struct StreamOptions {
+  // Future speech each emitted frame is sampled with, in seconds: 0 (the
+  // lowest latency) up to kMaxStreamLookaheadSeconds less the hop.
+  double lookahead_seconds = kDefaultStreamLookaheadSeconds;
+  // Frames one hop emits (1 .. kMaxStreamHopFrames); 0 = the default.
+  int64_t hop_frames = 0;
+  // DDIM steps per hop; 0 = kDefaultStreamSteps. Streams sample with DDIM.
+  int64_t steps = 0;
+  std::optional<double> ddim_eta;        // empty = the pack's
+  std::optional<double> guidance_scale;  // empty = the model's
+  std::optional<uint64_t> seed;          // empty = the pack's
+  int threads = 1;                       // compute threads of the hops; 0 = all cores
+  bool fast_kernels = true;
+  double history_seconds = kDefaultStreamHistorySeconds;
+};
+
+struct StreamPlan {
+  GenerationPlan generation;  // DDIM, steps, eta, guidance, seed, threads, kernels
+  int64_t hop_frames = kDefaultStreamHopFrames;
+  int64_t lookahead_frames = 0;
+  int64_t history_frames = 0;
+  int64_t window_reach() const { return hop_frames + lookahead_frames; }  // a hop's window ends this far past the emitted frames
+};
+
+// Throws kInvalidArgument naming the option at fault.
+StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& options);
+
+}  // namespace c2g2

@@ -1,0 +1,234 @@
+// Streams on the shipped model: the motion depends on the speech and the
+// options only (not on chunk sizes, threads or the worker), poses come at the
+// planned latency, joins are no rougher than offline motion, silence rests,
+// reads of the future are refused, and a worker stops at once.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "audio/speech_audio.h"
+#include "core/error.h"
+#include "motion/frame_steps.h"
+#include "spoken_speech.h"
+#include "stream/gesture_stream.h"
+
+namespace c2g2 {
+namespace {
+
+class Stream : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = GestureModel::load(C2G2_DEFAULT_MODEL_DIR);
+    speech_ = new Waveform(load_speech(test::spoken_wav(test::kLongerSentence)).waveform);
+  }
+  static void TearDownTestSuite() {
+    model_.reset();
+    delete speech_;
+  }
+
+  // The lowest latency and few steps, for speed; the join test uses the defaults.
+  static StreamOptions options(double lookahead = 0.0) {
+    StreamOptions o;
+    o.lookahead_seconds = lookahead;
+    o.steps = 4;
+    o.threads = 1;
+    return o;
+  }
+
+  // Pushes the speech in chunks of `chunk` samples, processing after each,
+  // ends it and returns every frame (unit direction vectors).
+  static std::vector<float> stream_all(GestureStream& stream, const Waveform& speech, int64_t chunk) {
+    for (int64_t at = 0; at < speech.size(); at += chunk) {
+      stream.push(speech.samples.data() + at, std::min(chunk, speech.size() - at), kSpeechSampleRate, 1);
+      stream.process();
+    }
+    stream.end_speech();
+    stream.process();
+    return read_all(stream);
+  }
+
+  static std::vector<float> read_all(const GestureStream& stream) {
+    const int64_t frames = stream.frames_ready();
+    std::vector<float> out(size_t(frames * stream.pose_dim()));
+    for (int64_t f = 0; f < frames; ++f) stream.read_frame(f, out.data() + f * stream.pose_dim());
+    return out;
+  }
+
+  static std::shared_ptr<const GestureModel> model_;
+  static Waveform* speech_;
+};
+std::shared_ptr<const GestureModel> Stream::model_;
+Waveform* Stream::speech_ = nullptr;
+
+int64_t frames_of(const Waveform& speech) { return (speech.size() * 15 + 15999) / 16000; }
+
+TEST_F(Stream, GivesTheSameMotionWhateverTheChunks) {
+  GestureStream a(model_, options()), b(model_, options()), c(model_, options());
+  const std::vector<float> small = stream_all(a, *speech_, 320);    // 20 ms
+  const std::vector<float> large = stream_all(b, *speech_, 5333);   // 333 ms
+  const std::vector<float> whole = stream_all(c, *speech_, speech_->size());
+  EXPECT_EQ(int64_t(small.size()), frames_of(*speech_) * a.pose_dim());
+  EXPECT_EQ(small, large);
+  EXPECT_EQ(small, whole);
+  EXPECT_TRUE(a.finished());
+}
+
+TEST_F(Stream, WorkerThreadGivesTheSameMotionAsProcess) {
+  GestureStream host(model_, options(0.4)), worker(model_, options(0.4));
+  const std::vector<float> expected = stream_all(host, *speech_, 640);
+  worker.start_worker();
+  for (int64_t at = 0; at < speech_->size(); at += 640)
+    worker.push(speech_->samples.data() + at, std::min<int64_t>(640, speech_->size() - at), kSpeechSampleRate, 1);
+  worker.end_speech();
+  while (!worker.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(read_all(worker), expected);
+  try {
+    worker.process();
+    ADD_FAILURE() << "process ran beside the worker";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("worker"), std::string::npos);
+  }
+}
+
+TEST_F(Stream, PosesAreReadyALookaheadAndAHopAfterTheSpeech) {
+  for (const double lookahead : {0.0, 0.5}) {
+    GestureStream stream(model_, options(lookahead));
+    const int64_t reach = stream.plan().window_reach();
+    for (int64_t at = 0; at + 800 <= speech_->size(); at += 800) {
+      stream.push(speech_->samples.data() + at, 800, kSpeechSampleRate, 1);
+      const int64_t ready = stream.process();
+      // A hop is due once its window's audio is in: ready + reach frames of speech.
+      const int64_t heard = (at + 800) * 15 / 16000;
+      // The last hop's window ended within the speech heard; the next one's does not.
+      if (ready > 0)
+        EXPECT_LE(ready - stream.plan().hop_frames + reach, heard + 1) << "at " << at << ", lookahead " << lookahead;
+      EXPECT_GE(ready + reach, heard) << "at " << at << ", lookahead " << lookahead;
+      EXPECT_EQ(ready % stream.plan().hop_frames, 0);
+    }
+  }
+}
+
+TEST_F(Stream, JoinsAreNoRougherThanTheSameSpeechOffline) {
+  StreamOptions defaults;
+  defaults.threads = 1;
+  GestureStream stream(model_, defaults);
+  const std::vector<float> streamed = stream_all(stream, *speech_, 320);
+  const int64_t d = stream.pose_dim(), frames = int64_t(streamed.size()) / d;
+  GenerationOptions offline_options;
+  offline_options.sampler = SamplerKind::kDdim;
+  offline_options.steps = stream.plan().generation.steps;
+  offline_options.threads = 1;
+  const GenerationResult offline = generate(*model_, *speech_, offline_options);
+  const double offline_p99 = percentile(frame_step_degrees(offline.unit.dirs.data(), offline.unit.frames, d), 99);
+  const std::vector<double> steps = frame_step_degrees(streamed.data(), frames, d);
+  double join_max = 0;
+  for (int64_t f = stream.plan().hop_frames; f < frames; f += stream.plan().hop_frames)
+    join_max = std::max(join_max, steps[size_t(f - 1)]);
+  std::printf("join max %.2f deg, offline p99 %.2f deg, streamed p99 %.2f deg\n", join_max, offline_p99,
+              percentile(steps, 99));
+  EXPECT_LE(join_max, offline_p99);
+}
+
+TEST_F(Stream, SilenceGivesRestingMotionThatNeitherFreezesNorDrifts) {
+  GestureStream stream(model_, options());
+  const std::vector<float> silence(size_t(20 * kSpeechSampleRate), 0.0f);
+  const std::vector<float> motion = stream_all(stream, Waveform{silence}, 1600);
+  const int64_t d = stream.pose_dim(), frames = int64_t(motion.size()) / d;
+  ASSERT_EQ(frames, 300);
+  const std::vector<float>& mean = model_->manifest().mean_dir_vec;
+  // The largest angle of any bone from the dataset's mean pose, per frame.
+  std::vector<double> from_mean(static_cast<size_t>(frames));
+  for (int64_t f = 0; f < frames; ++f) {
+    std::vector<float> pair(motion.begin() + f * d, motion.begin() + (f + 1) * d);
+    pair.insert(pair.end(), mean.begin(), mean.end());
+    from_mean[size_t(f)] = frame_step_degrees(pair.data(), 2, d)[0];
+  }
+  const double early = *std::max_element(from_mean.begin(), from_mean.begin() + 75);
+  const double late = *std::max_element(from_mean.end() - 75, from_mean.end());
+  std::printf("silence: %.1f deg from the mean pose in the first 5 s, %.1f in the last 5 s\n", early, late);
+  EXPECT_LT(late, early + 10.0);  // no drift away from rest
+  const std::vector<double> steps = frame_step_degrees(motion.data(), frames, d);
+  EXPECT_GT(percentile(steps, 50), 0.01);  // not frozen
+}
+
+TEST_F(Stream, RefusesReadsOfTheFutureAndOfDroppedFrames) {
+  StreamOptions o = options();
+  o.history_seconds = 3;
+  GestureStream stream(model_, o);
+  stream.push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
+  stream.end_speech();
+  stream.process();
+  const int64_t ready = stream.frames_ready();
+  std::vector<float> pose(size_t(stream.pose_dim()));
+  try {
+    stream.read_frame(ready, pose.data());
+    ADD_FAILURE() << "read a frame not made yet";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kNotReady);
+    EXPECT_NE(std::string(e.what()).find("frame " + std::to_string(ready) + " is not ready yet"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_GT(stream.first_kept_frame(), 0);
+  EXPECT_EQ(stream.first_kept_frame(), ready - 45);
+  try {
+    stream.read_frame(0, pose.data());
+    ADD_FAILURE() << "read a dropped frame";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("no longer kept"), std::string::npos) << e.what();
+  }
+  // Between frames, a read is the blend of the two.
+  std::vector<float> a(pose.size()), b(pose.size());
+  stream.read_frame(ready - 3, a.data());
+  stream.read_frame(ready - 2, b.data());
+  stream.read_time((double(ready - 3) + 0.25) / 15, pose.data());
+  for (size_t k = 0; k < pose.size(); ++k) EXPECT_NEAR(pose[k], 0.75f * a[k] + 0.25f * b[k], 1e-5f);
+  EXPECT_THROW(stream.read_time(double(ready) / 15, pose.data()), Error);
+  EXPECT_THROW(stream.read_time(-1, pose.data()), Error);
+  EXPECT_THROW(stream.read_time(NAN, pose.data()), Error);
+}
+
+TEST_F(Stream, ResetStartsTheNextLineAfresh) {
+  GestureStream fresh(model_, options()), reused(model_, options());
+  const std::vector<float> expected = stream_all(fresh, *speech_, 3200);
+  const std::vector<float> half(speech_->samples.begin(), speech_->samples.begin() + speech_->size() / 2);
+  reused.push(half.data(), int64_t(half.size()), kSpeechSampleRate, 1);
+  reused.process();
+  reused.reset();
+  EXPECT_EQ(reused.frames_ready(), 0);
+  EXPECT_EQ(stream_all(reused, *speech_, 3200), expected);
+}
+
+TEST_F(Stream, BadInputIsRefusedAndTheStreamGoesOn) {
+  GestureStream stream(model_, options());
+  std::vector<float> chunk(speech_->samples.begin(), speech_->samples.begin() + 4000);
+  stream.push(chunk.data(), 2000, kSpeechSampleRate, 1);
+  chunk[2100] = NAN;
+  EXPECT_THROW(stream.push(chunk.data() + 2000, 2000, kSpeechSampleRate, 1), Error);
+  EXPECT_THROW(stream.push(chunk.data(), 100, 48000, 1), Error);
+  stream.push(chunk.data(), 0, kSpeechSampleRate, 1);
+  stream.end_speech();
+  EXPECT_THROW(stream.push(chunk.data(), 100, kSpeechSampleRate, 1), Error);
+  stream.process();
+  EXPECT_TRUE(stream.finished());
+  EXPECT_EQ(stream.frames_ready(), frames_of(Waveform{std::vector<float>(2000)}));
+}
+
+TEST_F(Stream, DestroyingAStreamStopsItsWorkerAtOnce) {
+  StreamOptions o = options();
+  o.steps = 200;  // a slow hop, so that destruction meets one in flight
+  auto stream = std::make_unique<GestureStream>(model_, o);
+  stream->start_worker();
+  stream->push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  stream->reset();  // drops the hop in flight
+  stream->push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  stream.reset();  // joins the worker: returns within one sampler step
+  SUCCEED();
+}
+
+}  // namespace
+}  // namespace c2g2
