@@ -142,3 +142,7 @@ set_tests_properties(capi_frozen_abi PROPERTIES LABELS "unit")
 # shipped model.
 c2g2_add_test(test_capi_run_options SOURCES test_capi_run_options.cpp LABELS unit LIBS c2g2_capi)
 target_compile_definitions(test_capi_run_options PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
+
+# Live streams; the four-stream soak takes a minute and is labelled slow.
+c2g2_add_test(test_capi_stream SOURCES test_capi_stream.cpp LABELS unit TEST_LABELS "StreamSoak" slow LIBS c2g2_capi)
+target_compile_definitions(test_capi_stream PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")

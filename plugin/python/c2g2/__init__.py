@@ -9,17 +9,20 @@
     clip = c2g2.retarget(c2g2.Character.mannequin(), take)
     rotations, translations = clip.sample_pose(1.5)
     clip.export("talking.glb")
+    live = c2g2.Stream(model, lookahead=0.5)
+    live.push(chunk_of_samples, sample_rate=48000); live.process()
+    pose = live.read_frame(0)
 
 The library comes from C2G2_LIBRARY (a path to libc2g2.so) or the system
 loader's search path. Failing calls raise C2g2Error with the library's message.
 """
-from .errors import C2g2Error, CancelledError
+from .errors import C2g2Error, CancelledError, NotReadyError
 from .plugin import CLAMP, LOOP, Character, Clip, RetargetMap, export_ted_bvh, retarget, retarget_presets
-from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, detect_onsets, set_compute_threads,
-                  version)
+from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, Stream, detect_onsets,
+                  set_compute_threads, version)
 
 __all__ = [
-    "C2g2Error", "CancelledError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
-    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session",
+    "C2g2Error", "CancelledError", "NotReadyError", "CLAMP", "LOOP", "Character", "Clip", "RetargetMap", "export_ted_bvh", "retarget",
+    "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "Stream",
     "detect_onsets", "set_compute_threads", "version",
 ]

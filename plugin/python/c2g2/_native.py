@@ -12,12 +12,13 @@ ABI_VERSION = 1
 
 # c2g2_check_struct_size's ids (C2G2_STRUCT_*).
 (STRUCT_MODEL_READER, STRUCT_RUN_OPTIONS, STRUCT_OPTION_LIMITS, STRUCT_RETARGET_OPTIONS, STRUCT_EXPORT_OPTIONS,
- STRUCT_CHARACTER_LOAD_OPTIONS) = range(6)
+ STRUCT_CHARACTER_LOAD_OPTIONS, STRUCT_STREAM_OPTIONS) = range(7)
 
 c_status = ctypes.c_int32
 c_handle = ctypes.c_void_p
 PROGRESS_FN = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p)
 LOG_FN = ctypes.CFUNCTYPE(None, ctypes.c_int32, ctypes.c_char_p, ctypes.c_void_p)
+STREAM_READY_FN = ctypes.CFUNCTYPE(None, ctypes.c_int64, ctypes.c_void_p)
 
 
 class ModelReader(ctypes.Structure):
@@ -44,6 +45,23 @@ class RunOptions(ctypes.Structure):
         ("as_run", ctypes.c_int32),
         ("fast_kernels", ctypes.c_int32),
         ("pin_radius", ctypes.c_int64),
+    ]
+
+
+class StreamOptions(ctypes.Structure):
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("lookahead_seconds", ctypes.c_double),
+        ("hop_frames", ctypes.c_int32),
+        ("threads", ctypes.c_int32),
+        ("steps", ctypes.c_int64),
+        ("ddim_eta", ctypes.c_double),
+        ("guidance_scale", ctypes.c_double),
+        ("seed", ctypes.c_uint64),
+        ("fast_kernels", ctypes.c_int32),
+        ("worker_thread", ctypes.c_int32),
+        ("history_seconds", ctypes.c_double),
     ]
 
 
@@ -176,6 +194,20 @@ _PROTOTYPES = {
     "session_set_pin_radius": (c_status, [c_handle, _i64]),
     "session_copy_speech": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
     "detect_onsets": (c_status, [_fptr, _i64, _i32, P(_dbl), _sz, P(_sz)]),
+    "stream_options_init": (None, [P(StreamOptions)]),
+    "stream_create": (c_status, [c_handle, P(StreamOptions), P(c_handle)]),
+    "stream_destroy": (None, [c_handle]),
+    "stream_push_float": (c_status, [c_handle, _fptr, _i64, _i32, _i32]),
+    "stream_push_int16": (c_status, [c_handle, P(ctypes.c_int16), _i64, _i32, _i32]),
+    "stream_end_speech": (c_status, [c_handle]),
+    "stream_reset": (c_status, [c_handle]),
+    "stream_process": (c_status, [c_handle, P(_i64)]),
+    "stream_set_ready_callback": (c_status, [c_handle, STREAM_READY_FN, _vptr]),
+    "stream_frames_ready": (c_status, [c_handle, P(_i64)]),
+    "stream_finished": (c_status, [c_handle, P(_i32)]),
+    "stream_latency_seconds": (c_status, [c_handle, P(_dbl)]),
+    "stream_read_frame": (c_status, [c_handle, _i64, _fptr, _sz, P(_sz)]),
+    "stream_read_time": (c_status, [c_handle, _dbl, _fptr, _sz, P(_sz)]),
     # c2g2_plugin.h
     "character_load_file": (c_status, [_str, P(c_handle)]),
     "character_load_options_init": (None, [P(CharacterLoadOptions)]),

@@ -9,6 +9,7 @@ MODEL_INCOMPATIBLE = 4
 OUT_OF_MEMORY = 5
 CANCELLED = 6
 INTERNAL = 7
+NOT_READY = 8
 
 
 class C2g2Error(Exception):
@@ -23,8 +24,12 @@ class CancelledError(C2g2Error):
     """A run stopped by Session.cancel() or by a progress callback returning True."""
 
 
+class NotReadyError(C2g2Error):
+    """A live stream asked for a pose it has not computed yet."""
+
+
 def check(status):
     """Raises for a non-zero status, with the calling thread's last error message."""
     if status != OK:
         message = _native.lib().last_error_message().decode("utf-8", "replace")
-        raise (CancelledError if status == CANCELLED else C2g2Error)(status, message)
+        raise {CANCELLED: CancelledError, NOT_READY: NotReadyError}.get(status, C2g2Error)(status, message)

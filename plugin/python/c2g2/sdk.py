@@ -309,3 +309,79 @@ def detect_onsets(samples, sample_rate=16000):
     """Onset times (seconds) of mono speech, as the BC metric detects them."""
     array, count = floats(samples)
     return copy_array("detect_onsets", ctypes.c_double, array, count, sample_rate)
+
+
+class Stream(Handle):
+    """A live stream on a model: push speech as it arrives, read poses back.
+
+    worker=True gives the stream its own compute thread; otherwise call
+    process() (e.g. once a frame). Reads of poses not computed yet raise
+    NotReadyError."""
+
+    _destroy = "stream_destroy"
+
+    def __init__(self, model, lookahead=None, hop_frames=None, steps=None, seed=None, threads=None, worker=False,
+                 history=None):
+        lib = _native.lib()
+        o = _native.StreamOptions()
+        lib.stream_options_init(ctypes.byref(o))
+        if lookahead is not None:
+            o.lookahead_seconds = lookahead
+        if hop_frames is not None:
+            o.hop_frames = hop_frames
+        if steps is not None:
+            o.steps = steps
+        if seed is not None:
+            o.seed = seed
+        if threads is not None:
+            o.threads = threads
+        if history is not None:
+            o.history_seconds = history
+        o.worker_thread = 1 if worker else 0
+        h = out_handle()
+        check(lib.stream_create(model, ctypes.byref(o), ctypes.byref(h)))
+        super().__init__(h.value)
+        self._model = model
+        self._pose_dim = model.pose_dim
+
+    def push(self, samples, sample_rate=16000, channels=1):
+        """Float samples (interleaved when channels > 1)."""
+        array, count = floats(samples)
+        check(_native.lib().stream_push_float(self, array, count // channels, channels, sample_rate))
+
+    def end_speech(self):
+        check(_native.lib().stream_end_speech(self))
+
+    def reset(self):
+        check(_native.lib().stream_reset(self))
+
+    def process(self):
+        """Computes the hops that are due; returns the frames ready."""
+        n = ctypes.c_int64()
+        check(_native.lib().stream_process(self, ctypes.byref(n)))
+        return n.value
+
+    @property
+    def frames_ready(self):
+        return self._get("stream_frames_ready", ctypes.c_int64)
+
+    @property
+    def finished(self):
+        return bool(self._get("stream_finished", ctypes.c_int32))
+
+    @property
+    def latency(self):
+        """The longest wait in seconds from a sample to its pose, compute time aside."""
+        return self._get("stream_latency_seconds", ctypes.c_double)
+
+    def read_frame(self, frame):
+        return self._read("stream_read_frame", ctypes.c_int64(frame))
+
+    def read_time(self, seconds):
+        return self._read("stream_read_time", ctypes.c_double(seconds))
+
+    def _read(self, function, where):
+        pose = (ctypes.c_float * self._pose_dim)()
+        written = ctypes.c_size_t()
+        check(getattr(_native.lib(), function)(self, where, pose, self._pose_dim, ctypes.byref(written)))
+        return list(pose[:written.value])

@@ -293,5 +293,34 @@ class RunOptionsAndLimits(pack_tests("C2G2_DEFAULT_MODEL", 2.0)):
             s.generate(options={"steps": 2})
 
 
+class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
+    def test_chunks_in_poses_out_and_the_future_refused(self):
+        whole = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
+        whole.push(self.speech)
+        whole.end_speech()
+        whole.process()
+        self.assertTrue(whole.finished)
+        self.assertEqual(whole.frames_ready, 45)  # 3 s at 15 fps
+
+        chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
+        self.assertAlmostEqual(chunked.latency, (4 + 3) / 15.0)
+        for at in range(0, len(self.speech), 320):  # 20 ms chunks
+            chunked.push(self.speech[at:at + 320])
+            chunked.process()
+        ready = chunked.frames_ready
+        self.assertGreater(ready, 30)
+        with self.assertRaises(c2g2.NotReadyError) as caught:
+            chunked.read_frame(ready)
+        self.assertIn("not ready yet", str(caught.exception))
+        chunked.end_speech()
+        chunked.process()
+        self.assertEqual([chunked.read_frame(f) for f in range(45)], [whole.read_frame(f) for f in range(45)])
+        self.assertEqual(len(chunked.read_time(1.5)), self.model.pose_dim)
+
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.Stream(self.model, lookahead=5.0)
+        self.assertIn("lookahead 5 s is outside", str(caught.exception))
+
+
 if __name__ == "__main__":
     unittest.main()

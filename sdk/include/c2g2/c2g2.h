@@ -108,6 +108,7 @@ C2G2_API c2g2_status c2g2_check_abi(int32_t abi_version, size_t sizeof_model_rea
 #define C2G2_STRUCT_RETARGET_OPTIONS 3 /* c2g2/c2g2_plugin.h */
 #define C2G2_STRUCT_EXPORT_OPTIONS 4   /* c2g2/c2g2_plugin.h */
 #define C2G2_STRUCT_CHARACTER_LOAD_OPTIONS 5 /* c2g2/c2g2_plugin.h */
+#define C2G2_STRUCT_STREAM_OPTIONS 6
 /* C2G2_OK when the library takes a struct of `struct_size` bytes (its own
  * size or an older, smaller one); C2G2_INVALID_ARGUMENT naming the struct
  * otherwise. */
@@ -123,6 +124,7 @@ C2G2_API c2g2_status c2g2_check_struct_size(int32_t struct_id, size_t struct_siz
 #define C2G2_OUT_OF_MEMORY 5
 #define C2G2_CANCELLED 6 /* the progress callback or c2g2_session_cancel stopped a run */
 #define C2G2_INTERNAL 7
+#define C2G2_NOT_READY 8 /* a live stream has not computed the pose asked for yet */
 
 /* The calling thread's message for its last failing call ("" when none).
  * Valid until the next failing call on this thread. Thread-safe. */
@@ -434,6 +436,93 @@ C2G2_API c2g2_status c2g2_detect_onsets(const float* samples, int64_t count, int
  * session exists. */
 C2G2_API c2g2_status c2g2_session_cancel(c2g2_session* session);
 
+/* ---- Live streams ------------------------------------------------------- */
+
+/* A character that gestures while it speaks: speech is pushed as it arrives
+ * (a text-to-speech engine, a microphone), gestures are read back a bounded
+ * time later. The stream works in hops of hop_frames frames: a hop is due
+ * once the speech reaches lookahead_seconds past its last frame, and its
+ * frames are then computed (one diffusion window ending there, the frames
+ * already given kept and blended into) and become readable. The latency
+ * from a sample's arrival to its pose is at most (hop_frames / fps +
+ * lookahead_seconds) plus one hop's compute time. What a stream gives never
+ * changes once readable, and depends only on the speech, the options and the
+ * seed: not on chunk sizes, timing or threads.
+ *
+ * THREADS: one thread pushes speech (the audio thread); any thread reads
+ * poses and state (the game thread). The hops are computed either by the
+ * host, calling c2g2_stream_process (an engine's job system owns the threads),
+ * or by the stream's own worker thread (worker_thread = 1). Every stream
+ * function may be called from any thread; c2g2_stream_destroy stops the
+ * worker within one sampler step and must not race another call on the same
+ * stream. Several streams may share one model (one per character). */
+typedef struct c2g2_stream c2g2_stream;
+
+typedef struct c2g2_stream_options {
+  uint32_t struct_size;     /* sizeof(c2g2_stream_options) */
+  uint32_t reserved;        /* 0 */
+  double lookahead_seconds; /* future speech each frame is sampled with: 0 .. 2 s less the hop; negative (default) = 0.5 */
+  int32_t hop_frames;       /* frames per hop: 1 .. 30; 0 (default) = 4 */
+  int32_t threads;          /* compute threads of the hops: 1 .. 1024, 0 = all cores; default 1 */
+  int64_t steps;            /* DDIM steps per hop; 0 (default) = 10 */
+  double ddim_eta;          /* negative (default) = the pack's */
+  double guidance_scale;    /* negative (default) = the model's */
+  uint64_t seed;            /* C2G2_SEED_DEFAULT (default) = the pack's */
+  int32_t fast_kernels;     /* the fused AVX-512 kernels where available (default 1) */
+  int32_t worker_thread;    /* 1: the stream's own thread computes the hops; 0 (default): c2g2_stream_process */
+  double history_seconds;   /* poses stay readable this long: 3 .. 86400; 0 (default) = 60 */
+} c2g2_stream_options;
+C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
+
+/* `options` NULL: the defaults. The options are checked here, once. */
+C2G2_API c2g2_status c2g2_stream_create(const c2g2_model* model, const c2g2_stream_options* options,
+                                        c2g2_stream** out_stream);
+C2G2_API void c2g2_stream_destroy(c2g2_stream* stream);
+
+/* Speech as it arrives: `frames` frames of `channels` interleaved samples at
+ * `sample_rate` (1000 .. 768000 Hz), float in [-1, 1] or int16. Any chunk
+ * size, 0 included. The first chunk fixes the rate and channel count until
+ * c2g2_stream_reset. A NaN or infinite sample is refused (naming its frame
+ * and channel; the chunk is dropped, the stream goes on); samples beyond
+ * [-1, 1] are clipped. Cheap: never computes a hop. */
+C2G2_API c2g2_status c2g2_stream_push_float(c2g2_stream* stream, const float* interleaved, int64_t frames,
+                                            int32_t channels, int32_t sample_rate);
+C2G2_API c2g2_status c2g2_stream_push_int16(c2g2_stream* stream, const int16_t* interleaved, int64_t frames,
+                                            int32_t channels, int32_t sample_rate);
+/* The speech is over: its last frames are computed with silence after it.
+ * Pushing again before c2g2_stream_reset is refused. */
+C2G2_API c2g2_status c2g2_stream_end_speech(c2g2_stream* stream);
+/* Back to the start for the next line: speech and poses cleared, a hop in
+ * flight dropped; the options, callback and worker stay. */
+C2G2_API c2g2_status c2g2_stream_reset(c2g2_stream* stream);
+
+/* Computes every hop that is due on the calling thread; *out_frames_ready
+ * (may be NULL) receives the frames readable. C2G2_INVALID_ARGUMENT for a
+ * stream with a worker thread. */
+C2G2_API c2g2_status c2g2_stream_process(c2g2_stream* stream, int64_t* out_frames_ready);
+/* Called on the computing thread after each hop with the frames now
+ * readable; NULL removes it. */
+typedef void (*c2g2_stream_ready_fn)(int64_t frames_ready, void* user_data);
+C2G2_API c2g2_status c2g2_stream_set_ready_callback(c2g2_stream* stream, c2g2_stream_ready_fn callback,
+                                                    void* user_data);
+
+/* Frames 0 .. frames_ready - 1 are readable (frames at the model's fps). */
+C2G2_API c2g2_status c2g2_stream_frames_ready(const c2g2_stream* stream, int64_t* out_frames);
+/* 1 once c2g2_stream_end_speech was called and every frame of the speech is readable. */
+C2G2_API c2g2_status c2g2_stream_finished(const c2g2_stream* stream, int32_t* out_finished);
+/* The longest wait, in seconds, from a sample's arrival to its pose, compute
+ * time aside: (hop_frames + lookahead frames) / fps. */
+C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, double* out_seconds);
+/* The unit direction vectors (pose_dim floats) of frame `frame`, or at
+ * `seconds` (blended between the two frames around it). C2G2_NOT_READY for a
+ * pose not computed yet (the message says up to where poses are ready);
+ * C2G2_INVALID_ARGUMENT for one older than history_seconds. Buffers as
+ * everywhere (dst NULL to learn the count). */
+C2G2_API c2g2_status c2g2_stream_read_frame(const c2g2_stream* stream, int64_t frame, float* dst, size_t capacity,
+                                            size_t* written);
+C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double seconds, float* dst, size_t capacity,
+                                           size_t* written);
+
 /* Checks the ABI version and the size of every struct of this header (and,
  * where c2g2/c2g2_plugin.h is included, of the plugin's) against the library:
  * C2G2_OK, or the first failing status with its message. */
@@ -441,6 +530,7 @@ static inline c2g2_status c2g2_check_abi_structs_(void) {
   c2g2_status status = c2g2_check_abi(C2G2_ABI_VERSION, sizeof(c2g2_model_reader));
   if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_RUN_OPTIONS, sizeof(c2g2_run_options));
   if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_OPTION_LIMITS, sizeof(c2g2_option_limits));
+  if (status == C2G2_OK) status = c2g2_check_struct_size(C2G2_STRUCT_STREAM_OPTIONS, sizeof(c2g2_stream_options));
   return status;
 }
 #define C2G2_CHECK_ABI() c2g2_check_abi_structs_()

@@ -14,6 +14,7 @@ add_library(c2g2_capi SHARED
   capi_session.cpp
   capi_pins.cpp
   capi_onsets.cpp
+  capi_stream.cpp
   capi_structs.cpp
 )
 target_include_directories(c2g2_capi PUBLIC

@@ -58,6 +58,7 @@ C2G2_API const char* c2g2_status_string(c2g2_status status) {
     case C2G2_OUT_OF_MEMORY: return "out of memory";
     case C2G2_CANCELLED: return "cancelled";
     case C2G2_INTERNAL: return "internal error";
+    case C2G2_NOT_READY: return "not ready";
     default: return "unknown status";
   }
 }

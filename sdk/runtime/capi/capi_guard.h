@@ -4,8 +4,10 @@
 // input into C2G2_INVALID_ARGUMENT with a message naming the argument.
 #pragma once
 
+#include <cmath>
 #include <exception>
 #include <new>
+#include <optional>
 #include <string>
 
 #include "c2g2/c2g2.h"
@@ -60,6 +62,14 @@ Handle* require_handle(Handle* handle, const char* name) {
   if (handle->tag != Handle::kTag)
     fail(ErrorCode::kInvalidArgument, std::string(name) + " is not a live " + Handle::kTypeName + " handle");
   return handle;
+}
+
+// The C ABI's "negative means the default" for a double option: empty for a
+// negative value, kInvalidArgument naming `name` for NaN.
+inline std::optional<double> unless_negative(double value, const char* name) {
+  if (std::isnan(value)) fail(ErrorCode::kInvalidArgument, std::string(name) + " is NaN");
+  if (value < 0.0) return std::nullopt;
+  return value;
 }
 
 // Throws kInvalidArgument "<name> must be in [low, high], got value".

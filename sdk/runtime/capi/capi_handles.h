@@ -11,6 +11,7 @@
 #include "engine/gesture_engine.h"
 #include "engine/gesture_session.h"
 #include "motion/motion.h"
+#include "stream/gesture_stream.h"
 
 struct c2g2_model {
   static constexpr uint32_t kTag = 0x6d6f646c;  // "modl"
@@ -35,6 +36,15 @@ struct c2g2_session {
   c2g2::GestureSession session;
   c2g2_progress_fn progress = nullptr;
   void* progress_user_data = nullptr;
+};
+
+struct c2g2_stream {
+  static constexpr uint32_t kTag = 0x7374726d;  // "strm"
+  static constexpr const char* kTypeName = "c2g2_stream";
+  c2g2_stream(std::shared_ptr<const c2g2::GestureModel> model, const c2g2::StreamOptions& options)
+      : stream(std::move(model), options) {}
+  uint32_t tag = kTag;
+  c2g2::GestureStream stream;
 };
 
 namespace c2g2::capi {

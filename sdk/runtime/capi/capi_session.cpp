@@ -41,13 +41,6 @@ std::optional<SamplerKind> sampler_from(int32_t sampler) {
   return sampler == C2G2_SAMPLER_DDIM ? SamplerKind::kDdim : SamplerKind::kDdpm;
 }
 
-// Negative means "the model's own"; NaN is refused.
-std::optional<double> unless_negative(double value, const char* name) {
-  if (std::isnan(value)) fail(ErrorCode::kInvalidArgument, std::string(name) + " is NaN");
-  if (value < 0.0) return std::nullopt;
-  return value;
-}
-
 std::optional<uint64_t> seed_from(uint64_t seed) {
   if (seed == C2G2_SEED_DEFAULT) return std::nullopt;
   return seed;

@@ -20,10 +20,11 @@ const StructLayout kLayouts[] = {
     {"c2g2_retarget_options", kHeader, sizeof(c2g2_retarget_options)},
     {"c2g2_export_options", kHeader, sizeof(c2g2_export_options)},
     {"c2g2_character_load_options", kHeader, sizeof(c2g2_character_load_options)},
+    {"c2g2_stream_options", kHeader, sizeof(c2g2_stream_options)},
 };
 static_assert(C2G2_STRUCT_MODEL_READER == 0 && C2G2_STRUCT_RUN_OPTIONS == 1 && C2G2_STRUCT_OPTION_LIMITS == 2 &&
                   C2G2_STRUCT_RETARGET_OPTIONS == 3 && C2G2_STRUCT_EXPORT_OPTIONS == 4 &&
-                  C2G2_STRUCT_CHARACTER_LOAD_OPTIONS == 5,
+                  C2G2_STRUCT_CHARACTER_LOAD_OPTIONS == 5 && C2G2_STRUCT_STREAM_OPTIONS == 6,
               "kLayouts follows the C2G2_STRUCT_* ids");
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace {
 static_assert(C2G2_INVALID_ARGUMENT == int(ErrorCode::kInvalidArgument) && C2G2_IO == int(ErrorCode::kIo) &&
                   C2G2_PARSE == int(ErrorCode::kParse) && C2G2_MODEL_INCOMPATIBLE == int(ErrorCode::kModelIncompatible) &&
                   C2G2_OUT_OF_MEMORY == int(ErrorCode::kOutOfMemory) && C2G2_CANCELLED == int(ErrorCode::kCancelled) &&
-                  C2G2_INTERNAL == int(ErrorCode::kInternal),
+                  C2G2_INTERNAL == int(ErrorCode::kInternal) && C2G2_NOT_READY == int(ErrorCode::kNotReady),
               "C status codes map 1:1 onto c2g2::ErrorCode");
 
 #define C2G2_STR2(x) #x

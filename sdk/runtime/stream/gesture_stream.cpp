@@ -46,6 +46,7 @@ GestureStream::~GestureStream() { stop_worker(); }
 void GestureStream::push(const float* interleaved, int64_t frames, int sample_rate, int channels) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    check_worker_locked();
     speech_.push(interleaved, frames, sample_rate, channels);
     stats_.speech_samples = speech_.size();
   }
@@ -55,6 +56,7 @@ void GestureStream::push(const float* interleaved, int64_t frames, int sample_ra
 void GestureStream::push(const int16_t* interleaved, int64_t frames, int sample_rate, int channels) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    check_worker_locked();
     speech_.push(interleaved, frames, sample_rate, channels);
     stats_.speech_samples = speech_.size();
   }
@@ -64,6 +66,7 @@ void GestureStream::push(const int16_t* interleaved, int64_t frames, int sample_
 void GestureStream::end_speech() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    check_worker_locked();
     speech_.finish();
     speech_ended_ = true;
     stats_.speech_samples = speech_.size();
@@ -75,6 +78,7 @@ void GestureStream::reset() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++epoch_;
+    worker_failure_.reset();
     speech_.clear();
     speech_ended_ = false;
     history_.clear();
@@ -216,7 +220,7 @@ bool GestureStream::worker_running() const { return worker_.joinable(); }
 
 void GestureStream::worker_loop() {
   // Nothing may escape a thread: a failing hop stops the worker, and the
-  // host sees it as frames that stop coming (and in the log).
+  // next push or end_speech reports why.
   try {
     while (!stop_.load()) {
       {
@@ -227,8 +231,17 @@ void GestureStream::worker_loop() {
       while (!stop_.load() && run_hop()) {
       }
     }
-  } catch (...) {
+  } catch (const Error& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worker_failure_ = Error(e.code(), "the stream's worker thread stopped: " + std::string(e.what()));
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    worker_failure_ = Error(ErrorCode::kInternal, "the stream's worker thread stopped: " + std::string(e.what()));
   }
+}
+
+void GestureStream::check_worker_locked() const {
+  if (worker_failure_) throw *worker_failure_;
 }
 
 void GestureStream::set_ready_callback(ReadyFn callback) {

@@ -19,9 +19,11 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
+#include "core/error.h"
 #include "engine/gesture_engine.h"
 #include "stream/live_speech.h"
 #include "stream/stream_plan.h"
@@ -54,7 +56,9 @@ class GestureStream {
   const GestureModel& model() const { return *model_; }
   int64_t pose_dim() const { return pose_dim_; }
 
-  // Speech in (live_speech.h says what is refused). Never computes.
+  // Speech in (live_speech.h says what is refused). Never computes. Also
+  // refused, with the reason, once the worker thread has stopped on an error
+  // (until reset()).
   void push(const float* interleaved, int64_t frames, int sample_rate, int channels);
   void push(const int16_t* interleaved, int64_t frames, int sample_rate, int channels);
   // The speech is over: the last frames are sampled with silence after it.
@@ -91,6 +95,7 @@ class GestureStream {
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
   void worker_loop();
+  void check_worker_locked() const;  // throws why the worker stopped, if it did
   [[noreturn]] void fail_not_ready(int64_t frame, const std::string& what) const;
 
   std::shared_ptr<const GestureModel> model_;
@@ -111,6 +116,7 @@ class GestureStream {
   std::vector<float> provisional_;  // the last hop's frames after emitted_
   StreamStats stats_;
   ReadyFn ready_;
+  std::optional<Error> worker_failure_;
 
   std::mutex process_mutex_;  // one hop at a time
   std::atomic<uint64_t> epoch_{0};  // bumped by reset(): a hop of an older epoch is dropped

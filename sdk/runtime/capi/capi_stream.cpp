@@ -1,0 +1,147 @@
+// c2g2_stream_*: live streams. Each call is a shim over GestureStream
+// (stream/gesture_stream.h); the options are checked once, by the plan.
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "c2g2/c2g2.h"
+#include "capi/capi_buffers.h"
+#include "capi/capi_guard.h"
+#include "capi/capi_handles.h"
+#include "capi/capi_structs.h"
+
+using namespace c2g2;
+using namespace c2g2::capi;
+
+namespace {
+
+c2g2_stream_options default_stream_options() {
+  c2g2_stream_options o;
+  c2g2_stream_options_init(&o);
+  return o;
+}
+
+StreamOptions stream_options_from(const c2g2_stream_options* given) {
+  const c2g2_stream_options o =
+      given ? read_struct(*given, default_stream_options(), C2G2_STRUCT_STREAM_OPTIONS, "options")
+            : default_stream_options();
+  StreamOptions s;
+  s.lookahead_seconds = unless_negative(o.lookahead_seconds, "options->lookahead_seconds").value_or(kDefaultStreamLookaheadSeconds);
+  s.hop_frames = o.hop_frames;
+  s.threads = o.threads;
+  s.steps = o.steps;
+  s.ddim_eta = unless_negative(o.ddim_eta, "options->ddim_eta");
+  s.guidance_scale = unless_negative(o.guidance_scale, "options->guidance_scale");
+  if (o.seed != C2G2_SEED_DEFAULT) s.seed = o.seed;
+  s.fast_kernels = o.fast_kernels != 0;
+  s.history_seconds = o.history_seconds == 0.0 ? kDefaultStreamHistorySeconds : o.history_seconds;
+  return s;
+}
+
+// A pose into the caller's buffer; with dst NULL only its size, whether or
+// not the pose is ready.
+template <class Read>
+void read_pose(const c2g2_stream* stream, float* dst, size_t capacity, size_t* written, Read&& read) {
+  const GestureStream& s = require_handle(stream, "stream")->stream;
+  std::vector<float> pose(size_t(s.pose_dim()));
+  if (dst) read(s, pose.data());
+  copy_out(pose, dst, capacity, written, "the pose");
+}
+
+}  // namespace
+
+C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof *options);
+  options->struct_size = sizeof *options;
+  options->lookahead_seconds = -1.0;
+  options->threads = 1;
+  options->ddim_eta = -1.0;
+  options->guidance_scale = -1.0;
+  options->seed = C2G2_SEED_DEFAULT;
+  options->fast_kernels = 1;
+}
+
+C2G2_API c2g2_status c2g2_stream_create(const c2g2_model* model, const c2g2_stream_options* options,
+                                        c2g2_stream** out_stream) {
+  return guarded("c2g2_stream_create", [&] {
+    require_handle(model, "model");
+    require(out_stream, "out_stream");
+    const int32_t worker = options ? read_struct(*options, default_stream_options(), C2G2_STRUCT_STREAM_OPTIONS,
+                                                 "options").worker_thread
+                                   : 0;
+    auto stream = std::make_unique<c2g2_stream>(model->model, stream_options_from(options));
+    if (worker) stream->stream.start_worker();
+    *out_stream = stream.release();
+  });
+}
+
+C2G2_API void c2g2_stream_destroy(c2g2_stream* stream) { destroy_handle(stream); }
+
+C2G2_API c2g2_status c2g2_stream_push_float(c2g2_stream* stream, const float* interleaved, int64_t frames,
+                                            int32_t channels, int32_t sample_rate) {
+  return guarded("c2g2_stream_push_float", [&] {
+    require_handle(stream, "stream")->stream.push(interleaved, frames, sample_rate, channels);
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_push_int16(c2g2_stream* stream, const int16_t* interleaved, int64_t frames,
+                                            int32_t channels, int32_t sample_rate) {
+  return guarded("c2g2_stream_push_int16", [&] {
+    require_handle(stream, "stream")->stream.push(interleaved, frames, sample_rate, channels);
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_end_speech(c2g2_stream* stream) {
+  return guarded("c2g2_stream_end_speech", [&] { require_handle(stream, "stream")->stream.end_speech(); });
+}
+
+C2G2_API c2g2_status c2g2_stream_reset(c2g2_stream* stream) {
+  return guarded("c2g2_stream_reset", [&] { require_handle(stream, "stream")->stream.reset(); });
+}
+
+C2G2_API c2g2_status c2g2_stream_process(c2g2_stream* stream, int64_t* out_frames_ready) {
+  return guarded("c2g2_stream_process", [&] {
+    const int64_t ready = require_handle(stream, "stream")->stream.process();
+    if (out_frames_ready) *out_frames_ready = ready;
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_set_ready_callback(c2g2_stream* stream, c2g2_stream_ready_fn callback,
+                                                    void* user_data) {
+  return guarded("c2g2_stream_set_ready_callback", [&] {
+    require_handle(stream, "stream");
+    if (!callback) return stream->stream.set_ready_callback(nullptr);
+    stream->stream.set_ready_callback([callback, user_data](int64_t frames) { callback(frames, user_data); });
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_frames_ready(const c2g2_stream* stream, int64_t* out_frames) {
+  return get_property("c2g2_stream_frames_ready", stream, "stream", out_frames,
+                      [](const c2g2_stream& s) { return s.stream.frames_ready(); });
+}
+
+C2G2_API c2g2_status c2g2_stream_finished(const c2g2_stream* stream, int32_t* out_finished) {
+  return get_property("c2g2_stream_finished", stream, "stream", out_finished,
+                      [](const c2g2_stream& s) { return int32_t(s.stream.finished() ? 1 : 0); });
+}
+
+C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, double* out_seconds) {
+  return get_property("c2g2_stream_latency_seconds", stream, "stream", out_seconds, [](const c2g2_stream& s) {
+    return double(s.stream.plan().window_reach()) / s.stream.model().manifest().fps;
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_read_frame(const c2g2_stream* stream, int64_t frame, float* dst, size_t capacity,
+                                            size_t* written) {
+  return guarded("c2g2_stream_read_frame", [&] {
+    read_pose(stream, dst, capacity, written, [&](const GestureStream& s, float* pose) { s.read_frame(frame, pose); });
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double seconds, float* dst, size_t capacity,
+                                           size_t* written) {
+  return guarded("c2g2_stream_read_time", [&] {
+    read_pose(stream, dst, capacity, written, [&](const GestureStream& s, float* pose) { s.read_time(seconds, pose); });
+  });
+}

@@ -1,0 +1,265 @@
+// Live streams through the C ABI, as an engine uses them: speech pushed from
+// an audio thread in 20 ms int16 chunks, poses read on a game thread at
+// 60 Hz, hops on the stream's worker or the host's thread; the options
+// struct (older sizes, bad values), bad chunks, reads of the future, and
+// destruction while the worker runs. StreamSoak (label slow) runs 4 streams
+// on 4 threads on one model for C2G2_STREAM_SOAK_SECONDS (default 60).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "c2g2/c2g2.h"
+
+namespace {
+
+#define ASSERT_C2G2_OK(call) ASSERT_EQ((call), C2G2_OK) << c2g2_last_error_message()
+
+// `seconds` of a voiced, syllable-like signal as 48 kHz stereo int16.
+std::vector<int16_t> stereo_speech(double seconds) {
+  std::vector<int16_t> s(size_t(seconds * 48000) * 2);
+  for (size_t i = 0; i < s.size() / 2; ++i) {
+    const double t = double(i) / 48000;
+    const double v = 0.3 * (0.5 - 0.5 * std::cos(2 * M_PI * 4.0 * t)) * std::sin(2 * M_PI * (150 + 30 * std::sin(t)) * t);
+    s[2 * i] = s[2 * i + 1] = int16_t(std::lround(v * 32767));
+  }
+  return s;
+}
+
+class Stream : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { ASSERT_C2G2_OK(c2g2_model_load_from_file(C2G2_DEFAULT_MODEL_DIR, &model_)); }
+  static void TearDownTestSuite() {
+    c2g2_model_destroy(model_);
+    model_ = nullptr;
+  }
+  static c2g2_stream_options fast(int32_t worker) {
+    c2g2_stream_options o;
+    c2g2_stream_options_init(&o);
+    o.steps = 3;
+    o.worker_thread = worker;
+    return o;
+  }
+  static c2g2_model* model_;
+};
+c2g2_model* Stream::model_ = nullptr;
+
+// An engine's frame loop: the audio thread pushes 20 ms chunks at twice
+// real time, the game thread reads the newest readable pose at 60 Hz (of
+// the audio clock) until the stream is finished. Returns the frames read.
+int64_t play(c2g2_stream* stream, const std::vector<int16_t>& speech, int32_t pose_dim, std::string& problem) {
+  std::atomic<bool> audio_done{false};
+  std::thread audio([&] {
+    const int64_t chunk = 960;  // 20 ms at 48 kHz
+    for (int64_t at = 0; at < int64_t(speech.size() / 2); at += chunk) {
+      const int64_t n = std::min<int64_t>(chunk, int64_t(speech.size() / 2) - at);
+      if (c2g2_stream_push_int16(stream, speech.data() + 2 * at, n, 2, 48000) != C2G2_OK)
+        problem = std::string("push: ") + c2g2_last_error_message();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (c2g2_stream_end_speech(stream) != C2G2_OK) problem = std::string("end: ") + c2g2_last_error_message();
+    audio_done = true;
+  });
+  std::vector<float> pose(static_cast<size_t>(pose_dim));
+  int64_t reads = 0;
+  int32_t finished = 0;
+  for (double t = 0; !finished; t += 1.0 / 60) {
+    size_t written = 0;
+    const c2g2_status status = c2g2_stream_read_time(stream, t, pose.data(), pose.size(), &written);
+    if (status == C2G2_OK) {
+      ++reads;
+      for (float v : pose)
+        if (!std::isfinite(v)) problem = "a non-finite pose value";
+    } else if (status == C2G2_NOT_READY) {
+      t -= 1.0 / 60;  // an underrun: ask again
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    } else {
+      problem = std::string("read: ") + c2g2_last_error_message();
+      break;
+    }
+    if (audio_done) c2g2_stream_finished(stream, &finished);
+  }
+  audio.join();
+  return reads;
+}
+
+TEST_F(Stream, AnEngineLoopWithTheStreamsWorker) {
+  const c2g2_stream_options o = fast(1);
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  int32_t pose_dim = 0;
+  ASSERT_C2G2_OK(c2g2_model_pose_dim(model_, &pose_dim));
+  std::string problem;
+  const int64_t reads = play(stream, stereo_speech(3.0), pose_dim, problem);
+  EXPECT_EQ(problem, "");
+  EXPECT_GT(reads, 150);  // 3 s at 60 Hz, less what was read after the last frame
+  int64_t frames = 0;
+  ASSERT_C2G2_OK(c2g2_stream_frames_ready(stream, &frames));
+  EXPECT_EQ(frames, 45);
+  // Pushing more before a reset is refused; after it, a new line starts at frame 0.
+  int16_t zero[2] = {0, 0};
+  EXPECT_EQ(c2g2_stream_push_int16(stream, zero, 1, 2, 48000), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("after its end"), std::string::npos);
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_frames_ready(stream, &frames));
+  EXPECT_EQ(frames, 0);
+  c2g2_stream_destroy(stream);
+}
+
+TEST_F(Stream, TheHostsThreadComputesTheSameMotionAsTheWorker) {
+  const std::vector<int16_t> speech = stereo_speech(2.5);
+  std::vector<std::vector<float>> motions;
+  for (int32_t worker : {0, 1}) {
+    const c2g2_stream_options o = fast(worker);
+    c2g2_stream* stream = nullptr;
+    ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+    std::atomic<int64_t> reported{0};
+    ASSERT_C2G2_OK(c2g2_stream_set_ready_callback(
+        stream, [](int64_t frames, void* user) { static_cast<std::atomic<int64_t>*>(user)->store(frames); }, &reported));
+    for (size_t at = 0; at < speech.size() / 2; at += 960) {
+      ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data() + 2 * at,
+                                            int64_t(std::min<size_t>(960, speech.size() / 2 - at)), 2, 48000));
+      if (!worker) ASSERT_C2G2_OK(c2g2_stream_process(stream, nullptr));
+    }
+    ASSERT_C2G2_OK(c2g2_stream_end_speech(stream));
+    int32_t finished = 0;
+    int64_t frames = 0;
+    while (!finished) {
+      if (!worker) ASSERT_C2G2_OK(c2g2_stream_process(stream, &frames));
+      ASSERT_C2G2_OK(c2g2_stream_finished(stream, &finished));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_C2G2_OK(c2g2_stream_frames_ready(stream, &frames));
+    EXPECT_EQ(reported.load(), frames);
+    if (worker) EXPECT_EQ(c2g2_stream_process(stream, &frames), C2G2_INVALID_ARGUMENT);
+    std::vector<float> all;
+    for (int64_t f = 0; f < frames; ++f) {
+      size_t written = 0;
+      ASSERT_C2G2_OK(c2g2_stream_read_frame(stream, f, nullptr, 0, &written));
+      std::vector<float> pose(written);
+      ASSERT_C2G2_OK(c2g2_stream_read_frame(stream, f, pose.data(), pose.size(), &written));
+      all.insert(all.end(), pose.begin(), pose.end());
+    }
+    motions.push_back(all);
+    c2g2_stream_destroy(stream);
+  }
+  EXPECT_EQ(motions[0], motions[1]);
+}
+
+TEST_F(Stream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
+  ASSERT_C2G2_OK(C2G2_CHECK_ABI());
+  c2g2_stream_options o = fast(0);
+  o.lookahead_seconds = 2.5;
+  c2g2_stream* stream = nullptr;
+  EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("lookahead 2.5 s is outside 0 .. 1.73333 s"), std::string::npos)
+      << c2g2_last_error_message();
+  EXPECT_EQ(stream, nullptr);
+  o = fast(0);
+  o.ddim_eta = NAN;
+  EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
+  o = fast(0);
+  o.struct_size = sizeof o + 8;
+  EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("newer than the library"), std::string::npos);
+  // A program that knew only the first fields: the rest take their defaults.
+  o = fast(0);
+  o.hop_frames = 2;
+  o.struct_size = offsetof(c2g2_stream_options, threads);
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  double latency = 0;
+  ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
+  EXPECT_DOUBLE_EQ(latency, (2 + 8) / 15.0);
+  c2g2_stream_destroy(stream);
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, nullptr, &stream));
+  ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
+  EXPECT_DOUBLE_EQ(latency, (4 + 8) / 15.0);
+  c2g2_stream_destroy(stream);
+}
+
+TEST_F(Stream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
+  const c2g2_stream_options o = fast(0);
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  std::vector<float> chunk(1600, 0.1f);
+  ASSERT_C2G2_OK(c2g2_stream_push_float(stream, chunk.data(), 1600, 1, 16000));
+  chunk[700] = NAN;
+  EXPECT_EQ(c2g2_stream_push_float(stream, chunk.data(), 1600, 1, 16000), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("is NaN"), std::string::npos);
+  EXPECT_EQ(c2g2_stream_push_float(stream, chunk.data(), 10, 1, 44100), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_push_float(stream, nullptr, 10, 1, 16000), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_push_float(stream, chunk.data(), 0, 1, 16000), C2G2_OK);
+  EXPECT_EQ(c2g2_stream_push_float(nullptr, chunk.data(), 1, 1, 16000), C2G2_INVALID_ARGUMENT);
+  float pose[126];
+  size_t written = 0;
+  EXPECT_EQ(c2g2_stream_read_frame(stream, 0, pose, 126, &written), C2G2_NOT_READY);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("frame 0 is not ready yet"), std::string::npos);
+  EXPECT_EQ(c2g2_stream_read_time(stream, 100.0, pose, 126, &written), C2G2_NOT_READY);
+  EXPECT_STREQ(c2g2_status_string(C2G2_NOT_READY), "not ready");
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(stream));
+  int64_t frames = 0;
+  ASSERT_C2G2_OK(c2g2_stream_process(stream, &frames));
+  EXPECT_EQ(frames, 2);  // 0.1 s of speech
+  EXPECT_EQ(c2g2_stream_read_frame(stream, 0, pose, 10, &written), C2G2_INVALID_ARGUMENT);  // capacity
+  ASSERT_C2G2_OK(c2g2_stream_read_frame(stream, 0, pose, 126, &written));
+  EXPECT_EQ(written, 126u);
+  c2g2_stream_destroy(stream);
+  c2g2_stream_destroy(nullptr);
+}
+
+TEST_F(Stream, DestroyingAStreamWhileItsWorkerComputesReturns) {
+  c2g2_stream_options o = fast(1);
+  o.steps = 300;  // hops long enough to be in flight
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  const std::vector<int16_t> speech = stereo_speech(3.0);
+  ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data(), int64_t(speech.size() / 2), 2, 48000));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  c2g2_stream_destroy(stream);
+  SUCCEED();
+}
+
+// Four characters on screen: four streams on one model, each with its own
+// audio and game threads and its worker, line after line.
+TEST_F(Stream, StreamSoakFourStreamsOnFourThreads) {
+  const char* env = std::getenv("C2G2_STREAM_SOAK_SECONDS");
+  const double seconds = env ? std::atof(env) : 60.0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int32_t pose_dim = 0;
+  ASSERT_C2G2_OK(c2g2_model_pose_dim(model_, &pose_dim));
+  const std::vector<int16_t> speech = stereo_speech(2.0);
+  std::vector<std::thread> characters;
+  std::vector<std::string> problems(4);
+  std::vector<int64_t> lines(4, 0);
+  for (int c = 0; c < 4; ++c)
+    characters.emplace_back([&, c] {
+      c2g2_stream_options o = fast(1);
+      o.seed = uint64_t(c);
+      c2g2_stream* stream = nullptr;
+      if (c2g2_stream_create(model_, &o, &stream) != C2G2_OK) {
+        problems[size_t(c)] = c2g2_last_error_message();
+        return;
+      }
+      while (std::chrono::steady_clock::now() < until && problems[size_t(c)].empty()) {
+        play(stream, speech, pose_dim, problems[size_t(c)]);
+        if (c2g2_stream_reset(stream) != C2G2_OK) problems[size_t(c)] = c2g2_last_error_message();
+        ++lines[size_t(c)];
+      }
+      c2g2_stream_destroy(stream);
+    });
+  for (std::thread& t : characters) t.join();
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(problems[size_t(c)], "") << "stream " << c;
+    EXPECT_GT(lines[size_t(c)], 0) << "stream " << c;
+  }
+  std::printf("%.0f s: lines per stream %ld %ld %ld %ld\n", seconds, long(lines[0]), long(lines[1]), long(lines[2]),
+              long(lines[3]));
+}
+
+}  // namespace
