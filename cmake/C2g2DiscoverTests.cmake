@@ -7,6 +7,9 @@
 # runs after discovery. Shared by tests/ and tests/viewer/ (which also builds
 # on its own against an installed SDK).
 include(GoogleTest)
+# Listing an instrumented test executable's tests, niced, while other jobs
+# build, can take minutes; the sanitizer presets raise this.
+set(C2G2_TEST_DISCOVERY_TIMEOUT 60 CACHE STRING "Seconds a test executable may take to list its tests")
 
 function(c2g2_discover_tests target)
   cmake_parse_arguments(D "" "" "LABELS;TEST_LABELS" ${ARGN})
@@ -15,7 +18,7 @@ function(c2g2_discover_tests target)
   if(odd)
     message(FATAL_ERROR "c2g2_discover_tests(${target}): TEST_LABELS takes REGEX LABEL pairs")
   endif()
-  gtest_discover_tests(${target} TEST_LIST ${target}_TESTS DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${target} TEST_LIST ${target}_TESTS DISCOVERY_TIMEOUT ${C2G2_TEST_DISCOVERY_TIMEOUT})
   file(CONFIGURE OUTPUT ${target}_properties.cmake CONTENT [[
 set(rules "@D_TEST_LABELS@")
 list(LENGTH rules rule_count)

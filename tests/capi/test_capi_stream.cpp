@@ -158,7 +158,7 @@ TEST_F(Stream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   o.lookahead_seconds = 2.5;
   c2g2_stream* stream = nullptr;
   EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
-  EXPECT_NE(std::string(c2g2_last_error_message()).find("lookahead 2.5 s is outside 0 .. 1.73333 s"), std::string::npos)
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("lookahead 2.5 s is outside 0 .. 1.86667 s"), std::string::npos)
       << c2g2_last_error_message();
   EXPECT_EQ(stream, nullptr);
   o = fast(0);
@@ -170,16 +170,16 @@ TEST_F(Stream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   EXPECT_NE(std::string(c2g2_last_error_message()).find("newer than the library"), std::string::npos);
   // A program that knew only the first fields: the rest take their defaults.
   o = fast(0);
-  o.hop_frames = 2;
+  o.hop_frames = 3;
   o.struct_size = offsetof(c2g2_stream_options, threads);
   ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
   double latency = 0;
   ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
-  EXPECT_DOUBLE_EQ(latency, (2 + 8) / 15.0);
+  EXPECT_DOUBLE_EQ(latency, (3 + 8) / 15.0);
   c2g2_stream_destroy(stream);
   ASSERT_C2G2_OK(c2g2_stream_create(model_, nullptr, &stream));
   ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
-  EXPECT_DOUBLE_EQ(latency, (4 + 8) / 15.0);
+  EXPECT_DOUBLE_EQ(latency, (2 + 8) / 15.0);
   c2g2_stream_destroy(stream);
 }
 

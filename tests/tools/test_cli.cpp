@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "audio/audio_windows.h"
 #include "audio/speech_audio.h"
@@ -11,6 +12,7 @@
 #include "io/model_pack_manifest.h"
 #include "motion/motion_io.h"
 #include "run_command.h"
+#include "schema_validation.h"
 #include "spoken_speech.h"
 #include "test_data.h"
 #include "test_paths.h"
@@ -123,6 +125,47 @@ TEST_F(Cli, PinsMakeTheTakePassThroughAPose) {
   r = run("generate " + fast() + " --pin 60:" + source + ":99999 --out " + pinned);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no frame 99999"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
+  const std::string out = *work_ + "/streamed.c2m", report_path = *work_ + "/stream.json";
+  test::CommandRun r = run("stream --model " + *pack_ + " --audio " + *audio_ +
+                           " --steps 3 --lookahead 0.2 --hop 3 --chunk-ms 40 --quiet --out " + out + " --report " +
+                           report_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Motion m = read_motion(out);
+  const int64_t samples = load_speech(*audio_).waveform.size();
+  EXPECT_EQ(m.frames, (samples * 15 + 15999) / 16000);
+  EXPECT_EQ(m.provenance.at("generator"), "c2g2 stream");
+  const nlohmann::json report = nlohmann::json::parse(read_file(report_path, 1 << 20));
+  EXPECT_EQ(test::schema_errors("stream_report.schema.json", report), std::vector<std::string>{});
+  EXPECT_EQ(report["frames"], m.frames);
+  EXPECT_EQ(report["chunks"], (samples + 639) / 640);
+  EXPECT_EQ(report["hops"], (m.frames + 2) / 3);
+  EXPECT_DOUBLE_EQ(report["latency_setting_ms"].get<double>(), (3 + 3) / 15.0 * 1000);
+  EXPECT_GT(report["realtime_factor"].get<double>(), 0);
+  EXPECT_GT(report["offline_p99_step_deg"].get<double>(), 0);
+  EXPECT_TRUE(report["playback_delay_ms"].is_null());
+
+  // At the clock's pace, with a game thread reading at 60 Hz.
+  r = run("stream --model " + *pack_ + " --text \"Hello there.\" --steps 3 --realtime --quiet --out " + out +
+          " --report " + report_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json live = nlohmann::json::parse(read_file(report_path, 1 << 20));
+  EXPECT_EQ(test::schema_errors("stream_report.schema.json", live), std::vector<std::string>{});
+  EXPECT_TRUE(live["settings"]["realtime"].get<bool>());
+  EXPECT_GE(live["latency_ms"]["p50"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(live["playback_delay_ms"].get<double>(), live["latency_setting_ms"].get<double>() + 100);
+
+  // Bad settings are refused before anything is written.
+  std::filesystem::remove(report_path);
+  r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --lookahead 3 --out " + out + " --report " + report_path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("lookahead 3 s is outside"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(report_path));
+  r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --out " + out + " --report " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find(out), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {

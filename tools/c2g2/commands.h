@@ -7,6 +7,7 @@
 namespace c2g2::cli {
 
 void add_generate_command(CLI::App& app);
+void add_stream_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_retarget_command(CLI::App& app);
 void add_train_command(CLI::App& app);

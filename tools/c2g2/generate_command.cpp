@@ -3,12 +3,10 @@
 // or, with a .glb / .gltf / .bvh output, straight onto a character.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "audio/audio_report.h"
 #include "audio/speech_audio.h"
 #include "commands.h"
 #include "core/error.h"
@@ -18,7 +16,7 @@
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
 #include "progress_bar.h"
-#include "synthetic/speech_synth.h"
+#include "speech_input.h"
 
 namespace c2g2::cli {
 namespace {
@@ -92,12 +90,6 @@ void from_file(const std::string& path, Set&& set) {
   }
 }
 
-// $C2G2_MODEL, else the default model of the source tree this binary was built from.
-std::string default_model_dir() {
-  const char* env = std::getenv("C2G2_MODEL");
-  return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);
-}
-
 void run_generate(const GenerateArgs& a) {
   const bool animate = is_retarget_output(a.out);
   if (!animate && (!a.character.empty() || !a.preview.empty()))
@@ -112,11 +104,7 @@ void run_generate(const GenerateArgs& a) {
   else check_output_location(a.out);
   if (a.audio.empty() == a.text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
   auto model = GestureModel::load(a.model.empty() ? default_model_dir() : a.model);
-  SpeechAudio speech;
-  if (a.text.empty()) speech = load_speech(a.audio);
-  else speech.waveform = synthesize_speech(a.text, SynthVoice{}).waveform;  // the built-in espeak-ng voice
-  if (!a.quiet)
-    for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
+  SpeechAudio speech = input_speech(a.audio, a.text, a.quiet);
 
   GestureSession session(std::move(model));
   session.set_speech(std::move(speech.waveform));

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"c2g2: controllable co-speech gesture generation (C2G2, latent diffusion)"};
   app.require_subcommand(1);
   c2g2::cli::add_generate_command(app);
+  c2g2::cli::add_stream_command(app);
   c2g2::cli::add_info_command(app);
   c2g2::cli::add_retarget_command(app);
   c2g2::cli::add_train_command(app);

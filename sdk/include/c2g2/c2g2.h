@@ -462,7 +462,7 @@ typedef struct c2g2_stream_options {
   uint32_t struct_size;     /* sizeof(c2g2_stream_options) */
   uint32_t reserved;        /* 0 */
   double lookahead_seconds; /* future speech each frame is sampled with: 0 .. 2 s less the hop; negative (default) = 0.5 */
-  int32_t hop_frames;       /* frames per hop: 1 .. 30; 0 (default) = 4 */
+  int32_t hop_frames;       /* frames per hop: 1 .. 30; 0 (default) = 2 */
   int32_t threads;          /* compute threads of the hops: 1 .. 1024, 0 = all cores; default 1 */
   int64_t steps;            /* DDIM steps per hop; 0 (default) = 10 */
   double ddim_eta;          /* negative (default) = the pack's */
@@ -514,7 +514,8 @@ C2G2_API c2g2_status c2g2_stream_finished(const c2g2_stream* stream, int32_t* ou
  * time aside: (hop_frames + lookahead frames) / fps. */
 C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, double* out_seconds);
 /* The unit direction vectors (pose_dim floats) of frame `frame`, or at
- * `seconds` (blended between the two frames around it). C2G2_NOT_READY for a
+ * `seconds` (blended between the two frames around it; a finished stream
+ * holds its last frame to the end of the speech). C2G2_NOT_READY for a
  * pose not computed yet (the message says up to where poses are ready);
  * C2G2_INVALID_ARGUMENT for one older than history_seconds. Buffers as
  * everywhere (dst NULL to learn the count). */

@@ -22,7 +22,7 @@ constexpr int kMaxThreads = 1024;
 // lookahead frames further into the speech; together they fit in one window
 // stride (30 frames, 2 s), since each window starts from 4 emitted frames.
 constexpr int64_t kMaxStreamHopFrames = 30;
-constexpr int64_t kDefaultStreamHopFrames = 4;      // 267 ms at 15 fps
+constexpr int64_t kDefaultStreamHopFrames = 2;      // 133 ms at 15 fps
 constexpr double kMaxStreamLookaheadSeconds = 2.0;  // less the hop
 constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop

@@ -282,8 +282,12 @@ void GestureStream::read_frame(int64_t frame, float* unit_dirs) const {
 void GestureStream::read_time(double seconds, float* unit_dirs) const {
   if (!std::isfinite(seconds) || seconds < 0)
     fail(ErrorCode::kInvalidArgument, "time " + std::to_string(seconds) + " s is not a time of the stream");
-  const double position = seconds * kMotionFps;
+  double position = seconds * kMotionFps;
   std::lock_guard<std::mutex> lock(mutex_);
+  // Once the speech has ended and every frame is out, its last frame holds
+  // until the end of the speech.
+  const bool finished = speech_ended_ && emitted_ >= speech_frames_locked();
+  if (finished && emitted_ > 0 && position <= double(emitted_)) position = std::min(position, double(emitted_ - 1));
   if (position > double(emitted_ - 1)) fail_not_ready(int64_t(position), "time " + seconds_text(seconds));
   const int64_t frame = int64_t(position);
   if (frame < history_first_)

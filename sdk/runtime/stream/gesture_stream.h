@@ -83,7 +83,8 @@ class GestureStream {
   // end_speech() was called and every frame of the speech is readable.
   bool finished() const;
   // Unit direction vectors (pose_dim floats) of frame `frame`, or at
-  // `seconds` (linear between frames). kNotReady past the frames ready,
+  // `seconds` (linear between frames; a finished stream holds its last
+  // frame to the end of the speech). kNotReady past the frames ready,
   // kInvalidArgument before the frames kept.
   void read_frame(int64_t frame, float* unit_dirs) const;
   void read_time(double seconds, float* unit_dirs) const;

@@ -31,9 +31,9 @@ void expect_refused(const StreamOptions& options, const std::string& words) {
 
 TEST(StreamPlan, DefaultsLookHalfASecondAheadWithDdim) {
   const StreamPlan plan = plan_stream(trained_manifest(), {});
-  EXPECT_EQ(plan.hop_frames, 4);
+  EXPECT_EQ(plan.hop_frames, 2);
   EXPECT_EQ(plan.lookahead_frames, 8);
-  EXPECT_EQ(plan.window_reach(), 12);
+  EXPECT_EQ(plan.window_reach(), 10);
   EXPECT_EQ(plan.generation.sampler, SamplerKind::kDdim);
   EXPECT_EQ(plan.generation.steps, kDefaultStreamSteps);
   EXPECT_EQ(plan.generation.threads, 1);
