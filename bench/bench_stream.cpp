@@ -1,0 +1,65 @@
+// Live streams on the shipped model (models/default): 10 s of speech pushed in
+// 20 ms chunks, every hop computed by process(); per look-ahead and hop, the
+// speech seconds per compute second (realtime_x) and the compute per hop.
+// args: lookahead frames, hop frames, fast kernels (1) or libtorch (0), threads.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "engine/gesture_engine.h"
+#include "stream/gesture_stream.h"
+
+namespace {
+
+using namespace c2g2;
+
+std::shared_ptr<const GestureModel> model() {
+  static const std::shared_ptr<const GestureModel> m = GestureModel::load(C2G2_DEFAULT_MODEL_DIR);
+  return m;
+}
+
+// A voiced, syllable-like signal.
+std::vector<float> speech(double seconds) {
+  std::vector<float> s(size_t(seconds * kSpeechSampleRate));
+  for (size_t i = 0; i < s.size(); ++i) {
+    const double t = double(i) / kSpeechSampleRate;
+    s[i] = float(0.3 * (0.5 - 0.5 * std::cos(2 * M_PI * 4.0 * t)) * std::sin(2 * M_PI * (150 + 30 * std::sin(t)) * t));
+  }
+  return s;
+}
+
+void BM_Stream(benchmark::State& state) {
+  const double seconds = 10;
+  const std::vector<float> audio = speech(seconds);
+  StreamOptions o;
+  o.lookahead_seconds = double(state.range(0)) / 15;
+  o.hop_frames = state.range(1);
+  o.fast_kernels = state.range(2) != 0;
+  o.threads = int(state.range(3));
+  double compute = 0;
+  int64_t hops = 0;
+  for (auto _ : state) {
+    GestureStream stream(model(), o);
+    for (size_t at = 0; at < audio.size(); at += 320) {
+      stream.push(audio.data() + at, int64_t(std::min<size_t>(320, audio.size() - at)), kSpeechSampleRate, 1);
+      stream.process();
+    }
+    stream.end_speech();
+    stream.process();
+    compute += stream.stats().compute_seconds;
+    hops += stream.stats().hops;
+  }
+  state.counters["realtime_x"] = seconds * double(state.iterations()) / compute;
+  state.counters["ms_per_hop"] = compute * 1000 / double(hops);
+  state.counters["latency_setting_ms"] = double(state.range(0) + state.range(1)) / 15 * 1000;
+}
+
+BENCHMARK(BM_Stream)
+    ->ArgNames({"lookahead", "hop", "fast", "threads"})
+    ->Args({0, 1, 1, 1})->Args({0, 2, 1, 1})->Args({8, 1, 1, 1})->Args({8, 2, 1, 1})->Args({8, 2, 1, 2})
+    ->Args({0, 1, 0, 1})->Args({8, 2, 0, 1})->Args({8, 2, 0, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
