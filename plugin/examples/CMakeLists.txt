@@ -16,3 +16,15 @@ add_executable(engine_host_cpp engine_host.cpp)
 target_compile_features(engine_host_cpp PRIVATE cxx_std_17)
 target_compile_options(engine_host_cpp PRIVATE -Wall -Wextra)
 target_link_libraries(engine_host_cpp PRIVATE c2g2_capi)
+
+# engine_host_stream: a talking character in a 60 Hz game loop with a live
+# stream (audio thread, game thread, the stream's worker), through dlopen;
+# tests/capi/test_engine_host.cpp runs it.
+find_package(Threads REQUIRED)
+add_executable(engine_host_stream engine_host_stream.c)
+set_target_properties(engine_host_stream PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_definitions(engine_host_stream PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_options(engine_host_stream PRIVATE -Wall -Wextra)
+target_include_directories(engine_host_stream PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
+target_link_libraries(engine_host_stream PRIVATE ${CMAKE_DL_LIBS} Threads::Threads m)
+add_dependencies(engine_host_stream c2g2_capi)

@@ -9,7 +9,6 @@
  * The speech is made by code (a few seconds of gliding, pulsing tone), so the
  * example needs no audio file. Without CHARACTER the built-in mannequin is
  * used. Exit status 0 on success; on failure the SDK's message is printed. */
-#include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +16,7 @@
 
 #include "c2g2/c2g2.h"
 #include "c2g2/c2g2_plugin.h"
+#include "dl_symbol.h"
 
 /* The functions this host uses, looked up by name. */
 struct c2g2_functions {
@@ -49,20 +49,9 @@ struct c2g2_functions {
   void (*clip_destroy)(c2g2_clip*);
 };
 
-/* POSIX's way of turning dlsym's object pointer into a function pointer. */
-static int resolve(void* library, const char* name, void* slot) {
-  void* symbol = dlsym(library, name);
-  if (!symbol) {
-    fprintf(stderr, "engine_host: %s not found in the library\n", name);
-    return 0;
-  }
-  memcpy(slot, &symbol, sizeof symbol);
-  return 1;
-}
-
 static int load_functions(void* lib, struct c2g2_functions* f) {
   int ok = 1;
-#define C2G2_RESOLVE(field) ok &= resolve(lib, "c2g2_" #field, &f->field)
+#define C2G2_RESOLVE(field) ok &= resolve(lib, "engine_host", "c2g2_" #field, &f->field)
   C2G2_RESOLVE(version_string);
   C2G2_RESOLVE(check_abi);
   C2G2_RESOLVE(last_error_message);

@@ -31,6 +31,10 @@ if(TARGET engine_host)
   target_compile_definitions(test_engine_host PRIVATE C2G2_ENGINE_HOST="$<TARGET_FILE:engine_host>"
                                                       C2G2_CAPI_LIBRARY="$<TARGET_FILE:c2g2_capi>")
   add_dependencies(test_engine_host engine_host c2g2_capi)
+  if(TARGET engine_host_stream)
+    target_compile_definitions(test_engine_host PRIVATE C2G2_ENGINE_HOST_STREAM="$<TARGET_FILE:engine_host_stream>")
+    add_dependencies(test_engine_host engine_host_stream)
+  endif()
 endif()
 
 if(TARGET engine_host_cpp)

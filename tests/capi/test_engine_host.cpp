@@ -1,6 +1,6 @@
 // plugin/examples/engine_host.c end to end: dlopen libc2g2.so, generate,
 // in-between, retarget, sample the pose at 60 Hz, export, on the shipped
-// model pack.
+// model pack; and engine_host_stream.c, a live stream in a 60 Hz game loop.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -32,5 +32,29 @@ TEST(EngineHost, ReportsTheSdkErrorForABadPack) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/pack"), std::string::npos) << r.output;
 }
+
+#ifdef C2G2_ENGINE_HOST_STREAM
+TEST(EngineHost, PlaysALiveStreamInAGameLoop) {
+  const c2g2::test::CommandRun r = c2g2::test::run_command(
+      std::string(C2G2_ENGINE_HOST_STREAM) + " " + C2G2_CAPI_LIBRARY + " " +
+      c2g2::test::shell_quote(c2g2::test::default_model_dir()) + " 2 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2.0 s of speech in 20 ms chunks, latency 667 ms"), std::string::npos) << r.output;
+  // 2 s of speech at 60 Hz: about 120 reads in all, read or missed.
+  const size_t at = r.output.find(" poses read");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const long reads = std::stol(r.output.substr(r.output.rfind(", ", at) + 2));
+  const long underruns = std::stol(r.output.substr(at + std::string(" poses read at 60 Hz, ").size()));
+  EXPECT_GE(reads + underruns, 110) << r.output;
+  EXPECT_GT(reads, 60) << r.output;
+}
+
+TEST(EngineHost, StreamReportsTheSdkErrorForABadPack) {
+  const c2g2::test::CommandRun r = c2g2::test::run_command(std::string(C2G2_ENGINE_HOST_STREAM) + " " +
+                                                           C2G2_CAPI_LIBRARY + " /nonexistent/pack 2>&1");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/pack"), std::string::npos) << r.output;
+}
+#endif
 
 }  // namespace

@@ -16,7 +16,7 @@
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
 #include "progress_bar.h"
-#include "speech_input.h"
+#include "shared_options.h"
 
 namespace c2g2::cli {
 namespace {
@@ -165,13 +165,8 @@ void run_generate(const GenerateArgs& a) {
 void add_generate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("generate", "Generate co-speech gestures for a speech recording");
   auto a = std::make_shared<GenerateArgs>();
-  cmd->add_option("--model", a->model, "Model pack directory (default: the built-in model, or $C2G2_MODEL)");
-  cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count");
-  cmd->add_option("--text", a->text, "Instead of --audio: text spoken by the built-in espeak-ng voice");
-  cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
-  cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
-  cmd->add_flag("--allow-outside-uris", a->allow_outside_uris,
-                "Let a .gltf character's buffer and image URIs name files outside its folder");
+  add_speech_options(*cmd, a->model, a->audio, a->text);
+  add_output_options(*cmd, a->out, a->character, a->allow_outside_uris);
   cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
   cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast) (default: the model's)")

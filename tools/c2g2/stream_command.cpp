@@ -22,7 +22,7 @@
 #include "motion/frame_steps.h"
 #include "motion/motion_io.h"
 #include "pipeline/retarget_job.h"
-#include "speech_input.h"
+#include "shared_options.h"
 #include "stream/gesture_stream.h"
 
 namespace c2g2::cli {
@@ -226,14 +226,9 @@ void run_stream(const StreamArgs& a) {
 void add_stream_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("stream", "Feed speech to a live stream in chunks and report its latency and joins");
   auto a = std::make_shared<StreamArgs>();
-  cmd->add_option("--model", a->model, "Model pack directory (default: the built-in model, or $C2G2_MODEL)");
-  cmd->add_option("--audio", a->audio, "Speech: WAV, FLAC or OGG, any rate and channel count");
-  cmd->add_option("--text", a->text, "Instead of --audio: text spoken by the built-in espeak-ng voice");
-  cmd->add_option("--out", a->out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
+  add_speech_options(*cmd, a->model, a->audio, a->text);
+  add_output_options(*cmd, a->out, a->character, a->allow_outside_uris);
   cmd->add_option("--report", a->report, "The stream's report (JSON: latency, speed, joins, underruns)")->required();
-  cmd->add_option("--character", a->character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
-  cmd->add_flag("--allow-outside-uris", a->allow_outside_uris,
-                "Let a .gltf character's buffer and image URIs name files outside its folder");
   cmd->add_option("--lookahead", a->lookahead, "Seconds of future speech each frame is sampled with (default 0.5)");
   cmd->add_option("--hop", a->hop, "Frames computed at a time, 1 .. 30 (default 2)");
   cmd->add_option("--chunk-ms", a->chunk_ms, "Milliseconds of speech per pushed chunk (default 20)");

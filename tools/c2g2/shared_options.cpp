@@ -1,0 +1,40 @@
+#include "shared_options.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "audio/audio_report.h"
+#include "core/error.h"
+#include "synthetic/speech_synth.h"
+
+namespace c2g2::cli {
+
+void add_speech_options(CLI::App& cmd, std::string& model, std::string& audio, std::string& text) {
+  cmd.add_option("--model", model, "Model pack directory (default: the built-in model, or $C2G2_MODEL)");
+  cmd.add_option("--audio", audio, "Speech: WAV, FLAC or OGG, any rate and channel count");
+  cmd.add_option("--text", text, "Instead of --audio: text spoken by the built-in espeak-ng voice");
+}
+
+void add_output_options(CLI::App& cmd, std::string& out, std::string& character, bool& allow_outside_uris) {
+  cmd.add_option("--out", out, "Output motion (.json, .c2m) or animated character (.glb, .gltf, .bvh)")->required();
+  cmd.add_option("--character", character, "Rigged glTF humanoid to animate (default: the built-in mannequin)");
+  cmd.add_flag("--allow-outside-uris", allow_outside_uris,
+               "Let a .gltf character's buffer and image URIs name files outside its folder");
+}
+
+std::string default_model_dir() {
+  const char* env = std::getenv("C2G2_MODEL");
+  return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);
+}
+
+SpeechAudio input_speech(const std::string& audio, const std::string& text, bool quiet) {
+  if (audio.empty() == text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
+  SpeechAudio speech;
+  if (text.empty()) speech = load_speech(audio);
+  else speech.waveform = synthesize_speech(text, SynthVoice{}).waveform;  // the built-in espeak-ng voice
+  if (!quiet)
+    for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
+  return speech;
+}
+
+}  // namespace c2g2::cli

@@ -1,0 +1,27 @@
+// What the generating commands (generate, stream) share: their input and
+// output options, the model pack they load by default and the speech they
+// take (--audio FILE or --text TEXT).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "audio/speech_audio.h"
+
+namespace c2g2::cli {
+
+// --model, --audio, --text.
+void add_speech_options(CLI::App& cmd, std::string& model, std::string& audio, std::string& text);
+// --out (required), --character, --allow-outside-uris.
+void add_output_options(CLI::App& cmd, std::string& out, std::string& character, bool& allow_outside_uris);
+
+// $C2G2_MODEL, else the default model of the source tree this binary was built from.
+std::string default_model_dir();
+
+// Exactly one of `audio` (a file, any format and rate) and `text` (spoken by
+// the built-in espeak-ng voice); warnings about the audio go to stderr
+// unless `quiet`.
+SpeechAudio input_speech(const std::string& audio, const std::string& text, bool quiet);
+
+}  // namespace c2g2::cli
