@@ -19,11 +19,12 @@ shift || true
 asan_selection=(-L "unit|viewer" -LE slow)
 
 # The thread run builds only what it runs.
-tsan_targets=(test_gesture_session test_capi test_capi_run_options test_fast_noise_predictor
-              viewer_generation_worker_test viewer_app_controller_test)
+tsan_targets=(test_gesture_session test_capi test_capi_run_options test_fast_noise_predictor test_gesture_stream
+              test_capi_stream viewer_generation_worker_test viewer_app_controller_test)
 # Sessions on several threads, cancels from another thread, the thread team
-# of the fused predictor, the viewer's generation worker and its controller.
-tsan_selection=(-R "^(Session|CApi|CApiLibrary|RunOptions|FastKernels|FastNoisePredictorVsModule|GenerationWorkerTest|ViewerControllerTest)\.")
+# of the fused predictor, live streams (audio, game and worker threads), the
+# viewer's generation worker and its controller.
+tsan_selection=(-R "^(Session|CApi|CApiLibrary|RunOptions|FastKernels|FastNoisePredictorVsModule|Stream|CApiStream|GenerationWorkerTest|ViewerControllerTest)\.")
 
 case $mode in
   address) preset=asan; targets=(all); selection=("${asan_selection[@]}") ;;

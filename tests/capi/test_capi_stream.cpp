@@ -2,8 +2,8 @@
 // an audio thread in 20 ms int16 chunks, poses read on a game thread at
 // 60 Hz, hops on the stream's worker or the host's thread; the options
 // struct (older sizes, bad values), bad chunks, reads of the future, and
-// destruction while the worker runs. StreamSoak (label slow) runs 4 streams
-// on 4 threads on one model for C2G2_STREAM_SOAK_SECONDS (default 60).
+// destruction while the worker runs. The soak (label slow) runs 4 streams on
+// 4 threads on one model for C2G2_STREAM_SOAK_SECONDS (default 60).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -32,7 +32,7 @@ std::vector<int16_t> stereo_speech(double seconds) {
   return s;
 }
 
-class Stream : public ::testing::Test {
+class CApiStream : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { ASSERT_C2G2_OK(c2g2_model_load_from_file(C2G2_DEFAULT_MODEL_DIR, &model_)); }
   static void TearDownTestSuite() {
@@ -48,7 +48,7 @@ class Stream : public ::testing::Test {
   }
   static c2g2_model* model_;
 };
-c2g2_model* Stream::model_ = nullptr;
+c2g2_model* CApiStream::model_ = nullptr;
 
 // An engine's frame loop: the audio thread pushes 20 ms chunks at twice
 // real time, the game thread reads the newest readable pose at 60 Hz (of
@@ -89,7 +89,7 @@ int64_t play(c2g2_stream* stream, const std::vector<int16_t>& speech, int32_t po
   return reads;
 }
 
-TEST_F(Stream, AnEngineLoopWithTheStreamsWorker) {
+TEST_F(CApiStream, AnEngineLoopWithTheStreamsWorker) {
   const c2g2_stream_options o = fast(1);
   c2g2_stream* stream = nullptr;
   ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
@@ -112,7 +112,7 @@ TEST_F(Stream, AnEngineLoopWithTheStreamsWorker) {
   c2g2_stream_destroy(stream);
 }
 
-TEST_F(Stream, TheHostsThreadComputesTheSameMotionAsTheWorker) {
+TEST_F(CApiStream, TheHostsThreadComputesTheSameMotionAsTheWorker) {
   const std::vector<int16_t> speech = stereo_speech(2.5);
   std::vector<std::vector<float>> motions;
   for (int32_t worker : {0, 1}) {
@@ -152,7 +152,7 @@ TEST_F(Stream, TheHostsThreadComputesTheSameMotionAsTheWorker) {
   EXPECT_EQ(motions[0], motions[1]);
 }
 
-TEST_F(Stream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
+TEST_F(CApiStream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   ASSERT_C2G2_OK(C2G2_CHECK_ABI());
   c2g2_stream_options o = fast(0);
   o.lookahead_seconds = 2.5;
@@ -183,7 +183,7 @@ TEST_F(Stream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   c2g2_stream_destroy(stream);
 }
 
-TEST_F(Stream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
+TEST_F(CApiStream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
   const c2g2_stream_options o = fast(0);
   c2g2_stream* stream = nullptr;
   ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
@@ -213,7 +213,7 @@ TEST_F(Stream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
   c2g2_stream_destroy(nullptr);
 }
 
-TEST_F(Stream, DestroyingAStreamWhileItsWorkerComputesReturns) {
+TEST_F(CApiStream, DestroyingAStreamWhileItsWorkerComputesReturns) {
   c2g2_stream_options o = fast(1);
   o.steps = 300;  // hops long enough to be in flight
   c2g2_stream* stream = nullptr;
@@ -227,7 +227,7 @@ TEST_F(Stream, DestroyingAStreamWhileItsWorkerComputesReturns) {
 
 // Four characters on screen: four streams on one model, each with its own
 // audio and game threads and its worker, line after line.
-TEST_F(Stream, StreamSoakFourStreamsOnFourThreads) {
+TEST_F(CApiStream, StreamSoakFourStreamsOnFourThreads) {
   const char* env = std::getenv("C2G2_STREAM_SOAK_SECONDS");
   const double seconds = env ? std::atof(env) : 60.0;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
