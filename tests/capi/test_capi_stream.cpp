@@ -213,6 +213,35 @@ TEST_F(CApiStream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
   c2g2_stream_destroy(nullptr);
 }
 
+TEST_F(CApiStream, KeyframesFromAPoseOrAGestureClip) {
+  const c2g2_stream_options o = fast(0);
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  std::vector<float> pose;
+  for (int b = 0; b < 42; ++b) pose.insert(pose.end(), {0.0f, 0.6f, 0.8f});
+  c2g2_motion* clip = nullptr;
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_UNIT, 15.0, 1, pose.data(), pose.size(), &clip));
+  ASSERT_C2G2_OK(c2g2_stream_insert_keyframe(stream, 1.0, pose.data(), pose.size()));        // frame 15
+  ASSERT_C2G2_OK(c2g2_stream_insert_keyframe_from_motion(stream, 2.0, clip, 0));             // frame 30
+  EXPECT_EQ(c2g2_stream_insert_keyframe_from_motion(stream, 2.0, clip, 1), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_insert_keyframe(stream, NAN, pose.data(), pose.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_insert_keyframe(stream, 1.0, pose.data(), 10), C2G2_INVALID_ARGUMENT);
+  const std::vector<int16_t> speech = stereo_speech(2.5);
+  ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data(), int64_t(speech.size() / 2), 2, 48000));
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(stream));
+  ASSERT_C2G2_OK(c2g2_stream_process(stream, nullptr));
+  for (int64_t frame : {15, 30}) {
+    float got[126];
+    size_t written = 0;
+    ASSERT_C2G2_OK(c2g2_stream_read_frame(stream, frame, got, 126, &written));
+    for (size_t k = 0; k < 126; ++k) EXPECT_NEAR(got[k], pose[k], 1e-6) << "frame " << frame;
+  }
+  EXPECT_EQ(c2g2_stream_insert_keyframe(stream, 1.0, pose.data(), pose.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("already given out"), std::string::npos);
+  c2g2_motion_destroy(clip);
+  c2g2_stream_destroy(stream);
+}
+
 TEST_F(CApiStream, DestroyingAStreamWhileItsWorkerComputesReturns) {
   c2g2_stream_options o = fast(1);
   o.steps = 300;  // hops long enough to be in flight

@@ -62,6 +62,7 @@ class StreamOptions(ctypes.Structure):
         ("fast_kernels", ctypes.c_int32),
         ("worker_thread", ctypes.c_int32),
         ("history_seconds", ctypes.c_double),
+        ("keyframe_radius", ctypes.c_int64),
     ]
 
 
@@ -201,6 +202,8 @@ _PROTOTYPES = {
     "stream_push_int16": (c_status, [c_handle, P(ctypes.c_int16), _i64, _i32, _i32]),
     "stream_end_speech": (c_status, [c_handle]),
     "stream_reset": (c_status, [c_handle]),
+    "stream_insert_keyframe": (c_status, [c_handle, _dbl, _fptr, _sz]),
+    "stream_insert_keyframe_from_motion": (c_status, [c_handle, _dbl, c_handle, _i64]),
     "stream_process": (c_status, [c_handle, P(_i64)]),
     "stream_set_ready_callback": (c_status, [c_handle, STREAM_READY_FN, _vptr]),
     "stream_frames_ready": (c_status, [c_handle, P(_i64)]),

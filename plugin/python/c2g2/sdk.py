@@ -352,6 +352,14 @@ class Stream(Handle):
     def end_speech(self):
         check(_native.lib().stream_end_speech(self))
 
+    def insert_keyframe(self, seconds, dirs):
+        """The stream passes exactly through `dirs` (pose_dim unit direction floats) at `seconds`."""
+        array, count = floats(dirs)
+        check(_native.lib().stream_insert_keyframe(self, seconds, array, count))
+
+    def insert_keyframe_from_motion(self, seconds, motion, motion_frame=0):
+        check(_native.lib().stream_insert_keyframe_from_motion(self, seconds, motion, motion_frame))
+
     def reset(self):
         check(_native.lib().stream_reset(self))
 

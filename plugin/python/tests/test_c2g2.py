@@ -317,6 +317,17 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         self.assertEqual([chunked.read_frame(f) for f in range(45)], [whole.read_frame(f) for f in range(45)])
         self.assertEqual(len(chunked.read_time(1.5)), self.model.pose_dim)
 
+        keyed = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
+        raised = [0.0, 0.6, 0.8] * (self.model.pose_dim // 3)
+        keyed.insert_keyframe(1.0, raised)
+        keyed.push(self.speech)
+        keyed.end_speech()
+        keyed.process()
+        for got, want in zip(keyed.read_frame(15), raised):
+            self.assertAlmostEqual(got, want, places=5)
+        with self.assertRaises(c2g2.C2g2Error):
+            keyed.insert_keyframe(1.0, raised)  # already given out
+
         with self.assertRaises(c2g2.C2g2Error) as caught:
             c2g2.Stream(self.model, lookahead=5.0)
         self.assertIn("lookahead 5 s is outside", str(caught.exception))

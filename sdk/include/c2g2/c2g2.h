@@ -471,6 +471,7 @@ typedef struct c2g2_stream_options {
   int32_t fast_kernels;     /* the fused AVX-512 kernels where available (default 1) */
   int32_t worker_thread;    /* 1: the stream's own thread computes the hops; 0 (default): c2g2_stream_process */
   double history_seconds;   /* poses stay readable this long: 3 .. 86400; 0 (default) = 60 */
+  int64_t keyframe_radius;  /* frames on each side of a keyframe that lead into it: 1 .. 60; 0 (default) = 8 */
 } c2g2_stream_options;
 C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
 
@@ -495,6 +496,21 @@ C2G2_API c2g2_status c2g2_stream_end_speech(c2g2_stream* stream);
 /* Back to the start for the next line: speech and poses cleared, a hop in
  * flight dropped; the options, callback and worker stay. */
 C2G2_API c2g2_status c2g2_stream_reset(c2g2_stream* stream);
+
+/* A keyframe into the live stream, e.g. when a dialogue system asks for a
+ * "point" or a "shrug": the stream passes exactly through the pose (pose_dim
+ * unit direction vectors; no bone zero, NaN or Inf) at the frame nearest
+ * `seconds` (of the speech's clock), leading into and out of it over
+ * keyframe_radius frames, as offline pins do. The frames before it lead
+ * into it as far as they are still to be computed: insert a keyframe at
+ * least the stream's latency ahead of the poses ready. A frame already
+ * readable is refused (C2G2_INVALID_ARGUMENT); a second keyframe on a frame
+ * replaces the first. c2g2_stream_reset removes them all. */
+C2G2_API c2g2_status c2g2_stream_insert_keyframe(c2g2_stream* stream, double seconds, const float* dirs,
+                                                 size_t count);
+/* Frame `motion_frame` of a unit motion of the model's skeleton (a gesture clip) as the keyframe. */
+C2G2_API c2g2_status c2g2_stream_insert_keyframe_from_motion(c2g2_stream* stream, double seconds,
+                                                             const c2g2_motion* motion, int64_t motion_frame);
 
 /* Computes every hop that is due on the calling thread; *out_frames_ready
  * (may be NULL) receives the frames readable. C2G2_INVALID_ARGUMENT for a

@@ -35,6 +35,7 @@ StreamOptions stream_options_from(const c2g2_stream_options* given) {
   if (o.seed != C2G2_SEED_DEFAULT) s.seed = o.seed;
   s.fast_kernels = o.fast_kernels != 0;
   s.history_seconds = o.history_seconds == 0.0 ? kDefaultStreamHistorySeconds : o.history_seconds;
+  s.keyframe_radius = o.keyframe_radius == 0 ? kDefaultPinRadius : o.keyframe_radius;
   return s;
 }
 
@@ -46,6 +47,13 @@ void read_pose(const c2g2_stream* stream, float* dst, size_t capacity, size_t* w
   std::vector<float> pose(size_t(s.pose_dim()));
   if (dst) read(s, pose.data());
   copy_out(pose, dst, capacity, written, "the pose");
+}
+
+// The frame of the speech's clock nearest `seconds`.
+int64_t keyframe_frame(const GestureStream& stream, double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0 || seconds > kMaxStreamHistorySeconds)
+    fail(ErrorCode::kInvalidArgument, "the keyframe's time " + std::to_string(seconds) + " s is not a time of the stream");
+  return std::llround(seconds * stream.model().manifest().fps);
 }
 
 }  // namespace
@@ -98,6 +106,31 @@ C2G2_API c2g2_status c2g2_stream_end_speech(c2g2_stream* stream) {
 
 C2G2_API c2g2_status c2g2_stream_reset(c2g2_stream* stream) {
   return guarded("c2g2_stream_reset", [&] { require_handle(stream, "stream")->stream.reset(); });
+}
+
+C2G2_API c2g2_status c2g2_stream_insert_keyframe(c2g2_stream* stream, double seconds, const float* dirs,
+                                                 size_t count) {
+  return guarded("c2g2_stream_insert_keyframe", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    require(dirs, "dirs");
+    s.insert_keyframe(keyframe_frame(s, seconds), std::vector<float>(dirs, dirs + count));
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_insert_keyframe_from_motion(c2g2_stream* stream, double seconds,
+                                                             const c2g2_motion* motion, int64_t motion_frame) {
+  return guarded("c2g2_stream_insert_keyframe_from_motion", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    const Motion& m = require_handle(motion, "motion")->motion;
+    if (m.skeleton != s.model().skeleton() || m.representation != DirRepresentation::kUnit)
+      fail(ErrorCode::kInvalidArgument, "the keyframe's motion must be a unit motion of the model's skeleton (" +
+                                            s.model().manifest().skeleton + ")");
+    require_range(motion_frame, 0, m.frames - 1, "motion_frame");
+    const size_t width = size_t(s.pose_dim());
+    s.insert_keyframe(keyframe_frame(s, seconds),
+                      std::vector<float>(m.dirs.begin() + motion_frame * int64_t(width),
+                                         m.dirs.begin() + (motion_frame + 1) * int64_t(width)));
+  });
 }
 
 C2G2_API c2g2_status c2g2_stream_process(c2g2_stream* stream, int64_t* out_frames_ready) {

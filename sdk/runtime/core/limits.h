@@ -26,6 +26,7 @@ constexpr int64_t kDefaultStreamHopFrames = 2;      // 133 ms at 15 fps
 constexpr double kMaxStreamLookaheadSeconds = 2.0;  // less the hop
 constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
+constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 // Poses stay readable this long after they were emitted.
 constexpr double kMinStreamHistorySeconds = 3.0;
 constexpr double kMaxStreamHistorySeconds = 24 * 3600.0;

@@ -1,6 +1,8 @@
 #include "sampler/keyframe_pins.h"
 
-#include <cmath>
+#include <algorithm>
+
+#include "sampler/repaint_regions.h"
 
 namespace c2g2::sampler {
 namespace {
@@ -24,15 +26,13 @@ void apply_pins(torch::Tensor& take, const torch::Tensor& decoded, const std::ve
   const int64_t frames = take.size(0);
   std::vector<torch::Tensor> misses;
   for (const KeyframePin& pin : pins) misses.push_back(pin_model_space(pin, mean_dir_vec) - decoded[pin.frame]);
-  constexpr double kPi = 3.14159265358979323846;
   for (int64_t f = 0; f < frames; ++f) {
     if (!regenerated[static_cast<size_t>(f)]) continue;
     torch::Tensor correction = torch::zeros_like(take[f]);
     double weight_sum = 0;
     for (size_t i = 0; i < pins.size(); ++i) {
-      const int64_t d = std::abs(f - pins[i].frame);
-      if (d > radius) continue;
-      const double w = 0.5 * (1.0 + std::cos(kPi * static_cast<double>(d) / static_cast<double>(radius + 1)));
+      const double w = pin_weight(f - pins[i].frame, radius);
+      if (w == 0) continue;
       correction += misses[i] * w;
       weight_sum += w;
     }

@@ -1,6 +1,7 @@
 #include "sampler/repaint_regions.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sampler/take_layout.h"
 
@@ -42,6 +43,13 @@ std::vector<int64_t> windows_to_repaint(const std::vector<bool>& regenerate, int
       }
   }
   return touched;
+}
+
+double pin_weight(int64_t distance, int64_t radius) {
+  if (distance < 0) distance = -distance;
+  if (distance > radius) return 0.0;
+  constexpr double kPi = 3.14159265358979323846;
+  return 0.5 * (1.0 + std::cos(kPi * static_cast<double>(distance) / static_cast<double>(radius + 1)));
 }
 
 }  // namespace c2g2::sampler

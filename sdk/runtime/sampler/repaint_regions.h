@@ -21,6 +21,10 @@ std::vector<bool> interval_region(int64_t begin, int64_t end, const std::vector<
 // The pins inside [begin, end) (an in-between keeps the frames outside it).
 std::vector<KeyframePin> pins_within(const std::vector<KeyframePin>& pins, int64_t begin, int64_t end);
 
+// How much of the decoder's miss at a pin moves a frame `distance` frames
+// from it: ½(1 + cos(π·distance/(radius + 1))), 1 at the pin, 0 beyond the radius.
+double pin_weight(int64_t distance, int64_t radius);
+
 // The windows (of `windows`) containing at least one regenerated frame, ascending.
 std::vector<int64_t> windows_to_repaint(const std::vector<bool>& regenerate, int64_t windows);
 

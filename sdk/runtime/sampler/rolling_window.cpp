@@ -46,6 +46,14 @@ RollingResult RollingSampler::sample(const RollingWindow& window, const std::fun
   mask.slice(0, 0, window.known).fill_(1.0f);
   RepaintTarget target;
   target.latent = rows(window.latents, d.latent_dim).unsqueeze(0);
+  if (!window.keyframe_rows.empty()) {
+    const torch::Tensor encoded = pack_.vqvae.ptr()->encode(frames.unsqueeze(0));
+    for (const int64_t row : window.keyframe_rows) {
+      if (row < window.known || row >= kWindowFrames) fail(ErrorCode::kInternal, "a keyframe row outside the window's new frames");
+      target.latent[0][row] = encoded[0][row];
+      mask[row] = 1.0f;
+    }
+  }
   target.mask = mask.expand({-1, d.latent_dim});
   model::FrameAnchoredNoise noise(run_->plan().seed, window.first_frame);
   StepHooks hooks;

@@ -35,6 +35,9 @@ struct RollingWindow {
   // kWindowFrames × latent_dim: rows [0, known) are the known frames'
   // latents (RollingSampler::rest_latent() before the stream began).
   std::vector<float> latents;
+  // Rows (≥ known) holding a keyframe's pose in `frames`: known too, with the
+  // VQ-VAE encoder's latent of the window's frames, as offline pins are.
+  std::vector<int64_t> keyframe_rows;
   std::vector<float> audio;  // kWindowSamples of 16 kHz speech, zero where there is none
 };
 

@@ -7,6 +7,8 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "sampler/generation_plan.h"
+#include "sampler/repaint_regions.h"
 #include "sampler/rolling_window.h"
 #include "sampler/take_layout.h"
 
@@ -85,6 +87,7 @@ void GestureStream::reset() {
     latent_history_.clear();
     history_first_ = emitted_ = 0;
     provisional_.clear();
+    keyframes_.clear();
     stats_ = {};
   }
   wake_.notify_all();
@@ -127,6 +130,11 @@ bool GestureStream::run_hop() {
       if (f >= 0 && f < emitted_) source = &history_[size_t((f - history_first_) * pose_dim_)];
       else if (f >= emitted_ && f - emitted_ < provisional_frames) source = &provisional_[size_t((f - emitted_) * pose_dim_)];
       else if (f >= emitted_ && emitted_ > 0) source = &history_[size_t((emitted_ - 1 - history_first_) * pose_dim_)];
+      const auto keyframe = keyframes_.find(f);
+      if (j >= hop.window.known && keyframe != keyframes_.end()) {
+        source = keyframe->second.data();
+        hop.window.keyframe_rows.push_back(j);
+      }
       if (source) std::copy(source, source + pose_dim_, hop.window.frames.begin() + j * pose_dim_);
       if (j >= hop.window.known) continue;
       const float* latent = f < 0 ? sampler_->rest_latent().data()
@@ -164,17 +172,24 @@ bool GestureStream::run_hop() {
     std::vector<float> offset(static_cast<size_t>(pose_dim_));
     for (int64_t k = 0; k < pose_dim_; ++k)
       offset[size_t(k)] = hop.window.frames[size_t(last_known * pose_dim_ + k)] - decoded[size_t(last_known * pose_dim_ + k)];
-    provisional_.clear();
-    for (int64_t j = hop.window.known; j < kWindowFrames; ++j) {
-      const int64_t i = j - hop.window.known;
-      std::vector<float>& target = i < emit ? history_ : provisional_;
+    // The new frames: the window's decode, faded from the last emitted frame.
+    const int64_t known = hop.window.known;
+    std::vector<float> fresh(size_t((kWindowFrames - known) * pose_dim_));
+    for (int64_t j = known; j < kWindowFrames; ++j)
       for (int64_t k = 0; k < pose_dim_; ++k)
-        target.push_back(decoded[size_t(j * pose_dim_ + k)] + offset[size_t(k)] * join_weight(i));
+        fresh[size_t((j - known) * pose_dim_ + k)] = decoded[size_t(j * pose_dim_ + k)] + offset[size_t(k)] * join_weight(j - known);
+    hit_keyframes(hop.window, fresh);
+    provisional_.clear();
+    for (int64_t j = known; j < kWindowFrames; ++j) {
+      const int64_t i = j - known;
+      std::vector<float>& target = i < emit ? history_ : provisional_;
+      target.insert(target.end(), fresh.begin() + i * pose_dim_, fresh.begin() + (i + 1) * pose_dim_);
       if (i < emit)
         latent_history_.insert(latent_history_.end(), sampled.latents.begin() + j * latent_dim_,
                                sampled.latents.begin() + (j + 1) * latent_dim_);
     }
     emitted_ += emit;
+    keyframes_.erase(keyframes_.begin(), keyframes_.lower_bound(emitted_));
     // Keep the history and at least the window the next hop starts from.
     const int64_t keep_from = std::max<int64_t>(0, emitted_ - std::max<int64_t>(plan_.history_frames, kWindowFrames));
     if (keep_from > history_first_) {
@@ -190,6 +205,50 @@ bool GestureStream::run_hop() {
   }
   if (ready) ready(frames_ready);
   return true;
+}
+
+void GestureStream::hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const {
+  // The decoder never reproduces a pose exactly: its miss at each keyframe is
+  // spread over the frames around it, and the keyframe itself is hit.
+  const int64_t known = window.known, frames = kWindowFrames - known, radius = plan_.generation.pin_radius;
+  std::vector<std::vector<float>> misses;
+  for (const int64_t row : window.keyframe_rows) {
+    std::vector<float> miss(static_cast<size_t>(pose_dim_));
+    for (int64_t k = 0; k < pose_dim_; ++k)
+      miss[size_t(k)] = window.frames[size_t(row * pose_dim_ + k)] - fresh[size_t((row - known) * pose_dim_ + k)];
+    misses.push_back(std::move(miss));
+  }
+  for (int64_t i = 0; i < frames; ++i) {
+    double weights = 0;
+    std::vector<double> correction(size_t(pose_dim_), 0.0);
+    for (size_t p = 0; p < misses.size(); ++p) {
+      const double w = sampler::pin_weight(known + i - window.keyframe_rows[p], radius);
+      for (int64_t k = 0; k < pose_dim_; ++k) correction[size_t(k)] += w * misses[p][size_t(k)];
+      weights += w;
+    }
+    if (weights == 0) continue;
+    for (int64_t k = 0; k < pose_dim_; ++k)
+      fresh[size_t(i * pose_dim_ + k)] += float(correction[size_t(k)] / std::max(1.0, weights));
+  }
+  for (const int64_t row : window.keyframe_rows)
+    std::copy(window.frames.begin() + row * pose_dim_, window.frames.begin() + (row + 1) * pose_dim_,
+              fresh.begin() + (row - known) * pose_dim_);
+}
+
+void GestureStream::insert_keyframe(int64_t frame, const std::vector<float>& unit_pose) {
+  check_pin_pose(model_->manifest(), unit_pose, "the keyframe at frame " + std::to_string(frame));
+  std::vector<float> pose(unit_pose.size());
+  for (size_t k = 0; k < pose.size(); ++k) pose[k] = unit_pose[k] - mean_[k];
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (frame < emitted_)
+    fail(ErrorCode::kInvalidArgument, "the keyframe at frame " + std::to_string(frame) + " (" +
+                                          seconds_text(double(frame) / kMotionFps) +
+                                          ") lies in frames already given out: keyframes go at frame " +
+                                          std::to_string(emitted_) + " or later");
+  if (!keyframes_.count(frame) && keyframes_.size() >= kMaxStreamKeyframes)
+    fail(ErrorCode::kInvalidArgument, "a stream holds at most " + std::to_string(kMaxStreamKeyframes) +
+                                          " keyframes ahead of its frames");
+  keyframes_[frame] = std::move(pose);
 }
 
 int64_t GestureStream::process() {

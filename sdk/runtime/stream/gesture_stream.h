@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,6 +33,7 @@ namespace c2g2 {
 
 namespace sampler {
 class RollingSampler;
+struct RollingWindow;
 }
 
 struct StreamStats {
@@ -67,6 +69,14 @@ class GestureStream {
   // (a hop in flight is dropped); the options and the worker stay.
   void reset();
 
+  // A keyframe: the stream passes exactly through `unit_pose` (pose_dim unit
+  // direction vectors) at `frame`, leading into and out of it over
+  // plan.generation.pin_radius frames, as offline pins do. The frame must not
+  // have been emitted yet (kInvalidArgument); the frames before it lead into
+  // it as far as the hops that are still to come reach it (hop + look-ahead
+  // frames ahead). A second keyframe at a frame replaces the first.
+  void insert_keyframe(int64_t frame, const std::vector<float>& unit_pose);
+
   // Runs every hop that is due on the calling thread; returns the frames
   // readable. kInvalidArgument while the worker runs.
   int64_t process();
@@ -96,6 +106,8 @@ class GestureStream {
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
   void worker_loop();
+  // Moves the new frames (the window's rows from `known` on) through its keyframes.
+  void hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const;
   void check_worker_locked() const;  // throws why the worker stopped, if it did
   [[noreturn]] void fail_not_ready(int64_t frame, const std::string& what) const;
 
@@ -115,6 +127,7 @@ class GestureStream {
   int64_t history_first_ = 0;
   int64_t emitted_ = 0;
   std::vector<float> provisional_;  // the last hop's frames after emitted_
+  std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
   StreamStats stats_;
   ReadyFn ready_;
   std::optional<Error> worker_failure_;

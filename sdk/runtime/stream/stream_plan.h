@@ -25,6 +25,8 @@ struct StreamOptions {
   int threads = 1;                       // compute threads of the hops; 0 = all cores
   bool fast_kernels = true;
   double history_seconds = kDefaultStreamHistorySeconds;
+  // Frames on each side of a keyframe that lead into and out of it.
+  int64_t keyframe_radius = kDefaultPinRadius;
 };
 
 struct StreamPlan {

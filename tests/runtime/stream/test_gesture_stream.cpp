@@ -4,6 +4,7 @@
 // reads of the future are refused, and a worker stops at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -205,6 +206,67 @@ TEST_F(Stream, ResetStartsTheNextLineAfresh) {
   reused.reset();
   EXPECT_EQ(reused.frames_ready(), 0);
   EXPECT_EQ(stream_all(reused, *speech_, 3200), expected);
+}
+
+// Every bone pointing the same way, a pose no take has: a keyframe a dialogue system might ask for.
+std::vector<float> raised_pose(int64_t pose_dim) {
+  std::vector<float> pose;
+  for (int64_t b = 0; b < pose_dim / 3; ++b) pose.insert(pose.end(), {0.0f, 0.8f, 0.6f});
+  return pose;
+}
+
+TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
+  GestureStream plain(model_, options(0.5)), pinned(model_, options(0.5));
+  const int64_t d = pinned.pose_dim(), at = 40;
+  const std::vector<float> pose = raised_pose(d);
+  const std::vector<float> without = stream_all(plain, *speech_, 320);
+  // Inserted while the stream runs, once poses up to frame 20 are out.
+  std::vector<float> with;
+  for (int64_t i = 0; i < speech_->size(); i += 320) {
+    pinned.push(speech_->samples.data() + i, std::min<int64_t>(320, speech_->size() - i), kSpeechSampleRate, 1);
+    pinned.process();
+    if (pinned.frames_ready() >= 20 && pinned.frames_ready() < 22) pinned.insert_keyframe(at, pose);
+  }
+  pinned.end_speech();
+  pinned.process();
+  with = read_all(pinned);
+  ASSERT_EQ(with.size(), without.size());
+  // The keyframe itself, exactly (to float rounding of the mean pose taken off and added back).
+  for (int64_t k = 0; k < d; ++k) EXPECT_NEAR(with[size_t(at * d + k)], pose[size_t(k)], 1e-6) << "value " << k;
+  // The radius around it moves towards the pose, and the frames before the stream reached it are untouched.
+  const auto distance = [&](const std::vector<float>& m, int64_t f) {
+    double sum = 0;
+    for (int64_t k = 0; k < d; ++k) sum += std::pow(double(m[size_t(f * d + k)]) - pose[size_t(k)], 2);
+    return std::sqrt(sum);
+  };
+  for (int64_t f = at - 4; f <= at + 4; ++f)
+    if (f != at) EXPECT_LT(distance(with, f), distance(without, f)) << "frame " << f;
+  for (int64_t f = 0; f < 20; ++f)
+    for (int64_t k = 0; k < d; ++k) ASSERT_EQ(with[size_t(f * d + k)], without[size_t(f * d + k)]) << "frame " << f;
+  // No jump into or out of it: every step near the keyframe within the steps of the stream elsewhere.
+  const std::vector<double> steps = frame_step_degrees(with.data(), int64_t(with.size()) / d, d);
+  const double largest_elsewhere = *std::max_element(steps.begin(), steps.begin() + 20);
+  for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], 2 * largest_elsewhere) << "step " << f;
+}
+
+TEST_F(Stream, RefusesKeyframesInFramesAlreadyGivenOut) {
+  GestureStream stream(model_, options());
+  stream.push(speech_->samples.data(), 2 * kSpeechSampleRate, kSpeechSampleRate, 1);
+  const int64_t ready = stream.process();
+  ASSERT_GT(ready, 10);
+  const std::vector<float> pose = raised_pose(stream.pose_dim());
+  try {
+    stream.insert_keyframe(ready - 1, pose);
+    ADD_FAILURE() << "a keyframe in the past was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("keyframes go at frame " + std::to_string(ready) + " or later"), std::string::npos)
+        << e.what();
+  }
+  std::vector<float> bad = pose;
+  bad[4] = NAN;
+  EXPECT_THROW(stream.insert_keyframe(ready + 5, bad), Error);
+  EXPECT_THROW(stream.insert_keyframe(ready + 5, std::vector<float>(5, 1.0f)), Error);
+  stream.insert_keyframe(ready, pose);  // the next frame out is still open
 }
 
 TEST_F(Stream, BadInputIsRefusedAndTheStreamGoesOn) {
