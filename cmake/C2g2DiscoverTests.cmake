@@ -1,6 +1,7 @@
-# c2g2_discover_tests(TARGET LABELS ... [TEST_LABELS REGEX LABEL ...]):
+# c2g2_discover_tests(TARGET LABELS ... [TEST_LABELS REGEX LABEL ...] [ENVIRONMENT VAR=VALUE]):
 # registers a GoogleTest executable's tests with CTest and labels each one
-# with LABELS, plus LABEL for each test whose name matches REGEX (pairs, e.g.
+# with LABELS (and the one ENVIRONMENT setting, if any), plus LABEL for each
+# test whose name matches REGEX (pairs, e.g.
 # TEST_LABELS "ThirdParty" assets "^Cli.Generates" slow; no backslashes, the
 # regex is written into a script). gtest_discover_tests
 # flattens list-valued PROPERTIES, so the labels are applied by a script that
@@ -12,13 +13,17 @@ include(GoogleTest)
 set(C2G2_TEST_DISCOVERY_TIMEOUT 60 CACHE STRING "Seconds a test executable may take to list its tests")
 
 function(c2g2_discover_tests target)
-  cmake_parse_arguments(D "" "" "LABELS;TEST_LABELS" ${ARGN})
+  cmake_parse_arguments(D "" "ENVIRONMENT" "LABELS;TEST_LABELS" ${ARGN})
   list(LENGTH D_TEST_LABELS n)
   math(EXPR odd "${n} % 2")
   if(odd)
     message(FATAL_ERROR "c2g2_discover_tests(${target}): TEST_LABELS takes REGEX LABEL pairs")
   endif()
-  gtest_discover_tests(${target} TEST_LIST ${target}_TESTS DISCOVERY_TIMEOUT ${C2G2_TEST_DISCOVERY_TIMEOUT})
+  set(properties)
+  if(D_ENVIRONMENT)
+    set(properties PROPERTIES ENVIRONMENT "${D_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${target} TEST_LIST ${target}_TESTS DISCOVERY_TIMEOUT ${C2G2_TEST_DISCOVERY_TIMEOUT} ${properties})
   file(CONFIGURE OUTPUT ${target}_properties.cmake CONTENT [[
 set(rules "@D_TEST_LABELS@")
 list(LENGTH rules rule_count)

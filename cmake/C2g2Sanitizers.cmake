@@ -19,7 +19,13 @@ if(c2g2_sanitize_flags)
   add_compile_options(${c2g2_sanitize_flags} -fno-omit-frame-pointer)
   add_link_options(${c2g2_sanitize_flags})
   # An uninstrumented host program (the Python interpreter) must load the
-  # sanitizer's runtime first; tests that run one preload this file.
+  # sanitizer's runtime first; tests that run one preload these files. The C++
+  # runtime comes with it: the sanitizer intercepts __cxa_throw, and finds the
+  # real one only if libstdc++ is loaded when it starts (Python loads it later,
+  # with libc2g2.so, and the first exception would stop the process).
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${c2g2_sanitizer_runtime}
-                  OUTPUT_VARIABLE C2G2_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+                  OUTPUT_VARIABLE c2g2_sanitizer_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                  OUTPUT_VARIABLE c2g2_cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(C2G2_SANITIZER_RUNTIME "${c2g2_sanitizer_library}:${c2g2_cxx_runtime}")
 endif()

@@ -18,7 +18,7 @@ c2g2_viewer_add_test(viewer_app_headless_test SOURCES test_viewer_headless.cpp
   LABELS app tool TEST_LABELS ThirdParty assets "^ViewerHeadless.ScriptMistakes" slow
   LIBS c2g2_viewer_app_test_support c2g2_viewer_golden_image nlohmann_json::nlohmann_json)
 c2g2_viewer_add_test(viewer_app_window_test SOURCES test_viewer_window.cpp
-  LABELS app tool LIBS c2g2_viewer_app_test_support c2g2_viewer_render)
+  LABELS app tool LIBS c2g2_viewer_app_test_support c2g2_viewer_render ENVIRONMENT "${c2g2_window_test_environment}")
 foreach(test viewer_app_headless_test viewer_app_window_test)
   target_compile_definitions(${test} PRIVATE C2G2_VIEWER_EXE="$<TARGET_FILE:c2g2-viewer>")
   add_dependencies(${test} c2g2-viewer)

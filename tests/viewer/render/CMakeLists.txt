@@ -28,4 +28,5 @@ c2g2_viewer_add_test(viewer_render_imgui_headless_test SOURCES test_imgui_headle
 c2g2_viewer_add_test(viewer_render_textured_character_test SOURCES test_textured_character.cpp test_scenes.cpp
   LABELS render assets LIBS c2g2_viewer_context c2g2_viewer_golden_image)
 c2g2_viewer_add_test(viewer_render_glfw_window_test SOURCES test_glfw_window.cpp test_scenes.cpp
-  LABELS render LIBS c2g2_viewer_context c2g2_viewer_render c2g2_viewer_imgui_gl)
+  LABELS render LIBS c2g2_viewer_context c2g2_viewer_render c2g2_viewer_imgui_gl
+  ENVIRONMENT "${c2g2_window_test_environment}")
