@@ -146,6 +146,8 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_GT(report["realtime_factor"].get<double>(), 0);
   EXPECT_GT(report["offline_p99_step_deg"].get<double>(), 0);
   EXPECT_TRUE(report["playback_delay_ms"].is_null());
+  ASSERT_FALSE(report["events"].empty());
+  EXPECT_EQ(report["events"][0]["kind"], "stroke");
 
   // At the clock's pace, with a game thread reading at 60 Hz.
   r = run("stream --model " + *pack_ + " --text \"Hello there.\" --steps 3 --realtime --quiet --out " + out +

@@ -179,6 +179,9 @@ void run_stream(const StreamArgs& a) {
   double join_max = 0;
   for (int64_t f = plan.hop_frames; f < frames; f += plan.hop_frames) join_max = std::max(join_max, steps[size_t(f - 1)]);
 
+  nlohmann::json events = nlohmann::json::array();
+  while (const std::optional<StreamEvent> event = stream.poll_event())
+    events.push_back({{"kind", "stroke"}, {"seconds", event->seconds}, {"frame", event->frame}});
   const StreamStats stats = stream.stats();
   nlohmann::json report = {
       {"format", kReportFormat},
@@ -203,6 +206,7 @@ void run_stream(const StreamArgs& a) {
       {"hops", stats.hops},
       {"frames", frames},
       {"underruns", underruns},
+      {"events", events},
       {"playback_delay_ms", a.realtime ? nlohmann::json(playback_delay * 1000) : nlohmann::json(nullptr)},
   };
   if (animate) {

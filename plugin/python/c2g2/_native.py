@@ -211,6 +211,7 @@ _PROTOTYPES = {
     "stream_latency_seconds": (c_status, [c_handle, P(_dbl)]),
     "stream_read_frame": (c_status, [c_handle, _i64, _fptr, _sz, P(_sz)]),
     "stream_read_time": (c_status, [c_handle, _dbl, _fptr, _sz, P(_sz)]),
+    "stream_poll_event": (c_status, [c_handle, P(_i32), P(_i32), P(_dbl)]),
     # c2g2_plugin.h
     "character_load_file": (c_status, [_str, P(c_handle)]),
     "character_load_options_init": (None, [P(CharacterLoadOptions)]),

@@ -388,6 +388,16 @@ class Stream(Handle):
     def read_time(self, seconds):
         return self._read("stream_read_time", ctypes.c_double(seconds))
 
+    def events(self):
+        """The events not taken yet, oldest first: [("stroke", seconds), ...]."""
+        out = []
+        has, kind, seconds = ctypes.c_int32(), ctypes.c_int32(), ctypes.c_double()
+        while True:
+            check(_native.lib().stream_poll_event(self, ctypes.byref(has), ctypes.byref(kind), ctypes.byref(seconds)))
+            if not has.value:
+                return out
+            out.append(("stroke", seconds.value))
+
     def _read(self, function, where):
         pose = (ctypes.c_float * self._pose_dim)()
         written = ctypes.c_size_t()

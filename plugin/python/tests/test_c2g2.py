@@ -301,6 +301,10 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         whole.process()
         self.assertTrue(whole.finished)
         self.assertEqual(whole.frames_ready, 45)  # 3 s at 15 fps
+        strokes = whole.events()
+        self.assertTrue(strokes)
+        self.assertEqual({kind for kind, _ in strokes}, {"stroke"})
+        self.assertEqual(whole.events(), [])
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
         self.assertAlmostEqual(chunked.latency, (2 + 3) / 15.0)

@@ -540,6 +540,15 @@ C2G2_API c2g2_status c2g2_stream_read_frame(const c2g2_stream* stream, int64_t f
 C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double seconds, float* dst, size_t capacity,
                                            size_t* written);
 
+/* Events for gameplay, taken by the game thread in the order they happen. */
+#define C2G2_STREAM_EVENT_STROKE 0 /* a gesture stroke ends: a motion beat, as the BC metric finds them */
+/* The oldest event not taken yet: *out_has_event 1 with its kind and time
+ * (seconds of the speech's clock), or 0 when none waits. Strokes are found
+ * as their frames become readable, one frame after the stroke ends; at most
+ * 1024 events wait (older ones are dropped). c2g2_stream_reset clears them. */
+C2G2_API c2g2_status c2g2_stream_poll_event(c2g2_stream* stream, int32_t* out_has_event, int32_t* out_kind,
+                                            double* out_seconds);
+
 /* Checks the ABI version and the size of every struct of this header (and,
  * where c2g2/c2g2_plugin.h is included, of the plugin's) against the library:
  * C2G2_OK, or the first failing status with its message. */

@@ -178,3 +178,17 @@ C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double sec
     read_pose(stream, dst, capacity, written, [&](const GestureStream& s, float* pose) { s.read_time(seconds, pose); });
   });
 }
+
+C2G2_API c2g2_status c2g2_stream_poll_event(c2g2_stream* stream, int32_t* out_has_event, int32_t* out_kind,
+                                            double* out_seconds) {
+  return guarded("c2g2_stream_poll_event", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    require(out_has_event, "out_has_event");
+    require(out_kind, "out_kind");
+    require(out_seconds, "out_seconds");
+    const std::optional<StreamEvent> event = s.poll_event();
+    *out_has_event = event ? 1 : 0;
+    *out_kind = event ? C2G2_STREAM_EVENT_STROKE : 0;
+    *out_seconds = event ? event->seconds : 0.0;
+  });
+}

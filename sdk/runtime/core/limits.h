@@ -27,6 +27,7 @@ constexpr double kMaxStreamLookaheadSeconds = 2.0;  // less the hop
 constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
+constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
 // Poses stay readable this long after they were emitted.
 constexpr double kMinStreamHistorySeconds = 3.0;
 constexpr double kMaxStreamHistorySeconds = 24 * 3600.0;

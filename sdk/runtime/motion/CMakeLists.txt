@@ -3,6 +3,7 @@ c2g2_sources(c2g2_runtime
   bone_vector_check.cpp
   crc32.cpp
   dir_vec.cpp
+  motion_beats.cpp
   frame_steps.cpp
   motion.cpp
   motion_c2m.cpp

@@ -7,6 +7,7 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "motion/motion_beats.h"
 #include "sampler/generation_plan.h"
 #include "sampler/repaint_regions.h"
 #include "sampler/rolling_window.h"
@@ -88,6 +89,8 @@ void GestureStream::reset() {
     history_first_ = emitted_ = 0;
     provisional_.clear();
     keyframes_.clear();
+    events_.clear();
+    next_stroke_candidate_ = 2;
     stats_ = {};
   }
   wake_.notify_all();
@@ -190,6 +193,7 @@ bool GestureStream::run_hop() {
     }
     emitted_ += emit;
     keyframes_.erase(keyframes_.begin(), keyframes_.lower_bound(emitted_));
+    find_strokes_locked();
     // Keep the history and at least the window the next hop starts from.
     const int64_t keep_from = std::max<int64_t>(0, emitted_ - std::max<int64_t>(plan_.history_frames, kWindowFrames));
     if (keep_from > history_first_) {
@@ -233,6 +237,33 @@ void GestureStream::hit_keyframes(const sampler::RollingWindow& window, std::vec
   for (const int64_t row : window.keyframe_rows)
     std::copy(window.frames.begin() + row * pose_dim_, window.frames.begin() + (row + 1) * pose_dim_,
               fresh.begin() + (row - known) * pose_dim_);
+}
+
+void GestureStream::find_strokes_locked() {
+  // A beat at t needs frames t − 2 .. t + 1; look at every candidate that has them.
+  const int64_t first = std::max(history_first_, next_stroke_candidate_ - 2);
+  const int64_t frames = emitted_ - first;
+  if (frames < 4) return;
+  std::vector<float> unit(size_t(frames * pose_dim_));
+  for (int64_t i = 0; i < frames; ++i)
+    for (int64_t k = 0; k < pose_dim_; ++k)
+      unit[size_t(i * pose_dim_ + k)] = history_[size_t((first - history_first_ + i) * pose_dim_ + k)] + mean_[size_t(k)];
+  const SkeletonKind kind = model_->skeleton();
+  for (const int64_t t : motion_beats(kind, unit.data(), frames, official_bc_normalization(kind)).frames) {
+    const int64_t frame = first + t;
+    if (frame < next_stroke_candidate_) continue;
+    if (events_.size() >= kMaxStreamEvents) events_.pop_front();
+    events_.push_back({StreamEvent::Kind::kStroke, frame, double(frame) / kMotionFps});
+  }
+  next_stroke_candidate_ = emitted_ - 1;
+}
+
+std::optional<StreamEvent> GestureStream::poll_event() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (events_.empty()) return std::nullopt;
+  const StreamEvent event = events_.front();
+  events_.pop_front();
+  return event;
 }
 
 void GestureStream::insert_keyframe(int64_t frame, const std::vector<float>& unit_pose) {

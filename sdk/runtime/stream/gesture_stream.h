@@ -15,6 +15,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -35,6 +36,14 @@ namespace sampler {
 class RollingSampler;
 struct RollingWindow;
 }
+
+// What a stream reports for gameplay, in the order it happens.
+struct StreamEvent {
+  enum class Kind { kStroke };  // a gesture stroke ends (a motion beat, motion/motion_beats.h)
+  Kind kind = Kind::kStroke;
+  int64_t frame = 0;
+  double seconds = 0;
+};
 
 struct StreamStats {
   int64_t hops = 0;                // hops emitted since the start or the last reset
@@ -99,6 +108,10 @@ class GestureStream {
   void read_frame(int64_t frame, float* unit_dirs) const;
   void read_time(double seconds, float* unit_dirs) const;
   StreamStats stats() const;
+  // The oldest event not taken yet, if any. Strokes are found as frames are
+  // emitted, one frame after they end; at most kMaxStreamEvents wait (older
+  // ones are dropped).
+  std::optional<StreamEvent> poll_event();
 
  private:
   struct Hop;
@@ -106,6 +119,7 @@ class GestureStream {
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
   void worker_loop();
+  void find_strokes_locked();
   // Moves the new frames (the window's rows from `known` on) through its keyframes.
   void hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const;
   void check_worker_locked() const;  // throws why the worker stopped, if it did
@@ -131,6 +145,8 @@ class GestureStream {
   StreamStats stats_;
   ReadyFn ready_;
   std::optional<Error> worker_failure_;
+  std::deque<StreamEvent> events_;
+  int64_t next_stroke_candidate_ = 2;  // frames before it have been looked at
 
   std::mutex process_mutex_;  // one hop at a time
   std::atomic<uint64_t> epoch_{0};  // bumped by reset(): a hop of an older epoch is dropped

@@ -12,6 +12,7 @@
 #include "audio/speech_audio.h"
 #include "core/error.h"
 #include "motion/frame_steps.h"
+#include "motion/motion_beats.h"
 #include "spoken_speech.h"
 #include "stream/gesture_stream.h"
 
@@ -247,6 +248,33 @@ TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
   const std::vector<double> steps = frame_step_degrees(with.data(), int64_t(with.size()) / d, d);
   const double largest_elsewhere = *std::max_element(steps.begin(), steps.begin() + 20);
   for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], 2 * largest_elsewhere) << "step " << f;
+}
+
+TEST_F(Stream, ReportsTheStrokesOfItsMotionAsItGoes) {
+  GestureStream stream(model_, options());
+  std::vector<int64_t> strokes;
+  for (int64_t at = 0; at < speech_->size(); at += 640) {
+    stream.push(speech_->samples.data() + at, std::min<int64_t>(640, speech_->size() - at), kSpeechSampleRate, 1);
+    stream.process();
+    while (const auto event = stream.poll_event()) {
+      EXPECT_EQ(event->kind, StreamEvent::Kind::kStroke);
+      EXPECT_LT(event->frame, stream.frames_ready());  // reported once its frames are out
+      EXPECT_DOUBLE_EQ(event->seconds, double(event->frame) / 15);
+      strokes.push_back(event->frame);
+    }
+  }
+  stream.end_speech();
+  stream.process();
+  while (const auto event = stream.poll_event()) strokes.push_back(event->frame);
+  // The same beats the BC metric finds in the whole streamed motion.
+  const std::vector<float> motion = read_all(stream);
+  const int64_t frames = int64_t(motion.size()) / stream.pose_dim();
+  const MotionBeats beats =
+      motion_beats(SkeletonKind::kTedExpressive, motion.data(), frames, official_bc_normalization(SkeletonKind::kTedExpressive));
+  EXPECT_EQ(strokes, beats.frames);
+  EXPECT_GT(strokes.size(), 3u);
+  stream.reset();
+  EXPECT_FALSE(stream.poll_event());
 }
 
 TEST_F(Stream, RefusesKeyframesInFramesAlreadyGivenOut) {
