@@ -447,7 +447,7 @@ C2G2_API c2g2_status c2g2_session_cancel(c2g2_session* session);
  * from a sample's arrival to its pose is at most (hop_frames / fps +
  * lookahead_seconds) plus one hop's compute time. What a stream gives never
  * changes once readable, and depends only on the speech, the options and the
- * seed: not on chunk sizes, timing or threads.
+ * seed: not on chunk sizes, timing or which thread computes the hops.
  *
  * THREADS: one thread pushes speech (the audio thread); any thread reads
  * poses and state (the game thread). The hops are computed either by the

@@ -4,7 +4,8 @@
 // hop samples one window ending there (sampler/rolling_window.h), with the
 // frames already emitted kept, and emits its frames, blended into the ones
 // before. What is emitted never changes, and it depends only on the speech,
-// the options and the seed: not on chunk sizes, timing or threads.
+// the options and the seed: not on chunk sizes, timing or which thread
+// computes the hops.
 //
 // Threads: push and end_speech from one thread (the audio thread), reads
 // from any, and the hops either by the host (process(), e.g. from an engine's
