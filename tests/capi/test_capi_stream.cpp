@@ -51,10 +51,11 @@ class CApiStream : public ::testing::Test {
 c2g2_model* CApiStream::model_ = nullptr;
 
 // An engine's frame loop: the audio thread pushes 20 ms chunks at twice
-// real time, the game thread reads the newest readable pose at 60 Hz (of
-// the audio clock) until the stream is finished. Returns the frames read.
+// real time, the game thread reads the pose of each 60 Hz tick of the speech
+// (waiting where it is not ready yet) until the end of the speech, then the
+// stream must be finished. Returns the poses read.
 int64_t play(c2g2_stream* stream, const std::vector<int16_t>& speech, int32_t pose_dim, std::string& problem) {
-  std::atomic<bool> audio_done{false};
+  const double seconds = double(speech.size() / 2) / 48000;
   std::thread audio([&] {
     const int64_t chunk = 960;  // 20 ms at 48 kHz
     for (int64_t at = 0; at < int64_t(speech.size() / 2); at += chunk) {
@@ -64,28 +65,27 @@ int64_t play(c2g2_stream* stream, const std::vector<int16_t>& speech, int32_t po
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     if (c2g2_stream_end_speech(stream) != C2G2_OK) problem = std::string("end: ") + c2g2_last_error_message();
-    audio_done = true;
   });
   std::vector<float> pose(static_cast<size_t>(pose_dim));
   int64_t reads = 0;
-  int32_t finished = 0;
-  for (double t = 0; !finished; t += 1.0 / 60) {
+  for (int64_t tick = 0; double(tick) / 60 <= seconds && problem.empty();) {
     size_t written = 0;
-    const c2g2_status status = c2g2_stream_read_time(stream, t, pose.data(), pose.size(), &written);
+    const c2g2_status status = c2g2_stream_read_time(stream, double(tick) / 60, pose.data(), pose.size(), &written);
     if (status == C2G2_OK) {
       ++reads;
+      ++tick;
       for (float v : pose)
         if (!std::isfinite(v)) problem = "a non-finite pose value";
     } else if (status == C2G2_NOT_READY) {
-      t -= 1.0 / 60;  // an underrun: ask again
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // an underrun: ask again
     } else {
       problem = std::string("read: ") + c2g2_last_error_message();
-      break;
     }
-    if (audio_done) c2g2_stream_finished(stream, &finished);
   }
   audio.join();
+  int32_t finished = 0;
+  if (problem.empty() && (c2g2_stream_finished(stream, &finished) != C2G2_OK || !finished))
+    problem = "the stream did not finish the line";
   return reads;
 }
 
@@ -98,7 +98,7 @@ TEST_F(CApiStream, AnEngineLoopWithTheStreamsWorker) {
   std::string problem;
   const int64_t reads = play(stream, stereo_speech(3.0), pose_dim, problem);
   EXPECT_EQ(problem, "");
-  EXPECT_GT(reads, 150);  // 3 s at 60 Hz, less what was read after the last frame
+  EXPECT_EQ(reads, 181);  // every 60 Hz tick of 3 s
   int64_t frames = 0;
   ASSERT_C2G2_OK(c2g2_stream_frames_ready(stream, &frames));
   EXPECT_EQ(frames, 45);
