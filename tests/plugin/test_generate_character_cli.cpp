@@ -48,6 +48,18 @@ TEST_F(GenerateCharacter, WritesTheAnimatedMannequinAndAPreview) {
   EXPECT_NEAR(back.clips[0].duration, double(take_frame_count(window_count(samples)) - 1) / 15.0, 1e-3);
   EXPECT_GE(back.clips[0].duration, double(samples) / 16000.0 - 1.0 / 15.0);
   EXPECT_GT(fs::file_size(png), 1000u);
+  // The take's gesture strokes travel with the animation, as markers in its extras.
+  const GltfDocument doc = read_gltf_document(out);
+  const auto& markers = doc.json["animations"][0]["extras"]["c2g2_markers"];
+  ASSERT_TRUE(markers.is_array()) << doc.json["animations"][0].dump();
+  ASSERT_FALSE(markers.empty());
+  double previous = -1;
+  for (const auto& marker : markers) {
+    EXPECT_EQ(marker["kind"], "stroke");
+    EXPECT_GT(marker["time"].get<double>(), previous);
+    previous = marker["time"].get<double>();
+  }
+  EXPECT_LE(previous, back.clips[0].duration);
 }
 
 // A user's .glb that already has a clip: the mannequin animated once, then

@@ -147,6 +147,7 @@ void run_generate(const GenerateArgs& a) {
   Motion& motion = a.real_length ? *result.real : result.unit;
   motion.provenance[a.text.empty() ? "audio" : "text"] = a.text.empty() ? a.audio : a.text;
   if (animate) {
+    job.animation.markers = stroke_markers(result.unit);
     const RetargetJobReport report = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(report.text().c_str(), stderr);
     return;

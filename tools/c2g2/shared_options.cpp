@@ -5,6 +5,7 @@
 
 #include "audio/audio_report.h"
 #include "core/error.h"
+#include "motion/motion_beats.h"
 #include "synthetic/speech_synth.h"
 
 namespace c2g2::cli {
@@ -35,6 +36,15 @@ SpeechAudio input_speech(const std::string& audio, const std::string& text, bool
   if (!quiet)
     for (const std::string& warning : audio_warnings(speech.report)) std::fprintf(stderr, "c2g2: warning: %s\n", warning.c_str());
   return speech;
+}
+
+std::vector<TimelineMarker> stroke_markers(const Motion& motion) {
+  std::vector<TimelineMarker> markers;
+  if (motion.representation != DirRepresentation::kUnit || motion.frames < 1) return markers;
+  for (const int64_t frame :
+       motion_beats(motion.skeleton, motion.dirs.data(), motion.frames, official_bc_normalization(motion.skeleton)).frames)
+    markers.push_back({double(frame) / motion.fps, "stroke", ""});
+  return markers;
 }
 
 }  // namespace c2g2::cli

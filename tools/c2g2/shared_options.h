@@ -8,6 +8,8 @@
 #include <string>
 
 #include "audio/speech_audio.h"
+#include "gltf/gltf_animation_export.h"
+#include "motion/motion.h"
 
 namespace c2g2::cli {
 
@@ -23,5 +25,9 @@ std::string default_model_dir();
 // the built-in espeak-ng voice); warnings about the audio go to stderr
 // unless `quiet`.
 SpeechAudio input_speech(const std::string& audio, const std::string& text, bool quiet);
+
+// The motion's gesture strokes (its motion beats, motion/motion_beats.h) as
+// the markers an exported glTF animation carries in its extras.
+std::vector<TimelineMarker> stroke_markers(const Motion& motion);
 
 }  // namespace c2g2::cli

@@ -210,6 +210,7 @@ void run_stream(const StreamArgs& a) {
       {"playback_delay_ms", a.realtime ? nlohmann::json(playback_delay * 1000) : nlohmann::json(nullptr)},
   };
   if (animate) {
+    for (const nlohmann::json& event : events) job.animation.markers.push_back({event["seconds"].get<double>(), "stroke", ""});
     const RetargetJobReport written = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(written.text().c_str(), stderr);
   } else {
