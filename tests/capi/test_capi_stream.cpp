@@ -264,8 +264,7 @@ TEST_F(CApiStream, DestroyingAStreamWhileItsWorkerComputesReturns) {
   const std::vector<int16_t> speech = stereo_speech(3.0);
   ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data(), int64_t(speech.size() / 2), 2, 48000));
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  c2g2_stream_destroy(stream);
-  SUCCEED();
+  c2g2_stream_destroy(stream);  // a hang or a crash here fails the test
 }
 
 // Four characters on screen: four streams on one model, each with its own

@@ -7,18 +7,13 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/number_text.h"
 
 namespace c2g2 {
 namespace {
 
 // Bounds the scratch memory whatever the channel count.
 constexpr int64_t kBlockSamples = 1 << 18;
-
-std::string seconds_text(double seconds) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.3f s", seconds);
-  return text;
-}
 
 }  // namespace
 

@@ -21,10 +21,13 @@ c2g2_stream_options default_stream_options() {
   return o;
 }
 
-StreamOptions stream_options_from(const c2g2_stream_options* given) {
-  const c2g2_stream_options o =
-      given ? read_struct(*given, default_stream_options(), C2G2_STRUCT_STREAM_OPTIONS, "options")
-            : default_stream_options();
+// A caller's options (of any size this library takes, or NULL), with the defaults for what it lacks.
+c2g2_stream_options read_stream_options(const c2g2_stream_options* given) {
+  return given ? read_struct(*given, default_stream_options(), C2G2_STRUCT_STREAM_OPTIONS, "options")
+               : default_stream_options();
+}
+
+StreamOptions stream_options_from(const c2g2_stream_options& o) {
   StreamOptions s;
   s.lookahead_seconds = unless_negative(o.lookahead_seconds, "options->lookahead_seconds").value_or(kDefaultStreamLookaheadSeconds);
   s.hop_frames = o.hop_frames;
@@ -75,11 +78,9 @@ C2G2_API c2g2_status c2g2_stream_create(const c2g2_model* model, const c2g2_stre
   return guarded("c2g2_stream_create", [&] {
     require_handle(model, "model");
     require(out_stream, "out_stream");
-    const int32_t worker = options ? read_struct(*options, default_stream_options(), C2G2_STRUCT_STREAM_OPTIONS,
-                                                 "options").worker_thread
-                                   : 0;
-    auto stream = std::make_unique<c2g2_stream>(model->model, stream_options_from(options));
-    if (worker) stream->stream.start_worker();
+    const c2g2_stream_options o = read_stream_options(options);
+    auto stream = std::make_unique<c2g2_stream>(model->model, stream_options_from(o));
+    if (o.worker_thread) stream->stream.start_worker();
     *out_stream = stream.release();
   });
 }

@@ -58,11 +58,11 @@ RollingResult RollingSampler::sample(const RollingWindow& window, const std::fun
   model::FrameAnchoredNoise noise(run_->plan().seed, window.first_frame);
   StepHooks hooks;
   if (keep_going) hooks.progress = [&](int64_t, int64_t) { return keep_going(); };
-  const WindowResult sampled =
-      sample_window(*run_, wav, frames.slice(0, 0, kSeedFrames), noise, &target, keep_going ? &hooks : nullptr);
+  const torch::Tensor sampled =
+      sample_window_latent(*run_, wav, frames.slice(0, 0, kSeedFrames), noise, &target, keep_going ? &hooks : nullptr);
   // The known frames keep their latents exactly, so their codes do not change.
-  const torch::Tensor latent = target.latent * target.mask + sampled.latent * (1 - target.mask);
-  const torch::Tensor decoded = pack_.vqvae.ptr()->decode(pack_.vqvae.ptr()->quantize_latent(latent).quantized);
+  const torch::Tensor latent = target.latent * target.mask + sampled * (1 - target.mask);
+  const torch::Tensor decoded = decode_window(pack_, latent);
   return {values(decoded[0]), values(latent[0])};
 }
 

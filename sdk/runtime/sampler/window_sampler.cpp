@@ -44,8 +44,8 @@ const model::VarianceScheduleImpl& SamplerRun::schedule() const {
   return respaced_ ? *respaced_ : *pack_.ldm.ptr()->diffusion_net->var_sched;
 }
 
-WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
-                           model::NoiseSource& noise, const RepaintTarget* repaint, const StepHooks* hooks) {
+torch::Tensor sample_window_latent(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
+                                   model::NoiseSource& noise, const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
   const model::ModelPack& pack = run.pack();
   const GenerationPlan& plan = run.plan();
@@ -53,15 +53,23 @@ WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, cons
   GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, plan.as_run), plan.guidance_scale,
                           run.fast_predictor());
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
+  if (plan.sampler == SamplerKind::kDdim)
+    return sample_ddim(denoiser, run.schedule(), shape, plan.steps, plan.ddim_eta, noise, repaint, hooks);
+  DdpmOptions ddpm;
+  ddpm.smoothing_t0 = pack.manifest.smoothing_t0;
+  return sample_ddpm(denoiser, run.schedule(), shape, noise, ddpm, repaint, hooks);
+}
+
+torch::Tensor decode_window(const model::ModelPack& pack, const torch::Tensor& latent) {
+  torch::NoGradGuard no_grad;
+  return pack.vqvae.ptr()->decode(pack.vqvae.ptr()->quantize_latent(latent).quantized);
+}
+
+WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
+                           model::NoiseSource& noise, const RepaintTarget* repaint, const StepHooks* hooks) {
   WindowResult r;
-  if (plan.sampler == SamplerKind::kDdim) {
-    r.latent = sample_ddim(denoiser, run.schedule(), shape, plan.steps, plan.ddim_eta, noise, repaint, hooks);
-  } else {
-    DdpmOptions ddpm;
-    ddpm.smoothing_t0 = pack.manifest.smoothing_t0;
-    r.latent = sample_ddpm(denoiser, run.schedule(), shape, noise, ddpm, repaint, hooks);
-  }
-  r.dir_vec = pack.vqvae.ptr()->decode(pack.vqvae.ptr()->quantize_latent(r.latent).quantized);
+  r.latent = sample_window_latent(run, wav, seed, noise, repaint, hooks);
+  r.dir_vec = decode_window(run.pack(), r.latent);
   return r;
 }
 

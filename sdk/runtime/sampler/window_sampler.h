@@ -48,6 +48,14 @@ class SamplerRun {
   model::VarianceSchedule respaced_{nullptr};
 };
 
+// The sampler's x_0 (1×34×d) alone, and its quantised decode (1×34×D):
+// the two halves of sample_window, for callers that change the latent in
+// between (the rolling window of a live stream).
+torch::Tensor sample_window_latent(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
+                                   model::NoiseSource& noise, const RepaintTarget* repaint = nullptr,
+                                   const StepHooks* hooks = nullptr);
+torch::Tensor decode_window(const model::ModelPack& pack, const torch::Tensor& latent);
+
 WindowResult sample_window(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
                            model::NoiseSource& noise, const RepaintTarget* repaint = nullptr,
                            const StepHooks* hooks = nullptr);

@@ -7,6 +7,7 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "motion/motion_beats.h"
 #include "sampler/generation_plan.h"
 #include "sampler/repaint_regions.h"
@@ -21,12 +22,6 @@ int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1)
 
 // The first 16 kHz sample of motion frame `frame` (frames before the start are negative).
 int64_t frame_first_sample(int64_t frame) { return floor_div(frame * kSpeechSampleRate, kMotionFps); }
-
-std::string seconds_text(double seconds) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f s", seconds);
-  return text;
-}
 
 // The weight of the last emitted frame's offset from the window's own decode
 // at the i-th new frame: the seam fades out over the overlap frames.
@@ -46,24 +41,22 @@ GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const St
 
 GestureStream::~GestureStream() { stop_worker(); }
 
-void GestureStream::push(const float* interleaved, int64_t frames, int sample_rate, int channels) {
+template <class Sample>
+void GestureStream::push_chunk(const Sample* interleaved, int64_t frames, int sample_rate, int channels) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     check_worker_locked();
     speech_.push(interleaved, frames, sample_rate, channels);
-    stats_.speech_samples = speech_.size();
   }
   wake_.notify_all();
 }
 
+void GestureStream::push(const float* interleaved, int64_t frames, int sample_rate, int channels) {
+  push_chunk(interleaved, frames, sample_rate, channels);
+}
+
 void GestureStream::push(const int16_t* interleaved, int64_t frames, int sample_rate, int channels) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    check_worker_locked();
-    speech_.push(interleaved, frames, sample_rate, channels);
-    stats_.speech_samples = speech_.size();
-  }
-  wake_.notify_all();
+  push_chunk(interleaved, frames, sample_rate, channels);
 }
 
 void GestureStream::end_speech() {
@@ -72,7 +65,6 @@ void GestureStream::end_speech() {
     check_worker_locked();
     speech_.finish();
     speech_ended_ = true;
-    stats_.speech_samples = speech_.size();
   }
   wake_.notify_all();
 }
@@ -204,7 +196,7 @@ bool GestureStream::run_hop() {
     speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach() - kWindowFrames));
     ++stats_.hops;
     stats_.compute_seconds += seconds;
-    stats_.frames_ready = frames_ready = emitted_;
+    frames_ready = emitted_;
     ready = ready_;
   }
   if (ready) ready(frames_ready);
@@ -391,7 +383,10 @@ void GestureStream::read_time(double seconds, float* unit_dirs) const {
 
 StreamStats GestureStream::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return stats_;
+  StreamStats s = stats_;
+  s.speech_samples = speech_.size();
+  s.frames_ready = emitted_;
+  return s;
 }
 
 }  // namespace c2g2

@@ -116,6 +116,8 @@ class GestureStream {
 
  private:
   struct Hop;
+  template <class Sample>
+  void push_chunk(const Sample* interleaved, int64_t frames, int sample_rate, int channels);
   bool hop_due_locked() const;
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
@@ -143,7 +145,7 @@ class GestureStream {
   int64_t emitted_ = 0;
   std::vector<float> provisional_;  // the last hop's frames after emitted_
   std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
-  StreamStats stats_;
+  StreamStats stats_;  // hops and compute; speech_samples and frames_ready are filled in by stats()
   ReadyFn ready_;
   std::optional<Error> worker_failure_;
   std::deque<StreamEvent> events_;

@@ -1,24 +1,14 @@
 #include "stream/stream_plan.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "sampler/take_layout.h"
 
 namespace c2g2 {
-namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
-
 StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& options) {
   require_trained_diffusion(manifest, "model pack '" + manifest.name + "'");
   StreamPlan plan;
@@ -30,15 +20,15 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   const double max_lookahead = double(sampler::kStrideFrames - plan.hop_frames) / kMotionFps;
   if (!std::isfinite(options.lookahead_seconds) || options.lookahead_seconds < 0 ||
       options.lookahead_seconds > max_lookahead + 1e-9)
-    fail(ErrorCode::kInvalidArgument, "lookahead " + number(options.lookahead_seconds) + " s is outside 0 .. " +
-                                          number(max_lookahead) + " s (2 s less the hop of " +
+    fail(ErrorCode::kInvalidArgument, "lookahead " + short_number(options.lookahead_seconds) + " s is outside 0 .. " +
+                                          short_number(max_lookahead) + " s (2 s less the hop of " +
                                           std::to_string(plan.hop_frames) + " frames)");
   plan.lookahead_frames = std::llround(options.lookahead_seconds * kMotionFps);
   if (!std::isfinite(options.history_seconds) || options.history_seconds < kMinStreamHistorySeconds ||
       options.history_seconds > kMaxStreamHistorySeconds)
-    fail(ErrorCode::kInvalidArgument, "history " + number(options.history_seconds) + " s is outside " +
-                                          number(kMinStreamHistorySeconds) + " .. " +
-                                          number(kMaxStreamHistorySeconds) + " s");
+    fail(ErrorCode::kInvalidArgument, "history " + short_number(options.history_seconds) + " s is outside " +
+                                          short_number(kMinStreamHistorySeconds) + " .. " +
+                                          short_number(kMaxStreamHistorySeconds) + " s");
   plan.history_frames = static_cast<int64_t>(std::ceil(options.history_seconds * kMotionFps));
   if (options.steps < 0)
     fail(ErrorCode::kInvalidArgument, "steps " + std::to_string(options.steps) + " is negative (0 = the default, " +

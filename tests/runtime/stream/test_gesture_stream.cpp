@@ -312,18 +312,19 @@ TEST_F(Stream, BadInputIsRefusedAndTheStreamGoesOn) {
   EXPECT_EQ(stream.frames_ready(), frames_of(Waveform{std::vector<float>(2000)}));
 }
 
-TEST_F(Stream, DestroyingAStreamStopsItsWorkerAtOnce) {
+TEST_F(Stream, ResetAndDestructionStopTheWorkersHopInFlight) {
   StreamOptions o = options();
-  o.steps = 200;  // a slow hop, so that destruction meets one in flight
+  o.steps = 200;  // hops slow enough to be met in flight
   auto stream = std::make_unique<GestureStream>(model_, o);
   stream->start_worker();
   stream->push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  stream->reset();  // drops the hop in flight
+  stream->reset();  // the hop in flight belongs to the speech just cleared
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(stream->frames_ready(), 0) << "a hop of the cleared speech was emitted after the reset";
   stream->push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   stream.reset();  // joins the worker: returns within one sampler step
-  SUCCEED();
 }
 
 }  // namespace
