@@ -158,7 +158,7 @@ TEST_F(CApiStream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   o.lookahead_seconds = 2.5;
   c2g2_stream* stream = nullptr;
   EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
-  EXPECT_NE(std::string(c2g2_last_error_message()).find("lookahead 2.5 s is outside 0 .. 1.86667 s"), std::string::npos)
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("lookahead 2.5 s is outside 0 .. 2 s"), std::string::npos)
       << c2g2_last_error_message();
   EXPECT_EQ(stream, nullptr);
   o = fast(0);
@@ -175,11 +175,11 @@ TEST_F(CApiStream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
   double latency = 0;
   ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
-  EXPECT_DOUBLE_EQ(latency, (3 + 8) / 15.0);
+  EXPECT_DOUBLE_EQ(latency, 0.5);  // the default look-ahead; the hop of 3 frames is shorter
   c2g2_stream_destroy(stream);
   ASSERT_C2G2_OK(c2g2_stream_create(model_, nullptr, &stream));
   ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
-  EXPECT_DOUBLE_EQ(latency, (2 + 8) / 15.0);
+  EXPECT_DOUBLE_EQ(latency, 0.5);
   c2g2_stream_destroy(stream);
 }
 

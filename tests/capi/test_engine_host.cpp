@@ -39,7 +39,7 @@ TEST(EngineHost, PlaysALiveStreamInAGameLoop) {
       std::string(C2G2_ENGINE_HOST_STREAM) + " " + C2G2_CAPI_LIBRARY + " " +
       c2g2::test::shell_quote(c2g2::test::default_model_dir()) + " 2 2>&1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("2.0 s of speech in 20 ms chunks, latency 667 ms"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2.0 s of speech in 20 ms chunks, latency 500 ms"), std::string::npos) << r.output;
   // 2 s of speech at 60 Hz: about 120 reads in all, read or missed.
   const size_t at = r.output.find(" poses read");
   ASSERT_NE(at, std::string::npos) << r.output;

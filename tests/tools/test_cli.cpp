@@ -142,7 +142,7 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_EQ(report["frames"], m.frames);
   EXPECT_EQ(report["chunks"], (samples + 639) / 640);
   EXPECT_EQ(report["hops"], (m.frames + 2) / 3);
-  EXPECT_DOUBLE_EQ(report["latency_setting_ms"].get<double>(), (3 + 3) / 15.0 * 1000);
+  EXPECT_DOUBLE_EQ(report["latency_setting_ms"].get<double>(), 200);  // the look-ahead, as long as the hop
   EXPECT_GT(report["realtime_factor"].get<double>(), 0);
   EXPECT_GT(report["offline_p99_step_deg"].get<double>(), 0);
   EXPECT_TRUE(report["playback_delay_ms"].is_null());

@@ -129,7 +129,7 @@ void run_stream(const StreamArgs& a) {
   });
   stream.start_worker();
   const double duration = speech.duration_seconds();
-  const double latency_setting = double(stream.plan().window_reach()) / kMotionFps;
+  const double latency_setting = stream.plan().latency_seconds();
   const double playback_delay = latency_setting + kPlaybackAllowanceSeconds;
   int64_t underruns = 0;
   std::thread game;
@@ -162,7 +162,7 @@ void run_stream(const StreamArgs& a) {
                        {"sampler", "ddim"},
                        {"steps", std::to_string(plan.generation.steps)},
                        {"seed", std::to_string(plan.generation.seed)},
-                       {"lookahead_frames", std::to_string(plan.lookahead_frames)},
+                       {"lookahead_samples", std::to_string(plan.lookahead_samples)},
                        {"hop_frames", std::to_string(plan.hop_frames)},
                        {a.text.empty() ? "audio" : "text", a.text.empty() ? a.audio : a.text}};
 
@@ -190,7 +190,7 @@ void run_stream(const StreamArgs& a) {
       {"speech_seconds", duration},
       {"model", model->manifest().name},
       {"settings",
-       {{"lookahead_s", double(plan.lookahead_frames) / kMotionFps},
+       {{"lookahead_s", double(plan.lookahead_samples) / kSpeechSampleRate},
         {"hop_frames", plan.hop_frames},
         {"steps", plan.generation.steps},
         {"threads", plan.generation.threads},

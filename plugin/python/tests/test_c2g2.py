@@ -307,7 +307,7 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         self.assertEqual(whole.events(), [])
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
-        self.assertAlmostEqual(chunked.latency, (2 + 3) / 15.0)
+        self.assertAlmostEqual(chunked.latency, 0.2)  # the look-ahead, longer than the hop
         for at in range(0, len(self.speech), 320):  # 20 ms chunks
             chunked.push(self.speech[at:at + 320])
             chunked.process()

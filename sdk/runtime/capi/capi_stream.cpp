@@ -162,7 +162,7 @@ C2G2_API c2g2_status c2g2_stream_finished(const c2g2_stream* stream, int32_t* ou
 
 C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, double* out_seconds) {
   return get_property("c2g2_stream_latency_seconds", stream, "stream", out_seconds, [](const c2g2_stream& s) {
-    return double(s.stream.plan().window_reach()) / s.stream.model().manifest().fps;
+    return s.stream.plan().latency_seconds();
   });
 }
 

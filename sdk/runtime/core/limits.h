@@ -23,9 +23,11 @@ constexpr int kMaxThreads = 1024;
 // stride (30 frames, 2 s), since each window starts from 4 emitted frames.
 constexpr int64_t kMaxStreamHopFrames = 30;
 constexpr int64_t kDefaultStreamHopFrames = 2;      // 133 ms at 15 fps
-constexpr double kMaxStreamLookaheadSeconds = 2.0;  // less the hop
+constexpr double kMaxStreamLookaheadSeconds = 2.0;  // the frames a window holds beyond its seed
 constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
+constexpr int64_t kStreamGuessFrames = 7;          // a window's frames past the hop it emits, at least
+constexpr int64_t kStreamBlendFrames = 16;         // a hop's frames blended from the hop before's guess
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
 // Poses stay readable this long after they were emitted.

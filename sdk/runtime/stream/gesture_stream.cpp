@@ -23,10 +23,11 @@ int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1)
 // The first 16 kHz sample of motion frame `frame` (frames before the start are negative).
 int64_t frame_first_sample(int64_t frame) { return floor_div(frame * kSpeechSampleRate, kMotionFps); }
 
-// The weight of the last emitted frame's offset from the window's own decode
-// at the i-th new frame: the seam fades out over the overlap frames.
-float join_weight(int64_t i) {
-  return i < sampler::kOverlapFrames ? float(sampler::kOverlapFrames - i) / float(sampler::kOverlapFrames + 1) : 0.0f;
+// The weight of a hop's own decode at its i-th new frame against the guess
+// the hop before made of it: frames close to those already emitted lean on
+// the earlier guess, so that no decode meets the next with a jump.
+float fresh_weight(int64_t i) {
+  return i < kStreamBlendFrames ? float(i + 1) / float(kStreamBlendFrames + 1) : 1.0f;
 }
 
 }  // namespace
@@ -37,7 +38,8 @@ GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const St
       pose_dim_(model_->manifest().pose_dim),
       mean_(model_->manifest().mean_dir_vec),
       sampler_(std::make_unique<sampler::RollingSampler>(model_->pack(), plan_.generation)),
-      latent_dim_(sampler_->latent_dim()) {}
+      latent_dim_(sampler_->latent_dim()),
+      provisional_(size_t(kWindowFrames * pose_dim_), 0.0f) {}
 
 GestureStream::~GestureStream() { stop_worker(); }
 
@@ -79,7 +81,7 @@ void GestureStream::reset() {
     history_.clear();
     latent_history_.clear();
     history_first_ = emitted_ = 0;
-    provisional_.clear();
+    provisional_.assign(size_t(kWindowFrames * pose_dim_), 0.0f);
     keyframes_.clear();
     events_.clear();
     next_stroke_candidate_ = 2;
@@ -92,10 +94,13 @@ int64_t GestureStream::speech_frames_locked() const {
   return (speech_.size() * kMotionFps + kSpeechSampleRate - 1) / kSpeechSampleRate;
 }
 
+int64_t GestureStream::due_sample_locked() const {
+  return std::max(frame_first_sample(emitted_) + plan_.lookahead_samples, frame_first_sample(emitted_ + plan_.hop_frames));
+}
+
 bool GestureStream::hop_due_locked() const {
   if (speech_ended_) return emitted_ < speech_frames_locked();
-  const int64_t window_end = emitted_ + plan_.window_reach();
-  return frame_first_sample(window_end - kWindowFrames) + kWindowSamples <= speech_.size();
+  return due_sample_locked() <= speech_.size();
 }
 
 // What one hop samples, gathered under the lock.
@@ -112,7 +117,7 @@ bool GestureStream::run_hop() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!hop_due_locked()) return false;
     hop.emitted = emitted_;
-    hop.first = emitted_ + plan_.window_reach() - kWindowFrames;
+    hop.first = emitted_ + plan_.window_reach - kWindowFrames;
     hop.epoch = epoch_.load();
     hop.window.first_frame = hop.first;
     hop.window.known = emitted_ - hop.first;
@@ -136,8 +141,11 @@ bool GestureStream::run_hop() {
                                   : &latent_history_[size_t((f - history_first_) * latent_dim_)];
       std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
     }
-    hop.window.audio.resize(size_t(kWindowSamples));
-    speech_.copy(frame_first_sample(hop.first), kWindowSamples, hop.window.audio.data());
+    // The speech the hop waited for, silence after it: whatever more a chunk
+    // brought is left for the next hop, so chunk sizes do not change the motion.
+    hop.window.audio.assign(size_t(kWindowSamples), 0.0f);
+    const int64_t window_sample = frame_first_sample(hop.first);
+    speech_.copy(window_sample, std::min(due_sample_locked() - window_sample, kWindowSamples), hop.window.audio.data());
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -162,17 +170,18 @@ bool GestureStream::run_hop() {
     }
     const int64_t limit = speech_ended_ ? speech_frames_locked() : hop.emitted + plan_.hop_frames;
     const int64_t emit = std::min(plan_.hop_frames, limit - hop.emitted);
+    // The new frames: the window's decode, blended from the last hop's guess.
     const std::vector<float>& decoded = sampled.frames;
-    const int64_t last_known = hop.window.known - 1;
-    std::vector<float> offset(static_cast<size_t>(pose_dim_));
-    for (int64_t k = 0; k < pose_dim_; ++k)
-      offset[size_t(k)] = hop.window.frames[size_t(last_known * pose_dim_ + k)] - decoded[size_t(last_known * pose_dim_ + k)];
-    // The new frames: the window's decode, faded from the last emitted frame.
     const int64_t known = hop.window.known;
-    std::vector<float> fresh(size_t((kWindowFrames - known) * pose_dim_));
-    for (int64_t j = known; j < kWindowFrames; ++j)
-      for (int64_t k = 0; k < pose_dim_; ++k)
-        fresh[size_t((j - known) * pose_dim_ + k)] = decoded[size_t(j * pose_dim_ + k)] + offset[size_t(k)] * join_weight(j - known);
+    const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
+    std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
+    for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
+      const float w = fresh_weight(i);
+      for (int64_t k = 0; k < pose_dim_; ++k) {
+        float& v = fresh[size_t(i * pose_dim_ + k)];
+        v = w * v + (1 - w) * provisional_[size_t(i * pose_dim_ + k)];
+      }
+    }
     hit_keyframes(hop.window, fresh);
     provisional_.clear();
     for (int64_t j = known; j < kWindowFrames; ++j) {
@@ -193,7 +202,7 @@ bool GestureStream::run_hop() {
       latent_history_.erase(latent_history_.begin(), latent_history_.begin() + (keep_from - history_first_) * latent_dim_);
       history_first_ = keep_from;
     }
-    speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach() - kWindowFrames));
+    speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach - kWindowFrames));
     ++stats_.hops;
     stats_.compute_seconds += seconds;
     frames_ready = emitted_;

@@ -1,11 +1,14 @@
 // A live stream: speech pushed as it arrives, gestures read back a bounded
 // time later. The stream works in hops of plan.hop_frames frames; a hop is
-// due when the speech reaches plan.lookahead_frames past its last frame. Each
-// hop samples one window ending there (sampler/rolling_window.h), with the
-// frames already emitted kept, and emits its frames, blended into the ones
-// before. What is emitted never changes, and it depends only on the speech,
-// the options and the seed: not on chunk sizes, timing or which thread
-// computes the hops.
+// due when the speech reaches the look-ahead past its first frame (and its
+// own frames' end). Each hop samples one window reaching plan.window_reach
+// frames past the frames emitted (silence past the speech it waited for),
+// with the frames already emitted kept (sampler/rolling_window.h), and emits
+// its first frames, blended from the guess the hop before made of them; the
+// rest of the window is its guess for the next hop. A stream starts from the
+// rest pose as its guess. What is emitted never changes, and it depends only
+// on the speech, the options and the seed: not on chunk sizes, timing or
+// which thread computes the hops.
 //
 // Threads: push and end_speech from one thread (the audio thread), reads
 // from any, and the hops either by the host (process(), e.g. from an engine's
@@ -118,6 +121,7 @@ class GestureStream {
   struct Hop;
   template <class Sample>
   void push_chunk(const Sample* interleaved, int64_t frames, int sample_rate, int channels);
+  int64_t due_sample_locked() const;  // the speech the next hop waits for
   bool hop_due_locked() const;
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
@@ -143,7 +147,9 @@ class GestureStream {
   std::vector<float> latent_history_;  // their sampled latents
   int64_t history_first_ = 0;
   int64_t emitted_ = 0;
-  std::vector<float> provisional_;  // the last hop's frames after emitted_
+  // The last hop's guess of the frames after emitted_; a stream starts from
+  // the rest pose, so its first frames blend out of it.
+  std::vector<float> provisional_;
   std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
   StreamStats stats_;  // hops and compute; speech_samples and frames_ready are filled in by stats()
   ReadyFn ready_;

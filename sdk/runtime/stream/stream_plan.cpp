@@ -1,5 +1,6 @@
 #include "stream/stream_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -17,13 +18,13 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
                                           std::to_string(kMaxStreamHopFrames) + " (0 = the default, " +
                                           std::to_string(kDefaultStreamHopFrames) + ")");
   plan.hop_frames = options.hop_frames ? options.hop_frames : kDefaultStreamHopFrames;
-  const double max_lookahead = double(sampler::kStrideFrames - plan.hop_frames) / kMotionFps;
   if (!std::isfinite(options.lookahead_seconds) || options.lookahead_seconds < 0 ||
-      options.lookahead_seconds > max_lookahead + 1e-9)
+      options.lookahead_seconds > kMaxStreamLookaheadSeconds)
     fail(ErrorCode::kInvalidArgument, "lookahead " + short_number(options.lookahead_seconds) + " s is outside 0 .. " +
-                                          short_number(max_lookahead) + " s (2 s less the hop of " +
-                                          std::to_string(plan.hop_frames) + " frames)");
-  plan.lookahead_frames = std::llround(options.lookahead_seconds * kMotionFps);
+                                          short_number(kMaxStreamLookaheadSeconds) + " s");
+  plan.lookahead_samples = std::llround(options.lookahead_seconds * kSpeechSampleRate);
+  const int64_t heard_frames = (plan.lookahead_samples * kMotionFps + kSpeechSampleRate - 1) / kSpeechSampleRate;
+  plan.window_reach = std::min(sampler::kStrideFrames, std::max(heard_frames, plan.hop_frames + kStreamGuessFrames));
   if (!std::isfinite(options.history_seconds) || options.history_seconds < kMinStreamHistorySeconds ||
       options.history_seconds > kMaxStreamHistorySeconds)
     fail(ErrorCode::kInvalidArgument, "history " + short_number(options.history_seconds) + " s is outside " +
@@ -44,6 +45,10 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   generation.pin_radius = options.keyframe_radius;
   plan.generation = plan_generation(manifest, /*has_speaker_decoder=*/false, generation, 0);
   return plan;
+}
+
+double StreamPlan::latency_seconds() const {
+  return std::max(double(lookahead_samples) / kSpeechSampleRate, double(hop_frames) / kMotionFps);
 }
 
 }  // namespace c2g2

@@ -12,8 +12,9 @@
 namespace c2g2 {
 
 struct StreamOptions {
-  // Future speech each emitted frame is sampled with, in seconds: 0 (the
-  // lowest latency) up to kMaxStreamLookaheadSeconds less the hop.
+  // Speech heard past the start of the newest frames before a hop computes
+  // them, in seconds: 0 (the lowest latency: a hop waits for its own frames'
+  // speech) up to kMaxStreamLookaheadSeconds.
   double lookahead_seconds = kDefaultStreamLookaheadSeconds;
   // Frames one hop emits (1 .. kMaxStreamHopFrames); 0 = the default.
   int64_t hop_frames = 0;
@@ -32,10 +33,18 @@ struct StreamOptions {
 struct StreamPlan {
   GenerationPlan generation;  // DDIM, steps, eta, guidance, seed, threads, kernels
   int64_t hop_frames = kDefaultStreamHopFrames;
-  int64_t lookahead_frames = 0;
+  // A hop waits for this many 16 kHz samples past the start of its first
+  // frame, and at least for its own frames' speech.
+  int64_t lookahead_samples = 0;
+  // A hop's window ends this far past the frames emitted: over the speech it
+  // waited for, and kStreamGuessFrames or more beyond its own frames, sampled
+  // with silence where no speech has come, so that the next hop has a guess
+  // to blend from (gesture_stream.cpp).
+  int64_t window_reach = 0;
   int64_t history_frames = 0;
-  int64_t window_reach() const { return hop_frames + lookahead_frames; }  // a hop's window ends this far past the emitted frames
+  double latency_seconds() const;  // from a frame's first sample to the hop that computes it, compute aside
 };
+
 
 // Throws kInvalidArgument naming the option at fault.
 StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& options);

@@ -41,6 +41,19 @@ class Stream : public ::testing::Test {
 
   // Pushes the speech in chunks of `chunk` samples, processing after each,
   // ends it and returns every frame (unit direction vectors).
+  // Per frame, the mean angle of the bones from the dataset's mean pose.
+  std::vector<double> angles_from_mean(const std::vector<float>& motion) const {
+    const std::vector<float>& mean = model_->manifest().mean_dir_vec;
+    const int64_t d = int64_t(mean.size()), frames = int64_t(motion.size()) / d;
+    std::vector<double> angles(static_cast<size_t>(frames));
+    for (int64_t f = 0; f < frames; ++f) {
+      std::vector<float> pair(motion.begin() + f * d, motion.begin() + (f + 1) * d);
+      pair.insert(pair.end(), mean.begin(), mean.end());
+      angles[size_t(f)] = frame_step_degrees(pair.data(), 2, d)[0];
+    }
+    return angles;
+  }
+
   static std::vector<float> stream_all(GestureStream& stream, const Waveform& speech, int64_t chunk) {
     for (int64_t at = 0; at < speech.size(); at += chunk) {
       stream.push(speech.samples.data() + at, std::min(chunk, speech.size() - at), kSpeechSampleRate, 1);
@@ -94,25 +107,25 @@ TEST_F(Stream, WorkerThreadGivesTheSameMotionAsProcess) {
   }
 }
 
-TEST_F(Stream, PosesAreReadyALookaheadAndAHopAfterTheSpeech) {
+TEST_F(Stream, PosesAreReadyOnceTheLookaheadPastThemIsHeard) {
   for (const double lookahead : {0.0, 0.5}) {
     GestureStream stream(model_, options(lookahead));
-    const int64_t reach = stream.plan().window_reach();
+    const StreamPlan& plan = stream.plan();
+    // A hop waits for the look-ahead past its first frame's start, and for its own frames.
+    const auto due = [&](int64_t first) {
+      return std::max(first * 16000 / 15 + plan.lookahead_samples, (first + plan.hop_frames) * 16000 / 15);
+    };
     for (int64_t at = 0; at + 800 <= speech_->size(); at += 800) {
       stream.push(speech_->samples.data() + at, 800, kSpeechSampleRate, 1);
-      const int64_t ready = stream.process();
-      // A hop is due once its window's audio is in: ready + reach frames of speech.
-      const int64_t heard = (at + 800) * 15 / 16000;
-      // The last hop's window ended within the speech heard; the next one's does not.
-      if (ready > 0)
-        EXPECT_LE(ready - stream.plan().hop_frames + reach, heard + 1) << "at " << at << ", lookahead " << lookahead;
-      EXPECT_GE(ready + reach, heard) << "at " << at << ", lookahead " << lookahead;
-      EXPECT_EQ(ready % stream.plan().hop_frames, 0);
+      const int64_t ready = stream.process(), heard = at + 800;
+      if (ready > 0) EXPECT_LE(due(ready - plan.hop_frames), heard) << "at " << at << ", lookahead " << lookahead;
+      EXPECT_GT(due(ready), heard) << "at " << at << ", lookahead " << lookahead;
+      EXPECT_EQ(ready % plan.hop_frames, 0);
     }
   }
 }
 
-TEST_F(Stream, JoinsStayWithinTwiceTheRoughestStepsOfTheSameSpeechOffline) {
+TEST_F(Stream, JoinsStayWithinTheRoughestStepsOfTheSameSpeechOffline) {
   StreamOptions defaults;
   defaults.threads = 1;
   GestureStream stream(model_, defaults);
@@ -130,9 +143,7 @@ TEST_F(Stream, JoinsStayWithinTwiceTheRoughestStepsOfTheSameSpeechOffline) {
     join_max = std::max(join_max, steps[size_t(f - 1)]);
   std::printf("join max %.2f deg, offline p99 %.2f deg, streamed p99 %.2f deg\n", join_max, offline_p99,
               percentile(steps, 99));
-  // The target is the offline p99 itself; with the shipped model the newest
-  // frames of a window change more than offline frames do (docs/streaming.md).
-  EXPECT_LE(join_max, 2 * offline_p99);
+  EXPECT_LE(join_max, offline_p99);
 }
 
 TEST_F(Stream, SilenceGivesRestingMotionThatNeitherFreezesNorDrifts) {
@@ -141,20 +152,50 @@ TEST_F(Stream, SilenceGivesRestingMotionThatNeitherFreezesNorDrifts) {
   const std::vector<float> motion = stream_all(stream, Waveform{silence}, 1600);
   const int64_t d = stream.pose_dim(), frames = int64_t(motion.size()) / d;
   ASSERT_EQ(frames, 300);
-  const std::vector<float>& mean = model_->manifest().mean_dir_vec;
-  // The largest angle of any bone from the dataset's mean pose, per frame.
-  std::vector<double> from_mean(static_cast<size_t>(frames));
-  for (int64_t f = 0; f < frames; ++f) {
-    std::vector<float> pair(motion.begin() + f * d, motion.begin() + (f + 1) * d);
-    pair.insert(pair.end(), mean.begin(), mean.end());
-    from_mean[size_t(f)] = frame_step_degrees(pair.data(), 2, d)[0];
-  }
+  const std::vector<double> from_mean = angles_from_mean(motion);
   const double early = *std::max_element(from_mean.begin(), from_mean.begin() + 75);
   const double late = *std::max_element(from_mean.end() - 75, from_mean.end());
   std::printf("silence: %.1f deg from the mean pose in the first 5 s, %.1f in the last 5 s\n", early, late);
   EXPECT_LT(late, early + 10.0);  // no drift away from rest
   const std::vector<double> steps = frame_step_degrees(motion.data(), frames, d);
   EXPECT_GT(percentile(steps, 50), 0.01);  // not frozen
+}
+
+TEST_F(Stream, StartsAtRestAndRestsInTheSilencesAroundSpeech) {
+  // 1 s of silence, the speech, 2 s of silence, the speech again, 2 s of silence.
+  const auto silence = [](double seconds) { return std::vector<float>(size_t(seconds * kSpeechSampleRate), 0.0f); };
+  std::vector<float> line = silence(1);
+  for (const std::vector<float>& part : {speech_->samples, silence(2), speech_->samples, silence(2)})
+    line.insert(line.end(), part.begin(), part.end());
+  StreamOptions defaults;
+  defaults.threads = 1;
+  GestureStream stream(model_, defaults);
+  const std::vector<float> motion = stream_all(stream, Waveform{line}, 320);
+  const int64_t d = stream.pose_dim(), frames = int64_t(motion.size()) / d;
+  const std::vector<double> from_mean = angles_from_mean(motion), steps = frame_step_degrees(motion.data(), frames, d);
+  const int64_t speech_frames = speech_->size() * 15 / 16000, first_gap = 15 + speech_frames + 8;
+  const auto span = [](const std::vector<double>& v, int64_t from, int64_t to) {
+    return std::vector<double>(v.begin() + from, v.begin() + to);
+  };
+  // Motion (the median step) and distance from the mean pose, while speaking and in the silences.
+  const auto motion_in = [&](int64_t from, int64_t count) { return percentile(span(steps, from, from + count), 50); };
+  const auto away_in = [&](int64_t from, int64_t count) { return percentile(span(from_mean, from, from + count), 50); };
+  const int64_t after = frames - 15;
+  std::printf("median step: speaking %.2f deg, between %.2f, after %.2f; from the mean pose: frame 0 %.1f deg, "
+              "speaking %.1f, between %.1f, after %.1f\n",
+              motion_in(15, speech_frames), motion_in(first_gap, 15), motion_in(after, 14), from_mean[0],
+              away_in(15, speech_frames), away_in(first_gap, 15), away_in(after, 15));
+  EXPECT_LT(from_mean[0], 0.25 * away_in(15, speech_frames));  // the first frame blends out of the rest pose
+  for (const int64_t quiet : {first_gap, after}) {
+    EXPECT_LT(motion_in(quiet, 14), motion_in(15, speech_frames)) << "frame " << quiet;  // calmer than speech,
+    EXPECT_GT(motion_in(quiet, 14), 0.01) << "frame " << quiet;                         // not frozen,
+    EXPECT_LT(away_in(quiet, 15), away_in(15, speech_frames) + 10) << "frame " << quiet;  // and not drifting off
+  }
+  // Into and out of the speech without a jump.
+  double roughest = 0;
+  for (const int64_t edge : {int64_t(15), 15 + speech_frames, frames - 30 - speech_frames, frames - 30})
+    for (int64_t f = edge - 4; f < edge + 4; ++f) roughest = std::max(roughest, steps[size_t(f)]);
+  EXPECT_LE(roughest, percentile(steps, 99));
 }
 
 TEST_F(Stream, RefusesReadsOfTheFutureAndOfDroppedFrames) {
@@ -219,8 +260,9 @@ std::vector<float> raised_pose(int64_t pose_dim) {
 TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
   GestureStream plain(model_, options(0.5)), pinned(model_, options(0.5));
   const int64_t d = pinned.pose_dim(), at = 40;
-  const std::vector<float> pose = raised_pose(d);
   const std::vector<float> without = stream_all(plain, *speech_, 320);
+  // A pose the character takes elsewhere, as a gesture clip's frame would be.
+  const std::vector<float> pose(without.begin() + 12 * d, without.begin() + 13 * d);
   // Inserted while the stream runs, once poses up to frame 20 are out.
   std::vector<float> with;
   for (int64_t i = 0; i < speech_->size(); i += 320) {
@@ -244,10 +286,12 @@ TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
     if (f != at) EXPECT_LT(distance(with, f), distance(without, f)) << "frame " << f;
   for (int64_t f = 0; f < 20; ++f)
     for (int64_t k = 0; k < d; ++k) ASSERT_EQ(with[size_t(f * d + k)], without[size_t(f * d + k)]) << "frame " << f;
-  // No jump into or out of it: every step near the keyframe within the steps of the stream elsewhere.
+  // No jump into or out of it: every step near the keyframe within the
+  // roughest step of the stream without it.
   const std::vector<double> steps = frame_step_degrees(with.data(), int64_t(with.size()) / d, d);
-  const double largest_elsewhere = *std::max_element(steps.begin(), steps.begin() + 20);
-  for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], 2 * largest_elsewhere) << "step " << f;
+  const std::vector<double> plain_steps = frame_step_degrees(without.data(), int64_t(without.size()) / d, d);
+  const double roughest = *std::max_element(plain_steps.begin(), plain_steps.end());
+  for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], roughest) << "step " << f;
 }
 
 TEST_F(Stream, ReportsTheStrokesOfItsMotionAsItGoes) {

@@ -32,26 +32,35 @@ void expect_refused(const StreamOptions& options, const std::string& words) {
 TEST(StreamPlan, DefaultsLookHalfASecondAheadWithDdim) {
   const StreamPlan plan = plan_stream(trained_manifest(), {});
   EXPECT_EQ(plan.hop_frames, 2);
-  EXPECT_EQ(plan.lookahead_frames, 8);
-  EXPECT_EQ(plan.window_reach(), 10);
+  EXPECT_EQ(plan.lookahead_samples, 8000);
+  EXPECT_DOUBLE_EQ(plan.latency_seconds(), 0.5);
+  EXPECT_EQ(plan.window_reach, 2 + kStreamGuessFrames);  // 7.5 frames of speech, then guesses in silence
   EXPECT_EQ(plan.generation.sampler, SamplerKind::kDdim);
   EXPECT_EQ(plan.generation.steps, kDefaultStreamSteps);
   EXPECT_EQ(plan.generation.threads, 1);
   EXPECT_EQ(plan.history_frames, std::llround(kDefaultStreamHistorySeconds * 15));
 }
 
-TEST(StreamPlan, LookaheadIsRoundedToFramesAndFitsWithTheHopInAStride) {
+TEST(StreamPlan, WindowsReachOverTheLookaheadAndPastTheHopWithinAStride) {
   StreamOptions o;
-  o.lookahead_seconds = 0.5;
-  EXPECT_EQ(plan_stream(trained_manifest(), o).lookahead_frames, 8);  // 7.5 frames, rounded
+  o.lookahead_seconds = 0;
+  o.hop_frames = 1;
+  StreamPlan plan = plan_stream(trained_manifest(), o);
+  EXPECT_EQ(plan.window_reach, 1 + kStreamGuessFrames);
+  EXPECT_DOUBLE_EQ(plan.latency_seconds(), 1 / 15.0);  // a hop waits for its own frames
+  o.lookahead_seconds = 1.0;
+  o.hop_frames = 4;
+  plan = plan_stream(trained_manifest(), o);
+  EXPECT_EQ(plan.window_reach, 15);
+  EXPECT_DOUBLE_EQ(plan.latency_seconds(), 1.0);
   o.hop_frames = 30;
   o.lookahead_seconds = 0;
-  EXPECT_EQ(plan_stream(trained_manifest(), o).window_reach(), 30);
+  EXPECT_EQ(plan_stream(trained_manifest(), o).window_reach, 30);
   o.hop_frames = 1;
-  o.lookahead_seconds = 29.0 / 15;
-  EXPECT_EQ(plan_stream(trained_manifest(), o).window_reach(), 30);
-  o.lookahead_seconds = 29.5 / 15;
-  expect_refused(o, "lookahead 1.96667 s is outside 0 .. 1.93333 s");
+  o.lookahead_seconds = kMaxStreamLookaheadSeconds;
+  EXPECT_EQ(plan_stream(trained_manifest(), o).window_reach, 30);
+  o.lookahead_seconds = 2.01;
+  expect_refused(o, "lookahead 2.01 s is outside 0 .. 2 s");
 }
 
 TEST(StreamPlan, RefusesEachBadOptionByName) {
