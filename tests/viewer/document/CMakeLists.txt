@@ -1,6 +1,6 @@
 # Tests of the viewer's document component: the document and its invariants,
 # undo/redo, session files (round trip, bad files, schema) and the background
-# generation worker on the real default model.
+# generation worker and live mode's stream driver on the real default model.
 if(NOT TARGET valijson)
   find_package(valijson REQUIRED)
 endif()
@@ -28,3 +28,8 @@ c2g2_viewer_add_test(viewer_generation_worker_test
   SOURCES test_generation_worker.cpp
   LABELS document
   LIBS ${document_test_libs})
+
+c2g2_viewer_add_test(viewer_live_stream_job_test
+  SOURCES test_live_stream_job.cpp
+  LABELS document
+  LIBS c2g2_viewer_document)
