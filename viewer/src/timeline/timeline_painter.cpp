@@ -27,8 +27,9 @@ struct Painter {
 
   float frame_x(double frame) const { return layout.lanes_left + static_cast<float>(view.frame_to_pixel(frame)); }
   float take_lanes_bottom() const {
-    return std::min(layout.scrollbar_top, layout.take_lane_top(static_cast<int>(scene.input.takes.size())));
+    return std::min(layout.scrollbar_top, layout.take_lane_top(scene.input.lane_count()));
   }
+  float live_lane_top() const { return layout.take_lane_top(static_cast<int>(scene.input.takes.size())); }
   double last_visible_frame() const { return view.first_frame() + view.visible_frames(); }
 
   void ruler() const {
@@ -134,6 +135,33 @@ struct Painter {
     }
   }
 
+  // The live lane: computed frames, then the latency band up to the speech
+  // received (also marked across the audio lane), then the strokes.
+  void live_lane() const {
+    const TimelineLive& live = scene.input.live;
+    if (!live.shown) return;
+    const float top = live_lane_top();
+    const float bottom = top + layout.take_lane_height;
+    if (top >= layout.scrollbar_top) return;
+    draw->AddRectFilled(ImVec2(layout.lanes_left, top), ImVec2(layout.lanes_right, bottom), style.lane_background);
+    const float ready_x = frame_x(static_cast<double>(live.frames_ready));
+    const float received_x = frame_x(live.received_seconds * scene.input.fps);
+    draw->AddRectFilled(ImVec2(frame_x(0.0), top + kIntervalInset), ImVec2(ready_x, bottom - kIntervalInset),
+                        style.live_ready);
+    if (received_x > ready_x)
+      draw->AddRectFilled(ImVec2(ready_x, top + kIntervalInset), ImVec2(received_x, bottom - kIntervalInset),
+                          style.live_latency);
+    draw->AddLine(ImVec2(received_x, layout.audio_lane_top), ImVec2(received_x, bottom), style.live_received);
+    const float r = style.pin_radius;
+    for (double stroke : live.stroke_seconds) {
+      const float x = frame_x(stroke * scene.input.fps);
+      if (x < layout.lanes_left - r || x > layout.lanes_right + r) continue;
+      draw->AddTriangleFilled(ImVec2(x - r, top + 1.0f), ImVec2(x + r, top + 1.0f), ImVec2(x, top + 1.0f + 2.0f * r),
+                              style.live_stroke);
+      draw->AddLine(ImVec2(x, top + 2.0f * r), ImVec2(x, bottom), style.live_stroke);
+    }
+  }
+
   void selection() const {
     if (scene.selection.empty()) return;
     const float left = frame_x(static_cast<double>(scene.selection.begin));
@@ -192,6 +220,19 @@ struct Painter {
       header_text(text_top, take == scene.current_take ? style.text : style.text_dim, input.takes[take].name.c_str());
       draw->PopClipRect();
     }
+    live_header();
+  }
+
+  void live_header() const {
+    const TimelineLive& live = scene.input.live;
+    const float top = live_lane_top();
+    if (!live.shown || top >= layout.scrollbar_top) return;
+    char text[64];
+    if (std::isfinite(live.p95_latency_seconds))
+      std::snprintf(text, sizeof text, "Live  p95 %.0f ms", live.p95_latency_seconds * 1000.0);
+    else
+      std::snprintf(text, sizeof text, "Live");
+    header_text(top + 0.5f * (layout.take_lane_height - ImGui::GetTextLineHeight()), style.live_received, text);
   }
 
   void scrollbar() const {
@@ -216,6 +257,7 @@ void paint_timeline(ImDrawList* draw, const TimelineScene& scene) {
   draw->PushClipRect(ImVec2(layout.lanes_left, layout.min.y), ImVec2(layout.lanes_right, layout.scrollbar_top), true);
   painter.take_lanes();
   painter.audio_lane();
+  painter.live_lane();
   painter.ruler();  // its grid lines go over the lane backgrounds
   painter.pin_lane();
   painter.selection();

@@ -41,6 +41,10 @@ struct TimelineStyle {
   ImU32 pin_selected = IM_COL32(255, 240, 120, 255);
   ImU32 pin_line = IM_COL32(230, 120, 200, 70);
   ImU32 playhead = IM_COL32(255, 80, 70, 255);
+  ImU32 live_ready = IM_COL32(90, 190, 120, 170);     // frames the stream has computed
+  ImU32 live_latency = IM_COL32(255, 170, 60, 110);   // from poses ready to speech received
+  ImU32 live_received = IM_COL32(255, 170, 60, 255);  // the edge of the speech received
+  ImU32 live_stroke = IM_COL32(80, 230, 255, 255);
 };
 
 }  // namespace c2g2::viewer

@@ -47,6 +47,12 @@ void validate(const TimelineInput& input, const TimelineState* state) {
                              std::to_string(input.selection.end) + ") lies outside the " +
                              std::to_string(input.frame_count) + " frames");
   }
+  const TimelineLive& live = input.live;
+  if (live.shown && (live.frames_ready < 0 || live.frames_ready > input.frame_count))
+    throw std::runtime_error("timeline: live frames ready " + std::to_string(live.frames_ready) + " lie outside the " +
+                             std::to_string(input.frame_count) + " frames");
+  if (live.shown && !std::isfinite(live.received_seconds))
+    throw std::runtime_error("timeline: live speech received is not finite");
   require_sorted(input.pin_frames, true, "pin frames");
   require_sorted(input.onset_frames, false, "onset frames");
 }
@@ -404,15 +410,15 @@ class TimelineFrame {
 
 }  // namespace
 
-float timeline_height(const TimelineStyle& style, int take_count) {
+float timeline_height(const TimelineStyle& style, int lane_count) {
   return style.ruler_height + style.pin_lane_height + style.audio_lane_height +
-         style.take_lane_height * static_cast<float>(std::max(take_count, 0)) + style.scrollbar_height;
+         style.take_lane_height * static_cast<float>(std::max(lane_count, 0)) + style.scrollbar_height;
 }
 
 TimelineEvents draw_timeline(const char* id, const TimelineInput& input, TimelineState* state,
                              const TimelineStyle& style, ImVec2 size) {
   validate(input, state);
-  if (size.y <= 0.0f) size.y = timeline_height(style, static_cast<int>(input.takes.size()));
+  if (size.y <= 0.0f) size.y = timeline_height(style, input.lane_count());
   TimelineEvents events;
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
   if (ImGui::BeginChild(id, size, false, flags)) events = TimelineFrame(input, state, style).run();

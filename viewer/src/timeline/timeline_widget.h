@@ -1,7 +1,7 @@
 // The timeline widget (Dear ImGui 1.86, draw-list code, shaped like
 // ImSequencer / im-neo-sequencer): frame ruler, keyframe pins, the audio
-// waveform with onsets, one lane per take, the selection band and the
-// playhead, with zoom and scroll.
+// waveform with onsets, one lane per take, live mode's lane, the selection
+// band and the playhead, with zoom and scroll.
 //
 // It owns no document data. Each frame the app passes a TimelineInput
 // describing the document, the widget's own TimelineState by pointer (zoom,
@@ -37,6 +37,17 @@ struct TimelineTake {
   std::vector<FrameInterval> edited_intervals;  // intervals that were in-betweened
 };
 
+// Live mode's lane, below the take lanes: the frames the stream has
+// computed, the band between them and the speech received so far (the
+// latency as it runs) and the gesture strokes the stream reported.
+struct TimelineLive {
+  bool shown = false;
+  int64_t frames_ready = 0;  // [0, frame_count]
+  double received_seconds = 0.0;
+  std::vector<double> stroke_seconds;
+  double p95_latency_seconds = 0.0;  // NaN before the first frame is ready
+};
+
 struct TimelineInput {
   int64_t frame_count = 0;
   double fps = 15.0;
@@ -48,6 +59,10 @@ struct TimelineInput {
   std::vector<int64_t> pin_frames;  // ascending, no repeats
   FrameInterval selection;          // empty: none
   double playhead_seconds = 0.0;
+  TimelineLive live;
+
+  // Take lanes and the live lane.
+  int lane_count() const { return static_cast<int>(takes.size()) + (live.shown ? 1 : 0); }
 };
 
 enum class TimelineDrag { kNone, kScrub, kSelect, kSelectBegin, kSelectEnd, kPin, kScrollbar };
@@ -121,7 +136,7 @@ struct TimelineEvents {
 TimelineEvents draw_timeline(const char* id, const TimelineInput& input, TimelineState* state,
                              const TimelineStyle& style = TimelineStyle(), ImVec2 size = ImVec2(0.0f, 0.0f));
 
-// The natural height of the timeline for `take_count` take lanes.
-float timeline_height(const TimelineStyle& style, int take_count);
+// The natural height of the timeline for `lane_count` take (and live) lanes.
+float timeline_height(const TimelineStyle& style, int lane_count);
 
 }  // namespace c2g2::viewer
