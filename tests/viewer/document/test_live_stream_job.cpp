@@ -109,6 +109,11 @@ TEST_F(LiveStreamJobTest, StreamsTheWholeLineAndMeasuresItsLatency) {
   EXPECT_EQ(motion_pose(motion.get(), take_frames - 1), *job.read_frame(job.line_frames() - 1));
   EXPECT_NE(motion_pose(motion.get(), 10), motion_pose(motion.get(), 30));
   EXPECT_THROW(job.motion(job.line_frames() - 1), std::runtime_error);
+  // One frame as a motion of its own, for the viewport.
+  const MotionHandle frame = job.frame_motion(20);
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(motion_info(frame.get()).frames, 1);
+  EXPECT_EQ(motion_pose(frame.get(), 0), *job.read_frame(20));
 }
 
 TEST_F(LiveStreamJobTest, FramesAreNotReadyBeforeTheStreamComputedThem) {
@@ -116,6 +121,7 @@ TEST_F(LiveStreamJobTest, FramesAreNotReadyBeforeTheStreamComputedThem) {
   settings.speed = 4.0;
   const LiveStreamJob job(model_, speech(kSpeechSeconds), settings);
   EXPECT_FALSE(job.read_frame(job.line_frames() - 1).has_value());
+  EXPECT_FALSE(job.frame_motion(job.line_frames() - 1));
   EXPECT_THROW(job.motion(64), std::runtime_error);  // not finished yet
 }
 

@@ -190,9 +190,18 @@ MotionHandle LiveStreamJob::motion(int64_t frames) const {
                                  size_t(pose_dim_), &written),
           "live mode: reading frame " + std::to_string(source));
   }
+  return make_motion(dirs, frames);
+}
+
+MotionHandle LiveStreamJob::frame_motion(int64_t frame) const {
+  const std::optional<Pose> pose = read_frame(frame);
+  return pose ? make_motion(*pose, 1) : nullptr;
+}
+
+MotionHandle LiveStreamJob::make_motion(const std::vector<float>& dirs, int64_t frames) const {
   c2g2_motion* motion = nullptr;
   check(c2g2_motion_create(skeleton_.c_str(), C2G2_REPRESENTATION_UNIT, fps_, frames, dirs.data(), dirs.size(), &motion),
-        "live mode: making the take");
+        "live mode: making a motion of the streamed poses");
   return adopt(motion);
 }
 

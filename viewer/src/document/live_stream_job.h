@@ -83,6 +83,9 @@ class LiveStreamJob {
   double clock_seconds() const;
   // The pose of `frame`, or nothing while it is not computed yet.
   std::optional<Pose> read_frame(int64_t frame) const;
+  // The same pose as a one-frame unit motion (to retarget for the viewport);
+  // empty while it is not computed yet.
+  MotionHandle frame_motion(int64_t frame) const;
   // Once finished: the line as a unit motion of `frames` frames (the
   // document's take length, which covers at least the line): the frames
   // streamed, the last one held to the end. Throws before the job finished.
@@ -101,6 +104,7 @@ class LiveStreamJob {
   bool wait_until_clock(double seconds);  // false when asked to stop
   void take_events();
   void fail(const std::string& message);
+  MotionHandle make_motion(const std::vector<float>& dirs, int64_t frames) const;
   static void on_ready(int64_t frames_ready, void* self);
 
   const LiveStreamSettings settings_;
