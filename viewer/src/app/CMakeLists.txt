@@ -1,7 +1,8 @@
 # c2g2_viewer_app: the controller, the ImGui interface, the frame loops
-# (window and headless) and the script runner; c2g2-viewer: the executable.
+# (window and headless), live mode's playback and the script runner; c2g2-viewer: the executable.
 add_library(c2g2_viewer_app STATIC
   take_preview.cpp
+  live_playback.cpp
   viewer_controller.cpp
   viewer_ui.cpp
   ui_frames.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 
@@ -55,6 +56,8 @@ void ViewerController::open_model(const std::string& pack_dir) {
   const TakeShape shape = worker->take_shape();
   const ModelFacts facts = read_model_facts(model);
   edit("Open model", [&](Document& d) { d.set_model(pack_dir, shape); });
+  forget_live();
+  model_ = model;
   worker_ = std::move(worker);
   fps_ = facts.fps;
   option_limits_ = facts.limits;
@@ -67,6 +70,7 @@ void ViewerController::open_audio(const std::string& path) {
   worker_->load_speech(path);
   const TakeShape shape = worker_->take_shape();
   edit("Open speech", [&](Document& d) { d.set_audio(path, shape); });
+  forget_live();
   refresh_speech_views();
   view.selection = {};
   seek(0.0);
@@ -109,6 +113,8 @@ void ViewerController::load_session(const std::string& path) {
   const ModelFacts facts = read_model_facts(model);
   fps_ = facts.fps;
   option_limits_ = facts.limits;
+  forget_live();
+  model_ = model;
   worker_ = std::move(worker);
   character_ = std::move(character);
   ++character_revision_;
@@ -155,7 +161,70 @@ bool ViewerController::busy() const { return worker_ && worker_->busy(); }
 
 float ViewerController::progress() const { return worker_ ? worker_->progress() : 0.0f; }
 
+void ViewerController::start_live() {
+  if (!worker_) throw std::runtime_error("live mode: open a model first");
+  if (frame_count() == 0) throw std::runtime_error("live mode: open speech first");
+  if (live_playing()) throw std::runtime_error("live mode is already running: stop it first");
+  LiveStreamSettings stream = live_settings;
+  stream.seed = settings.seed;
+  stream.ddim_eta = settings.ddim_eta;
+  stream.guidance_scale = settings.guidance_scale;
+  live_.reset();  // the last run's stream goes before the next one starts
+  live_ = std::make_unique<LivePlayback>(model_, worker_->speech_samples(), stream);
+  live_take_ = kNoTake;
+  // At real time the speech is heard as it is fed; faster, it would be noise.
+  if (stream.speed == 1.0) audio_->play_from(0.0);
+  else audio_->pause();
+  view.playhead_seconds = 0.0;
+  status_ = "Live: streaming " + document().data().audio_path;
+}
+
+void ViewerController::forget_live() {
+  live_.reset();
+  live_take_ = kNoTake;
+}
+
+void ViewerController::stop_live() {
+  if (!live_playing()) return;
+  live_.reset();
+  audio_->pause();
+  status_ = "Live mode stopped: the line made no take";
+}
+
+std::optional<std::string> ViewerController::update_live() {
+  if (!live_playing()) return std::nullopt;
+  try {
+    live_->update();
+    view.playhead_seconds = std::min(live_->playhead_seconds(), double(std::max<int64_t>(0, frame_count() - 1)) / fps_);
+    const LiveStreamProgress& p = live_->progress();
+    if (!p.error.empty()) throw std::runtime_error(p.error);
+    if (p.finished && live_take_ == kNoTake) {
+      const LiveStreamSettings& s = live_->job().settings();
+      Take take;
+      take.name = document().unused_take_name("Live");
+      take.unit = live_->job().motion(frame_count());
+      take.settings = SamplerSettings{Sampler::kDdim, s.steps, s.ddim_eta, s.seed, s.guidance_scale};
+      const std::string name = take.name;
+      edit("Add " + name, [&](Document& d) {
+        live_take_ = d.add_take(std::move(take));
+        d.set_current_take(live_take_);
+      });
+      char latency[96];
+      std::snprintf(latency, sizeof latency, "latency p95 %.0f ms (setting %.0f ms)", live_->latency().p95 * 1000,
+                    live_->job().latency_setting_seconds() * 1000);
+      status_ = "Streamed " + name + ": " + latency;
+    }
+  } catch (const std::exception& e) {
+    live_.reset();
+    audio_->pause();
+    status_ = std::string("Live mode failed: ") + e.what();
+    return status_;
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> ViewerController::update() {
+  if (auto error = update_live()) return error;
   if (!worker_) return std::nullopt;
   std::optional<GenerationResult> result = worker_->poll();
   if (!result) return std::nullopt;
@@ -276,6 +345,7 @@ void ViewerController::seek(double seconds) {
 }
 
 void ViewerController::advance_playhead() {
+  if (live_playing()) return;  // update() moves it with the stream
   if (!audio_->playing()) return;
   const double end = frame_count() > 0 ? double(frame_count() - 1) / fps_ : 0.0;
   view.playhead_seconds = std::min(audio_->position(), end);
@@ -305,6 +375,14 @@ TimelineInput ViewerController::timeline_input() const {
   for (const auto& pin : d.pins) in.pin_frames.push_back(pin.first);
   in.selection = view.selection;
   in.playhead_seconds = view.playhead_seconds;
+  if (live_) {
+    const LiveStreamProgress& p = live_->progress();
+    in.live.shown = true;
+    in.live.frames_ready = std::min(p.frames_ready, in.frame_count);
+    in.live.received_seconds = p.received_seconds;
+    in.live.stroke_seconds = p.strokes;
+    in.live.p95_latency_seconds = live_->latency().p95;
+  }
   return in;
 }
 
@@ -313,6 +391,12 @@ ViewportScene ViewerController::viewport_scene() {
   scene.layout = view.layout;
   scene.show_grid = view.show_grid;
   scene.camera = view.camera;
+  if (live_playing()) {
+    const LivePlayback::Pose& pose = live_->pose(*character_, character_revision_);
+    scene.character_pose = pose.character;
+    scene.stick_figure = pose.figure;
+    return scene;
+  }
   const DocumentData& d = document().data();
   if (d.current_take == kNoTake) return scene;
   const Take& current = document().take(d.current_take);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/live_playback.h"
 #include "app/take_preview.h"
 #include "audio/audio_player.h"
 #include "document/generation_worker.h"
@@ -61,13 +62,32 @@ class ViewerController {
   void cancel();
   bool busy() const;
   float progress() const;
-  // Call once per frame: a finished run becomes the current take (an undoable
-  // step); returns the error of a failed one (a cancelled one only sets the
-  // status line).
+  // Call once per frame: a finished run, or a live line streamed to its end,
+  // becomes the current take (an undoable step); returns the error of a
+  // failed one (a cancelled one only sets the status line).
   std::optional<std::string> update();
   // Blocks until the running job has ended and update()s (scripts); returns
   // the error of a failed run.
   std::optional<std::string> wait();
+
+  // Live mode: the document's speech streamed as if it were live, the
+  // character playing the stream's poses behind it. The stream's own
+  // settings apply to the next start; its seed, DDIM eta and guidance are
+  // the sampler settings'. When the line has streamed, it becomes the
+  // current take ("Live 1", an undoable step); a line stopped early leaves
+  // no take. Opening other sources stops it.
+  LiveStreamSettings live_settings;
+  // Throws std::runtime_error without model or speech, while live mode
+  // runs, or with the stream's message when it refuses the settings.
+  void start_live();
+  void stop_live();
+  // From start_live() until the playhead has played the line (or stop_live()).
+  bool live_playing() const { return live_ && live_->playing(); }
+  // The last live run, kept (for the timeline and the readouts) until the
+  // next one or other speech; null before the first.
+  const LivePlayback* live() const { return live_.get(); }
+  // The take the last live run made; kNoTake until its line has streamed.
+  TakeId live_take() const { return live_take_; }
 
   // Undoable edits; each throws std::runtime_error (changing nothing) when it
   // does not apply.
@@ -96,7 +116,8 @@ class ViewerController {
   void play();
   void pause();
   void seek(double seconds);
-  // While playing, moves the playhead to the audio position.
+  // While playing, moves the playhead to the audio position (in live mode
+  // update() moves it, behind the speech by the stream's latency).
   void advance_playhead();
 
   ViewState view;
@@ -125,6 +146,9 @@ class ViewerController {
 
  private:
   void refresh_speech_views();
+  std::optional<std::string> update_live();
+  // Other sources: the last live run no longer belongs to the document.
+  void forget_live();
   void edit(const std::string& label, const std::function<void(Document&)>& change);
   const Take& current_take() const;
   TakePreview& preview_of(const Take& take);
@@ -133,7 +157,10 @@ class ViewerController {
   double fps_ = 15.0;
   std::optional<c2g2_option_limits> option_limits_;
   History history_;
+  ModelHandle model_;
   std::unique_ptr<GenerationWorker> worker_;
+  std::unique_ptr<LivePlayback> live_;
+  TakeId live_take_ = kNoTake;
   std::unique_ptr<AudioPlayer> audio_;
   std::unique_ptr<CharacterPreview> character_;
   uint64_t character_revision_ = 0;

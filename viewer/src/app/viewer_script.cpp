@@ -1,9 +1,11 @@
 #include "app/viewer_script.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <thread>
 
 #include "io/file_io.h"
 #include "app/viewer_script_reader.h"
@@ -88,6 +90,76 @@ void wait_for_run(ViewerController& c) {
   if (auto message = c.wait()) throw std::runtime_error(*message);
 }
 
+// Seconds a live line may run past its own length (at its speed) before the
+// script gives up on it.
+constexpr double kLiveOverrunSeconds = 120.0;
+
+// What a live run measured, for tests and tools (docs/viewer.md).
+json live_report(const ViewerController& c) {
+  const LivePlayback& live = *c.live();
+  const LiveStreamJob& job = live.job();
+  const LiveStreamProgress& p = live.progress();
+  const LatencySummary latency = live.latency();
+  const Take* take = c.document().find_take(c.live_take());
+  return {
+      {"format", "c2g2-viewer-live-report"},
+      {"format_version", 1},
+      {"speech", c.document().data().audio_path},
+      {"speech_seconds", job.duration_seconds()},
+      {"settings",
+       {{"lookahead_s", job.settings().lookahead_seconds},
+        {"hop_frames", job.settings().hop_frames},
+        {"steps", job.settings().steps},
+        {"speed", job.settings().speed}}},
+      {"latency_setting_ms", job.latency_setting_seconds() * 1000},
+      {"latency_ms", {{"now", latency.now * 1000}, {"p50", latency.p50 * 1000}, {"p95", latency.p95 * 1000},
+                      {"max", latency.max * 1000}}},
+      {"playback_delay_ms", live.delay_seconds() * 1000},
+      {"frames", p.frames_ready},
+      {"line_frames", job.line_frames()},
+      {"strokes", p.strokes},
+      {"underruns", live.underruns()},
+      {"take", take ? json(take->name) : json(nullptr)},
+      {"take_frames", take ? json(c.frame_count()) : json(nullptr)},
+  };
+}
+
+// Live mode from its start until the playhead has played the line, polled
+// as the UI polls it; the screenshot is taken once the speech clock passes
+// `screenshot_at` (default: half the line).
+void run_live(const Action& a, const Paths& paths, ViewerController& c, const ScreenshotFn& screenshot) {
+  const std::string shot = a.has("screenshot") ? paths.out(a.string("screenshot")) : "";
+  const std::string report = a.has("report") ? paths.out(a.string("report")) : "";
+  const int width = int(a.integer("width", 64, 8192, 1280)), height = int(a.integer("height", 64, 8192, 800));
+  if (a.has("path")) c.open_audio(paths.in(a.string("path")));
+  LiveStreamSettings& s = c.live_settings;
+  if (a.has("lookahead")) s.lookahead_seconds = a.raw("lookahead").get<double>();
+  s.hop_frames = int32_t(a.integer("hop", 1, 30, s.hop_frames));
+  s.steps = a.integer("steps", 1, INT64_MAX, s.steps);  // the stream refuses more than the model allows
+  if (a.has("speed")) s.speed = a.raw("speed").get<double>();
+  c.start_live();
+  const double duration = c.live()->job().duration_seconds();
+  const double shot_at = a.has("screenshot_at") ? a.raw("screenshot_at").get<double>() : duration / 2;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(duration / s.speed + kLiveOverrunSeconds);
+  bool shot_taken = shot.empty();
+  while (c.live_playing()) {
+    if (auto error = c.update()) throw std::runtime_error(*error);
+    if (!shot_taken && c.live()->progress().clock_seconds >= shot_at) {
+      write_png_file(shot, screenshot(width, height));
+      shot_taken = true;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      c.stop_live();
+      throw std::runtime_error("the line did not finish streaming in time");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!c.live()) throw std::runtime_error(c.status());
+  if (!shot_taken) write_png_file(shot, screenshot(width, height));  // screenshot_at lies past the line
+  if (!report.empty()) write_file_atomic(report, live_report(c).dump(2) + "\n");
+}
+
 void run_action(const std::string& name, const Action& a, const Paths& paths, ViewerController& c,
                 const ScreenshotFn& screenshot) {
   if (name == "open_model") return c.open_model(paths.in(a.required_string("path")));
@@ -156,6 +228,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
     if (take == kNoTake) throw std::runtime_error("there is no take to export");
     return c.export_take(take, path);
   }
+  if (name == "live") return run_live(a, paths, c, screenshot);
   if (name == "screenshot") {
     const std::string path = paths.out(a.required_string("path"));
     const int width = int(a.integer("width", 64, 8192, 1280)), height = int(a.integer("height", 64, 8192, 800));

@@ -1,7 +1,7 @@
 // Scripted viewer sessions (`c2g2-viewer --headless --script FILE --out DIR`):
 // a JSON list of the actions a user takes in the UI — open, generate, select
-// an interval, in-between, pin, choose a speaker, undo, export, screenshot —
-// run in order against the same controller the UI drives. Format
+// an interval, in-between, pin, choose a speaker, undo, export, screenshot,
+// live mode — run in order against the same controller the UI drives. Format
 // "c2g2-viewer-script" version 1; schema: assets_schema/viewer_script.schema.json.
 #pragma once
 

@@ -1,5 +1,6 @@
 #include "app/viewer_script_reader.h"
 
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -39,6 +40,10 @@ const std::map<std::string, std::map<std::string, FieldType>>& action_fields() {
       {"layout", {{"layout", T::kString}, {"real_length", T::kBoolean}}},
       {"export", {{"path", T::kString}, {"take", T::kString}}},
       {"screenshot", {{"path", T::kString}, {"width", T::kInteger}, {"height", T::kInteger}}},
+      {"live",
+       {{"path", T::kString}, {"lookahead", T::kNumber}, {"hop", T::kInteger}, {"steps", T::kInteger},
+        {"speed", T::kNumber}, {"screenshot", T::kString}, {"screenshot_at", T::kNumber}, {"width", T::kInteger},
+        {"height", T::kInteger}, {"report", T::kString}}},
   };
   return fields;
 }
@@ -63,13 +68,25 @@ void check_type(const std::string& key, const json& value, FieldType type) {
   }
 }
 
+// A number field, when present, within [low, high].
+void check_number_range(const json& action, const char* key, double low, double high, const char* range) {
+  if (!action.contains(key)) return;
+  const double value = action[key].get<double>();
+  if (!(value >= low && value <= high)) throw std::runtime_error(std::string(key) + " must be a number " + range);
+}
+
 // The ranges the format fixes, whatever the viewer holds.
 void check_fixed_ranges(const std::string& name, const json& action) {
+  if (name == "live") {
+    check_number_range(action, "lookahead", 0.0, kMaxLiveLookaheadSeconds, "in [0, 2] (seconds)");
+    check_number_range(action, "speed", 1.0, kMaxLiveSpeed, "in [1, 64] (1: real time)");
+    check_number_range(action, "screenshot_at", 0.0, std::numeric_limits<double>::max(), "of at least 0 (seconds)");
+    return;
+  }
   if (name != "settings") return;
   if (action.contains("sampler") && action["sampler"] != "ddim" && action["sampler"] != "ddpm")
     throw std::runtime_error("sampler must be ddim or ddpm, got '" + action["sampler"].get<std::string>() + "'");
-  if (action.contains("eta") && !(action["eta"].get<double>() >= 0.0 && action["eta"].get<double>() <= 1.0))
-    throw std::runtime_error("eta must be a number in [0, 1]");
+  check_number_range(action, "eta", 0.0, 1.0, "in [0, 1]");
   if (action.contains("guidance") && !action["guidance"].is_null() && !(action["guidance"].get<double>() >= 0.0))
     throw std::runtime_error("guidance must be a number of at least 0, or null (the model's own)");
 }

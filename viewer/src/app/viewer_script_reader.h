@@ -14,6 +14,12 @@ constexpr const char* kViewerScriptFormat = "c2g2-viewer-script";
 // A script larger than this is not one a person or a tool wrote for the viewer.
 constexpr uint64_t kMaxViewerScriptBytes = uint64_t{4} << 20;
 
+// The live action's bounds that do not depend on the model: the look-ahead
+// of a stream is at most 2 s (less the hop, which the stream checks), and a
+// line runs at most this many times faster than real time.
+constexpr double kMaxLiveLookaheadSeconds = 2.0;
+constexpr double kMaxLiveSpeed = 64.0;
+
 struct ScriptAction {
   std::string name;      // "open_model", "generate", ...
   nlohmann::json fields; // the action's object; every field known and of its type

@@ -4,6 +4,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -17,6 +18,8 @@ namespace {
 constexpr float kPanelWidth = 330.0f;
 // The guidance slider's span: where the useful scales lie (scripts may go on to the model's maximum).
 constexpr double kGuidanceSliderMax = 6.0;
+// A live stream's hop and look-ahead together: at most one window stride (docs/streaming.md).
+constexpr int kMaxLiveReachFrames = 30;
 
 using Limits = std::optional<c2g2_option_limits>;
 
@@ -42,9 +45,22 @@ void source_line(const char* what, const std::string& path, const char* none) {
   if (!path.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
 }
 
-// The timeline's height for `takes` lanes (at least one, so an empty one shows).
-float timeline_height_for(size_t takes) {
-  return timeline_height(TimelineStyle(), static_cast<int>(std::max<size_t>(takes, 1)));
+// The timeline's height for `lanes` lanes (at least one, so an empty one shows).
+float timeline_height_for(size_t lanes) {
+  return timeline_height(TimelineStyle(), static_cast<int>(std::max<size_t>(lanes, 1)));
+}
+
+// The take lanes and, once live mode has run, its lane.
+size_t timeline_lanes(const ViewerController& c) {
+  return c.document().data().takes.size() + (c.live() ? 1 : 0);
+}
+
+// "640 ms", or "-" before anything was measured.
+std::string milliseconds_text(double seconds) {
+  if (!std::isfinite(seconds)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f ms", seconds * 1000.0);
+  return text;
 }
 
 bool key_pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
@@ -86,7 +102,7 @@ void ViewerUi::draw() {
   menu_bar();
 
   const float timeline_height =
-      std::max(140.0f, timeline_height_for(controller_.document().data().takes.size()));
+      std::max(140.0f, timeline_height_for(timeline_lanes(controller_)));
   const float status_height = ImGui::GetFrameHeightWithSpacing();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float top_height = std::max(100.0f, avail.y - timeline_height - status_height);
@@ -99,6 +115,7 @@ void ViewerUi::draw() {
   pins_panel();
   speaker_panel();
   view_panel();
+  live_panel();
   ImGui::PopItemWidth();
   ImGui::EndChild();
   ImGui::SameLine();
@@ -334,6 +351,47 @@ void ViewerUi::view_panel() {
   }
 }
 
+void ViewerUi::live_panel() {
+  if (!ImGui::CollapsingHeader("Live mode", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  LiveStreamSettings& s = controller_.live_settings;
+  const double fps = controller_.fps();
+  const bool playing = controller_.live_playing();
+  if (playing) ImGui::BeginDisabled();
+  // Hop and look-ahead are whole frames and together fit one 2 s window stride.
+  int hop = s.hop_frames;
+  if (ImGui::SliderInt("Hop", &hop, 1, kMaxLiveReachFrames, "%d frames")) s.hop_frames = hop;
+  int lookahead = std::min(static_cast<int>(std::lround(s.lookahead_seconds * fps)), kMaxLiveReachFrames - hop);
+  ImGui::SliderInt("Look-ahead", &lookahead, 0, kMaxLiveReachFrames - hop, "%d frames");
+  s.lookahead_seconds = lookahead / fps;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Speech each frame hears after it: more listens further ahead, and the poses come later");
+  ImGui::InputScalar("Steps per hop", ImGuiDataType_S64, &s.steps);
+  const Limits& limits = controller_.option_limits();
+  s.steps = std::clamp<int64_t>(s.steps, 1, limits ? limits->max_ddim_steps : INT64_MAX);
+  ImGui::Text("Latency setting %s", milliseconds_text((hop + lookahead) / fps).c_str());
+  if (playing) ImGui::EndDisabled();
+  if (playing) {
+    if (ImGui::Button("Stop live (L)")) controller_.stop_live();
+  } else {
+    const bool has_speech = controller_.frame_count() > 0;
+    if (!has_speech) ImGui::BeginDisabled();
+    if (ImGui::Button("Start live (L)")) act([this] { controller_.start_live(); });
+    if (!has_speech) ImGui::EndDisabled();
+  }
+  const LivePlayback* live = controller_.live();
+  if (!live) {
+    ImGui::TextDisabled("Streams the speech in 20 ms chunks as if it were live");
+    return;
+  }
+  const LiveStreamProgress& p = live->progress();
+  const LatencySummary latency = live->latency();
+  ImGui::Text("Speech %.1f / %.1f s, poses %.1f s", p.received_seconds, live->job().duration_seconds(),
+              double(p.frames_ready) / fps);
+  ImGui::Text("Latency now %s, p95 %s", milliseconds_text(latency.now).c_str(), milliseconds_text(latency.p95).c_str());
+  ImGui::Text("Playing %s behind; %zu strokes, %lld underruns", milliseconds_text(live->delay_seconds()).c_str(),
+              p.strokes.size(), static_cast<long long>(live->underruns()));
+}
+
 void ViewerUi::viewport() {
   const ImVec2 size = ImGui::GetContentRegionAvail();
   const int width = std::max(1, static_cast<int>(size.x)), height = std::max(1, static_cast<int>(size.y));
@@ -384,7 +442,7 @@ void ViewerUi::timeline() {
   TimelineEvents events;
   act([&] {
     events = draw_timeline("timeline", controller_.timeline_input(), &timeline_state_, TimelineStyle(),
-                           ImVec2(0, timeline_height_for(d.takes.size())));
+                           ImVec2(0, timeline_height_for(timeline_lanes(controller_))));
   });
   if (events.playhead_moved) controller_.seek(events.playhead_seconds);
   if (events.selection_changed) controller_.view.selection = events.selection;
@@ -405,6 +463,8 @@ void ViewerUi::shortcuts() {
   if (io.KeyCtrl && key_pressed(ImGuiKey_Z)) act([this] { controller_.undo(); });
   if (io.KeyCtrl && key_pressed(ImGuiKey_Y)) act([this] { controller_.redo(); });
   if (key_pressed(ImGuiKey_Space)) controller_.audio().playing() ? controller_.pause() : controller_.play();
+  if (!io.KeyCtrl && ImGui::IsKeyPressed('L', false))
+    act([this] { controller_.live_playing() ? controller_.stop_live() : controller_.start_live(); });
   if (controller_.busy()) return;
   if (!io.KeyCtrl && ImGui::IsKeyPressed('G', false)) act([this] { controller_.generate(); });
   if (!io.KeyCtrl && ImGui::IsKeyPressed('I', false)) act([this] { controller_.inbetween_selection(); });

@@ -1,6 +1,6 @@
 // The viewer's Dear ImGui interface over a ViewerController: menus, the
-// source / generation / take / pin / speaker panels, the 3D viewport and the
-// timeline. It builds one frame's widgets (ImGui::NewFrame must have been
+// source / generation / take / pin / speaker / view / live mode panels, the
+// 3D viewport and the timeline. It builds one frame's widgets (ImGui::NewFrame must have been
 // called) and draws the viewport into its own render target on the way; the
 // caller renders ImGui's draw data. The same code runs in a window and
 // headless.
@@ -38,6 +38,7 @@ class ViewerUi {
   void pins_panel();
   void speaker_panel();
   void view_panel();
+  void live_panel();
   void viewport();
   void timeline();
   void shortcuts();
