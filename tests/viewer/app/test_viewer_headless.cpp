@@ -1,16 +1,19 @@
 // c2g2-viewer --headless --script: a scripted in-betweening session whose
 // exported glTF changes only inside the interval and its blend frames, a
 // screenshot of the whole UI (compared with a golden on the JFK recording of
-// ../shared/assets), sessions saved and reloaded, and scripts with mistakes
+// ../shared/assets), sessions saved and reloaded, live mode streaming a line
+// onto the character and keeping it as a take, and scripts with mistakes
 // refused with the action named.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "document_test_support.h"
 #include "golden_image.h"
 #include "render/png_file.h"
 #include "viewer_app_test_support.h"
@@ -122,6 +125,140 @@ TEST(ViewerHeadless, AScriptedInbetweenOnAThirdPartyRecordingDrawsTheGoldenUi) {
                                             std::string(C2G2_TEST_SOURCE_DIR) + "/tests/viewer/app/golden/inbetween_ui.png",
                                             testing::GoldenTolerance{32, 0.02}, dir, "inbetween_ui");
   EXPECT_TRUE(result.passed()) << result.message;
+}
+
+json read_json(const std::string& path) {
+  std::ifstream file(path);
+  return json::parse(file);
+}
+
+// Pixels of `a` and `b` (the same size) inside [x0, x1) × [y0, y1) whose
+// colour differs by more than `tolerance` in some channel.
+int64_t pixels_differing(const RgbaImage& a, const RgbaImage& b, int x0, int y0, int x1, int y1, int tolerance) {
+  int64_t count = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* p = a.pixels.data() + (size_t(y) * size_t(a.width) + size_t(x)) * 4;
+      const uint8_t* q = b.pixels.data() + (size_t(y) * size_t(b.width) + size_t(x)) * 4;
+      for (int c = 0; c < 3; ++c)
+        if (std::abs(int(p[c]) - int(q[c])) > tolerance) {
+          ++count;
+          break;
+        }
+    }
+  return count;
+}
+
+// Pixels of exactly `rgb` (the timeline's opaque colours are drawn as given).
+int64_t pixels_of_colour(const RgbaImage& image, uint8_t r, uint8_t g, uint8_t b) {
+  int64_t count = 0;
+  for (size_t i = 0; i < image.pixel_count(); ++i) {
+    const uint8_t* p = image.pixels.data() + i * 4;
+    count += p[0] == r && p[1] == g && p[2] == b;
+  }
+  return count;
+}
+
+// 4 s of speech streamed three times faster than real time, hop 2 with
+// 0.5 s of look-ahead: the report, the screenshot halfway through, the take
+// it leaves (exported, saved) and the script itself against the schema.
+TEST(ViewerHeadless, LiveModeStreamsALineOntoTheCharacterAndKeepsItAsATake) {
+  const std::string dir = fresh_dir("headless_live");
+  const double seconds = 4.0;
+  const json actions = json::array({
+      {{"action", "layout"}, {"layout", "character"}},
+      {{"action", "open_audio"}, {"path", testing::speech_like_wav(dir, seconds)}},
+      {{"action", "screenshot"}, {"path", "rest.png"}, {"width", 960}, {"height", 600}},
+      {{"action", "live"}, {"lookahead", 0.5}, {"hop", 2}, {"speed", 3.0}, {"screenshot", "live.png"},
+       {"screenshot_at", 2.5}, {"width", 960}, {"height", 600}, {"report", "live.json"}},
+      {{"action", "screenshot"}, {"path", "after.png"}, {"width", 960}, {"height", 600}},
+      {{"action", "export"}, {"path", "live_take.json"}},
+      {{"action", "save_session"}, {"path", "session.json"}},
+  });
+  const std::string script = write_script(dir, actions);
+  EXPECT_EQ(test::schema_errors(C2G2_SCRIPT_SCHEMA, read_json(script)), "");
+  std::string output;
+  ASSERT_EQ(run_viewer(script, dir, output), 0) << output;
+
+  // The whole line streamed: its frames at 15 fps, the take the document's length.
+  const json report = read_json(dir + "/live.json");
+  EXPECT_EQ(report["format"], "c2g2-viewer-live-report") << report.dump(2);
+  EXPECT_EQ(report["line_frames"], int64_t(std::ceil(seconds * 15))) << report.dump(2);
+  EXPECT_EQ(report["frames"], report["line_frames"]) << report.dump(2);
+  EXPECT_EQ(report["take"], "Live 1");
+  EXPECT_EQ(report["take_frames"], 64);  // 34 + 30: the offline take of 4 s
+  // Latencies measured, finite, and at least the setting (hop + look-ahead)
+  // for the frames that waited a whole hop, less the part of a 20 ms chunk
+  // their first sample came early with.
+  const double setting = report["latency_setting_ms"].get<double>();
+  EXPECT_NEAR(setting, 1000.0 * (2 + 8) / 15, 1e-6);
+  for (const char* key : {"now", "p50", "p95", "max"}) {
+    ASSERT_TRUE(report["latency_ms"][key].is_number()) << key << ": " << report.dump(2);
+    EXPECT_TRUE(std::isfinite(report["latency_ms"][key].get<double>())) << key;
+  }
+  EXPECT_GE(report["latency_ms"]["p95"].get<double>(), setting - 20.0) << report.dump(2);
+  EXPECT_GE(report["latency_ms"]["max"].get<double>(), setting - 20.0) << report.dump(2);
+  EXPECT_GT(report["playback_delay_ms"].get<double>(), setting);
+  const json& strokes = report["strokes"];
+  ASSERT_FALSE(strokes.empty()) << report.dump(2);
+  for (size_t i = 0; i < strokes.size(); ++i) {
+    EXPECT_GE(strokes[i].get<double>(), 0.0);
+    EXPECT_LE(strokes[i].get<double>(), seconds);
+    if (i > 0) EXPECT_GE(strokes[i].get<double>(), strokes[i - 1].get<double>());
+  }
+
+  // Halfway through, the character is posed by the stream, not standing at rest.
+  const RgbaImage rest = read_png_file(dir + "/rest.png"), live = read_png_file(dir + "/live.png");
+  ASSERT_EQ(live.width, 960);
+  ASSERT_EQ(live.height, 600);
+  const int64_t moved = pixels_differing(rest, live, 360, 40, 950, 380, 24);
+  EXPECT_GT(moved, 500) << "the viewport looks the same as the rest pose";
+  // The live lane: stroke markers (drawn opaque, in their own colour) while
+  // streaming and after; the band of computed frames.
+  EXPECT_GT(pixels_of_colour(live, 80, 230, 255), 0) << "no stroke marker halfway through";
+  EXPECT_GT(pixels_of_colour(read_png_file(dir + "/after.png"), 80, 230, 255), 0) << "no stroke marker at the end";
+
+  // A normal take: exported with the document's length, saved in the session.
+  const json motion = read_json(dir + "/live_take.json");
+  EXPECT_EQ(motion["frames"], 64);
+  EXPECT_EQ(motion["representation"], "unit");
+  const json session = read_json(dir + "/session.json");
+  ASSERT_EQ(session["takes"].size(), 1u) << session.dump();
+  EXPECT_EQ(session["takes"][0]["name"], "Live 1");
+  EXPECT_EQ(session["takes"][0]["settings"]["sampler"], "ddim");
+}
+
+TEST(ViewerHeadless, LiveScriptMistakesNameTheActionAndTheFile) {
+  const std::string dir = fresh_dir("headless_live_mistakes");
+  std::string output;
+  std::string script = write_script(dir, json::array({{{"action", "live"}, {"path", "/nonexistent/line.wav"}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[0] (live)"), std::string::npos) << output;
+  EXPECT_NE(output.find("/nonexistent/line.wav"), std::string::npos) << output;
+
+  std::ofstream(dir + "/not_speech.wav") << "this is text, not a sound file";
+  script = write_script(dir, json::array({{{"action", "live"}, {"path", "not_speech.wav"}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("not_speech.wav"), std::string::npos) << output;
+
+  script = write_script(dir, json::array({{{"action", "live"}, {"speed", 4}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("open speech first"), std::string::npos) << output;
+
+  const std::string speech = testing::speech_like_wav(dir, 1.0);
+  script = write_script(dir, json::array({{{"action", "live"}, {"path", speech}, {"lookahead", 1.9}, {"hop", 30}}}));
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[0] (live): live mode"), std::string::npos) << output;
+
+  // What the format alone rules out stops the script before it starts, and the schema says so too.
+  for (const json& bad : {json{{"action", "live"}, {"speed", 0.5}}, json{{"action", "live"}, {"hop", "two"}},
+                          json{{"action", "live"}, {"lookahead", -1}}, json{{"action", "live"}, {"loud", true}}}) {
+    script = write_script(dir, json::array({{{"action", "screenshot"}, {"path", "first.png"}}, bad}));
+    EXPECT_NE(test::schema_errors(C2G2_SCRIPT_SCHEMA, read_json(script)), "") << bad.dump();
+    EXPECT_EQ(run_viewer(script, dir + "/out", output), 1) << bad.dump();
+    EXPECT_NE(output.find("actions[1] (live)"), std::string::npos) << output;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/first.png"));
+  }
 }
 
 TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {

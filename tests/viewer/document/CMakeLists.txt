@@ -6,7 +6,9 @@ if(NOT TARGET valijson)
 endif()
 
 add_library(c2g2_viewer_document_test_support STATIC document_test_support.cpp)
-target_link_libraries(c2g2_viewer_document_test_support PUBLIC c2g2_viewer_document GTest::gtest)
+target_link_libraries(c2g2_viewer_document_test_support PUBLIC c2g2_viewer_document GTest::gtest nlohmann_json::nlohmann_json
+  PRIVATE valijson)
+target_include_directories(c2g2_viewer_document_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(c2g2_viewer_document_test_support PRIVATE
   C2G2_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
@@ -20,7 +22,7 @@ c2g2_viewer_add_test(viewer_document_test
 c2g2_viewer_add_test(viewer_session_file_test
   SOURCES test_session_file.cpp test_session_schema.cpp
   LABELS document
-  LIBS ${document_test_libs} valijson)
+  LIBS ${document_test_libs})
 target_compile_definitions(viewer_session_file_test PRIVATE
   C2G2_SESSION_SCHEMA="${C2G2_VIEWER_ROOT}/assets_schema/viewer_session.schema.json")
 

@@ -8,6 +8,10 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validator.hpp>
 #include <vector>
 
 namespace c2g2::viewer::test {
@@ -143,6 +147,23 @@ void write_wav_prefix(const std::string& source, const std::string& target, doub
   append_u32(out, static_cast<uint32_t>(keep));
   out += data.substr(0, keep);
   write_text(target, out);
+}
+
+std::string schema_errors(const std::string& schema_path, const nlohmann::json& document) {
+  const nlohmann::json schema_json = nlohmann::json::parse(read_text(schema_path));
+  valijson::Schema schema;
+  valijson::SchemaParser parser;
+  parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(schema_json), schema);
+  valijson::Validator validator;
+  valijson::ValidationResults results;
+  if (validator.validate(schema, valijson::adapters::NlohmannJsonAdapter(document), &results)) return "";
+  std::string errors;
+  valijson::ValidationResults::Error error;
+  while (results.popError(error)) {
+    for (const std::string& part : error.context) errors += part;
+    errors += ": " + error.description + "\n";
+  }
+  return errors;
 }
 
 }  // namespace c2g2::viewer::test

@@ -1,8 +1,10 @@
-// Shared helpers of the document tests: motions made in code, a scratch
-// folder per test, and a short speech clip cut from a real recording.
+// Shared helpers of the document tests (and of the app tests' schema checks):
+// motions made in code, a scratch folder per test, a short speech clip cut
+// from a real recording, and JSON Schema validation.
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "document/document.h"
@@ -45,6 +47,9 @@ class ScratchFolder {
 };
 
 std::string read_text(const std::string& path);
+// Every way the JSON Schema at `schema_path` finds `document` wrong, one line
+// each ("" when valid).
+std::string schema_errors(const std::string& schema_path, const nlohmann::json& document);
 void write_text(const std::string& path, const std::string& text);
 
 // Writes the first `seconds` of the PCM WAV `source` to `target` as a WAV

@@ -4,10 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validator.hpp>
 
 #include "document/session_file.h"
 #include "document_test_support.h"
@@ -19,23 +15,7 @@ using nlohmann::json;
 using test::read_text;
 using test::ScratchFolder;
 
-// Every way the schema finds `document` wrong, one line each ("" when valid).
-std::string schema_errors(const json& document) {
-  static const json schema_json = json::parse(read_text(C2G2_SESSION_SCHEMA));
-  valijson::Schema schema;
-  valijson::SchemaParser parser;
-  parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(schema_json), schema);
-  valijson::Validator validator;
-  valijson::ValidationResults results;
-  if (validator.validate(schema, valijson::adapters::NlohmannJsonAdapter(document), &results)) return "";
-  std::string errors;
-  valijson::ValidationResults::Error error;
-  while (results.popError(error)) {
-    for (const std::string& part : error.context) errors += part;
-    errors += ": " + error.description + "\n";
-  }
-  return errors;
-}
+std::string schema_errors(const json& document) { return test::schema_errors(C2G2_SESSION_SCHEMA, document); }
 
 class SessionSchema : public ::testing::Test {
  protected:
