@@ -1,11 +1,13 @@
 // The viewer's controller on the real default model and 5 s of speech-like
 // sound made by the test: generate, in-between a selection, undo/redo,
 // keyframe pins, the speaker choice, the timeline's view of the document,
-// export and sessions. No GL, no ../shared needed.
+// export and sessions, live mode. No GL, no ../shared needed.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <thread>
 
 #include "app/viewer_controller.h"
 #include "document/motion_data.h"
@@ -173,6 +175,71 @@ TEST_F(ViewerControllerTest, BadSourcesAreRefusedAndChangeNothing) {
   EXPECT_EQ(controller_->document(), before);
   controller_->view.selection = {};
   EXPECT_THROW(controller_->inbetween_selection(), std::runtime_error);
+}
+
+// Polls like the UI, once a frame, until live playback has played the line;
+// checks on the way that the playhead trails the spoken speech by the delay
+// and that the viewport shows the stream's poses once there are any.
+void play_live_line(ViewerController& c) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  bool posed = false;
+  while (c.live_playing() && std::chrono::steady_clock::now() < deadline) {
+    ASSERT_FALSE(c.update()) << c.status();
+    if (!c.live_playing()) break;
+    const LivePlayback& live = *c.live();
+    EXPECT_LE(c.view.playhead_seconds, std::max(0.0, live.progress().clock_seconds - live.delay_seconds()) + 1e-9);
+    const TimelineInput timeline = c.timeline_input();
+    EXPECT_TRUE(timeline.live.shown);
+    EXPECT_EQ(timeline.lane_count(), int(timeline.takes.size()) + 1);
+    if (live.progress().frames_ready > 0 && c.view.playhead_seconds > 0) posed |= !c.viewport_scene().character_pose.empty();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_FALSE(c.live_playing()) << "the line did not play out within 60 s";
+  EXPECT_TRUE(posed) << "the viewport never showed a streamed pose";
+}
+
+TEST_F(ViewerControllerTest, LiveModeStreamsTheSpeechIntoAnUndoableTake) {
+  generate();
+  controller_->live_settings.speed = 8.0;
+  controller_->live_settings.hop_frames = 3;
+  controller_->start_live();
+  EXPECT_THROW(controller_->start_live(), std::runtime_error);  // one line at a time
+  play_live_line(*controller_);
+  ASSERT_NE(controller_->live(), nullptr) << controller_->status();
+
+  const Take& take = current();
+  EXPECT_EQ(take.name, "Live 1");
+  EXPECT_EQ(take.id, controller_->live_take());
+  EXPECT_EQ(motion_info(take.unit.get()).frames, controller_->frame_count());
+  EXPECT_EQ(take.settings.steps, 10);
+  EXPECT_EQ(take.settings.seed, 3u);  // the sampler settings' seed
+  const LiveStreamProgress& p = controller_->live()->progress();
+  EXPECT_EQ(p.frames_ready, controller_->live()->job().line_frames());
+  const TimelineInput timeline = controller_->timeline_input();
+  EXPECT_EQ(timeline.live.frames_ready, p.frames_ready);
+  EXPECT_EQ(timeline.live.stroke_seconds, p.strokes);
+  EXPECT_DOUBLE_EQ(timeline.live.received_seconds, 5.0);
+  EXPECT_NEAR(controller_->view.playhead_seconds, 5.0, 1e-9);  // played to the end of the line
+
+  controller_->undo();
+  EXPECT_EQ(controller_->document().data().takes.size(), 1u);
+  EXPECT_EQ(current().name, "Take 1");
+}
+
+TEST_F(ViewerControllerTest, ALiveLineStoppedEarlyLeavesNoTake) {
+  controller_->start_live();  // real time: 5 s
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_FALSE(controller_->update());
+  EXPECT_TRUE(controller_->live_playing());
+  controller_->stop_live();
+  EXPECT_FALSE(controller_->live_playing());
+  EXPECT_EQ(controller_->live(), nullptr);
+  EXPECT_TRUE(controller_->document().data().takes.empty());
+  // Settings the stream refuses: its message, and nothing running.
+  controller_->live_settings.lookahead_seconds = 1.9;
+  controller_->live_settings.hop_frames = 30;
+  EXPECT_THROW(controller_->start_live(), std::runtime_error);
+  EXPECT_FALSE(controller_->live_playing());
 }
 
 }  // namespace
