@@ -213,7 +213,9 @@ const char* kViewerScript = R"({
   {"action": "redo"}, {"action": "playhead", "frame": 7}, {"action": "layout", "layout": "overlaid", "real_length": true},
   {"action": "save_session", "path": "s.json"}, {"action": "load_session", "path": "s.json"},
   {"action": "export", "path": "take.glb", "take": "Take 2"},
-  {"action": "screenshot", "path": "ui.png", "width": 640, "height": 400}]
+  {"action": "screenshot", "path": "ui.png", "width": 640, "height": 400},
+  {"action": "live", "path": "speech.wav", "lookahead": 0.5, "hop": 2, "steps": 4, "speed": 4, "screenshot": "l.png",
+   "screenshot_at": 1, "width": 640, "height": 400, "report": "live.json"}]
 })";
 
 }  // namespace
