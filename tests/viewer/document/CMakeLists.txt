@@ -10,7 +10,7 @@ target_link_libraries(c2g2_viewer_document_test_support PUBLIC c2g2_viewer_docum
   PRIVATE valijson)
 target_include_directories(c2g2_viewer_document_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(c2g2_viewer_document_test_support PRIVATE
-  C2G2_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  C2G2_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}" C2G2_TEST_SOURCE_DIR="${C2G2_VIEWER_ROOT}")
 
 set(document_test_libs c2g2_viewer_document_test_support c2g2_viewer_document nlohmann_json::nlohmann_json)
 
@@ -34,4 +34,4 @@ c2g2_viewer_add_test(viewer_generation_worker_test
 c2g2_viewer_add_test(viewer_live_stream_job_test
   SOURCES test_live_stream_job.cpp
   LABELS document
-  LIBS c2g2_viewer_document)
+  LIBS ${document_test_libs})

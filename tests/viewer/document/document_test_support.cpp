@@ -149,6 +149,23 @@ void write_wav_prefix(const std::string& source, const std::string& target, doub
   write_text(target, out);
 }
 
+ModelHandle DefaultModelTest::model_;
+
+const std::string& DefaultModelTest::model_dir() {
+  static const std::string dir = std::string(C2G2_TEST_SOURCE_DIR) + "/models/default";
+  return dir;
+}
+
+void DefaultModelTest::SetUpTestSuite() {
+  if (std::filesystem::exists(model_dir() + "/manifest.json")) model_ = load_model(model_dir());
+}
+
+void DefaultModelTest::TearDownTestSuite() { model_.reset(); }
+
+void DefaultModelTest::SetUp() {
+  if (!model_) GTEST_SKIP() << "no default model at " << model_dir();
+}
+
 std::string schema_errors(const std::string& schema_path, const nlohmann::json& document) {
   const nlohmann::json schema_json = nlohmann::json::parse(read_text(schema_path));
   valijson::Schema schema;

@@ -3,6 +3,8 @@
 // from a real recording, and JSON Schema validation.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -31,6 +33,18 @@ Document document_with_shape(int64_t frames, const std::string& folder = "/data"
 // comparison take and a motion-frame speaker.
 constexpr int64_t kSessionFrames = 40;
 Document full_document(const std::string& folder);
+
+// The suites on the real default model (models/default of the source tree):
+// loaded once per suite; each test skips when it is missing. A subclass's
+// SetUp calls this one first and returns when IsSkipped().
+class DefaultModelTest : public ::testing::Test {
+ protected:
+  static const std::string& model_dir();
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  void SetUp() override;
+  static ModelHandle model_;
+};
 
 // A fresh empty folder under the test binary folder, removed on destruction.
 class ScratchFolder {

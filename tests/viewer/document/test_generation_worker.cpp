@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <thread>
 
 #include "document/generation_worker.h"
@@ -19,7 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using test::ScratchFolder;
 
-const std::string kModelDir = std::string(C2G2_TEST_SOURCE_DIR) + "/models/default";
 
 SamplerSettings fast_settings(uint64_t seed) { return SamplerSettings{Sampler::kDdim, 5, 0.0, seed}; }
 
@@ -29,20 +27,16 @@ std::string provenance(const MotionHandle& motion, const char* key) {
   return value;
 }
 
-class GenerationWorkerTest : public ::testing::Test {
+class GenerationWorkerTest : public test::DefaultModelTest {
  protected:
-  static void SetUpTestSuite() {
-    if (std::filesystem::exists(kModelDir + "/manifest.json")) model_ = load_model(kModelDir);
-  }
-  static void TearDownTestSuite() { model_.reset(); }
-
   void SetUp() override {
-    if (!model_) GTEST_SKIP() << "no default model at " << kModelDir;
+    DefaultModelTest::SetUp();
+    if (IsSkipped()) return;
     speech_ = scratch_.file("speech_3s.wav");
     testing::write_speech_like_wav(speech_, 3.0);
     worker_ = std::make_unique<GenerationWorker>(model_);
     worker_->load_speech(speech_);
-    document_.set_model(kModelDir, worker_->take_shape());
+    document_.set_model(model_dir(), worker_->take_shape());
     document_.set_audio(speech_, worker_->take_shape());
   }
 
@@ -69,14 +63,12 @@ class GenerationWorkerTest : public ::testing::Test {
     return document_.add_take(result.take);
   }
 
-  static ModelHandle model_;
   ScratchFolder scratch_;
   std::string speech_;
   std::unique_ptr<GenerationWorker> worker_;
   Document document_;
 };
 
-ModelHandle GenerationWorkerTest::model_;
 
 TEST_F(GenerationWorkerTest, GeneratesATakeAsLongAsTheSpeech) {
   // What an independent session makes of the same speech.

@@ -6,19 +6,18 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <thread>
 
 #include "document/live_stream_job.h"
 #include "document/motion_data.h"
 #include "../viewer_test_data.h"
+#include "document_test_support.h"
 
 namespace c2g2::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const std::string kModelDir = std::string(C2G2_TEST_SOURCE_DIR) + "/models/default";
 constexpr double kSpeechSeconds = 3.0;
 constexpr double kChunkSeconds = double(LiveStreamJob::kChunkSamples) / LiveStreamJob::kSampleRate;
 
@@ -34,16 +33,8 @@ TEST(LatencySummary, GivesTheNewestAndThePercentilesOfWhatWasMeasured) {
   EXPECT_DOUBLE_EQ(s.max, 0.5);
 }
 
-class LiveStreamJobTest : public ::testing::Test {
+class LiveStreamJobTest : public test::DefaultModelTest {
  protected:
-  static void SetUpTestSuite() {
-    if (std::filesystem::exists(kModelDir + "/manifest.json")) model_ = load_model(kModelDir);
-  }
-  static void TearDownTestSuite() { model_.reset(); }
-  void SetUp() override {
-    if (!model_) GTEST_SKIP() << "no default model at " << kModelDir;
-  }
-
   static std::shared_ptr<const std::vector<float>> speech(double seconds) {
     return std::make_shared<const std::vector<float>>(testing::speech_like_samples(seconds));
   }
@@ -59,10 +50,7 @@ class LiveStreamJobTest : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
-
-  static ModelHandle model_;
 };
-ModelHandle LiveStreamJobTest::model_;
 
 TEST_F(LiveStreamJobTest, StreamsTheWholeLineAndMeasuresItsLatency) {
   LiveStreamSettings settings;
