@@ -450,6 +450,14 @@ TEST(TimelineWidget, InconsistentInputThrowsBeforeDrawing) {
   bad = good;
   bad.playhead_seconds = std::nan("");
   expect_throw(bad);
+  bad = good;
+  bad.live.shown = true;
+  bad.live.frames_ready = 601;
+  expect_throw(bad);
+  bad = good;
+  bad.live.shown = true;
+  bad.live.received_seconds = std::nan("");
+  expect_throw(bad);
   ImGui::NewFrame();
   ImGui::Begin("host");
   EXPECT_THROW(draw_timeline("timeline", good, nullptr), std::runtime_error);
@@ -478,6 +486,38 @@ TEST(TimelineWidget, TheWaveformDrawsOneColumnPerPixel) {
     const int expected_columns = std::min(columns, static_cast<int>(std::ceil(audio_pixels)));
     EXPECT_NEAR(ui.vertex_count - baseline, 4 * expected_columns, 8) << ppf;
   }
+}
+
+// Live mode's lane sits under the takes: it grows the natural height by a
+// lane, draws a marker per stroke, and a press on it chooses no take and
+// selects nothing.
+TEST(TimelineWidget, TheLiveLaneDrawsItsStrokesAndTakesNoClicks) {
+  HeadlessTimeline ui;
+  ui.frame();
+  const int without_live = ui.vertex_count;
+  const float height_without = ui.state.layout.max.y - ui.state.layout.min.y;
+  ui.input.live.shown = true;
+  ui.input.live.frames_ready = 100;
+  ui.input.live.received_seconds = 9.0;
+  ui.input.live.p95_latency_seconds = 0.68;
+  ui.frame();
+  const int live_lane = ui.vertex_count;
+  EXPECT_GT(live_lane, without_live);
+  EXPECT_FLOAT_EQ(ui.state.layout.max.y - ui.state.layout.min.y - height_without, TimelineStyle().take_lane_height);
+  EXPECT_EQ(ui.input.lane_count(), 4);
+  ui.input.live.stroke_seconds = {1.0};
+  ui.frame();
+  const int one_stroke = ui.vertex_count - live_lane;
+  EXPECT_GT(one_stroke, 0);
+  ui.input.live.stroke_seconds = {1.0, 2.5, 4.0};
+  ui.frame();
+  EXPECT_EQ(ui.vertex_count - live_lane, 3 * one_stroke);  // a marker each
+
+  const float live_y = ui.take_y(3);
+  const auto events = ui.drag(ImVec2(ui.x_of(20), live_y), ImVec2(ui.x_of(60), live_y));
+  EXPECT_EQ(count_events(events, [](const TimelineEvents& e) { return e.take_chosen || e.selection_changed; }), 0);
+  EXPECT_EQ(ui.input.current_take, 0);
+  EXPECT_TRUE(ui.input.selection.empty());
 }
 
 }  // namespace
