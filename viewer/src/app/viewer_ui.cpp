@@ -359,9 +359,9 @@ void ViewerUi::live_panel() {
   if (playing) ImGui::BeginDisabled();
   // Hop and look-ahead are whole frames and together fit one 2 s window stride.
   int hop = s.hop_frames;
-  if (ImGui::SliderInt("Hop", &hop, 1, kMaxLiveReachFrames, "%d frames")) s.hop_frames = hop;
+  if (ImGui::SliderInt("Hop (frames)", &hop, 1, kMaxLiveReachFrames)) s.hop_frames = hop;
   int lookahead = std::min(static_cast<int>(std::lround(s.lookahead_seconds * fps)), kMaxLiveReachFrames - hop);
-  ImGui::SliderInt("Look-ahead", &lookahead, 0, kMaxLiveReachFrames - hop, "%d frames");
+  ImGui::SliderInt("Look-ahead (frames)", &lookahead, 0, kMaxLiveReachFrames - hop);
   s.lookahead_seconds = lookahead / fps;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Speech each frame hears after it: more listens further ahead, and the poses come later");
