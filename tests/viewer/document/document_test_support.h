@@ -1,8 +1,12 @@
-// Shared helpers of the document tests: motions made in code, a scratch
-// folder per test, and a short speech clip cut from a real recording.
+// Shared helpers of the document tests (and of the app tests' schema checks):
+// motions made in code, a scratch folder per test, a short speech clip cut
+// from a real recording, and JSON Schema validation.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "document/document.h"
@@ -30,6 +34,18 @@ Document document_with_shape(int64_t frames, const std::string& folder = "/data"
 constexpr int64_t kSessionFrames = 40;
 Document full_document(const std::string& folder);
 
+// The suites on the real default model (models/default of the source tree):
+// loaded once per suite; each test skips when it is missing. A subclass's
+// SetUp calls this one first and returns when IsSkipped().
+class DefaultModelTest : public ::testing::Test {
+ protected:
+  static const std::string& model_dir();
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  void SetUp() override;
+  static ModelHandle model_;
+};
+
 // A fresh empty folder under the test binary folder, removed on destruction.
 class ScratchFolder {
  public:
@@ -45,6 +61,9 @@ class ScratchFolder {
 };
 
 std::string read_text(const std::string& path);
+// Every way the JSON Schema at `schema_path` finds `document` wrong, one line
+// each ("" when valid).
+std::string schema_errors(const std::string& schema_path, const nlohmann::json& document);
 void write_text(const std::string& path, const std::string& text);
 
 // Writes the first `seconds` of the PCM WAV `source` to `target` as a WAV
