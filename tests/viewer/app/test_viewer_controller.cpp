@@ -236,8 +236,7 @@ TEST_F(ViewerControllerTest, ALiveLineStoppedEarlyLeavesNoTake) {
   EXPECT_EQ(controller_->live(), nullptr);
   EXPECT_TRUE(controller_->document().data().takes.empty());
   // Settings the stream refuses: its message, and nothing running.
-  controller_->live_settings.lookahead_seconds = 1.9;
-  controller_->live_settings.hop_frames = 30;
+  controller_->live_settings.steps = 1000000;
   EXPECT_THROW(controller_->start_live(), std::runtime_error);
   EXPECT_FALSE(controller_->live_playing());
 }

@@ -187,11 +187,11 @@ TEST(ViewerHeadless, LiveModeStreamsALineOntoTheCharacterAndKeepsItAsATake) {
   EXPECT_EQ(report["frames"], report["line_frames"]) << report.dump(2);
   EXPECT_EQ(report["take"], "Live 1");
   EXPECT_EQ(report["take_frames"], 64);  // 34 + 30: the offline take of 4 s
-  // Latencies measured, finite, and at least the setting (hop + look-ahead)
+  // Latencies measured, finite, and at least the setting (the look-ahead)
   // for the frames that waited a whole hop, less the part of a 20 ms chunk
   // their first sample came early with.
   const double setting = report["latency_setting_ms"].get<double>();
-  EXPECT_NEAR(setting, 1000.0 * (2 + 8) / 15, 1e-6);
+  EXPECT_NEAR(setting, 500.0, 1e-6);  // the look-ahead
   for (const char* key : {"now", "p50", "p95", "max"}) {
     ASSERT_TRUE(report["latency_ms"][key].is_number()) << key << ": " << report.dump(2);
     EXPECT_TRUE(std::isfinite(report["latency_ms"][key].get<double>())) << key;
@@ -246,7 +246,7 @@ TEST(ViewerHeadless, LiveScriptMistakesNameTheActionAndTheFile) {
   EXPECT_NE(output.find("open speech first"), std::string::npos) << output;
 
   const std::string speech = testing::speech_like_wav(dir, 1.0);
-  script = write_script(dir, json::array({{{"action", "live"}, {"path", speech}, {"lookahead", 1.9}, {"hop", 30}}}));
+  script = write_script(dir, json::array({{{"action", "live"}, {"path", speech}, {"steps", 1000000}}}));
   EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
   EXPECT_NE(output.find("actions[0] (live): live mode"), std::string::npos) << output;
 

@@ -57,7 +57,7 @@ TEST_F(LiveStreamJobTest, StreamsTheWholeLineAndMeasuresItsLatency) {
   settings.speed = 4.0;
   const auto started = Clock::now();
   LiveStreamJob job(model_, speech(kSpeechSeconds), settings);
-  EXPECT_NEAR(job.latency_setting_seconds(), (2 + 8) / 15.0, 1e-9);  // hop 2 + 0.5 s of look-ahead in whole frames
+  EXPECT_NEAR(job.latency_setting_seconds(), 0.5, 1e-9);  // the look-ahead, longer than the hop of 2 frames
   EXPECT_EQ(job.line_frames(), 45);
   const LiveStreamProgress p = stream_to_the_end(job);
   ASSERT_TRUE(p.error.empty()) << p.error;
@@ -115,11 +115,10 @@ TEST_F(LiveStreamJobTest, FramesAreNotReadyBeforeTheStreamComputedThem) {
 
 TEST_F(LiveStreamJobTest, SettingsTheStreamRefusesAreAClearError) {
   LiveStreamSettings settings;
-  settings.lookahead_seconds = 1.9;
-  settings.hop_frames = 30;  // together past one 2 s window stride
+  settings.steps = 1000000;  // more than the model's schedule has
   try {
     LiveStreamJob job(model_, speech(1.0), settings);
-    FAIL() << "a look-ahead of 1.9 s with a hop of 30 frames was accepted";
+    FAIL() << "a million steps per hop were accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("live mode"), std::string::npos) << e.what();
   }

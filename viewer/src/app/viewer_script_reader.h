@@ -15,7 +15,7 @@ constexpr const char* kViewerScriptFormat = "c2g2-viewer-script";
 constexpr uint64_t kMaxViewerScriptBytes = uint64_t{4} << 20;
 
 // The live action's bounds that do not depend on the model: the look-ahead
-// of a stream is at most 2 s (less the hop, which the stream checks), and a
+// of a stream is at most 2 s, and a
 // line runs at most this many times faster than real time.
 constexpr double kMaxLiveLookaheadSeconds = 2.0;
 constexpr double kMaxLiveSpeed = 64.0;

@@ -12,14 +12,16 @@
 #include <optional>
 #include <string>
 
+#include "app/viewer_script_reader.h"  // kMaxLiveLookaheadSeconds
+
 namespace c2g2::viewer {
 namespace {
 
 constexpr float kPanelWidth = 330.0f;
 // The guidance slider's span: where the useful scales lie (scripts may go on to the model's maximum).
 constexpr double kGuidanceSliderMax = 6.0;
-// A live stream's hop and look-ahead together: at most one window stride (docs/streaming.md).
-constexpr int kMaxLiveReachFrames = 30;
+// A live stream's hop: at most one window stride (docs/streaming.md).
+constexpr int kMaxLiveHopFrames = 30;
 
 using Limits = std::optional<c2g2_option_limits>;
 
@@ -357,18 +359,18 @@ void ViewerUi::live_panel() {
   const double fps = controller_.fps();
   const bool playing = controller_.live_playing();
   if (playing) ImGui::BeginDisabled();
-  // Hop and look-ahead are whole frames and together fit one 2 s window stride.
   int hop = s.hop_frames;
-  if (ImGui::SliderInt("Hop (frames)", &hop, 1, kMaxLiveReachFrames)) s.hop_frames = hop;
-  int lookahead = std::min(static_cast<int>(std::lround(s.lookahead_seconds * fps)), kMaxLiveReachFrames - hop);
-  ImGui::SliderInt("Look-ahead (frames)", &lookahead, 0, kMaxLiveReachFrames - hop);
-  s.lookahead_seconds = lookahead / fps;
+  if (ImGui::SliderInt("Hop (frames)", &hop, 1, kMaxLiveHopFrames)) s.hop_frames = hop;
+  float lookahead = static_cast<float>(s.lookahead_seconds);
+  if (ImGui::SliderFloat("Look-ahead (s)", &lookahead, 0.0f, static_cast<float>(kMaxLiveLookaheadSeconds), "%.2f"))
+    s.lookahead_seconds = lookahead;
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Speech each frame hears after it: more listens further ahead, and the poses come later");
+    ImGui::SetTooltip("Speech a hop hears past its first frame: more listens further ahead, and the poses come later");
   ImGui::InputScalar("Steps per hop", ImGuiDataType_S64, &s.steps);
   const Limits& limits = controller_.option_limits();
   s.steps = std::clamp<int64_t>(s.steps, 1, limits ? limits->max_ddim_steps : INT64_MAX);
-  ImGui::Text("Latency setting %s", milliseconds_text((hop + lookahead) / fps).c_str());
+  // As c2g2_stream_latency_seconds will say: the look-ahead, and at least the hop.
+  ImGui::Text("Latency setting %s", milliseconds_text(std::max(s.lookahead_seconds, hop / fps)).c_str());
   if (playing) ImGui::EndDisabled();
   if (playing) {
     if (ImGui::Button("Stop live (L)")) controller_.stop_live();

@@ -23,7 +23,7 @@
 namespace c2g2::viewer {
 
 struct LiveStreamSettings {
-  double lookahead_seconds = 0.5;  // 0 .. 2 s less the hop (c2g2_stream_options)
+  double lookahead_seconds = 0.5;  // 0 .. 2 s (c2g2_stream_options)
   int32_t hop_frames = 2;          // 1 .. 30
   int64_t steps = 10;              // DDIM steps per hop
   uint64_t seed = 10;
@@ -76,7 +76,7 @@ class LiveStreamJob {
   double duration_seconds() const { return double(speech_->size()) / kSampleRate; }
   // Frames the whole line gives: its samples at the model's fps, rounded up.
   int64_t line_frames() const { return line_frames_; }
-  // c2g2_stream_latency_seconds: (hop + look-ahead frames) / fps.
+  // c2g2_stream_latency_seconds: the look-ahead, and at least the hop.
   double latency_setting_seconds() const { return latency_setting_; }
 
   LiveStreamProgress progress() const;
