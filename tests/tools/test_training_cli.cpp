@@ -43,6 +43,25 @@ TEST(TrainingCli, CorpusSubtractsAModelPacksMeanPose) {
   EXPECT_FALSE(fs::exists(dir + "/none/takes"));
 }
 
+// CLI11 refuses these before any file is read.
+TEST(TrainingCli, EvalRefusesBadStreamOptions) {
+  const std::string eval = "eval --model nowhere --fgd nowhere --data nowhere ";
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{"--stream-lookahead -0.5", "--stream-lookahead: Value -0.5 not in range 0"},
+                        Case{"--stream-lookahead 0,2.5", "--stream-lookahead: Value 2.5 not in range 0"},
+                        Case{"--stream-lookahead 0.5,soon", "--stream-lookahead: Failed parsing soon as a FLOAT"},
+                        Case{"--stream-lookahead 0.5 --stream-hop 0", "--stream-hop: Value 0 not in range 1"},
+                        Case{"--stream-lookahead 0.5 --stream-steps 0", "--stream-steps: Value 0 not in range 1"},
+                        Case{"--stream-hop 4", "--stream-hop requires --stream-lookahead"}}) {
+    const auto r = c2g2(eval + c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("not a model pack"), std::string::npos) << c.args << ": refused after reading the inputs";
+  }
+}
+
 TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   const std::string dir = test::temp_dir("cli_train");
   const std::string data = test::make_tiny_dataset(dir + "/data", 24, 4, 8);
@@ -94,6 +113,25 @@ TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data + " --seeds 0");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--seeds"), std::string::npos) << r.output;
+  r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data +
+           " --steps 2 --threads 1 --quiet --max-clips 4 --stream-lookahead 0,0.5 --stream-steps 2 --stream-hop 3 --json " +
+           dir + "/streamed.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("\nmodel, streamed, look-ahead 0.5 s "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("streamed: sampler ddim-2, hops of 3 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("model, streamed, look-ahead 0 s (0 frames): FGD / model FGD "), std::string::npos)
+      << r.output;
+  const auto streamed = nlohmann::json::parse(read_file(dir + "/streamed.json", 1 << 20));
+  EXPECT_EQ(streamed["streamed"]["hop_frames"], 3);
+  EXPECT_EQ(streamed["conditions"].size(), 8u);
+  // Within the option's range but not the plan's with this hop.
+  r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data +
+           " --threads 1 --stream-lookahead 1.9 --stream-hop 3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("eval: the stream at look-ahead 1.9 s: lookahead 1.9 s is outside 0 .. 1.8 s (2 s less the "
+                          "hop of 3 frames)"),
+            std::string::npos)
+      << r.output;
 
   // The trained pack drives generate; an untrained one is refused by name.
   r = c2g2("generate --model " + dir + "/ldm --text \"One two three.\" --sampler ddim --steps 2 --threads 1 --quiet "

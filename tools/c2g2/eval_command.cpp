@@ -1,10 +1,13 @@
 // c2g2 eval: FGD, BC and Diversity of a model pack on a clip dataset split,
-// next to the ground truth, the VQ-VAE reconstruction and three baselines.
+// next to the ground truth, the VQ-VAE reconstruction and three baselines,
+// and optionally the model streamed at given look-aheads.
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.h"
+#include "core/limits.h"
 #include "evaluation/model_evaluation.h"
 #include "io/atomic_file.h"
 #include "io/output_location.h"
@@ -16,6 +19,8 @@ namespace {
 struct EvalArgs {
   std::string model, fgd, data, json, split = "test", sampler = "ddim";
   int64_t steps = 50, max_clips = 0, seeds = 1;
+  std::vector<double> stream_lookaheads;
+  int64_t stream_hop = 0, stream_steps = 0;
   std::optional<double> guidance;
   double eta = 0.0;
   uint64_t seed = 10;
@@ -36,6 +41,9 @@ void run_eval(const EvalArgs& a) {
   options.generation.threads = a.threads;
   options.seed = a.seed;
   options.seed_count = a.seeds;
+  options.stream_lookaheads = a.stream_lookaheads;
+  options.stream_hop_frames = a.stream_hop;
+  options.stream_steps = a.stream_steps;
   ProgressBar bar("sampling", !a.quiet);
   options.progress = [&bar](int64_t done, int64_t total) { bar.update(done, total); };
   const EvaluationReport report = evaluate_model(a.model, a.fgd, a.data, options);
@@ -64,6 +72,20 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(int64_t(1), kMaxEvaluationSeeds));
   cmd->add_option("--max-clips", a->max_clips, "Evaluate only the first N clips")
       ->check(CLI::Range(int64_t(2), int64_t(1) << 40));
+  // The range is the widest any hop allows; the stream plan checks each
+  // look-ahead against the hop (2 s less the hop) before anything is sampled.
+  auto* lookahead = cmd->add_option("--stream-lookahead", a->stream_lookaheads,
+                                    "Also stream each clip at these look-aheads in seconds, comma-separated (e.g. 0,0.5): "
+                                    "a row 'model, streamed, look-ahead S s' each")
+                        ->delimiter(',')
+                        ->check(CLI::Number)
+                        ->check(CLI::Range(0.0, kMaxStreamLookaheadSeconds));
+  cmd->add_option("--stream-hop", a->stream_hop, "Frames per stream hop, 1 .. 30 (default 2)")
+      ->check(CLI::Range(int64_t(1), kMaxStreamHopFrames))
+      ->needs(lookahead);
+  cmd->add_option("--stream-steps", a->stream_steps, "DDIM steps per stream hop (default 10)")
+      ->check(CLI::Range(int64_t(1), kMaxSamplerSteps))
+      ->needs(lookahead);
   cmd->add_option("--json", a->json, "Also write the report as JSON");
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");

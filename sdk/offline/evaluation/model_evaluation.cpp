@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +10,10 @@
 
 #include "audio/waveform.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/seed_mix.h"
+#include "engine/gesture_engine.h"
+#include "evaluation/streamed_clips.h"
 #include "metrics/beat_consistency.h"
 #include "metrics/diversity.h"
 #include "metrics/frechet_distance.h"
@@ -17,6 +21,7 @@
 #include "model/fgd_network.h"
 #include "model/model_pack.h"
 #include "sampler/window_sampler.h"
+#include "stream/stream_plan.h"
 #include "synthetic/random.h"
 #include "training/trained_pack.h"
 #include "training/training_clips.h"
@@ -28,6 +33,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Inputs {
   std::shared_ptr<model::ModelPack> pack;
+  std::shared_ptr<const GestureModel> model;  // the pack, for the streamed rows
   std::shared_ptr<model::FgdNetwork> fgd;
   ClipDatasetIndex index;
   TrainingClips clips;
@@ -42,6 +48,7 @@ Inputs load_inputs(const std::string& pack_dir, const std::string& fgd_dir, cons
   Inputs in;
   in.pack = model::load_model_pack(pack_dir);
   require_trained_diffusion(in.pack->manifest, pack_dir);
+  in.model = std::make_shared<const GestureModel>(in.pack);
   in.fgd = model::load_fgd_network(fgd_dir);
   in.index = read_clip_dataset_index(data_dir);
   if (in.pack->manifest.skeleton != in.index.spec().name || in.fgd->manifest.skeleton != in.index.spec().name)
@@ -174,10 +181,52 @@ std::string sampler_label(const GenerationPlan& g) {
   return "ddim-" + steps + "-eta" + eta;
 }
 
+struct StreamedRowPlan {
+  std::string name;
+  StreamOptions options;  // checked by plan_stream; the seed is set per clip
+};
+
+// The streamed rows' stream options, each checked by the stream plan before
+// anything is sampled; `report` gets their settings.
+std::vector<StreamedRowPlan> plan_streamed_rows(const ModelPackManifest& manifest, const EvaluationOptions& o,
+                                                EvaluationReport& report) {
+  if (o.stream_lookaheads.size() > kMaxEvaluationStreamLookaheads)
+    fail(ErrorCode::kInvalidArgument, "eval: at most " + std::to_string(kMaxEvaluationStreamLookaheads) +
+                                          " stream look-aheads, not " + std::to_string(o.stream_lookaheads.size()));
+  std::vector<StreamedRowPlan> rows;
+  for (const double lookahead : o.stream_lookaheads) {
+    StreamedRowPlan row;
+    row.name = "model, streamed, look-ahead " + short_number(lookahead) + " s";
+    for (const auto& earlier : rows)
+      if (earlier.name == row.name)
+        fail(ErrorCode::kInvalidArgument, "eval: stream look-ahead " + short_number(lookahead) + " s is given twice");
+    StreamOptions& s = row.options;
+    s.lookahead_seconds = lookahead;
+    s.hop_frames = o.stream_hop_frames;
+    s.steps = o.stream_steps;
+    s.ddim_eta = o.generation.ddim_eta;
+    s.guidance_scale = o.generation.guidance_scale;
+    s.threads = o.generation.threads;
+    s.fast_kernels = o.generation.fast_kernels;
+    StreamPlan plan;
+    try {
+      plan = plan_stream(manifest, s);
+    } catch (const Error& e) {
+      fail(e.code(), "eval: the stream at look-ahead " + short_number(lookahead) + " s: " + e.what());
+    }
+    report.streamed.push_back({row.name, lookahead, plan.lookahead_frames});
+    report.stream_sampler = sampler_label(plan.generation);
+    report.stream_hop_frames = plan.hop_frames;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 // The table at one seed: the model sampled twice (own and shuffled audio),
-// every row scored.
+// streamed at each look-ahead, every row scored.
 EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, const torch::Tensor& reconstruction,
-                          const EvaluationOptions& o, const GenerationPlan& plan, int64_t progress_base,
+                          const EvaluationOptions& o, const GenerationPlan& plan,
+                          const std::vector<StreamedRowPlan>& streamed, int64_t progress_base,
                           int64_t progress_total) {
   const int64_t n = in.clips.size();
   EvaluationRun run;
@@ -197,6 +246,12 @@ EvaluationRun run_at_seed(const Inputs& in, const torch::Tensor& real_features, 
       in.clips.dir_vec.index_select(0, torch::tensor(random_partners(n, mix_seed(o.seed, 1)), torch::kInt64)));
   Sampled shuffled = sample_clips(in, partners, o, plan, false, progress_base + n, progress_total);
   add("model, shuffled audio", shuffled.model_space);
+  int64_t done = progress_base + 2 * n;
+  for (const auto& row : streamed)
+    add(row.name, stream_clips(in.model, in.clips.dir_vec, in.clips.audio, row.options, plan.seed,
+                               in.pack->dims.seed_frames, [&] {
+                                 if (o.progress) o.progress(++done, progress_total);
+                               }));
 
   if (!model.bone_errors.empty()) {
     double sum = 0.0, worst = 0.0;
@@ -274,22 +329,34 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.sampler = sampler_label(plan);
   report.guidance_scale = plan.guidance_scale;
   if (in.pack->srd) report.max_bone_length_ratio = in.pack->manifest.srd_max_bone_length_ratio;
+  const std::vector<StreamedRowPlan> streamed = plan_streamed_rows(in.pack->manifest, o, report);
 
   const torch::Tensor real_features = in.fgd->features(in.clips.dir_vec).contiguous();
   auto& vq = *in.pack->vqvae;  // the same at every seed
   const torch::Tensor reconstruction = vq.decode(vq.quantize_latent(vq.encode(in.clips.dir_vec)).quantized);
+  // Each run samples every clip twice (own and shuffled audio) and streams it once per streamed row.
+  const int64_t clips_per_run = n * (2 + static_cast<int64_t>(streamed.size()));
   for (int64_t k = 0; k < o.seed_count; ++k) {
     EvaluationOptions at = o;
     at.seed = o.seed + static_cast<uint64_t>(k);
     GenerationPlan at_plan = plan;
     at_plan.seed = plan.seed + static_cast<uint64_t>(k);
-    report.runs.push_back(
-        run_at_seed(in, real_features, reconstruction, at, at_plan, 2 * n * k, 2 * n * o.seed_count));
+    report.runs.push_back(run_at_seed(in, real_features, reconstruction, at, at_plan, streamed, clips_per_run * k,
+                                      clips_per_run * o.seed_count));
   }
   report.mean = mean_of_runs(report.runs);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
+
+namespace {
+
+// The product target is a streamed FGD within 1.3x of the model's at 0.5 s.
+double streamed_fgd_ratio(const EvaluationReport& r, const StreamedRow& row) {
+  return r.condition(row.name).fgd / r.condition("model").fgd;
+}
+
+}  // namespace
 
 std::string format_evaluation_table(const EvaluationReport& r) {
   std::string out;
@@ -304,7 +371,10 @@ std::string format_evaluation_table(const EvaluationReport& r) {
                   static_cast<unsigned long long>(r.runs.back().seed));
     out += line;
   }
-  std::snprintf(line, sizeof line, "%-24s %12s %10s %12s %10s %11s %12s %12s\n", "", "FGD", "BC frame",
+  // The streamed rows' names are longer than the others'.
+  int name_width = 24;
+  for (const auto& c : r.mean.conditions) name_width = std::max(name_width, static_cast<int>(c.name.size()));
+  std::snprintf(line, sizeof line, "%-*s %12s %10s %12s %10s %11s %12s %12s\n", name_width, "", "FGD", "BC frame",
                 "other audio", "BC bone", "beats/clip", "Div official", "Div paper");
   out += line;
   auto cell = [](double v) {
@@ -314,7 +384,7 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     return std::string(b);
   };
   for (const auto& c : r.mean.conditions) {
-    std::snprintf(line, sizeof line, "%-24s %12s %10s %12s %10s %11.2f %12s %12s\n", c.name.c_str(),
+    std::snprintf(line, sizeof line, "%-*s %12s %10s %12s %10s %11.2f %12s %12s\n", name_width, c.name.c_str(),
                   cell(c.fgd).c_str(), cell(c.bc_per_frame).c_str(), cell(c.bc_per_frame_other_audio).c_str(),
                   cell(c.bc_per_bone).c_str(), c.motion_beats_per_clip, cell(c.diversity_official).c_str(),
                   cell(c.diversity_paper).c_str());
@@ -334,6 +404,18 @@ std::string format_evaluation_table(const EvaluationReport& r) {
   auto fgd_ratio = [](const EvaluationRun& run) { return run.condition("model").fgd / run.condition("mean pose").fgd; };
   std::snprintf(line, sizeof line, "model FGD / mean-pose FGD: %.4f\n", fgd_ratio(r.mean));
   out += line;
+  if (!r.streamed.empty()) {
+    std::snprintf(line, sizeof line, "streamed: sampler %s, hops of %lld frames, speech in %lld ms chunks\n",
+                  r.stream_sampler.c_str(), static_cast<long long>(r.stream_hop_frames),
+                  static_cast<long long>(kEvaluationChunkSamples * 1000 / kSpeechSampleRate));
+    out += line;
+  }
+  for (const auto& row : r.streamed) {
+    std::snprintf(line, sizeof line, "%s (%lld frames): FGD / model FGD %s\n", row.name.c_str(),
+                  static_cast<long long>(row.lookahead_frames),
+                  cell(streamed_fgd_ratio(r, row)).c_str());
+    out += line;
+  }
   if (r.runs.size() > 1) {
     std::snprintf(line, sizeof line, "%-6s %10s %11s %10s %13s %11s %10s\n", "seed", "model FGD", "/ mean pose",
                   "BC frame", "shuffled BC", "bone mean", "bone max");
@@ -357,8 +439,10 @@ std::string format_evaluation_table(const EvaluationReport& r) {
 
 namespace {
 
+// An undefined score (NaN) is null.
+nlohmann::ordered_json number(double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
+
 nlohmann::ordered_json run_json(const EvaluationRun& run, bool bounded) {
-  auto number = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
   nlohmann::ordered_json j;
   j["conditions"] = nlohmann::ordered_json::array();
   for (const auto& c : run.conditions)
@@ -393,6 +477,17 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
   const bool bounded = r.max_bone_length_ratio > 0.0;
   if (bounded) j["max_bone_length_ratio"] = r.max_bone_length_ratio;
   j.update(run_json(r.mean, bounded));
+  if (!r.streamed.empty()) {
+    j["streamed"] = {{"sampler", r.stream_sampler},
+                     {"hop_frames", r.stream_hop_frames},
+                     {"chunk_samples", kEvaluationChunkSamples},
+                     {"rows", nlohmann::ordered_json::array()}};
+    for (const auto& row : r.streamed)
+      j["streamed"]["rows"].push_back({{"name", row.name},
+                                       {"lookahead_seconds", row.lookahead_seconds},
+                                       {"lookahead_frames", row.lookahead_frames},
+                                       {"fgd_over_model", number(streamed_fgd_ratio(r, row))}});
+  }
   if (r.runs.size() > 1) {
     j["seeds"] = nlohmann::ordered_json::array();
     j["runs"] = nlohmann::ordered_json::array();

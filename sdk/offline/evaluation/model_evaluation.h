@@ -18,6 +18,7 @@
 namespace c2g2 {
 
 constexpr int64_t kMaxEvaluationSeeds = 64;
+constexpr size_t kMaxEvaluationStreamLookaheads = 16;
 
 struct EvaluationOptions {
   std::string split = "test";
@@ -30,6 +31,16 @@ struct EvaluationOptions {
   int64_t seed_count = 1;
   int64_t max_clips = 0;          // 0: every clip of the split
   int64_t diversity_batch = 32;   // batch of the official Diversity's batch shuffle
+  // A row "model, streamed, look-ahead X s" per look-ahead (seconds): each
+  // clip's audio fed to a live stream (stream/gesture_stream.h) in 20 ms
+  // chunks, starting from the same ground-truth frames as the model row, and
+  // scored as that row. Empty (the default): no streamed rows.
+  std::vector<double> stream_lookaheads;
+  // The streams' frames per hop and DDIM steps per hop; 0 = the stream's
+  // defaults. Their seed is the run's sampler seed; guidance, eta, threads
+  // and kernels are the model row's.
+  int64_t stream_hop_frames = 0;
+  int64_t stream_steps = 0;
   std::function<void(int64_t done, int64_t total)> progress;  // sampled clips, over every run
 };
 
@@ -64,12 +75,23 @@ struct EvaluationRun {
   const ConditionScores& condition(const std::string& name) const;
 };
 
+// One streamed row's settings, as the stream plan resolved them.
+struct StreamedRow {
+  std::string name;  // "model, streamed, look-ahead 0.5 s"
+  double lookahead_seconds = 0.0;  // as asked
+  int64_t lookahead_frames = 0;    // what the stream looks ahead: the seconds rounded to frames
+};
+
 struct EvaluationReport {
   std::string model_name, fgd_network, split;
   int64_t clips = 0;
   std::string sampler;  // "ddim-50", ...
   double guidance_scale = 0.0;
   double max_bone_length_ratio = 0.0;  // the pack's bound; 0: none
+  // The streamed rows (their scores are conditions of the runs, after the others).
+  std::vector<StreamedRow> streamed;
+  std::string stream_sampler;  // "ddim-10"; empty without streamed rows
+  int64_t stream_hop_frames = 0;
   std::vector<EvaluationRun> runs;  // one per seed
   // The runs' mean: every score averaged (bc_scored_clips rounded down), the
   // bone error's mean and bounded fraction averaged and its max the largest;
@@ -83,8 +105,9 @@ struct EvaluationReport {
 EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& fgd_dir, const std::string& data_dir,
                                 const EvaluationOptions& options);
 
-// The mean table; with several runs also a line per seed with the model's
-// FGD (and its ratio to the mean pose's), BC and bone error.
+// The mean table; with streamed rows a line each with its FGD's ratio to the
+// model's; with several runs also a line per seed with the model's FGD (and
+// its ratio to the mean pose's), BC and bone error.
 std::string format_evaluation_table(const EvaluationReport& report);
 // The mean at the top level (as a one-seed report reads); with several runs
 // also "seeds" and each run's table under "runs".

@@ -1,17 +1,21 @@
 // c2g2 eval on tiny trained models: the table's rows exist and behave as their
 // definitions demand (ground truth against itself, a motionless baseline), the
-// JSON carries the same numbers, and mismatched inputs are refused.
+// JSON carries the same numbers, the streamed rows score a live stream of
+// each clip, and mismatched inputs are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.h"
 #include "dataset/clip_dataset.h"
+#include "engine/gesture_engine.h"
 #include "evaluation/model_evaluation.h"
+#include "evaluation/streamed_clips.h"
 #include "metrics/beat_consistency.h"
 #include "schema_validation.h"
 #include "test_paths.h"
 #include "tiny_training.h"
+#include "training/training_clips.h"
 
 namespace c2g2 {
 namespace {
@@ -282,6 +286,113 @@ TEST_F(Evaluation, BoneLengthBoundCapsTheErrorAndReportsWhatItMoved) {
   EXPECT_FALSE(plain_json["speaker_decoder_bone_length_error"].contains("bounded_fraction"));
   EXPECT_NE(format_evaluation_table(bounded).find("bounds them at x1.05"), std::string::npos)
       << format_evaluation_table(bounded);
+}
+
+TEST_F(Evaluation, StreamedRowsScoreTheStreamAtEachLookahead) {
+  EvaluationOptions o = quick_options();
+  o.max_clips = 4;
+  o.diversity_batch = 2;
+  const std::string& d = *dir_;
+  const EvaluationReport plain = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  o.stream_lookaheads = {0.0, 0.5};
+  o.stream_steps = 2;
+  int64_t last = 0;
+  o.progress = [&last](int64_t done, int64_t total) {
+    EXPECT_EQ(done, last + 1);
+    EXPECT_EQ(total, 4 * 4);  // own and shuffled audio, then a stream per look-ahead
+    last = done;
+  };
+  const EvaluationReport r = evaluate_model(d + "/srd", d + "/fgd", d + "/data", o);
+  EXPECT_EQ(last, 16);
+  ASSERT_EQ(r.mean.conditions.size(), 8u);
+  EXPECT_EQ(r.mean.conditions[6].name, "model, streamed, look-ahead 0 s");
+  EXPECT_EQ(r.mean.conditions[7].name, "model, streamed, look-ahead 0.5 s");
+  ASSERT_EQ(r.streamed.size(), 2u);
+  EXPECT_EQ(r.streamed[0].lookahead_seconds, 0.0);
+  EXPECT_EQ(r.streamed[0].lookahead_frames, 0);
+  EXPECT_EQ(r.streamed[1].lookahead_seconds, 0.5);
+  EXPECT_EQ(r.streamed[1].lookahead_frames, 8) << "7.5 frames at 15 fps, rounded";
+  EXPECT_EQ(r.stream_sampler, "ddim-2");
+  EXPECT_EQ(r.stream_hop_frames, 2);  // the stream's default
+  const auto& model = r.condition("model");
+  for (const auto& row : r.streamed) {
+    const auto& s = r.condition(row.name);
+    EXPECT_TRUE(std::isfinite(s.fgd)) << row.name;
+    EXPECT_GE(s.fgd, -1e-9) << row.name;
+    EXPECT_NE(s.fgd, model.fgd) << row.name << ": the stream samples other motion than the offline window";
+    EXPECT_TRUE(std::isfinite(s.diversity_official) && std::isfinite(s.diversity_paper)) << row.name;
+    EXPECT_GT(s.motion_beats_per_clip, 0.0) << row.name << ": the streamed clips move";
+    EXPECT_GE(s.motion_beats_per_clip * static_cast<double>(r.clips), static_cast<double>(s.bc_scored_clips));
+  }
+  EXPECT_NE(r.condition(r.streamed[0].name).fgd, r.condition(r.streamed[1].name).fgd)
+      << "the look-ahead changes what the stream samples";
+  for (size_t c = 0; c < plain.mean.conditions.size(); ++c)
+    EXPECT_EQ(r.mean.conditions[c].fgd, plain.mean.conditions[c].fgd) << "streamed rows change no other row";
+
+  const auto j = nlohmann::json::parse(evaluation_json(r).dump());
+  EXPECT_EQ(test::joined(test::schema_errors("evaluation.schema.json", j)), "");
+  EXPECT_EQ(j["conditions"][7]["name"], "model, streamed, look-ahead 0.5 s");
+  EXPECT_DOUBLE_EQ(j["conditions"][7]["fgd"].get<double>(), r.condition(r.streamed[1].name).fgd);
+  EXPECT_EQ(j["streamed"]["sampler"], "ddim-2");
+  EXPECT_EQ(j["streamed"]["rows"][1]["lookahead_frames"], 8);
+  EXPECT_DOUBLE_EQ(j["streamed"]["rows"][1]["fgd_over_model"].get<double>(),
+                   r.condition(r.streamed[1].name).fgd / model.fgd);
+  EXPECT_FALSE(evaluation_json(plain).contains("streamed")) << "a report without streams keeps its old shape";
+  const std::string table = format_evaluation_table(r);
+  EXPECT_NE(table.find("\nmodel, streamed, look-ahead 0.5 s "), std::string::npos) << table;
+  EXPECT_NE(table.find("model, streamed, look-ahead 0 s (0 frames): FGD / model FGD "), std::string::npos) << table;
+  EXPECT_NE(table.find("streamed: sampler ddim-2, hops of 2 frames, speech in 20 ms chunks"), std::string::npos)
+      << table;
+}
+
+TEST_F(Evaluation, StreamedRowsRefuseBadStreamsBeforeSampling) {
+  EvaluationOptions o = quick_options();
+  o.max_clips = 4;
+  o.progress = [](int64_t, int64_t) { ADD_FAILURE() << "sampled before the streams were checked"; };
+  auto message = [&] {
+    try {
+      evaluate_model(*dir_ + "/srd", *dir_ + "/fgd", *dir_ + "/data", o);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  o.stream_lookaheads = {0.5, 1.9};  // 2 s less the hop of 2 frames is 1.867 s
+  EXPECT_EQ(message(), "eval: the stream at look-ahead 1.9 s: lookahead 1.9 s is outside 0 .. 1.86667 s (2 s less the hop of 2 frames)");
+  o.stream_lookaheads = {-0.1};
+  EXPECT_NE(message().find("lookahead -0.1 s is outside"), std::string::npos);
+  o.stream_lookaheads = {0.5, 0.5};
+  EXPECT_EQ(message(), "eval: stream look-ahead 0.5 s is given twice");
+  o.stream_lookaheads = {0.5};
+  o.stream_hop_frames = 31;
+  EXPECT_NE(message().find("hop_frames 31 is outside 0 .. 30"), std::string::npos);
+  o.stream_hop_frames = 0;
+  o.stream_steps = 51;  // the tiny pack's schedule has 50
+  EXPECT_NE(message().find("eval: the stream at look-ahead 0.5 s: "), std::string::npos);
+}
+
+// The streams start from the ground truth's first frames, as the model row's windows do.
+TEST_F(Evaluation, StreamedClipsStartFromTheGroundTruth) {
+  const std::string data = *dir_ + "/data";
+  const ClipDatasetIndex index = read_clip_dataset_index(data);
+  const TrainingClips clips = load_training_clips(data, index, "test", true).slice(0, 2);
+  const auto model = GestureModel::load(*dir_ + "/srd");
+  StreamOptions options;
+  options.steps = 2;
+  int64_t done = 0;
+  auto stream = [&](uint64_t seed) {
+    return stream_clips(model, clips.dir_vec, clips.audio, options, seed, 4, [&] { ++done; });
+  };
+  const torch::Tensor streamed = stream(10);
+  EXPECT_EQ(done, 2);
+  ASSERT_EQ(streamed.sizes(), clips.dir_vec.sizes());
+  const torch::Tensor start_miss = (streamed.slice(1, 0, 4) - clips.dir_vec.slice(1, 0, 4)).abs().max();
+  EXPECT_LT(start_miss.item<float>(), 1e-5) << "frames 0 .. 3 are the ground truth's";
+  EXPECT_GT((streamed.slice(1, 4) - clips.dir_vec.slice(1, 4)).abs().max().item<float>(), 1e-3)
+      << "the rest is sampled";
+  EXPECT_TRUE(torch::equal(stream(10), streamed)) << "the same seed streams the same motion";
+  EXPECT_FALSE(torch::equal(stream(11), streamed)) << "the seed reaches the streams";
 }
 
 TEST_F(Evaluation, RefusesMismatchedInputs) {
