@@ -206,7 +206,6 @@ std::vector<StreamedRowPlan> plan_streamed_rows(const ModelPackManifest& manifes
     s.steps = o.stream_steps;
     s.ddim_eta = o.generation.ddim_eta;
     s.guidance_scale = o.generation.guidance_scale;
-    s.threads = o.generation.threads;
     s.fast_kernels = o.generation.fast_kernels;
     StreamPlan plan;
     try {
@@ -299,6 +298,11 @@ EvaluationRun mean_of_runs(const std::vector<EvaluationRun>& runs) {
   return m;
 }
 
+// The product target is a streamed FGD within 1.3x of the model's at 0.5 s.
+double streamed_fgd_ratio(const EvaluationReport& r, const StreamedRow& row) {
+  return r.condition(row.name).fgd / r.condition("model").fgd;
+}
+
 }  // namespace
 
 const ConditionScores& EvaluationRun::condition(const std::string& name) const {
@@ -348,15 +352,6 @@ EvaluationReport evaluate_model(const std::string& pack_dir, const std::string& 
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
-
-namespace {
-
-// The product target is a streamed FGD within 1.3x of the model's at 0.5 s.
-double streamed_fgd_ratio(const EvaluationReport& r, const StreamedRow& row) {
-  return r.condition(row.name).fgd / r.condition("model").fgd;
-}
-
-}  // namespace
 
 std::string format_evaluation_table(const EvaluationReport& r) {
   std::string out;
@@ -412,8 +407,7 @@ std::string format_evaluation_table(const EvaluationReport& r) {
   }
   for (const auto& row : r.streamed) {
     std::snprintf(line, sizeof line, "%s (%lld frames): FGD / model FGD %s\n", row.name.c_str(),
-                  static_cast<long long>(row.lookahead_frames),
-                  cell(streamed_fgd_ratio(r, row)).c_str());
+                  static_cast<long long>(row.lookahead_frames), cell(streamed_fgd_ratio(r, row)).c_str());
     out += line;
   }
   if (r.runs.size() > 1) {
@@ -440,7 +434,9 @@ std::string format_evaluation_table(const EvaluationReport& r) {
 namespace {
 
 // An undefined score (NaN) is null.
-nlohmann::ordered_json number(double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); }
+nlohmann::ordered_json number(double v) {
+  return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v);
+}
 
 nlohmann::ordered_json run_json(const EvaluationRun& run, bool bounded) {
   nlohmann::ordered_json j;

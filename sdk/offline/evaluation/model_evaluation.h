@@ -37,8 +37,9 @@ struct EvaluationOptions {
   // scored as that row. Empty (the default): no streamed rows.
   std::vector<double> stream_lookaheads;
   // The streams' frames per hop and DDIM steps per hop; 0 = the stream's
-  // defaults. Their seed is the run's sampler seed; guidance, eta, threads
-  // and kernels are the model row's.
+  // defaults. Their seed is the run's sampler seed; guidance, eta and
+  // kernels are the model row's. They compute on one thread, as a game's
+  // streams do (a second thread slows a hop down, docs/streaming.md).
   int64_t stream_hop_frames = 0;
   int64_t stream_steps = 0;
   std::function<void(int64_t done, int64_t total)> progress;  // sampled clips, over every run
