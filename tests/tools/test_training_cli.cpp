@@ -119,19 +119,16 @@ TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("\nmodel, streamed, look-ahead 0.5 s "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("streamed: sampler ddim-2, hops of 3 frames"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("model, streamed, look-ahead 0 s (0 frames): FGD / model FGD "), std::string::npos)
+  EXPECT_NE(r.output.find("model, streamed, look-ahead 0 s (latency 0.200 s): FGD / model FGD "), std::string::npos)
       << r.output;
   const auto streamed = nlohmann::json::parse(read_file(dir + "/streamed.json", 1 << 20));
   EXPECT_EQ(streamed["streamed"]["hop_frames"], 3);
   EXPECT_EQ(streamed["conditions"].size(), 8u);
-  // Within the option's range but not the plan's with this hop.
+  // Within the option's range but not the plan's: more steps than the pack's schedule.
   r = c2g2("eval --model " + dir + "/ldm --fgd " + dir + "/fgd --data " + data +
-           " --threads 1 --stream-lookahead 1.9 --stream-hop 3");
+           " --threads 1 --stream-lookahead 0.5 --stream-steps 51");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("eval: the stream at look-ahead 1.9 s: lookahead 1.9 s is outside 0 .. 1.8 s (2 s less the "
-                          "hop of 3 frames)"),
-            std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("eval: the stream at look-ahead 0.5 s: "), std::string::npos) << r.output;
 
   // The trained pack drives generate; an untrained one is refused by name.
   r = c2g2("generate --model " + dir + "/ldm --text \"One two three.\" --sampler ddim --steps 2 --threads 1 --quiet "

@@ -72,8 +72,8 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(int64_t(1), kMaxEvaluationSeeds));
   cmd->add_option("--max-clips", a->max_clips, "Evaluate only the first N clips")
       ->check(CLI::Range(int64_t(2), int64_t(1) << 40));
-  // The range is the widest any hop allows; the stream plan checks each
-  // look-ahead against the hop (2 s less the hop) before anything is sampled.
+  // The stream plan checks these again against the model (the steps against
+  // its schedule) before anything is sampled.
   auto* lookahead = cmd->add_option("--stream-lookahead", a->stream_lookaheads,
                                     "Also stream each clip at these look-aheads in seconds, comma-separated (e.g. 0,0.5): "
                                     "a row 'model, streamed, look-ahead S s' each")

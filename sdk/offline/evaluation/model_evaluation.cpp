@@ -213,7 +213,7 @@ std::vector<StreamedRowPlan> plan_streamed_rows(const ModelPackManifest& manifes
     } catch (const Error& e) {
       fail(e.code(), "eval: the stream at look-ahead " + short_number(lookahead) + " s: " + e.what());
     }
-    report.streamed.push_back({row.name, lookahead, plan.lookahead_frames});
+    report.streamed.push_back({row.name, lookahead, plan.latency_seconds()});
     report.stream_sampler = sampler_label(plan.generation);
     report.stream_hop_frames = plan.hop_frames;
     rows.push_back(std::move(row));
@@ -406,8 +406,8 @@ std::string format_evaluation_table(const EvaluationReport& r) {
     out += line;
   }
   for (const auto& row : r.streamed) {
-    std::snprintf(line, sizeof line, "%s (%lld frames): FGD / model FGD %s\n", row.name.c_str(),
-                  static_cast<long long>(row.lookahead_frames), cell(streamed_fgd_ratio(r, row)).c_str());
+    std::snprintf(line, sizeof line, "%s (latency %.3f s): FGD / model FGD %s\n", row.name.c_str(),
+                  row.latency_seconds, cell(streamed_fgd_ratio(r, row)).c_str());
     out += line;
   }
   if (r.runs.size() > 1) {
@@ -481,7 +481,7 @@ nlohmann::ordered_json evaluation_json(const EvaluationReport& r) {
     for (const auto& row : r.streamed)
       j["streamed"]["rows"].push_back({{"name", row.name},
                                        {"lookahead_seconds", row.lookahead_seconds},
-                                       {"lookahead_frames", row.lookahead_frames},
+                                       {"latency_seconds", row.latency_seconds},
                                        {"fgd_over_model", number(streamed_fgd_ratio(r, row))}});
   }
   if (r.runs.size() > 1) {

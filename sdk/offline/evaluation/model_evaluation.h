@@ -79,8 +79,10 @@ struct EvaluationRun {
 // One streamed row's settings, as the stream plan resolved them.
 struct StreamedRow {
   std::string name;  // "model, streamed, look-ahead 0.5 s"
-  double lookahead_seconds = 0.0;  // as asked
-  int64_t lookahead_frames = 0;    // what the stream looks ahead: the seconds rounded to frames
+  double lookahead_seconds = 0.0;
+  // From a frame's first sample to the hop that computes it, compute aside
+  // (StreamPlan::latency_seconds: at least the hop).
+  double latency_seconds = 0.0;
 };
 
 struct EvaluationReport {

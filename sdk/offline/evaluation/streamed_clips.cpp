@@ -27,11 +27,12 @@ torch::Tensor stream_clips(const std::shared_ptr<const GestureModel>& model, con
     // The model row seeds each window with the ground truth's first frames;
     // the stream gets the same start as keyframes. insert_keyframe takes
     // pose_dim unit direction vectors (it subtracts the mean pose itself) at
-    // frames not emitted yet. Every hop's window reaches hop + look-ahead
-    // frames past the frames emitted, so each keyframe lies in the window of
-    // the hop that emits it, is kept there as a known frame, and is copied
-    // into the emitted frames as given (GestureStream::hit_keyframes):
-    // frames 0 .. seed_frames − 1 read back as the ground truth's.
+    // frames not emitted yet. Every hop's window reaches plan.window_reach
+    // (more than the hop) frames past the frames emitted, so each keyframe
+    // lies in the window of the hop that emits it, is kept there as a known
+    // frame, and is copied into the emitted frames as given
+    // (GestureStream::hit_keyframes): frames 0 .. seed_frames − 1 read back
+    // as the ground truth's.
     const float* clip_truth = truth[i].data_ptr<float>();
     for (int64_t f = 0; f < seed_frames; ++f)
       stream.insert_keyframe(f, std::vector<float>(clip_truth + f * pose_dim, clip_truth + (f + 1) * pose_dim));

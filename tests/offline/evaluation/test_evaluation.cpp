@@ -309,9 +309,9 @@ TEST_F(Evaluation, StreamedRowsScoreTheStreamAtEachLookahead) {
   EXPECT_EQ(r.mean.conditions[7].name, "model, streamed, look-ahead 0.5 s");
   ASSERT_EQ(r.streamed.size(), 2u);
   EXPECT_EQ(r.streamed[0].lookahead_seconds, 0.0);
-  EXPECT_EQ(r.streamed[0].lookahead_frames, 0);
+  EXPECT_DOUBLE_EQ(r.streamed[0].latency_seconds, 2.0 / 15) << "without look-ahead a hop waits for its own frames";
   EXPECT_EQ(r.streamed[1].lookahead_seconds, 0.5);
-  EXPECT_EQ(r.streamed[1].lookahead_frames, 8) << "7.5 frames at 15 fps, rounded";
+  EXPECT_DOUBLE_EQ(r.streamed[1].latency_seconds, 0.5);
   EXPECT_EQ(r.stream_sampler, "ddim-2");
   EXPECT_EQ(r.stream_hop_frames, 2);  // the stream's default
   const auto& model = r.condition("model");
@@ -334,13 +334,14 @@ TEST_F(Evaluation, StreamedRowsScoreTheStreamAtEachLookahead) {
   EXPECT_EQ(j["conditions"][7]["name"], "model, streamed, look-ahead 0.5 s");
   EXPECT_DOUBLE_EQ(j["conditions"][7]["fgd"].get<double>(), r.condition(r.streamed[1].name).fgd);
   EXPECT_EQ(j["streamed"]["sampler"], "ddim-2");
-  EXPECT_EQ(j["streamed"]["rows"][1]["lookahead_frames"], 8);
+  EXPECT_DOUBLE_EQ(j["streamed"]["rows"][1]["latency_seconds"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(j["streamed"]["rows"][1]["fgd_over_model"].get<double>(),
                    r.condition(r.streamed[1].name).fgd / model.fgd);
   EXPECT_FALSE(evaluation_json(plain).contains("streamed")) << "a report without streams keeps its old shape";
   const std::string table = format_evaluation_table(r);
   EXPECT_NE(table.find("\nmodel, streamed, look-ahead 0.5 s "), std::string::npos) << table;
-  EXPECT_NE(table.find("model, streamed, look-ahead 0 s (0 frames): FGD / model FGD "), std::string::npos) << table;
+  EXPECT_NE(table.find("model, streamed, look-ahead 0 s (latency 0.133 s): FGD / model FGD "), std::string::npos)
+      << table;
   EXPECT_NE(table.find("streamed: sampler ddim-2, hops of 2 frames, speech in 20 ms chunks"), std::string::npos)
       << table;
 }
@@ -358,8 +359,8 @@ TEST_F(Evaluation, StreamedRowsRefuseBadStreamsBeforeSampling) {
     }
     return std::string("no error");
   };
-  o.stream_lookaheads = {0.5, 1.9};  // 2 s less the hop of 2 frames is 1.867 s
-  EXPECT_EQ(message(), "eval: the stream at look-ahead 1.9 s: lookahead 1.9 s is outside 0 .. 1.86667 s (2 s less the hop of 2 frames)");
+  o.stream_lookaheads = {0.5, 2.5};
+  EXPECT_EQ(message(), "eval: the stream at look-ahead 2.5 s: lookahead 2.5 s is outside 0 .. 2 s");
   o.stream_lookaheads = {-0.1};
   EXPECT_NE(message().find("lookahead -0.1 s is outside"), std::string::npos);
   o.stream_lookaheads = {0.5, 0.5};
