@@ -238,19 +238,20 @@ TEST_F(CApiStream, KeyframesFromAPoseOrAGestureClip) {
   }
   EXPECT_EQ(c2g2_stream_insert_keyframe(stream, 1.0, pose.data(), pose.size()), C2G2_INVALID_ARGUMENT);
   EXPECT_NE(std::string(c2g2_last_error_message()).find("already given out"), std::string::npos);
-  // Strokes, oldest first, then none.
+  // Strokes and speech onsets, each kind oldest first, then none.
   int32_t has = 0, kind = -1;
-  double seconds = 0, previous = -1;
-  int strokes = 0;
+  double seconds = 0, previous[2] = {-1, -1};
+  int count[2] = {0, 0};
   for (;;) {
     ASSERT_C2G2_OK(c2g2_stream_poll_event(stream, &has, &kind, &seconds));
     if (!has) break;
-    EXPECT_EQ(kind, C2G2_STREAM_EVENT_STROKE);
-    EXPECT_GT(seconds, previous);
-    previous = seconds;
-    ++strokes;
+    ASSERT_TRUE(kind == C2G2_STREAM_EVENT_STROKE || kind == C2G2_STREAM_EVENT_SPEECH_ONSET) << kind;
+    EXPECT_GT(seconds, previous[kind]);
+    previous[kind] = seconds;
+    ++count[kind];
   }
-  EXPECT_GT(strokes, 0);
+  EXPECT_GT(count[C2G2_STREAM_EVENT_STROKE], 0);
+  EXPECT_GT(count[C2G2_STREAM_EVENT_SPEECH_ONSET], 0);
   EXPECT_EQ(c2g2_stream_poll_event(stream, nullptr, &kind, &seconds), C2G2_INVALID_ARGUMENT);
   c2g2_motion_destroy(clip);
   c2g2_stream_destroy(stream);

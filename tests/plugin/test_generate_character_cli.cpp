@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 #include "audio/audio_windows.h"
 #include "audio/speech_audio.h"
@@ -48,17 +49,19 @@ TEST_F(GenerateCharacter, WritesTheAnimatedMannequinAndAPreview) {
   EXPECT_NEAR(back.clips[0].duration, double(take_frame_count(window_count(samples)) - 1) / 15.0, 1e-3);
   EXPECT_GE(back.clips[0].duration, double(samples) / 16000.0 - 1.0 / 15.0);
   EXPECT_GT(fs::file_size(png), 1000u);
-  // The take's gesture strokes travel with the animation, as markers in its extras.
+  // The take's gesture strokes and the speech's onsets travel with the
+  // animation, by time, as markers in its extras.
   const GltfDocument doc = read_gltf_document(out);
   const auto& markers = doc.json["animations"][0]["extras"]["c2g2_markers"];
   ASSERT_TRUE(markers.is_array()) << doc.json["animations"][0].dump();
-  ASSERT_FALSE(markers.empty());
   double previous = -1;
+  std::set<std::string> kinds;
   for (const auto& marker : markers) {
-    EXPECT_EQ(marker["kind"], "stroke");
-    EXPECT_GT(marker["time"].get<double>(), previous);
+    kinds.insert(marker["kind"].get<std::string>());
+    EXPECT_GE(marker["time"].get<double>(), previous);
     previous = marker["time"].get<double>();
   }
+  EXPECT_EQ(kinds, (std::set<std::string>{"speech_onset", "stroke"}));
   EXPECT_LE(previous, back.clips[0].duration);
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "audio/audio_windows.h"
@@ -147,7 +148,9 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_GT(report["offline_p99_step_deg"].get<double>(), 0);
   EXPECT_TRUE(report["playback_delay_ms"].is_null());
   ASSERT_FALSE(report["events"].empty());
-  EXPECT_EQ(report["events"][0]["kind"], "stroke");
+  std::set<std::string> kinds;
+  for (const nlohmann::json& event : report["events"]) kinds.insert(event["kind"].get<std::string>());
+  EXPECT_EQ(kinds, (std::set<std::string>{"speech_onset", "stroke"}));
 
   // At the clock's pace, with a game thread reading at 60 Hz.
   r = run("stream --model " + *pack_ + " --text \"Hello there.\" --steps 3 --realtime --quiet --out " + out +

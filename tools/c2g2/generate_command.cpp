@@ -107,6 +107,8 @@ void run_generate(const GenerateArgs& a) {
   SpeechAudio speech = input_speech(a.audio, a.text, a.quiet);
 
   GestureSession session(std::move(model));
+  // The speech's onsets go into an exported animation's markers.
+  const Waveform heard = animate ? speech.waveform : Waveform{};
   session.set_speech(std::move(speech.waveform));
   if (a.sampler) session.set_sampler(*a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm);
   session.set_steps(a.steps);
@@ -147,7 +149,7 @@ void run_generate(const GenerateArgs& a) {
   Motion& motion = a.real_length ? *result.real : result.unit;
   motion.provenance[a.text.empty() ? "audio" : "text"] = a.text.empty() ? a.audio : a.text;
   if (animate) {
-    job.animation.markers = stroke_markers(result.unit);
+    job.animation.markers = gesture_markers(result.unit, heard);
     const RetargetJobReport report = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(report.text().c_str(), stderr);
     return;

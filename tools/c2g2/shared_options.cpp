@@ -1,9 +1,11 @@
 #include "shared_options.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
 #include "audio/audio_report.h"
+#include "audio/onset_detection.h"
 #include "core/error.h"
 #include "motion/motion_beats.h"
 #include "synthetic/speech_synth.h"
@@ -38,12 +40,19 @@ SpeechAudio input_speech(const std::string& audio, const std::string& text, bool
   return speech;
 }
 
-std::vector<TimelineMarker> stroke_markers(const Motion& motion) {
+std::vector<TimelineMarker> gesture_markers(const Motion& motion, const Waveform& speech) {
   std::vector<TimelineMarker> markers;
-  if (motion.representation != DirRepresentation::kUnit || motion.frames < 1) return markers;
-  for (const int64_t frame :
-       motion_beats(motion.skeleton, motion.dirs.data(), motion.frames, official_bc_normalization(motion.skeleton)).frames)
-    markers.push_back({double(frame) / motion.fps, "stroke", ""});
+  if (motion.representation == DirRepresentation::kUnit && motion.frames > 0)
+    for (const int64_t frame : motion_beats(motion.skeleton, motion.dirs.data(), motion.frames,
+                                            official_bc_normalization(motion.skeleton))
+                                   .frames)
+      markers.push_back({double(frame) / motion.fps, "stroke", ""});
+  if (speech.size() > 0)
+    for (const double t : audio::onset_times(speech.samples.data(), speech.size(),
+                                             audio::librosa_onset_settings(audio::kBeatConsistencyLibrosa, speech.sample_rate)))
+      markers.push_back({t, "speech_onset", ""});
+  std::stable_sort(markers.begin(), markers.end(),
+                   [](const TimelineMarker& x, const TimelineMarker& y) { return x.time_s < y.time_s; });
   return markers;
 }
 

@@ -26,8 +26,9 @@ std::string default_model_dir();
 // unless `quiet`.
 SpeechAudio input_speech(const std::string& audio, const std::string& text, bool quiet);
 
-// The motion's gesture strokes (its motion beats, motion/motion_beats.h) as
-// the markers an exported glTF animation carries in its extras.
-std::vector<TimelineMarker> stroke_markers(const Motion& motion);
+// The motion's gesture strokes (its motion beats, motion/motion_beats.h) and
+// the speech's onsets (audio/onset_detection.h), by time, as the markers an
+// exported glTF animation carries in its extras.
+std::vector<TimelineMarker> gesture_markers(const Motion& motion, const Waveform& speech);
 
 }  // namespace c2g2::cli

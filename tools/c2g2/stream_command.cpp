@@ -181,7 +181,7 @@ void run_stream(const StreamArgs& a) {
 
   nlohmann::json events = nlohmann::json::array();
   while (const std::optional<StreamEvent> event = stream.poll_event())
-    events.push_back({{"kind", "stroke"}, {"seconds", event->seconds}, {"frame", event->frame}});
+    events.push_back({{"kind", event_kind_name(event->kind)}, {"seconds", event->seconds}, {"frame", event->frame}});
   const StreamStats stats = stream.stats();
   nlohmann::json report = {
       {"format", kReportFormat},
@@ -210,7 +210,10 @@ void run_stream(const StreamArgs& a) {
       {"playback_delay_ms", a.realtime ? nlohmann::json(playback_delay * 1000) : nlohmann::json(nullptr)},
   };
   if (animate) {
-    for (const nlohmann::json& event : events) job.animation.markers.push_back({event["seconds"].get<double>(), "stroke", ""});
+    for (const nlohmann::json& event : events)
+      job.animation.markers.push_back({event["seconds"].get<double>(), event["kind"].get<std::string>(), ""});
+    std::stable_sort(job.animation.markers.begin(), job.animation.markers.end(),
+                     [](const TimelineMarker& x, const TimelineMarker& y) { return x.time_s < y.time_s; });
     const RetargetJobReport written = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(written.text().c_str(), stderr);
   } else {

@@ -311,6 +311,9 @@ def detect_onsets(samples, sample_rate=16000):
     return copy_array("detect_onsets", ctypes.c_double, array, count, sample_rate)
 
 
+_STREAM_EVENT_KINDS = {0: "stroke", 1: "speech_onset"}  # C2G2_STREAM_EVENT_*
+
+
 class Stream(Handle):
     """A live stream on a model: push speech as it arrives, read poses back.
 
@@ -389,14 +392,14 @@ class Stream(Handle):
         return self._read("stream_read_time", ctypes.c_double(seconds))
 
     def events(self):
-        """The events not taken yet, oldest first: [("stroke", seconds), ...]."""
+        """The events not taken yet, oldest first: [("stroke" or "speech_onset", seconds), ...]."""
         out = []
         has, kind, seconds = ctypes.c_int32(), ctypes.c_int32(), ctypes.c_double()
         while True:
             check(_native.lib().stream_poll_event(self, ctypes.byref(has), ctypes.byref(kind), ctypes.byref(seconds)))
             if not has.value:
                 return out
-            out.append(("stroke", seconds.value))
+            out.append((_STREAM_EVENT_KINDS.get(kind.value, "unknown"), seconds.value))
 
     def _read(self, function, where):
         pose = (ctypes.c_float * self._pose_dim)()

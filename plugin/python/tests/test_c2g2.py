@@ -301,9 +301,8 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         whole.process()
         self.assertTrue(whole.finished)
         self.assertEqual(whole.frames_ready, 45)  # 3 s at 15 fps
-        strokes = whole.events()
-        self.assertTrue(strokes)
-        self.assertEqual({kind for kind, _ in strokes}, {"stroke"})
+        events = whole.events()
+        self.assertEqual({kind for kind, _ in events}, {"stroke", "speech_onset"})
         self.assertEqual(whole.events(), [])
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)

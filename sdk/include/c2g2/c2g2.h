@@ -542,10 +542,13 @@ C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double sec
 
 /* Events for gameplay, taken by the game thread in the order they happen. */
 #define C2G2_STREAM_EVENT_STROKE 0 /* a gesture stroke ends: a motion beat, as the BC metric finds them */
+#define C2G2_STREAM_EVENT_SPEECH_ONSET 1 /* an onset of the speech the stream heard, as the BC metric finds them */
 /* The oldest event not taken yet: *out_has_event 1 with its kind and time
- * (seconds of the speech's clock), or 0 when none waits. Strokes are found
- * as their frames become readable, one frame after the stroke ends; at most
- * 1024 events wait (older ones are dropped). c2g2_stream_reset clears them. */
+ * (seconds of the speech's clock), or 0 when none waits; other kinds may be
+ * added, so skip those you do not know. Events come in the order they are
+ * found: a hop's speech onsets as the frames they fall in become readable,
+ * strokes one frame after the stroke ends. At most 1024 events wait (older
+ * ones are dropped). c2g2_stream_reset clears them. */
 C2G2_API c2g2_status c2g2_stream_poll_event(c2g2_stream* stream, int32_t* out_has_event, int32_t* out_kind,
                                             double* out_seconds);
 

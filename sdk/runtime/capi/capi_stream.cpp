@@ -189,7 +189,9 @@ C2G2_API c2g2_status c2g2_stream_poll_event(c2g2_stream* stream, int32_t* out_ha
     require(out_seconds, "out_seconds");
     const std::optional<StreamEvent> event = s.poll_event();
     *out_has_event = event ? 1 : 0;
-    *out_kind = event ? C2G2_STREAM_EVENT_STROKE : 0;
+    *out_kind = !event ? 0
+                : event->kind == StreamEvent::Kind::kStroke ? C2G2_STREAM_EVENT_STROKE
+                                                            : C2G2_STREAM_EVENT_SPEECH_ONSET;
     *out_seconds = event ? event->seconds : 0.0;
   });
 }

@@ -27,7 +27,8 @@ constexpr double kMaxStreamLookaheadSeconds = 2.0;  // the frames a window holds
 constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
 constexpr int64_t kStreamGuessFrames = 7;          // a window's frames past the hop it emits, at least
-constexpr int64_t kStreamBlendFrames = 16;         // a hop's frames blended from the hop before's guess
+constexpr int64_t kStreamBlendFrames = 8;          // a hop's frames blended from the hop before's guess
+constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the rest pose
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
 // Poses stay readable this long after they were emitted.

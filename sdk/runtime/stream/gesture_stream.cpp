@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "audio/audio_windows.h"
+#include "audio/onset_detection.h"
 #include "core/error.h"
 #include "core/number_text.h"
 #include "motion/motion_beats.h"
@@ -24,13 +25,16 @@ int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1)
 int64_t frame_first_sample(int64_t frame) { return floor_div(frame * kSpeechSampleRate, kMotionFps); }
 
 // The weight of a hop's own decode at its i-th new frame against the guess
-// the hop before made of it: frames close to those already emitted lean on
-// the earlier guess, so that no decode meets the next with a jump.
-float fresh_weight(int64_t i) {
-  return i < kStreamBlendFrames ? float(i + 1) / float(kStreamBlendFrames + 1) : 1.0f;
-}
+// the hop before made of it, blended over `frames` frames: frames close to
+// those already emitted lean on the earlier guess, so that no decode meets
+// the next with a jump.
+float fresh_weight(int64_t i, int64_t frames) { return i < frames ? float(i + 1) / float(frames + 1) : 1.0f; }
 
 }  // namespace
+
+const char* event_kind_name(StreamEvent::Kind kind) {
+  return kind == StreamEvent::Kind::kStroke ? "stroke" : "speech_onset";
+}
 
 GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const StreamOptions& options)
     : model_(model ? std::move(model) : throw Error(ErrorCode::kInvalidArgument, "a stream needs a model")),
@@ -108,6 +112,7 @@ struct GestureStream::Hop {
   sampler::RollingWindow window;
   int64_t first = 0;    // the window's first frame
   int64_t emitted = 0;  // frames emitted before the hop
+  int64_t heard_samples = 0;  // of window.audio, the speech it waited for
   uint64_t epoch = 0;
 };
 
@@ -145,7 +150,8 @@ bool GestureStream::run_hop() {
     // brought is left for the next hop, so chunk sizes do not change the motion.
     hop.window.audio.assign(size_t(kWindowSamples), 0.0f);
     const int64_t window_sample = frame_first_sample(hop.first);
-    speech_.copy(window_sample, std::min(due_sample_locked() - window_sample, kWindowSamples), hop.window.audio.data());
+    hop.heard_samples = std::min(due_sample_locked() - window_sample, kWindowSamples);
+    speech_.copy(window_sample, hop.heard_samples, hop.window.audio.data());
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -159,6 +165,12 @@ bool GestureStream::run_hop() {
     return false;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  // The onsets of the speech the hop heard (not of the silence after it), in the stream's samples.
+  std::vector<int64_t> onsets;
+  if (hop.heard_samples > 0)
+    for (const double t : audio::onset_times(hop.window.audio.data(), hop.heard_samples,
+                                             audio::librosa_onset_settings(audio::kBeatConsistencyLibrosa)))
+      onsets.push_back(frame_first_sample(hop.first) + std::llround(t * kSpeechSampleRate));
 
   ReadyFn ready;
   int64_t frames_ready = 0;
@@ -175,8 +187,10 @@ bool GestureStream::run_hop() {
     const int64_t known = hop.window.known;
     const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
     std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
+    // The first hop blends out of the rest pose, more briefly: the speech may start at once.
+    const int64_t blend = hop.emitted == 0 ? kStreamStartBlendFrames : kStreamBlendFrames;
     for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
-      const float w = fresh_weight(i);
+      const float w = fresh_weight(i, blend);
       for (int64_t k = 0; k < pose_dim_; ++k) {
         float& v = fresh[size_t(i * pose_dim_ + k)];
         v = w * v + (1 - w) * provisional_[size_t(i * pose_dim_ + k)];
@@ -192,6 +206,10 @@ bool GestureStream::run_hop() {
         latent_history_.insert(latent_history_.end(), sampled.latents.begin() + j * latent_dim_,
                                sampled.latents.begin() + (j + 1) * latent_dim_);
     }
+    for (const int64_t onset : onsets)
+      if (onset >= frame_first_sample(hop.emitted) && onset < frame_first_sample(hop.emitted + emit))
+        push_event_locked({StreamEvent::Kind::kSpeechOnset, floor_div(onset * kMotionFps, kSpeechSampleRate),
+                           double(onset) / kSpeechSampleRate});
     emitted_ += emit;
     keyframes_.erase(keyframes_.begin(), keyframes_.lower_bound(emitted_));
     find_strokes_locked();
@@ -252,11 +270,14 @@ void GestureStream::find_strokes_locked() {
   const SkeletonKind kind = model_->skeleton();
   for (const int64_t t : motion_beats(kind, unit.data(), frames, official_bc_normalization(kind)).frames) {
     const int64_t frame = first + t;
-    if (frame < next_stroke_candidate_) continue;
-    if (events_.size() >= kMaxStreamEvents) events_.pop_front();
-    events_.push_back({StreamEvent::Kind::kStroke, frame, double(frame) / kMotionFps});
+    if (frame >= next_stroke_candidate_) push_event_locked({StreamEvent::Kind::kStroke, frame, double(frame) / kMotionFps});
   }
   next_stroke_candidate_ = emitted_ - 1;
+}
+
+void GestureStream::push_event_locked(StreamEvent event) {
+  if (events_.size() >= kMaxStreamEvents) events_.pop_front();
+  events_.push_back(event);
 }
 
 std::optional<StreamEvent> GestureStream::poll_event() {

@@ -43,11 +43,17 @@ struct RollingWindow;
 
 // What a stream reports for gameplay, in the order it happens.
 struct StreamEvent {
-  enum class Kind { kStroke };  // a gesture stroke ends (a motion beat, motion/motion_beats.h)
+  enum class Kind {
+    kStroke,       // a gesture stroke ends (a motion beat, motion/motion_beats.h)
+    kSpeechOnset,  // an onset of the speech a hop heard, in the frames it emitted (audio/onset_detection.h)
+  };
   Kind kind = Kind::kStroke;
   int64_t frame = 0;
   double seconds = 0;
 };
+
+// The name reports and exported markers give the kind: "stroke", "speech_onset".
+const char* event_kind_name(StreamEvent::Kind kind);
 
 struct StreamStats {
   int64_t hops = 0;                // hops emitted since the start or the last reset
@@ -112,9 +118,10 @@ class GestureStream {
   void read_frame(int64_t frame, float* unit_dirs) const;
   void read_time(double seconds, float* unit_dirs) const;
   StreamStats stats() const;
-  // The oldest event not taken yet, if any. Strokes are found as frames are
-  // emitted, one frame after they end; at most kMaxStreamEvents wait (older
-  // ones are dropped).
+  // The oldest event not taken yet, if any, in the order they were found:
+  // a hop's speech onsets as it emits the frames they fall in, strokes one
+  // frame after they end. At most kMaxStreamEvents wait (older ones are
+  // dropped).
   std::optional<StreamEvent> poll_event();
 
  private:
@@ -127,6 +134,7 @@ class GestureStream {
   bool run_hop();
   void worker_loop();
   void find_strokes_locked();
+  void push_event_locked(StreamEvent event);
   // Moves the new frames (the window's rows from `known` on) through its keyframes.
   void hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const;
   void check_worker_locked() const;  // throws why the worker stopped, if it did

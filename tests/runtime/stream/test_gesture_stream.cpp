@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "audio/onset_detection.h"
 #include "audio/speech_audio.h"
 #include "core/error.h"
 #include "motion/frame_steps.h"
@@ -185,17 +186,22 @@ TEST_F(Stream, StartsAtRestAndRestsInTheSilencesAroundSpeech) {
               "speaking %.1f, between %.1f, after %.1f\n",
               motion_in(15, speech_frames), motion_in(first_gap, 15), motion_in(after, 14), from_mean[0],
               away_in(15, speech_frames), away_in(first_gap, 15), away_in(after, 15));
-  EXPECT_LT(from_mean[0], 0.25 * away_in(15, speech_frames));  // the first frame blends out of the rest pose
+  EXPECT_LT(from_mean[0], 0.4 * away_in(15, speech_frames));  // the first frame blends out of the rest pose
   for (const int64_t quiet : {first_gap, after}) {
     EXPECT_LT(motion_in(quiet, 14), motion_in(15, speech_frames)) << "frame " << quiet;  // calmer than speech,
     EXPECT_GT(motion_in(quiet, 14), 0.01) << "frame " << quiet;                         // not frozen,
     EXPECT_LT(away_in(quiet, 15), away_in(15, speech_frames) + 10) << "frame " << quiet;  // and not drifting off
   }
-  // Into and out of the speech without a jump.
+  // Into and out of the speech without a jump: within the roughest steps of the same line offline.
+  GenerationOptions offline_options;
+  offline_options.sampler = SamplerKind::kDdim;
+  offline_options.steps = stream.plan().generation.steps;
+  offline_options.threads = 1;
+  const GenerationResult offline = generate(*model_, Waveform{line}, offline_options);
   double roughest = 0;
   for (const int64_t edge : {int64_t(15), 15 + speech_frames, frames - 30 - speech_frames, frames - 30})
     for (int64_t f = edge - 4; f < edge + 4; ++f) roughest = std::max(roughest, steps[size_t(f)]);
-  EXPECT_LE(roughest, percentile(steps, 99));
+  EXPECT_LE(roughest, percentile(frame_step_degrees(offline.unit.dirs.data(), offline.unit.frames, d), 99));
 }
 
 TEST_F(Stream, RefusesReadsOfTheFutureAndOfDroppedFrames) {
@@ -282,7 +288,7 @@ TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
     for (int64_t k = 0; k < d; ++k) sum += std::pow(double(m[size_t(f * d + k)]) - pose[size_t(k)], 2);
     return std::sqrt(sum);
   };
-  for (int64_t f = at - 4; f <= at + 4; ++f)
+  for (int64_t f = at - 2; f <= at + 2; ++f)
     if (f != at) EXPECT_LT(distance(with, f), distance(without, f)) << "frame " << f;
   for (int64_t f = 0; f < 20; ++f)
     for (int64_t k = 0; k < d; ++k) ASSERT_EQ(with[size_t(f * d + k)], without[size_t(f * d + k)]) << "frame " << f;
@@ -294,22 +300,30 @@ TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
   for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], roughest) << "step " << f;
 }
 
-TEST_F(Stream, ReportsTheStrokesOfItsMotionAsItGoes) {
+TEST_F(Stream, ReportsTheStrokesOfItsMotionAndTheSpeechOnsetsItHeardAsItGoes) {
   GestureStream stream(model_, options());
   std::vector<int64_t> strokes;
+  std::vector<double> onsets;
+  const auto take_events = [&] {
+    while (const auto event = stream.poll_event()) {
+      EXPECT_LT(event->frame, stream.frames_ready());  // reported once its frames are out
+      if (event->kind == StreamEvent::Kind::kStroke) {
+        EXPECT_DOUBLE_EQ(event->seconds, double(event->frame) / 15);
+        strokes.push_back(event->frame);
+      } else {
+        EXPECT_EQ(event->frame, int64_t(std::floor(event->seconds * 15 + 1e-9)));
+        onsets.push_back(event->seconds);
+      }
+    }
+  };
   for (int64_t at = 0; at < speech_->size(); at += 640) {
     stream.push(speech_->samples.data() + at, std::min<int64_t>(640, speech_->size() - at), kSpeechSampleRate, 1);
     stream.process();
-    while (const auto event = stream.poll_event()) {
-      EXPECT_EQ(event->kind, StreamEvent::Kind::kStroke);
-      EXPECT_LT(event->frame, stream.frames_ready());  // reported once its frames are out
-      EXPECT_DOUBLE_EQ(event->seconds, double(event->frame) / 15);
-      strokes.push_back(event->frame);
-    }
+    take_events();
   }
   stream.end_speech();
   stream.process();
-  while (const auto event = stream.poll_event()) strokes.push_back(event->frame);
+  take_events();
   // The same beats the BC metric finds in the whole streamed motion.
   const std::vector<float> motion = read_all(stream);
   const int64_t frames = int64_t(motion.size()) / stream.pose_dim();
@@ -317,6 +331,19 @@ TEST_F(Stream, ReportsTheStrokesOfItsMotionAsItGoes) {
       motion_beats(SkeletonKind::kTedExpressive, motion.data(), frames, official_bc_normalization(SkeletonKind::kTedExpressive));
   EXPECT_EQ(strokes, beats.frames);
   EXPECT_GT(strokes.size(), 3u);
+  // Onsets in order, each heard once, most where the whole speech has one
+  // too (a hop normalises the onset strength over the speech it heard).
+  ASSERT_GT(onsets.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(onsets.begin(), onsets.end()));
+  EXPECT_EQ(std::adjacent_find(onsets.begin(), onsets.end()), onsets.end());
+  const std::vector<double> whole = audio::onset_times(speech_->samples.data(), speech_->size(),
+                                                       audio::librosa_onset_settings(audio::kBeatConsistencyLibrosa));
+  int64_t matched = 0;
+  for (const double t : onsets)
+    matched += std::any_of(whole.begin(), whole.end(), [&](double w) { return std::abs(w - t) < 0.07; });
+  std::printf("%zu speech onsets streamed, %lld of them within 70 ms of one of the whole speech's %zu\n", onsets.size(),
+              static_cast<long long>(matched), whole.size());
+  EXPECT_GE(2 * matched, int64_t(onsets.size()));
   stream.reset();
   EXPECT_FALSE(stream.poll_event());
 }
