@@ -1,7 +1,7 @@
 // Live streams on the shipped model (models/default): 10 s of speech pushed in
 // 20 ms chunks, every hop computed by process(); per look-ahead and hop, the
 // speech seconds per compute second (realtime_x) and the compute per hop.
-// args: lookahead frames, hop frames, fast kernels (1) or libtorch (0), threads.
+// args: look-ahead in ms, hop frames, fast kernels (1) or libtorch (0), threads.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -32,14 +32,15 @@ void BM_Stream(benchmark::State& state) {
   const double seconds = 10;
   const std::vector<float> audio = speech(seconds);
   StreamOptions o;
-  o.lookahead_seconds = double(state.range(0)) / 15;
+  o.lookahead_seconds = double(state.range(0)) / 1000;
   o.hop_frames = state.range(1);
   o.fast_kernels = state.range(2) != 0;
   o.threads = int(state.range(3));
-  double compute = 0;
+  double compute = 0, latency_setting = 0;
   int64_t hops = 0;
   for (auto _ : state) {
     GestureStream stream(model(), o);
+    latency_setting = stream.plan().latency_seconds();
     for (size_t at = 0; at < audio.size(); at += 320) {
       stream.push(audio.data() + at, int64_t(std::min<size_t>(320, audio.size() - at)), kSpeechSampleRate, 1);
       stream.process();
@@ -51,13 +52,13 @@ void BM_Stream(benchmark::State& state) {
   }
   state.counters["realtime_x"] = seconds * double(state.iterations()) / compute;
   state.counters["ms_per_hop"] = compute * 1000 / double(hops);
-  state.counters["latency_setting_ms"] = double(state.range(0) + state.range(1)) / 15 * 1000;
+  state.counters["latency_setting_ms"] = latency_setting * 1000;
 }
 
 BENCHMARK(BM_Stream)
-    ->ArgNames({"lookahead", "hop", "fast", "threads"})
-    ->Args({0, 1, 1, 1})->Args({0, 2, 1, 1})->Args({8, 1, 1, 1})->Args({8, 2, 1, 1})->Args({8, 2, 1, 2})
-    ->Args({0, 1, 0, 1})->Args({8, 2, 0, 1})->Args({8, 2, 0, 2})
+    ->ArgNames({"lookahead_ms", "hop", "fast", "threads"})
+    ->Args({0, 1, 1, 1})->Args({0, 2, 1, 1})->Args({500, 1, 1, 1})->Args({500, 2, 1, 1})->Args({500, 2, 1, 2})
+    ->Args({0, 1, 0, 1})->Args({500, 2, 0, 1})->Args({500, 2, 0, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
