@@ -51,7 +51,8 @@ add_custom_command(
 # The plugin's part of the C ABI (include/c2g2/c2g2_plugin.h), built into
 # libc2g2.so (sdk/runtime/capi).
 target_sources(c2g2_capi PRIVATE src/plugin_capi/capi_character.cpp src/plugin_capi/capi_retarget_map.cpp
-                                 src/plugin_capi/capi_clip.cpp)
+                                 src/plugin_capi/capi_clip.cpp src/plugin_capi/capi_pose_retargeter.cpp
+                                 src/plugin_capi/capi_retarget_common.cpp)
 target_include_directories(c2g2_capi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(c2g2_capi PRIVATE c2g2_plugin)
 add_subdirectory(examples)

@@ -2,8 +2,10 @@
  * loaded at run time (dlopen). An audio thread pushes speech as a voice chat
  * or a text-to-speech engine would deliver it (48 kHz stereo int16, 20 ms
  * chunks, at the clock's pace); the game thread runs at 60 Hz and reads the
- * character's pose for the moment it plays, `latency` behind the speech; the
- * stream's own worker thread computes the gestures in between.
+ * character's pose for the moment it plays, `latency` behind the speech, and
+ * puts it on the built-in mannequin's joints (local rotations, as an engine
+ * sets them on its skeleton); the stream's own worker thread computes the
+ * gestures in between.
  *
  *   engine_host_stream LIBRARY MODEL_PACK [SECONDS]
  *
@@ -15,7 +17,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "c2g2/c2g2.h"
+#include "c2g2/c2g2_plugin.h"
 #include "dl_symbol.h"
 
 struct stream_api {
@@ -31,6 +33,13 @@ struct stream_api {
   c2g2_status (*stream_finished)(const c2g2_stream*, int32_t*);
   c2g2_status (*stream_latency_seconds)(const c2g2_stream*, double*);
   c2g2_status (*stream_read_time)(const c2g2_stream*, double, float*, size_t, size_t*);
+  c2g2_status (*character_create_mannequin)(int32_t, c2g2_character**);
+  void (*character_destroy)(c2g2_character*);
+  c2g2_status (*pose_retargeter_create)(const c2g2_character*, const c2g2_retarget_map*,
+                                        const c2g2_retarget_options*, c2g2_pose_retargeter**);
+  void (*pose_retargeter_destroy)(c2g2_pose_retargeter*);
+  c2g2_status (*pose_retargeter_joint_count)(const c2g2_pose_retargeter*, int32_t*);
+  c2g2_status (*pose_retargeter_apply)(c2g2_pose_retargeter*, const float*, size_t, float*, size_t, float*, size_t);
 };
 
 static struct stream_api api;
@@ -97,6 +106,10 @@ int main(int argc, char** argv) {
   double latency = 0, delay;
   long reads = 0, underruns = 0, tick;
   float* pose = NULL;
+  float* rotations = NULL;
+  c2g2_character* character = NULL;
+  c2g2_pose_retargeter* retargeter = NULL;
+  int32_t joints = 0;
 
   if (argc < 3) {
     fprintf(stderr, "usage: engine_host_stream LIBRARY MODEL_PACK [SECONDS]\n");
@@ -120,6 +133,12 @@ int main(int argc, char** argv) {
   C2G2_RESOLVE(stream_finished);
   C2G2_RESOLVE(stream_latency_seconds);
   C2G2_RESOLVE(stream_read_time);
+  C2G2_RESOLVE(character_create_mannequin);
+  C2G2_RESOLVE(character_destroy);
+  C2G2_RESOLVE(pose_retargeter_create);
+  C2G2_RESOLVE(pose_retargeter_destroy);
+  C2G2_RESOLVE(pose_retargeter_joint_count);
+  C2G2_RESOLVE(pose_retargeter_apply);
 #undef C2G2_RESOLVE
   if (!ok) return 1;
 
@@ -134,8 +153,16 @@ int main(int argc, char** argv) {
     fprintf(stderr, "engine_host_stream: %s\n", api.last_error_message());
     goto done;
   }
+  /* The game thread's retargeter: each pose read goes onto the character's joints. */
+  if (api.character_create_mannequin(0, &character) != C2G2_OK ||
+      api.pose_retargeter_create(character, NULL, NULL, &retargeter) != C2G2_OK ||
+      api.pose_retargeter_joint_count(retargeter, &joints) != C2G2_OK) {
+    fprintf(stderr, "engine_host_stream: %s\n", api.last_error_message());
+    goto done;
+  }
   pose = (float*)malloc((size_t)pose_dim * sizeof(float));
-  if (!pose) goto done;
+  rotations = (float*)malloc((size_t)joints * 4 * sizeof(float));
+  if (!pose || !rotations) goto done;
 
   source.stream = stream;
   source.seconds = argc > 3 ? atof(argv[3]) : 3.0;
@@ -155,7 +182,11 @@ int main(int argc, char** argv) {
     if (play > source.seconds) break;
     read = api.stream_read_time(stream, play, pose, (size_t)pose_dim, &written);
     if (read == C2G2_OK) {
-      ++reads; /* here an engine would retarget the pose onto its character */
+      if (api.pose_retargeter_apply(retargeter, pose, written, rotations, (size_t)joints * 4, NULL, 0) != C2G2_OK) {
+        fprintf(stderr, "engine_host_stream: retargeting failed: %s\n", api.last_error_message());
+        goto done;
+      }
+      ++reads; /* here an engine sets `rotations` (x, y, z, w per joint) on its skeleton */
     } else if (read == C2G2_NOT_READY) {
       ++underruns; /* keep showing the last pose */
     } else {
@@ -168,8 +199,9 @@ int main(int argc, char** argv) {
     fprintf(stderr, "engine_host_stream: the stream did not finish the line\n");
     goto done;
   }
-  printf("engine_host_stream: %.1f s of speech in 20 ms chunks, latency %.0f ms, %ld poses read at 60 Hz, %ld underruns\n",
-         source.seconds, latency * 1000, reads, underruns);
+  printf("engine_host_stream: %.1f s of speech in 20 ms chunks, latency %.0f ms, %ld poses read at 60 Hz onto %d joints, "
+         "%ld underruns\n",
+         source.seconds, latency * 1000, reads, (int)joints, underruns);
   status = source.failed ? 1 : 0;
 
 done:
@@ -178,6 +210,9 @@ done:
     pthread_join(audio, NULL);
   }
   free(pose);
+  free(rotations);
+  if (api.pose_retargeter_destroy) api.pose_retargeter_destroy(retargeter);
+  if (api.character_destroy) api.character_destroy(character);
   api.stream_destroy(stream);
   if (api.model_destroy) api.model_destroy(model);
   return status;

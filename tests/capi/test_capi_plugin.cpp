@@ -281,6 +281,65 @@ TEST_F(CApiPlugin, MasksAndWeightsChooseWhatMoves) {
   c2g2_clip_destroy(full);
 }
 
+TEST_F(CApiPlugin, APoseRetargeterPutsOnePoseAtATimeAsAClipDoes) {
+  c2g2_clip* clip = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));
+  c2g2_pose_retargeter* live = nullptr;
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_create(character_, nullptr, nullptr, &live));
+  int32_t joints = 0;
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_joint_count(live, &joints));
+  EXPECT_EQ(joints, joints_);
+  const std::vector<float> dirs = swaying_mean_pose(kFrames);
+  const size_t width = dirs.size() / kFrames;
+  std::vector<float> previous;
+  for (int64_t f = 0; f < kFrames; ++f) {
+    std::vector<float> rotations(size_t(4 * joints)), translations(size_t(3 * joints));
+    ASSERT_C2G2_OK(c2g2_pose_retargeter_apply(live, dirs.data() + size_t(f) * width, width, rotations.data(),
+                                              rotations.size(), translations.data(), translations.size()));
+    std::vector<float> clip_translations;
+    const std::vector<float> expected = pose(clip, double(f) / 15, C2G2_PLAYBACK_CLAMP, &clip_translations);
+    for (int32_t j = 0; j < joints; ++j) {
+      EXPECT_LT(quat_distance(&rotations[size_t(4 * j)], &expected[size_t(4 * j)]), 1e-6) << "frame " << f << " joint " << j;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(translations[size_t(3 * j + k)], clip_translations[size_t(3 * j + k)], 1e-5);
+      // Each joint stays in one hemisphere from pose to pose, so the game can blend them.
+      if (!previous.empty()) {
+        const float* a = &rotations[size_t(4 * j)];
+        const float* b = &previous[size_t(4 * j)];
+        EXPECT_GE(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3], 0.0f) << "frame " << f << " joint " << j;
+      }
+    }
+    previous = rotations;
+  }
+
+  // Bad poses and buffers: a clear error, and the retargeter goes on.
+  std::vector<float> rotations(size_t(4 * joints));
+  EXPECT_EQ(c2g2_pose_retargeter_apply(live, dirs.data(), width - 1, rotations.data(), rotations.size(), nullptr, 0),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("a pose of 125 floats"), std::string::npos) << last_error();
+  std::vector<float> bad(dirs.begin(), dirs.begin() + std::ptrdiff_t(width));
+  bad[7] = NAN;
+  EXPECT_EQ(c2g2_pose_retargeter_apply(live, bad.data(), width, rotations.data(), rotations.size(), nullptr, 0),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("pose"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_pose_retargeter_apply(live, dirs.data(), width, rotations.data(), rotations.size() - 1, nullptr, 0),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("rotations needs"), std::string::npos) << last_error();
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_apply(live, dirs.data(), width, rotations.data(), rotations.size(), nullptr, 0));
+  c2g2_pose_retargeter_destroy(live);
+
+  c2g2_retarget_options o;
+  c2g2_retarget_options_init(&o);
+  o.mask = "tentacles";
+  c2g2_pose_retargeter* never = nullptr;
+  EXPECT_EQ(c2g2_pose_retargeter_create(character_, nullptr, &o, &never), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("tentacles"), std::string::npos) << last_error();
+  EXPECT_EQ(never, nullptr);
+  EXPECT_EQ(c2g2_pose_retargeter_create(nullptr, nullptr, nullptr, &never), C2G2_INVALID_ARGUMENT);
+  c2g2_pose_retargeter_destroy(nullptr);
+  c2g2_clip_destroy(clip);
+}
+
 TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
   c2g2_clip* clip = nullptr;
   ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));

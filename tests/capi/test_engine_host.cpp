@@ -44,7 +44,10 @@ TEST(EngineHost, PlaysALiveStreamInAGameLoop) {
   const size_t at = r.output.find(" poses read");
   ASSERT_NE(at, std::string::npos) << r.output;
   const long reads = std::stol(r.output.substr(r.output.rfind(", ", at) + 2));
-  const long underruns = std::stol(r.output.substr(at + std::string(" poses read at 60 Hz, ").size()));
+  const size_t joints_at = r.output.find(" poses read at 60 Hz onto ");
+  ASSERT_NE(joints_at, std::string::npos) << r.output;
+  EXPECT_GT(std::stol(r.output.substr(joints_at + std::string(" poses read at 60 Hz onto ").size())), 20) << r.output;
+  const long underruns = std::stol(r.output.substr(r.output.find(" joints, ", joints_at) + std::string(" joints, ").size()));
   EXPECT_GE(reads + underruns, 110) << r.output;
   EXPECT_GT(reads, 60) << r.output;
 }

@@ -22,6 +22,9 @@
  *   c2g2_clip          a motion retargeted onto a character: local joint
  *                      rotations and translations per frame. Immutable;
  *                      shareable. It keeps its character alive.
+ *   c2g2_pose_retargeter  puts single poses on a character as a game reads
+ *                      them from a live stream; one per thread (it keeps the
+ *                      last pose). It keeps its character alive.
  *   Immutable objects may be used by several threads at once.
  *
  * UNITS AND LAYOUT
@@ -44,6 +47,7 @@ extern "C" {
 typedef struct c2g2_character c2g2_character;
 typedef struct c2g2_retarget_map c2g2_retarget_map;
 typedef struct c2g2_clip c2g2_clip;
+typedef struct c2g2_pose_retargeter c2g2_pose_retargeter;
 
 /* ---- Characters --------------------------------------------------------- */
 
@@ -185,6 +189,29 @@ C2G2_API c2g2_status c2g2_clip_encode_glb(const c2g2_clip* clip, const c2g2_expo
  * frame side by side. `frames` NULL (count 0): four frames spread over the take. */
 C2G2_API c2g2_status c2g2_clip_export_preview_png(const c2g2_clip* clip, const char* path, const int64_t* frames,
                                                   size_t frame_count);
+/* ---- Live poses ------------------------------------------------------------ */
+
+/* Puts one pose at a time on a character: what a game thread does with each
+ * pose it reads from a live stream (c2g2_stream_read_time). The map is bound
+ * once (`map` NULL: detected from joint names); `options` as c2g2_retarget,
+ * except that a base clip is layered at its first frame. Errors name the
+ * character and what is missing. */
+C2G2_API c2g2_status c2g2_pose_retargeter_create(const c2g2_character* character, const c2g2_retarget_map* map,
+                                                 const c2g2_retarget_options* options,
+                                                 c2g2_pose_retargeter** out_retargeter);
+C2G2_API void c2g2_pose_retargeter_destroy(c2g2_pose_retargeter* retargeter);
+C2G2_API c2g2_status c2g2_pose_retargeter_joint_count(const c2g2_pose_retargeter* retargeter, int32_t* out_joints);
+/* `unit_dirs`: one pose of unit direction vectors, `count` floats (126 for
+ * TED Expressive, 27 for TED Gesture). `rotations` receives joints × 4 floats
+ * (x, y, z, w), each in the hemisphere of the same joint's rotation in the
+ * pose this retargeter gave before, so poses blend without flips;
+ * `translations` (may be NULL) joints × 3. Capacities in floats. A pose with
+ * non-finite values or absurd lengths is refused, as c2g2_retarget refuses
+ * such motions. */
+C2G2_API c2g2_status c2g2_pose_retargeter_apply(c2g2_pose_retargeter* retargeter, const float* unit_dirs,
+                                                size_t count, float* rotations, size_t rotations_capacity,
+                                                float* translations, size_t translations_capacity);
+
 /* The generated TED skeleton itself as BVH (no character). */
 C2G2_API c2g2_status c2g2_motion_export_ted_bvh(const c2g2_motion* motion, const char* path);
 

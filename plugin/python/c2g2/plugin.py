@@ -166,15 +166,49 @@ class Clip(Handle):
         return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 
-def retarget(character, motion, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+def _retarget_options(mask, weight, base_clip):
     options = _native.RetargetOptions()
     _native.lib().retarget_options_init(ctypes.byref(options))
     options.mask = text(mask)
     options.base_clip = text(base_clip)
     options.weight = weight
+    return options
+
+
+def retarget(character, motion, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+    options = _retarget_options(mask, weight, base_clip)
     h = out_handle()
     check(_native.lib().retarget(character, retarget_map, motion, ctypes.byref(options), ctypes.byref(h)))
     return Clip(h.value, character)
+
+
+class PoseRetargeter(Handle):
+    """Puts one pose at a time on a character, as a game plays a live stream:
+    apply(Stream.read_time(t)) gives ([x, y, z, w] per joint, [x, y, z] per joint).
+    One per thread."""
+
+    _destroy = "pose_retargeter_destroy"
+
+    def __init__(self, character, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+        options = _retarget_options(mask, weight, base_clip)
+        h = out_handle()
+        check(_native.lib().pose_retargeter_create(character, retarget_map, ctypes.byref(options), ctypes.byref(h)))
+        super().__init__(h.value)
+        self._character = character
+        self._joints = self._get("pose_retargeter_joint_count", ctypes.c_int32)
+
+    @property
+    def joint_count(self):
+        return self._joints
+
+    def apply(self, unit_dirs):
+        pose = (ctypes.c_float * len(unit_dirs))(*unit_dirs)
+        rotations = (ctypes.c_float * (4 * self._joints))()
+        translations = (ctypes.c_float * (3 * self._joints))()
+        check(_native.lib().pose_retargeter_apply(self, pose, len(unit_dirs), rotations, 4 * self._joints,
+                                                  translations, 3 * self._joints))
+        return ([list(rotations[4 * j:4 * j + 4]) for j in range(self._joints)],
+                [list(translations[3 * j:3 * j + 3]) for j in range(self._joints)])
 
 
 def export_ted_bvh(motion, path):

@@ -303,6 +303,16 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         self.assertEqual(whole.frames_ready, 45)  # 3 s at 15 fps
         events = whole.events()
         self.assertEqual({kind for kind, _ in events}, {"stroke", "speech_onset"})
+        # A streamed pose on a character, as a game thread puts each one on.
+        mannequin = c2g2.Character.mannequin()
+        live = c2g2.PoseRetargeter(mannequin)
+        rotations, translations = live.apply(whole.read_frame(10))
+        self.assertEqual(len(rotations), live.joint_count)
+        self.assertEqual(len(translations), live.joint_count)
+        for q in rotations:
+            self.assertAlmostEqual(sum(v * v for v in q), 1.0, places=5)
+        with self.assertRaises(c2g2.C2g2Error):
+            live.apply(whole.read_frame(10)[:-1])
         self.assertEqual(whole.events(), [])
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)

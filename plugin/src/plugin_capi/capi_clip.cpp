@@ -12,6 +12,7 @@
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "capi/capi_structs.h"
+#include "plugin_capi/capi_retarget_common.h"
 #include "plugin_capi/plugin_handles.h"
 #include "gltf/gltf_animation_export.h"
 #include "io/atomic_file.h"
@@ -24,14 +25,6 @@ using namespace c2g2;
 using namespace c2g2::capi;
 
 namespace {
-
-// Options a caller passed (of any size this library takes: the fields an
-// older struct lacks keep their defaults); the defaults without options.
-c2g2_retarget_options retarget_options_from(const c2g2_retarget_options* given) {
-  c2g2_retarget_options o;
-  c2g2_retarget_options_init(&o);
-  return given ? read_struct(*given, o, C2G2_STRUCT_RETARGET_OPTIONS, "options") : o;
-}
 
 AnimationExportOptions export_options_from(const c2g2_export_options* given) {
   AnimationExportOptions o;
@@ -106,11 +99,7 @@ C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_r
     clip->character = character->character;
     clip->map = bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json,
                                   ch.label);
-    RetargetOptions ro;
-    ro.mask = o.mask ? o.mask : "full";
-    ro.weight = o.weight;
-    if (o.base_clip) ro.base_clip = &find_clip(ch.clips, o.base_clip, ch.label);
-    clip->result = retarget(source_drivers(motion->motion), ch.skeleton, clip->map, ro);
+    clip->result = retarget(source_drivers(motion->motion), ch.skeleton, clip->map, retarget_options_for(ch, o));
     clip->report = clip->map.report.text();
     *out_clip = clip.release();
   });
@@ -150,27 +139,12 @@ C2G2_API c2g2_status c2g2_clip_sample_pose(const c2g2_clip* clip, double time_s,
     if (!std::isfinite(time_s)) fail(ErrorCode::kInvalidArgument, "time_s is not a finite number");
     const RetargetResult& r = clip->result;
     const size_t joints = size_t(r.joints);
-    if (rotations_capacity < 4 * joints)
-      fail(ErrorCode::kInvalidArgument, "rotations needs " + std::to_string(4 * joints) + " floats (joints × 4), capacity is " +
-                                            std::to_string(rotations_capacity));
-    if (translations && translations_capacity < 3 * joints)
-      fail(ErrorCode::kInvalidArgument, "translations needs " + std::to_string(3 * joints) +
-                                            " floats (joints × 3), capacity is " + std::to_string(translations_capacity));
+    check_pose_buffers(joints, rotations_capacity, translations, translations_capacity);
     if (r.frames == 0) fail(ErrorCode::kInvalidArgument, "the clip has no frames");
     const FramePair p = frames_at(r, time_s, playback);
-    for (size_t j = 0; j < joints; ++j) {
-      const glm::dquat q = glm::normalize(glm::slerp(r.rotation(p.a, int(j)), r.rotation(p.b, int(j)), p.t));
-      rotations[4 * j + 0] = float(q.x);
-      rotations[4 * j + 1] = float(q.y);
-      rotations[4 * j + 2] = float(q.z);
-      rotations[4 * j + 3] = float(q.w);
-      if (translations) {
-        const glm::dvec3 v = glm::mix(r.translation(p.a, int(j)), r.translation(p.b, int(j)), p.t);
-        translations[3 * j + 0] = float(v.x);
-        translations[3 * j + 1] = float(v.y);
-        translations[3 * j + 2] = float(v.z);
-      }
-    }
+    for (size_t j = 0; j < joints; ++j)
+      write_joint_pose(j, glm::normalize(glm::slerp(r.rotation(p.a, int(j)), r.rotation(p.b, int(j)), p.t)),
+                       glm::mix(r.translation(p.a, int(j)), r.translation(p.b, int(j)), p.t), rotations, translations);
   });
 }
 

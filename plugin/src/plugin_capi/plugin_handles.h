@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "c2g2/c2g2_plugin.h"
 #include "gltf/gltf_character.h"
@@ -34,4 +35,16 @@ struct c2g2_clip {
   c2g2::BoundRetargetMap map;
   c2g2::RetargetResult result;
   std::string report;
+};
+
+struct c2g2_pose_retargeter {
+  static constexpr uint32_t kTag = 0x706f7365;  // "pose"
+  static constexpr const char* kTypeName = "c2g2_pose_retargeter";
+  uint32_t tag = kTag;
+  std::shared_ptr<const c2g2::GltfCharacter> character;
+  c2g2::BoundRetargetMap map;
+  std::string mask;
+  double weight = 1.0;
+  const c2g2::GltfClip* base_clip = nullptr;  // the character's
+  std::vector<glm::dquat> last;               // the rotations it gave last, per joint
 };
