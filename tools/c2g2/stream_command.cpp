@@ -237,7 +237,7 @@ void add_stream_command(CLI::App& app) {
   add_speech_options(*cmd, a->model, a->audio, a->text);
   add_output_options(*cmd, a->out, a->character, a->allow_outside_uris);
   cmd->add_option("--report", a->report, "The stream's report (JSON: latency, speed, joins, underruns)")->required();
-  cmd->add_option("--lookahead", a->lookahead, "Seconds of future speech each frame is sampled with (default 0.5)");
+  cmd->add_option("--lookahead", a->lookahead, "Seconds of speech a hop hears past its first frame, 0 .. 2 (default 0.5)");
   cmd->add_option("--hop", a->hop, "Frames computed at a time, 1 .. 30 (default 2)");
   cmd->add_option("--chunk-ms", a->chunk_ms, "Milliseconds of speech per pushed chunk (default 20)");
   cmd->add_flag("--realtime", a->realtime, "Push chunks at the clock's pace and read poses at 60 Hz meanwhile");
