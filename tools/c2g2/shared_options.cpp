@@ -1,6 +1,5 @@
 #include "shared_options.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -51,8 +50,7 @@ std::vector<TimelineMarker> gesture_markers(const Motion& motion, const Waveform
     for (const double t : audio::onset_times(speech.samples.data(), speech.size(),
                                              audio::librosa_onset_settings(audio::kBeatConsistencyLibrosa, speech.sample_rate)))
       markers.push_back({t, "speech_onset", ""});
-  std::stable_sort(markers.begin(), markers.end(),
-                   [](const TimelineMarker& x, const TimelineMarker& y) { return x.time_s < y.time_s; });
+  sort_markers_by_time(markers);
   return markers;
 }
 

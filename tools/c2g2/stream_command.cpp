@@ -16,6 +16,7 @@
 #include "audio/audio_windows.h"
 #include "commands.h"
 #include "core/error.h"
+#include "core/percentile.h"
 #include "engine/gesture_engine.h"
 #include "io/atomic_file.h"
 #include "io/output_location.h"
@@ -212,8 +213,7 @@ void run_stream(const StreamArgs& a) {
   if (animate) {
     for (const nlohmann::json& event : events)
       job.animation.markers.push_back({event["seconds"].get<double>(), event["kind"].get<std::string>(), ""});
-    std::stable_sort(job.animation.markers.begin(), job.animation.markers.end(),
-                     [](const TimelineMarker& x, const TimelineMarker& y) { return x.time_s < y.time_s; });
+    sort_markers_by_time(job.animation.markers);
     const RetargetJobReport written = run_retarget_job(job, motion);
     if (!a.quiet) std::fputs(written.text().c_str(), stderr);
   } else {

@@ -87,4 +87,9 @@ int add_animation(GltfDocument& doc, const CharacterSkeleton& skeleton, const Re
   return doc.append("animations", std::move(animation));
 }
 
+void sort_markers_by_time(std::vector<TimelineMarker>& markers) {
+  std::stable_sort(markers.begin(), markers.end(),
+                   [](const TimelineMarker& x, const TimelineMarker& y) { return x.time_s < y.time_s; });
+}
+
 }  // namespace c2g2

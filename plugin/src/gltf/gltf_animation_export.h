@@ -22,6 +22,9 @@ struct TimelineMarker {
   std::string label;  // free text, may be empty
 };
 
+// Orders markers by time, those at the same time as they were given.
+void sort_markers_by_time(std::vector<TimelineMarker>& markers);
+
 struct AnimationExportOptions {
   std::string name = "c2g2_gestures";
   std::vector<TimelineMarker> markers;

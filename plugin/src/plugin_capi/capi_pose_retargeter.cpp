@@ -8,6 +8,7 @@
 #include "capi/capi_handles.h"
 #include "plugin_capi/capi_retarget_common.h"
 #include "plugin_capi/plugin_handles.h"
+#include "retarget/pose_layering.h"
 #include "retarget/retargeter.h"
 #include "retarget/source_drivers.h"
 
@@ -34,11 +35,7 @@ RetargetResult retarget_pose(const c2g2_pose_retargeter& r, const float* unit_di
   pose.frames = 1;
   pose.dirs.assign(unit_dirs, unit_dirs + count);
   check_retargetable(pose, "pose");
-  RetargetOptions ro;
-  ro.mask = r.mask;
-  ro.weight = r.weight;
-  ro.base_clip = r.base_clip;
-  return retarget(source_drivers(pose), r.character->skeleton, r.map, ro);
+  return retarget(source_drivers(pose), r.character->skeleton, r.map, r.options);
 }
 
 }  // namespace
@@ -54,14 +51,11 @@ C2G2_API c2g2_status c2g2_pose_retargeter_create(const c2g2_character* character
     require(out_retargeter, "out_retargeter");
     const GltfCharacter& ch = *character->character;
     const c2g2_retarget_options o = retarget_options_from(options);
-    const RetargetOptions ro = retarget_options_for(ch, o);
     auto r = std::make_unique<c2g2_pose_retargeter>();
     r->character = character->character;
     r->map = bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json,
                                ch.label);
-    r->mask = ro.mask;
-    r->weight = ro.weight;
-    r->base_clip = ro.base_clip;
+    r->options = retarget_options_for(ch, o);
     // The mean pose once, so that a bad mask or weight is refused here, not on the game thread.
     const std::vector<float>& mean = skeleton_spec(SkeletonKind::kTedExpressive).mean_dir_vec;
     retarget_pose(*r, mean.data(), mean.size());
@@ -85,14 +79,11 @@ C2G2_API c2g2_status c2g2_pose_retargeter_apply(c2g2_pose_retargeter* retargeter
     require(rotations, "rotations");
     const size_t joints = size_t(r.character->skeleton.joint_count());
     check_pose_buffers(joints, rotations_capacity, translations, translations_capacity);
-    const RetargetResult result = retarget_pose(r, unit_dirs, count);
-    r.last.resize(joints, glm::dquat(1, 0, 0, 0));
-    for (size_t j = 0; j < joints; ++j) {
-      glm::dquat q = result.rotation(0, int(j));
-      if (glm::dot(q, r.last[j]) < 0) q = -q;
-      r.last[j] = q;
-      write_joint_pose(j, q, result.translation(0, int(j)), rotations, translations);
-    }
+    RetargetResult result = retarget_pose(r, unit_dirs, count);
+    make_continuous(result.rotations, 1, int(joints), r.last.empty() ? nullptr : &r.last);
+    r.last = result.rotations;
+    for (size_t j = 0; j < joints; ++j)
+      write_joint_pose(j, result.rotation(0, int(j)), result.translation(0, int(j)), rotations, translations);
   });
 }
 

@@ -12,6 +12,7 @@
 #include "retarget/map_detection.h"
 #include "retarget/retarget_map.h"
 #include "retarget/retarget_result.h"
+#include "retarget/retargeter.h"
 
 struct c2g2_character {
   static constexpr uint32_t kTag = 0x63686172;  // "char"
@@ -43,8 +44,6 @@ struct c2g2_pose_retargeter {
   uint32_t tag = kTag;
   std::shared_ptr<const c2g2::GltfCharacter> character;
   c2g2::BoundRetargetMap map;
-  std::string mask;
-  double weight = 1.0;
-  const c2g2::GltfClip* base_clip = nullptr;  // the character's
-  std::vector<glm::dquat> last;               // the rotations it gave last, per joint
+  c2g2::RetargetOptions options;  // its base clip is the character's
+  std::vector<glm::dquat> last;   // the rotations it gave last, per joint; empty before the first
 };

@@ -40,13 +40,15 @@ void layer_rotations(const std::vector<glm::dquat>& base, const std::vector<doub
   }
 }
 
-void make_continuous(std::vector<glm::dquat>& rotations, int64_t frames, int joints) {
+void make_continuous(std::vector<glm::dquat>& rotations, int64_t frames, int joints,
+                     const std::vector<glm::dquat>* before) {
   for (int64_t f = 0; f < frames; ++f)
     for (int j = 0; j < joints; ++j) {
       glm::dquat& q = rotations[size_t(f) * size_t(joints) + size_t(j)];
       q = glm::normalize(q);
-      // Frame 0 takes the hemisphere with w ≥ 0; later frames follow their neighbour.
-      const glm::dquat ref = f > 0 ? rotations[size_t(f - 1) * size_t(joints) + size_t(j)] : glm::dquat(1, 0, 0, 0);
+      const glm::dquat ref = f > 0   ? rotations[size_t(f - 1) * size_t(joints) + size_t(j)]
+                             : before ? (*before)[size_t(j)]
+                                      : glm::dquat(1, 0, 0, 0);
       if (glm::dot(q, ref) < 0) q = -q;
     }
 }

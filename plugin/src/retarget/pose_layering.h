@@ -27,7 +27,10 @@ void layer_rotations(const std::vector<glm::dquat>& base, const std::vector<doub
                      std::vector<glm::dquat>& generated);
 
 // Makes each joint's quaternion sequence hemisphere-continuous (q and −q are
-// the same rotation; interpolation needs neighbours on the same side).
-void make_continuous(std::vector<glm::dquat>& rotations, int64_t frames, int joints);
+// the same rotation; interpolation needs neighbours on the same side). Frame
+// 0 follows `before` (one rotation per joint, the frame before it) where
+// given, and takes the hemisphere with w ≥ 0 otherwise.
+void make_continuous(std::vector<glm::dquat>& rotations, int64_t frames, int joints,
+                     const std::vector<glm::dquat>* before = nullptr);
 
 }  // namespace c2g2

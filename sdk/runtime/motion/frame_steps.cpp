@@ -1,6 +1,5 @@
 #include "motion/frame_steps.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace c2g2 {
@@ -23,15 +22,6 @@ std::vector<double> frame_step_degrees(const float* dirs, int64_t frames, int64_
     steps.push_back(mean * 180.0 / M_PI);
   }
   return steps;
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * double(values.size() - 1);
-  const size_t below = size_t(rank);
-  const size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (values[above] - values[below]) * (rank - double(below));
 }
 
 }  // namespace c2g2

@@ -13,7 +13,4 @@ namespace c2g2 {
 // frames × pose_dim direction vectors; frames − 1 steps (none for < 2 frames).
 std::vector<double> frame_step_degrees(const float* dirs, int64_t frames, int64_t pose_dim);
 
-// The p-th percentile (0 .. 100) by linear interpolation between ranks; 0 when empty.
-double percentile(std::vector<double> values, double p);
-
 }  // namespace c2g2

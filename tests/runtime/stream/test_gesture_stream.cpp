@@ -12,6 +12,7 @@
 #include "audio/onset_detection.h"
 #include "audio/speech_audio.h"
 #include "core/error.h"
+#include "core/percentile.h"
 #include "motion/frame_steps.h"
 #include "motion/motion_beats.h"
 #include "spoken_speech.h"

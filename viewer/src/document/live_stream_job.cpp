@@ -5,6 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/limits.h"
+#include "core/percentile.h"
+
 namespace c2g2::viewer {
 namespace {
 
@@ -12,18 +15,8 @@ using Clock = std::chrono::steady_clock;
 
 // Poses stay readable for the whole line (the stream's default keeps 60 s).
 constexpr double kHistoryMarginSeconds = 10.0;
-constexpr double kMinHistorySeconds = 60.0;
-constexpr double kMaxHistorySeconds = 86400.0;
 // How often the feeder looks for events once the whole line is in.
 constexpr auto kFinishPoll = std::chrono::milliseconds(2);
-
-// Linear between the two nearest ranks; `sorted` not empty.
-double percentile(const std::vector<double>& sorted, double p) {
-  const double rank = p / 100.0 * double(sorted.size() - 1);
-  const size_t low = size_t(std::floor(rank));
-  const size_t high = std::min(sorted.size() - 1, low + 1);
-  return sorted[low] + (rank - double(low)) * (sorted[high] - sorted[low]);
-}
 
 c2g2_stream_options stream_options(const LiveStreamSettings& s, double duration_seconds) {
   c2g2_stream_options o;
@@ -35,7 +28,8 @@ c2g2_stream_options stream_options(const LiveStreamSettings& s, double duration_
   o.ddim_eta = s.ddim_eta;
   o.guidance_scale = s.guidance_scale.value_or(-1.0);
   o.worker_thread = 1;
-  o.history_seconds = std::clamp(duration_seconds + kHistoryMarginSeconds, kMinHistorySeconds, kMaxHistorySeconds);
+  o.history_seconds =
+      std::clamp(duration_seconds + kHistoryMarginSeconds, kDefaultStreamHistorySeconds, kMaxStreamHistorySeconds);
   return o;
 }
 
@@ -44,9 +38,8 @@ c2g2_stream_options stream_options(const LiveStreamSettings& s, double duration_
 LatencySummary summarize_latencies(const std::vector<double>& latencies) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (latencies.empty()) return {0, nan, nan, nan, nan};
-  std::vector<double> sorted = latencies;
-  std::sort(sorted.begin(), sorted.end());
-  return {latencies.size(), latencies.back(), percentile(sorted, 50), percentile(sorted, 95), sorted.back()};
+  return {latencies.size(), latencies.back(), percentile(latencies, 50), percentile(latencies, 95),
+          *std::max_element(latencies.begin(), latencies.end())};
 }
 
 LiveStreamJob::LiveStreamJob(ModelHandle model, std::shared_ptr<const std::vector<float>> speech,
