@@ -6,6 +6,8 @@
 // 4 threads on one model for C2G2_STREAM_SOAK_SECONDS (default 60).
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -254,6 +256,36 @@ TEST_F(CApiStream, KeyframesFromAPoseOrAGestureClip) {
   EXPECT_GT(count[C2G2_STREAM_EVENT_SPEECH_ONSET], 0);
   EXPECT_EQ(c2g2_stream_poll_event(stream, nullptr, &kind, &seconds), C2G2_INVALID_ARGUMENT);
   c2g2_motion_destroy(clip);
+  c2g2_stream_destroy(stream);
+}
+
+TEST_F(CApiStream, ALineStartsFromTheCharactersPose) {
+  const c2g2_stream_options o = fast(0);
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  std::vector<float> poses;
+  for (int b = 0; b < 2 * 42; ++b) poses.insert(poses.end(), {0.0f, 0.6f, 0.8f});
+  EXPECT_EQ(c2g2_stream_start_from(stream, nullptr, 126), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_start_from(stream, poses.data(), SIZE_MAX), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("more than 4 poses"), std::string::npos)
+      << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_start_from(stream, poses.data(), 100), C2G2_INVALID_ARGUMENT);
+  ASSERT_C2G2_OK(c2g2_stream_start_from(stream, poses.data(), poses.size()));
+  int64_t ready = 0;
+  ASSERT_C2G2_OK(c2g2_stream_frames_ready(stream, &ready));
+  EXPECT_EQ(ready, 2);
+  const std::vector<int16_t> speech = stereo_speech(1.0);
+  ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data(), int64_t(speech.size() / 2), 2, 48000));
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(stream));
+  ASSERT_C2G2_OK(c2g2_stream_process(stream, &ready));
+  EXPECT_EQ(ready, 15);
+  float got[126];
+  size_t written = 0;
+  ASSERT_C2G2_OK(c2g2_stream_read_frame(stream, 1, got, 126, &written));
+  for (size_t k = 0; k < 126; ++k) EXPECT_NEAR(got[k], poses[k], 1e-6);
+  EXPECT_EQ(c2g2_stream_start_from(stream, poses.data(), 126), C2G2_INVALID_ARGUMENT);
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_start_from(stream, poses.data(), 126));
   c2g2_stream_destroy(stream);
 }
 

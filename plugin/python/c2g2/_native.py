@@ -204,6 +204,7 @@ _PROTOTYPES = {
     "stream_reset": (c_status, [c_handle]),
     "stream_insert_keyframe": (c_status, [c_handle, _dbl, _fptr, _sz]),
     "stream_insert_keyframe_from_motion": (c_status, [c_handle, _dbl, c_handle, _i64]),
+    "stream_start_from": (c_status, [c_handle, _fptr, _sz]),
     "stream_process": (c_status, [c_handle, P(_i64)]),
     "stream_set_ready_callback": (c_status, [c_handle, STREAM_READY_FN, _vptr]),
     "stream_frames_ready": (c_status, [c_handle, P(_i64)]),

@@ -363,6 +363,12 @@ class Stream(Handle):
     def insert_keyframe_from_motion(self, seconds, motion, motion_frame=0):
         check(_native.lib().stream_insert_keyframe_from_motion(self, seconds, motion, motion_frame))
 
+    def start_from(self, dirs):
+        """The line starts from these poses (1 to 4 poses of pose_dim unit direction floats, flat): before the first
+        frames are computed."""
+        array, count = floats(dirs)
+        check(_native.lib().stream_start_from(self, array, count))
+
     def reset(self):
         check(_native.lib().stream_reset(self))
 

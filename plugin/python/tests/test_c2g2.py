@@ -341,6 +341,19 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         with self.assertRaises(c2g2.C2g2Error):
             keyed.insert_keyframe(1.0, raised)  # already given out
 
+        # A line that starts from the pose the character holds.
+        started = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
+        started.start_from(raised)
+        self.assertEqual(started.frames_ready, 1)
+        started.push(self.speech)
+        started.end_speech()
+        started.process()
+        for got, want in zip(started.read_frame(0), raised):
+            self.assertAlmostEqual(got, want, places=5)
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            started.start_from(raised)
+        self.assertIn("reset()", str(caught.exception))
+
         with self.assertRaises(c2g2.C2g2Error) as caught:
             c2g2.Stream(self.model, lookahead=5.0)
         self.assertIn("lookahead 5 s is outside", str(caught.exception))

@@ -511,6 +511,15 @@ C2G2_API c2g2_status c2g2_stream_insert_keyframe(c2g2_stream* stream, double sec
 /* Frame `motion_frame` of a unit motion of the model's skeleton (a gesture clip) as the keyframe. */
 C2G2_API c2g2_status c2g2_stream_insert_keyframe_from_motion(c2g2_stream* stream, double seconds,
                                                              const c2g2_motion* motion, int64_t motion_frame);
+/* The line starts from the character's pose: frames 0 .. n - 1 of the
+ * stream are the `count` = n * pose_dim floats at `dirs` (1 to 4 poses of
+ * unit direction vectors, e.g. the pose the character holds when the line
+ * begins, or the last frames of the animation before it), and the motion
+ * continues from them as an offline window continues from its seed. Without
+ * it a stream starts from the rest pose. Only before the first frames are
+ * computed (C2G2_INVALID_ARGUMENT after); c2g2_stream_reset goes back to the
+ * rest pose. */
+C2G2_API c2g2_status c2g2_stream_start_from(c2g2_stream* stream, const float* dirs, size_t count);
 
 /* Computes every hop that is due on the calling thread; *out_frames_ready
  * (may be NULL) receives the frames readable. C2G2_INVALID_ARGUMENT for a

@@ -25,17 +25,10 @@ torch::Tensor stream_clips(const std::shared_ptr<const GestureModel>& model, con
     at.seed = mix_seed(seed, static_cast<uint64_t>(i));
     GestureStream stream(model, at);
     // The model row seeds each window with the ground truth's first frames;
-    // the stream gets the same start as keyframes. insert_keyframe takes
-    // pose_dim unit direction vectors (it subtracts the mean pose itself) at
-    // frames not emitted yet. Every hop's window reaches plan.window_reach
-    // (more than the hop) frames past the frames emitted, so each keyframe
-    // lies in the window of the hop that emits it, is kept there as a known
-    // frame, and is copied into the emitted frames as given
-    // (GestureStream::hit_keyframes): frames 0 .. seed_frames − 1 read back
-    // as the ground truth's.
+    // the stream starts from the same frames (start_from), which read back
+    // as given and seed its first window as they seed the model row's.
     const float* clip_truth = truth[i].data_ptr<float>();
-    for (int64_t f = 0; f < seed_frames; ++f)
-      stream.insert_keyframe(f, std::vector<float>(clip_truth + f * pose_dim, clip_truth + (f + 1) * pose_dim));
+    stream.start_from(std::vector<float>(clip_truth, clip_truth + seed_frames * pose_dim));
     const float* clip_speech = speech[i].data_ptr<float>();
     for (int64_t from = 0; from < samples; from += kEvaluationChunkSamples) {
       stream.push(clip_speech + from, std::min(kEvaluationChunkSamples, samples - from), kSpeechSampleRate, 1);

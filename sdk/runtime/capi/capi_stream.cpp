@@ -9,6 +9,7 @@
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "capi/capi_structs.h"
+#include "core/limits.h"
 
 using namespace c2g2;
 using namespace c2g2::capi;
@@ -131,6 +132,18 @@ C2G2_API c2g2_status c2g2_stream_insert_keyframe_from_motion(c2g2_stream* stream
     s.insert_keyframe(keyframe_frame(s, seconds),
                       std::vector<float>(m.dirs.begin() + motion_frame * int64_t(width),
                                          m.dirs.begin() + (motion_frame + 1) * int64_t(width)));
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_start_from(c2g2_stream* stream, const float* dirs, size_t count) {
+  return guarded("c2g2_stream_start_from", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    require(dirs, "dirs");
+    if (count > size_t(kMaxStreamStartFrames * s.pose_dim()))
+      fail(ErrorCode::kInvalidArgument, "count " + std::to_string(count) + " is more than " +
+                                            std::to_string(kMaxStreamStartFrames) + " poses of " +
+                                            std::to_string(s.pose_dim()) + " floats");
+    s.start_from(std::vector<float>(dirs, dirs + count));
   });
 }
 

@@ -28,7 +28,8 @@ constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
 constexpr int64_t kStreamGuessFrames = 7;          // a window's frames past the hop it emits, at least
 constexpr int64_t kStreamBlendFrames = 8;          // a hop's frames blended from the hop before's guess
-constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the rest pose
+constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the rest pose or the start poses
+constexpr int64_t kMaxStreamStartFrames = 4;       // start poses a stream continues from (the model's seed)
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
 // Poses stay readable this long after they were emitted.

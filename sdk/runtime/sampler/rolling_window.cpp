@@ -23,12 +23,19 @@ std::vector<float> values(const torch::Tensor& t) {
 
 RollingSampler::RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan)
     : pack_(pack), run_(std::make_unique<SamplerRun>(pack, plan)) {
-  torch::NoGradGuard no_grad;
-  const torch::Tensor rest = pack_.vqvae.ptr()->encode(torch::zeros({1, kWindowFrames, pack_.dims.pose_dim}));
-  rest_latent_ = values(rest[0][kWindowFrames / 2]);
+  const std::vector<float> rest = encode(std::vector<float>(size_t(kWindowFrames * pack_.dims.pose_dim), 0.0f));
+  const auto middle = rest.begin() + (kWindowFrames / 2) * pack_.dims.latent_dim;
+  rest_latent_.assign(middle, middle + pack_.dims.latent_dim);
 }
 
 RollingSampler::~RollingSampler() = default;
+
+std::vector<float> RollingSampler::encode(const std::vector<float>& frames) const {
+  torch::NoGradGuard no_grad;
+  if (frames.size() != size_t(kWindowFrames * pack_.dims.pose_dim))
+    fail(ErrorCode::kInternal, "a window of the wrong shape to encode");
+  return values(pack_.vqvae.ptr()->encode(rows(frames, pack_.dims.pose_dim).unsqueeze(0))[0]);
+}
 
 int64_t RollingSampler::latent_dim() const { return pack_.dims.latent_dim; }
 

@@ -58,6 +58,9 @@ class RollingSampler {
   // The latent of a frame of the rest (mean) pose: an all-rest window's
   // middle row.
   const std::vector<float>& rest_latent() const { return rest_latent_; }
+  // The VQ-VAE encoder's latents (kWindowFrames × latent_dim) of a window of
+  // kWindowFrames × pose_dim model-space frames.
+  std::vector<float> encode(const std::vector<float>& frames) const;
 
   // `keep_going` is asked before every reverse step; false stops the hop
   // with ErrorCode::kCancelled.

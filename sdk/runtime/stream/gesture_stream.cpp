@@ -43,7 +43,9 @@ GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const St
       mean_(model_->manifest().mean_dir_vec),
       sampler_(std::make_unique<sampler::RollingSampler>(model_->pack(), plan_.generation)),
       latent_dim_(sampler_->latent_dim()),
-      provisional_(size_t(kWindowFrames * pose_dim_), 0.0f) {}
+      provisional_(size_t(kWindowFrames * pose_dim_), 0.0f),
+      before_pose_(size_t(pose_dim_), 0.0f),
+      before_latent_(sampler_->rest_latent()) {}
 
 GestureStream::~GestureStream() { stop_worker(); }
 
@@ -86,6 +88,9 @@ void GestureStream::reset() {
     latent_history_.clear();
     history_first_ = emitted_ = 0;
     provisional_.assign(size_t(kWindowFrames * pose_dim_), 0.0f);
+    first_hop_ = true;
+    before_pose_.assign(size_t(pose_dim_), 0.0f);
+    before_latent_ = sampler_->rest_latent();
     keyframes_.clear();
     events_.clear();
     next_stroke_candidate_ = 2;
@@ -135,6 +140,7 @@ bool GestureStream::run_hop() {
       if (f >= 0 && f < emitted_) source = &history_[size_t((f - history_first_) * pose_dim_)];
       else if (f >= emitted_ && f - emitted_ < provisional_frames) source = &provisional_[size_t((f - emitted_) * pose_dim_)];
       else if (f >= emitted_ && emitted_ > 0) source = &history_[size_t((emitted_ - 1 - history_first_) * pose_dim_)];
+      else if (f < 0) source = before_pose_.data();
       const auto keyframe = keyframes_.find(f);
       if (j >= hop.window.known && keyframe != keyframes_.end()) {
         source = keyframe->second.data();
@@ -142,7 +148,7 @@ bool GestureStream::run_hop() {
       }
       if (source) std::copy(source, source + pose_dim_, hop.window.frames.begin() + j * pose_dim_);
       if (j >= hop.window.known) continue;
-      const float* latent = f < 0 ? sampler_->rest_latent().data()
+      const float* latent = f < 0 ? before_latent_.data()
                                   : &latent_history_[size_t((f - history_first_) * latent_dim_)];
       std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
     }
@@ -188,7 +194,7 @@ bool GestureStream::run_hop() {
     const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
     std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
     // The first hop blends out of the rest pose, more briefly: the speech may start at once.
-    const int64_t blend = hop.emitted == 0 ? kStreamStartBlendFrames : kStreamBlendFrames;
+    const int64_t blend = first_hop_ ? kStreamStartBlendFrames : kStreamBlendFrames;
     for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
       const float w = fresh_weight(i, blend);
       for (int64_t k = 0; k < pose_dim_; ++k) {
@@ -198,6 +204,7 @@ bool GestureStream::run_hop() {
     }
     hit_keyframes(hop.window, fresh);
     provisional_.clear();
+    first_hop_ = false;
     for (int64_t j = known; j < kWindowFrames; ++j) {
       const int64_t i = j - known;
       std::vector<float>& target = i < emit ? history_ : provisional_;
@@ -302,6 +309,42 @@ void GestureStream::insert_keyframe(int64_t frame, const std::vector<float>& uni
     fail(ErrorCode::kInvalidArgument, "a stream holds at most " + std::to_string(kMaxStreamKeyframes) +
                                           " keyframes ahead of its frames");
   keyframes_[frame] = std::move(pose);
+}
+
+void GestureStream::start_from(const std::vector<float>& unit_frames) {
+  const int64_t count = int64_t(unit_frames.size()) / pose_dim_;
+  if (count < 1 || count > kMaxStreamStartFrames || int64_t(unit_frames.size()) != count * pose_dim_)
+    fail(ErrorCode::kInvalidArgument, "a stream starts from 1 .. " + std::to_string(kMaxStreamStartFrames) +
+                                          " poses of " + std::to_string(pose_dim_) + " floats each, not " +
+                                          std::to_string(unit_frames.size()) + " floats");
+  std::vector<float> frames(unit_frames.size());
+  for (int64_t f = 0; f < count; ++f) {
+    const auto from = unit_frames.begin() + f * pose_dim_;
+    check_pin_pose(model_->manifest(), std::vector<float>(from, from + pose_dim_), "start pose " + std::to_string(f));
+    for (int64_t k = 0; k < pose_dim_; ++k) frames[size_t(f * pose_dim_ + k)] = from[k] - mean_[size_t(k)];
+  }
+  // The start frames' latents as the encoder sees them after the first one held.
+  std::vector<float> window(size_t(kWindowFrames * pose_dim_));
+  for (int64_t j = 0; j < kWindowFrames; ++j) {
+    const int64_t f = std::clamp<int64_t>(j - kSeedFrames, 0, count - 1);
+    std::copy(frames.begin() + f * pose_dim_, frames.begin() + (f + 1) * pose_dim_, window.begin() + j * pose_dim_);
+  }
+  const std::vector<float> latents = sampler_->encode(window);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!first_hop_ || emitted_ > 0)
+    fail(ErrorCode::kInvalidArgument, "start poses go before the stream's first frames are computed (" +
+                                          std::to_string(emitted_) + " are): reset() first");
+  before_pose_.assign(frames.begin(), frames.begin() + pose_dim_);
+  before_latent_.assign(latents.begin(), latents.begin() + latent_dim_);
+  latent_history_.assign(latents.begin() + kSeedFrames * latent_dim_,
+                         latents.begin() + (kSeedFrames + count) * latent_dim_);
+  history_ = frames;
+  history_first_ = 0;
+  emitted_ = count;
+  keyframes_.erase(keyframes_.begin(), keyframes_.lower_bound(emitted_));
+  // Until the first hop, the guess is that the character holds its last start pose.
+  provisional_.clear();
+  for (int64_t j = 0; j < kWindowFrames; ++j) provisional_.insert(provisional_.end(), frames.end() - pose_dim_, frames.end());
 }
 
 int64_t GestureStream::process() {

@@ -6,9 +6,9 @@
 // with the frames already emitted kept (sampler/rolling_window.h), and emits
 // its first frames, blended from the guess the hop before made of them; the
 // rest of the window is its guess for the next hop. A stream starts from the
-// rest pose as its guess. What is emitted never changes, and it depends only
-// on the speech, the options and the seed: not on chunk sizes, timing or
-// which thread computes the hops.
+// rest pose as its guess, or from the poses start_from() gives. What is
+// emitted never changes, and it depends only on the speech, the options and
+// the seed: not on chunk sizes, timing or which thread computes the hops.
 //
 // Threads: push and end_speech from one thread (the audio thread), reads
 // from any, and the hops either by the host (process(), e.g. from an engine's
@@ -95,6 +95,13 @@ class GestureStream {
   // it as far as the hops that are still to come reach it (hop + look-ahead
   // frames ahead). A second keyframe at a frame replaces the first.
   void insert_keyframe(int64_t frame, const std::vector<float>& unit_pose);
+  // The line starts from the character's pose: frames 0 .. n − 1 are
+  // `unit_frames` (n × pose_dim unit direction vectors, 1 ≤ n ≤
+  // kMaxStreamStartFrames), the motion continues from them as an offline
+  // window continues from its seed, and the frames before the stream hold
+  // the first of them (instead of the rest pose). Only before the first hop
+  // (kInvalidArgument after it); reset() goes back to the rest pose.
+  void start_from(const std::vector<float>& unit_frames);
 
   // Runs every hop that is due on the calling thread; returns the frames
   // readable. kInvalidArgument while the worker runs.
@@ -156,8 +163,12 @@ class GestureStream {
   int64_t history_first_ = 0;
   int64_t emitted_ = 0;
   // The last hop's guess of the frames after emitted_; a stream starts from
-  // the rest pose, so its first frames blend out of it.
+  // the rest pose (or its start poses, held), so its first frames blend out of it.
   std::vector<float> provisional_;
+  bool first_hop_ = true;
+  // What the frames before the stream hold: the rest pose, or the first start pose.
+  std::vector<float> before_pose_;    // model space
+  std::vector<float> before_latent_;  // its latent
   std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
   StreamStats stats_;  // hops and compute; speech_samples and frames_ready are filled in by stats()
   ReadyFn ready_;

@@ -301,6 +301,68 @@ TEST_F(Stream, KeyframesAreHitExactlyAndLedIntoAndOutOf) {
   for (int64_t f = at - 8; f < at + 8; ++f) EXPECT_LT(steps[size_t(f)], roughest) << "step " << f;
 }
 
+TEST_F(Stream, StartsFromTheCharactersPoseAndGoesOnFromItWithoutAJump) {
+  GestureStream plain(model_, options(0.5));
+  const std::vector<float> from_rest = stream_all(plain, *speech_, 320);
+  const int64_t d = plain.pose_dim();
+  // Four frames of a gesture well under way: what the character was doing when the line came.
+  const std::vector<float> start(from_rest.begin() + 30 * d, from_rest.begin() + 34 * d);
+  GestureStream started(model_, options(0.5));
+  started.start_from(start);
+  EXPECT_EQ(started.frames_ready(), 4);
+  const std::vector<float> motion = stream_all(started, *speech_, 320);
+  ASSERT_EQ(motion.size(), from_rest.size());
+  for (size_t k = 0; k < start.size(); ++k) ASSERT_NEAR(motion[k], start[k], 1e-6) << "value " << k;
+  const auto distance = [&](const std::vector<float>& m, int64_t f) {
+    double sum = 0;
+    for (int64_t k = 0; k < d; ++k) sum += std::pow(double(m[size_t(f * d + k)]) - start[size_t(3 * d + k)], 2);
+    return std::sqrt(sum);
+  };
+  // It goes on from the start poses (a stream from rest is far from them there), with no jump out of them.
+  for (int64_t f = 4; f < 8; ++f) EXPECT_LT(distance(motion, f), distance(from_rest, f)) << "frame " << f;
+  const std::vector<double> steps = frame_step_degrees(motion.data(), int64_t(motion.size()) / d, d);
+  const std::vector<double> plain_steps = frame_step_degrees(from_rest.data(), int64_t(from_rest.size()) / d, d);
+  EXPECT_LT(steps[3], *std::max_element(plain_steps.begin(), plain_steps.end()));
+  std::printf("step out of the start poses %.1f deg; the stream from rest: p50 %.1f, max %.1f deg\n", steps[3],
+              percentile(plain_steps, 50), *std::max_element(plain_steps.begin(), plain_steps.end()));
+  // Once frames are computed the start is fixed; reset() goes back to the rest pose, and one pose is enough.
+  try {
+    started.start_from(start);
+    ADD_FAILURE() << "start poses taken after the stream's frames";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("reset()"), std::string::npos) << e.what();
+  }
+  started.reset();
+  EXPECT_EQ(started.frames_ready(), 0);
+  EXPECT_EQ(stream_all(started, *speech_, 320), from_rest);
+  started.reset();
+  started.start_from(std::vector<float>(start.begin(), start.begin() + d));
+  EXPECT_EQ(started.frames_ready(), 1);
+}
+
+TEST_F(Stream, RefusesStartPosesOfTheWrongSizeOrValue) {
+  GestureStream stream(model_, options());
+  const int64_t d = stream.pose_dim();
+  const std::vector<float> pose = raised_pose(d);
+  std::vector<float> nan_pose = pose;
+  nan_pose[4] = std::nanf("");
+  std::vector<float> five;
+  for (int i = 0; i < 5; ++i) five.insert(five.end(), pose.begin(), pose.end());
+  for (const std::vector<float>& bad : {std::vector<float>{}, std::vector<float>(pose.begin(), pose.end() - 1), five,
+                                        nan_pose}) {
+    try {
+      stream.start_from(bad);
+      ADD_FAILURE() << bad.size() << " floats taken as start poses";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument) << e.what();
+    }
+  }
+  EXPECT_EQ(stream.frames_ready(), 0);
+  stream.start_from(pose);
+  EXPECT_EQ(stream.frames_ready(), 1);
+}
+
 TEST_F(Stream, ReportsTheStrokesOfItsMotionAndTheSpeechOnsetsItHeardAsItGoes) {
   GestureStream stream(model_, options());
   std::vector<int64_t> strokes;

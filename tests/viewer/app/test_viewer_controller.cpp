@@ -218,6 +218,7 @@ TEST_F(ViewerControllerTest, LiveModeStreamsTheSpeechIntoAnUndoableTake) {
   const TimelineInput timeline = controller_->timeline_input();
   EXPECT_EQ(timeline.live.frames_ready, p.frames_ready);
   EXPECT_EQ(timeline.live.stroke_seconds, p.strokes);
+  EXPECT_EQ(timeline.live.onset_seconds, p.onsets);
   EXPECT_DOUBLE_EQ(timeline.live.received_seconds, 5.0);
   EXPECT_NEAR(controller_->view.playhead_seconds, 5.0, 1e-9);  // played to the end of the line
 

@@ -206,6 +206,7 @@ TEST(ViewerHeadless, LiveModeStreamsALineOntoTheCharacterAndKeepsItAsATake) {
     EXPECT_LE(strokes[i].get<double>(), seconds);
     if (i > 0) EXPECT_GE(strokes[i].get<double>(), strokes[i - 1].get<double>());
   }
+  EXPECT_FALSE(report["speech_onsets"].empty()) << report.dump(2);
 
   // Halfway through, the character is posed by the stream, not standing at rest.
   const RgbaImage rest = read_png_file(dir + "/rest.png"), live = read_png_file(dir + "/live.png");

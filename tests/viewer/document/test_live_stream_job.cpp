@@ -85,6 +85,13 @@ TEST_F(LiveStreamJobTest, StreamsTheWholeLineAndMeasuresItsLatency) {
     EXPECT_LE(p.strokes[i], kSpeechSeconds);
     if (i > 0) EXPECT_GE(p.strokes[i], p.strokes[i - 1]);
   }
+  // The syllables' onsets, as the stream heard them.
+  ASSERT_FALSE(p.onsets.empty()) << "three seconds of syllables and not one speech onset";
+  for (size_t i = 0; i < p.onsets.size(); ++i) {
+    EXPECT_GE(p.onsets[i], 0.0);
+    EXPECT_LE(p.onsets[i], kSpeechSeconds);
+    if (i > 0) EXPECT_GT(p.onsets[i], p.onsets[i - 1]);
+  }
 
   // The take: the streamed frames, the last held to the document's take length.
   const int64_t take_frames = 64;  // the offline take length of 3 s (34 + 30)

@@ -381,6 +381,7 @@ TimelineInput ViewerController::timeline_input() const {
     in.live.frames_ready = std::min(p.frames_ready, in.frame_count);
     in.live.received_seconds = p.received_seconds;
     in.live.stroke_seconds = p.strokes;
+    in.live.onset_seconds = p.onsets;
     in.live.p95_latency_seconds = live_->latency().p95;
   }
   return in;

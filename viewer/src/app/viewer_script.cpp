@@ -118,6 +118,7 @@ json live_report(const ViewerController& c) {
       {"frames", p.frames_ready},
       {"line_frames", job.line_frames()},
       {"strokes", p.strokes},
+      {"speech_onsets", p.onsets},
       {"underruns", live.underruns()},
       {"take", take ? json(take->name) : json(nullptr)},
       {"take_frames", take ? json(c.frame_count()) : json(nullptr)},

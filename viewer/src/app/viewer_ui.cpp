@@ -390,8 +390,9 @@ void ViewerUi::live_panel() {
   ImGui::Text("Speech %.1f / %.1f s, poses %.1f s", p.received_seconds, live->job().duration_seconds(),
               double(p.frames_ready) / fps);
   ImGui::Text("Latency now %s, p95 %s", milliseconds_text(latency.now).c_str(), milliseconds_text(latency.p95).c_str());
-  ImGui::Text("Playing %s behind; %zu strokes, %lld underruns", milliseconds_text(live->delay_seconds()).c_str(),
-              p.strokes.size(), static_cast<long long>(live->underruns()));
+  ImGui::Text("Playing %s behind; %zu strokes, %zu speech onsets, %lld underruns",
+              milliseconds_text(live->delay_seconds()).c_str(), p.strokes.size(), p.onsets.size(),
+              static_cast<long long>(live->underruns()));
 }
 
 void ViewerUi::viewport() {

@@ -127,9 +127,9 @@ void LiveStreamJob::take_events() {
     int32_t has = 0, kind = 0;
     double seconds = 0.0;
     if (c2g2_stream_poll_event(stream_.get(), &has, &kind, &seconds) != C2G2_OK || !has) return;
-    if (kind != C2G2_STREAM_EVENT_STROKE) continue;
     std::lock_guard<std::mutex> lock(mutex_);
-    strokes_.push_back(seconds);
+    if (kind == C2G2_STREAM_EVENT_STROKE) strokes_.push_back(seconds);
+    if (kind == C2G2_STREAM_EVENT_SPEECH_ONSET) onsets_.push_back(seconds);
   }
 }
 
@@ -157,6 +157,7 @@ LiveStreamProgress LiveStreamJob::progress() const {
   p.frames_ready = int64_t(latencies_.size());
   p.latencies = latencies_;
   p.strokes = strokes_;
+  p.onsets = onsets_;
   p.error = error_;
   return p;
 }

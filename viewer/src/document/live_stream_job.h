@@ -52,6 +52,7 @@ struct LiveStreamProgress {
   int64_t frames_ready = 0;        // frames 0 .. frames_ready - 1 are readable
   std::vector<double> latencies;   // one per ready frame (LatencySummary)
   std::vector<double> strokes;     // seconds of the gesture strokes the stream reported, ascending
+  std::vector<double> onsets;      // seconds of the speech onsets the stream heard, ascending
   bool finished = false;           // every frame of the line is readable and every event taken
   std::string error;               // the stream failed: the SDK's message (the job then stops)
 };
@@ -122,6 +123,7 @@ class LiveStreamJob {
   std::vector<Arrival> arrivals_;
   std::vector<double> latencies_;
   std::vector<double> strokes_;
+  std::vector<double> onsets_;
   std::string error_;
 
   std::atomic<bool> finished_{false};

@@ -136,7 +136,8 @@ struct Painter {
   }
 
   // The live lane: computed frames, then the latency band up to the speech
-  // received (also marked across the audio lane), then the strokes.
+  // received (also marked across the audio lane), then the strokes, and the
+  // speech onsets as ticks at the foot of the audio lane.
   void live_lane() const {
     const TimelineLive& live = scene.input.live;
     if (!live.shown) return;
@@ -159,6 +160,12 @@ struct Painter {
       draw->AddTriangleFilled(ImVec2(x - r, top + 1.0f), ImVec2(x + r, top + 1.0f), ImVec2(x, top + 1.0f + 2.0f * r),
                               style.live_stroke);
       draw->AddLine(ImVec2(x, top + 2.0f * r), ImVec2(x, bottom), style.live_stroke);
+    }
+    const float audio_bottom = layout.audio_lane_top + style.audio_lane_height;
+    for (double onset : live.onset_seconds) {
+      const float x = frame_x(onset * scene.input.fps);
+      if (x < layout.lanes_left || x > layout.lanes_right) continue;
+      draw->AddLine(ImVec2(x, audio_bottom - 2.0f * r), ImVec2(x, audio_bottom), style.live_onset, 2.0f);
     }
   }
 

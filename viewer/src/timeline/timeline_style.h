@@ -45,6 +45,7 @@ struct TimelineStyle {
   ImU32 live_latency = IM_COL32(255, 170, 60, 110);   // from poses ready to speech received
   ImU32 live_received = IM_COL32(255, 170, 60, 255);  // the edge of the speech received
   ImU32 live_stroke = IM_COL32(80, 230, 255, 255);
+  ImU32 live_onset = IM_COL32(255, 200, 60, 255);
 };
 
 }  // namespace c2g2::viewer

@@ -39,12 +39,14 @@ struct TimelineTake {
 
 // Live mode's lane, below the take lanes: the frames the stream has
 // computed, the band between them and the speech received so far (the
-// latency as it runs) and the gesture strokes the stream reported.
+// latency as it runs), the gesture strokes the stream reported and the speech
+// onsets it heard (ticks on the audio lane, where the speech is drawn).
 struct TimelineLive {
   bool shown = false;
   int64_t frames_ready = 0;  // [0, frame_count]
   double received_seconds = 0.0;
   std::vector<double> stroke_seconds;
+  std::vector<double> onset_seconds;
   double p95_latency_seconds = 0.0;  // NaN before the first frame is ready
 };
 
