@@ -3,7 +3,11 @@
 // load time and peak memory. Weights are random (speed does not depend on
 // them); widths are the official TED Expressive ones.
 #include <benchmark/benchmark.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <cmath>
 #include <filesystem>
@@ -71,11 +75,48 @@ void BM_Window_DDPM500_Guided(benchmark::State& state) { run_take(state, Sampler
 void BM_Window_DDIM50_Guided(benchmark::State& state) { run_take(state, SamplerKind::kDdim, 50, 2.0); }
 void BM_Speech60s_DDIM50(benchmark::State& state) { run_take(state, SamplerKind::kDdim, 50, 60.0); }
 
+double current_rss_mb() {
+  long pages = 0, resident = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// A warm load (the file in the page cache, as on every load but a machine's
+// first); weights_MB and the resident memory the loaded model adds.
 void BM_ModelPackLoad(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "c2g2_bench_pack";
   model::save_model_pack(model().pack(), dir.string());
+  const double weights_mb = double(std::filesystem::file_size(dir / "weights.safetensors")) / (1024.0 * 1024.0);
+  // The first load, kept: what a model holds once loaded.
+  const double before = current_rss_mb();
+  std::shared_ptr<const GestureModel> kept = GestureModel::load(dir.string());
+  state.counters["rss_added_MB"] = current_rss_mb() - before;
   for (auto _ : state) benchmark::DoNotOptimize(GestureModel::load(dir.string()));
+  state.counters["weights_MB"] = weights_mb;
   state.counters["peak_rss_MB"] = peak_rss_mb();
+  std::filesystem::remove_all(dir);
+}
+
+// A cold load: the weights dropped from the page cache before each one
+// (posix_fadvise, which needs no privileges), so they come from the disk.
+void BM_ModelPackLoadCold(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "c2g2_bench_pack_cold";
+  model::save_model_pack(model().pack(), dir.string());
+  const std::string weights = (dir / "weights.safetensors").string();
+  for (auto _ : state) {
+    state.PauseTiming();
+    const int fd = ::open(weights.c_str(), O_RDONLY);
+    if (fd >= 0) {
+      ::fdatasync(fd);
+      ::posix_fadvise(fd, 0, 0, POSIX_FADV_DONTNEED);
+      ::close(fd);
+    }
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(GestureModel::load(dir.string()));
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -94,6 +135,7 @@ BENCHMARK(BM_Speech60s_DDIM50)
     ->Args({kCores, 1})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_ModelPackLoad)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_ModelPackLoadCold)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
 }  // namespace
 

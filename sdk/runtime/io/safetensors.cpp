@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/json_document.h"
+#include "io/mapped_file.h"
 
 namespace c2g2 {
 namespace {
@@ -58,28 +59,32 @@ int64_t TensorView::numel() const {
 
 std::string TensorView::shape_string() const { return shape_to_string(shape); }
 
-SafetensorsFile SafetensorsFile::open(const std::string& path) {
-  return from_bytes(read_file(path, kMaxFileBytes), path);
-}
+SafetensorsFile SafetensorsFile::open(const std::string& path) { return parse(map_file(path, kMaxFileBytes), path); }
 
 SafetensorsFile SafetensorsFile::from_bytes(std::string bytes, const std::string& label) {
+  return parse(own_bytes(std::move(bytes)), label);
+}
+
+SafetensorsFile SafetensorsFile::parse(std::shared_ptr<const FileBytes> source, const std::string& label) {
   auto bad = [&](const std::string& why) -> void {
     fail(ErrorCode::kParse, label + ": not a valid safetensors file: " + why);
   };
   SafetensorsFile file;
   file.label_ = label;
-  if (bytes.size() < 8) bad("shorter than its 8-byte header length (" + std::to_string(bytes.size()) + " bytes)");
+  const uint8_t* bytes = source->data();
+  const size_t size = source->size();
+  if (size < 8) bad("shorter than its 8-byte header length (" + std::to_string(size) + " bytes)");
   uint64_t header_len = 0;
-  for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | static_cast<uint8_t>(bytes[i]);
-  if (header_len > kMaxHeaderBytes || header_len > bytes.size() - 8)
-    bad("header length " + std::to_string(header_len) + " exceeds the file size " + std::to_string(bytes.size()));
-  const nlohmann::json header =
-      parse_json_document(std::string_view(bytes).substr(8, static_cast<size_t>(header_len)), label + ": header");
+  for (int i = 7; i >= 0; --i) header_len = (header_len << 8) | bytes[i];
+  if (header_len > kMaxHeaderBytes || header_len > size - 8)
+    bad("header length " + std::to_string(header_len) + " exceeds the file size " + std::to_string(size));
+  const nlohmann::json header = parse_json_document(
+      std::string_view(reinterpret_cast<const char*>(bytes) + 8, static_cast<size_t>(header_len)), label + ": header");
   if (!header.is_object()) bad("header is not a JSON object");
   const uint64_t data_begin = 8 + header_len;
-  const uint64_t data_size = bytes.size() - data_begin;
-  file.bytes_ = std::make_shared<const std::string>(std::move(bytes));
-  const auto* base = reinterpret_cast<const uint8_t*>(file.bytes_->data()) + data_begin;
+  const uint64_t data_size = size - data_begin;
+  file.bytes_ = std::move(source);
+  const uint8_t* base = bytes + data_begin;
 
   std::vector<std::pair<uint64_t, uint64_t>> ranges;
   for (auto it = header.begin(); it != header.end(); ++it) {

@@ -13,6 +13,8 @@
 
 namespace c2g2 {
 
+class FileBytes;
+
 enum class DType { kF32, kF64, kF16, kBF16, kI64, kI32, kI16, kI8, kU8, kBool };
 
 const char* dtype_name(DType dtype);
@@ -34,6 +36,7 @@ class SafetensorsFile {
   static constexpr uint64_t kMaxFileBytes = uint64_t(8) << 30;
   static constexpr uint64_t kMaxHeaderBytes = uint64_t(100) << 20;
 
+  // Reads the file in place (io/mapped_file.h): tensor data is not copied.
   static SafetensorsFile open(const std::string& path);
   // `label` names the source in error messages (a path, "memory", a pak entry).
   static SafetensorsFile from_bytes(std::string bytes, const std::string& label);
@@ -51,8 +54,10 @@ class SafetensorsFile {
   std::vector<int64_t> int64s(const std::string& name) const;
 
  private:
+  static SafetensorsFile parse(std::shared_ptr<const FileBytes> source, const std::string& label);
+
   std::string label_;
-  std::shared_ptr<const std::string> bytes_;
+  std::shared_ptr<const FileBytes> bytes_;
   std::vector<TensorView> tensors_;
   std::map<std::string, size_t> index_;
   std::map<std::string, std::string> metadata_;

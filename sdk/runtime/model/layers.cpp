@@ -102,7 +102,15 @@ torch::Tensor TransformerEncoderImpl::forward(torch::Tensor x) {
   return out(norm(x));
 }
 
+namespace {
+thread_local int weights_from_file_scopes = 0;
+}
+
+WeightsFromFileScope::WeightsFromFileScope() { ++weights_from_file_scopes; }
+WeightsFromFileScope::~WeightsFromFileScope() { --weights_from_file_scopes; }
+
 void init_transformer_weights(torch::nn::Module& module) {
+  if (weights_from_file_scopes > 0) return;
   torch::NoGradGuard no_grad;
   for (auto& child : module.modules(/*include_self=*/false)) {
     if (auto* linear = child->as<torch::nn::LinearImpl>()) {

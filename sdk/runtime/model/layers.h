@@ -103,4 +103,15 @@ torch::nn::LayerNorm make_layer_norm(int64_t channels);
 // Positional tables keep their N(0, 1) draw.
 void init_transformer_weights(torch::nn::Module& module);
 
+// While one lives on this thread, init_transformer_weights draws nothing: a
+// model built to receive every weight from a file (model_pack.cpp) skips a
+// random initialisation the file overwrites (a fifth of a warm load).
+class WeightsFromFileScope {
+ public:
+  WeightsFromFileScope();
+  ~WeightsFromFileScope();
+  WeightsFromFileScope(const WeightsFromFileScope&) = delete;
+  WeightsFromFileScope& operator=(const WeightsFromFileScope&) = delete;
+};
+
 }  // namespace c2g2::model

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/safetensors.h"
+#include "model/layers.h"
 #include "model/state_dict.h"
 
 namespace c2g2::model {
@@ -13,7 +14,11 @@ namespace {
 const std::vector<std::string> kUnexecuted = {"encoder.mid.", "decoder.mid.", "loss.discriminator."};
 
 std::shared_ptr<ModelPack> load_from(const ModelPackManifest& manifest, const SafetensorsFile& weights) {
-  auto pack = ModelPack::create(manifest);
+  const std::shared_ptr<ModelPack> pack = [&] {
+    // The loader below checks that the file sets every weight.
+    const WeightsFromFileScope from_file;
+    return ModelPack::create(manifest);
+  }();
   StateDictLoader loader(weights);
   loader.load(*pack->vqvae, "vqvae.", kUnexecuted);
   loader.load(*pack->ldm, "");
