@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
-  libtorch-dev libopenblas0-openmp libopenblas-openmp-dev
+  libtorch-dev libopenblas0-openmp libopenblas-openmp-dev libdnnl-dev
   python3 python3-torch python3-numpy python3-lmdb
   libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev

@@ -1,0 +1,113 @@
+// The fused predictor's GEMMs, one thread, the kernel set the runtime selects
+// against oneDNN's matmul (f32, weights reordered once into oneDNN's own
+// blocked layout, the same epilogues as post-ops), on the official TED
+// Expressive shapes of a guided step: 68 rows (a window's 34 frames, doubled
+// for classifier-free guidance) times each Linear. oneDNN picks its ISA at
+// run time; cap it with DNNL_MAX_CPU_ISA (e.g. AVX2) to compare on an AVX2
+// machine's instructions. Run with OMP_NUM_THREADS=1 so both use one core.
+#include <benchmark/benchmark.h>
+
+#include <oneapi/dnnl/dnnl.hpp>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sampler/kernels/aligned_buffer.h"
+#include "sampler/kernels/kernel_set.h"
+#include "sampler/kernels/packed_linear.h"
+
+namespace {
+
+using namespace c2g2::sampler::kernels;
+
+constexpr int64_t kRows = 68;
+
+struct Shape {
+  int64_t in, out;
+  Epilogue epilogue;
+};
+
+// args: in, out, epilogue (0 store, 1 accumulate, 2 GELU)
+Shape shape_of(const benchmark::State& state) {
+  return {state.range(0), state.range(1), static_cast<Epilogue>(state.range(2))};
+}
+
+std::vector<float> random_floats(int64_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal(0.0f, 0.05f);
+  std::vector<float> v(static_cast<size_t>(n));
+  for (float& x : v) x = normal(rng);
+  return v;
+}
+
+void report(benchmark::State& state, const Shape& s) {
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * kRows * s.in * s.out * static_cast<double>(state.iterations()),
+                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+}
+
+void BM_Gemm_Runtime(benchmark::State& state) {
+  const Shape s = shape_of(state);
+  const std::vector<float> weight = random_floats(s.out * s.in, 1), bias = random_floats(s.out, 2);
+  AlignedFloats a(kRows * s.in), c(kRows * s.out), storage(packed_floats(s.out, s.in));
+  const std::vector<float> input = random_floats(kRows * s.in, 3);
+  std::copy(input.begin(), input.end(), a.data());
+  const PackedLinear w = pack_linear(weight.data(), s.out, s.in, 0, s.in, bias.data(), storage.data());
+  const KernelSet& kernels = select_kernels(true);
+  for (auto _ : state) {
+    kernels.gemm(a.data(), s.in, kRows, w, 0, w.panel_count(), c.data(), s.out, s.epilogue);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.SetLabel(kernels.name);
+  report(state, s);
+}
+
+void BM_Gemm_OneDnn(benchmark::State& state) {
+  using dt = dnnl::memory::data_type;
+  using tag = dnnl::memory::format_tag;
+  const Shape s = shape_of(state);
+  dnnl::engine engine(dnnl::engine::kind::cpu, 0);
+  dnnl::stream stream(engine);
+  const dnnl::memory::desc a_md({kRows, s.in}, dt::f32, tag::ab);
+  const dnnl::memory::desc w_any({s.in, s.out}, dt::f32, tag::any);
+  const dnnl::memory::desc w_md({s.in, s.out}, dt::f32, tag::ba);  // torch's out × in, read as in × out
+  const dnnl::memory::desc b_md({1, s.out}, dt::f32, tag::ab);
+  const dnnl::memory::desc c_md({kRows, s.out}, dt::f32, tag::ab);
+  dnnl::post_ops ops;
+  if (s.epilogue == Epilogue::kAccumulate) ops.append_sum(1.0f);
+  if (s.epilogue == Epilogue::kGelu) ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_gelu_erf, 0.0f, 0.0f);
+  dnnl::primitive_attr attr;
+  attr.set_post_ops(ops);
+  const dnnl::matmul::primitive_desc pd(dnnl::matmul::desc(a_md, w_any, b_md, c_md), attr, engine);
+  std::vector<float> weight = random_floats(s.out * s.in, 1), bias = random_floats(s.out, 2),
+                     input = random_floats(kRows * s.in, 3), out(static_cast<size_t>(kRows * s.out));
+  dnnl::memory user_w(w_md, engine, weight.data()), packed_w(pd.weights_desc(), engine);
+  dnnl::reorder(user_w, packed_w).execute(stream, user_w, packed_w);
+  dnnl::memory a(a_md, engine, input.data()), b(b_md, engine, bias.data()), c(c_md, engine, out.data());
+  const dnnl::matmul matmul(pd);
+  for (auto _ : state) {
+    matmul.execute(stream, {{DNNL_ARG_SRC, a}, {DNNL_ARG_WEIGHTS, packed_w}, {DNNL_ARG_BIAS, b}, {DNNL_ARG_DST, c}});
+    stream.wait();
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel(pd.impl_info_str());
+  report(state, s);
+}
+
+// The Linears of a transformer block and the input and head layers.
+void shapes(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"in", "out", "epilogue"});
+  b->Args({256, 768, 0});   // qkv
+  b->Args({256, 256, 1});   // attention projection, residual
+  b->Args({256, 1024, 2});  // MLP fc1, GELU
+  b->Args({1024, 256, 1});  // MLP fc2, residual
+  b->Args({128, 256, 0});   // the latent part of the input Linear
+  b->Args({256, 128, 0});   // head
+}
+
+BENCHMARK(BM_Gemm_Runtime)->Apply(shapes);
+BENCHMARK(BM_Gemm_OneDnn)->Apply(shapes);
+
+}  // namespace
+
+BENCHMARK_MAIN();
