@@ -1,7 +1,7 @@
 // The fused predictor's GEMMs, one thread, the kernel set the runtime selects
 // against oneDNN's matmul (f32, weights reordered once into oneDNN's own
 // blocked layout, the same epilogues as post-ops), on the official TED
-// Expressive shapes of a guided step: 68 rows (a window's 34 frames, doubled
+// Expressive shapes of a guided step, and oneDNN in bfloat16: 68 rows (a window's 34 frames, doubled
 // for classifier-free guidance) times each Linear. oneDNN picks its ISA at
 // run time; cap it with DNNL_MAX_CPU_ISA (e.g. AVX2) to compare on an AVX2
 // machine's instructions. Run with OMP_NUM_THREADS=1 so both use one core.
@@ -62,14 +62,15 @@ void BM_Gemm_Runtime(benchmark::State& state) {
   report(state, s);
 }
 
-void BM_Gemm_OneDnn(benchmark::State& state) {
+void onednn_gemm(benchmark::State& state, dnnl::memory::data_type compute) {
   using dt = dnnl::memory::data_type;
   using tag = dnnl::memory::format_tag;
   const Shape s = shape_of(state);
   dnnl::engine engine(dnnl::engine::kind::cpu, 0);
   dnnl::stream stream(engine);
-  const dnnl::memory::desc a_md({kRows, s.in}, dt::f32, tag::ab);
-  const dnnl::memory::desc w_any({s.in, s.out}, dt::f32, tag::any);
+  const dnnl::memory::desc a_md({kRows, s.in}, compute, tag::ab);
+  const dnnl::memory::desc a_f32({kRows, s.in}, dt::f32, tag::ab);
+  const dnnl::memory::desc w_any({s.in, s.out}, compute, tag::any);
   const dnnl::memory::desc w_md({s.in, s.out}, dt::f32, tag::ba);  // torch's out × in, read as in × out
   const dnnl::memory::desc b_md({1, s.out}, dt::f32, tag::ab);
   const dnnl::memory::desc c_md({kRows, s.out}, dt::f32, tag::ab);
@@ -83,9 +84,15 @@ void BM_Gemm_OneDnn(benchmark::State& state) {
                      input = random_floats(kRows * s.in, 3), out(static_cast<size_t>(kRows * s.out));
   dnnl::memory user_w(w_md, engine, weight.data()), packed_w(pd.weights_desc(), engine);
   dnnl::reorder(user_w, packed_w).execute(stream, user_w, packed_w);
-  dnnl::memory a(a_md, engine, input.data()), b(b_md, engine, bias.data()), c(c_md, engine, out.data());
+  dnnl::memory a_user(a_f32, engine, input.data()), a(a_md, engine), b(b_md, engine, bias.data()),
+      c(c_md, engine, out.data());
   const dnnl::matmul matmul(pd);
+  // The activations arrive in float32: a bf16 GEMM converts them on every call.
+  const bool convert = compute != dt::f32;
+  if (!convert) a = a_user;
+  const dnnl::reorder to_compute = convert ? dnnl::reorder(a_user, a) : dnnl::reorder();
   for (auto _ : state) {
+    if (convert) to_compute.execute(stream, a_user, a);
     matmul.execute(stream, {{DNNL_ARG_SRC, a}, {DNNL_ARG_WEIGHTS, packed_w}, {DNNL_ARG_BIAS, b}, {DNNL_ARG_DST, c}});
     stream.wait();
     benchmark::DoNotOptimize(out.data());
@@ -93,6 +100,10 @@ void BM_Gemm_OneDnn(benchmark::State& state) {
   state.SetLabel(pd.impl_info_str());
   report(state, s);
 }
+
+void BM_Gemm_OneDnn(benchmark::State& state) { onednn_gemm(state, dnnl::memory::data_type::f32); }
+// bfloat16 weights and activations, float32 accumulation and output.
+void BM_Gemm_OneDnnBf16(benchmark::State& state) { onednn_gemm(state, dnnl::memory::data_type::bf16); }
 
 // The Linears of a transformer block and the input and head layers.
 void shapes(benchmark::internal::Benchmark* b) {
@@ -107,6 +118,7 @@ void shapes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_Gemm_Runtime)->Apply(shapes);
 BENCHMARK(BM_Gemm_OneDnn)->Apply(shapes);
+BENCHMARK(BM_Gemm_OneDnnBf16)->Apply(shapes);
 
 }  // namespace
 
