@@ -1,8 +1,9 @@
 // Noise-predictor cost per sampler step, libtorch module against
-// FastNoisePredictor, for 1 and 2 threads: a plain ε call (batch 1, 34 rows)
-// and the guided step the samplers make (batch 1 doubled to 2, through
-// GuidedDenoiser), plus whole DDIM-50 and DDPM-500 windows. The weights are
-// random: the cost does not depend on their values.
+// FastNoisePredictor (each kernel set this CPU runs: the `isa` argument caps
+// it), for 1 and 2 threads: a plain ε call (batch 1, 34 rows) and the guided
+// step the samplers make (batch 1 doubled to 2, through GuidedDenoiser), plus
+// whole DDIM-50 and DDPM-500 windows. The weights are random: the cost does
+// not depend on their values.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -27,6 +28,7 @@ namespace {
 constexpr double kGuidance = 1.15;
 
 enum Engine { kLibtorch = 0, kFast = 1 };
+using sampler::kernels::Isa;
 
 struct Setup {
   model::LatentDiffusion ldm{model::ModelDims::ted_expressive()};
@@ -40,71 +42,88 @@ Setup& setup() {
   return s;
 }
 
+// The kernel-set cap of a row (its `isa` argument: 0 portable, 1 AVX2, 2
+// AVX-512); false, with the row skipped, where this CPU has no set of that
+// instruction set (a lower one would stand in under the wrong name).
+bool kernel_cap(benchmark::State& state, int arg, Isa* cap) {
+  *cap = static_cast<Isa>(state.range(arg));
+  if (sampler::kernels::select_kernels(*cap).isa == *cap) return true;
+  state.SkipWithError("no kernel set of this instruction set on this CPU");
+  return false;
+}
+
 // "fast (avx512), guided step ..., 2 threads", and the thread count as a counter.
-void label(benchmark::State& state, const std::string& what, int64_t engine, int threads) {
+void label(benchmark::State& state, const std::string& what, int64_t engine, int threads, Isa cap) {
   const std::string name =
-      engine == kFast ? std::string("fast (") + sampler::kernels::select_kernels(true).name + ")" : "libtorch";
+      engine == kFast ? std::string("fast (") + sampler::kernels::select_kernels(cap).name + ")" : "libtorch";
   state.SetLabel(name + ", " + what + ", " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""));
   state.counters["threads"] = threads;
 }
 
 // The fused predictor for `engine`, or null for the libtorch module.
-std::unique_ptr<sampler::FastNoisePredictor> fused_predictor(int64_t engine, int threads,
+std::unique_ptr<sampler::FastNoisePredictor> fused_predictor(int64_t engine, int threads, Isa cap,
                                                              const model::NoisePredictorImpl& net) {
   if (engine != kFast) return nullptr;
   sampler::FastNoisePredictorOptions o;
   o.threads = threads;
+  o.isa = cap;
   return std::make_unique<sampler::FastNoisePredictor>(net, o);
 }
 
-// Plain ε, batch 1. Args: engine, threads.
+// Plain ε, batch 1. Args: engine, threads, isa.
 void BM_Eps(benchmark::State& state) {
   torch::NoGradGuard no_grad;
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
+  Isa cap;
+  if (!kernel_cap(state, 2, &cap)) return;
   at::set_num_threads(threads);
   Setup& s = setup();
   model::NoisePredictorImpl& net = *s.ldm->diffusion_net->net;
   if (engine == kFast) {
-    const auto fast = fused_predictor(engine, threads, net);
+    const auto fast = fused_predictor(engine, threads, cap, net);
     fast->prepare(s.context.data_ptr<float>(), 1);
     torch::Tensor out = torch::empty_like(s.x_t);
     for (auto _ : state) {
       fast->eps(s.x_t.data_ptr<float>(), s.beta.data_ptr<float>(), out.data_ptr<float>());
       benchmark::DoNotOptimize(out.data_ptr<float>());
     }
-    label(state, "eps batch 1", engine, threads);
+    label(state, "eps batch 1", engine, threads, cap);
   } else {
     for (auto _ : state) benchmark::DoNotOptimize(net.forward(s.x_t, s.beta, s.context));
-    label(state, "eps batch 1", engine, threads);
+    label(state, "eps batch 1", engine, threads, cap);
   }
 }
 
-// One guided step through GuidedDenoiser (network batch 2). Args: engine, threads.
+// One guided step through GuidedDenoiser (network batch 2). Args: engine, threads, isa.
 void BM_GuidedStep(benchmark::State& state) {
   torch::NoGradGuard no_grad;
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
+  Isa cap;
+  if (!kernel_cap(state, 2, &cap)) return;
   at::set_num_threads(threads);
   Setup& s = setup();
-  const auto fast = fused_predictor(engine, threads, *s.ldm->diffusion_net->net);
+  const auto fast = fused_predictor(engine, threads, cap, *s.ldm->diffusion_net->net);
   sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast.get());
   const torch::Tensor& betas = s.ldm->diffusion_net->var_sched->betas;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser(s.x_t, 250, betas));
-  label(state, "guided step batch 1 (2 samples)", engine, threads);
+  label(state, "guided step batch 1 (2 samples)", engine, threads, cap);
 }
 
-// A whole window: DDIM over 50 steps (args engine, threads) or DDPM over the
-// 500-step schedule (third arg 500). The real-time factor is 34/15 s over the
-// window's time.
+// A whole window: DDIM over 50 steps (args engine, threads, isa) or DDPM over
+// the 500-step schedule (fourth arg 500). The real-time factor is 34/15 s over
+// the window's time.
 void BM_Window(benchmark::State& state) {
   torch::NoGradGuard no_grad;
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
-  const int64_t ddpm_steps = state.range(2);
+  Isa cap;
+  if (!kernel_cap(state, 2, &cap)) return;
+  const int64_t ddpm_steps = state.range(3);
   at::set_num_threads(threads);
   Setup& s = setup();
-  const auto fast = fused_predictor(engine, threads, *s.ldm->diffusion_net->net);
+  const auto fast = fused_predictor(engine, threads, cap, *s.ldm->diffusion_net->net);
   sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast.get());
   const auto& schedule = *s.ldm->diffusion_net->var_sched;
   model::SeededNoise noise(7);
@@ -114,7 +133,7 @@ void BM_Window(benchmark::State& state) {
     benchmark::DoNotOptimize(x0.data_ptr<float>());
   }
   const int64_t steps = ddpm_steps ? ddpm_steps : 50;
-  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads);
+  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads, cap);
   state.counters["per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
                                                                                  benchmark::Counter::kInvert);
 }
@@ -122,13 +141,34 @@ void BM_Window(benchmark::State& state) {
 // The machine is shared: report the best repetition next to the mean.
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-BENCHMARK(BM_Eps)->ArgNames({"fast", "threads"})->ArgsProduct({{kLibtorch, kFast}, {1, 2}})
+// The libtorch rows (isa 2, unused), then the fused ones for every cap in
+// `isas`; `extra` is appended to each row's arguments.
+void engine_rows(benchmark::internal::Benchmark* b, std::vector<Isa> isas, std::vector<int64_t> extra) {
+  auto row = [&](int64_t engine, int64_t threads, Isa isa) {
+    std::vector<int64_t> args{engine, threads, static_cast<int64_t>(isa)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    b->Args(args);
+  };
+  for (int64_t threads : {1, 2}) row(kLibtorch, threads, Isa::kAvx512);
+  for (Isa isa : isas)
+    for (int64_t threads : {1, 2}) row(kFast, threads, isa);
+}
+void every_set(benchmark::internal::Benchmark* b) {
+  engine_rows(b, {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}, {});
+}
+void every_set_ddim(benchmark::internal::Benchmark* b) {
+  engine_rows(b, {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}, {0});
+}
+// DDPM-500 windows with the portable kernels would take minutes.
+void vector_sets_ddpm(benchmark::internal::Benchmark* b) { engine_rows(b, {Isa::kAvx2, Isa::kAvx512}, {500}); }
+
+BENCHMARK(BM_Eps)->ArgNames({"fast", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_GuidedStep)->ArgNames({"fast", "threads"})->ArgsProduct({{kLibtorch, kFast}, {1, 2}})
+BENCHMARK(BM_GuidedStep)->ArgNames({"fast", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "ddpm"})->ArgsProduct({{kLibtorch, kFast}, {1, 2}, {0}})
+BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "isa", "ddpm"})->Apply(every_set_ddim)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "ddpm"})->ArgsProduct({{kLibtorch, kFast}, {1, 2}, {500}})
+BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "isa", "ddpm"})->Apply(vector_sets_ddpm)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ComputeStatistics("min", fastest);
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The fast noise predictor against the official tensors and against the
 // libtorch module: its kernels against float64 references, ε (conditional,
-// unconditional, guided), random models and batches, thread counts, and the
-// official 500-step loop run through it.
+// unconditional, guided), random models and batches, thread counts, the
+// instruction-set cap, and the official 500-step loop run through it.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -16,7 +16,9 @@
 #include "sampler/ddpm_sampler.h"
 #include "sampler/fast_noise_predictor.h"
 #include "sampler/kernels/aligned_buffer.h"
+#include "sampler/generation_plan.h"
 #include "sampler/kernels/kernel_set.h"
+#include "sampler/window_sampler.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -24,6 +26,7 @@ namespace {
 
 using model::ModelDims;
 using sampler::FastNoisePredictor;
+using sampler::kernels::Isa;
 using sampler::FastNoisePredictorOptions;
 using test::all_close;
 using test::golden;
@@ -34,15 +37,16 @@ constexpr double kTolerance = 1e-5;
 // Every kernel set this machine can run.
 std::vector<const sampler::kernels::KernelSet*> kernel_sets() {
   std::vector<const sampler::kernels::KernelSet*> sets{&sampler::kernels::portable_kernels()};
-  if (const auto* fast = sampler::kernels::avx512_kernels()) sets.push_back(fast);
+  if (const auto* avx2 = sampler::kernels::avx2_kernels()) sets.push_back(avx2);
+  if (const auto* avx512 = sampler::kernels::avx512_kernels()) sets.push_back(avx512);
   return sets;
 }
 
-// Options selecting one kernel set.
+// Options selecting one kernel set: capped at its own instruction set.
 FastNoisePredictorOptions options_for(const sampler::kernels::KernelSet& set, int threads = 0) {
   FastNoisePredictorOptions o;
   o.threads = threads;
-  o.allow_avx512 = &set != &sampler::kernels::portable_kernels();
+  o.isa = set.isa;
   return o;
 }
 
@@ -145,6 +149,25 @@ TEST(FastKernels, LayerNormAndAttentionMatchFloat64) {
   }
 }
 
+TEST(FastKernels, SelectKernelsHonoursTheCap) {
+  namespace k = sampler::kernels;
+  const k::KernelSet* avx2 = k::avx2_kernels();
+  const k::KernelSet* avx512 = k::avx512_kernels();
+#if defined(__x86_64__)
+  // Every x86-64 build compiles both vector sets; the CPU decides.
+  EXPECT_EQ(avx2 != nullptr, __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+  EXPECT_EQ(avx512 != nullptr, static_cast<bool>(__builtin_cpu_supports("avx512f")));
+#endif
+  EXPECT_EQ(k::portable_kernels().isa, Isa::kPortable);
+  if (avx2) EXPECT_EQ(avx2->isa, Isa::kAvx2);
+  if (avx512) EXPECT_EQ(avx512->isa, Isa::kAvx512);
+  // The fastest set at or below the cap.
+  EXPECT_EQ(&k::select_kernels(Isa::kPortable), &k::portable_kernels());
+  EXPECT_EQ(&k::select_kernels(Isa::kAvx2), avx2 ? avx2 : &k::portable_kernels());
+  EXPECT_EQ(&k::select_kernels(Isa::kAvx512), avx512 ? avx512 : avx2 ? avx2 : &k::portable_kernels());
+  EXPECT_EQ(k::best_isa(), avx512 ? Isa::kAvx512 : avx2 ? Isa::kAvx2 : Isa::kPortable);
+}
+
 // ---------------------------------------------------------- official tensors
 
 TEST(FastNoisePredictorConformance, OfficialEpsilon) {
@@ -164,6 +187,30 @@ TEST(FastNoisePredictorConformance, OfficialEpsilon) {
     EXPECT_TRUE(all_close(g.raw.slice(0, 2, 4), golden(file, "output.eps_cond_batched"), kTolerance, kTolerance));
     EXPECT_TRUE(all_close(g.eps, golden(file, "output.eps_cfg"), kTolerance, kTolerance));
   }
+}
+
+TEST(FastNoisePredictorConformance, SamplerRunTakesAVectorSetUnderItsCap) {
+  C2G2_GOLDEN_OR_SKIP(dir);
+  const auto pack = test::golden_model_pack(dir);
+  GenerationPlan plan;
+  plan.sampler = SamplerKind::kDdim;  // no re-spaced schedule to build
+  plan.steps = 50;
+  for (Isa cap : {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}) {
+    plan.kernel_isa = cap;
+    const sampler::SamplerRun run(*pack, plan);
+    const auto& expected = sampler::kernels::select_kernels(cap);
+    SCOPED_TRACE(expected.name);
+    // The portable kernels are slower than the modules: then the modules run.
+    if (expected.isa == Isa::kPortable) {
+      EXPECT_EQ(run.fast_predictor(), nullptr);
+    } else {
+      ASSERT_NE(run.fast_predictor(), nullptr);
+      EXPECT_STREQ(run.fast_predictor()->kernel_name(), expected.name);
+    }
+  }
+  plan.kernel_isa = Isa::kAvx512;
+  plan.fast_kernels = false;
+  EXPECT_EQ(sampler::SamplerRun(*pack, plan).fast_predictor(), nullptr);
 }
 
 // ------------------------------------------------------- the libtorch module
@@ -195,6 +242,7 @@ TEST(FastNoisePredictorVsModule, RandomModelsAndBatches) {
     model::NoisePredictor net = random_predictor(dims, 21 + dims.latent_dim);
     for (const auto* set : kernel_sets()) {
       FastNoisePredictor fast(*net, options_for(*set));
+      ASSERT_STREQ(fast.kernel_name(), set->name);
       ASSERT_EQ(fast.latent_dim(), dims.latent_dim);
       ASSERT_EQ(fast.context_dim(), dims.context_dim());
       for (int64_t batch : {1, 2, 4}) {

@@ -17,19 +17,29 @@ c2g2_sources(c2g2_runtime TORCH
 # The plan and the take's layout are torch-free.
 c2g2_sources(c2g2_runtime generation_plan.cpp repaint_regions.cpp take_layout.cpp)
 # The kernels include no torch headers (and the torch PCH is built without the
-# AVX-512 flags).
+# AVX2 / AVX-512 flags).
 set_source_files_properties(
   kernels/aligned_buffer.cpp kernels/kernel_set.cpp kernels/packed_linear.cpp
   kernels/portable_kernels.cpp kernels/thread_team.cpp
   TARGET_DIRECTORY c2g2_runtime PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-# Only avx512_kernels.cpp is compiled for AVX-512F (exactly what kernel_set.cpp
-# checks the CPU for before selecting it), so the library runs on any x86-64.
+# Only avx2_kernels.cpp is compiled for AVX2 + FMA and only avx512_kernels.cpp
+# for AVX-512F (exactly what kernel_set.cpp checks the CPU for before
+# selecting either), so the library runs on any x86-64.
 include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-mavx512f C2G2_HAVE_MAVX512F)
-if(C2G2_HAVE_MAVX512F)
-  target_sources(c2g2_runtime PRIVATE kernels/avx512_kernels.cpp)
-  set_source_files_properties(kernels/avx512_kernels.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mfma" SKIP_PRECOMPILE_HEADERS ON)
-  set_source_files_properties(kernels/kernel_set.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
-    COMPILE_DEFINITIONS C2G2_AVX512_KERNELS)
-endif()
+set(c2g2_kernel_sets "")
+# kernels/<name>_kernels.cpp for the instruction set of the flags (the first
+# one checked with the compiler); kernel_set.cpp learns of it by <definition>.
+macro(c2g2_isa_kernels name definition)
+  string(TOUPPER "${name}" c2g2_isa)
+  check_cxx_compiler_flag(${ARGV2} C2G2_HAVE_${c2g2_isa}_FLAGS)
+  if(C2G2_HAVE_${c2g2_isa}_FLAGS)
+    target_sources(c2g2_runtime PRIVATE kernels/${name}_kernels.cpp)
+    set_source_files_properties(kernels/${name}_kernels.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
+      COMPILE_OPTIONS "${ARGN}" SKIP_PRECOMPILE_HEADERS ON)
+    list(APPEND c2g2_kernel_sets ${definition})
+  endif()
+endmacro()
+c2g2_isa_kernels(avx2 C2G2_AVX2_KERNELS -mavx2 -mfma)
+c2g2_isa_kernels(avx512 C2G2_AVX512_KERNELS -mavx512f -mfma)
+set_source_files_properties(kernels/kernel_set.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
+  COMPILE_DEFINITIONS "${c2g2_kernel_sets}")

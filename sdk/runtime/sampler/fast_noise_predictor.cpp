@@ -53,7 +53,7 @@ AlignedFloats copy_floats(const torch::Tensor& t) {
 }  // namespace
 
 FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, const FastNoisePredictorOptions& options)
-    : kernels_(kernels::select_kernels(options.allow_avx512)),
+    : kernels_(kernels::select_kernels(options.isa)),
       team_(resolved_threads(options.threads)) {
   auto norm = [](const torch::nn::LayerNorm& ln) {
     return Norm{copy_floats(ln->weight), copy_floats(ln->bias), static_cast<float>(ln->options.eps())};

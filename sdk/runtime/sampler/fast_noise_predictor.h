@@ -1,10 +1,11 @@
 // An inference-only twin of model::NoisePredictorImpl for the samplers' inner
 // loop. It packs the weights once, keeps every activation preallocated, runs
-// fused float32 kernels (AVX-512 where the CPU has it) on a small thread team,
-// and computes the context part of the first Linear once per context instead
-// of once per step. Its ε matches the libtorch module to float rounding
-// (checked to 1e-5 against the official tensors), and does not depend on the
-// thread count. One call at a time: the buffers are the object's own.
+// fused float32 kernels (AVX-512 or AVX2 where the CPU has it) on a small
+// thread team, and computes the context part of the first Linear once per
+// context instead of once per step. Its ε matches the libtorch module to
+// float rounding (checked to 1e-5 against the official tensors), and does not
+// depend on the thread count. One call at a time: the buffers are the
+// object's own.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +26,9 @@ namespace c2g2::sampler {
 struct FastNoisePredictorOptions {
   // Threads per evaluation, the caller's included; 0 = the hardware's.
   int threads = 0;
-  // false forces the portable kernels on AVX-512 CPUs (tests, diagnostics).
-  bool allow_avx512 = true;
+  // The most the kernels may use: the fastest set at or below it that the CPU
+  // runs is taken (a lower cap: tests, diagnostics, comparisons).
+  kernels::Isa isa = kernels::Isa::kAvx512;
 };
 
 class FastNoisePredictor {

@@ -43,8 +43,8 @@ struct RunSettings {
   // Compute threads; 0 = all hardware cores.
   int threads = 0;
   // Run the noise predictor through the fused inference kernels (same ε to
-  // float rounding, several times faster) where the CPU has AVX-512; elsewhere,
-  // and with false, the libtorch modules run it.
+  // float rounding, several times faster) where the CPU has AVX2 or AVX-512;
+  // elsewhere, and with false, the libtorch modules run it.
   bool fast_kernels = true;
 };
 

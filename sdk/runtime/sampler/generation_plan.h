@@ -10,6 +10,7 @@
 
 #include "io/model_pack_manifest.h"
 #include "sampler/generation_options.h"
+#include "sampler/kernels/kernel_set.h"
 
 namespace c2g2 {
 
@@ -21,6 +22,7 @@ struct GenerationPlan {
   uint64_t seed = 0;
   bool as_run = false;
   bool fast_kernels = true;
+  sampler::kernels::Isa kernel_isa = sampler::kernels::Isa::kAvx512;  // the most the fused kernels may use
   int threads = 1;  // ≥ 1
   int64_t pin_radius = kDefaultPinRadius;
   int64_t take_frames = 0;

@@ -20,9 +20,11 @@ torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& 
 namespace {
 
 std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack, const GenerationPlan& plan) {
-  if (!plan.fast_kernels || !kernels::avx512_kernels()) return nullptr;
+  // The portable kernels are slower than the libtorch modules: only a vector set is worth it.
+  if (!plan.fast_kernels || kernels::select_kernels(plan.kernel_isa).isa == kernels::Isa::kPortable) return nullptr;
   try {
-    return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net, FastNoisePredictorOptions{plan.threads});
+    return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net,
+                                                FastNoisePredictorOptions{plan.threads, plan.kernel_isa});
   } catch (const Error& e) {
     // Widths the kernels do not tile (heads under 32 channels): the libtorch path serves them.
     if (e.code() != ErrorCode::kModelIncompatible) throw;

@@ -28,8 +28,8 @@ torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& 
 
 // What a run builds once from its plan and reuses for every window: the
 // fused noise predictor (null when the libtorch modules are to be used:
-// fast_kernels off, or a CPU without AVX-512, where the portable kernels
-// would be slower than libtorch) and, for DDPM with a step count other than
+// fast_kernels off, or no AVX2 or AVX-512 set within the plan's kernel_isa on
+// this CPU, where the portable kernels would be slower than libtorch) and, for DDPM with a step count other than
 // the pack's schedule, the re-spaced schedule.
 class SamplerRun {
  public:

@@ -1,6 +1,7 @@
 // The numeric kernels of the fast noise predictor behind one table, filled by
-// an AVX-512 implementation where the CPU has it and by portable C++
-// otherwise. Both compute in float32 and agree with libtorch to rounding.
+// an AVX-512 or an AVX2 + FMA implementation where the CPU has it and by
+// portable C++ otherwise. All compute in float32 and agree with libtorch to
+// rounding.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +21,13 @@ enum class Epilogue {
 inline constexpr int64_t kMaxFrames = 64;
 inline constexpr int64_t kMaxHeadDim = 64;
 
+// The instruction sets a kernel set is written for, slowest first: a cap at
+// one allows it and every set below it.
+enum class Isa { kPortable, kAvx2, kAvx512 };
+
 struct KernelSet {
   const char* name;
+  Isa isa;
 
   // Rows [0, rows) of a (stride lda) times panels [panel_begin, panel_end) of
   // w, written to the matching columns of c (stride ldc).
@@ -41,13 +47,21 @@ struct KernelSet {
 };
 
 const KernelSet& portable_kernels();
+// nullptr where this build or this CPU lacks AVX2 and FMA.
+const KernelSet* avx2_kernels();
 // nullptr where this build or this CPU lacks AVX-512.
 const KernelSet* avx512_kernels();
-// The table in avx512_kernels.cpp, built only with C2G2_AVX512_KERNELS; reach
-// it through avx512_kernels(), which checks the CPU first.
+// The tables in avx2_kernels.cpp and avx512_kernels.cpp, built only with
+// C2G2_AVX2_KERNELS and C2G2_AVX512_KERNELS; reach them through the functions
+// above, which check the CPU first.
+const KernelSet& avx2_kernel_table();
 const KernelSet& avx512_kernel_table();
 
-// The fastest set this CPU runs (allow_avx512 = false forces the portable one).
-const KernelSet& select_kernels(bool allow_avx512);
+// The fastest instruction set whose kernels this build and this CPU run.
+Isa best_isa();
+
+// The fastest set at or below `cap` that this build and this CPU run (a lower
+// cap: tests, diagnostics, comparisons).
+const KernelSet& select_kernels(Isa cap);
 
 }  // namespace c2g2::sampler::kernels

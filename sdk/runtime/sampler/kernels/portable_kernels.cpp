@@ -1,5 +1,5 @@
-// Plain C++ kernels for CPUs without AVX-512: the same layouts and the same
-// float32 arithmetic as the AVX-512 set, written as loops the compiler can
+// Plain C++ kernels for CPUs without AVX2: the same layouts and the same
+// float32 arithmetic as the vector sets, written as loops the compiler can
 // vectorise for the baseline instruction set.
 #include <algorithm>
 #include <cmath>
@@ -92,7 +92,7 @@ void attention(const float* q, const float* k, const float* v, int64_t ld_qkv, i
 }  // namespace
 
 const KernelSet& portable_kernels() {
-  static const KernelSet set{"portable", gemm, layer_norm, attention};
+  static const KernelSet set{"portable", Isa::kPortable, gemm, layer_norm, attention};
   return set;
 }
 
