@@ -25,6 +25,7 @@ add_library(c2g2_plugin STATIC
   src/retarget/retarget_map.cpp
   src/retarget/retarget_presets.cpp
   src/retarget/map_detection.cpp
+  src/retarget/rig_structure.cpp
   src/retarget/source_drivers.cpp
   src/retarget/retargeter.cpp
   src/retarget/speaker_reference.cpp

@@ -224,6 +224,12 @@ TEST_F(CppWrapper, RetargetsOntoTheMannequinAndSamplesAPose) {
   c2g2::RetargetOptions upper;
   upper.mask = "upper";
   const c2g2::RetargetMap map = c2g2::RetargetMap::detect(mannequin);
+  EXPECT_GT(map.detection_confidence(), 0.9);
+  const std::string detection = map.detection_report();
+  EXPECT_EQ(detection.find("{"), 0u);
+  EXPECT_NE(detection.find("\"method\": \"names and structure\""), std::string::npos) << detection;
+  EXPECT_EQ(detection.back(), '}');
+  EXPECT_THROW(c2g2::RetargetMap::preset("mixamo").detection_confidence(), c2g2::Error);
   const c2g2::Clip clip = c2g2::retarget(mannequin, take.unit, upper, &map);
   EXPECT_EQ(clip.frame_count(), take.unit.frame_count());
   EXPECT_DOUBLE_EQ(clip.duration(), double(clip.frame_count() - 1) / 15.0);

@@ -14,6 +14,7 @@
 
 #include "c2g2/c2g2_plugin.h"
 #include "motion/skeleton.h"
+#include "schema_validation.h"
 #include "test_paths.h"
 
 namespace {
@@ -187,6 +188,43 @@ TEST_F(CApiPlugin, PresetsAreListedAndUnknownOnesNamed) {
   EXPECT_EQ(never, nullptr);
   EXPECT_EQ(c2g2_retarget_map_decode("{\"bones\": 3", 11, "broken.json", &never), C2G2_PARSE);
   EXPECT_NE(last_error().find("broken.json"), std::string::npos) << last_error();
+}
+
+TEST_F(CApiPlugin, ADetectedMapTellsItsConfidenceAndReport) {
+  c2g2_retarget_map* detected = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget_map_detect(character_, &detected));
+  double confidence = -1;
+  ASSERT_C2G2_OK(c2g2_retarget_map_detection_confidence(detected, &confidence));
+  EXPECT_GT(confidence, 0.9);
+  EXPECT_LE(confidence, 1.0);
+  size_t size = 0;
+  ASSERT_C2G2_OK(c2g2_retarget_map_detection_report(detected, nullptr, 0, &size));
+  ASSERT_GT(size, 1u);
+  std::vector<char> small(size - 1, 'x');
+  EXPECT_EQ(c2g2_retarget_map_detection_report(detected, small.data(), small.size(), &size), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("capacity"), std::string::npos) << last_error();
+  EXPECT_EQ(small, std::vector<char>(small.size(), 'x'));
+  std::vector<char> text(size);
+  size_t written = 0;
+  ASSERT_C2G2_OK(c2g2_retarget_map_detection_report(detected, text.data(), text.size(), &written));
+  EXPECT_EQ(written, size);
+  EXPECT_EQ(text.back(), '\0');
+  const nlohmann::json report = nlohmann::json::parse(std::string(text.data()));
+  EXPECT_EQ(c2g2::test::schema_errors("retarget_detection.schema.json", report), std::vector<std::string>{});
+  EXPECT_EQ(report["method"], "names and structure");
+  EXPECT_DOUBLE_EQ(report["confidence"].get<double>(), confidence);
+  EXPECT_EQ(report["bones"].size(), 52u);
+  // A preset has no detection; bad arguments are named.
+  c2g2_retarget_map* preset = nullptr;
+  ASSERT_C2G2_OK(c2g2_retarget_map_from_preset("mixamo", &preset));
+  EXPECT_EQ(c2g2_retarget_map_detection_confidence(preset, &confidence), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("map 'mixamo' was not detected"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_retarget_map_detection_report(preset, nullptr, 0, &size), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_retarget_map_detection_confidence(detected, nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_retarget_map_detection_confidence(nullptr, &confidence), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_retarget_map_detection_report(detected, text.data(), text.size(), nullptr), C2G2_INVALID_ARGUMENT);
+  c2g2_retarget_map_destroy(preset);
+  c2g2_retarget_map_destroy(detected);
 }
 
 TEST_F(CApiPlugin, PoseAtAnyTimeInterpolatesLoopsAndClamps) {

@@ -121,9 +121,15 @@ DirectionCheck check_directions(const Motion& motion, const CharacterSkeleton& s
       }
     };
     for (const Segment& seg : segs) {
-      if (map[seg.from] < 0 || map[seg.to] < 0) continue;
+      int from = map[seg.from], to = map[seg.to];
+      const bool left = is_left_bone(seg.from);
+      // A folded hand (no hand joint) has no turn of its own; its forearm
+      // reaches from the elbow to the finger bases.
+      if ((seg.from == B::kLeftHand || seg.from == B::kRightHand) && map.hand_folded(left)) continue;
+      if (from >= 0 && from == to) to = map.folded_forearm_end(left);
+      if (from < 0 || to < 0) continue;
       const glm::dvec3 expected = frame * (ted_joint(motion, joints, f, seg.ted_to) - ted_joint(motion, joints, f, seg.ted_from));
-      const glm::dvec3 got = pos[size_t(map[seg.to])] - pos[size_t(map[seg.from])];
+      const glm::dvec3 got = pos[size_t(to)] - pos[size_t(from)];
       record(degrees_between(expected, got), humanoid_bone_name(seg.from));
     }
     if (map[B::kHead] >= 0) {

@@ -4,10 +4,12 @@
 #include <filesystem>
 
 #include "gltf/gltf_character.h"
+#include "io/atomic_file.h"
 #include "mocap/bvh_reader.h"
 #include "motion/motion_io.h"
 #include "plugin_test_support.h"
 #include "run_command.h"
+#include "schema_validation.h"
 #include "test_paths.h"
 
 namespace c2g2 {
@@ -28,6 +30,23 @@ TEST(RetargetCli, WritesTheMannequinAnimationWithBvhAndPreview) {
   EXPECT_EQ(read_gltf_character(dir + "/take.glb").clips.size(), 1u);
   EXPECT_EQ(read_bvh(dir + "/ted.bvh").frames, test::generated_take().frames);
   EXPECT_GT(fs::file_size(dir + "/take.png"), 1000u);
+}
+
+TEST(RetargetCli, WritesTheDetectionReportThatItsSchemaDescribes) {
+  const std::string dir = test::temp_dir("retarget_cli_report");
+  const std::string motion = dir + "/take.c2m";
+  write_motion(motion, test::generated_take());
+  const test::CommandRun r = c2g2("retarget --motion " + motion + " --quiet --out " + dir + "/take.bvh --report " + dir + "/report.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json report = nlohmann::json::parse(read_file(dir + "/report.json", 1 << 20));
+  EXPECT_EQ(test::schema_errors("retarget_report.schema.json", report), std::vector<std::string>{});
+  EXPECT_EQ(test::schema_errors("retarget_detection.schema.json", report["detection"]), std::vector<std::string>{});
+  EXPECT_EQ(report["map_from"], "detected");
+  EXPECT_GT(report["detection"]["confidence"].get<double>(), 0.9);
+  const test::CommandRun bad = c2g2("retarget --motion " + motion + " --out " + dir + "/x.glb --report " + dir + "/report.txt");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("the report must end in .json"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir + "/x.glb"));
 }
 
 TEST(RetargetCli, PutsTheMotionOnAThirdPartyMixamoCharacterAsBvh) {

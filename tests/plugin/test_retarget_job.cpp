@@ -135,6 +135,52 @@ TEST(RetargetJob, BadRequestsFailClearlyAndWriteNothing) {
   EXPECT_FALSE(fs::exists(job.out));
 }
 
+TEST(RetargetJob, TheReportSaysHowTheMapWasFoundAndMatchesItsSchema) {
+  const std::string dir = test::temp_dir("job_report");
+  RetargetJob job;
+  job.out = dir + "/take.glb";
+  job.report = dir + "/report.json";
+  const RetargetJobReport written = run_retarget_job(job, test::generated_take());
+  EXPECT_EQ(written.written, (std::vector<std::string>{job.out, job.report}));
+  const nlohmann::json report = nlohmann::json::parse(read_file(job.report, 1 << 20));
+  EXPECT_EQ(test::schema_errors("retarget_report.schema.json", report), std::vector<std::string>{});
+  EXPECT_EQ(test::schema_errors("retarget_detection.schema.json", report["detection"]), std::vector<std::string>{});
+  EXPECT_EQ(report["character"], "built-in mannequin");
+  EXPECT_EQ(report["map_from"], "detected");
+  EXPECT_EQ(report["matched"].size(), 52u);
+  EXPECT_EQ(report["detection"]["method"], "names and structure");
+  EXPECT_GT(report["detection"]["confidence"].get<double>(), 0.9);
+  EXPECT_EQ(report["up"], nlohmann::json::array({0.0, 1.0, 0.0}));
+  EXPECT_EQ(report["metres_per_unit"], 1.0);
+  bool temporary_left = false;  // written through a staged temporary, renamed into place
+  for (const auto& entry : fs::directory_iterator(dir)) temporary_left = temporary_left || entry.path().filename().string().find(".tmp") != std::string::npos;
+  EXPECT_FALSE(temporary_left);
+
+  // A map file of the mannequin's names: no detection.
+  nlohmann::json names = {{"format", "c2g2-retarget-map"}, {"format_version", 1}, {"name", "names"}, {"bones", nlohmann::json::object()}};
+  for (const char* bone : {"hips", "spine", "neck", "head", "leftUpperArm", "leftLowerArm", "leftHand", "rightUpperArm",
+                           "rightLowerArm", "rightHand"})
+    names["bones"][bone] = bone;
+  job.map_file = dir + "/names.json";
+  write_file_atomic(job.map_file, names.dump());
+  run_retarget_job(job, test::generated_take());
+  const nlohmann::json from_file = nlohmann::json::parse(read_file(job.report, 1 << 20));
+  EXPECT_EQ(test::schema_errors("retarget_report.schema.json", from_file), std::vector<std::string>{});
+  EXPECT_TRUE(from_file["detection"].is_null());
+  EXPECT_EQ(from_file["map_from"], "file");
+  EXPECT_EQ(from_file["map"], "names");
+  EXPECT_EQ(from_file["matched"].size(), 10u);
+
+  // Refused before anything is written: not .json, or the same file as the output.
+  job = RetargetJob();
+  job.out = dir + "/again.glb";
+  job.report = dir + "/report.txt";
+  EXPECT_NE(error_of(job).find("report.txt: the report must end in .json"), std::string::npos) << error_of(job);
+  job.report = dir + "/again.glb";
+  EXPECT_NE(error_of(job), "no error");
+  EXPECT_FALSE(fs::exists(job.out));
+}
+
 // The motion format keeps any float32, but a bone vector of 3e38 (or NaN) has
 // no rotation to give: it is refused naming the motion, not the output file.
 TEST(RetargetJob, MotionsWithUnusableBoneVectorsAreRefusedNamingTheMotion) {
@@ -166,13 +212,6 @@ TEST(RetargetJob, AwkwardCharactersAreHandledOrRefusedWithAReason) {
   const std::string dir = test::temp_dir("job_characters");
   RetargetJob job;
   job.out = dir + "/out.glb";
-  // No humanoid joint names at all.
-  job.character = edited_mannequin(dir + "/robot.glb", [](nlohmann::ordered_json& g) {
-    for (size_t i = 0; i < g["nodes"].size(); ++i) g["nodes"][i]["name"] = "part_" + std::to_string(i);
-  });
-  const std::string robot = error_of(job);
-  EXPECT_NE(robot.find("robot.glb: no humanoid skeleton found"), std::string::npos) << robot;
-  EXPECT_NE(robot.find("part_0"), std::string::npos) << robot;
   // A non-uniform scale above other joints.
   job.character = edited_mannequin(dir + "/stretched.glb", [](nlohmann::ordered_json& g) {
     g["nodes"][size_t(node_named(g, "upperChest"))]["scale"] = {1.0, 2.0, 1.0};
@@ -180,6 +219,16 @@ TEST(RetargetJob, AwkwardCharactersAreHandledOrRefusedWithAReason) {
   const std::string stretched = error_of(job);
   EXPECT_NE(stretched.find("stretched.glb: node 3 'upperChest' has a non-uniform scale (1, 2, 1)"), std::string::npos) << stretched;
   EXPECT_FALSE(fs::exists(job.out));
+
+  // No humanoid joint names at all: the map comes from the skeleton's structure.
+  job.character = edited_mannequin(dir + "/robot.glb", [](nlohmann::ordered_json& g) {
+    for (size_t i = 0; i < g["nodes"].size(); ++i) g["nodes"][i]["name"] = "part_" + std::to_string(i);
+  });
+  const RetargetJobReport nameless = run_retarget_job(job, test::generated_take());
+  ASSERT_TRUE(nameless.map.detection);
+  EXPECT_EQ(nameless.map.detection->method, "structure alone");
+  EXPECT_EQ(nameless.map.matched.size(), 52u) << nameless.text();
+  EXPECT_NE(nameless.text().find("structure alone"), std::string::npos) << nameless.text();
 
   // Centimetres, z up, behind a scaled and turned parent: all handled.
   struct Variant {

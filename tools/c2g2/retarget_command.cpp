@@ -45,7 +45,7 @@ void add_retarget_command(CLI::App& app) {
   cmd->add_flag("--allow-outside-uris", job->character_files.allow_outside_folder,
                 "Let a .gltf character's buffer and image URIs name files outside its folder");
   cmd->add_option("--map", job->map_file, "Retarget map file (assets_schema/retarget_map.schema.json)");
-  cmd->add_option("--preset", job->preset, "Retarget map preset: " + presets + " (default: detect from joint names)");
+  cmd->add_option("--preset", job->preset, "Retarget map preset: " + presets + " (default: detect from the skeleton and joint names)");
   cmd->add_option("--mask", job->mask, "Body parts to animate: full, upper, arms, hands, head")->capture_default_str();
   cmd->add_option("--weight", job->weight, "How much of the gesture to blend in, 0..1")->capture_default_str();
   cmd->add_option("--base-clip", job->base_clip, "Layer over this animation of the character (idle, locomotion)");
@@ -54,6 +54,9 @@ void add_retarget_command(CLI::App& app) {
   cmd->add_option("--ted-bvh", job->ted_bvh, "Also write the TED skeleton itself as BVH");
   cmd->add_option("--preview", job->preview, "Also write a PNG preview of some frames");
   cmd->add_option("--preview-frames", *frames, "Frames for the preview, e.g. 0,30,60 (default: four spread over the take)");
+  cmd->add_option("--report", job->report,
+                  "Also write how the map was found and bound, as JSON: bones matched, and for a detected map each bone's "
+                  "reason and the confidence (assets_schema/retarget_report.schema.json)");
   cmd->add_option("--animation-name", job->animation.name, "Name of the glTF animation")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "Print nothing but errors");
   cmd->callback([job, motion, frames, quiet] {

@@ -9,7 +9,7 @@
  *   c2g2_character* hero = NULL;
  *   c2g2_clip* clip = NULL;
  *   c2g2_character_load_file("hero.glb", &hero);
- *   c2g2_retarget(hero, NULL, take, NULL, &clip);   (map detected from joint names)
+ *   c2g2_retarget(hero, NULL, take, NULL, &clip);   (map detected from the skeleton)
  *   each engine frame:
  *     c2g2_clip_sample_pose(clip, t, C2G2_PLAYBACK_LOOP, rotations, 4 * joints, translations, 3 * joints);
  *   c2g2_clip_export_file(clip, "hero_talking.glb", NULL);
@@ -105,11 +105,27 @@ C2G2_API c2g2_status c2g2_retarget_map_load_file(const char* path, c2g2_retarget
 /* The same JSON from memory. */
 C2G2_API c2g2_status c2g2_retarget_map_decode(const char* json, size_t size, const char* label,
                                               c2g2_retarget_map** out_map);
-/* A map built from the character's joint names alone. */
+/* A map detected from the character's skeleton: its structure (hips where
+ * the legs and spine branch, arms, hands and fingers by topology and rest-pose
+ * geometry) and its joint names, which confirm or break ties. A skeleton
+ * without usable names is mapped by structure alone. Read what was decided
+ * with c2g2_retarget_map_detection_confidence / _report. */
 C2G2_API c2g2_status c2g2_retarget_map_detect(const c2g2_character* character, c2g2_retarget_map** out_map);
 C2G2_API void c2g2_retarget_map_destroy(c2g2_retarget_map* map);
 /* Owned by the map. */
 C2G2_API c2g2_status c2g2_retarget_map_name(const c2g2_retarget_map* map, const char** out_name);
+/* How sure the detection of a c2g2_retarget_map_detect map is, 0..1: near 1
+ * where names and structure agree on every bone; at most 0.75 for a map from
+ * structure alone. C2G2_INVALID_ARGUMENT for a map from a preset, file or
+ * buffer. */
+C2G2_API c2g2_status c2g2_retarget_map_detection_confidence(const c2g2_retarget_map* map, double* out_confidence);
+/* What detection decided and why, as JSON (assets_schema/retarget_detection.schema.json):
+ * each bone's joint, found by name, structure or both, and the reason; the
+ * conflicts between names and structure; notes on the whole rig. Written
+ * NUL-terminated into `dst`; *written receives the size with the NUL (`dst`
+ * NULL to learn it). C2G2_INVALID_ARGUMENT for a map that was not detected. */
+C2G2_API c2g2_status c2g2_retarget_map_detection_report(const c2g2_retarget_map* map, char* dst, size_t capacity,
+                                                        size_t* written);
 
 /* ---- Retargeting -------------------------------------------------------- */
 
@@ -127,7 +143,7 @@ typedef struct c2g2_retarget_options {
 C2G2_API void c2g2_retarget_options_init(c2g2_retarget_options* options);
 
 /* Puts a motion (unit or real length, either TED skeleton) on the character.
- * `map` NULL: detected from joint names. `options` NULL: the defaults. Errors
+ * `map` NULL: detected (as c2g2_retarget_map_detect). `options` NULL: the defaults. Errors
  * name the character and what is missing (e.g. no hips or hands found). */
 C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_retarget_map* map,
                                    const c2g2_motion* motion, const c2g2_retarget_options* options,
@@ -193,7 +209,7 @@ C2G2_API c2g2_status c2g2_clip_export_preview_png(const c2g2_clip* clip, const c
 
 /* Puts one pose at a time on a character: what a game thread does with each
  * pose it reads from a live stream (c2g2_stream_read_time). The map is bound
- * once (`map` NULL: detected from joint names); `options` as c2g2_retarget,
+ * once (`map` NULL: detected, as c2g2_retarget_map_detect); `options` as c2g2_retarget,
  * except that a base clip is layered at its first frame. Errors name the
  * character and what is missing. */
 C2G2_API c2g2_status c2g2_pose_retargeter_create(const c2g2_character* character, const c2g2_retarget_map* map,

@@ -69,10 +69,19 @@ class RetargetMap : public detail::Handle<c2g2_retarget_map, c2g2_retarget_map_d
   static RetargetMap decode(const std::string& json, const char* label = nullptr) {
     return detail::make<RetargetMap>(c2g2_retarget_map_decode, json.data(), json.size(), label);
   }
-  // From the character's joint names alone.
+  // From the character's structure and joint names.
   static RetargetMap detect(const Character& character);
 
   std::string name() const { return detail::text(detail::value(c2g2_retarget_map_name, get())); }
+  // Detected maps only (c2g2::Error otherwise).
+  double detection_confidence() const { return detail::value(c2g2_retarget_map_detection_confidence, get()); }
+  // The detection report as JSON (assets_schema/retarget_detection.schema.json).
+  std::string detection_report() const {
+    std::vector<char> text = detail::query_then_fill<char>([&](char* dst, size_t capacity, size_t* written) {
+      return c2g2_retarget_map_detection_report(get(), dst, capacity, written);
+    });
+    return std::string(text.data(), text.empty() ? 0 : text.size() - 1);
+  }
 };
 
 class Character : public detail::Handle<c2g2_character, c2g2_character_destroy> {
@@ -164,7 +173,7 @@ class Clip : public detail::Handle<c2g2_clip, c2g2_clip_destroy> {
   }
 };
 
-// `motion` on `character`; `map` null: detected from the joint names.
+// `motion` on `character`; `map` null: detected (RetargetMap::detect).
 inline Clip retarget(const Character& character, const Motion& motion,
                      const RetargetOptions& options = RetargetOptions(),
                      const RetargetMap* map = nullptr) {

@@ -235,6 +235,8 @@ _PROTOTYPES = {
     "retarget_map_detect": (c_status, [c_handle, P(c_handle)]),
     "retarget_map_destroy": (None, [c_handle]),
     "retarget_map_name": (c_status, [c_handle, P(_str)]),
+    "retarget_map_detection_confidence": (c_status, [c_handle, P(_dbl)]),
+    "retarget_map_detection_report": (c_status, [c_handle, _vptr, _sz, P(_sz)]),
     "retarget_options_init": (None, [P(RetargetOptions)]),
     "retarget": (c_status, [c_handle, c_handle, c_handle, P(RetargetOptions), P(c_handle)]),
     "clip_destroy": (None, [c_handle]),

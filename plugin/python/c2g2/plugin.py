@@ -1,5 +1,6 @@
 """Characters, retarget maps, clips and export (c2g2_plugin.h)."""
 import ctypes
+import json
 
 from . import _native
 from ._handle import Handle, copy_array, copy_bytes, names, out_handle, text
@@ -103,6 +104,15 @@ class RetargetMap(Handle):
     @property
     def name(self):
         return self._get("retarget_map_name", ctypes.c_char_p).decode()
+
+    @property
+    def detection_confidence(self):
+        """0..1, for a map from detect() (C2g2Error for presets and files)."""
+        return self._get("retarget_map_detection_confidence", ctypes.c_double)
+
+    def detection_report(self):
+        """What detection decided and why, as a dict (assets_schema/retarget_detection.schema.json)."""
+        return json.loads(copy_bytes("retarget_map_detection_report", self).rstrip(b"\0").decode("utf-8"))
 
 
 def _export_options(animation_name):

@@ -140,6 +140,16 @@ class WithoutModel(unittest.TestCase):
         self.assertEqual(c2g2.RetargetMap.preset("mixamo").name, "mixamo")
         detected = c2g2.RetargetMap.detect(c2g2.Character.mannequin())
         self.assertTrue(detected.name)
+        self.assertGreater(detected.detection_confidence, 0.9)
+        report = detected.detection_report()
+        self.assertEqual(report["format"], "c2g2-retarget-detection")
+        self.assertEqual(report["method"], "names and structure")
+        self.assertEqual(len(report["bones"]), 52)
+        self.assertEqual(report["bones"][0], {"bone": "hips", "joint": "hips", "joint_index": 0, "by": "both",
+                                              "why": report["bones"][0]["why"]})
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            c2g2.RetargetMap.preset("mixamo").detection_confidence
+        self.assertIn("was not detected", str(caught.exception))
         with self.assertRaises(c2g2.C2g2Error) as caught:
             c2g2.RetargetMap.from_json("{", "broken.json")
         self.assertIn("broken.json", str(caught.exception))

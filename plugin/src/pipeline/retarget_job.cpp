@@ -34,9 +34,11 @@ void check(const RetargetJob& job) {
     fail(ErrorCode::kInvalidArgument, job.ted_bvh + ": the TED skeleton BVH must end in .bvh");
   if (!job.preview.empty() && extension(job.preview) != ".png")
     fail(ErrorCode::kInvalidArgument, job.preview + ": the preview must end in .png");
-  for (const std::string* path : {&job.out, &job.ted_bvh, &job.preview})
+  if (!job.report.empty() && extension(job.report) != ".json")
+    fail(ErrorCode::kInvalidArgument, job.report + ": the report must end in .json");
+  for (const std::string* path : {&job.out, &job.ted_bvh, &job.preview, &job.report})
     if (!path->empty()) check_output_location(*path);
-  check_distinct_outputs({job.out, job.ted_bvh, job.preview});
+  check_distinct_outputs({job.out, job.ted_bvh, job.preview, job.report});
 }
 
 RetargetMap choose_map(const RetargetJob& job, const CharacterSkeleton& skeleton) {
@@ -113,6 +115,8 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
     preview.frames = job.preview_frames;
     stage(job.preview, encode_png(render_preview(character.skeleton, map, result, preview)));
   }
+  if (!job.report.empty())
+    stage(job.report, retarget_report_json(map, job.character.empty() ? "built-in mannequin" : job.character).dump(2) + "\n");
   files.commit();
   return report;
 }

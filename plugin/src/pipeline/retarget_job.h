@@ -26,6 +26,7 @@ struct RetargetJob {
   std::string out;          // .glb, .gltf or .bvh
   std::string ted_bvh;      // optional: the TED skeleton itself as BVH
   std::string preview;      // optional: PNG of preview_frames
+  std::string report;       // optional: how the map was bound, as JSON (assets_schema/retarget_report.schema.json)
   std::vector<int64_t> preview_frames;
   AnimationExportOptions animation;
 };

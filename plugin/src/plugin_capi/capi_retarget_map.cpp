@@ -1,9 +1,11 @@
 // c2g2_retarget_map_* and the presets: maps from files, memory, the
-// compiled-in presets, or detected from a character's joint names.
+// compiled-in presets, or detected from a character's structure and joint
+// names (with the detection's confidence and report).
 #include <string>
 #include <vector>
 
 #include "c2g2/c2g2_plugin.h"
+#include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "io/json_document.h"
 #include "plugin_capi/plugin_handles.h"
@@ -18,6 +20,15 @@ c2g2_retarget_map* new_map_handle(RetargetMap map) {
   auto* handle = new c2g2_retarget_map;
   handle->map = std::move(map);
   return handle;
+}
+
+const MapDetection& detection_of(const c2g2_retarget_map* map) {
+  require_handle(map, "map");
+  if (!map->map.detection)
+    fail(ErrorCode::kInvalidArgument, "map '" + map->map.name +
+                                          "' was not detected (a preset, file or buffer): only maps from "
+                                          "c2g2_retarget_map_detect have a detection");
+  return *map->map.detection;
 }
 
 // Stable storage for the names handed out.
@@ -85,6 +96,21 @@ C2G2_API void c2g2_retarget_map_destroy(c2g2_retarget_map* map) { destroy_handle
 C2G2_API c2g2_status c2g2_retarget_map_name(const c2g2_retarget_map* map, const char** out_name) {
   return get_property("c2g2_retarget_map_name", map, "map", out_name,
                       [](const c2g2_retarget_map& m) { return m.map.name.c_str(); });
+}
+
+C2G2_API c2g2_status c2g2_retarget_map_detection_confidence(const c2g2_retarget_map* map, double* out_confidence) {
+  return guarded("c2g2_retarget_map_detection_confidence", [&] {
+    require(out_confidence, "out_confidence");
+    *out_confidence = detection_of(map).confidence;
+  });
+}
+
+C2G2_API c2g2_status c2g2_retarget_map_detection_report(const c2g2_retarget_map* map, char* dst, size_t capacity,
+                                                        size_t* written) {
+  return guarded("c2g2_retarget_map_detection_report", [&] {
+    const std::string text = detection_of(map).to_json().dump(2);
+    copy_out(text.c_str(), text.size() + 1, dst, capacity, written, "the detection report");
+  });
 }
 
 }  // extern "C"

@@ -74,6 +74,18 @@ std::optional<HumanoidBone> find_humanoid_bone(const std::string& vrm_name) {
   return std::nullopt;
 }
 
+bool is_left_bone(HumanoidBone bone) {
+  const std::string name = kBones[static_cast<int>(bone)].name;
+  return name.rfind("left", 0) == 0;
+}
+
+HumanoidBone mirrored_bone(HumanoidBone bone) {
+  std::string name = kBones[static_cast<int>(bone)].name;
+  if (name.rfind("left", 0) == 0) name = "right" + name.substr(4);
+  else if (name.rfind("right", 0) == 0) name = "left" + name.substr(5);
+  return *find_humanoid_bone(name);
+}
+
 std::vector<HumanoidBone> finger_bones(bool left) {
   const int first = static_cast<int>(left ? B::kLeftThumbMetacarpal : B::kRightThumbMetacarpal);
   std::vector<HumanoidBone> out;

@@ -41,6 +41,10 @@ struct HumanoidBoneInfo {
 const HumanoidBoneInfo& humanoid_bone_info(HumanoidBone bone);
 inline const char* humanoid_bone_name(HumanoidBone bone) { return humanoid_bone_info(bone).name; }
 std::optional<HumanoidBone> find_humanoid_bone(const std::string& vrm_name);
+// The same bone on the other side (itself for centre bones).
+HumanoidBone mirrored_bone(HumanoidBone bone);
+// Whether a bone is on the character's left (false for centre and right bones).
+bool is_left_bone(HumanoidBone bone);
 // The finger bones of one hand (thumb first, proximal to distal).
 std::vector<HumanoidBone> finger_bones(bool left);
 // Mask names "full", "upper", "arms", "hands", "head" → bones; nullopt otherwise.

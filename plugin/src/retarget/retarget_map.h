@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -15,6 +16,8 @@
 #include "retarget/humanoid_bones.h"
 
 namespace c2g2 {
+
+struct MapDetection;
 
 // Where a bone's rotation about its own axis comes from.
 enum class TwistSource {
@@ -47,6 +50,10 @@ struct RetargetMap {
   std::map<HumanoidBone, glm::dvec3> rest_corrections_deg;
   std::map<HumanoidBone, TwistSource> twist;  // overrides of the defaults
   std::vector<HumanoidBone> ignore;           // never animated
+  // Set by detect_retarget_map: what it decided and why. A detected map also
+  // finds joints by index on the skeleton it was detected on (whose names
+  // may be empty or repeated).
+  std::shared_ptr<const MapDetection> detection;
 };
 
 // The built-in twist source of a bone.

@@ -91,10 +91,11 @@ Plan make_plan(const SourceDrivers& src, const CharacterSkeleton& sk, const Boun
       if (sk.joints[size_t(i)].parent == j && glm::length(pos[size_t(i)] - pos[size_t(j)]) > 1e-9) return i;
     return -1;
   };
-  auto aim = [&](B bone, B end_bone, D driver) {
+  // `end_joint` >= 0 overrides the end bone (a folded hand's forearm).
+  auto aim = [&](B bone, B end_bone, D driver, int end_joint = -1) {
     if (!usable(bone) || !src.present[size_t(driver)]) return;
     const int j = map[bone];
-    const int end = map[end_bone] >= 0 ? map[end_bone] : first_child(j);
+    const int end = end_joint >= 0 ? end_joint : map[end_bone] >= 0 ? map[end_bone] : first_child(j);
     if (end < 0 || glm::length(pos[size_t(end)] - pos[size_t(j)]) < 1e-9) return;
     BoneRule r;
     r.joint = j;
@@ -104,6 +105,8 @@ Plan make_plan(const SourceDrivers& src, const CharacterSkeleton& sk, const Boun
     const TwistSource ts = map.twist[size_t(bone)];
     r.twist = twist_weight(ts);
     const bool left = bone == B::kLeftUpperArm || bone == B::kLeftLowerArm || bone == B::kLeftHand;
+    // No hand joint: the forearm turns the palm on its own.
+    if (end_joint >= 0 && ts == TwistSource::kHalfPalm) r.twist = 1.0;
     const D palm = left ? D::kLeftPalm : D::kRightPalm;
     const B index = left ? B::kLeftIndexProximal : B::kRightIndexProximal;
     const B little = left ? B::kLeftLittleProximal : B::kRightLittleProximal;
@@ -124,9 +127,11 @@ Plan make_plan(const SourceDrivers& src, const CharacterSkeleton& sk, const Boun
     auto d = [&](D l) { return left ? l : right_of(l); };
     aim(b(B::kLeftShoulder), b(B::kLeftUpperArm), d(D::kLeftClavicle));
     aim(b(B::kLeftUpperArm), b(B::kLeftLowerArm), d(D::kLeftUpperArm));
-    aim(b(B::kLeftLowerArm), b(B::kLeftHand), d(D::kLeftForearm));
     const std::vector<HumanoidBone> fingers = finger_bones(left);
-    aim(b(B::kLeftHand), fingers[6], d(D::kLeftHand));  // the middle finger's proximal
+    // A folded hand (no hand joint) is the forearm's joint: the forearm aims
+    // at the finger bases and the hand has no rotation of its own.
+    aim(b(B::kLeftLowerArm), b(B::kLeftHand), d(D::kLeftForearm), map.folded_forearm_end(left));
+    if (!map.hand_folded(left)) aim(b(B::kLeftHand), fingers[6], d(D::kLeftHand));  // the middle finger's proximal
     for (int f = 0; f < 5; ++f) {
       const D first = static_cast<D>(static_cast<int>(d(D::kLeftThumb1)) + 2 * f);
       aim(fingers[size_t(3 * f)], fingers[size_t(3 * f + 1)], first);
