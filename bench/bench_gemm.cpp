@@ -28,7 +28,7 @@ struct Shape {
   Epilogue epilogue;
 };
 
-// args: in, out, epilogue (0 store, 1 accumulate, 2 GELU)
+// args: in, out, epilogue (0 store, 1 accumulate, 2 GELU)[, the fused kernels' ISA cap (Isa)]
 Shape shape_of(const benchmark::State& state) {
   return {state.range(0), state.range(1), static_cast<Epilogue>(state.range(2))};
 }
@@ -53,7 +53,7 @@ void BM_Gemm_Runtime(benchmark::State& state) {
   const std::vector<float> input = random_floats(kRows * s.in, 3);
   std::copy(input.begin(), input.end(), a.data());
   const PackedLinear w = pack_linear(weight.data(), s.out, s.in, 0, s.in, bias.data(), storage.data());
-  const KernelSet& kernels = select_kernels(true);
+  const KernelSet& kernels = select_kernels(static_cast<Isa>(state.range(3)));
   for (auto _ : state) {
     kernels.gemm(a.data(), s.in, kRows, w, 0, w.panel_count(), c.data(), s.out, s.epilogue);
     benchmark::DoNotOptimize(c.data());
@@ -106,17 +106,29 @@ void BM_Gemm_OneDnn(benchmark::State& state) { onednn_gemm(state, dnnl::memory::
 void BM_Gemm_OneDnnBf16(benchmark::State& state) { onednn_gemm(state, dnnl::memory::data_type::bf16); }
 
 // The Linears of a transformer block and the input and head layers.
+const int64_t kShapes[][3] = {
+    {256, 768, 0},   // qkv
+    {256, 256, 1},   // attention projection, residual
+    {256, 1024, 2},  // MLP fc1, GELU
+    {1024, 256, 1},  // MLP fc2, residual
+    {128, 256, 0},   // the latent part of the input Linear
+    {256, 128, 0},   // head
+};
+
 void shapes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"in", "out", "epilogue"});
-  b->Args({256, 768, 0});   // qkv
-  b->Args({256, 256, 1});   // attention projection, residual
-  b->Args({256, 1024, 2});  // MLP fc1, GELU
-  b->Args({1024, 256, 1});  // MLP fc2, residual
-  b->Args({128, 256, 0});   // the latent part of the input Linear
-  b->Args({256, 128, 0});   // head
+  for (const auto& s : kShapes) b->Args({s[0], s[1], s[2]});
 }
 
-BENCHMARK(BM_Gemm_Runtime)->Apply(shapes);
+// The fused kernels at each ISA this CPU runs.
+void shapes_per_isa(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"in", "out", "epilogue", "isa"});
+  for (const Isa isa : {Isa::kAvx512, Isa::kAvx2})
+    if (static_cast<int>(isa) <= static_cast<int>(best_isa()))
+      for (const auto& s : kShapes) b->Args({s[0], s[1], s[2], static_cast<int64_t>(isa)});
+}
+
+BENCHMARK(BM_Gemm_Runtime)->Apply(shapes_per_isa);
 BENCHMARK(BM_Gemm_OneDnn)->Apply(shapes);
 BENCHMARK(BM_Gemm_OneDnnBf16)->Apply(shapes);
 

@@ -2,6 +2,7 @@
 // C ABI, on the shipped model with generated speech.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -70,6 +71,58 @@ TEST_F(RunOptions, InitSetsEveryFieldToItsDefault) {
   EXPECT_EQ(o.as_run, 0);
   EXPECT_EQ(o.fast_kernels, 1);
   EXPECT_EQ(o.pin_radius, 0);
+  EXPECT_EQ(o.isa, C2G2_ISA_NATIVE);
+}
+
+TEST_F(RunOptions, AnIsaCapLowersTheKernelsARunUsesAndIsRecorded) {
+  int32_t native = -1, capped = -1, portable = -1;
+  ASSERT_C2G2_OK(c2g2_kernel_isa(C2G2_ISA_NATIVE, &native));
+  ASSERT_C2G2_OK(c2g2_kernel_isa(C2G2_ISA_AVX2, &capped));
+  ASSERT_C2G2_OK(c2g2_kernel_isa(C2G2_ISA_PORTABLE, &portable));
+  EXPECT_GE(native, capped);
+  EXPECT_LE(capped, C2G2_ISA_AVX2);
+  EXPECT_EQ(portable, C2G2_ISA_PORTABLE);
+  EXPECT_EQ(c2g2_kernel_isa(9, &native), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_kernel_isa(C2G2_ISA_NATIVE, nullptr), C2G2_INVALID_ARGUMENT);
+  const auto name = [](int32_t isa) {
+    return isa == C2G2_ISA_AVX512 ? "avx512" : isa == C2G2_ISA_AVX2 ? "avx2" : "libtorch";
+  };
+  c2g2_run_options o = fast();
+  EXPECT_EQ(run(&o, "kernels"), name(native));
+  o.isa = C2G2_ISA_AVX2;
+  EXPECT_EQ(run(&o, "kernels"), name(capped));
+  o.isa = C2G2_ISA_PORTABLE;
+  EXPECT_EQ(run(&o, "kernels"), "libtorch");
+  o.isa = 4;
+  EXPECT_NE(run(&o, "kernels").find("options->isa"), std::string::npos);
+  // The session's sticky cap, for runs that pass no options.
+  ASSERT_C2G2_OK(c2g2_session_set_sampler(session_, C2G2_SAMPLER_DDIM));
+  ASSERT_C2G2_OK(c2g2_session_set_steps(session_, 2));
+  ASSERT_C2G2_OK(c2g2_session_set_isa(session_, C2G2_ISA_AVX2));
+  EXPECT_EQ(run(nullptr, "kernels"), name(capped));
+  EXPECT_EQ(c2g2_session_set_isa(session_, -1), C2G2_INVALID_ARGUMENT);
+}
+
+TEST_F(RunOptions, AnAvx2CappedTakeMatchesTheNativeOne) {
+  int32_t capped = -1;
+  ASSERT_C2G2_OK(c2g2_kernel_isa(C2G2_ISA_AVX2, &capped));
+  if (capped != C2G2_ISA_AVX2) GTEST_SKIP() << "this CPU has no AVX2";
+  std::vector<float> takes[2];
+  for (int i = 0; i < 2; ++i) {
+    c2g2_run_options o = fast();
+    o.isa = i == 0 ? C2G2_ISA_NATIVE : C2G2_ISA_AVX2;
+    c2g2_motion* take = nullptr;
+    ASSERT_C2G2_OK(c2g2_session_generate_with_options(session_, &o, &take, nullptr));
+    size_t n = 0;
+    ASSERT_C2G2_OK(c2g2_motion_copy_dirs(take, nullptr, 0, &n));
+    takes[i].resize(n);
+    ASSERT_C2G2_OK(c2g2_motion_copy_dirs(take, takes[i].data(), n, &n));
+    c2g2_motion_destroy(take);
+  }
+  ASSERT_EQ(takes[0].size(), takes[1].size());
+  double worst = 0;
+  for (size_t k = 0; k < takes[0].size(); ++k) worst = std::max(worst, double(std::fabs(takes[0][k] - takes[1][k])));
+  EXPECT_LT(worst, 1e-3) << "the same computation on narrower registers, to float rounding";
 }
 
 TEST_F(RunOptions, LimitsComeFromThePackAndTheSdk) {

@@ -152,13 +152,16 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   for (const nlohmann::json& event : report["events"]) kinds.insert(event["kind"].get<std::string>());
   EXPECT_EQ(kinds, (std::set<std::string>{"speech_onset", "stroke"}));
 
-  // At the clock's pace, with a game thread reading at 60 Hz.
-  r = run("stream --model " + *pack_ + " --text \"Hello there.\" --steps 3 --realtime --quiet --out " + out +
-          " --report " + report_path);
+  EXPECT_EQ(m.provenance.at("kernels"), report["settings"]["kernels"]);
+
+  // At the clock's pace, with a game thread reading at 60 Hz, on the kernels of an AVX2 machine (or less).
+  r = run("stream --model " + *pack_ + " --text \"Hello there.\" --steps 3 --realtime --isa avx2 --quiet --out " +
+          out + " --report " + report_path);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json live = nlohmann::json::parse(read_file(report_path, 1 << 20));
   EXPECT_EQ(test::schema_errors("stream_report.schema.json", live), std::vector<std::string>{});
   EXPECT_TRUE(live["settings"]["realtime"].get<bool>());
+  EXPECT_NE(live["settings"]["kernels"], "avx512");
   EXPECT_GE(live["latency_ms"]["p50"].get<double>(), 0);
   EXPECT_DOUBLE_EQ(live["playback_delay_ms"].get<double>(), live["latency_setting_ms"].get<double>() + 100);
 
@@ -171,6 +174,9 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --out " + out + " --report " + out);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find(out), std::string::npos) << r.output;
+  r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --isa sse2 --out " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--isa"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {

@@ -16,6 +16,7 @@
 #include "motion/speaker_profile.h"
 #include "pipeline/retarget_job.h"
 #include "progress_bar.h"
+#include "sampler/isa_setting.h"
 #include "shared_options.h"
 
 namespace c2g2::cli {
@@ -33,6 +34,7 @@ struct GenerateArgs {
   std::optional<double> guidance;
   int64_t reference_frame = 0;
   int threads = 0;
+  std::string isa;
   bool real_length = false, as_run = false, quiet = false, joints = false, allow_outside_uris = false;
 };
 
@@ -117,6 +119,7 @@ void run_generate(const GenerateArgs& a) {
   if (a.seed) session.set_seed(*a.seed);
   session.set_as_run(a.as_run);
   session.set_threads(a.threads);
+  session.set_isa(parse_isa(a.isa, "--isa"));
   session.set_pin_radius(a.pin_radius);
   if (a.real_length) {
     if (a.reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
@@ -190,6 +193,7 @@ void add_generate_command(CLI::App& app) {
                   "unit motion file at FRAME; repeatable");
   cmd->add_option("--pin-radius", a->pin_radius, "Frames on each side of a pin regenerated to lead into it (default 8)");
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)");
+  add_isa_option(*cmd, a->isa);
   cmd->add_flag("--as-run", a->as_run,
                 "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");
   cmd->add_flag("--joints", a->joints, "Also store joint positions in the output");

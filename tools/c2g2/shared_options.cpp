@@ -24,6 +24,13 @@ void add_output_options(CLI::App& cmd, std::string& out, std::string& character,
                "Let a .gltf character's buffer and image URIs name files outside its folder");
 }
 
+void add_isa_option(CLI::App& cmd, std::string& isa) {
+  cmd.add_option("--isa", isa,
+                 "The most the fused kernels may use: native (default: all the CPU has), avx512, avx2 or portable; "
+                 "$C2G2_ISA caps it too")
+      ->check(CLI::IsMember({"native", "avx512", "avx2", "portable"}));
+}
+
 std::string default_model_dir() {
   const char* env = std::getenv("C2G2_MODEL");
   return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);

@@ -18,6 +18,9 @@ void add_speech_options(CLI::App& cmd, std::string& model, std::string& audio, s
 // --out (required), --character, --allow-outside-uris.
 void add_output_options(CLI::App& cmd, std::string& out, std::string& character, bool& allow_outside_uris);
 
+// --isa native|avx512|avx2|portable into `isa` (the word; parse_isa reads it).
+void add_isa_option(CLI::App& cmd, std::string& isa);
+
 // $C2G2_MODEL, else the default model of the source tree this binary was built from.
 std::string default_model_dir();
 

@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/percentile.h"
 #include "engine/gesture_engine.h"
+#include "sampler/isa_setting.h"
 #include "io/atomic_file.h"
 #include "io/output_location.h"
 #include "motion/frame_steps.h"
@@ -42,6 +43,7 @@ struct StreamArgs {
   double lookahead = kDefaultStreamLookaheadSeconds;
   int64_t hop = 0, steps = 0;
   int chunk_ms = 20, threads = 1;
+  std::string isa;
   std::optional<uint64_t> seed;
   bool realtime = false, quiet = false, allow_outside_uris = false;
 };
@@ -119,6 +121,7 @@ void run_stream(const StreamArgs& a) {
   options.steps = a.steps;
   options.seed = a.seed;
   options.threads = a.threads;
+  options.isa = parse_isa(a.isa, "--isa");
   options.history_seconds = std::min(kMaxStreamHistorySeconds, std::max(kDefaultStreamHistorySeconds, speech.duration_seconds() + 10));
   GestureStream stream(model, options);
 
@@ -165,6 +168,7 @@ void run_stream(const StreamArgs& a) {
                        {"seed", std::to_string(plan.generation.seed)},
                        {"lookahead_samples", std::to_string(plan.lookahead_samples)},
                        {"hop_frames", std::to_string(plan.hop_frames)},
+                       {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
                        {a.text.empty() ? "audio" : "text", a.text.empty() ? a.audio : a.text}};
 
   // The same speech offline, with the same steps and seed, for the join comparison.
@@ -173,6 +177,7 @@ void run_stream(const StreamArgs& a) {
   offline.steps = plan.generation.steps;
   offline.seed = plan.generation.seed;
   offline.threads = a.threads;
+  offline.isa = options.isa;
   const Motion offline_motion = generate(*model, speech, offline).unit;
   const double offline_p99 =
       percentile(frame_step_degrees(offline_motion.dirs.data(), offline_motion.frames, pose_dim), 99);
@@ -195,6 +200,7 @@ void run_stream(const StreamArgs& a) {
         {"hop_frames", plan.hop_frames},
         {"steps", plan.generation.steps},
         {"threads", plan.generation.threads},
+        {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
         {"chunk_ms", a.chunk_ms},
         {"realtime", a.realtime}}},
       {"latency_setting_ms", latency_setting * 1000},
@@ -244,6 +250,7 @@ void add_stream_command(CLI::App& app) {
   cmd->add_option("--steps", a->steps, "DDIM steps per hop (default 10)");
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
   cmd->add_option("--threads", a->threads, "Compute threads of the stream (default 1)");
+  add_isa_option(*cmd, a->isa);
   cmd->add_flag("-q,--quiet", a->quiet, "No summary or warnings");
   cmd->callback([a] { run_stream(*a); });
 }

@@ -19,10 +19,10 @@ loader's search path. Failing calls raise C2g2Error with the library's message.
 from .errors import C2g2Error, CancelledError, NotReadyError
 from .plugin import CLAMP, LOOP, Character, Clip, PoseRetargeter, RetargetMap, export_ted_bvh, retarget, retarget_presets
 from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, Stream, detect_onsets,
-                  set_compute_threads, version)
+                  kernel_isa, set_compute_threads, version)
 
 __all__ = [
     "C2g2Error", "CancelledError", "NotReadyError", "CLAMP", "LOOP", "Character", "Clip", "PoseRetargeter", "RetargetMap", "export_ted_bvh", "retarget",
     "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "Stream",
-    "detect_onsets", "set_compute_threads", "version",
+    "detect_onsets", "kernel_isa", "set_compute_threads", "version",
 ]

@@ -12,6 +12,22 @@ UNIT, REAL_LENGTH = 0, 1
 JSON, C2M = 0, 1
 
 
+ISAS = {"native": 0, "portable": 1, "avx2": 2, "avx512": 3}
+
+
+def _isa_id(isa):
+    if isa not in ISAS:
+        raise ValueError("isa must be one of %s, got %r" % (", ".join(ISAS), isa))
+    return ISAS[isa]
+
+
+def kernel_isa(isa="native"):
+    """The instruction set the fused kernels use under the cap `isa` on this CPU, $C2G2_ISA applied."""
+    out = ctypes.c_int32()
+    check(_native.lib().kernel_isa(_isa_id(isa), ctypes.byref(out)))
+    return {v: k for k, v in ISAS.items()}[out.value]
+
+
 def _sampler_id(sampler):
     if sampler not in SAMPLERS:
         raise ValueError("sampler must be one of %s, got %r" % (", ".join(SAMPLERS), sampler))
@@ -24,13 +40,14 @@ class RunOptions:
     default (the pack's sampler_defaults, the model's guidance)."""
 
     def __init__(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
-                 fast_kernels=None, pin_radius=None):
+                 fast_kernels=None, pin_radius=None, isa=None):
         self.struct = _native.RunOptions()
         _native.lib().run_options_init(ctypes.byref(self.struct))
         fields = {"sampler": None if sampler is None else _sampler_id(sampler), "steps": steps, "ddim_eta": eta,
                   "guidance_scale": guidance, "seed": seed, "threads": threads,
                   "as_run": None if as_run is None else int(bool(as_run)),
-                  "fast_kernels": None if fast_kernels is None else int(bool(fast_kernels)), "pin_radius": pin_radius}
+                  "fast_kernels": None if fast_kernels is None else int(bool(fast_kernels)), "pin_radius": pin_radius,
+                  "isa": None if isa is None else _isa_id(isa)}
         for name, value in fields.items():
             if value is not None:
                 setattr(self.struct, name, value)
@@ -206,7 +223,7 @@ class Session(Handle):
         self._progress = None  # the ctypes callback must outlive the runs
 
     def configure(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
-                  fast_kernels=None):
+                  fast_kernels=None, isa=None):
         lib = _native.lib()
         if sampler is not None:
             check(lib.session_set_sampler(self, _sampler_id(sampler)))
@@ -224,6 +241,8 @@ class Session(Handle):
             check(lib.session_set_as_run(self, 1 if as_run else 0))
         if fast_kernels is not None:
             check(lib.session_set_fast_kernels(self, 1 if fast_kernels else 0))
+        if isa is not None:
+            check(lib.session_set_isa(self, _isa_id(isa)))
         return self
 
     def set_seed_poses(self, dirs):
@@ -324,7 +343,7 @@ class Stream(Handle):
     _destroy = "stream_destroy"
 
     def __init__(self, model, lookahead=None, hop_frames=None, steps=None, seed=None, threads=None, worker=False,
-                 history=None):
+                 history=None, isa=None):
         lib = _native.lib()
         o = _native.StreamOptions()
         lib.stream_options_init(ctypes.byref(o))
@@ -340,6 +359,8 @@ class Stream(Handle):
             o.threads = threads
         if history is not None:
             o.history_seconds = history
+        if isa is not None:
+            o.isa = _isa_id(isa)
         o.worker_thread = 1 if worker else 0
         h = out_handle()
         check(lib.stream_create(model, ctypes.byref(o), ctypes.byref(h)))

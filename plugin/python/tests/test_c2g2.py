@@ -302,6 +302,18 @@ class RunOptionsAndLimits(pack_tests("C2G2_DEFAULT_MODEL", 2.0)):
         with self.assertRaises(TypeError):
             s.generate(options={"steps": 2})
 
+    def test_an_isa_cap_picks_the_kernels_and_is_recorded(self):
+        self.assertEqual(c2g2.kernel_isa("portable"), "portable")
+        self.assertIn(c2g2.kernel_isa(), ("avx512", "avx2", "portable"))
+        s = self.session()
+        capped = c2g2.kernel_isa("avx2")
+        take, _ = s.generate(options=c2g2.RunOptions(sampler="ddim", steps=2, threads=1, isa="avx2"))
+        self.assertEqual(take.provenance("kernels"), "libtorch" if capped == "portable" else capped)
+        s.configure(sampler="ddim", steps=2, threads=1, isa="portable")
+        self.assertEqual(s.generate()[0].provenance("kernels"), "libtorch")
+        with self.assertRaises(ValueError):
+            c2g2.RunOptions(isa="sse2")
+
 
 class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
     def test_chunks_in_poses_out_and_the_future_refused(self):

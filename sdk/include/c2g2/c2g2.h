@@ -287,6 +287,13 @@ typedef struct c2g2_session c2g2_session;
 #define C2G2_SAMPLER_DDPM 0       /* the official sampler (pack's schedule, 500 steps) */
 #define C2G2_SAMPLER_DDIM 1       /* the fast sampler (50 steps by default) */
 
+/* Caps on the instruction set of the fused kernels (c2g2_run_options.isa,
+ * c2g2_stream_options.isa, c2g2_session_set_isa). */
+#define C2G2_ISA_NATIVE 0   /* all the CPU has (capped by $C2G2_ISA) */
+#define C2G2_ISA_PORTABLE 1 /* no vector kernels: the libtorch modules run the noise predictor */
+#define C2G2_ISA_AVX2 2     /* AVX2 + FMA at most */
+#define C2G2_ISA_AVX512 3   /* AVX-512 at most */
+
 /* A seed meaning "the pack's sampler_defaults.seed". */
 #define C2G2_SEED_DEFAULT UINT64_MAX
 
@@ -313,8 +320,9 @@ typedef struct c2g2_run_options {
   double guidance_scale; /* 0 ignores the speech, 1 plain conditional; negative (default) = the model's */
   uint64_t seed;         /* same seed, options and speech: the same motion; C2G2_SEED_DEFAULT = the pack's */
   int32_t as_run;        /* 1 reproduces the official scripts' train-mode behaviour (default 0) */
-  int32_t fast_kernels;  /* the fused AVX-512 noise-predictor kernels where available (default 1) */
+  int32_t fast_kernels;  /* the fused noise-predictor kernels (AVX2 or AVX-512) where available (default 1) */
   int64_t pin_radius;    /* frames on each side of a pin that are regenerated; 0 (default) = 8 */
+  int32_t isa;           /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
 } c2g2_run_options;
 
 C2G2_API void c2g2_run_options_init(c2g2_run_options* options);
@@ -340,8 +348,19 @@ C2G2_API c2g2_status c2g2_session_set_as_run(c2g2_session* session, int32_t as_r
 /* Compute threads of this session's runs: 1 .. 1024, 0 = all cores,
  * -1 (the default) = the process setting of c2g2_set_compute_threads. */
 C2G2_API c2g2_status c2g2_session_set_threads(c2g2_session* session, int32_t threads);
-/* The fused AVX-512 noise-predictor kernels where available (default 1). */
+/* The fused noise-predictor kernels (AVX2 or AVX-512) where available (default 1). */
 C2G2_API c2g2_status c2g2_session_set_fast_kernels(c2g2_session* session, int32_t enabled);
+/* The most the fused kernels may use, to measure a lesser machine on this
+ * one: C2G2_ISA_NATIVE (default: all the CPU has), C2G2_ISA_AVX512,
+ * C2G2_ISA_AVX2 or C2G2_ISA_PORTABLE (no vector kernels: the libtorch
+ * modules run the noise predictor, as on a CPU without AVX2). The environment variable C2G2_ISA
+ * (native, avx512, avx2, portable) caps every run of the process as well;
+ * the lower cap wins. */
+C2G2_API c2g2_status c2g2_session_set_isa(c2g2_session* session, int32_t isa);
+/* The instruction set the fused kernels use under `isa` (a C2G2_ISA_* cap)
+ * on this CPU with $C2G2_ISA applied: C2G2_ISA_AVX512, C2G2_ISA_AVX2 or
+ * C2G2_ISA_PORTABLE. */
+C2G2_API c2g2_status c2g2_kernel_isa(int32_t isa, int32_t* out_isa);
 /* seed_frame_count × pose_dim unit direction vectors seeding the take;
  * count 0 (dirs may be NULL) restores the dataset mean pose. */
 C2G2_API c2g2_status c2g2_session_set_seed_poses(c2g2_session* session, const float* dirs, size_t count);
@@ -468,10 +487,11 @@ typedef struct c2g2_stream_options {
   double ddim_eta;          /* negative (default) = the pack's */
   double guidance_scale;    /* negative (default) = the model's */
   uint64_t seed;            /* C2G2_SEED_DEFAULT (default) = the pack's */
-  int32_t fast_kernels;     /* the fused AVX-512 kernels where available (default 1) */
+  int32_t fast_kernels;     /* the fused kernels (AVX2 or AVX-512) where available (default 1) */
   int32_t worker_thread;    /* 1: the stream's own thread computes the hops; 0 (default): c2g2_stream_process */
   double history_seconds;   /* poses stay readable this long: 3 .. 86400; 0 (default) = 60 */
   int64_t keyframe_radius;  /* frames on each side of a keyframe that lead into it: 1 .. 60; 0 (default) = 8 */
+  int32_t isa;              /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
 } c2g2_stream_options;
 C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
 

@@ -7,6 +7,7 @@ include(GNUInstallDirs)
 
 add_library(c2g2_capi SHARED
   capi_guard.cpp
+  capi_isa.cpp
   capi_log.cpp
   capi_version.cpp
   capi_model.cpp

@@ -13,6 +13,7 @@
 #include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
+#include "capi/capi_isa.h"
 #include "capi/capi_log.h"
 #include "capi/capi_structs.h"
 #include "motion/speaker_profile.h"
@@ -64,6 +65,7 @@ RunSettings run_settings_from(const c2g2_run_options& given) {
   s.seed = seed_from(o.seed);
   s.as_run = o.as_run != 0;
   s.fast_kernels = o.fast_kernels != 0;
+  s.isa = isa_from(o.isa, "options->isa");
   s.pin_radius = o.pin_radius == 0 ? kDefaultPinRadius : o.pin_radius;
   return s;
 }
@@ -183,6 +185,12 @@ C2G2_API c2g2_status c2g2_session_set_fast_kernels(c2g2_session* session, int32_
   return guarded("c2g2_session_set_fast_kernels", [&] {
     require_handle(session, "session");
     session->session.set_fast_kernels(enabled != 0);
+  });
+}
+
+C2G2_API c2g2_status c2g2_session_set_isa(c2g2_session* session, int32_t isa) {
+  return guarded("c2g2_session_set_isa", [&] {
+    require_handle(session, "session")->session.set_isa(isa_from(isa, "isa"));
   });
 }
 

@@ -8,6 +8,7 @@
 #include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
+#include "capi/capi_isa.h"
 #include "capi/capi_structs.h"
 #include "core/limits.h"
 
@@ -38,6 +39,7 @@ StreamOptions stream_options_from(const c2g2_stream_options& o) {
   s.guidance_scale = unless_negative(o.guidance_scale, "options->guidance_scale");
   if (o.seed != C2G2_SEED_DEFAULT) s.seed = o.seed;
   s.fast_kernels = o.fast_kernels != 0;
+  s.isa = isa_from(o.isa, "options->isa");
   s.history_seconds = o.history_seconds == 0.0 ? kDefaultStreamHistorySeconds : o.history_seconds;
   s.keyframe_radius = o.keyframe_radius == 0 ? kDefaultPinRadius : o.keyframe_radius;
   return s;

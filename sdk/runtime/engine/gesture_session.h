@@ -48,6 +48,7 @@ class GestureSession {
   void set_seed(std::optional<uint64_t> seed);
   void set_as_run(bool as_run);
   void set_fast_kernels(bool enabled);
+  void set_isa(std::optional<sampler::kernels::Isa> isa);  // empty = no cap of the session's own
   void set_pin_radius(int64_t radius);
   // 0 = all cores, -1 = default_session_threads().
   void set_threads(int threads);

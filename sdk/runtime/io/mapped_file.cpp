@@ -57,7 +57,8 @@ std::shared_ptr<const FileBytes> map_file(const std::string& path, uint64_t max_
   if (st.st_size == 0) return own_bytes({});  // nothing to map
   const size_t size = static_cast<size_t>(st.st_size);
   void* mapping = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, file.fd, 0);
-  if (mapping == MAP_FAILED) fail(ErrorCode::kIo, path + ": cannot map: " + std::strerror(errno));
+  if (mapping == MAP_FAILED)
+    fail(errno == ENOMEM ? ErrorCode::kOutOfMemory : ErrorCode::kIo, path + ": cannot map: " + std::strerror(errno));
   // The whole file is about to be read front to back.
   ::madvise(mapping, size, MADV_SEQUENTIAL | MADV_WILLNEED);
   return std::make_shared<MappedBytes>(mapping, size);

@@ -25,8 +25,9 @@ class FileBytes {
   size_t size_ = 0;
 };
 
-// Throws kIo (missing, unreadable, a directory or device) or
-// kInvalidArgument (over max_bytes), naming `path`.
+// Throws kIo (missing, unreadable, a directory or device), kInvalidArgument
+// (over max_bytes) or kOutOfMemory (no address space left to map it), naming
+// `path`.
 std::shared_ptr<const FileBytes> map_file(const std::string& path, uint64_t max_bytes);
 // Bytes already in memory, kept by the object.
 std::shared_ptr<const FileBytes> own_bytes(std::string bytes);

@@ -15,7 +15,7 @@ c2g2_sources(c2g2_runtime TORCH
   kernels/thread_team.cpp
 )
 # The plan and the take's layout are torch-free.
-c2g2_sources(c2g2_runtime generation_plan.cpp repaint_regions.cpp take_layout.cpp)
+c2g2_sources(c2g2_runtime generation_plan.cpp isa_setting.cpp repaint_regions.cpp take_layout.cpp)
 # The kernels include no torch headers (and the torch PCH is built without the
 # AVX2 / AVX-512 flags).
 set_source_files_properties(

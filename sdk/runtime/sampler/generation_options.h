@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/limits.h"
+#include "sampler/kernels/kernel_set.h"
 
 namespace c2g2 {
 
@@ -46,6 +47,9 @@ struct RunSettings {
   // float rounding, several times faster) where the CPU has AVX2 or AVX-512;
   // elsewhere, and with false, the libtorch modules run it.
   bool fast_kernels = true;
+  // The most the fused kernels may use (sampler/isa_setting.h); empty = what
+  // the CPU has, capped by $C2G2_ISA.
+  std::optional<sampler::kernels::Isa> isa;
 };
 
 struct GenerationOptions : RunSettings {

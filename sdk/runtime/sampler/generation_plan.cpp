@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "motion/bone_vector_check.h"
+#include "sampler/isa_setting.h"
 
 namespace c2g2 {
 namespace {
@@ -132,6 +133,7 @@ GenerationPlan plan_generation(const ModelPackManifest& manifest, bool has_speak
   plan.seed = options.seed.value_or(defaults.seed);
   plan.as_run = options.as_run;
   plan.fast_kernels = options.fast_kernels;
+  plan.kernel_isa = effective_isa(options.isa);
   check_threads(options.threads);
   plan.threads = resolved_threads(options.threads);
   check_pin_radius(options.pin_radius);

@@ -22,7 +22,8 @@ struct GenerationPlan {
   uint64_t seed = 0;
   bool as_run = false;
   bool fast_kernels = true;
-  sampler::kernels::Isa kernel_isa = sampler::kernels::Isa::kAvx512;  // the most the fused kernels may use
+  // The most the fused kernels may use: the run's cap, $C2G2_ISA and the CPU's.
+  sampler::kernels::Isa kernel_isa = sampler::kernels::Isa::kAvx512;
   int threads = 1;  // ≥ 1
   int64_t pin_radius = kDefaultPinRadius;
   int64_t take_frames = 0;

@@ -42,6 +42,7 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   generation.seed = options.seed;
   generation.threads = options.threads;
   generation.fast_kernels = options.fast_kernels;
+  generation.isa = options.isa;
   generation.pin_radius = options.keyframe_radius;
   plan.generation = plan_generation(manifest, /*has_speaker_decoder=*/false, generation, 0);
   return plan;

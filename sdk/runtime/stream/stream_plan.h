@@ -25,6 +25,7 @@ struct StreamOptions {
   std::optional<uint64_t> seed;          // empty = the pack's
   int threads = 1;                       // compute threads of the hops; 0 = all cores
   bool fast_kernels = true;
+  std::optional<sampler::kernels::Isa> isa;  // empty = the CPU's, capped by $C2G2_ISA
   double history_seconds = kDefaultStreamHistorySeconds;
   // Frames on each side of a keyframe that lead into and out of it.
   int64_t keyframe_radius = kDefaultPinRadius;

@@ -1,0 +1,14 @@
+// C2G2_ISA_* caps as the runtime's, checked where they enter.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "sampler/isa_setting.h"
+
+namespace c2g2::capi {
+
+// kInvalidArgument naming `argument` for a value that is no C2G2_ISA_*.
+std::optional<Isa> isa_from(int32_t isa, const char* argument);
+
+}  // namespace c2g2::capi

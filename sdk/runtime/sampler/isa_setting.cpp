@@ -1,0 +1,45 @@
+#include "sampler/isa_setting.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "core/error.h"
+
+namespace c2g2 {
+
+std::optional<Isa> parse_isa(const std::string& text, const std::string& what) {
+  std::string word = text;
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (word.empty() || word == "native") return std::nullopt;
+  if (word == "portable") return Isa::kPortable;
+  if (word == "avx2") return Isa::kAvx2;
+  if (word == "avx512") return Isa::kAvx512;
+  fail(ErrorCode::kInvalidArgument, what + " is '" + text + "': expected native, avx512, avx2 or portable");
+}
+
+const char* isa_name(Isa isa) {
+  switch (isa) {
+    case Isa::kPortable: return "portable";
+    case Isa::kAvx2: return "avx2";
+    case Isa::kAvx512: return "avx512";
+  }
+  return "?";
+}
+
+const char* planned_kernels(bool fast_kernels, Isa isa) {
+  return fast_kernels && isa != Isa::kPortable ? isa_name(isa) : "libtorch";
+}
+
+Isa effective_isa(std::optional<Isa> requested) {
+  Isa isa = sampler::kernels::best_isa();
+  if (requested) isa = std::min(isa, *requested);
+  const char* environment = std::getenv("C2G2_ISA");
+  if (environment) {
+    if (const std::optional<Isa> cap = parse_isa(environment, "the environment variable C2G2_ISA"))
+      isa = std::min(isa, *cap);
+  }
+  return isa;
+}
+
+}  // namespace c2g2
