@@ -15,6 +15,7 @@
 
 #include "engine/gesture_engine.h"
 #include "model/model_pack.h"
+#include "sampler/isa_setting.h"
 
 namespace {
 
@@ -54,7 +55,9 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-// args: threads, fast kernels (1) or plain libtorch modules (0)
+// args: threads, fast kernels (1) or plain libtorch modules (0)[, the fused
+// kernels' ISA cap: 2 AVX-512, 1 AVX2 (sampler/kernels/kernel_set.h Isa);
+// $C2G2_ISA caps every row as well]
 void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, double seconds) {
   const Waveform w = speech(seconds);
   GenerationOptions o;
@@ -62,9 +65,11 @@ void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, doubl
   o.steps = steps;
   o.threads = static_cast<int>(state.range(0));
   o.fast_kernels = state.range(1) != 0;
+  if (state.range(1) != 0 && state.range(2) >= 0) o.isa = static_cast<Isa>(state.range(2));
   for (auto _ : state) benchmark::DoNotOptimize(generate(model(), w, o));
   state.counters["threads"] = o.threads;
   state.counters["fast_kernels"] = static_cast<double>(o.fast_kernels);
+  state.SetLabel(planned_kernels(o.fast_kernels, effective_isa(o.isa)));
   state.counters["audio_s"] = seconds;
   state.counters["realtime_x"] =
       benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -122,17 +127,20 @@ void BM_ModelPackLoadCold(benchmark::State& state) {
 
 const int kCores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
+constexpr int64_t kAvx2 = static_cast<int64_t>(Isa::kAvx2), kAvx512 = static_cast<int64_t>(Isa::kAvx512);
+
 BENCHMARK(BM_Window_DDPM500_Guided)
-    ->ArgNames({"threads", "fast"})
-    ->Args({1, 0})->Args({kCores, 0})->Args({1, 1})->Args({kCores, 1})
+    ->ArgNames({"threads", "fast", "isa"})
+    ->Args({1, 0, -1})->Args({kCores, 0, -1})
+    ->Args({1, 1, kAvx512})->Args({kCores, 1, kAvx512})->Args({1, 1, kAvx2})->Args({kCores, 1, kAvx2})
     ->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_Window_DDIM50_Guided)
-    ->ArgNames({"threads", "fast"})
-    ->Args({kCores, 0})->Args({kCores, 1})
+    ->ArgNames({"threads", "fast", "isa"})
+    ->Args({kCores, 0, -1})->Args({kCores, 1, kAvx512})->Args({kCores, 1, kAvx2})
     ->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_Speech60s_DDIM50)
-    ->ArgNames({"threads", "fast"})
-    ->Args({kCores, 1})
+    ->ArgNames({"threads", "fast", "isa"})
+    ->Args({kCores, 1, kAvx512})->Args({kCores, 1, kAvx2})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_ModelPackLoad)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_ModelPackLoadCold)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
