@@ -13,5 +13,6 @@ void add_retarget_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_corpus_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_batch_command(CLI::App& app);
 
 }  // namespace c2g2::cli

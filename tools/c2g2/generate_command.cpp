@@ -11,13 +11,11 @@
 #include "commands.h"
 #include "core/error.h"
 #include "engine/gesture_session.h"
-#include "io/output_location.h"
 #include "motion/motion_io.h"
 #include "motion/speaker_profile.h"
-#include "pipeline/retarget_job.h"
 #include "progress_bar.h"
-#include "sampler/isa_setting.h"
 #include "shared_options.h"
+#include "take_output.h"
 
 namespace c2g2::cli {
 namespace {
@@ -93,17 +91,12 @@ void from_file(const std::string& path, Set&& set) {
 }
 
 void run_generate(const GenerateArgs& a) {
-  const bool animate = is_retarget_output(a.out);
+  const TakeOutput output{a.out, a.character, "", a.preview, a.allow_outside_uris, a.joints};
+  const bool animate = output.animates();
   if (!animate && (!a.character.empty() || !a.preview.empty()))
     fail(ErrorCode::kInvalidArgument, "--character and --preview need a .glb, .gltf or .bvh --out");
-  RetargetJob job;
-  job.character = a.character;
-  job.character_files.allow_outside_folder = a.allow_outside_uris;
-  job.out = a.out;
-  job.preview = a.preview;
   // A bad character or output location fails before the sampling.
-  if (animate) check_retarget_job(job);
-  else check_output_location(a.out);
+  check_take_output(output);
   if (a.audio.empty() == a.text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
   auto model = GestureModel::load(a.model.empty() ? default_model_dir() : a.model);
   SpeechAudio speech = input_speech(a.audio, a.text, a.quiet);
@@ -112,14 +105,8 @@ void run_generate(const GenerateArgs& a) {
   // The speech's onsets go into an exported animation's markers.
   const Waveform heard = animate ? speech.waveform : Waveform{};
   session.set_speech(std::move(speech.waveform));
-  if (a.sampler) session.set_sampler(*a.sampler == "ddim" ? SamplerKind::kDdim : SamplerKind::kDdpm);
-  session.set_steps(a.steps);
-  if (a.eta) session.set_ddim_eta(*a.eta);
-  session.set_guidance_scale(a.guidance);
-  if (a.seed) session.set_seed(*a.seed);
+  apply_sampler_settings(session, SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa});
   session.set_as_run(a.as_run);
-  session.set_threads(a.threads);
-  session.set_isa(parse_isa(a.isa, "--isa"));
   session.set_pin_radius(a.pin_radius);
   if (a.real_length) {
     if (a.reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
@@ -151,19 +138,15 @@ void run_generate(const GenerateArgs& a) {
   bar.finish();
   Motion& motion = a.real_length ? *result.real : result.unit;
   motion.provenance[a.text.empty() ? "audio" : "text"] = a.text.empty() ? a.audio : a.text;
+  const WrittenTake written = write_take(output, motion, result.unit, heard);
+  if (a.quiet) return;
   if (animate) {
-    job.animation.markers = gesture_markers(result.unit, heard);
-    const RetargetJobReport report = run_retarget_job(job, motion);
-    if (!a.quiet) std::fputs(report.text().c_str(), stderr);
+    std::fputs(written.report.c_str(), stderr);
     return;
   }
-  MotionWriteOptions write;
-  write.include_joints = a.joints;
-  write_motion(a.out, motion, write);
-  if (!a.quiet)
-    std::fprintf(stderr, "c2g2: wrote %s: %lld frames (%.2f s at %g fps), %s, %zu window(s) sampled, %d thread(s)\n",
-                 a.out.c_str(), static_cast<long long>(motion.frames), motion.frames / motion.fps, motion.fps,
-                 representation_name(motion.representation), result.sampled_windows.size(), result.threads);
+  std::fprintf(stderr, "c2g2: wrote %s: %lld frames (%.2f s at %g fps), %s, %zu window(s) sampled, %d thread(s)\n",
+               a.out.c_str(), static_cast<long long>(motion.frames), motion.frames / motion.fps, motion.fps,
+               representation_name(motion.representation), result.sampled_windows.size(), result.threads);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   c2g2::cli::add_train_command(app);
   c2g2::cli::add_corpus_command(app);
   c2g2::cli::add_eval_command(app);
+  c2g2::cli::add_batch_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,7 +10,8 @@ namespace c2g2::cli {
 
 class ProgressBar {
  public:
-  ProgressBar(std::string label, bool enabled);
+  // `unit` names what the counts count.
+  ProgressBar(std::string label, bool enabled, std::string unit = "steps");
   ~ProgressBar();
   // Redraws at most ~20 times a second; always returns true (never cancels).
   // `note` follows the counts (a training loss, say).
@@ -18,7 +19,7 @@ class ProgressBar {
   void finish();
 
  private:
-  std::string label_;
+  std::string label_, unit_;
   bool enabled_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_draw_;
