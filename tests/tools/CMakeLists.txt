@@ -3,6 +3,10 @@ c2g2_add_test(test_cli SOURCES test_cli.cpp LABELS tool TEST_LABELS "^Cli.(Pins|
               LIBS c2g2_test_speech)
 target_compile_definitions(test_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_cli c2g2)
+# c2g2 batch on small manifests, two DDIM steps a line (about ten seconds).
+c2g2_add_test(test_batch_cli SOURCES test_batch_cli.cpp LABELS tool LIBS c2g2_test_speech)
+target_compile_definitions(test_batch_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
+add_dependencies(test_batch_cli c2g2)
 c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS tool TEST_LABELS "^TrainingCli.TrainsResumes" slow
               LIBS c2g2_test_training)
 target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>"

@@ -279,7 +279,7 @@ void run_batch(const BatchArgs& a) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   int64_t counts[5] = {0, 0, 0, 0, 0};
-  json rows = json::array();
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (size_t i = 0; i < lines.size(); ++i) {
     const LineOutcome& o = outcomes[i];
     ++counts[static_cast<int>(o.status)];
@@ -287,13 +287,13 @@ void run_batch(const BatchArgs& a) {
                     {"out", lines[i]->out},
                     {"speech", lines[i]->speech},
                     {"status", status_name(o.status)},
-                    {"error", o.error.empty() ? json() : json(o.error)},
+                    {"error", o.error.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(o.error)},
                     {"seconds", o.seconds},
                     {"files", o.files}});
   }
   const int64_t failed = counts[static_cast<int>(Status::kFailed)];
   const int64_t unfinished = counts[static_cast<int>(Status::kPending)] + counts[static_cast<int>(Status::kCancelled)];
-  const json summary = {{"format", "c2g2-batch-summary"},
+  const nlohmann::ordered_json summary = {{"format", "c2g2-batch-summary"},
                         {"format_version", 1},
                         {"manifest", a.manifest},
                         {"model", model_dir},
