@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "io/atomic_file.h"
 #include "motion/motion_io.h"
@@ -128,11 +128,13 @@ TEST_F(BatchCli, ABadLineIsReportedTheOthersCompleteAndARerunSkipsThem) {
 TEST_F(BatchCli, AChangedRowOrADamagedOutputRunsAgain) {
   const std::string manifest = *work_ + "/one.json";
   auto write_manifest = [&](int seed) {
-    write_text(manifest, json{{"format", "c2g2-batch-manifest"},
-                              {"format_version", 1},
-                              {"lines", {{{"speech", "hello.wav"}, {"seed", seed}, {"sampler", "ddim"}, {"steps", 2},
-                                          {"out", "line.c2m"}}}}}
-                             .dump());
+    write_text(
+        manifest,
+        json{{"format", "c2g2-batch-manifest"},
+             {"format_version", 1},
+             {"lines",
+              {{{"speech", "hello.wav"}, {"seed", seed}, {"sampler", "ddim"}, {"steps", 2}, {"out", "line.c2m"}}}}}
+            .dump());
     EXPECT_EQ(test::joined(test::schema_errors("batch_manifest.schema.json", json::parse(slurp(manifest)))), "");
   };
   const std::string out = fresh("one");
@@ -177,7 +179,8 @@ TEST_F(BatchCli, TwoShardsCoverTheManifestExactlyOnce) {
     }
   }
   EXPECT_EQ(lines, (std::multiset<int64_t>{1, 2, 3, 4, 5}));
-  EXPECT_EQ(summary(out, "batch_summary.shard-0-of-2.json")["lines"][1]["line"], 3);  // line k (from 0) to shard k mod 2
+  EXPECT_EQ(summary(out, "batch_summary.shard-0-of-2.json")["lines"][1]["line"],
+            3);  // line k (from 0) to shard k mod 2
   for (int i = 0; i < 5; ++i) EXPECT_TRUE(fs::exists(out + "/line" + std::to_string(i) + ".c2m")) << i;
   // The shards' lines are finished for the whole manifest too.
   ASSERT_EQ(run(cmd).exit_code, 0);
@@ -215,22 +218,27 @@ TEST_F(BatchCli, BadManifestsAreRefusedNamingTheLineAndFieldAndWriteNothing) {
       {"bad seed", "seed.csv", header + "hello.wav,1,ddim,2,,a.c2m\nhello.wav,x1,ddim,2,,b.c2m\n",
        "seed.csv:3 (line 2), field 'seed': must be a whole number"},
       {"NaN guidance", "nan.csv", header + "hello.wav,1,ddim,2,nan,a.c2m\n", "nan.csv:2 (line 1), field 'guidance'"},
-      {"zero steps", "steps.csv", header + "hello.wav,1,ddim,0,,a.c2m\n", "field 'steps': must be a whole number from 1"},
+      {"zero steps", "steps.csv", header + "hello.wav,1,ddim,0,,a.c2m\n",
+       "field 'steps': must be a whole number from 1"},
       {"bad sampler", "sampler.csv", header + "hello.wav,1,euler,2,,a.c2m\n", "field 'sampler': must be ddpm or ddim"},
-      {"cell count", "cells.csv", header + "hello.wav,1,ddim,2,a.c2m\n", "cells.csv:2 (line 1): 5 cells, the header has 6"},
-      {"open quote", "quote.csv", header + "\"hello.wav,1,ddim,2,,a.c2m\n", "quote.csv:2: a quoted cell is never closed"},
+      {"cell count", "cells.csv", header + "hello.wav,1,ddim,2,a.c2m\n",
+       "cells.csv:2 (line 1): 5 cells, the header has 6"},
+      {"open quote", "quote.csv", header + "\"hello.wav,1,ddim,2,,a.c2m\n",
+       "quote.csv:2: a quoted cell is never closed"},
       {"duplicate outputs", "dup.csv", header + "hello.wav,1,ddim,2,,a.c2m\nthere.wav,2,ddim,2,,A.c2m\n",
        "dup.csv:3 (line 2), field 'out': 'A.c2m' is already the output of " + *work_ + "/dup.csv:2 (line 1)"},
       {"out with a folder", "folder.csv", header + "hello.wav,1,ddim,2,,../a.c2m\n",
        "field 'out': must be a file name inside the output folder"},
-      {"out of another kind", "kind.csv", header + "hello.wav,1,ddim,2,,a.wav\n", "field 'out': must end in .json or .c2m"},
+      {"out of another kind", "kind.csv", header + "hello.wav,1,ddim,2,,a.wav\n",
+       "field 'out': must end in .json or .c2m"},
       {"absurd field", "long.csv", header + std::string(5000, 'x') + ".wav,1,ddim,2,,a.c2m\n",
        "long.csv:2: a cell of 5004 bytes, more than 4096"},
       {"character onto a motion", "character.csv", "speech,character,out\nhello.wav,hero.glb,a.c2m\n",
        "field 'character': needs a .glb, .gltf or .bvh 'out'"},
       {"JSON NaN", "nan.json", "{\"lines\":[{\"speech\":\"hello.wav\",\"guidance\":NaN,\"out\":\"a.c2m\"}]}",
        "nan.json: not valid JSON"},
-      {"JSON wrong type", "type.json", "{\"lines\":[{\"speech\":\"hello.wav\",\"out\":\"a.c2m\"},{\"speech\":7,\"out\":\"b.c2m\"}]}",
+      {"JSON wrong type", "type.json",
+       "{\"lines\":[{\"speech\":\"hello.wav\",\"out\":\"a.c2m\"},{\"speech\":7,\"out\":\"b.c2m\"}]}",
        "type.json: lines[1] (line 2), field 'speech': must be a string, got 7"},
       {"JSON negative seed", "negative.json", "{\"lines\":[{\"speech\":\"hello.wav\",\"seed\":-1,\"out\":\"a.c2m\"}]}",
        "field 'seed': must be a whole number from 0"},
@@ -257,7 +265,8 @@ TEST_F(BatchCli, BadManifestsAreRefusedNamingTheLineAndFieldAndWriteNothing) {
         continue;  // not JSON at all
       }
       if (c.name != std::string("JSON deep nesting"))
-        EXPECT_FALSE(test::schema_errors("batch_manifest.schema.json", doc).empty()) << c.name << ": the schema takes it";
+        EXPECT_FALSE(test::schema_errors("batch_manifest.schema.json", doc).empty())
+            << c.name << ": the schema takes it";
     }
   }
   test::CommandRun r = run("batch --manifest " + *work_ + "/five.csv --out " + fresh("refused") + " --shard 2/2");
@@ -289,8 +298,9 @@ TEST_F(BatchCli, DISABLED_Throughput) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const json s = summary(out);
     std::printf("workers %d (threads %d each), %s %s steps: %lld lines in %.2f s = %.1f lines per minute\n", workers,
-                s["threads_per_worker"].get<int>(), sampler.c_str(), steps.c_str(), static_cast<long long>(s["done"].get<int64_t>()),
-                s["seconds"].get<double>(), 60.0 * s["done"].get<double>() / s["seconds"].get<double>());
+                s["threads_per_worker"].get<int>(), sampler.c_str(), steps.c_str(),
+                static_cast<long long>(s["done"].get<int64_t>()), s["seconds"].get<double>(),
+                60.0 * s["done"].get<double>() / s["seconds"].get<double>());
   }
 }
 

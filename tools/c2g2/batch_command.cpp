@@ -9,11 +9,10 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "audio/speech_audio.h"
 #include "batch_manifest.h"
@@ -58,18 +57,24 @@ Shard parse_shard(const std::string& text) {
   const Shard s{slash == std::string::npos ? -1 : number(text.substr(0, slash)),
                 slash == std::string::npos ? -1 : number(text.substr(slash + 1))};
   if (s.index < 0 || s.count < 1 || s.index >= s.count)
-    fail(ErrorCode::kInvalidArgument, "--shard expects I/N with 0 <= I < N (at most 7 digits each), got '" + text + "'");
+    fail(ErrorCode::kInvalidArgument,
+         "--shard expects I/N with 0 <= I < N (at most 7 digits each), got '" + text + "'");
   return s;
 }
 
 enum class Status { kPending, kDone, kSkipped, kFailed, kCancelled };
 const char* status_name(Status s) {
   switch (s) {
-    case Status::kDone: return "done";
-    case Status::kSkipped: return "skipped";
-    case Status::kFailed: return "failed";
-    case Status::kCancelled: return "cancelled";
-    default: return "pending";
+    case Status::kDone:
+      return "done";
+    case Status::kSkipped:
+      return "skipped";
+    case Status::kFailed:
+      return "failed";
+    case Status::kCancelled:
+      return "cancelled";
+    default:
+      return "pending";
   }
 }
 
@@ -84,7 +89,10 @@ struct LineOutcome {
 // file's size and time, and the model. A done marker holding another key is
 // stale and the line runs again.
 json line_key(const BatchLine& line, const std::string& model) {
-  json key = {{"speech", line.speech}, {"character", line.character}, {"map", line.map_file}, {"out", line.out},
+  json key = {{"speech", line.speech},
+              {"character", line.character},
+              {"map", line.map_file},
+              {"out", line.out},
               {"model", model}};
   const SamplerSettings& s = line.sampler;
   key["seed"] = s.seed ? json(*s.seed) : json();
@@ -169,8 +177,7 @@ class LineRunner {
     settings.threads = threads_;
     settings.isa = isa_;
     apply_sampler_settings(session_, settings);
-    GenerationResult result =
-        session_.generate(nullptr, [](int64_t, int64_t) { return !g_interrupted.load(); });
+    GenerationResult result = session_.generate(nullptr, [](int64_t, int64_t) { return !g_interrupted.load(); });
     result.unit.provenance["audio"] = line.speech;
     const WrittenTake written = write_take(output, result.unit, result.unit, heard);
     // The marker goes last: a line is finished only once all its files are in place.
@@ -216,7 +223,8 @@ void run_batch(const BatchArgs& a) {
   if (a.workers < 1 || a.workers > kMaxThreads)
     fail(ErrorCode::kInvalidArgument, "--workers must be from 1 to " + std::to_string(kMaxThreads));
   if (a.threads < 0 || a.threads > kMaxThreads)
-    fail(ErrorCode::kInvalidArgument, "--threads must be from 1 to " + std::to_string(kMaxThreads) + " (0: shared out)");
+    fail(ErrorCode::kInvalidArgument,
+         "--threads must be from 1 to " + std::to_string(kMaxThreads) + " (0: shared out)");
   // The whole manifest is checked before anything is written.
   const std::vector<BatchLine> manifest = read_batch_manifest(a.manifest);
   std::vector<const BatchLine*> lines;  // this shard's: line k (from 0) when k mod N = I
@@ -244,8 +252,10 @@ void run_batch(const BatchArgs& a) {
   std::vector<size_t> todo;
   for (size_t i = 0; i < lines.size(); ++i) {
     keys.push_back(line_key(*lines[i], model_dir));
-    if (is_finished(out_dir, *lines[i], keys[i], outcomes[i].files)) outcomes[i].status = Status::kSkipped;
-    else todo.push_back(i);
+    if (is_finished(out_dir, *lines[i], keys[i], outcomes[i].files))
+      outcomes[i].status = Status::kSkipped;
+    else
+      todo.push_back(i);
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -294,20 +304,20 @@ void run_batch(const BatchArgs& a) {
   const int64_t failed = counts[static_cast<int>(Status::kFailed)];
   const int64_t unfinished = counts[static_cast<int>(Status::kPending)] + counts[static_cast<int>(Status::kCancelled)];
   const nlohmann::ordered_json summary = {{"format", "c2g2-batch-summary"},
-                        {"format_version", 1},
-                        {"manifest", a.manifest},
-                        {"model", model_dir},
-                        {"shard", {{"index", shard.index}, {"count", shard.count}}},
-                        {"workers", workers},
-                        {"threads_per_worker", threads},
-                        {"lines_in_manifest", manifest.size()},
-                        {"lines_in_shard", lines.size()},
-                        {"done", counts[static_cast<int>(Status::kDone)]},
-                        {"skipped", counts[static_cast<int>(Status::kSkipped)]},
-                        {"failed", failed},
-                        {"not_run", unfinished},
-                        {"seconds", seconds},
-                        {"lines", rows}};
+                                          {"format_version", 1},
+                                          {"manifest", a.manifest},
+                                          {"model", model_dir},
+                                          {"shard", {{"index", shard.index}, {"count", shard.count}}},
+                                          {"workers", workers},
+                                          {"threads_per_worker", threads},
+                                          {"lines_in_manifest", manifest.size()},
+                                          {"lines_in_shard", lines.size()},
+                                          {"done", counts[static_cast<int>(Status::kDone)]},
+                                          {"skipped", counts[static_cast<int>(Status::kSkipped)]},
+                                          {"failed", failed},
+                                          {"not_run", unfinished},
+                                          {"seconds", seconds},
+                                          {"lines", rows}};
   write_file_atomic(summary_path, summary.dump(2) + "\n");
   if (!a.quiet) {
     print_table(lines, outcomes);
@@ -317,10 +327,11 @@ void run_batch(const BatchArgs& a) {
                 static_cast<long long>(unfinished), seconds, summary_path.c_str());
   }
   if (g_interrupted.load())
-    fail(ErrorCode::kCancelled, "interrupted; " + std::to_string(unfinished) + " line(s) not run (run again to resume)");
+    fail(ErrorCode::kCancelled,
+         "interrupted; " + std::to_string(unfinished) + " line(s) not run (run again to resume)");
   if (failed > 0)
-    fail(ErrorCode::kInvalidArgument, std::to_string(failed) + " of " + std::to_string(lines.size()) +
-                                          " line(s) failed; see " + summary_path);
+    fail(ErrorCode::kInvalidArgument,
+         std::to_string(failed) + " of " + std::to_string(lines.size()) + " line(s) failed; see " + summary_path);
 }
 
 }  // namespace
@@ -332,7 +343,8 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--out", a->out, "Output folder (made if missing); finished lines in it are skipped")->required();
   cmd->add_option("--model", a->model, "Model pack directory (default: the built-in model, or $C2G2_MODEL)");
   cmd->add_option("--workers", a->workers, "Lines generated at once, sharing one loaded model (default 1)");
-  cmd->add_option("--threads", a->threads, "Compute threads per worker (default: the cores shared out among the workers)");
+  cmd->add_option("--threads", a->threads,
+                  "Compute threads per worker (default: the cores shared out among the workers)");
   cmd->add_option("--shard", a->shard, "I/N: only line k (counting from 0) with k mod N = I (default 0/1)");
   add_isa_option(*cmd, a->isa);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar or table (failed lines still print an error)");

@@ -1,7 +1,5 @@
 #include "batch_manifest.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -9,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -28,9 +27,9 @@ struct Field {
   const char* name;
   Kind kind;
 };
-constexpr Field kFields[] = {{"speech", Kind::kText},   {"character", Kind::kText}, {"map", Kind::kText},
-                             {"seed", Kind::kSeed},     {"sampler", Kind::kText},   {"steps", Kind::kCount},
-                             {"guidance", Kind::kNumber}, {"eta", Kind::kNumber},  {"out", Kind::kText}};
+constexpr Field kFields[] = {{"speech", Kind::kText},     {"character", Kind::kText}, {"map", Kind::kText},
+                             {"seed", Kind::kSeed},       {"sampler", Kind::kText},   {"steps", Kind::kCount},
+                             {"guidance", Kind::kNumber}, {"eta", Kind::kNumber},     {"out", Kind::kText}};
 
 const Field* find_field(const std::string& name) {
   for (const Field& f : kFields)
@@ -205,16 +204,19 @@ std::vector<CsvRecord> parse_csv(const std::string& text, const std::string& lab
           cell += text[i++];
         }
         if (i < text.size() && text[i] != ',' && text[i] != '\n' && text[i] != '\r')
-          fail(ErrorCode::kParse, label + ":" + std::to_string(file_line) + ": text after a quoted cell's closing quote");
+          fail(ErrorCode::kParse,
+               label + ":" + std::to_string(file_line) + ": text after a quoted cell's closing quote");
       }
       while (i < text.size() && text[i] != ',' && text[i] != '\n' && text[i] != '\r') {
         if (text[i] == '"')
-          fail(ErrorCode::kParse, label + ":" + std::to_string(file_line) + ": a quote inside an unquoted cell (quote the whole cell and double the quote)");
+          fail(ErrorCode::kParse, label + ":" + std::to_string(file_line) +
+                                      ": a quote inside an unquoted cell (quote the whole cell and double the quote)");
         cell += text[i++];
       }
       if (cell.size() > kMaxBatchFieldBytes)
         fail(ErrorCode::kParse, label + ":" + std::to_string(record.file_line) + ": a cell of " +
-                                    std::to_string(cell.size()) + " bytes, more than " + std::to_string(kMaxBatchFieldBytes));
+                                    std::to_string(cell.size()) + " bytes, more than " +
+                                    std::to_string(kMaxBatchFieldBytes));
       record.cells.push_back(std::move(cell));
       cell.clear();
       if (i < text.size() && text[i] == ',') {
@@ -249,7 +251,8 @@ std::vector<BatchLine> read_csv(const std::string& text, const std::string& labe
   for (const std::string& raw : records[0].cells) {
     const std::string name = trimmed(raw);
     const Field* field = find_field(name);
-    if (!field) fail(ErrorCode::kParse, label + ":1: unknown column '" + name + "' (the columns are " + known_fields() + ")");
+    if (!field)
+      fail(ErrorCode::kParse, label + ":1: unknown column '" + name + "' (the columns are " + known_fields() + ")");
     if (std::find(columns.begin(), columns.end(), field) != columns.end())
       fail(ErrorCode::kParse, label + ":1: column '" + name + "' appears twice");
     columns.push_back(field);
@@ -286,14 +289,16 @@ std::vector<BatchLine> read_json(const std::string& text, const std::string& lab
     fail(ErrorCode::kParse, label + ": field 'lines' must be an array of objects, one a dialogue line");
   const json& rows = doc["lines"];
   if (static_cast<int64_t>(rows.size()) > kMaxBatchLines)
-    fail(ErrorCode::kParse, label + ": " + std::to_string(rows.size()) + " lines, more than " + std::to_string(kMaxBatchLines));
+    fail(ErrorCode::kParse,
+         label + ": " + std::to_string(rows.size()) + " lines, more than " + std::to_string(kMaxBatchLines));
   std::vector<BatchLine> lines;
   for (size_t r = 0; r < rows.size(); ++r) {
     const std::string where = label + ": lines[" + std::to_string(r) + "] (line " + std::to_string(r + 1) + ")";
     if (!rows[r].is_object()) fail(ErrorCode::kParse, where + ": must be an object, got " + rows[r].dump());
     Row row;
     for (const auto& [key, value] : rows[r].items()) {
-      if (!find_field(key)) fail(ErrorCode::kParse, where + ": unknown field '" + key + "' (the fields are " + known_fields() + ")");
+      if (!find_field(key))
+        fail(ErrorCode::kParse, where + ": unknown field '" + key + "' (the fields are " + known_fields() + ")");
       row[key] = value;
     }
     lines.push_back(LineChecker(where, base).check(row, static_cast<int64_t>(r + 1)));
@@ -316,8 +321,8 @@ std::vector<BatchLine> read_batch_manifest(const std::string& path) {
   for (const BatchLine& line : lines) {
     const auto [it, fresh] = outputs.emplace(lower(line.out), &line);
     if (!fresh)
-      fail(ErrorCode::kInvalidArgument, line.where + ", field 'out': '" + line.out + "' is already the output of " +
-                                            it->second->where);
+      fail(ErrorCode::kInvalidArgument,
+           line.where + ", field 'out': '" + line.out + "' is already the output of " + it->second->where);
   }
   return lines;
 }

@@ -20,12 +20,12 @@ constexpr size_t kMaxBatchFieldBytes = 4096;
 constexpr size_t kMaxBatchOutputNameBytes = 255;
 
 struct BatchLine {
-  int64_t number = 0;     // 1, 2, ... in manifest order
-  std::string where;      // "dialogue.csv:5" or "dialogue.json: lines[3]", for messages
-  std::string speech;     // paths relative to the manifest's folder resolved against it
-  std::string character;  // empty: the built-in mannequin (character outputs only)
-  std::string map_file;   // empty: detected
-  std::string out;        // a plain file name inside the output folder
+  int64_t number = 0;       // 1, 2, ... in manifest order
+  std::string where;        // "dialogue.csv:5" or "dialogue.json: lines[3]", for messages
+  std::string speech;       // paths relative to the manifest's folder resolved against it
+  std::string character;    // empty: the built-in mannequin (character outputs only)
+  std::string map_file;     // empty: detected
+  std::string out;          // a plain file name inside the output folder
   SamplerSettings sampler;  // seed, sampler, steps, guidance, eta (threads and isa are the command's)
 };
 

@@ -7,7 +7,10 @@
 namespace c2g2::cli {
 
 ProgressBar::ProgressBar(std::string label, bool enabled, std::string unit)
-    : label_(std::move(label)), unit_(std::move(unit)), enabled_(enabled && ::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      enabled_(enabled && ::isatty(STDERR_FILENO)),
+      start_(std::chrono::steady_clock::now()) {}
 
 ProgressBar::~ProgressBar() { finish(); }
 
@@ -25,7 +28,8 @@ bool ProgressBar::update(int64_t done, int64_t total, const std::string& note) {
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(kWidth - filled), '.');
   std::fprintf(stderr, "\r%s [%s] %3d%%  %lld/%lld %s  %.0fs left %s ", label_.c_str(), bar.c_str(),
-               static_cast<int>(fraction * 100), static_cast<long long>(done), static_cast<long long>(total), unit_.c_str(), eta,
+               static_cast<int>(fraction * 100), static_cast<long long>(done), static_cast<long long>(total),
+               unit_.c_str(), eta,
                note.c_str());
   std::fflush(stderr);
   return true;

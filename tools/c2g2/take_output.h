@@ -36,7 +36,7 @@ struct TakeOutput {
   std::string map_file;   // with a character output; empty: detected
   std::string preview;    // with a character output: a PNG of four frames
   bool allow_outside_uris = false;
-  bool joints = false;    // with a motion output: joint positions too
+  bool joints = false;  // with a motion output: joint positions too
   bool animates() const;
 };
 
