@@ -14,7 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libtinygltf-dev libstb-dev libglfw3-dev libimgui-dev libosmesa6-dev libopenal-dev
   xvfb xauth
-  libespeak-ng-dev espeak-ng-data
+  libespeak-ng-dev espeak-ng-data espeak-ng
   nodejs
   clang libclang-rt-dev
 )

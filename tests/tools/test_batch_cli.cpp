@@ -273,36 +273,5 @@ TEST_F(BatchCli, BadManifestsAreRefusedNamingTheLineAndFieldAndWriteNothing) {
   EXPECT_NE(r.output.find("--shard expects I/N with 0 <= I < N"), std::string::npos) << r.output;
 }
 
-// Lines per minute with 1 and 2 workers (docs/batch.md): eight short
-// espeak-ng lines onto the mannequin (.glb); $C2G2_BATCH_SAMPLER (default ddim)
-// with $C2G2_BATCH_STEPS steps (default 50).
-// Not run by default: --gtest_also_run_disabled_tests --gtest_filter='*Throughput*'.
-TEST_F(BatchCli, DISABLED_Throughput) {
-  const char* steps_env = std::getenv("C2G2_BATCH_STEPS");
-  const std::string steps = steps_env && *steps_env ? steps_env : "50";
-  const char* sampler_env = std::getenv("C2G2_BATCH_SAMPLER");
-  const std::string sampler = sampler_env && *sampler_env ? sampler_env : "ddim";
-  const char* const sentences[] = {"Watch out, they are coming.", "I told you, the bridge is out.",
-                                   "Follow me, and keep your head down.", "We rest here until dawn."};
-  std::string csv = "speech,seed,sampler,steps,out\n";
-  for (int i = 0; i < 8; ++i) {
-    const std::string wav = *work_ + "/voice" + std::to_string(i % 4) + ".wav";
-    if (!fs::exists(wav)) fs::copy_file(test::spoken_wav(sentences[i % 4]), wav);
-    csv += wav + "," + std::to_string(i) + "," + sampler + "," + steps + ",line" + std::to_string(i) + ".glb\n";
-  }
-  write_text(*work_ + "/throughput.csv", csv);
-  for (const int workers : {1, 2}) {
-    const std::string out = fresh("throughput" + std::to_string(workers));
-    test::CommandRun r = run("batch -q --workers " + std::to_string(workers) + " --manifest " + *work_ +
-                             "/throughput.csv --out " + out + pack());
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const json s = summary(out);
-    std::printf("workers %d (threads %d each), %s %s steps: %lld lines in %.2f s = %.1f lines per minute\n", workers,
-                s["threads_per_worker"].get<int>(), sampler.c_str(), steps.c_str(),
-                static_cast<long long>(s["done"].get<int64_t>()), s["seconds"].get<double>(),
-                60.0 * s["done"].get<double>() / s["seconds"].get<double>());
-  }
-}
-
 }  // namespace
 }  // namespace c2g2
