@@ -57,3 +57,20 @@ target_sources(c2g2_capi PRIVATE src/plugin_capi/capi_character.cpp src/plugin_c
 target_include_directories(c2g2_capi PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(c2g2_capi PRIVATE c2g2_plugin)
 add_subdirectory(examples)
+
+# Packages for other tools, built on request (not by `all`):
+#   c2g2_python_wheel   build/python/c2g2-*.whl: the Python binding with
+#                       libc2g2.so beside the package (plugin/python/build_wheel.py)
+#   c2g2_unity_package  build/unity/com.c2g2.gestures: the Unity package with the
+#                       C# binding and libc2g2.so (plugin/csharp/unity)
+find_program(C2G2_WHEEL_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(C2G2_WHEEL_PYTHON)
+  add_custom_target(c2g2_python_wheel
+                    COMMAND ${C2G2_WHEEL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/build_wheel.py ${PROJECT_BINARY_DIR}/python
+                            --library $<TARGET_FILE:c2g2_capi>
+                    DEPENDS c2g2_capi COMMENT "Python wheel with libc2g2" VERBATIM)
+endif()
+add_custom_target(c2g2_unity_package
+                  COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/unity -DLIBRARY=$<TARGET_FILE:c2g2_capi>
+                          -P ${CMAKE_CURRENT_SOURCE_DIR}/csharp/unity/assemble_package.cmake
+                  DEPENDS c2g2_capi COMMENT "Unity package with the C# binding and libc2g2" VERBATIM)

@@ -1,6 +1,7 @@
 # Test suite. Labels: unit (fast, no data), golden (needs ../shared/golden),
 # assets (needs ../shared/assets), slow (more than about 10 s on two cores),
-# tool (runs an executable); the viewer's tests are labelled viewer. Without
+# tool (runs an executable); the viewer's tests are labelled viewer, the C#
+# binding's csharp and the installed Python package's python. Without
 # ../shared only the golden and assets tests skip: every other test makes
 # its own speech (tests/support/spoken_speech.h, test_data.h), uses the
 # built-in mannequin for a character and the shipped models/default (or a
@@ -71,4 +72,7 @@ if(C2G2_BUILD_PLUGIN)
   add_subdirectory(plugin)
 endif()
 add_subdirectory(capi)
+if(TARGET c2g2_plugin)
+  add_subdirectory(csharp)
+endif()
 add_subdirectory(robustness)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libtorch-dev libopenblas0-openmp libopenblas-openmp-dev libdnnl-dev
-  python3 python3-torch python3-numpy python3-lmdb
+  python3 python3-torch python3-numpy python3-lmdb python3-venv python3-pip python3-setuptools python3-wheel
   libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -16,6 +16,7 @@ PACKAGES=(
   xvfb xauth
   libespeak-ng-dev espeak-ng-data
   nodejs
+  mono-mcs mono-runtime libmono-system-core4.0-cil
   clang libclang-rt-dev
 )
 # Debian's nodejs ships npm separately; NodeSource's includes it.

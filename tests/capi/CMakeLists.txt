@@ -90,6 +90,20 @@ if(C2G2_CAPI_PYTHON)
                        LABELS "unit")
 endif()
 
+# plugin/python as a package: its wheel built offline (pure, and with the
+# library beside the package), each installed with pip into a fresh virtual
+# environment and run from outside the source tree (skipped, 77, without
+# python3-venv, python3-pip or python3-wheel).
+if(C2G2_CAPI_PYTHON AND TARGET c2g2_plugin)
+  add_test(NAME python_package_in_a_venv
+           COMMAND ${C2G2_CAPI_PYTHON} ${PROJECT_SOURCE_DIR}/plugin/python/tests/test_package_install.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/python_package -v)
+  set_tests_properties(python_package_in_a_venv PROPERTIES
+                       ENVIRONMENT "C2G2_LIBRARY=$<TARGET_FILE:c2g2_capi>;C2G2_DEFAULT_MODEL=${PROJECT_SOURCE_DIR}/models/default;C2G2_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                       SKIP_RETURN_CODE 77
+                       LABELS "python;tool" TIMEOUT 300)
+endif()
+
 # Install into a fresh prefix, then build an out-of-tree project against it
 # (find_package and pkg-config). Needs the plugin (the consumer retargets).
 find_program(C2G2_PKG_CONFIG pkg-config)

@@ -13,8 +13,10 @@
     live.push(chunk_of_samples, sample_rate=48000); live.process()
     pose = live.read_frame(0)
 
-The library comes from C2G2_LIBRARY (a path to libc2g2.so) or the system
-loader's search path. Failing calls raise C2g2Error with the library's message.
+The library comes from C2G2_LIBRARY (a path to libc2g2.so), beside the
+package, the checkout's build tree or the system loader's search path
+(c2g2._native.library_path()). Failing calls raise C2g2Error with the
+library's message.
 """
 from .errors import C2g2Error, CancelledError, NotReadyError
 from .plugin import CLAMP, LOOP, Character, Clip, PoseRetargeter, RetargetMap, export_ted_bvh, retarget, retarget_presets

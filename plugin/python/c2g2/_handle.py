@@ -1,8 +1,14 @@
 """Owning wrappers of C handles, shared by the object classes."""
 import ctypes
+import os
+from typing import Optional, TypeVar, Union
 
 from . import _native
 from .errors import check
+
+# What the binding takes for a file path.
+PathLike = Union[str, os.PathLike]
+H = TypeVar("H", bound="Handle")
 
 
 class Handle:
@@ -10,7 +16,7 @@ class Handle:
 
     _destroy = None  # the name of the C destroy function, set by subclasses
 
-    def __init__(self, handle):
+    def __init__(self, handle: Optional[int]) -> None:
         self._handle = ctypes.c_void_p(handle)
 
     @property
@@ -25,15 +31,15 @@ class Handle:
         check(getattr(_native.lib(), function)(self, ctypes.byref(value)))
         return value.value
 
-    def close(self):
+    def close(self) -> None:
         if self._handle:
             getattr(_native.lib(), self._destroy)(self._handle)
             self._handle = ctypes.c_void_p()
 
-    def __enter__(self):
+    def __enter__(self: H) -> H:
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     def __del__(self):

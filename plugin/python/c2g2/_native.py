@@ -1,7 +1,9 @@
 """Loads libc2g2 and declares the prototypes of the C ABI (c2g2.h, c2g2_plugin.h).
 
-The library is found through the C2G2_LIBRARY environment variable (a path),
-else by the system loader's usual search for libc2g2.so.
+The library is the first of: the C2G2_LIBRARY environment variable (a path);
+a libc2g2 beside this package (a wheel that bundles it); the build tree of the
+source checkout this package lives in ($C2G2_BUILD_DIR, default build/, then
+its lib/); the system loader's usual search for libc2g2.
 """
 import ctypes
 import ctypes.util
@@ -276,15 +278,56 @@ class _Library:
             setattr(self, name, fn)
 
 
+# The library's file names, per platform.
+LIBRARY_NAMES = ("libc2g2.so", "libc2g2.dylib", "c2g2.dll")
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _beside_package():
+    for name in LIBRARY_NAMES:
+        path = os.path.join(_PACKAGE_DIR, name)
+        if os.path.isfile(path):
+            return path
+    return None
+
+
+def _in_build_tree():
+    """lib/libc2g2 of the build folder, when this package is plugin/python/c2g2 of a source checkout."""
+    root = os.path.normpath(os.path.join(_PACKAGE_DIR, "..", "..", ".."))
+    if not os.path.isfile(os.path.join(root, "sdk", "include", "c2g2", "c2g2.h")):
+        return None
+    build = os.path.join(root, os.environ.get("C2G2_BUILD_DIR") or "build")
+    for name in LIBRARY_NAMES:
+        path = os.path.join(build, "lib", name)
+        if os.path.isfile(path):
+            return path
+    return None
+
+
 def library_path():
-    """C2G2_LIBRARY, else what the system loader would find, else None."""
-    explicit = os.environ.get("C2G2_LIBRARY")
-    if explicit:
-        return explicit
-    return ctypes.util.find_library("c2g2")
+    """The library this binding loads: C2G2_LIBRARY, beside the package, the build tree, the system
+    loader's search; None when there is none."""
+    return (os.environ.get("C2G2_LIBRARY") or _beside_package() or _in_build_tree()
+            or ctypes.util.find_library("c2g2"))
 
 
 _lib = None
+
+# A library newer than this binding has larger structs, and its *_init
+# functions write their whole size: new_struct lets them write into this much
+# scratch memory and keeps the fields the binding knows.
+_STRUCT_SCRATCH_BYTES = 4096
+
+
+def new_struct(struct_type, init_function):
+    """A struct_type at the library's defaults (its `init_function`, e.g. "run_options_init"), with struct_size
+    this binding's size, so the library reads only the fields the binding declares."""
+    scratch = ctypes.create_string_buffer(_STRUCT_SCRATCH_BYTES)
+    init = getattr(lib(), init_function)
+    init(ctypes.cast(scratch, init.argtypes[0]))
+    value = struct_type.from_buffer_copy(scratch.raw[:ctypes.sizeof(struct_type)])
+    value.struct_size = ctypes.sizeof(struct_type)
+    return value
 
 
 def lib():
@@ -293,13 +336,15 @@ def lib():
     if _lib is None:
         path = library_path()
         if not path:
-            raise OSError("libc2g2 not found: set C2G2_LIBRARY to the path of libc2g2.so")
+            raise OSError("libc2g2 not found: set C2G2_LIBRARY to the path of libc2g2.so, or put the library beside "
+                          "the c2g2 package (%s) or on the system loader's path" % _PACKAGE_DIR)
         loaded = _Library(path)
         # What C2G2_CHECK_ABI() checks for a C program: the version and every struct.
         status = loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader))
         for struct_id, struct in ((STRUCT_RUN_OPTIONS, RunOptions), (STRUCT_OPTION_LIMITS, OptionLimits),
                                   (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions),
-                                  (STRUCT_CHARACTER_LOAD_OPTIONS, CharacterLoadOptions)):
+                                  (STRUCT_CHARACTER_LOAD_OPTIONS, CharacterLoadOptions),
+                                  (STRUCT_STREAM_OPTIONS, StreamOptions)):
             if status == 0:
                 status = loaded.check_struct_size(struct_id, ctypes.sizeof(struct))
         if status != 0:

@@ -15,7 +15,7 @@ NOT_READY = 8
 class C2g2Error(Exception):
     """A failing C2G2 call: `status` is the C status code, the message the library's."""
 
-    def __init__(self, status, message):
+    def __init__(self, status: int, message: str) -> None:
         super().__init__(message)
         self.status = status
 
@@ -28,7 +28,7 @@ class NotReadyError(C2g2Error):
     """A live stream asked for a pose it has not computed yet."""
 
 
-def check(status):
+def check(status: int) -> None:
     """Raises for a non-zero status, with the calling thread's last error message."""
     if status != OK:
         message = _native.lib().last_error_message().decode("utf-8", "replace")

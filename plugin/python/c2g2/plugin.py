@@ -1,15 +1,19 @@
 """Characters, retarget maps, clips and export (c2g2_plugin.h)."""
+from __future__ import annotations
+
 import ctypes
 import json
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from . import _native
-from ._handle import Handle, copy_array, copy_bytes, names, out_handle, text
+from ._handle import Handle, PathLike, copy_array, copy_bytes, names, out_handle, text
 from .errors import check
+from .sdk import Model, Motion
 
 CLAMP, LOOP = 0, 1
 
 
-def retarget_presets():
+def retarget_presets() -> List[str]:
     return names("retarget_preset_count", "retarget_preset_name")
 
 
@@ -19,53 +23,53 @@ class Character(Handle):
     _destroy = "character_destroy"
 
     @classmethod
-    def load(cls, path, allow_outside_uris=False):
+    def load(cls, path: PathLike, allow_outside_uris: bool = False) -> Character:
         """allow_outside_uris: a .gltf may name buffer and image files outside its folder."""
-        options = _native.CharacterLoadOptions()
-        _native.lib().character_load_options_init(ctypes.byref(options))
+        options = _native.new_struct(_native.CharacterLoadOptions, "character_load_options_init")
         options.allow_outside_uris = 1 if allow_outside_uris else 0
         h = out_handle()
         check(_native.lib().character_load_file_with_options(text(str(path)), ctypes.byref(options), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def from_glb(cls, data, label=None):
+    def from_glb(cls, data: bytes, label: Optional[str] = None) -> Character:
         data = bytes(data)
         h = out_handle()
         check(_native.lib().character_load_glb(data, len(data), text(label), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def mannequin(cls, with_mesh=True):
+    def mannequin(cls, with_mesh: bool = True) -> Character:
         h = out_handle()
         check(_native.lib().character_create_mannequin(1 if with_mesh else 0, ctypes.byref(h)))
         return cls(h.value)
 
     @property
-    def joint_count(self):
+    def joint_count(self) -> int:
         return self._get("character_joint_count", ctypes.c_int32)
 
-    def joint_names(self):
+    def joint_names(self) -> List[str]:
         return names("character_joint_count", "character_joint_name", self)
 
-    def joint_parent(self, joint):
+    def joint_parent(self, joint: int) -> int:
         parent = ctypes.c_int32()
         check(_native.lib().character_joint_parent(self, joint, ctypes.byref(parent)))
         return parent.value
 
-    def find_joint(self, name):
+    def find_joint(self, name: str) -> int:
         joint = ctypes.c_int32()
         check(_native.lib().character_find_joint(self, text(name), ctypes.byref(joint)))
         return joint.value
 
-    def clip_names(self):
+    def clip_names(self) -> List[str]:
         return names("character_clip_count", "character_clip_name", self)
 
-    def encode_glb(self):
+    def encode_glb(self) -> bytes:
         """The character's own document (mesh, skin, textures) as .glb bytes."""
         return copy_bytes("character_encode_glb", self)
 
-    def speaker_reference(self, model, retarget_map=None, normalize=True):
+    def speaker_reference(self, model: Model, retarget_map: Optional[RetargetMap] = None,
+                          normalize: bool = True) -> List[float]:
         """The character's own bone lengths as a real-length reference frame for Session.set_reference."""
         return copy_array("character_speaker_reference", ctypes.c_float, self, retarget_map, model,
                           1 if normalize else 0)
@@ -77,47 +81,46 @@ class RetargetMap(Handle):
     _destroy = "retarget_map_destroy"
 
     @classmethod
-    def preset(cls, name):
+    def preset(cls, name: str) -> RetargetMap:
         h = out_handle()
         check(_native.lib().retarget_map_from_preset(text(name), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: PathLike) -> RetargetMap:
         h = out_handle()
         check(_native.lib().retarget_map_load_file(text(str(path)), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def from_json(cls, json_text, label=None):
+    def from_json(cls, json_text: str, label: Optional[str] = None) -> RetargetMap:
         data = json_text.encode("utf-8")
         h = out_handle()
         check(_native.lib().retarget_map_decode(data, len(data), text(label), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def detect(cls, character):
+    def detect(cls, character: Character) -> RetargetMap:
         h = out_handle()
         check(_native.lib().retarget_map_detect(character, ctypes.byref(h)))
         return cls(h.value)
 
     @property
-    def name(self):
+    def name(self) -> str:
         return self._get("retarget_map_name", ctypes.c_char_p).decode()
 
     @property
-    def detection_confidence(self):
+    def detection_confidence(self) -> float:
         """0..1, for a map from detect() (C2g2Error for presets and files)."""
         return self._get("retarget_map_detection_confidence", ctypes.c_double)
 
-    def detection_report(self):
+    def detection_report(self) -> Dict[str, Any]:
         """What detection decided and why, as a dict (assets_schema/retarget_detection.schema.json)."""
         return json.loads(copy_bytes("retarget_map_detection_report", self).rstrip(b"\0").decode("utf-8"))
 
 
 def _export_options(animation_name):
-    options = _native.ExportOptions()
-    _native.lib().export_options_init(ctypes.byref(options))
+    options = _native.new_struct(_native.ExportOptions, "export_options_init")
     keep = text(animation_name)
     options.animation_name = keep
     return options, keep
@@ -128,31 +131,31 @@ class Clip(Handle):
 
     _destroy = "clip_destroy"
 
-    def __init__(self, handle, character):
+    def __init__(self, handle: int, character: Character) -> None:
         super().__init__(handle)
         self._character = character
 
     @property
-    def frames(self):
+    def frames(self) -> int:
         return self._get("clip_frame_count", ctypes.c_int64)
 
     @property
-    def fps(self):
+    def fps(self) -> float:
         return self._get("clip_fps", ctypes.c_double)
 
     @property
-    def duration(self):
+    def duration(self) -> float:
         return self._get("clip_duration", ctypes.c_double)
 
     @property
-    def joint_count(self):
+    def joint_count(self) -> int:
         return self._get("clip_joint_count", ctypes.c_int32)
 
     @property
-    def report(self):
+    def report(self) -> str:
         return self._get("clip_report", ctypes.c_char_p).decode()
 
-    def sample_pose(self, time_s, playback=CLAMP):
+    def sample_pose(self, time_s: float, playback: int = CLAMP) -> Tuple[List[List[float]], List[List[float]]]:
         """([x, y, z, w] per joint, [x, y, z] per joint) at `time_s` seconds."""
         joints = self.joint_count
         rotations = (ctypes.c_float * (4 * joints))()
@@ -161,31 +164,31 @@ class Clip(Handle):
         return ([list(rotations[4 * j:4 * j + 4]) for j in range(joints)],
                 [list(translations[3 * j:3 * j + 3]) for j in range(joints)])
 
-    def export(self, path, animation_name=None):
+    def export(self, path: PathLike, animation_name: Optional[str] = None) -> None:
         options, _keep = _export_options(animation_name)
         check(_native.lib().clip_export_file(self, text(str(path)), ctypes.byref(options)))
 
-    def export_preview(self, path, frames=None):
+    def export_preview(self, path: PathLike, frames: Optional[Sequence[int]] = None) -> None:
         """A PNG of `frames` (default: four spread over the take) side by side."""
         frames = list(frames or [])
         array = (ctypes.c_int64 * len(frames))(*frames) if frames else None
         check(_native.lib().clip_export_preview_png(self, text(str(path)), array, len(frames)))
 
-    def encode_glb(self, animation_name=None):
+    def encode_glb(self, animation_name: Optional[str] = None) -> bytes:
         options, _keep = _export_options(animation_name)
         return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 
 def _retarget_options(mask, weight, base_clip):
-    options = _native.RetargetOptions()
-    _native.lib().retarget_options_init(ctypes.byref(options))
+    options = _native.new_struct(_native.RetargetOptions, "retarget_options_init")
     options.mask = text(mask)
     options.base_clip = text(base_clip)
     options.weight = weight
     return options
 
 
-def retarget(character, motion, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+def retarget(character: Character, motion: Motion, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
+             weight: float = 1.0, base_clip: Optional[str] = None) -> Clip:
     options = _retarget_options(mask, weight, base_clip)
     h = out_handle()
     check(_native.lib().retarget(character, retarget_map, motion, ctypes.byref(options), ctypes.byref(h)))
@@ -199,7 +202,8 @@ class PoseRetargeter(Handle):
 
     _destroy = "pose_retargeter_destroy"
 
-    def __init__(self, character, retarget_map=None, mask="full", weight=1.0, base_clip=None):
+    def __init__(self, character: Character, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
+                 weight: float = 1.0, base_clip: Optional[str] = None) -> None:
         options = _retarget_options(mask, weight, base_clip)
         h = out_handle()
         check(_native.lib().pose_retargeter_create(character, retarget_map, ctypes.byref(options), ctypes.byref(h)))
@@ -208,10 +212,10 @@ class PoseRetargeter(Handle):
         self._joints = self._get("pose_retargeter_joint_count", ctypes.c_int32)
 
     @property
-    def joint_count(self):
+    def joint_count(self) -> int:
         return self._joints
 
-    def apply(self, unit_dirs):
+    def apply(self, unit_dirs: Sequence[float]) -> Tuple[List[List[float]], List[List[float]]]:
         pose = (ctypes.c_float * len(unit_dirs))(*unit_dirs)
         rotations = (ctypes.c_float * (4 * self._joints))()
         translations = (ctypes.c_float * (3 * self._joints))()
@@ -221,5 +225,5 @@ class PoseRetargeter(Handle):
                 [list(translations[3 * j:3 * j + 3]) for j in range(self._joints)])
 
 
-def export_ted_bvh(motion, path):
+def export_ted_bvh(motion: Motion, path: PathLike) -> None:
     check(_native.lib().motion_export_ted_bvh(motion, text(str(path))))

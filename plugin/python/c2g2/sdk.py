@@ -1,10 +1,13 @@
 """Models, sessions and motions (c2g2.h)."""
+from __future__ import annotations
+
 import ctypes
 import json
 import types
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 from . import _native
-from ._handle import Handle, copy_array, floats, out_handle, text
+from ._handle import Handle, PathLike, copy_array, floats, out_handle, text
 from .errors import check
 
 SAMPLERS = {"ddpm": 0, "ddim": 1}
@@ -15,13 +18,13 @@ JSON, C2M = 0, 1
 ISAS = {"native": 0, "portable": 1, "avx2": 2, "avx512": 3}
 
 
-def _isa_id(isa):
+def _isa_id(isa: str) -> int:
     if isa not in ISAS:
         raise ValueError("isa must be one of %s, got %r" % (", ".join(ISAS), isa))
     return ISAS[isa]
 
 
-def kernel_isa(isa="native"):
+def kernel_isa(isa: str = "native") -> str:
     """The instruction set the fused kernels use under the cap `isa` on this CPU, $C2G2_ISA applied."""
     out = ctypes.c_int32()
     check(_native.lib().kernel_isa(_isa_id(isa), ctypes.byref(out)))
@@ -39,10 +42,11 @@ class RunOptions:
     keywords of Session.configure plus pin_radius; None keeps a field at its
     default (the pack's sampler_defaults, the model's guidance)."""
 
-    def __init__(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
-                 fast_kernels=None, pin_radius=None, isa=None):
-        self.struct = _native.RunOptions()
-        _native.lib().run_options_init(ctypes.byref(self.struct))
+    def __init__(self, sampler: Optional[str] = None, steps: Optional[int] = None, eta: Optional[float] = None,
+                 guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
+                 as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
+                 pin_radius: Optional[int] = None, isa: Optional[str] = None) -> None:
+        self.struct = _native.new_struct(_native.RunOptions, "run_options_init")
         fields = {"sampler": None if sampler is None else _sampler_id(sampler), "steps": steps, "ddim_eta": eta,
                   "guidance_scale": guidance, "seed": seed, "threads": threads,
                   "as_run": None if as_run is None else int(bool(as_run)),
@@ -62,11 +66,11 @@ def _run_options(options):
     return ctypes.byref(options.struct)
 
 
-def version():
+def version() -> str:
     return _native.lib().version_string().decode()
 
 
-def set_compute_threads(threads):
+def set_compute_threads(threads: int) -> None:
     check(_native.lib().set_compute_threads(threads))
 
 
@@ -76,13 +80,13 @@ class Model(Handle):
     _destroy = "model_destroy"
 
     @classmethod
-    def load(cls, pack_dir):
+    def load(cls, pack_dir: PathLike) -> Model:
         h = out_handle()
         check(_native.lib().model_load_from_file(text(str(pack_dir)), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def from_memory(cls, manifest_json, weights, label=None):
+    def from_memory(cls, manifest_json: Union[str, bytes], weights: bytes, label: Optional[str] = None) -> Model:
         h = out_handle()
         manifest = manifest_json.encode("utf-8") if isinstance(manifest_json, str) else bytes(manifest_json)
         weights = bytes(weights)
@@ -91,47 +95,46 @@ class Model(Handle):
         return cls(h.value)
 
     @property
-    def name(self):
+    def name(self) -> str:
         return self._get("model_name", ctypes.c_char_p).decode()
 
     @property
-    def skeleton(self):
+    def skeleton(self) -> str:
         return self._get("model_skeleton", ctypes.c_char_p).decode()
 
     @property
-    def fps(self):
+    def fps(self) -> float:
         return self._get("model_fps", ctypes.c_double)
 
     @property
-    def pose_dim(self):
+    def pose_dim(self) -> int:
         return self._get("model_pose_dim", ctypes.c_int32)
 
     @property
-    def seed_frame_count(self):
+    def seed_frame_count(self) -> int:
         return self._get("model_seed_frame_count", ctypes.c_int32)
 
     @property
-    def has_speaker_decoder(self):
+    def has_speaker_decoder(self) -> bool:
         return bool(self._get("model_has_speaker_decoder", ctypes.c_int32))
 
     @property
-    def guidance_scale(self):
+    def guidance_scale(self) -> float:
         return self._get("model_guidance_scale", ctypes.c_double)
 
     @property
-    def parameter_count(self):
+    def parameter_count(self) -> int:
         return self._get("model_parameter_count", ctypes.c_int64)
 
     @property
-    def manifest(self):
+    def manifest(self) -> Dict[str, Any]:
         """manifest.json as a dict."""
         return json.loads(self._get("model_manifest_json", ctypes.c_char_p).decode())
 
-    def option_limits(self):
+    def option_limits(self) -> types.SimpleNamespace:
         """Every run option's range and default for this model (c2g2_option_limits's fields;
         default_sampler as a name of SAMPLERS)."""
-        limits = _native.OptionLimits()
-        _native.lib().option_limits_init(ctypes.byref(limits))
+        limits = _native.new_struct(_native.OptionLimits, "option_limits_init")
         check(_native.lib().model_option_limits(self, ctypes.byref(limits)))
         values = {name: getattr(limits, name) for name, _ in limits._fields_ if name not in ("struct_size", "reserved")}
         names = {v: k for k, v in SAMPLERS.items()}
@@ -145,29 +148,30 @@ class Motion(Handle):
     _destroy = "motion_destroy"
 
     @classmethod
-    def create(cls, skeleton, dirs, frames, representation=UNIT, fps=15.0):
+    def create(cls, skeleton: str, dirs: Sequence[float], frames: int, representation: int = UNIT,
+               fps: float = 15.0) -> Motion:
         array, count = floats(dirs)
         h = out_handle()
         check(_native.lib().motion_create(text(skeleton), representation, fps, frames, array, count, ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def read(cls, path):
+    def read(cls, path: PathLike) -> Motion:
         h = out_handle()
         check(_native.lib().motion_read_file(text(str(path)), ctypes.byref(h)))
         return cls(h.value)
 
     @classmethod
-    def decode(cls, data, fmt=JSON):
+    def decode(cls, data: bytes, fmt: int = JSON) -> Motion:
         data = bytes(data)
         h = out_handle()
         check(_native.lib().motion_decode(data, len(data), fmt, ctypes.byref(h)))
         return cls(h.value)
 
-    def write(self, path, include_joints=False):
+    def write(self, path: PathLike, include_joints: bool = False) -> None:
         check(_native.lib().motion_write_file(self, text(str(path)), 1 if include_joints else 0))
 
-    def encode(self, fmt=JSON):
+    def encode(self, fmt: int = JSON) -> bytes:
         size = ctypes.c_size_t()
         check(_native.lib().motion_encode(self, fmt, None, 0, ctypes.byref(size)))
         buf = ctypes.create_string_buffer(size.value)
@@ -175,36 +179,36 @@ class Motion(Handle):
         return buf.raw[: size.value]
 
     @property
-    def frames(self):
+    def frames(self) -> int:
         return self._get("motion_frame_count", ctypes.c_int64)
 
     @property
-    def fps(self):
+    def fps(self) -> float:
         return self._get("motion_fps", ctypes.c_double)
 
     @property
-    def bone_count(self):
+    def bone_count(self) -> int:
         return self._get("motion_bone_count", ctypes.c_int32)
 
     @property
-    def representation(self):
+    def representation(self) -> int:
         return self._get("motion_representation", ctypes.c_int32)
 
     @property
-    def skeleton(self):
+    def skeleton(self) -> str:
         return self._get("motion_skeleton", ctypes.c_char_p).decode()
 
-    def dirs(self):
+    def dirs(self) -> List[float]:
         return copy_array("motion_copy_dirs", ctypes.c_float, self)
 
-    def joint_positions(self):
+    def joint_positions(self) -> List[float]:
         return copy_array("motion_copy_joint_positions", ctypes.c_float, self)
 
-    def joint_parents(self):
+    def joint_parents(self) -> List[int]:
         """Parent joint of each joint, -1 for the root."""
         return copy_array("motion_joint_parents", ctypes.c_int32, self)
 
-    def provenance(self, key):
+    def provenance(self, key: str) -> str:
         value = ctypes.c_char_p()
         check(_native.lib().motion_provenance(self, text(key), ctypes.byref(value)))
         return value.value.decode()
@@ -215,15 +219,17 @@ class Session(Handle):
 
     _destroy = "session_destroy"
 
-    def __init__(self, model):
+    def __init__(self, model: Model) -> None:
         h = out_handle()
         check(_native.lib().session_create(model, ctypes.byref(h)))
         super().__init__(h.value)
         self._model = model  # the C side keeps it alive too; this keeps the Python object
         self._progress = None  # the ctypes callback must outlive the runs
 
-    def configure(self, sampler=None, steps=None, eta=None, guidance=None, seed=None, threads=None, as_run=None,
-                  fast_kernels=None, isa=None):
+    def configure(self, sampler: Optional[str] = None, steps: Optional[int] = None, eta: Optional[float] = None,
+                  guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
+                  as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
+                  isa: Optional[str] = None) -> Session:
         lib = _native.lib()
         if sampler is not None:
             check(lib.session_set_sampler(self, _sampler_id(sampler)))
@@ -245,18 +251,18 @@ class Session(Handle):
             check(lib.session_set_isa(self, _isa_id(isa)))
         return self
 
-    def set_seed_poses(self, dirs):
+    def set_seed_poses(self, dirs: Optional[Sequence[float]]) -> None:
         array, count = floats(dirs) if dirs else (None, 0)
         check(_native.lib().session_set_seed_poses(self, array, count))
 
-    def set_reference(self, bone_vectors):
+    def set_reference(self, bone_vectors: Optional[Sequence[float]]) -> None:
         array, count = floats(bone_vectors) if bone_vectors else (None, 0)
         check(_native.lib().session_set_reference(self, array, count))
 
-    def set_reference_file(self, path, frame=0):
+    def set_reference_file(self, path: PathLike, frame: int = 0) -> None:
         check(_native.lib().session_set_reference_file(self, text(str(path)), frame))
 
-    def set_progress(self, callback):
+    def set_progress(self, callback: Optional[Callable[[int, int], bool]]) -> None:
         """callback(done, total) -> True to cancel; None removes it."""
         if callback is None:
             self._progress = None
@@ -265,24 +271,24 @@ class Session(Handle):
         self._progress = _native.PROGRESS_FN(lambda done, total, _user: 1 if callback(done, total) else 0)
         check(_native.lib().session_set_progress_callback(self, self._progress, None))
 
-    def set_speech_file(self, path):
+    def set_speech_file(self, path: PathLike) -> None:
         check(_native.lib().session_set_speech_file(self, text(str(path))))
 
-    def set_speech_encoded(self, data):
+    def set_speech_encoded(self, data: bytes) -> None:
         data = bytes(data)
         check(_native.lib().session_set_speech_encoded(self, data, len(data)))
 
-    def set_speech_samples(self, samples, sample_rate=16000, channels=1):
+    def set_speech_samples(self, samples: Sequence[float], sample_rate: int = 16000, channels: int = 1) -> None:
         array, count = floats(samples)
         check(_native.lib().session_set_speech_samples(self, array, count // channels, channels, sample_rate))
 
     @property
-    def take_frame_count(self):
+    def take_frame_count(self) -> int:
         n = ctypes.c_int64()
         check(_native.lib().session_take_frame_count(self, ctypes.byref(n)))
         return n.value
 
-    def generate(self, options=None):
+    def generate(self, options: Optional[RunOptions] = None) -> Tuple[Motion, Optional[Motion]]:
         """(unit Motion, real-length Motion or None); `options` (a RunOptions)
         replaces the configure()d options for this run only."""
         unit, real = out_handle(), out_handle()
@@ -290,41 +296,42 @@ class Session(Handle):
                                                           ctypes.byref(real)))
         return Motion(unit.value), (Motion(real.value) if real.value else None)
 
-    def inbetween(self, keep, begin, end, options=None):
+    def inbetween(self, keep: Motion, begin: int, end: int,
+                  options: Optional[RunOptions] = None) -> Tuple[Motion, Optional[Motion]]:
         unit, real = out_handle(), out_handle()
         check(_native.lib().session_inbetween_with_options(self, _run_options(options), keep, begin, end,
                                                            ctypes.byref(unit), ctypes.byref(real)))
         return Motion(unit.value), (Motion(real.value) if real.value else None)
 
-    def cancel(self):
+    def cancel(self) -> None:
         check(_native.lib().session_cancel(self))
 
-    def set_pin(self, frame, dirs):
+    def set_pin(self, frame: int, dirs: Sequence[float]) -> None:
         """Pins the take to `dirs` (pose_dim unit direction vectors) at `frame`."""
         array, count = floats(dirs)
         check(_native.lib().session_set_pin(self, frame, array, count))
 
-    def set_pin_from_motion(self, frame, motion, motion_frame):
+    def set_pin_from_motion(self, frame: int, motion: Motion, motion_frame: int) -> None:
         check(_native.lib().session_set_pin_from_motion(self, frame, motion, motion_frame))
 
-    def remove_pin(self, frame):
+    def remove_pin(self, frame: int) -> None:
         check(_native.lib().session_remove_pin(self, frame))
 
-    def clear_pins(self):
+    def clear_pins(self) -> None:
         check(_native.lib().session_clear_pins(self))
 
-    def pin_frames(self):
+    def pin_frames(self) -> List[int]:
         return copy_array("session_pin_frames", ctypes.c_int64, self)
 
-    def set_pin_radius(self, frames):
+    def set_pin_radius(self, frames: int) -> None:
         check(_native.lib().session_set_pin_radius(self, frames))
 
-    def speech(self):
+    def speech(self) -> List[float]:
         """The session's speech, 16 kHz mono samples."""
         return copy_array("session_copy_speech", ctypes.c_float, self)
 
 
-def detect_onsets(samples, sample_rate=16000):
+def detect_onsets(samples: Sequence[float], sample_rate: int = 16000) -> List[float]:
     """Onset times (seconds) of mono speech, as the BC metric detects them."""
     array, count = floats(samples)
     return copy_array("detect_onsets", ctypes.c_double, array, count, sample_rate)
@@ -342,11 +349,12 @@ class Stream(Handle):
 
     _destroy = "stream_destroy"
 
-    def __init__(self, model, lookahead=None, hop_frames=None, steps=None, seed=None, threads=None, worker=False,
-                 history=None, isa=None):
+    def __init__(self, model: Model, lookahead: Optional[float] = None, hop_frames: Optional[int] = None,
+                 steps: Optional[int] = None, seed: Optional[int] = None, threads: Optional[int] = None,
+                 worker: bool = False, history: Optional[float] = None,
+                 isa: Optional[str] = None) -> None:
         lib = _native.lib()
-        o = _native.StreamOptions()
-        lib.stream_options_init(ctypes.byref(o))
+        o = _native.new_struct(_native.StreamOptions, "stream_options_init")
         if lookahead is not None:
             o.lookahead_seconds = lookahead
         if hop_frames is not None:
@@ -368,57 +376,57 @@ class Stream(Handle):
         self._model = model
         self._pose_dim = model.pose_dim
 
-    def push(self, samples, sample_rate=16000, channels=1):
+    def push(self, samples: Sequence[float], sample_rate: int = 16000, channels: int = 1) -> None:
         """Float samples (interleaved when channels > 1)."""
         array, count = floats(samples)
         check(_native.lib().stream_push_float(self, array, count // channels, channels, sample_rate))
 
-    def end_speech(self):
+    def end_speech(self) -> None:
         check(_native.lib().stream_end_speech(self))
 
-    def insert_keyframe(self, seconds, dirs):
+    def insert_keyframe(self, seconds: float, dirs: Sequence[float]) -> None:
         """The stream passes exactly through `dirs` (pose_dim unit direction floats) at `seconds`."""
         array, count = floats(dirs)
         check(_native.lib().stream_insert_keyframe(self, seconds, array, count))
 
-    def insert_keyframe_from_motion(self, seconds, motion, motion_frame=0):
+    def insert_keyframe_from_motion(self, seconds: float, motion: Motion, motion_frame: int = 0) -> None:
         check(_native.lib().stream_insert_keyframe_from_motion(self, seconds, motion, motion_frame))
 
-    def start_from(self, dirs):
+    def start_from(self, dirs: Sequence[float]) -> None:
         """The line starts from these poses (1 to 4 poses of pose_dim unit direction floats, flat): before the first
         frames are computed."""
         array, count = floats(dirs)
         check(_native.lib().stream_start_from(self, array, count))
 
-    def reset(self):
+    def reset(self) -> None:
         check(_native.lib().stream_reset(self))
 
-    def process(self):
+    def process(self) -> int:
         """Computes the hops that are due; returns the frames ready."""
         n = ctypes.c_int64()
         check(_native.lib().stream_process(self, ctypes.byref(n)))
         return n.value
 
     @property
-    def frames_ready(self):
+    def frames_ready(self) -> int:
         return self._get("stream_frames_ready", ctypes.c_int64)
 
     @property
-    def finished(self):
+    def finished(self) -> bool:
         return bool(self._get("stream_finished", ctypes.c_int32))
 
     @property
-    def latency(self):
+    def latency(self) -> float:
         """The longest wait in seconds from a sample to its pose, compute time aside."""
         return self._get("stream_latency_seconds", ctypes.c_double)
 
-    def read_frame(self, frame):
+    def read_frame(self, frame: int) -> List[float]:
         return self._read("stream_read_frame", ctypes.c_int64(frame))
 
-    def read_time(self, seconds):
+    def read_time(self, seconds: float) -> List[float]:
         return self._read("stream_read_time", ctypes.c_double(seconds))
 
-    def events(self):
+    def events(self) -> List[Tuple[str, float]]:
         """The events not taken yet, oldest first: [("stroke" or "speech_onset", seconds), ...]."""
         out = []
         has, kind, seconds = ctypes.c_int32(), ctypes.c_int32(), ctypes.c_double()

@@ -68,6 +68,15 @@ class WithoutModel(unittest.TestCase):
             m.write(os.path.join(d, "take.c2m"))
             self.assertEqual(c2g2.Motion.read(os.path.join(d, "take.c2m")).dirs(), m.dirs())
 
+    def test_structs_keep_their_own_size_when_the_library_writes_more(self):
+        # A binding older than the library declares fewer fields than *_init writes.
+        class OlderRunOptions(ctypes.Structure):
+            _fields_ = c2g2._native.RunOptions._fields_[:4]
+
+        o = c2g2._native.new_struct(OlderRunOptions, "run_options_init")
+        self.assertEqual(o.struct_size, ctypes.sizeof(OlderRunOptions))
+        self.assertEqual((o.sampler, o.threads), (-1, -1))
+
     def test_closed_handles_are_refused_in_python(self):
         m = swaying_motion()
         m.close()
