@@ -13,7 +13,9 @@
 #include "gltf/gltf_character.h"
 #include "gltf/gltf_document.h"
 #include "mannequin/mannequin.h"
+#include "io/atomic_file.h"
 #include "run_command.h"
+#include "schema_validation.h"
 #include "spoken_speech.h"
 #include "test_paths.h"
 
@@ -65,6 +67,16 @@ TEST_F(GenerateCharacter, WritesTheAnimatedMannequinAndAPreview) {
   EXPECT_LE(previous, back.clips[0].duration);
 }
 
+// The detection report beside the animated character, as c2g2 retarget writes it.
+TEST_F(GenerateCharacter, WritesHowTheMapWasFoundWhenAsked) {
+  const std::string out = *work_ + "/reported.glb", report_path = *work_ + "/reported_map.json";
+  const test::CommandRun r = generate("--out " + out + " --report " + report_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json report = nlohmann::json::parse(read_file(report_path, 1 << 22));
+  EXPECT_EQ(test::schema_errors("retarget_report.schema.json", report), std::vector<std::string>{});
+  EXPECT_TRUE(fs::exists(out));
+}
+
 // A user's .glb that already has a clip: the mannequin animated once, then
 // animated again as a user's character, keeps its clip and gains ours.
 TEST_F(GenerateCharacter, AnimatesAUsersCharacterAndKeepsItsClips) {
@@ -94,7 +106,8 @@ TEST_F(GenerateCharacter, CharacterProblemsFailBeforeSampling) {
   write_gltf_document(character, mannequin_document());
   r = generate("--character " + character + " --out " + *work_ + "/x.json");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("--character and --preview need a .glb, .gltf or .bvh --out"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--character, --preview and --report need a .glb, .gltf or .bvh --out"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(*work_ + "/x.glb"));
   EXPECT_FALSE(fs::exists(*work_ + "/x.json"));
 }

@@ -22,7 +22,7 @@ namespace {
 
 // Unset options take the model pack's sampler_defaults.
 struct GenerateArgs {
-  std::string model, audio, text, out, reference, seed_poses, inbetween, keep, character, preview;
+  std::string model, audio, text, out, reference, seed_poses, inbetween, keep, character, preview, report;
   std::optional<std::string> sampler;
   std::vector<std::string> pins;
   int64_t pin_radius = kDefaultPinRadius;
@@ -91,10 +91,10 @@ void from_file(const std::string& path, Set&& set) {
 }
 
 void run_generate(const GenerateArgs& a) {
-  const TakeOutput output{a.out, a.character, "", a.preview, a.allow_outside_uris, a.joints};
+  const TakeOutput output{a.out, a.character, "", a.preview, a.allow_outside_uris, a.joints, a.report};
   const bool animate = output.animates();
-  if (!animate && (!a.character.empty() || !a.preview.empty()))
-    fail(ErrorCode::kInvalidArgument, "--character and --preview need a .glb, .gltf or .bvh --out");
+  if (!animate && (!a.character.empty() || !a.preview.empty() || !a.report.empty()))
+    fail(ErrorCode::kInvalidArgument, "--character, --preview and --report need a .glb, .gltf or .bvh --out");
   // A bad character or output location fails before the sampling.
   check_take_output(output);
   if (a.audio.empty() == a.text.empty()) fail(ErrorCode::kInvalidArgument, "give exactly one of --audio FILE and --text TEXT");
@@ -157,6 +157,9 @@ void add_generate_command(CLI::App& app) {
   add_speech_options(*cmd, a->model, a->audio, a->text);
   add_output_options(*cmd, a->out, a->character, a->allow_outside_uris);
   cmd->add_option("--preview", a->preview, "With a character output: also a PNG preview of four frames");
+  cmd->add_option("--report", a->report,
+                  "With a character output: also how the map was found and bound, as JSON "
+                  "(assets_schema/retarget_report.schema.json)");
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
   cmd->add_option("--sampler", a->sampler, "ddpm (official) or ddim (fast) (default: the model's)")
       ->check(CLI::IsMember({"ddpm", "ddim"}));

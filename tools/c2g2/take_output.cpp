@@ -17,6 +17,7 @@ RetargetJob retarget_job(const TakeOutput& output) {
   job.map_file = output.map_file;
   job.out = output.out;
   job.preview = output.preview;
+  job.report = output.report;
   return job;
 }
 

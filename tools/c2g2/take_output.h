@@ -37,6 +37,7 @@ struct TakeOutput {
   std::string preview;    // with a character output: a PNG of four frames
   bool allow_outside_uris = false;
   bool joints = false;  // with a motion output: joint positions too
+  std::string report;   // with a character output: how the map was found and bound, as JSON
   bool animates() const;
 };
 
