@@ -28,7 +28,10 @@ C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_retarget_options) == 32 || sizeof(void*) != 
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, struct_size) == 0, export_struct_size);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, reserved) == 4, export_reserved);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, animation_name) == 8 || sizeof(void*) != 8, export_name);
-C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_export_options) == 16 || sizeof(void*) != 8, export_sizeof);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, markers) == 16 || sizeof(void*) != 8, export_markers);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, marker_count) == 24 || sizeof(void*) != 8, export_marker_count);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_export_options) == 32 || sizeof(void*) != 8, export_sizeof);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_marker) == 24 || sizeof(void*) != 8, marker_sizeof);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, struct_size) == 0, run_struct_size);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, sampler) == 8, run_sampler);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, threads) == 12, run_threads);

@@ -388,6 +388,10 @@ TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
   c2g2_export_options e;
   c2g2_export_options_init(&e);
   e.animation_name = "talking";
+  // A live stream's events, given out of order: they are written by time.
+  const c2g2_marker markers[3] = {{0.8, "stroke", nullptr}, {0.2, "speech_onset", ""}, {0.5, "cue", "shrug"}};
+  e.markers = markers;
+  e.marker_count = 3;
   ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.glb").c_str(), &e));
   ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.gltf").c_str(), nullptr));
   ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/hero.BVH").c_str(), nullptr));
@@ -396,6 +400,38 @@ TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
   EXPECT_EQ(glb.substr(0, 4), "glTF");
   EXPECT_NE(glb.find("\"talking\""), std::string::npos);
   EXPECT_NE(read_bytes(dir + "/hero.gltf").find("\"c2g2_gestures\""), std::string::npos);
+  EXPECT_EQ(read_bytes(dir + "/hero.gltf").find("c2g2_markers"), std::string::npos);  // none given
+  const size_t onset = glb.find("\"speech_onset\""), cue = glb.find("\"shrug\""), stroke = glb.find("\"stroke\"");
+  ASSERT_NE(glb.find("\"c2g2_markers\""), std::string::npos);
+  ASSERT_NE(onset, std::string::npos);
+  ASSERT_NE(cue, std::string::npos);
+  ASSERT_NE(stroke, std::string::npos);
+  EXPECT_LT(onset, cue);
+  EXPECT_LT(cue, stroke);
+  // Bad markers are refused naming the one at fault, and nothing is written.
+  const std::string long_kind(300, 'k');
+  const c2g2_marker bad_markers[4] = {{-1.0, "stroke", nullptr}, {NAN, "stroke", nullptr}, {1.0, "", nullptr},
+                              {1.0, long_kind.c_str(), nullptr}};
+  for (int i = 0; i < 4; ++i) {
+    c2g2_export_options b = e;
+    b.markers = &bad_markers[i];
+    b.marker_count = 1;
+    EXPECT_EQ(c2g2_clip_export_file(clip, (dir + "/bad.glb").c_str(), &b), C2G2_INVALID_ARGUMENT) << i;
+    EXPECT_NE(std::string(c2g2_last_error_message()).find("options->markers[0]"), std::string::npos)
+        << c2g2_last_error_message();
+  }
+  c2g2_export_options many = e;
+  many.marker_count = 100001;
+  EXPECT_EQ(c2g2_clip_export_file(clip, (dir + "/bad.glb").c_str(), &many), C2G2_INVALID_ARGUMENT);
+  many.markers = nullptr;
+  many.marker_count = 2;
+  EXPECT_EQ(c2g2_clip_export_file(clip, (dir + "/bad.glb").c_str(), &many), C2G2_INVALID_ARGUMENT);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad.glb"));
+  // An older, smaller struct exports without markers.
+  c2g2_export_options old = e;
+  old.struct_size = offsetof(c2g2_export_options, markers);
+  ASSERT_C2G2_OK(c2g2_clip_export_file(clip, (dir + "/old.glb").c_str(), &old));
+  EXPECT_EQ(read_bytes(dir + "/old.glb").find("c2g2_markers"), std::string::npos);
   EXPECT_EQ(read_bytes(dir + "/hero.BVH").substr(0, 9), "HIERARCHY");
   EXPECT_EQ(read_bytes(dir + "/ted.bvh").substr(0, 9), "HIERARCHY");
 

@@ -86,5 +86,12 @@ int main(void) {
   FIELD(c2g2_export_options, struct_size);
   FIELD(c2g2_export_options, reserved);
   FIELD(c2g2_export_options, animation_name);
+  FIELD(c2g2_export_options, markers);
+  FIELD(c2g2_export_options, marker_count);
+
+  STRUCT(c2g2_marker);
+  FIELD(c2g2_marker, seconds);
+  FIELD(c2g2_marker, kind);
+  FIELD(c2g2_marker, label);
   return 0;
 }

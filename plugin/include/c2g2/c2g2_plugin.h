@@ -187,10 +187,23 @@ C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* char
 
 /* ---- Export ------------------------------------------------------------- */
 
+/* A named instant of an exported animation: a live stream's event
+ * (c2g2_stream_poll_event: "stroke", "speech_onset"), a dialogue cue. */
+typedef struct c2g2_marker {
+  double seconds;    /* from the animation's first frame: finite, 0 .. 24 h */
+  const char* kind;  /* a word, 1 to 256 bytes of UTF-8 */
+  const char* label; /* free text up to 256 bytes; NULL or "": none */
+} c2g2_marker;
+
 typedef struct c2g2_export_options {
   uint32_t struct_size;       /* sizeof(c2g2_export_options) */
   uint32_t reserved;          /* 0 */
   const char* animation_name; /* glTF animation name; NULL: "c2g2_gestures" */
+  /* Markers written into the animation's extras ("c2g2_markers", sorted by
+   * time; glTF and glb only): marker_count of them at `markers` (NULL with
+   * 0), at most 100000. */
+  const c2g2_marker* markers;
+  size_t marker_count;
 } c2g2_export_options;
 
 C2G2_API void c2g2_export_options_init(c2g2_export_options* options);

@@ -101,11 +101,21 @@ class RetargetOptions(ctypes.Structure):
     ]
 
 
+class Marker(ctypes.Structure):
+    _fields_ = [
+        ("seconds", ctypes.c_double),
+        ("kind", ctypes.c_char_p),
+        ("label", ctypes.c_char_p),
+    ]
+
+
 class ExportOptions(ctypes.Structure):
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("reserved", ctypes.c_uint32),
         ("animation_name", ctypes.c_char_p),
+        ("markers", ctypes.POINTER(Marker)),
+        ("marker_count", ctypes.c_size_t),
     ]
 
 

@@ -119,10 +119,21 @@ class RetargetMap(Handle):
         return json.loads(copy_bytes("retarget_map_detection_report", self).rstrip(b"\0").decode("utf-8"))
 
 
-def _export_options(animation_name):
+def _export_options(animation_name, markers=None):
+    """The options and what must outlive them. `markers`: (kind, seconds) or (kind, seconds, label) items, as
+    Stream.events() gives them."""
     options = _native.new_struct(_native.ExportOptions, "export_options_init")
-    keep = text(animation_name)
-    options.animation_name = keep
+    keep = [text(animation_name)]
+    options.animation_name = keep[0]
+    items = list(markers or [])
+    if items:
+        array = (_native.Marker * len(items))()
+        for slot, item in zip(array, items):
+            slot.kind, slot.seconds = text(item[0]), float(item[1])
+            slot.label = text(item[2]) if len(item) > 2 else None
+        keep.append(array)
+        options.markers = ctypes.cast(array, ctypes.POINTER(_native.Marker))
+        options.marker_count = len(items)
     return options, keep
 
 
@@ -164,8 +175,10 @@ class Clip(Handle):
         return ([list(rotations[4 * j:4 * j + 4]) for j in range(joints)],
                 [list(translations[3 * j:3 * j + 3]) for j in range(joints)])
 
-    def export(self, path: PathLike, animation_name: Optional[str] = None) -> None:
-        options, _keep = _export_options(animation_name)
+    def export(self, path: PathLike, animation_name: Optional[str] = None,
+               markers: Optional[Sequence[Sequence[Any]]] = None) -> None:
+        """`markers`: (kind, seconds[, label]) items written into the animation's extras, e.g. Stream.events()."""
+        options, _keep = _export_options(animation_name, markers)
         check(_native.lib().clip_export_file(self, text(str(path)), ctypes.byref(options)))
 
     def export_preview(self, path: PathLike, frames: Optional[Sequence[int]] = None) -> None:
@@ -174,8 +187,9 @@ class Clip(Handle):
         array = (ctypes.c_int64 * len(frames))(*frames) if frames else None
         check(_native.lib().clip_export_preview_png(self, text(str(path)), array, len(frames)))
 
-    def encode_glb(self, animation_name: Optional[str] = None) -> bytes:
-        options, _keep = _export_options(animation_name)
+    def encode_glb(self, animation_name: Optional[str] = None,
+                   markers: Optional[Sequence[Sequence[Any]]] = None) -> bytes:
+        options, _keep = _export_options(animation_name, markers)
         return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 

@@ -103,6 +103,12 @@ class WithoutModel(unittest.TestCase):
         for a, b in zip(rotations, looped):
             self.assertAlmostEqual(abs(sum(x * y for x, y in zip(a, b))), 1.0, places=5)
         glb = clip.encode_glb("wave")
+        marked = clip.encode_glb("wave", markers=[("stroke", 0.5), ("speech_onset", 0.1, "hello")])
+        self.assertNotIn(b"c2g2_markers", glb)
+        self.assertIn(b"c2g2_markers", marked)
+        self.assertLess(marked.index(b"speech_onset"), marked.index(b'"stroke"'))
+        with self.assertRaises(c2g2.C2g2Error):
+            clip.encode_glb("wave", markers=[("", 0.5)])
         self.assertEqual(glb[:4], b"glTF")
         self.assertEqual(c2g2.Character.from_glb(glb, "exported").clip_names(), ["wave"])
         with tempfile.TemporaryDirectory() as d:

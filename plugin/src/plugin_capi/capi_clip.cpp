@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "bvh/bvh_export.h"
 #include "c2g2/c2g2_plugin.h"
@@ -12,6 +13,7 @@
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "capi/capi_structs.h"
+#include "core/limits.h"
 #include "plugin_capi/capi_retarget_common.h"
 #include "plugin_capi/plugin_handles.h"
 #include "gltf/gltf_animation_export.h"
@@ -26,6 +28,32 @@ using namespace c2g2::capi;
 
 namespace {
 
+// A marker's kind or label, bounded before it is read further.
+std::string marker_text(const char* text, const std::string& what) {
+  const size_t length = strnlen(text, kMaxMarkerTextBytes + 1);
+  if (length > kMaxMarkerTextBytes)
+    fail(ErrorCode::kInvalidArgument, what + " is longer than " + std::to_string(kMaxMarkerTextBytes) + " bytes");
+  return std::string(text, length);
+}
+
+std::vector<TimelineMarker> markers_from(const c2g2_marker* markers, size_t count) {
+  if (count > kMaxExportMarkers)
+    fail(ErrorCode::kInvalidArgument, "options->marker_count " + std::to_string(count) + " is more than " +
+                                          std::to_string(kMaxExportMarkers));
+  if (count > 0 && !markers) fail(ErrorCode::kInvalidArgument, "options->markers is NULL with a marker_count");
+  std::vector<TimelineMarker> out;
+  for (size_t i = 0; i < count; ++i) {
+    const c2g2_marker& m = markers[i];
+    const std::string what = "options->markers[" + std::to_string(i) + "]";
+    if (!(m.seconds >= 0.0 && m.seconds <= kMaxMarkerSeconds))
+      fail(ErrorCode::kInvalidArgument, what + ".seconds is not a time in 0 .. 24 h");
+    if (!m.kind || !*m.kind) fail(ErrorCode::kInvalidArgument, what + ".kind is empty");
+    out.push_back({m.seconds, marker_text(m.kind, what + ".kind"), m.label ? marker_text(m.label, what + ".label") : ""});
+  }
+  sort_markers_by_time(out);
+  return out;
+}
+
 AnimationExportOptions export_options_from(const c2g2_export_options* given) {
   AnimationExportOptions o;
   if (!given) return o;
@@ -34,6 +62,7 @@ AnimationExportOptions export_options_from(const c2g2_export_options* given) {
   const c2g2_export_options e = read_struct(*given, defaults, C2G2_STRUCT_EXPORT_OPTIONS, "options");
   if (e.animation_name) o.name = e.animation_name;
   if (o.name.empty()) fail(ErrorCode::kInvalidArgument, "options->animation_name is empty");
+  o.markers = markers_from(e.markers, e.marker_count);
   return o;
 }
 

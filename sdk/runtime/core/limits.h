@@ -32,6 +32,10 @@ constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the 
 constexpr int64_t kMaxStreamStartFrames = 4;       // start poses a stream continues from (the model's seed)
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
+// Markers an exported animation takes from a caller (c2g2_export_options).
+constexpr size_t kMaxExportMarkers = 100000;
+constexpr size_t kMaxMarkerTextBytes = 256;    // a marker's kind or label
+constexpr double kMaxMarkerSeconds = 24 * 3600.0;
 // Poses stay readable this long after they were emitted.
 constexpr double kMinStreamHistorySeconds = 3.0;
 constexpr double kMaxStreamHistorySeconds = 24 * 3600.0;

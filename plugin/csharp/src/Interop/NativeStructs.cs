@@ -137,11 +137,21 @@ namespace C2g2.Interop
         public uint StructSize;
         public uint Reserved;
         public IntPtr AnimationName;
+        public IntPtr Markers;  // NativeMarker[MarkerCount]
+        public UIntPtr MarkerCount;
 
         public static NativeExportOptions Create()
         {
             return StructDefaults.Of<NativeExportOptions>(NativeMethods.c2g2_export_options_init);
         }
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    public struct NativeMarker
+    {
+        public double Seconds;
+        public IntPtr Kind;   // UTF-8
+        public IntPtr Label;  // UTF-8, or IntPtr.Zero
     }
 
     internal static class StructDefaults
