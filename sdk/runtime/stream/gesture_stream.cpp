@@ -88,7 +88,6 @@ void GestureStream::reset() {
     latent_history_.clear();
     history_first_ = emitted_ = 0;
     provisional_.assign(size_t(kWindowFrames * pose_dim_), 0.0f);
-    first_hop_ = true;
     before_pose_.assign(size_t(pose_dim_), 0.0f);
     before_latent_ = sampler_->rest_latent();
     keyframes_.clear();
@@ -194,7 +193,7 @@ bool GestureStream::run_hop() {
     const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
     std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
     // The first hop blends out of the rest pose, more briefly: the speech may start at once.
-    const int64_t blend = first_hop_ ? kStreamStartBlendFrames : kStreamBlendFrames;
+    const int64_t blend = stats_.hops == 0 ? kStreamStartBlendFrames : kStreamBlendFrames;
     for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
       const float w = fresh_weight(i, blend);
       for (int64_t k = 0; k < pose_dim_; ++k) {
@@ -204,7 +203,6 @@ bool GestureStream::run_hop() {
     }
     hit_keyframes(hop.window, fresh);
     provisional_.clear();
-    first_hop_ = false;
     for (int64_t j = known; j < kWindowFrames; ++j) {
       const int64_t i = j - known;
       std::vector<float>& target = i < emit ? history_ : provisional_;
@@ -295,10 +293,15 @@ std::optional<StreamEvent> GestureStream::poll_event() {
   return event;
 }
 
-void GestureStream::insert_keyframe(int64_t frame, const std::vector<float>& unit_pose) {
-  check_pin_pose(model_->manifest(), unit_pose, "the keyframe at frame " + std::to_string(frame));
+std::vector<float> GestureStream::model_space_pose(const std::vector<float>& unit_pose, const std::string& name) const {
+  check_pin_pose(model_->manifest(), unit_pose, name);
   std::vector<float> pose(unit_pose.size());
   for (size_t k = 0; k < pose.size(); ++k) pose[k] = unit_pose[k] - mean_[k];
+  return pose;
+}
+
+void GestureStream::insert_keyframe(int64_t frame, const std::vector<float>& unit_pose) {
+  std::vector<float> pose = model_space_pose(unit_pose, "the keyframe at frame " + std::to_string(frame));
   std::lock_guard<std::mutex> lock(mutex_);
   if (frame < emitted_)
     fail(ErrorCode::kInvalidArgument, "the keyframe at frame " + std::to_string(frame) + " (" +
@@ -317,11 +320,12 @@ void GestureStream::start_from(const std::vector<float>& unit_frames) {
     fail(ErrorCode::kInvalidArgument, "a stream starts from 1 .. " + std::to_string(kMaxStreamStartFrames) +
                                           " poses of " + std::to_string(pose_dim_) + " floats each, not " +
                                           std::to_string(unit_frames.size()) + " floats");
-  std::vector<float> frames(unit_frames.size());
+  std::vector<float> frames;
   for (int64_t f = 0; f < count; ++f) {
     const auto from = unit_frames.begin() + f * pose_dim_;
-    check_pin_pose(model_->manifest(), std::vector<float>(from, from + pose_dim_), "start pose " + std::to_string(f));
-    for (int64_t k = 0; k < pose_dim_; ++k) frames[size_t(f * pose_dim_ + k)] = from[k] - mean_[size_t(k)];
+    const std::vector<float> pose =
+        model_space_pose(std::vector<float>(from, from + pose_dim_), "start pose " + std::to_string(f));
+    frames.insert(frames.end(), pose.begin(), pose.end());
   }
   // The start frames' latents as the encoder sees them after the first one held.
   std::vector<float> window(size_t(kWindowFrames * pose_dim_));
@@ -331,7 +335,7 @@ void GestureStream::start_from(const std::vector<float>& unit_frames) {
   }
   const std::vector<float> latents = sampler_->encode(window);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!first_hop_ || emitted_ > 0)
+  if (emitted_ > 0)
     fail(ErrorCode::kInvalidArgument, "start poses go before the stream's first frames are computed (" +
                                           std::to_string(emitted_) + " are): reset() first");
   before_pose_.assign(frames.begin(), frames.begin() + pose_dim_);

@@ -26,6 +26,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -144,6 +145,8 @@ class GestureStream {
   void push_event_locked(StreamEvent event);
   // Moves the new frames (the window's rows from `known` on) through its keyframes.
   void hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const;
+  // A pose's unit direction vectors checked as a keyframe's and the mean pose taken off.
+  std::vector<float> model_space_pose(const std::vector<float>& unit_pose, const std::string& name) const;
   void check_worker_locked() const;  // throws why the worker stopped, if it did
   [[noreturn]] void fail_not_ready(int64_t frame, const std::string& what) const;
 
@@ -165,7 +168,6 @@ class GestureStream {
   // The last hop's guess of the frames after emitted_; a stream starts from
   // the rest pose (or its start poses, held), so its first frames blend out of it.
   std::vector<float> provisional_;
-  bool first_hop_ = true;
   // What the frames before the stream hold: the rest pose, or the first start pose.
   std::vector<float> before_pose_;    // model space
   std::vector<float> before_latent_;  // its latent
