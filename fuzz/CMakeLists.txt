@@ -33,6 +33,7 @@ set(plugin ${PROJECT_SOURCE_DIR}/plugin/src)
 set(viewer ${PROJECT_SOURCE_DIR}/viewer/src)
 add_library(c2g2_fuzz_readers STATIC
   ${runtime}/io/model_pack_manifest.cpp
+  ${runtime}/io/mapped_file.cpp
   ${runtime}/io/safetensors.cpp
   ${runtime}/motion/bone_vector_check.cpp
   ${runtime}/motion/crc32.cpp
@@ -55,6 +56,9 @@ add_library(c2g2_fuzz_readers STATIC
   ${runtime}/audio/speech_converter.cpp
   ${runtime}/audio/waveform.cpp
   ${runtime}/sampler/generation_plan.cpp
+  ${runtime}/sampler/isa_setting.cpp
+  ${runtime}/sampler/kernels/kernel_set.cpp
+  ${runtime}/sampler/kernels/portable_kernels.cpp
   ${offline}/dataset/clip_dataset.cpp
   ${offline}/dataset/mean_dir_vec.cpp
   ${offline}/mocap/bvh_reader.cpp

@@ -25,10 +25,22 @@ else
   shift || true
 fi
 
+# Quiet when it works; the build's own output when it does not.
+quiet() {
+  local log
+  log=$(mktemp)
+  if ! "$@" >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    echo "tools/fuzz.sh: '$*' failed" >&2
+    rm -f "$log"
+    return 1
+  fi
+  rm -f "$log"
+}
 if [[ ! -f $build/build.ninja ]]; then
-  CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DC2G2_BUILD_FUZZERS=ON >/dev/null
+  quiet env CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DC2G2_BUILD_FUZZERS=ON
 fi
-nice -n 5 cmake --build "$build" --parallel "$(nproc)" >/dev/null
+quiet nice -n 5 cmake --build "$build" --parallel "$(nproc)"
 [[ $corpus == "$build/smoke" ]] && rm -rf "$corpus"
 "$build/bin/c2g2-fuzz-seeds" . "$corpus"
 
