@@ -15,9 +15,11 @@
 
 The library comes from C2G2_LIBRARY (a path to libc2g2.so), beside the
 package, the checkout's build tree or the system loader's search path
-(c2g2._native.library_path()). Failing calls raise C2g2Error with the
+(c2g2._native.library_path()), unless c2g2.load_library(path) chose one
+first. Failing calls raise C2g2Error with the
 library's message.
 """
+from ._native import load_library
 from .errors import C2g2Error, CancelledError, NotReadyError
 from .plugin import CLAMP, LOOP, Character, Clip, PoseRetargeter, RetargetMap, export_ted_bvh, retarget, retarget_presets
 from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, Stream, detect_onsets,
@@ -26,5 +28,5 @@ from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Sessi
 __all__ = [
     "C2g2Error", "CancelledError", "NotReadyError", "CLAMP", "LOOP", "Character", "Clip", "PoseRetargeter", "RetargetMap", "export_ted_bvh", "retarget",
     "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "Stream",
-    "detect_onsets", "kernel_isa", "set_compute_threads", "version",
+    "detect_onsets", "kernel_isa", "load_library", "set_compute_threads", "version",
 ]

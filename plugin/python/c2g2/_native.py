@@ -340,6 +340,37 @@ def new_struct(struct_type, init_function):
     return value
 
 
+def load_library(path):
+    """Loads and ABI-checks the library at `path` now, instead of searching on first use (a host such as a
+    Blender add-on that has its own setting). OSError when that file is no usable libc2g2, or when another
+    file is already loaded: a process keeps the first library it loads."""
+    global _lib
+    path = os.path.abspath(path)
+    if _lib is not None:
+        if os.path.realpath(_lib.path) != os.path.realpath(path):
+            raise OSError("%s is loaded already; restart the program to use %s" % (_lib.path, path))
+        return _lib
+    if not os.path.isfile(path):
+        raise OSError("%s: no such file (the path of libc2g2 was expected)" % path)
+    _lib = _checked(path)
+    return _lib
+
+
+def _checked(path):
+    """The library at `path`, with what C2G2_CHECK_ABI() checks for a C program: the version and every struct."""
+    loaded = _Library(path)
+    status = loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader))
+    for struct_id, struct in ((STRUCT_RUN_OPTIONS, RunOptions), (STRUCT_OPTION_LIMITS, OptionLimits),
+                              (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions),
+                              (STRUCT_CHARACTER_LOAD_OPTIONS, CharacterLoadOptions),
+                              (STRUCT_STREAM_OPTIONS, StreamOptions)):
+        if status == 0:
+            status = loaded.check_struct_size(struct_id, ctypes.sizeof(struct))
+    if status != 0:
+        raise OSError("%s: %s" % (path, loaded.last_error_message().decode("utf-8", "replace")))
+    return loaded
+
+
 def lib():
     """The library, loaded and ABI-checked on first use (OSError when absent)."""
     global _lib
@@ -348,16 +379,5 @@ def lib():
         if not path:
             raise OSError("libc2g2 not found: set C2G2_LIBRARY to the path of libc2g2.so, or put the library beside "
                           "the c2g2 package (%s) or on the system loader's path" % _PACKAGE_DIR)
-        loaded = _Library(path)
-        # What C2G2_CHECK_ABI() checks for a C program: the version and every struct.
-        status = loaded.check_abi(ABI_VERSION, ctypes.sizeof(ModelReader))
-        for struct_id, struct in ((STRUCT_RUN_OPTIONS, RunOptions), (STRUCT_OPTION_LIMITS, OptionLimits),
-                                  (STRUCT_RETARGET_OPTIONS, RetargetOptions), (STRUCT_EXPORT_OPTIONS, ExportOptions),
-                                  (STRUCT_CHARACTER_LOAD_OPTIONS, CharacterLoadOptions),
-                                  (STRUCT_STREAM_OPTIONS, StreamOptions)):
-            if status == 0:
-                status = loaded.check_struct_size(struct_id, ctypes.sizeof(struct))
-        if status != 0:
-            raise OSError("%s: %s" % (path, loaded.last_error_message().decode("utf-8", "replace")))
-        _lib = loaded
+        _lib = _checked(path)
     return _lib
