@@ -70,6 +70,21 @@ if(C2G2_WHEEL_PYTHON)
                             --library $<TARGET_FILE:c2g2_capi>
                     DEPENDS c2g2_capi COMMENT "Python wheel with libc2g2" VERBATIM)
 endif()
+# build/plugin/blender/c2g2_blender.zip, built with `all`: the Blender add-on
+# (Preferences > Add-ons > Install), which finds this build's libc2g2 and
+# models/default unless told otherwise (plugin/blender/make_addon_zip.py).
+if(C2G2_WHEEL_PYTHON)
+  file(GLOB c2g2_addon_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blender/c2g2/*.py
+                                                ${CMAKE_CURRENT_SOURCE_DIR}/python/c2g2/*.py)
+  set(C2G2_BLENDER_ADDON_ZIP ${CMAKE_CURRENT_BINARY_DIR}/blender/c2g2_blender.zip CACHE INTERNAL "")
+  add_custom_command(OUTPUT ${C2G2_BLENDER_ADDON_ZIP}
+                     COMMAND ${C2G2_WHEEL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/blender/make_addon_zip.py
+                             --out ${C2G2_BLENDER_ADDON_ZIP} --library $<TARGET_FILE:c2g2_capi>
+                             --model ${PROJECT_SOURCE_DIR}/models/default
+                     DEPENDS ${c2g2_addon_sources} ${CMAKE_CURRENT_SOURCE_DIR}/blender/make_addon_zip.py
+                     COMMENT "Blender add-on zip" VERBATIM)
+  add_custom_target(c2g2_blender_addon ALL DEPENDS ${C2G2_BLENDER_ADDON_ZIP})
+endif()
 add_custom_target(c2g2_unity_package
                   COMMAND ${CMAKE_COMMAND} -DOUT=${PROJECT_BINARY_DIR}/unity -DLIBRARY=$<TARGET_FILE:c2g2_capi>
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/csharp/unity/assemble_package.cmake

@@ -1,7 +1,8 @@
 # Test suite. Labels: unit (fast, no data), golden (needs ../shared/golden),
 # assets (needs ../shared/assets), slow (more than about 10 s on two cores),
 # tool (runs an executable); the viewer's tests are labelled viewer, the C#
-# binding's csharp and the installed Python package's python. Without
+# binding's csharp, the installed Python package's python and the Blender
+# add-on's blender. Without
 # ../shared only the golden and assets tests skip: every other test makes
 # its own speech (tests/support/spoken_speech.h, test_data.h), uses the
 # built-in mannequin for a character and the shipped models/default (or a
@@ -74,5 +75,8 @@ endif()
 add_subdirectory(capi)
 if(TARGET c2g2_plugin)
   add_subdirectory(csharp)
+endif()
+if(TARGET c2g2_blender_addon)
+  add_subdirectory(blender)
 endif()
 add_subdirectory(robustness)

@@ -17,6 +17,7 @@ PACKAGES=(
   libespeak-ng-dev espeak-ng-data espeak-ng
   nodejs
   mono-mcs mono-runtime libmono-system-core4.0-cil
+  blender
   clang libclang-rt-dev
 )
 # Debian's nodejs ships npm separately; NodeSource's includes it.

@@ -43,6 +43,7 @@ def main():
                 z.write(os.path.join(BINDING, name), "c2g2/binding/" + name)
             if build_tree:
                 z.writestr("c2g2/build_tree.json", json.dumps(build_tree, indent=1) + "\n")
+        os.chmod(staged, 0o644)
         os.replace(staged, out)
     except BaseException:
         os.unlink(staged)

@@ -14,8 +14,15 @@ import bpy
 from . import action_keys, armature_character, library, preferences, settings
 from .take_job import TakeJob, TakeRequest
 
+_running = set()  # the jobs of modal runs in flight
+
 PINS = "c2g2_pins"            # on the armature object: {Blender frame: unit dirs}, used by the next run
 DETECTION = "c2g2_detection"  # on the armature object: the last detected map's report (JSON)
+
+
+def running_jobs():
+    """The TakeJobs that runs started from the interface are computing now."""
+    return set(_running)
 
 
 class TakeError(Exception):
@@ -130,6 +137,7 @@ class _TakeOperator:
         if job is None:
             return {"CANCELLED"}
         job.start()
+        _running.add(job)
         wm = context.window_manager
         self._timer = wm.event_timer_add(0.1, window=context.window)
         wm.progress_begin(0, 1000)
@@ -162,6 +170,7 @@ class _TakeOperator:
         context.workspace.status_text_set("C2G2: %s, step %d of %d (Esc cancels)" % (self.verb, done, total))
 
     def _end_modal(self, context):
+        _running.discard(self._job)
         context.window_manager.event_timer_remove(self._timer)
         context.window_manager.progress_end()
         context.workspace.status_text_set(None)
