@@ -28,6 +28,8 @@ add_library(c2g2_plugin STATIC
   src/retarget/rig_structure.cpp
   src/retarget/source_drivers.cpp
   src/retarget/retargeter.cpp
+  src/retarget/retarget_plan.cpp
+  src/retarget/pose_capture.cpp
   src/retarget/speaker_reference.cpp
   src/retarget/pose_layering.cpp
   src/bvh/bvh_export.cpp

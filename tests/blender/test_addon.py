@@ -2,12 +2,14 @@
 (blender -b --factory-startup). Every Action is checked against the library's own retargeted clip of the
 motion it holds, onto the original character file, at every Blender frame.
 """
+import json
 import math
 import os
 import sys
 import unittest
 
 import bpy
+from mathutils import Quaternion
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from blender_support import (ARGS, MODEL_FPS, Character, blender_deltas, degrees, evaluated,  # noqa: E402
@@ -111,6 +113,33 @@ class AddonTests(unittest.TestCase):
         after = evaluated(obj, frames, local_quaternions)
         self.assertEqual(max(degrees(after[frames[10]][b], before[frames[10]][b]) for b in before[frames[10]]), 0)
         self.assertGreater(max(degrees(after[frames[-5]][b], before[frames[-5]][b]) for b in before[frames[-5]]), 0.5)
+
+    def test_a_pinned_pose_is_where_the_next_take_passes(self):
+        obj = import_character(self.mannequin)
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=3)
+        scene = bpy.context.scene
+        frame = 1 + 8 * 5  # motion frame 25 (24 fps against 15)
+        scene.frame_set(frame)
+        # An animator's pose: the left arm lowered and its elbow bent.
+        arm, forearm = obj.pose.bones["leftUpperArm"], obj.pose.bones["leftLowerArm"]
+        arm.rotation_quaternion = arm.rotation_quaternion @ Quaternion((1, 0, 0), math.radians(35))
+        forearm.rotation_quaternion = forearm.rotation_quaternion @ Quaternion((0, 0, 1), math.radians(-50))
+        bpy.context.view_layer.update()
+        posed = {b: (obj.pose.bones[b].tail - obj.pose.bones[b].head).normalized() for b in ("leftUpperArm", "leftLowerArm")}
+        self.assertEqual(bpy.ops.c2g2.pin(), {"FINISHED"})
+        self.assertEqual(list(json.loads(obj["c2g2_pins"])), [str(frame)])
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=4)
+        scene.frame_set(frame)
+        for bone, direction in posed.items():
+            pb = obj.pose.bones[bone]
+            self.assertLess(math.degrees((pb.tail - pb.head).angle(direction)), 0.5, bone)
+        # Without the pin the same seed goes elsewhere.
+        self.assertEqual(bpy.ops.c2g2.clear_pins(), {"FINISHED"})
+        self.assertNotIn("c2g2_pins", obj)
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=4)
+        scene.frame_set(frame)
+        pb = obj.pose.bones["leftLowerArm"]
+        self.assertGreater(math.degrees((pb.tail - pb.head).angle(posed["leftLowerArm"])), 5.0)
 
     def test_errors_are_reports_with_the_sdks_message(self):
         obj = import_character(self.mannequin)

@@ -378,6 +378,50 @@ TEST_F(CApiPlugin, APoseRetargeterPutsOnePoseAtATimeAsAClipDoes) {
   c2g2_clip_destroy(clip);
 }
 
+TEST_F(CApiPlugin, APoseRetargeterCapturesAPoseThatRetargetsBackOntoIt) {
+  c2g2_pose_retargeter* live = nullptr;
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_create(character_, nullptr, nullptr, &live));
+  const std::vector<float> dirs = swaying_mean_pose(kFrames);
+  const size_t width = dirs.size() / kFrames;
+  std::vector<float> posed(size_t(4 * joints_)), captured(width), again(size_t(4 * joints_));
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_apply(live, dirs.data() + 5 * width, width, posed.data(), posed.size(), nullptr, 0));
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_capture(live, posed.data(), posed.size(), captured.data(), captured.size()));
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_apply(live, captured.data(), width, again.data(), again.size(), nullptr, 0));
+  // The spine, neck, head and shoulders come back as posed (the forearms' roll
+  // within degrees: PoseCapture tests every joint).
+  for (const char* name : {"spine", "chest", "upperChest", "neck", "head", "leftShoulder", "rightUpperArm"}) {
+    int32_t j = -1;
+    ASSERT_C2G2_OK(c2g2_character_find_joint(character_, name, &j));
+    EXPECT_LT(quat_distance(&posed[size_t(4 * j)], &again[size_t(4 * j)]), 1e-5) << name;
+  }
+  // A TED Gesture model's 27 floats, from the same pose.
+  std::vector<float> gesture(27);
+  ASSERT_C2G2_OK(c2g2_pose_retargeter_capture(live, posed.data(), posed.size(), gesture.data(), gesture.size()));
+
+  // Bad input: named, and nothing written.
+  std::vector<float> untouched(width, 7.0f);
+  EXPECT_EQ(c2g2_pose_retargeter_capture(live, posed.data(), posed.size() - 4, untouched.data(), width),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("joints, so 4 x"), std::string::npos) << last_error();
+  std::vector<float> bad = posed;
+  bad[4 * 3 + 1] = NAN;
+  EXPECT_EQ(c2g2_pose_retargeter_capture(live, bad.data(), bad.size(), untouched.data(), width), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("rotation 3"), std::string::npos) << last_error();
+  std::fill(bad.begin() + 8, bad.begin() + 12, 0.0f);
+  bad[4 * 3 + 1] = 0.0f;
+  EXPECT_EQ(c2g2_pose_retargeter_capture(live, bad.data(), bad.size(), untouched.data(), width), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("rotation 2"), std::string::npos) << last_error();
+  EXPECT_NE(last_error().find("no length"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_pose_retargeter_capture(live, posed.data(), posed.size(), untouched.data(), width - 1),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("neither TED Expressive"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_pose_retargeter_capture(live, nullptr, posed.size(), untouched.data(), width), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_pose_retargeter_capture(nullptr, posed.data(), posed.size(), untouched.data(), width),
+            C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(untouched, std::vector<float>(width, 7.0f));
+  c2g2_pose_retargeter_destroy(live);
+}
+
 TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
   c2g2_clip* clip = nullptr;
   ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));

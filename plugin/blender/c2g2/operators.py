@@ -12,7 +12,7 @@ import os
 import bpy
 
 from . import action_keys, armature_character, library, preferences, settings
-from .take_job import TakeJob, TakeRequest
+from .take_job import TakeJob, TakeRequest, retarget_map
 
 _running = set()  # the jobs of modal runs in flight
 
@@ -74,6 +74,11 @@ def _add_sound(scene, path):
     editor.sequences.new_sound(os.path.basename(path), path, channel, 1)
 
 
+def _map_value(settings_, map_source):
+    """The panel's preset or map file, for `map_source`."""
+    return settings_.preset if map_source == "preset" else bpy.path.abspath(settings_.map_path)
+
+
 def _pins(obj, first, fps, model_fps):
     stored = json.loads(obj.get(PINS, "{}"))
     return [(round((int(f) - first) / fps * model_fps), dirs) for f, dirs in sorted(stored.items(), key=lambda i: int(i[0]))
@@ -101,7 +106,7 @@ class _TakeOperator:
         s = context.scene.c2g2
         model = library.model(preferences.get(context))
         map_source = self._option("map_source", s.map_source)
-        map_value = self._option("map_value", s.preset if map_source == "preset" else bpy.path.abspath(s.map_path))
+        map_value = self._option("map_value", _map_value(s, map_source))
         guidance = (self.guidance if self.properties.is_property_set("guidance")
                     else None if s.use_model_guidance else s.guidance)
         return TakeRequest(
@@ -308,7 +313,56 @@ class C2G2_OT_inbetween(_TakeOperator, bpy.types.Operator):
         self.report({"INFO"}, "C2G2: %d frames regenerated on %s" % (len(changed), obj.name))
 
 
-classes = (C2G2_OT_generate, C2G2_OT_inbetween)
+class C2G2_OT_pin(bpy.types.Operator):
+    """Pin the armature's current pose at the current frame: the next generate or in-between passes through it"""
+
+    bl_idname = "c2g2.pin"
+    bl_label = "Pin"
+    bl_options = {"REGISTER", "UNDO"}
+
+    frame: bpy.props.IntProperty(name="Frame", description="Unset: the current frame")
+
+    def execute(self, context):
+        try:
+            obj = _armature(context)
+            s = context.scene.c2g2
+            binding = library.load(preferences.get(context))
+            model = library.model(preferences.get(context))
+            character = binding.Character.from_glb(armature_character.character_glb(obj), obj.name)
+            bone_map = retarget_map(s.map_source, _map_value(s, s.map_source), character)
+            local = armature_character.local_rotations(obj)
+            rotations = [local[name] for name in character.joint_names()]
+            dirs = binding.PoseRetargeter(character, bone_map).capture(rotations, model.pose_dim)
+        except (TakeError, RuntimeError, library.binding.C2g2Error) as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        frame = self.frame if self.properties.is_property_set("frame") else context.scene.frame_current
+        pins = json.loads(obj.get(PINS, "{}"))
+        pins[str(frame)] = dirs
+        obj[PINS] = json.dumps(pins)
+        self.report({"INFO"}, "C2G2: pose pinned at frame %d on %s" % (frame, obj.name))
+        return {"FINISHED"}
+
+
+class C2G2_OT_clear_pins(bpy.types.Operator):
+    """Remove the armature's pins"""
+
+    bl_idname = "c2g2.clear_pins"
+    bl_label = "Clear pins"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        try:
+            obj = _armature(context)
+        except TakeError as e:
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        if PINS in obj:
+            del obj[PINS]
+        return {"FINISHED"}
+
+
+classes = (C2G2_OT_generate, C2G2_OT_inbetween, C2G2_OT_pin, C2G2_OT_clear_pins)
 
 
 def register():

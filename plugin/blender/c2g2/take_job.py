@@ -44,11 +44,12 @@ class TakeResult:
     detection: Optional[dict]  # the detection report of a detected map (None for presets and map files)
 
 
-def _retarget_map(request, character):
-    if request.map_source == "preset":
-        return binding.RetargetMap.preset(request.map_value)
-    if request.map_source == "file":
-        return binding.RetargetMap.load(request.map_value)
+def retarget_map(map_source, map_value, character):
+    """The map a panel or operator names: a preset, a map file, or detected on `character`."""
+    if map_source == "preset":
+        return binding.RetargetMap.preset(map_value)
+    if map_source == "file":
+        return binding.RetargetMap.load(map_value)
     return binding.RetargetMap.detect(character)
 
 
@@ -100,16 +101,18 @@ class TakeJob:
     def _compute(self):
         r = self.request
         character = binding.Character.from_glb(r.character_glb, r.character_label)
-        retarget_map = _retarget_map(r, character)
+        bone_map = retarget_map(r.map_source, r.map_value, character)
         session = self._session
         session.configure(sampler=r.sampler, steps=r.steps, seed=r.seed)
         if r.guidance is not None:
             session.configure(guidance=r.guidance)
         session.set_speech_file(r.speech_path)
         if r.use_speaker and r.model.has_speaker_decoder:
-            session.set_reference(character.speaker_reference(r.model, retarget_map))
+            session.set_reference(character.speaker_reference(r.model, bone_map))
+        frames = session.take_frame_count
         for frame, dirs in r.pins:
-            session.set_pin(frame, dirs)
+            if 0 <= frame < frames:  # pins past this speech's end belong to a longer take
+                session.set_pin(frame, dirs)
         session.set_progress(self._on_progress)
         kept = None
         if r.keep_motion is None:
@@ -119,9 +122,9 @@ class TakeJob:
             motion, _ = session.inbetween(keep, r.begin, r.end)
         frames = scene_frame_count(motion.frames, motion.fps, r.scene_fps)
         if r.keep_motion is not None:
-            kept = _sampled(binding.retarget(character, keep, retarget_map, mask=r.mask), frames, r.scene_fps)
-        clip = binding.retarget(character, motion, retarget_map, mask=r.mask)
+            kept = _sampled(binding.retarget(character, keep, bone_map, mask=r.mask), frames, r.scene_fps)
+        clip = binding.retarget(character, motion, bone_map, mask=r.mask)
         return TakeResult(motion_json=motion.encode(binding.JSON), model_frames=motion.frames,
                           joint_names=character.joint_names(), rotations=_sampled(clip, frames, r.scene_fps),
-                          kept_rotations=kept, map_name=retarget_map.name,
-                          detection=retarget_map.detection_report() if r.map_source == "auto" else None)
+                          kept_rotations=kept, map_name=bone_map.name,
+                          detection=bone_map.detection_report() if r.map_source == "auto" else None)

@@ -156,5 +156,16 @@ namespace C2g2
                                                                   Buffers.Size(pose.Rotations), pose.Translations,
                                                                   Buffers.Size(pose.Translations)));
         }
+
+        /// <summary>The inverse of Apply: a pose of the character (its local rotations, x, y, z, w per joint) as
+        /// poseDim unit direction vectors (Model.PoseDim) that retarget back onto it, e.g. for Session.SetPin.</summary>
+        public float[] Capture(float[] rotations, int poseDim = 126)
+        {
+            if (rotations == null) throw new ArgumentNullException("rotations");
+            var dirs = new float[poseDim];
+            Errors.Check(NativeMethods.c2g2_pose_retargeter_capture(Handle, rotations, Buffers.Size(rotations), dirs,
+                                                                    Buffers.Size(dirs)));
+            return dirs;
+        }
     }
 }

@@ -641,7 +641,16 @@ namespace C2g2.Tests
                 t.Check(ready.Count > 0 && ready.Last() == stream.FramesReady, "the ready callback saw every hop");
                 var pose = new float[126];
                 t.Check(stream.TryReadTime(1.5, pose), "TryReadTime of a pose ready");
-                CheckUnitQuaternions(retargeter.Apply(pose).Rotations, "a live pose on the mannequin");
+                var onMannequin = retargeter.Apply(pose);
+                CheckUnitQuaternions(onMannequin.Rotations, "a live pose on the mannequin");
+                float[] captured = retargeter.Capture(onMannequin.Rotations, model.PoseDim);
+                t.Equal(126, captured.Length, "a captured pose");
+                var again = retargeter.Apply(captured).Rotations;
+                int spine = mannequin.FindJoint("spine");
+                double dot = 0;
+                for (int k = 0; k < 4; ++k) dot += again[4 * spine + k] * onMannequin.Rotations[4 * spine + k];
+                t.Check(Math.Abs(dot) > 1 - 1e-6, "the captured pose retargets back: " + dot);
+                t.Throws<C2g2Exception>(() => retargeter.Capture(new float[8]), "a capture of two rotations");
                 foreach (var e in stream.Events())
                     t.Check(e.Kind == StreamEventKind.Stroke || e.Kind == StreamEventKind.SpeechOnset, "event kind " + e.Kind);
                 t.Throws<C2g2Exception>(() => stream.Push(new float[10]), "pushing after the end");

@@ -241,6 +241,19 @@ C2G2_API c2g2_status c2g2_pose_retargeter_apply(c2g2_pose_retargeter* retargeter
                                                 size_t count, float* rotations, size_t rotations_capacity,
                                                 float* translations, size_t translations_capacity);
 
+/* The inverse of apply: a pose of the character (`rotations`: joints × 4
+ * floats, x, y, z, w, local, `rotations_count` floats; e.g. what an animator
+ * posed) → `count` floats of unit direction vectors of the TED skeleton (126
+ * for TED Expressive, 27 for TED Gesture) that retarget back onto it, for a
+ * keyframe pin (c2g2_session_set_pin) or a stream's keyframe. Every bone the
+ * map drives comes back as posed, except that the forearms' roll comes back
+ * within a few degrees (it follows the palm, whose tilt along the hand no
+ * pose shows); what the map does not drive keeps the skeleton's mean pose.
+ * The hips' turn is taken as the character's frame. A rotation that is not
+ * finite or has no length is refused (C2G2_INVALID_ARGUMENT). */
+C2G2_API c2g2_status c2g2_pose_retargeter_capture(const c2g2_pose_retargeter* retargeter, const float* rotations,
+                                                  size_t rotations_count, float* unit_dirs, size_t count);
+
 /* The generated TED skeleton itself as BVH (no character). */
 C2G2_API c2g2_status c2g2_motion_export_ted_bvh(const c2g2_motion* motion, const char* path);
 

@@ -260,6 +260,7 @@ _PROTOTYPES = {
     "pose_retargeter_destroy": (None, [c_handle]),
     "pose_retargeter_joint_count": (c_status, [c_handle, P(_i32)]),
     "pose_retargeter_apply": (c_status, [c_handle, _fptr, _sz, _fptr, _sz, _fptr, _sz]),
+    "pose_retargeter_capture": (c_status, [c_handle, _fptr, _sz, _fptr, _sz]),
     "clip_frame_count": (c_status, [c_handle, P(_i64)]),
     "clip_fps": (c_status, [c_handle, P(_dbl)]),
     "clip_duration": (c_status, [c_handle, P(_dbl)]),

@@ -211,7 +211,8 @@ def retarget(character: Character, motion: Motion, retarget_map: Optional[Retarg
 
 class PoseRetargeter(Handle):
     """Puts one pose at a time on a character, as a game plays a live stream:
-    apply(Stream.read_time(t)) gives ([x, y, z, w] per joint, [x, y, z] per joint).
+    apply(Stream.read_time(t)) gives ([x, y, z, w] per joint, [x, y, z] per joint);
+    capture(rotations) turns a pose of the character back into direction vectors.
     One per thread."""
 
     _destroy = "pose_retargeter_destroy"
@@ -237,6 +238,15 @@ class PoseRetargeter(Handle):
                                                   translations, 3 * self._joints))
         return ([list(rotations[4 * j:4 * j + 4]) for j in range(self._joints)],
                 [list(translations[3 * j:3 * j + 3]) for j in range(self._joints)])
+
+    def capture(self, rotations: Sequence[Sequence[float]], pose_dim: int = 126) -> List[float]:
+        """The inverse of apply: the character's pose ([x, y, z, w] local rotation per joint) as `pose_dim`
+        unit direction vectors (Model.pose_dim) that retarget back onto it, e.g. for Session.set_pin."""
+        flat = [float(c) for q in rotations for c in q]
+        array = (ctypes.c_float * len(flat))(*flat)
+        dirs = (ctypes.c_float * pose_dim)()
+        check(_native.lib().pose_retargeter_capture(self, array, len(flat), dirs, pose_dim))
+        return list(dirs)
 
 
 def export_ted_bvh(motion: Motion, path: PathLike) -> None:

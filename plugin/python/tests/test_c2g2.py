@@ -350,6 +350,14 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
             self.assertAlmostEqual(sum(v * v for v in q), 1.0, places=5)
         with self.assertRaises(c2g2.C2g2Error):
             live.apply(whole.read_frame(10)[:-1])
+        # The pose captured back as directions retargets onto the same pose (a pin from what an animator posed).
+        captured = live.capture(rotations, self.model.pose_dim)
+        self.assertEqual(len(captured), self.model.pose_dim)
+        again, _ = live.apply(captured)
+        spine = mannequin.find_joint("spine")
+        self.assertGreater(abs(sum(a * b for a, b in zip(again[spine], rotations[spine]))), 1 - 1e-6)
+        with self.assertRaisesRegex(c2g2.C2g2Error, "joints, so 4 x"):
+            live.capture(rotations[:-1])
         self.assertEqual(whole.events(), [])
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)

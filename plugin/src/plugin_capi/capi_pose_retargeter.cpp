@@ -1,5 +1,7 @@
 // c2g2_pose_retargeter_*: one pose at a time onto a character, for a game
 // thread playing a live stream.
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
 #include <string>
 #include <vector>
 
@@ -8,6 +10,7 @@
 #include "capi/capi_handles.h"
 #include "plugin_capi/capi_retarget_common.h"
 #include "plugin_capi/plugin_handles.h"
+#include "retarget/pose_capture.h"
 #include "retarget/pose_layering.h"
 #include "retarget/retargeter.h"
 #include "retarget/source_drivers.h"
@@ -84,6 +87,34 @@ C2G2_API c2g2_status c2g2_pose_retargeter_apply(c2g2_pose_retargeter* retargeter
     r.last = result.rotations;
     for (size_t j = 0; j < joints; ++j)
       write_joint_pose(j, result.rotation(0, int(j)), result.translation(0, int(j)), rotations, translations);
+  });
+}
+
+C2G2_API c2g2_status c2g2_pose_retargeter_capture(const c2g2_pose_retargeter* retargeter, const float* rotations,
+                                                  size_t rotations_count, float* unit_dirs, size_t count) {
+  return guarded("c2g2_pose_retargeter_capture", [&] {
+    const c2g2_pose_retargeter& r = *require_handle(retargeter, "retargeter");
+    require(rotations, "rotations");
+    require(unit_dirs, "unit_dirs");
+    const SkeletonKind kind = skeleton_of(count);
+    const size_t joints = size_t(r.character->skeleton.joint_count());
+    if (rotations_count != 4 * joints)
+      fail(ErrorCode::kInvalidArgument, "rotations has " + std::to_string(rotations_count) + " floats; " +
+                                            r.character->label + " has " + std::to_string(joints) +
+                                            " joints, so 4 x " + std::to_string(joints) + " were expected");
+    std::vector<glm::dquat> local(joints);
+    for (size_t j = 0; j < joints; ++j) {
+      const float* q = rotations + 4 * j;
+      const glm::dquat value(q[3], q[0], q[1], q[2]);
+      const double length = glm::length(value);
+      if (!std::isfinite(length) || length < 1e-6)
+        fail(ErrorCode::kInvalidArgument, "rotation " + std::to_string(j) + " (joint '" +
+                                              r.character->skeleton.joints[j].name + "') is " +
+                                              (std::isfinite(length) ? "of no length" : "not finite"));
+      local[j] = value / length;
+    }
+    const std::vector<float> dirs = capture_pose(r.character->skeleton, r.map, kind, local);
+    std::copy(dirs.begin(), dirs.end(), unit_dirs);
   });
 }
 

@@ -34,40 +34,36 @@ struct Extractor {
     out[size_t(d)] = v;
     present[size_t(d)] = true;
   }
-  void bone(D d, const char* from, const char* to) { set(d, at(to) - at(from)); }
 };
 
-void extract(const Motion& m, const Joints& p, SourceDrivers::Frame& out, std::array<bool, kDriverCount>& present) {
+// The bone drivers as joint indices, looked up once per motion.
+struct BoneDriverJoints {
+  D driver;
+  int from, to;
+};
+
+std::vector<BoneDriverJoints> bone_driver_joints(const SkeletonSpec& spec) {
+  std::vector<BoneDriverJoints> out;
+  for (const BoneDriver& b : bone_drivers(spec.kind))
+    out.push_back({b.driver, spec.joint_index(b.from), spec.joint_index(b.to)});
+  return out;
+}
+
+void extract(const Motion& m, const std::vector<BoneDriverJoints>& bones, const Joints& p, SourceDrivers::Frame& out,
+             std::array<bool, kDriverCount>& present) {
   Extractor e{m.spec(), present, out, p};
-  e.bone(D::kSpine, "spine", "neck");
+  for (const BoneDriverJoints& b : bones) e.set(b.driver, p[size_t(b.to)] - p[size_t(b.from)]);
   e.set(D::kShoulderLine, e.at("left_shoulder") - e.at("right_shoulder"));
-  const bool expressive = m.skeleton == SkeletonKind::kTedExpressive;
-  if (expressive) {
+  if (m.skeleton == SkeletonKind::kTedExpressive) {
     e.set(D::kFaceForward, e.at("nose") - 0.5 * (e.at("left_ear") + e.at("right_ear")));
     e.set(D::kFaceLateral, e.at("left_eye") - e.at("right_eye") + e.at("left_ear") - e.at("right_ear"));
+    e.set(D::kLeftPalm, e.at("left_index_1") - e.at("left_pinky_1"));
+    e.set(D::kRightPalm, e.at("right_index_1") - e.at("right_pinky_1"));
   } else {
     const glm::dvec3 up = e.at("head_top") - e.at("nose");
     const glm::dvec3 lateral = glm::cross(up, e.at("nose") - e.at("neck"));
     e.set(D::kFaceLateral, lateral);
     e.set(D::kFaceForward, glm::cross(lateral, up));
-  }
-  for (bool left : {true, false}) {
-    const std::string s = left ? "left_" : "right_";
-    auto d = [&](D l) { return left ? l : right_of(l); };
-    auto j = [&](const char* name) { return (s + name); };
-    e.set(d(D::kLeftClavicle), e.at(j("shoulder").c_str()) - e.at("neck"));
-    e.bone(d(D::kLeftUpperArm), j("shoulder").c_str(), j("elbow").c_str());
-    e.bone(d(D::kLeftForearm), j("elbow").c_str(), j("wrist").c_str());
-    if (!expressive) continue;
-    e.bone(d(D::kLeftHand), j("wrist").c_str(), j("middle_1").c_str());
-    e.set(d(D::kLeftPalm), e.at(j("index_1").c_str()) - e.at(j("pinky_1").c_str()));
-    const char* fingers[5] = {"thumb", "index", "middle", "ring", "pinky"};
-    for (int f = 0; f < 5; ++f) {
-      const std::string base = s + fingers[f];
-      const D first = static_cast<D>(static_cast<int>(d(D::kLeftThumb1)) + 2 * f);
-      e.bone(first, (base + "_1").c_str(), (base + "_2").c_str());
-      e.bone(static_cast<D>(static_cast<int>(first) + 1), (base + "_2").c_str(), (base + "_3").c_str());
-    }
   }
 }
 
@@ -81,6 +77,27 @@ Motion mean_pose_motion(const Motion& like) {
 }
 
 }  // namespace
+
+std::vector<BoneDriver> bone_drivers(SkeletonKind skeleton) {
+  std::vector<BoneDriver> out{{D::kSpine, "spine", "neck"}};
+  for (bool left : {true, false}) {
+    const std::string s = left ? "left_" : "right_";
+    auto d = [&](D l) { return left ? l : right_of(l); };
+    out.push_back({d(D::kLeftClavicle), "neck", s + "shoulder"});
+    out.push_back({d(D::kLeftUpperArm), s + "shoulder", s + "elbow"});
+    out.push_back({d(D::kLeftForearm), s + "elbow", s + "wrist"});
+    if (skeleton != SkeletonKind::kTedExpressive) continue;
+    out.push_back({d(D::kLeftHand), s + "wrist", s + "middle_1"});
+    const char* fingers[5] = {"thumb", "index", "middle", "ring", "pinky"};
+    for (int f = 0; f < 5; ++f) {
+      const std::string base = s + fingers[f];
+      const D first = static_cast<D>(static_cast<int>(d(D::kLeftThumb1)) + 2 * f);
+      out.push_back({first, base + "_1", base + "_2"});
+      out.push_back({static_cast<D>(static_cast<int>(first) + 1), base + "_2", base + "_3"});
+    }
+  }
+  return out;
+}
 
 glm::dvec3 ted_to_character_axes(SkeletonKind skeleton, const float* v) {
   return skeleton == SkeletonKind::kTedExpressive ? glm::dvec3(v[0], -v[1], -v[2]) : glm::dvec3(-v[0], -v[1], v[2]);
@@ -98,15 +115,16 @@ SourceDrivers source_drivers(const Motion& motion) {
   out.frames = motion.frames;
   out.fps = motion.fps;
   const Motion mean = mean_pose_motion(motion);
+  const std::vector<BoneDriverJoints> bones = bone_driver_joints(motion.spec());
   std::array<bool, kDriverCount> mean_present{};
-  extract(mean, canonical_joints(mean, mean.joint_positions(), 0), out.mean_pose, mean_present);
+  extract(mean, bones, canonical_joints(mean, mean.joint_positions(), 0), out.mean_pose, mean_present);
   for (glm::dvec3& v : out.mean_pose) v = glm::length(v) > 1e-12 ? glm::normalize(v) : glm::dvec3(0, 1, 0);
 
   const std::vector<float> positions = motion.joint_positions();
   out.values.resize(size_t(motion.frames));
   for (int64_t f = 0; f < motion.frames; ++f) {
     SourceDrivers::Frame& frame = out.values[size_t(f)];
-    extract(motion, canonical_joints(motion, positions, f), frame, out.present);
+    extract(motion, bones, canonical_joints(motion, positions, f), frame, out.present);
     const SourceDrivers::Frame& previous = f > 0 ? out.values[size_t(f - 1)] : out.mean_pose;
     for (int d = 0; d < kDriverCount; ++d) {
       const double len = glm::length(frame[size_t(d)]);

@@ -47,6 +47,15 @@ struct SourceDrivers {
   const glm::dvec3& at(int64_t frame, Driver d) const { return values[size_t(frame)][size_t(d)]; }
 };
 
+// A driver that is one bone of the TED skeleton: the direction from one joint to the other.
+struct BoneDriver {
+  Driver driver;
+  std::string from, to;  // joint names of the skeleton
+};
+// The bone drivers `skeleton` provides (spine, clavicles, arms; TED Expressive
+// also hands and fingers), in Driver order per side.
+std::vector<BoneDriver> bone_drivers(SkeletonKind skeleton);
+
 // One TED vector or position in the canonical character frame.
 glm::dvec3 ted_to_character_axes(SkeletonKind skeleton, const float* v);
 

@@ -350,5 +350,7 @@ namespace C2g2.Interop
         public static extern int c2g2_pose_retargeter_joint_count(PoseRetargeterHandle retargeter, out int joints);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_pose_retargeter_apply(PoseRetargeterHandle retargeter, [In] float[] unitDirs, UIntPtr count, [Out] float[] rotations, UIntPtr rotationsCapacity, [Out] float[] translations, UIntPtr translationsCapacity);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_pose_retargeter_capture(PoseRetargeterHandle retargeter, [In] float[] rotations, UIntPtr rotationsCount, [Out] float[] unitDirs, UIntPtr count);
     }
 }
