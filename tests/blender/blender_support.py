@@ -127,8 +127,11 @@ def import_character(path):
 
 
 def take_frames(action):
+    """(the motion the Action shows: the real-length one of a speaker-conditioned take, else the unit one;
+    its Blender frames; the scene's frame rate)."""
     first = int(action["c2g2_first_frame"])
-    motion = sdk.Motion.decode(action["c2g2_motion"].encode(), sdk.JSON)
+    shown = action.get("c2g2_motion_real") or action["c2g2_motion"]
+    motion = sdk.Motion.decode(shown.encode(), sdk.JSON)
     fps = bpy.context.scene.render.fps / bpy.context.scene.render.fps_base
     last = first + int((motion.frames - 1) / MODEL_FPS * fps + 1e-6)
     return motion, list(range(first, last + 1)), fps

@@ -18,6 +18,28 @@ from blender_support import (ARGS, MODEL_FPS, Character, blender_deltas, degrees
 BLEND = 4  # motion frames either side of an in-between that fade (docs/sampling.md)
 
 
+class RecordingLayout:
+    """Stands in for a panel's layout: records the labels, properties and operators drawn."""
+
+    def __init__(self, texts=None, operators=None):
+        self.texts = [] if texts is None else texts
+        self.operators = [] if operators is None else operators
+
+    def label(self, text="", icon="NONE"):
+        self.texts.append(text)
+
+    def prop(self, data, name, text=None, **_):
+        self.texts.append("%s=%r" % (name, getattr(data, name)))
+
+    def operator(self, idname, text=None, icon="NONE"):
+        self.operators.append(idname)
+
+    def _nested(self, *_, **__):
+        return RecordingLayout(self.texts, self.operators)
+
+    column = row = box = _nested
+
+
 class AddonTests(unittest.TestCase):
     mannequin = None
 
@@ -140,6 +162,63 @@ class AddonTests(unittest.TestCase):
         scene.frame_set(frame)
         pb = obj.pose.bones["leftLowerArm"]
         self.assertGreater(math.degrees((pb.tail - pb.head).angle(posed["leftLowerArm"])), 5.0)
+
+    def test_speech_from_the_sequencers_sound_strip(self):
+        obj = import_character(self.mannequin)
+        scene = bpy.context.scene
+        editor = scene.sequence_editor or scene.sequence_editor_create()
+        strip = editor.sequences.new_sound("line", ARGS.speech, 3, 20)
+        editor.active_strip = strip
+        scene.c2g2.speech_source = "sequencer"
+        try:
+            self.assertEqual(bpy.ops.c2g2.generate(steps=10, seed=3), {"FINISHED"})
+        finally:
+            scene.c2g2.speech_source = "file"
+            editor.sequences.remove(strip)
+        action = obj.animation_data.action
+        self.assertEqual(action["c2g2_first_frame"], 20)
+        _, frames = self.assert_action_is_the_librarys_clip(obj, Character(self.mannequin))
+        self.assertEqual(frames[0], 20)
+
+    def test_a_mask_keys_only_its_bones(self):
+        obj = import_character(self.mannequin)
+        self.assertEqual(bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=3, mask="hands"), {"FINISHED"})
+        keyed = {c.data_path.split('"')[1] for c in obj.animation_data.action.fcurves}
+        hands = ("Hand", "Thumb", "Index", "Middle", "Ring", "Little")
+        self.assertTrue(keyed, "no bone keyed")
+        self.assertTrue(all(any(part in bone for part in hands) for bone in keyed), sorted(keyed))
+        self.assertGreaterEqual(len(keyed), 20)
+
+    def test_the_armatures_proportions_give_the_speaker_decoders_take(self):
+        obj = import_character(self.mannequin)
+        self.assertEqual(bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=3, use_speaker=True),
+                         {"FINISHED"})
+        action = obj.animation_data.action
+        self.assertIn("c2g2_motion_real", action)
+        real = sdk.Motion.decode(action["c2g2_motion_real"].encode(), sdk.JSON)
+        self.assertEqual(real.representation, sdk.REAL_LENGTH)
+        self.assert_action_is_the_librarys_clip(obj, Character(self.mannequin))
+        # An in-between keeps showing the real-length take.
+        _, frames, _ = take_frames(action)
+        self.assertEqual(bpy.ops.c2g2.inbetween(frame_start=frames[10], frame_end=frames[30], seed=9,
+                                                use_speaker=True), {"FINISHED"})
+        self.assert_action_is_the_librarys_clip(obj, Character(self.mannequin))
+
+    def test_the_panel_shows_the_library_the_armature_and_the_detection(self):
+        obj = import_character(self.mannequin)
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=3)
+        bpy.ops.c2g2.pin()
+        layout = RecordingLayout()
+        panel = bpy.types.C2G2_PT_gestures
+        panel.draw(type("Panel", (), {"layout": layout})(), bpy.context)
+        text = "\n".join(layout.texts)
+        self.assertIn("libc2g2 " + sdk.version(), text)
+        self.assertIn("Armature: " + obj.name, text)
+        self.assertIn("Detected map: confidence 0.99", text)
+        self.assertIn("Pins at frames %d" % bpy.context.scene.frame_current, text)
+        self.assertIn("Take: " + obj.animation_data.action.name, text)
+        self.assertEqual([o for o in layout.operators if o != "c2g2.clear_pins"],
+                         ["c2g2.generate", "c2g2.inbetween", "c2g2.pin"])
 
     def test_errors_are_reports_with_the_sdks_message(self):
         obj = import_character(self.mannequin)

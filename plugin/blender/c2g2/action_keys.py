@@ -3,8 +3,18 @@ import bpy
 
 # Custom properties of a take's Action.
 MOTION = "c2g2_motion"          # the unit motion (JSON), what an in-between keeps
+REAL_MOTION = "c2g2_motion_real"  # the real-length motion (JSON) a speaker-conditioned take shows
 SPEECH = "c2g2_speech"          # the speech file
 FIRST_FRAME = "c2g2_first_frame"  # the Blender frame of the motion's frame 0
+
+
+def store_motions(action, unit_json, real_json):
+    """The take's motions on its Action: the unit one always, the real-length one when the take shows it."""
+    action[MOTION] = unit_json.decode("utf-8")
+    if real_json is not None:
+        action[REAL_MOTION] = real_json.decode("utf-8")
+    elif REAL_MOTION in action:
+        del action[REAL_MOTION]
 
 
 def _path(bone):
@@ -26,7 +36,9 @@ def write_rotations(action, frames, rotations, only_frames=None):
     `only_frames` (a set), only those frames' keys are written and every other key stays as it is."""
     for bone, quaternions in rotations.items():
         curves = _curves(action, bone)
-        if only_frames is None:
+        # A bone the Action has no keys for yet gets them on every frame: with keys on some frames only, its
+        # curves would hold their end values over the rest.
+        if only_frames is None or not any(len(c.keyframe_points) for c in curves):
             previous, co = None, [[] for _ in range(4)]
             for f, q in zip(frames, quaternions):
                 q = -q if previous is not None and previous.dot(q) < 0 else q

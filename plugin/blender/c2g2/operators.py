@@ -234,7 +234,7 @@ class C2G2_OT_generate(_TakeOperator, bpy.types.Operator):
         for bone in rotations:
             obj.pose.bones[bone].rotation_mode = "QUATERNION"
         action_keys.write_rotations(action, frames, rotations)
-        action[action_keys.MOTION] = result.motion_json.decode("utf-8")
+        action_keys.store_motions(action, result.motion_json, result.real_json)
         action[action_keys.SPEECH] = self._speech_path
         action[action_keys.FIRST_FRAME] = self._first
         if obj.animation_data is None:
@@ -246,6 +246,12 @@ class C2G2_OT_generate(_TakeOperator, bpy.types.Operator):
         scene.frame_end = max(scene.frame_end, frames[-1])
         self.report({"INFO"}, "C2G2: %s, %d frames on %s (map %s)" % (action.name, len(frames), obj.name,
                                                                      result.map_name))
+
+
+def _differ(a, b):
+    """Whether two rotations differ at all. Both come from the library's float32 poses, so an unchanged
+    frame gives the same numbers; mathutils' single-precision angles would miss changes under about 0.02°."""
+    return min(max(abs(x - y) for x, y in zip(a, b)), max(abs(x + y) for x, y in zip(a, b))) > 1e-7
 
 
 def _selected_key_range(action):
@@ -294,6 +300,8 @@ class C2G2_OT_inbetween(_TakeOperator, bpy.types.Operator):
         self._action, self._first = action, first
         request = self._request(context, obj, action[action_keys.SPEECH], first)
         request.keep_motion, request.begin, request.end = keep, begin, stop
+        if action_keys.REAL_MOTION in action:
+            request.keep_real = action[action_keys.REAL_MOTION].encode("utf-8")
         return request
 
     def apply(self, context, obj, result):
@@ -302,14 +310,12 @@ class C2G2_OT_inbetween(_TakeOperator, bpy.types.Operator):
         frames = [self._first + k for k in range(len(result.rotations))]
         new = _pose_rotations(obj, result.joint_names, result.rotations, skip_rest=False)
         kept = _pose_rotations(obj, result.joint_names, result.kept_rotations, skip_rest=False)
-        changed = {f for k, f in enumerate(frames)
-                   if any(new[b][k].rotation_difference(kept[b][k]).angle > 1e-5 for b in new)}
-        moving = {b: qs for b, qs in new.items()
-                  if any(new[b][k].rotation_difference(kept[b][k]).angle > 1e-5 for k in range(len(frames)))}
+        changed = {f for k, f in enumerate(frames) if any(_differ(new[b][k], kept[b][k]) for b in new)}
+        moving = {b: qs for b, qs in new.items() if any(_differ(q, kept[b][k]) for k, q in enumerate(qs))}
         for bone in moving:
             obj.pose.bones[bone].rotation_mode = "QUATERNION"
         action_keys.write_rotations(self._action, frames, moving, only_frames=changed)
-        self._action[action_keys.MOTION] = result.motion_json.decode("utf-8")
+        action_keys.store_motions(self._action, result.motion_json, result.real_json)
         self.report({"INFO"}, "C2G2: %d frames regenerated on %s" % (len(changed), obj.name))
 
 

@@ -33,8 +33,9 @@ class C2G2Settings(bpy.types.PropertyGroup):
     use_model_guidance: bpy.props.BoolProperty(name="Model's guidance", default=True)
     guidance: bpy.props.FloatProperty(name="Guidance", default=1.0, min=0.0, max=20.0)
     use_speaker: bpy.props.BoolProperty(
-        name="Armature's proportions", default=True,
-        description="Condition the speaker on the armature's own bone lengths (models with a speaker decoder)")
+        name="Armature's proportions", default=False,
+        description="Models with a speaker decoder: the take is its real-length output for the armature's own "
+                    "bone lengths")
     mask: bpy.props.EnumProperty(name="Mask", items=MASKS, default="full")
 
 

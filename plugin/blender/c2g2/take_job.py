@@ -25,9 +25,10 @@ class TakeRequest:
     steps: int = 50
     seed: int = 0
     guidance: Optional[float] = None  # None: the model's own
-    use_speaker: bool = True
+    use_speaker: bool = False        # the real-length take for the armature's bone lengths (speaker decoder)
     pins: List[Tuple[int, List[float]]] = field(default_factory=list)  # (model frame, unit dirs)
     keep_motion: Optional[bytes] = None  # in-between: the take's unit motion (JSON) and its frames
+    keep_real: Optional[bytes] = None    # and its real-length motion, when the take was one
     begin: int = 0
     end: int = 0
     scene_fps: float = 24.0           # the take is sampled at every Blender frame from its first
@@ -35,7 +36,8 @@ class TakeRequest:
 
 @dataclass
 class TakeResult:
-    motion_json: bytes
+    motion_json: bytes                 # the unit motion, what an in-between keeps
+    real_json: Optional[bytes]         # the real-length motion the Action shows, for a speaker-conditioned take
     model_frames: int
     joint_names: List[str]
     rotations: List[List[List[float]]]  # per Blender frame from the take's first, per joint: [x, y, z, w]
@@ -107,7 +109,8 @@ class TakeJob:
         if r.guidance is not None:
             session.configure(guidance=r.guidance)
         session.set_speech_file(r.speech_path)
-        if r.use_speaker and r.model.has_speaker_decoder:
+        speaker = r.use_speaker and r.model.has_speaker_decoder
+        if speaker:
             session.set_reference(character.speaker_reference(r.model, bone_map))
         frames = session.take_frame_count
         for frame, dirs in r.pins:
@@ -116,15 +119,18 @@ class TakeJob:
         session.set_progress(self._on_progress)
         kept = None
         if r.keep_motion is None:
-            motion, _ = session.generate()
+            motion, real = session.generate()
         else:
             keep = binding.Motion.decode(r.keep_motion, binding.JSON)
-            motion, _ = session.inbetween(keep, r.begin, r.end)
+            motion, real = session.inbetween(keep, r.begin, r.end)
+        shown = real if speaker else motion
         frames = scene_frame_count(motion.frames, motion.fps, r.scene_fps)
         if r.keep_motion is not None:
-            kept = _sampled(binding.retarget(character, keep, bone_map, mask=r.mask), frames, r.scene_fps)
-        clip = binding.retarget(character, motion, bone_map, mask=r.mask)
-        return TakeResult(motion_json=motion.encode(binding.JSON), model_frames=motion.frames,
+            kept_shown = binding.Motion.decode(r.keep_real, binding.JSON) if speaker and r.keep_real else keep
+            kept = _sampled(binding.retarget(character, kept_shown, bone_map, mask=r.mask), frames, r.scene_fps)
+        clip = binding.retarget(character, shown, bone_map, mask=r.mask)
+        return TakeResult(motion_json=motion.encode(binding.JSON),
+                          real_json=real.encode(binding.JSON) if speaker else None, model_frames=motion.frames,
                           joint_names=character.joint_names(), rotations=_sampled(clip, frames, r.scene_fps),
                           kept_rotations=kept, map_name=bone_map.name,
                           detection=bone_map.detection_report() if r.map_source == "auto" else None)
