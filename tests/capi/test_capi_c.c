@@ -24,7 +24,9 @@ C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, reserved) == 4, retarget
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, mask) == 8 || sizeof(void*) != 8, retarget_mask);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, base_clip) == 16 || sizeof(void*) != 8, retarget_base_clip);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, weight) == 24 || sizeof(void*) != 8, retarget_weight);
-C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_retarget_options) == 32 || sizeof(void*) != 8, retarget_sizeof);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, body_correction) == 32 || sizeof(void*) != 8,
+                        retarget_body_correction);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_retarget_options) == 40 || sizeof(void*) != 8, retarget_sizeof);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, struct_size) == 0, export_struct_size);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, reserved) == 4, export_reserved);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, animation_name) == 8 || sizeof(void*) != 8, export_name);

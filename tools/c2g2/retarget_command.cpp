@@ -47,6 +47,8 @@ void add_retarget_command(CLI::App& app) {
   cmd->add_option("--map", job->map_file, "Retarget map file (assets_schema/retarget_map.schema.json)");
   cmd->add_option("--preset", job->preset, "Retarget map preset: " + presets + " (default: detect from the skeleton and joint names)");
   cmd->add_option("--mask", job->mask, "Body parts to animate: full, upper, arms, hands, head")->capture_default_str();
+  cmd->add_flag("--body-correction,!--no-body-correction", job->body_correction,
+                "Keep the hands and forearms out of the body (default on)");
   cmd->add_option("--weight", job->weight, "How much of the gesture to blend in, 0..1")->capture_default_str();
   cmd->add_option("--base-clip", job->base_clip, "Layer over this animation of the character (idle, locomotion)");
   cmd->add_flag("--skeleton-only", job->skeleton_only, "Without --character: the mannequin's skeleton, no mesh");

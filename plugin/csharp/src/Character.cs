@@ -109,12 +109,14 @@ namespace C2g2
         /// <summary>
         /// Puts a motion on the character. map null: detected (as RetargetMap.Detect); mask
         /// "full", "upper", "arms", "hands" or "head"; baseClip a clip of the character
-        /// to layer over; weight how much of the gesture to blend in, [0, 1].
+        /// to layer over; weight how much of the gesture to blend in, [0, 1]; bodyCorrection
+        /// keeps the hands and forearms out of the body.
         /// </summary>
-        public Clip Retarget(Motion motion, RetargetMap map = null, string mask = "full", double weight = 1.0, string baseClip = null)
+        public Clip Retarget(Motion motion, RetargetMap map = null, string mask = "full", double weight = 1.0, string baseClip = null,
+                             bool bodyCorrection = true)
         {
             if (motion == null) throw new ArgumentNullException("motion");
-            using (var options = new RetargetOptionsScope(mask, weight, baseClip))
+            using (var options = new RetargetOptionsScope(mask, weight, baseClip, bodyCorrection))
             {
                 ClipHandle h;
                 Errors.Check(NativeMethods.c2g2_retarget(Handle, map == null ? RetargetMapHandle.Null : map.Handle, motion.Handle,
@@ -130,7 +132,7 @@ namespace C2g2
         readonly NativeUtf8 mask, baseClip;
         public NativeRetargetOptions Native;
 
-        public RetargetOptionsScope(string mask, double weight, string baseClip)
+        public RetargetOptionsScope(string mask, double weight, string baseClip, bool bodyCorrection)
         {
             this.mask = new NativeUtf8(mask);
             this.baseClip = new NativeUtf8(baseClip);
@@ -138,6 +140,7 @@ namespace C2g2
             Native.Mask = this.mask.Pointer;
             Native.BaseClip = this.baseClip.Pointer;
             Native.Weight = weight;
+            Native.BodyCorrection = bodyCorrection ? 1 : 0;
         }
 
         public void Dispose()

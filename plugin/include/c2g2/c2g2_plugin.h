@@ -138,6 +138,12 @@ typedef struct c2g2_retarget_options {
   const char* mask;      /* "full" (default, also for NULL), "upper", "arms", "hands", "head" */
   const char* base_clip; /* a clip of the character to layer over (idle, locomotion); NULL: rest pose */
   double weight;         /* how much of the gesture to blend in, [0, 1]; default 1 */
+  /* 1 (default): keep the hands and forearms out of the torso, the head and
+   * the other arm by turning the upper arm the least that clears them, eased
+   * over the frames around each contact (capsules fitted to the skinned mesh,
+   * or to the skeleton's proportions); the clip's report says how much was
+   * corrected. 0: bone directions only. */
+  int32_t body_correction;
 } c2g2_retarget_options;
 
 C2G2_API void c2g2_retarget_options_init(c2g2_retarget_options* options);
@@ -155,7 +161,9 @@ C2G2_API c2g2_status c2g2_clip_fps(const c2g2_clip* clip, double* out_fps);
 /* Time of the last frame, (frames - 1) / fps, as in the exported glTF. */
 C2G2_API c2g2_status c2g2_clip_duration(const c2g2_clip* clip, double* out_seconds);
 C2G2_API c2g2_status c2g2_clip_joint_count(const c2g2_clip* clip, int32_t* out_joints);
-/* What the map matched, missed and noted, one item a line. Owned by the clip. */
+/* What the map matched, missed and noted, one item a line, and with body
+ * correction a last line saying how many frames it corrected and by how much.
+ * Owned by the clip. */
 C2G2_API c2g2_status c2g2_clip_report(const c2g2_clip* clip, const char** out_text);
 
 #define C2G2_PLAYBACK_CLAMP 0 /* before 0: the first frame; after the end: the last */

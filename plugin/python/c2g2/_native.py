@@ -98,6 +98,7 @@ class RetargetOptions(ctypes.Structure):
         ("mask", ctypes.c_char_p),
         ("base_clip", ctypes.c_char_p),
         ("weight", ctypes.c_double),
+        ("body_correction", ctypes.c_int32),
     ]
 
 

@@ -193,17 +193,19 @@ class Clip(Handle):
         return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 
-def _retarget_options(mask, weight, base_clip):
+def _retarget_options(mask, weight, base_clip, body_correction):
     options = _native.new_struct(_native.RetargetOptions, "retarget_options_init")
     options.mask = text(mask)
     options.base_clip = text(base_clip)
     options.weight = weight
+    options.body_correction = 1 if body_correction else 0
     return options
 
 
 def retarget(character: Character, motion: Motion, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
-             weight: float = 1.0, base_clip: Optional[str] = None) -> Clip:
-    options = _retarget_options(mask, weight, base_clip)
+             weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True) -> Clip:
+    """`body_correction` keeps the hands and forearms out of the body (the clip's report says how much)."""
+    options = _retarget_options(mask, weight, base_clip, body_correction)
     h = out_handle()
     check(_native.lib().retarget(character, retarget_map, motion, ctypes.byref(options), ctypes.byref(h)))
     return Clip(h.value, character)
@@ -218,8 +220,8 @@ class PoseRetargeter(Handle):
     _destroy = "pose_retargeter_destroy"
 
     def __init__(self, character: Character, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
-                 weight: float = 1.0, base_clip: Optional[str] = None) -> None:
-        options = _retarget_options(mask, weight, base_clip)
+                 weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True) -> None:
+        options = _retarget_options(mask, weight, base_clip, body_correction)
         h = out_handle()
         check(_native.lib().pose_retargeter_create(character, retarget_map, ctypes.byref(options), ctypes.byref(h)))
         super().__init__(h.value)

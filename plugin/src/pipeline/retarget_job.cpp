@@ -77,6 +77,7 @@ bool is_retarget_output(const std::string& path) {
 
 std::string RetargetJobReport::text() const {
   std::string out = map.text();
+  if (body) out += body->text() + "\n";
   for (const std::string& f : written) out += "wrote " + f + "\n";
   return out;
 }
@@ -92,12 +93,14 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
   options.mask = job.mask;
   options.weight = job.weight;
   options.base_clip = p.base_clip();
+  if (job.body_correction) options.body = fit_body_capsules(character, map);
   const RetargetResult result = retarget(source_drivers(motion), character.skeleton, map, options);
 
   // Every file is staged before the first one replaces its target.
   StagedFiles files;
   RetargetJobReport report;
   report.map = map.report;
+  report.body = result.body_correction;
   auto stage = [&](const std::string& path, const std::string& bytes) {
     files.stage(path, bytes);
     report.written.push_back(path);
@@ -115,8 +118,19 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
     preview.frames = job.preview_frames;
     stage(job.preview, encode_png(render_preview(character.skeleton, map, result, preview)));
   }
-  if (!job.report.empty())
-    stage(job.report, retarget_report_json(map, job.character.empty() ? "built-in mannequin" : job.character).dump(2) + "\n");
+  if (!job.report.empty()) {
+    nlohmann::ordered_json json = retarget_report_json(map, job.character.empty() ? "built-in mannequin" : job.character);
+    if (const auto& b = result.body_correction)
+      json["body_correction"] = {{"frames", b->frames},
+                                 {"frames_corrected", b->frames_corrected},
+                                 {"max_deg", b->max_deg},
+                                 {"mean_deg", b->mean_deg},
+                                 {"frames_overlapping_before", b->frames_overlapping_before},
+                                 {"frames_overlapping_after", b->frames_overlapping_after},
+                                 {"deepest_overlap_before", b->worst_depth_before},
+                                 {"deepest_overlap_after", b->worst_depth_after}};
+    stage(job.report, json.dump(2) + "\n");
+  }
   files.commit();
   return report;
 }

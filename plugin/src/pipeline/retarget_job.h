@@ -4,6 +4,7 @@
 // by `c2g2 retarget` and by `c2g2 generate --character`.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "gltf/gltf_document.h"
 #include "motion/motion.h"
 #include "retarget/map_detection.h"
+#include "retarget/retarget_result.h"
 
 namespace c2g2 {
 
@@ -23,6 +25,7 @@ struct RetargetJob {
   std::string mask = "full";
   double weight = 1.0;
   std::string base_clip;    // an animation of the character to layer over
+  bool body_correction = true;  // keep the hands out of the body (body_correction.h)
   std::string out;          // .glb, .gltf or .bvh
   std::string ted_bvh;      // optional: the TED skeleton itself as BVH
   std::string preview;      // optional: PNG of preview_frames
@@ -33,6 +36,7 @@ struct RetargetJob {
 
 struct RetargetJobReport {
   RetargetReport map;
+  std::optional<BodyCorrectionReport> body;
   std::vector<std::string> written;  // files, in the order written
   std::string text() const;
 };

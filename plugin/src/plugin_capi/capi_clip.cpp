@@ -105,6 +105,7 @@ C2G2_API void c2g2_retarget_options_init(c2g2_retarget_options* options) {
   std::memset(options, 0, sizeof *options);
   options->struct_size = sizeof *options;
   options->weight = 1.0;
+  options->body_correction = 1;
 }
 
 C2G2_API void c2g2_export_options_init(c2g2_export_options* options) {
@@ -128,8 +129,9 @@ C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_r
     clip->character = character->character;
     clip->map = bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json,
                                   ch.label);
-    clip->result = retarget(source_drivers(motion->motion), ch.skeleton, clip->map, retarget_options_for(ch, o));
+    clip->result = retarget(source_drivers(motion->motion), ch.skeleton, clip->map, retarget_options_for(ch, clip->map, o));
     clip->report = clip->map.report.text();
+    if (clip->result.body_correction) clip->report += "\n" + clip->result.body_correction->text();
     *out_clip = clip.release();
   });
 }

@@ -58,7 +58,7 @@ C2G2_API c2g2_status c2g2_pose_retargeter_create(const c2g2_character* character
     r->character = character->character;
     r->map = bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json,
                                ch.label);
-    r->options = retarget_options_for(ch, o);
+    r->options = retarget_options_for(ch, r->map, o);
     // The mean pose once, so that a bad mask or weight is refused here, not on the game thread.
     const std::vector<float>& mean = skeleton_spec(SkeletonKind::kTedExpressive).mean_dir_vec;
     retarget_pose(*r, mean.data(), mean.size());

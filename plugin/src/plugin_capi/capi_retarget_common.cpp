@@ -14,11 +14,13 @@ c2g2_retarget_options retarget_options_from(const c2g2_retarget_options* given) 
   return given ? read_struct(*given, o, C2G2_STRUCT_RETARGET_OPTIONS, "options") : o;
 }
 
-RetargetOptions retarget_options_for(const GltfCharacter& character, const c2g2_retarget_options& options) {
+RetargetOptions retarget_options_for(const GltfCharacter& character, const BoundRetargetMap& map,
+                                     const c2g2_retarget_options& options) {
   RetargetOptions ro;
   ro.mask = options.mask ? options.mask : "full";
   ro.weight = options.weight;
   if (options.base_clip) ro.base_clip = &find_clip(character.clips, options.base_clip, character.label);
+  if (options.body_correction) ro.body = fit_body_capsules(character, map);
   return ro;
 }
 

@@ -16,7 +16,9 @@ namespace c2g2::capi {
 // older struct lacks keep their defaults); the defaults without options.
 c2g2_retarget_options retarget_options_from(const c2g2_retarget_options* given);
 // The retargeter's options, the base clip found in the character (kInvalidArgument naming it otherwise).
-RetargetOptions retarget_options_for(const GltfCharacter& character, const c2g2_retarget_options& options);
+// `map`: the map bound to the character, for fitting its body (body_correction).
+RetargetOptions retarget_options_for(const GltfCharacter& character, const BoundRetargetMap& map,
+                                     const c2g2_retarget_options& options);
 
 // kInvalidArgument unless `rotations` holds joints × 4 floats and
 // `translations`, when given, joints × 3.

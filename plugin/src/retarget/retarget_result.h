@@ -7,9 +7,24 @@
 #include <cstdint>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace c2g2 {
+
+// What keeping the hands out of the body did to a take (body_correction.h).
+struct BodyCorrectionReport {
+  int64_t frames = 0;            // frames of the take
+  int64_t frames_corrected = 0;  // where an upper arm turned by more than 0.01°
+  double max_deg = 0.0;          // the largest turn
+  double mean_deg = 0.0;         // over the corrected frames
+  double worst_depth_before = 0.0, worst_depth_after = 0.0;  // deepest overlap, skeleton units
+  int64_t frames_overlapping_before = 0, frames_overlapping_after = 0;  // frames with any overlap
+
+  std::string text() const;  // one line for a clip's report
+};
+
 
 struct RetargetResult {
   int64_t frames = 0;
@@ -19,6 +34,7 @@ struct RetargetResult {
   std::vector<glm::dvec3> translations;  // frames × joints, local (rest or base clip)
   std::vector<char> rotation_animated;     // per joint
   std::vector<char> translation_animated;  // per joint (base-clip channels)
+  std::optional<BodyCorrectionReport> body_correction;  // when the retarget kept the hands out of the body
 
   const glm::dquat& rotation(int64_t frame, int joint) const { return rotations[size_t(frame) * size_t(joints) + size_t(joint)]; }
   const glm::dvec3& translation(int64_t frame, int joint) const {

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "motion/rotations.h"
+#include "retarget/body_correction.h"
 #include "retarget/pose_layering.h"
 #include "retarget/retarget_plan.h"
 
@@ -121,11 +122,12 @@ RetargetResult retarget(const SourceDrivers& src, const CharacterSkeleton& sk, c
     }
   }
   layer_rotations(base, weights, out.rotations);
-  make_continuous(out.rotations, out.frames, n);
-
   out.rotation_animated.assign(size_t(n), 0);
   out.translation_animated.assign(size_t(n), 0);
   for (int j = 0; j < n; ++j) out.rotation_animated[size_t(j)] = weights[size_t(j)] > 0 && plan.by_joint[size_t(j)].has_value();
+  if (options.body) out.body_correction = correct_body_overlaps(sk, *options.body, out);
+  make_continuous(out.rotations, out.frames, n);
+
   if (options.base_clip)
     for (const ClipChannel& c : options.base_clip->channels)
       (c.path == ClipChannel::Path::kRotation ? out.rotation_animated : out.translation_animated)[size_t(c.joint)] = 1;

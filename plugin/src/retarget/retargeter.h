@@ -22,10 +22,12 @@
 #pragma once
 
 #include <glm/gtc/quaternion.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "character/character_skeleton.h"
+#include "retarget/body_capsules.h"
 #include "gltf/gltf_clip.h"
 #include "retarget/map_detection.h"
 #include "retarget/retarget_result.h"
@@ -37,6 +39,9 @@ struct RetargetOptions {
   std::string mask = "full";        // see mask_bones()
   double weight = 1.0;              // [0, 1]
   const GltfClip* base_clip = nullptr;  // nullptr: the rest pose
+  // The body to keep the hands and forearms out of (body_correction.h);
+  // nullopt: directions only.
+  std::optional<BodyCapsules> body;
 };
 
 // Throws kInvalidArgument for an unknown mask or a weight outside [0, 1].

@@ -123,6 +123,7 @@ namespace C2g2.Interop
         public IntPtr Mask;
         public IntPtr BaseClip;
         public double Weight;
+        public int BodyCorrection;
 
         public static NativeRetargetOptions Create()
         {
