@@ -31,7 +31,8 @@ target_compile_definitions(test_retarget_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FIL
 add_dependencies(test_retarget_cli c2g2)
 
 # `c2g2 generate --character` end to end on the shipped model pack.
-c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp LABELS tool TEST_LABELS ThirdParty assets
+c2g2_add_test(test_generate_character_cli SOURCES test_generate_character_cli.cpp LABELS tool
+              TEST_LABELS "ThirdParty|HandsOutOfTheBody" assets "HandsOutOfTheBody" slow
               LIBS c2g2_plugin_test_support c2g2_test_speech)
 target_compile_definitions(test_generate_character_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
 add_dependencies(test_generate_character_cli c2g2)

@@ -98,6 +98,34 @@ TEST_F(GenerateCharacter, AnimatesAThirdPartyCharacter) {
   EXPECT_EQ(read_gltf_character(out).clips.size(), 3u);  // its SambaDance and TPose, and ours
 }
 
+// The model's takes of the two speech files in ../shared on the mannequin and
+// the three characters: the hands stay out of the torso and head on 95% of
+// the frames and never go more than 1 cm in (docs/retargeting.md).
+TEST_F(GenerateCharacter, TheModelsTakesKeepTheHandsOutOfTheBody) {
+  C2G2_ASSETS_OR_SKIP(assets);
+  const std::vector<std::string> characters = {"", assets + "/characters/mixamo_michelle/Michelle.glb",
+                                               assets + "/characters/rpm_brunette/brunette-t.glb",
+                                               assets + "/characters/quaternius_superhero_male/Superhero_Male_FullBody.gltf"};
+  int64_t overlapping_before = 0;
+  for (const char* speech : {"jfk/jfk.wav", "ljspeech_LJ001-0001/LJ001-0001.wav"})
+    for (const std::string& character : characters) {
+      const std::string report = *work_ + "/body.json";
+      const test::CommandRun r = test::run_command(
+          std::string(C2G2_CLI_PATH) + " generate --model " + test::default_model_dir() + " --audio " + assets +
+          "/speech/" + speech + " --sampler ddim --steps 10 --quiet --out " + *work_ + "/body.glb --report " + report +
+          (character.empty() ? "" : " --character " + character));
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      const nlohmann::json json = nlohmann::json::parse(read_file(report, 1 << 22));
+      EXPECT_EQ(test::schema_errors("retarget_report.schema.json", json), std::vector<std::string>{});
+      const nlohmann::json& body = json.at("body_correction");
+      const std::string what = std::string(speech) + " on " + (character.empty() ? "the mannequin" : character);
+      EXPECT_LE(body.at("frames_overlapping_after").get<int64_t>(), body.at("frames").get<int64_t>() / 20) << what;
+      EXPECT_LE(body.at("deepest_overlap_after").get<double>(), 0.01) << what;
+      overlapping_before += body.at("frames_overlapping_before").get<int64_t>();
+    }
+  EXPECT_GT(overlapping_before, 0);  // the takes did reach into the body
+}
+
 TEST_F(GenerateCharacter, CharacterProblemsFailBeforeSampling) {
   test::CommandRun r = generate("--character " + *work_ + "/absent.glb --out " + *work_ + "/x.glb");
   EXPECT_EQ(r.exit_code, 1);
