@@ -168,6 +168,29 @@ TEST_F(CApiPlugin, OutsideUrisAreRefusedUnlessTheLoadOptionsAllowThem) {
   EXPECT_EQ(loaded, nullptr);
 }
 
+TEST_F(CApiPlugin, TheBodysCapsulesFollowTheMannequinsBones) {
+  size_t count = 0;
+  ASSERT_C2G2_OK(c2g2_character_body_capsules(character_, nullptr, nullptr, 0, &count));
+  ASSERT_EQ(count, 11u);  // 4 torso segments, the head, 3 per arm
+  std::vector<c2g2_body_capsule> capsules(count);
+  ASSERT_C2G2_OK(c2g2_character_body_capsules(character_, nullptr, capsules.data(), capsules.size(), &count));
+  int32_t hips = -1, left_hand = -1;
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "hips", &hips));
+  ASSERT_C2G2_OK(c2g2_character_find_joint(character_, "leftHand", &left_hand));
+  EXPECT_EQ(capsules[0].part, C2G2_BODY_PART_TORSO);
+  EXPECT_EQ(capsules[0].joint, hips);
+  EXPECT_NEAR(capsules[0].ay, 0.98f, 0.05f);  // the mannequin's hips, in metres
+  const c2g2_body_capsule& hand = capsules[7];
+  EXPECT_EQ(hand.part, C2G2_BODY_PART_HAND);
+  EXPECT_EQ(hand.side, 1);
+  EXPECT_EQ(hand.joint, left_hand);
+  EXPECT_GT(hand.ax, 0.5f);  // the left hand lies at +x in the T-pose
+  for (const c2g2_body_capsule& c : capsules) EXPECT_GT(c.radius, 0.01f);
+  EXPECT_EQ(c2g2_character_body_capsules(character_, nullptr, capsules.data(), 3, &count), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("body capsules needs 11"), std::string::npos) << last_error();
+  EXPECT_EQ(c2g2_character_body_capsules(nullptr, nullptr, nullptr, 0, &count), C2G2_INVALID_ARGUMENT);
+}
+
 TEST_F(CApiPlugin, PresetsAreListedAndUnknownOnesNamed) {
   int32_t count = 0;
   ASSERT_C2G2_OK(c2g2_retarget_preset_count(&count));

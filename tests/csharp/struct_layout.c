@@ -94,5 +94,17 @@ int main(void) {
   FIELD(c2g2_marker, seconds);
   FIELD(c2g2_marker, kind);
   FIELD(c2g2_marker, label);
+
+  STRUCT(c2g2_body_capsule);
+  FIELD(c2g2_body_capsule, joint);
+  FIELD(c2g2_body_capsule, part);
+  FIELD(c2g2_body_capsule, side);
+  FIELD(c2g2_body_capsule, ax);
+  FIELD(c2g2_body_capsule, ay);
+  FIELD(c2g2_body_capsule, az);
+  FIELD(c2g2_body_capsule, bx);
+  FIELD(c2g2_body_capsule, by);
+  FIELD(c2g2_body_capsule, bz);
+  FIELD(c2g2_body_capsule, radius);
   return 0;
 }

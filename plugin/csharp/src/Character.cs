@@ -106,6 +106,14 @@ namespace C2g2
                                                                out written));
         }
 
+        /// <summary>The capsules retargeting keeps the hands out of (ends in the rest pose).</summary>
+        public NativeBodyCapsule[] BodyCapsules(RetargetMap map = null)
+        {
+            var mapHandle = map == null ? RetargetMapHandle.Null : map.Handle;
+            return Buffers.Copy<NativeBodyCapsule>((NativeBodyCapsule[] dst, UIntPtr capacity, out UIntPtr written) =>
+                NativeMethods.c2g2_character_body_capsules(Handle, mapHandle, dst, capacity, out written));
+        }
+
         /// <summary>
         /// Puts a motion on the character. map null: detected (as RetargetMap.Detect); mask
         /// "full", "upper", "arms", "hands" or "head"; baseClip a clip of the character

@@ -730,6 +730,9 @@ namespace C2g2.Tests
                     }
                     t.Equal(20L, clip.FrameCount, "frames");
                     t.Check(clip.Report.Length > 0, "a report");
+                    var capsules = mannequin.BodyCapsules(detected);
+                    t.Equal(11, capsules.Length, "the body's capsules");
+                    t.Check(capsules.All(c => c.Radius > 0.01f), "capsule radii");
                     using (var model = Model.Load(modelDir))
                         t.Equal(model.PoseDim, mannequin.SpeakerReference(model, detected).Length, "a speaker reference of the model's bones");
                     string bvh = Path.Combine(work, "hero.bvh");

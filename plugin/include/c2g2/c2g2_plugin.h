@@ -193,6 +193,39 @@ C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* char
                                                       const c2g2_model* model, int32_t normalize, float* dst,
                                                       size_t capacity, size_t* written);
 
+/* ---- The body ------------------------------------------------------------ */
+
+#define C2G2_BODY_PART_TORSO 0 /* one capsule per spine segment, hips to neck */
+#define C2G2_BODY_PART_HEAD 1
+#define C2G2_BODY_PART_UPPER_ARM 2
+#define C2G2_BODY_PART_FOREARM 3
+#define C2G2_BODY_PART_HAND 4
+
+/* One capsule of the body that retargeting keeps the hands out of
+ * (c2g2_retarget_options.body_correction): a segment with a radius, riding on
+ * one joint. */
+typedef struct c2g2_body_capsule {
+  int32_t joint; /* the character joint it moves with */
+  int32_t part;  /* C2G2_BODY_PART_* */
+  int32_t side;  /* 0: the middle, 1: left, 2: right */
+  /* the segment's ends a and b in the rest pose, in the scene's units */
+  float ax;
+  float ay;
+  float az;
+  float bx;
+  float by;
+  float bz;
+  float radius; /* fitted to the skinned mesh, or from the shoulder span */
+} c2g2_body_capsule;
+
+/* The capsules of the character's body as the map binds it (`map` NULL:
+ * detected): torso segments, head, and per arm upper arm, forearm and hand
+ * (at most 16). `dst` NULL: only *written, the count. To draw one in a pose,
+ * move its ends by the joint's posed world transform times the inverse of its
+ * rest world transform. */
+C2G2_API c2g2_status c2g2_character_body_capsules(const c2g2_character* character, const c2g2_retarget_map* map,
+                                                  c2g2_body_capsule* dst, size_t capacity, size_t* written);
+
 /* ---- Export ------------------------------------------------------------- */
 
 /* A named instant of an exported animation: a live stream's event

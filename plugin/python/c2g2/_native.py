@@ -102,6 +102,17 @@ class RetargetOptions(ctypes.Structure):
     ]
 
 
+class BodyCapsule(ctypes.Structure):
+    _fields_ = [
+        ("joint", ctypes.c_int32),
+        ("part", ctypes.c_int32),
+        ("side", ctypes.c_int32),
+        ("ax", ctypes.c_float), ("ay", ctypes.c_float), ("az", ctypes.c_float),
+        ("bx", ctypes.c_float), ("by", ctypes.c_float), ("bz", ctypes.c_float),
+        ("radius", ctypes.c_float),
+    ]
+
+
 class Marker(ctypes.Structure):
     _fields_ = [
         ("seconds", ctypes.c_double),
@@ -274,6 +285,7 @@ _PROTOTYPES = {
     "clip_export_preview_png": (c_status, [c_handle, _str, P(_i64), _sz]),
     "motion_export_ted_bvh": (c_status, [c_handle, _str]),
     "character_speaker_reference": (c_status, [c_handle, c_handle, c_handle, _i32, _fptr, _sz, P(_sz)]),
+    "character_body_capsules": (c_status, [c_handle, c_handle, P(BodyCapsule), _sz, P(_sz)]),
 }
 
 

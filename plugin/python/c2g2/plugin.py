@@ -74,6 +74,15 @@ class Character(Handle):
         return copy_array("character_speaker_reference", ctypes.c_float, self, retarget_map, model,
                           1 if normalize else 0)
 
+    def body_capsules(self, retarget_map: Optional[RetargetMap] = None) -> List[Dict[str, Any]]:
+        """The capsules retargeting keeps the hands out of: {"joint", "part" ("torso", "head", "upper_arm",
+        "forearm", "hand"), "side" ("middle", "left", "right"), "a", "b" (rest-pose ends), "radius"}."""
+        parts = ("torso", "head", "upper_arm", "forearm", "hand")
+        sides = ("middle", "left", "right")
+        return [{"joint": c.joint, "part": parts[c.part], "side": sides[c.side], "a": [c.ax, c.ay, c.az],
+                 "b": [c.bx, c.by, c.bz], "radius": c.radius}
+                for c in copy_array("character_body_capsules", _native.BodyCapsule, self, retarget_map)]
+
 
 class RetargetMap(Handle):
     """Where the canonical humanoid's bones are in a skeleton."""

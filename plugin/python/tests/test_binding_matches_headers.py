@@ -30,6 +30,7 @@ STRUCTS = {
     "c2g2_retarget_options": _native.RetargetOptions,
     "c2g2_export_options": _native.ExportOptions,
     "c2g2_marker": _native.Marker,
+    "c2g2_body_capsule": _native.BodyCapsule,
     "c2g2_character_load_options": _native.CharacterLoadOptions,
     "c2g2_stream_options": _native.StreamOptions,
 }

@@ -241,6 +241,9 @@ class WithModel(pack_tests("C2G2_TEST_PACK", 5.0)):
         self.assertTrue(all(0 <= t <= len(self.speech) / 16000 for t in onsets))
         self.assertEqual(len(take.joint_parents()), 43)
 
+        capsules = c2g2.Character.mannequin().body_capsules()
+        self.assertEqual([c["part"] for c in capsules][:5], ["torso"] * 4 + ["head"])
+        self.assertEqual({c["side"] for c in capsules if c["part"] == "hand"}, {"left", "right"})
         reference = c2g2.Character.mannequin(with_mesh=False).speaker_reference(self.model)
         self.assertEqual(len(reference), 126)
         s.set_reference(reference)

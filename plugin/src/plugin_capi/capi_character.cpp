@@ -11,6 +11,7 @@
 #include "plugin_capi/plugin_handles.h"
 #include "gltf/gltf_document.h"
 #include "mannequin/mannequin.h"
+#include "retarget/body_capsules.h"
 #include "retarget/speaker_reference.h"
 
 using namespace c2g2;
@@ -152,6 +153,42 @@ C2G2_API c2g2_status c2g2_character_speaker_reference(const c2g2_character* char
     copy_out(character_speaker_reference(ch.skeleton, bound, skeleton_spec(m.skeleton()), m.manifest().mean_dir_vec,
                                          normalize != 0),
              dst, capacity, written, "the speaker reference");
+  });
+}
+
+C2G2_API c2g2_status c2g2_character_body_capsules(const c2g2_character* character, const c2g2_retarget_map* map,
+                                                  c2g2_body_capsule* dst, size_t capacity, size_t* written) {
+  return guarded("c2g2_character_body_capsules", [&] {
+    require_handle(character, "character");
+    if (map) require_handle(map, "map");
+    const GltfCharacter& ch = *character->character;
+    const BoundRetargetMap bound =
+        bind_retarget_map(map ? map->map : detect_retarget_map(ch.skeleton), ch.skeleton, &ch.document.json, ch.label);
+    const BodyCapsules body = fit_body_capsules(ch, bound);
+    std::vector<glm::dquat> rot;
+    std::vector<glm::dvec3> pos;
+    ch.skeleton.rest_pose(rot, pos);
+    std::vector<c2g2_body_capsule> out;
+    auto add = [&](const Capsule& c, int32_t part, int32_t side) {
+      const PlacedCapsule placed = place(c, rot, pos);
+      c2g2_body_capsule b{};
+      b.joint = c.joint;
+      b.part = part;
+      b.side = side;
+      b.ax = float(placed.a.x), b.ay = float(placed.a.y), b.az = float(placed.a.z);
+      b.bx = float(placed.b.x), b.by = float(placed.b.y), b.bz = float(placed.b.z);
+      b.radius = float(c.radius);
+      out.push_back(b);
+    };
+    for (const Capsule& c : body.torso) add(c, C2G2_BODY_PART_TORSO, 0);
+    if (body.head) add(*body.head, C2G2_BODY_PART_HEAD, 0);
+    for (int side = 0; side < 2; ++side) {
+      const ArmCapsules& arm = body.arms[side];
+      if (arm.upper) add(*arm.upper, C2G2_BODY_PART_UPPER_ARM, side + 1);
+      if (arm.forearm) add(*arm.forearm, C2G2_BODY_PART_FOREARM, side + 1);
+      if (arm.hand) add(*arm.hand, C2G2_BODY_PART_HAND, side + 1);
+    }
+    copy_out(out, dst, capacity, written, "the body capsules");
   });
 }
 

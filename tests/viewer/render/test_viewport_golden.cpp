@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render/png_file.h"
+#include "render/sdk_sources.h"
 #include "render_golden_test.h"
 #include "test_scenes.h"
 
@@ -70,6 +71,27 @@ TEST_F(ViewportGolden, ADifferentPoseFailsTheMannequinGolden) {
       compare_images(render(posed), read_png_file(golden_path("mannequin_posed")), kSceneTolerance.max_channel_difference);
   EXPECT_GT(static_cast<double>(difference.differing_pixels),
             4.0 * kSceneTolerance.allowed_differing_fraction * static_cast<double>(difference.total_pixels));
+}
+
+// The capsules retargeting keeps the hands out of, drawn on request over the
+// posed mannequin: the outlines change the picture where the body is, and
+// nothing when not asked for.
+TEST_F(ViewportGolden, BodyCapsulesAreDrawnOverTheCharacterOnRequest) {
+  const std::vector<c2g2_body_capsule> capsules = character_body_capsules(mannequin_.character.get());
+  ASSERT_EQ(capsules.size(), 11u);
+  ViewportScene posed = scene(ViewportLayout::kCharacter);
+  const RgbaImage plain = render(posed);
+  renderer_->set_character(mannequin_.model, mannequin_.joint_names, capsules);
+  EXPECT_EQ(render(posed).pixels, plain.pixels);
+  posed.show_body_capsules = true;
+  const RgbaImage outlined = render(posed);
+  const ImageDifference difference = compare_images(outlined, plain, kSceneTolerance.max_channel_difference);
+  EXPECT_GT(static_cast<double>(difference.differing_pixels), 0.01 * static_cast<double>(difference.total_pixels));
+  // A capsule naming a joint the character lacks is refused, and the character stays.
+  std::vector<c2g2_body_capsule> bad = capsules;
+  bad[0].joint = 1000;
+  EXPECT_THROW(renderer_->set_character(mannequin_.model, mannequin_.joint_names, bad), std::runtime_error);
+  EXPECT_EQ(render(posed).pixels, outlined.pixels);
 }
 
 TEST_F(ViewportGolden, APoseForAnotherSkeletonIsRefused) {

@@ -11,6 +11,8 @@ std::unique_ptr<CharacterPreview> load_character_preview(const std::string& path
   preview->path = path;
   preview->character = load_character(path);
   preview->joint_names = character_joint_names(preview->character.get());
+  preview->body_capsules = character_body_capsules(preview->character.get());
+  preview->map_summary = map_detection_summary(preview->character.get());
   // A file is drawn as read from disk by the SDK's own glTF reader; the
   // mannequin is made inside the SDK, so only its .glb crosses the C ABI.
   if (path.empty()) {

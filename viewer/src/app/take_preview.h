@@ -22,6 +22,8 @@ struct CharacterPreview {
   CharacterHandle character;
   std::shared_ptr<const CharacterModel> mesh;
   std::vector<std::string> joint_names;
+  std::vector<c2g2_body_capsule> body_capsules;  // what retargeting keeps the hands out of
+  std::string map_summary;                        // how its map was detected
 };
 
 // Loads `path` ("" = the mannequin) through the SDK and its mesh for drawing.

@@ -391,6 +391,7 @@ ViewportScene ViewerController::viewport_scene() {
   ViewportScene scene;
   scene.layout = view.layout;
   scene.show_grid = view.show_grid;
+  scene.show_body_capsules = view.show_body_capsules;
   scene.camera = view.camera;
   if (live_playing()) {
     const LivePlayback::Pose& pose = live_->pose(*character_, character_revision_);

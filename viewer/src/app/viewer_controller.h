@@ -30,6 +30,7 @@ struct ViewState {
   FrameInterval selection;
   ViewportLayout layout = ViewportLayout::kOverlaid;
   bool show_grid = true;
+  bool show_body_capsules = false;  // what retargeting keeps the hands out of
   // Show the take's real-length output (the speaker decoder's, when the take
   // has one) as the stick figure instead of its unit vectors.
   bool real_length = false;

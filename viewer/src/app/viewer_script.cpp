@@ -220,6 +220,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
   if (name == "layout") {
     c.view.layout = layout_named(a.required_string("layout"));
     if (a.has("real_length")) c.view.real_length = a.raw("real_length").get<bool>();
+    if (a.has("body_capsules")) c.view.show_body_capsules = a.raw("body_capsules").get<bool>();
     return;
   }
   // Output paths are checked first, before a take is looked up or a frame drawn.

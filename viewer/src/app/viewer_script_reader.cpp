@@ -37,7 +37,7 @@ const std::map<std::string, std::map<std::string, FieldType>>& action_fields() {
       {"undo", {}},
       {"redo", {}},
       {"playhead", {{"frame", T::kInteger}}},
-      {"layout", {{"layout", T::kString}, {"real_length", T::kBoolean}}},
+      {"layout", {{"layout", T::kString}, {"real_length", T::kBoolean}, {"body_capsules", T::kBoolean}}},
       {"export", {{"path", T::kString}, {"take", T::kString}}},
       {"screenshot", {{"path", T::kString}, {"width", T::kInteger}, {"height", T::kInteger}}},
       {"live",

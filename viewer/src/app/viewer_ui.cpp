@@ -168,6 +168,7 @@ void ViewerUi::sources_panel() {
   source_line("Model", d.model_path, "(none)");
   source_line("Speech", d.audio_path, "(none: File > Open speech)");
   source_line("Character", d.character_path, "built-in mannequin");
+  ImGui::TextUnformatted(controller_.character().map_summary.c_str());
   ImGui::Text("%lld frames at %.0f fps", static_cast<long long>(controller_.frame_count()), controller_.fps());
 }
 
@@ -335,6 +336,8 @@ void ViewerUi::view_panel() {
   }
   ImGui::Checkbox("Grid", &v.show_grid);
   ImGui::SameLine();
+  ImGui::Checkbox("Body capsules", &v.show_body_capsules);
+  ImGui::SameLine();
   if (ImGui::Button("Frame camera")) frame_camera_ = true;
   AudioPlayer& audio = controller_.audio();
   if (audio.playing()) {
@@ -404,7 +407,7 @@ void ViewerUi::viewport() {
     viewport_target_->resize(width, height);
   if (character_revision_ != controller_.character_revision()) {
     const CharacterPreview& c = controller_.character();
-    renderer_.set_character(c.mesh, c.joint_names);
+    renderer_.set_character(c.mesh, c.joint_names, c.body_capsules);
     character_revision_ = controller_.character_revision();
     frame_camera_ = true;
   }

@@ -18,10 +18,11 @@ add_library(c2g2_viewer_render STATIC
   shader_program.cpp
   shader_sources.cpp
   stick_figure.cpp
+  body_capsule_outline.cpp
   stick_figure_renderer.cpp
   viewport_renderer.cpp)
 target_link_libraries(c2g2_viewer_render
   PUBLIC c2g2_viewer_gl c2g2_viewer_io c2g2::c2g2 c2g2_gltf glm::glm
-  PRIVATE ${STB_LIBRARY})
+  PRIVATE ${STB_LIBRARY} nlohmann_json::nlohmann_json)
 target_include_directories(c2g2_viewer_render PRIVATE ${STB_INCLUDE_DIR})
 target_compile_options(c2g2_viewer_render PRIVATE -Wall -Wextra)

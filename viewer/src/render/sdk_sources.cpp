@@ -1,5 +1,8 @@
 #include "render/sdk_sources.h"
 
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace c2g2::viewer {
@@ -89,6 +92,33 @@ std::vector<std::uint8_t> encode_clip_glb(const c2g2_clip* clip) {
   return encoded_bytes([clip](void* dst, size_t capacity, size_t* written) {
     return c2g2_clip_encode_glb(clip, nullptr, dst, capacity, written);
   }, "c2g2_clip_encode_glb");
+}
+
+std::vector<c2g2_body_capsule> character_body_capsules(const c2g2_character* character) {
+  size_t count = 0;
+  check(c2g2_character_body_capsules(character, nullptr, nullptr, 0, &count), "c2g2_character_body_capsules");
+  std::vector<c2g2_body_capsule> capsules(count);
+  check(c2g2_character_body_capsules(character, nullptr, capsules.data(), capsules.size(), &count),
+        "c2g2_character_body_capsules");
+  capsules.resize(count);
+  return capsules;
+}
+
+std::string map_detection_summary(const c2g2_character* character) {
+  c2g2_retarget_map* map = nullptr;
+  check(c2g2_retarget_map_detect(character, &map), "c2g2_retarget_map_detect");
+  std::unique_ptr<c2g2_retarget_map, void (*)(c2g2_retarget_map*)> owned(map, c2g2_retarget_map_destroy);
+  size_t size = 0;
+  check(c2g2_retarget_map_detection_report(map, nullptr, 0, &size), "c2g2_retarget_map_detection_report");
+  std::string text(size, '\0');
+  check(c2g2_retarget_map_detection_report(map, text.data(), text.size(), &size), "c2g2_retarget_map_detection_report");
+  text.resize(size);
+  const nlohmann::json report = nlohmann::json::parse(text.c_str());
+  const nlohmann::json& counts = report.at("counts");
+  const int bones = counts.value("both", 0) + counts.value("structure", 0) + counts.value("name", 0);
+  char line[96];
+  std::snprintf(line, sizeof line, "Map: detected, %d bones, confidence %.2f", bones, report.value("confidence", 0.0));
+  return line;
 }
 
 std::vector<std::uint8_t> encode_character_glb(const c2g2_character* character) {

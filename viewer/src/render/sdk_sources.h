@@ -30,6 +30,13 @@ StickFigureMotion stick_figure_motion(const c2g2_motion* motion);
 // ready for CharacterModel::load_glb.
 std::vector<std::uint8_t> encode_clip_glb(const c2g2_clip* clip);
 
+// c2g2_character_body_capsules with the detected map.
+std::vector<c2g2_body_capsule> character_body_capsules(const c2g2_character* character);
+
+// What detecting the character's map found: "Map: detected, 52 bones,
+// confidence 0.99".
+std::string map_detection_summary(const c2g2_character* character);
+
 // c2g2_character_encode_glb: the character as loaded, for
 // CharacterModel::load_glb (the built-in mannequin has no file to read).
 std::vector<std::uint8_t> encode_character_glb(const c2g2_character* character);

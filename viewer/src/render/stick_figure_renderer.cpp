@@ -104,7 +104,11 @@ void StickFigureRenderer::draw(const glm::mat4& view_projection, const SceneLigh
   // Bones as thick as 8% of the figure's trunk (spine to neck).
   const float trunk = frame.positions.size() >= 2 ? glm::length(frame.positions[1] - frame.positions[0]) : 0.0f;
   const float radius = std::max(0.08f * trunk * placement.scale, 1e-4f);
-  const std::vector<LitVertex> triangles = stick_figure_triangles(frame, placement, radius);
+  draw_triangles(view_projection, lighting, stick_figure_triangles(frame, placement, radius));
+}
+
+void StickFigureRenderer::draw_triangles(const glm::mat4& view_projection, const SceneLighting& lighting,
+                                         const std::vector<LitVertex>& triangles) {
   if (triangles.empty()) return;
   glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(LitVertex)), triangles.data(),

@@ -34,6 +34,9 @@ class StickFigureRenderer {
 
   void draw(const glm::mat4& view_projection, const SceneLighting& lighting, const StickFigureFrame& frame,
             const StickFigurePlacement& placement);
+  // Any figure's triangles (stick_figure_triangles), e.g. outlines.
+  void draw_triangles(const glm::mat4& view_projection, const SceneLighting& lighting,
+                      const std::vector<LitVertex>& triangles);
 
  private:
   ShaderProgram program_;

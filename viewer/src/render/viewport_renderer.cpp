@@ -7,6 +7,7 @@
 
 #include "gl/gl_functions.h"
 #include "gl/gl_info.h"
+#include "render/body_capsule_outline.h"
 #include "render/character_pose.h"
 #include "render/character_renderer.h"
 #include "render/grid_renderer.h"
@@ -19,6 +20,8 @@ struct ViewportRenderer::Resources {
   StickFigureRenderer stick_figure;
   std::unique_ptr<CharacterRenderer> character;
   PoseBinding binding;
+  std::vector<BodyCapsuleShape> capsules;
+  std::vector<glm::mat4> rest_world;  // the character's nodes in the rest pose
 };
 
 namespace {
@@ -47,17 +50,31 @@ ViewportRenderer::ViewportRenderer() {
 ViewportRenderer::~ViewportRenderer() = default;
 
 void ViewportRenderer::set_character(std::shared_ptr<const CharacterModel> model,
-                                     const std::vector<std::string>& joint_names) {
+                                     const std::vector<std::string>& joint_names,
+                                     const std::vector<c2g2_body_capsule>& capsules) {
   if (!model) throw std::runtime_error("ViewportRenderer::set_character: no model (use clear_character)");
   PoseBinding binding(*model, joint_names);
+  std::vector<BodyCapsuleShape> shapes;
+  for (const c2g2_body_capsule& c : capsules) {
+    if (c.joint < 0 || static_cast<std::size_t>(c.joint) >= binding.joint_count())
+      throw std::runtime_error("ViewportRenderer::set_character: a body capsule names joint " + std::to_string(c.joint) +
+                               " of " + std::to_string(binding.joint_count()));
+    shapes.push_back({binding.node_of_joint(static_cast<std::size_t>(c.joint)), glm::vec3(c.ax, c.ay, c.az),
+                      glm::vec3(c.bx, c.by, c.bz), c.radius});
+  }
+  std::vector<glm::mat4> rest_world = rest_node_world_matrices(*model);
   auto renderer = std::make_unique<CharacterRenderer>(std::move(model));
   resources_->binding = std::move(binding);
   resources_->character = std::move(renderer);
+  resources_->capsules = std::move(shapes);
+  resources_->rest_world = std::move(rest_world);
 }
 
 void ViewportRenderer::clear_character() {
   resources_->character.reset();
   resources_->binding = PoseBinding();
+  resources_->capsules.clear();
+  resources_->rest_world.clear();
 }
 
 const CharacterModel* ViewportRenderer::character() const {
@@ -108,6 +125,14 @@ void ViewportRenderer::render(const ViewportScene& scene, RenderTarget& target) 
     const CharacterModel& model = character->model();
     const std::vector<glm::mat4> node_world = posed_node_world_matrices(model, resources_->binding, scene.character_pose);
     character->draw(view_projection, lighting, node_world, skin_joint_matrices(model, node_world));
+    if (scene.show_body_capsules && !resources_->capsules.empty()) {
+      // Outlines in front of the mesh, a few millimetres thick on a person.
+      glClear(GL_DEPTH_BUFFER_BIT);
+      const StickFigureFrame outlines = body_capsule_outlines(resources_->capsules, resources_->rest_world, node_world);
+      const float thickness = 0.004f * std::max(character->model().rest_bounds().size().y, 1e-3f);
+      resources_->stick_figure.draw_triangles(view_projection, lighting,
+                                              stick_figure_triangles(outlines, StickFigurePlacement{}, thickness));
+    }
   }
   if (shows_stick_figure(scene.layout) && !scene.stick_figure.empty()) {
     // Over the character the figure is drawn in front of it, like an x-ray.

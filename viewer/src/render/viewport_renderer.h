@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <c2g2/c2g2_plugin.h>
+
 #include "render/bounds.h"
 #include "render/character_model.h"
 #include "render/render_target.h"
@@ -29,7 +31,10 @@ class ViewportRenderer {
   // character's joints (character_joint_names), the order of every
   // ViewportScene::character_pose; each must name a node of `model`
   // (std::runtime_error names the first that does not).
-  void set_character(std::shared_ptr<const CharacterModel> model, const std::vector<std::string>& joint_names);
+  // `capsules`: the body's capsules (c2g2_character_body_capsules) to draw
+  // when a scene asks for them.
+  void set_character(std::shared_ptr<const CharacterModel> model, const std::vector<std::string>& joint_names,
+                     const std::vector<c2g2_body_capsule>& capsules = {});
   void clear_character();
   // nullptr when there is none.
   const CharacterModel* character() const;

@@ -28,6 +28,8 @@ struct ViewportScene {
   StickFigureFrame stick_figure;
   OrbitCamera camera;
   bool show_grid = true;
+  // The body's capsules (ViewportRenderer::set_character's) over the character.
+  bool show_body_capsules = false;
   glm::vec3 background{0.16f, 0.17f, 0.19f};  // sRGB
 };
 

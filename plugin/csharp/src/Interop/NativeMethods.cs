@@ -341,6 +341,9 @@ namespace C2g2.Interop
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_motion_export_ted_bvh(MotionHandle motion, [In] byte[] path);
 
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_character_body_capsules(CharacterHandle character, RetargetMapHandle map, [Out] NativeBodyCapsule[] capsules, UIntPtr capacity, out UIntPtr written);
+
         // ---- Live poses (c2g2_plugin.h) ----------------------------------------
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_pose_retargeter_create(CharacterHandle character, RetargetMapHandle map, ref NativeRetargetOptions options, out PoseRetargeterHandle retargeter);

@@ -155,6 +155,18 @@ namespace C2g2.Interop
         public IntPtr Label;  // UTF-8, or IntPtr.Zero
     }
 
+    /// <summary>c2g2_body_capsule: a capsule of the body, its ends in the rest pose.</summary>
+    [StructLayout(LayoutKind.Sequential)]
+    public struct NativeBodyCapsule
+    {
+        public int Joint;
+        public int Part;  // C2G2_BODY_PART_*
+        public int Side;  // 0 middle, 1 left, 2 right
+        public float Ax, Ay, Az;
+        public float Bx, By, Bz;
+        public float Radius;
+    }
+
     internal static class StructDefaults
     {
         // A library newer than this binding has larger structs, and its
