@@ -51,13 +51,16 @@ class AddonTests(unittest.TestCase):
         scene = bpy.context.scene
         scene.render.fps, scene.render.fps_base = 24, 1.0
         scene.use_preview_range = False
+        # The checks against the library's clip compare bone for bone; keeping the hands out of the body fits its
+        # capsules to the armature's proportions here and to the file's mesh there, so it has a test of its own.
+        scene.c2g2.body_correction = False
 
     def assert_action_is_the_librarys_clip(self, obj, character, limit_deg=0.01):
         """Every Blender frame of the take against the library's clip of the Action's motion onto the
         original file, sampled at that frame's time."""
         action = obj.animation_data.action
         motion, frames, fps = take_frames(action)
-        clip = sdk.retarget(character.sdk, motion, sdk.RetargetMap.detect(character.sdk))
+        clip = sdk.retarget(character.sdk, motion, sdk.RetargetMap.detect(character.sdk), body_correction=False)
         got = evaluated(obj, frames, blender_deltas)
         worst = (0.0, "")
         for k, f in enumerate(frames):
@@ -219,6 +222,21 @@ class AddonTests(unittest.TestCase):
         self.assertIn("Take: " + obj.animation_data.action.name, text)
         self.assertEqual([o for o in layout.operators if o != "c2g2.clear_pins"],
                          ["c2g2.generate", "c2g2.inbetween", "c2g2.pin"])
+
+    def test_keeping_the_hands_out_of_the_body_turns_only_the_upper_arms(self):
+        obj = import_character(self.mannequin)
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=4)
+        plain = obj.animation_data.action
+        _, frames, _ = take_frames(plain)
+        before = evaluated(obj, frames, local_quaternions)
+        bpy.ops.c2g2.generate(audio_path=ARGS.speech, steps=10, seed=4, body_correction=True)
+        self.assertEqual(plain["c2g2_motion"], obj.animation_data.action["c2g2_motion"])
+        after = evaluated(obj, frames, local_quaternions)
+        arms = {"leftUpperArm", "rightUpperArm"}
+        turned = max(degrees(after[f][b], before[f][b]) for f in frames for b in arms)
+        self.assertGreater(turned, 1.0)  # seed 4 reaches into the mannequin's body
+        others = max(degrees(after[f][b], before[f][b]) for f in frames for b in before[f] if b not in arms)
+        self.assertLess(others, 1e-3)
 
     def test_errors_are_reports_with_the_sdks_message(self):
         obj = import_character(self.mannequin)

@@ -96,6 +96,7 @@ class _TakeOperator:
     map_source: bpy.props.EnumProperty(name="Map", items=settings.MAP_SOURCES)
     map_value: bpy.props.StringProperty(name="Preset or map file")
     use_speaker: bpy.props.BoolProperty(name="Armature's proportions")
+    body_correction: bpy.props.BoolProperty(name="Keep hands out of the body")
 
     verb = "generating"
 
@@ -115,6 +116,7 @@ class _TakeOperator:
             sampler=self._option("sampler", s.sampler), steps=self._option("steps", s.steps),
             seed=self._option("seed", s.seed), guidance=guidance,
             use_speaker=self._option("use_speaker", s.use_speaker),
+            body_correction=self._option("body_correction", s.body_correction),
             pins=_pins(obj, first, scene_fps(context.scene), model.fps), scene_fps=scene_fps(context.scene))
 
     # -- running ---------------------------------------------------------------------------------------------

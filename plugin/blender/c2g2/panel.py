@@ -53,6 +53,7 @@ class C2G2_PT_gestures(bpy.types.Panel):
         elif s.map_source == "file":
             col.prop(s, "map_path", text="")
         col.prop(s, "mask")
+        col.prop(s, "body_correction")
 
         col = layout.column(heading="Sampling")
         col.prop(s, "sampler")

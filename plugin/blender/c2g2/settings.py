@@ -37,6 +37,10 @@ class C2G2Settings(bpy.types.PropertyGroup):
         description="Models with a speaker decoder: the take is its real-length output for the armature's own "
                     "bone lengths")
     mask: bpy.props.EnumProperty(name="Mask", items=MASKS, default="full")
+    body_correction: bpy.props.BoolProperty(
+        name="Keep hands out of the body", default=True,
+        description="Turn the upper arms the least that keeps the hands and forearms out of the torso, the head and "
+                    "the other arm (capsules from the armature's proportions)")
 
 
 def register():

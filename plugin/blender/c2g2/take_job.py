@@ -26,6 +26,7 @@ class TakeRequest:
     seed: int = 0
     guidance: Optional[float] = None  # None: the model's own
     use_speaker: bool = False        # the real-length take for the armature's bone lengths (speaker decoder)
+    body_correction: bool = True     # keep the hands out of the body (the SDK's retarget option)
     pins: List[Tuple[int, List[float]]] = field(default_factory=list)  # (model frame, unit dirs)
     keep_motion: Optional[bytes] = None  # in-between: the take's unit motion (JSON) and its frames
     keep_real: Optional[bytes] = None    # and its real-length motion, when the take was one
@@ -127,8 +128,9 @@ class TakeJob:
         frames = scene_frame_count(motion.frames, motion.fps, r.scene_fps)
         if r.keep_motion is not None:
             kept_shown = binding.Motion.decode(r.keep_real, binding.JSON) if speaker and r.keep_real else keep
-            kept = _sampled(binding.retarget(character, kept_shown, bone_map, mask=r.mask), frames, r.scene_fps)
-        clip = binding.retarget(character, shown, bone_map, mask=r.mask)
+            kept_clip = binding.retarget(character, kept_shown, bone_map, mask=r.mask, body_correction=r.body_correction)
+            kept = _sampled(kept_clip, frames, r.scene_fps)
+        clip = binding.retarget(character, shown, bone_map, mask=r.mask, body_correction=r.body_correction)
         return TakeResult(motion_json=motion.encode(binding.JSON),
                           real_json=real.encode(binding.JSON) if speaker else None, model_frames=motion.frames,
                           joint_names=character.joint_names(), rotations=_sampled(clip, frames, r.scene_fps),
