@@ -28,6 +28,13 @@ constexpr double kDefaultStreamLookaheadSeconds = 0.5;
 constexpr int64_t kDefaultStreamSteps = 10;         // DDIM steps per hop
 constexpr int64_t kStreamGuessFrames = 7;          // a window's frames past the hop it emits, at least
 constexpr int64_t kStreamBlendFrames = 8;          // a hop's frames blended from the hop before's guess
+// Hops of kMinStreamResampledHopFrames or more at look-aheads up to
+// kMaxStreamResampledLookaheadSeconds resample each DDIM step but the last
+// (RePaint, kStreamRepaintPasses passes) and blend over fewer frames.
+constexpr int64_t kStreamRepaintPasses = 2;
+constexpr int64_t kStreamResampledBlendFrames = 5;
+constexpr int64_t kMinStreamResampledHopFrames = 2;
+constexpr double kMaxStreamResampledLookaheadSeconds = 1.0;
 constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the rest pose or the start poses
 constexpr int64_t kMaxStreamStartFrames = 4;       // start poses a stream continues from (the model's seed)
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached

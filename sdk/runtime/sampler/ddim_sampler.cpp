@@ -28,13 +28,21 @@ torch::Tensor sample_ddim(const GuidedDenoiser& denoiser, const model::VarianceS
     const int64_t t = ts[i];
     const int64_t prev = i + 1 < ts.size() ? ts[i + 1] : 0;  // ᾱ_0 = 1
     const double a_t = abar[t], a_prev = abar[prev];
-    if (repaint) x_t = impose_known(*repaint, x_t, schedule.alpha_bars[t], noise);
-    torch::Tensor eps = observed_eps(denoiser, x_t, t, schedule.betas, hooks);
-    torch::Tensor x0 = (x_t - std::sqrt(1 - a_t) * eps) / std::sqrt(a_t);
-    const double sigma = eta * std::sqrt((1 - a_prev) / (1 - a_t) * (1 - a_t / a_prev));
-    const double direction = std::sqrt(std::max(0.0, 1 - a_prev - sigma * sigma));
-    x_t = std::sqrt(a_prev) * x0 + direction * eps;
-    if (sigma > 0 && prev > 0) x_t = x_t + sigma * noise.randn(latent_shape);
+    const int64_t passes = repaint && prev > 0 ? repaint->passes : 1;
+    for (int64_t pass = 0; pass < passes; ++pass) {
+      if (pass > 0) {
+        // Back from ᾱ_prev to ᾱ_t: q(x_t | x_prev), a fresh draw.
+        const double back = a_t / a_prev;
+        x_t = std::sqrt(back) * x_t + std::sqrt(1 - back) * noise.randn(latent_shape);
+      }
+      if (repaint) x_t = impose_known(*repaint, x_t, schedule.alpha_bars[t], noise);
+      torch::Tensor eps = observed_eps(denoiser, x_t, t, schedule.betas, hooks);
+      torch::Tensor x0 = (x_t - std::sqrt(1 - a_t) * eps) / std::sqrt(a_t);
+      const double sigma = eta * std::sqrt((1 - a_prev) / (1 - a_t) * (1 - a_t / a_prev));
+      const double direction = std::sqrt(std::max(0.0, 1 - a_prev - sigma * sigma));
+      x_t = std::sqrt(a_prev) * x0 + direction * eps;
+      if (sigma > 0 && prev > 0) x_t = x_t + sigma * noise.randn(latent_shape);
+    }
   }
   report_progress(hooks, steps, steps);
   return x_t;

@@ -1,7 +1,9 @@
 // DDIM over S of the schedule's steps — the fast path. Steps are
 // {1, 1+c, 1+2c, …} (c = T/S) visited downwards, with the same guidance as
 // DDPM; η = 0 is deterministic, η = 1 has DDPM-like variance. Repainting works
-// as in DDPM: the known part of x_t is overwritten before every step.
+// as in DDPM: the known part of x_t is overwritten before every step; with
+// repaint->passes > 1 each step but the last is resampled (RePaint): its
+// result is noised back to the step's level and the step run again.
 #pragma once
 
 #include <torch/torch.h>

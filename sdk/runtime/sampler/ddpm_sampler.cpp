@@ -25,6 +25,8 @@ torch::Tensor correlated_noise(at::IntArrayRef shape, int64_t t, int64_t t0, mod
 torch::Tensor sample_ddpm(const GuidedDenoiser& denoiser, const model::VarianceScheduleImpl& schedule,
                           at::IntArrayRef latent_shape, model::NoiseSource& noise, const DdpmOptions& options,
                           const RepaintTarget* repaint, const StepHooks* hooks) {
+  if (repaint && repaint->passes != 1)
+    fail(ErrorCode::kInternal, "RePaint resampling is DDIM's: DDPM runs each step once");
   const int64_t steps = schedule.num_steps;
   torch::Tensor x_t = noise.randn(latent_shape);
   for (int64_t t = steps; t >= 1; --t) {

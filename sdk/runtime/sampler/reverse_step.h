@@ -16,6 +16,10 @@ namespace c2g2::sampler {
 struct RepaintTarget {
   torch::Tensor latent;  // B×T×d (or 1×T×d broadcast), continuous quant_conv(E(gt))
   torch::Tensor mask;    // T×d or B×T×d, 1 where known
+  // RePaint resampling (DDIM only): every step but the last runs this many
+  // times, x_t re-noised from the step's result between the passes, so that
+  // the new frames agree with the known ones where they meet. 1 = none.
+  int64_t passes = 1;
 };
 
 // Reports progress; throws ErrorCode::kCancelled when the hook says stop.

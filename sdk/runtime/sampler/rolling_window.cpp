@@ -21,8 +21,8 @@ std::vector<float> values(const torch::Tensor& t) {
 
 }  // namespace
 
-RollingSampler::RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan)
-    : pack_(pack), run_(std::make_unique<SamplerRun>(pack, plan)) {
+RollingSampler::RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan, int64_t repaint_passes)
+    : pack_(pack), run_(std::make_unique<SamplerRun>(pack, plan)), repaint_passes_(repaint_passes) {
   const std::vector<float> rest = encode(std::vector<float>(size_t(kWindowFrames * pack_.dims.pose_dim), 0.0f));
   const auto middle = rest.begin() + (kWindowFrames / 2) * pack_.dims.latent_dim;
   rest_latent_.assign(middle, middle + pack_.dims.latent_dim);
@@ -53,6 +53,7 @@ RollingResult RollingSampler::sample(const RollingWindow& window, const std::fun
   mask.slice(0, 0, window.known).fill_(1.0f);
   RepaintTarget target;
   target.latent = rows(window.latents, d.latent_dim).unsqueeze(0);
+  target.passes = repaint_passes_;
   if (!window.keyframe_rows.empty()) {
     const torch::Tensor encoded = pack_.vqvae.ptr()->encode(frames.unsqueeze(0));
     for (const int64_t row : window.keyframe_rows) {

@@ -48,8 +48,9 @@ struct RollingResult {
 
 class RollingSampler {
  public:
-  // `plan` is kept by reference and must outlive the sampler.
-  RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan);
+  // `plan` is kept by reference and must outlive the sampler; every DDIM step
+  // but the last runs `repaint_passes` times (RePaintTarget::passes).
+  RollingSampler(const model::ModelPack& pack, const GenerationPlan& plan, int64_t repaint_passes);
   ~RollingSampler();
   RollingSampler(const RollingSampler&) = delete;
   RollingSampler& operator=(const RollingSampler&) = delete;
@@ -69,6 +70,7 @@ class RollingSampler {
  private:
   const model::ModelPack& pack_;
   std::unique_ptr<SamplerRun> run_;
+  int64_t repaint_passes_;
   std::vector<float> rest_latent_;
 };
 

@@ -41,7 +41,7 @@ GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const St
       plan_(plan_stream(model_->manifest(), options)),
       pose_dim_(model_->manifest().pose_dim),
       mean_(model_->manifest().mean_dir_vec),
-      sampler_(std::make_unique<sampler::RollingSampler>(model_->pack(), plan_.generation)),
+      sampler_(std::make_unique<sampler::RollingSampler>(model_->pack(), plan_.generation, plan_.repaint_passes)),
       latent_dim_(sampler_->latent_dim()),
       provisional_(size_t(kWindowFrames * pose_dim_), 0.0f),
       before_pose_(size_t(pose_dim_), 0.0f),
@@ -193,7 +193,7 @@ bool GestureStream::run_hop() {
     const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
     std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
     // The first hop blends out of the rest pose, more briefly: the speech may start at once.
-    const int64_t blend = stats_.hops == 0 ? kStreamStartBlendFrames : kStreamBlendFrames;
+    const int64_t blend = stats_.hops == 0 ? kStreamStartBlendFrames : plan_.blend_frames;
     for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
       const float w = fresh_weight(i, blend);
       for (int64_t k = 0; k < pose_dim_; ++k) {

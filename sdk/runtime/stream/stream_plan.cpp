@@ -25,6 +25,11 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   plan.lookahead_samples = std::llround(options.lookahead_seconds * kSpeechSampleRate);
   const int64_t heard_frames = (plan.lookahead_samples * kMotionFps + kSpeechSampleRate - 1) / kSpeechSampleRate;
   plan.window_reach = std::min(sampler::kStrideFrames, std::max(heard_frames, plan.hop_frames + kStreamGuessFrames));
+  if (plan.hop_frames >= kMinStreamResampledHopFrames &&
+      options.lookahead_seconds <= kMaxStreamResampledLookaheadSeconds) {
+    plan.repaint_passes = kStreamRepaintPasses;
+    plan.blend_frames = kStreamResampledBlendFrames;
+  }
   if (!std::isfinite(options.history_seconds) || options.history_seconds < kMinStreamHistorySeconds ||
       options.history_seconds > kMaxStreamHistorySeconds)
     fail(ErrorCode::kInvalidArgument, "history " + short_number(options.history_seconds) + " s is outside " +

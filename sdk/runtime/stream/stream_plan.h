@@ -43,6 +43,14 @@ struct StreamPlan {
   // to blend from (gesture_stream.cpp).
   int64_t window_reach = 0;
   int64_t history_frames = 0;
+  // A hop's first blend_frames new frames are blended from the guess the hop
+  // before made of them (gesture_stream.cpp).
+  int64_t blend_frames = kStreamBlendFrames;
+  // Each DDIM step of a hop but the last runs this many times (RePaint
+  // resampling, sampler/ddim_sampler.h), so the new frames agree with the kept
+  // ones where they meet; the hop's network evaluations grow about as much.
+  // Resampled hops blend over kStreamResampledBlendFrames (core/limits.h says which).
+  int64_t repaint_passes = 1;
   double latency_seconds() const;  // from a frame's first sample to the hop that computes it, compute aside
 };
 

@@ -11,6 +11,7 @@
 #include "engine/gesture_engine.h"
 #include "model/model_pack.h"
 #include "sampler/ddim_sampler.h"
+#include "sampler/ddpm_sampler.h"
 #include "sampler/take_generator.h"
 #include "sampler/take_layout.h"
 #include "sampler/window_sampler.h"
@@ -110,6 +111,33 @@ TEST(Ddim, EtaZeroDrawsOnlyTheInitialNoise) {
   torch::Tensor b = sampler::sample_ddim(denoiser, *pack->ldm->diffusion_net->var_sched, {1, 34, 128}, 5, 0.0, again);
   EXPECT_TRUE(torch::equal(a, b));
   EXPECT_TRUE(torch::isfinite(a).all().item<bool>());
+}
+
+TEST(Ddim, RepaintResamplingRunsEachStepButTheLastAgainFromFreshNoise) {
+  auto pack = random_pack(false);
+  torch::NoGradGuard no_grad;
+  torch::Tensor context = torch::randn({1, 34, 160});
+  sampler::GuidedDenoiser denoiser(pack->ldm, context, 1.15);
+  const auto& schedule = *pack->ldm->diffusion_net->var_sched;
+  sampler::RepaintTarget target;
+  target.latent = torch::randn({1, 34, 128});
+  target.mask = torch::zeros({34, 128});
+  target.mask.slice(0, 0, 20).fill_(1.0f);
+  std::vector<torch::Tensor> draws;
+  for (int i = 0; i < 14; ++i) draws.push_back(torch::randn({1, 34, 128}));
+  // Once per step: x_T and a draw for the known frames at each of 5 steps.
+  model::RecordedNoise once(draws);
+  const torch::Tensor single = sampler::sample_ddim(denoiser, schedule, {1, 34, 128}, 5, 0.0, once, &target);
+  EXPECT_EQ(once.used(), 6u);
+  // Twice: the 4 steps before the last add a re-noising draw and a second known draw each.
+  target.passes = 2;
+  model::RecordedNoise twice(draws);
+  const torch::Tensor resampled = sampler::sample_ddim(denoiser, schedule, {1, 34, 128}, 5, 0.0, twice, &target);
+  EXPECT_EQ(twice.used(), 14u);
+  EXPECT_TRUE(torch::isfinite(resampled).all().item<bool>());
+  EXPECT_FALSE(torch::allclose(single.slice(1, 20), resampled.slice(1, 20)));
+  model::RecordedNoise ddpm(draws);
+  EXPECT_THROW(sampler::sample_ddpm(denoiser, schedule, {1, 34, 128}, ddpm, {}, &target), Error);
 }
 
 TEST(TakeGeneration, LongTakeLengthAndDeterminism) {

@@ -41,6 +41,26 @@ TEST(StreamPlan, DefaultsLookHalfASecondAheadWithDdim) {
   EXPECT_EQ(plan.history_frames, std::llround(kDefaultStreamHistorySeconds * 15));
 }
 
+TEST(StreamPlan, HopsOfTwoFramesOrMoreUpToOneSecondAheadResampleAndBlendBriefly) {
+  StreamPlan plan = plan_stream(trained_manifest(), {});
+  EXPECT_EQ(plan.repaint_passes, kStreamRepaintPasses);
+  EXPECT_EQ(plan.blend_frames, kStreamResampledBlendFrames);
+  StreamOptions o;
+  o.lookahead_seconds = 1.0;
+  o.hop_frames = 4;
+  EXPECT_EQ(plan_stream(trained_manifest(), o).repaint_passes, kStreamRepaintPasses);
+  o.lookahead_seconds = 0;
+  o.hop_frames = 1;
+  plan = plan_stream(trained_manifest(), o);
+  EXPECT_EQ(plan.repaint_passes, 1);
+  EXPECT_EQ(plan.blend_frames, kStreamBlendFrames);
+  o.lookahead_seconds = 2.0;
+  o.hop_frames = 2;
+  plan = plan_stream(trained_manifest(), o);
+  EXPECT_EQ(plan.repaint_passes, 1);
+  EXPECT_EQ(plan.blend_frames, kStreamBlendFrames);
+}
+
 TEST(StreamPlan, WindowsReachOverTheLookaheadAndPastTheHopWithinAStride) {
   StreamOptions o;
   o.lookahead_seconds = 0;
