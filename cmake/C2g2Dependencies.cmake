@@ -35,6 +35,12 @@ target_compile_options(c2g2_torch_headers INTERFACE $<TARGET_PROPERTY:torch,INTE
 if(TARGET torch_cpu)
   target_compile_definitions(c2g2_torch_headers INTERFACE $<TARGET_PROPERTY:torch_cpu,INTERFACE_COMPILE_DEFINITIONS>)
 endif()
+# Data-parallel training's Gloo: libtorch_cpu holds c10d's ProcessGroupGloo
+# and loads Debian's libgloo.so.0; c10d's headers need Gloo's (libgloo-dev),
+# and what they inline links against libgloo itself.
+find_path(C2G2_GLOO_INCLUDE_DIR gloo/context.h REQUIRED)
+find_library(C2G2_GLOO_LIBRARY gloo REQUIRED)
+target_include_directories(c2g2_torch_headers SYSTEM INTERFACE ${C2G2_GLOO_INCLUDE_DIR})
 # c2g2_torch: the headers and the link.
 add_library(c2g2_torch INTERFACE)
-target_link_libraries(c2g2_torch INTERFACE c2g2_torch_headers ${TORCH_LIBRARIES})
+target_link_libraries(c2g2_torch INTERFACE c2g2_torch_headers ${TORCH_LIBRARIES} ${C2G2_GLOO_LIBRARY})

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
-  libtorch-dev libopenblas0-openmp libopenblas-openmp-dev libdnnl-dev
+  libtorch-dev libgloo-dev libopenblas0-openmp libopenblas-openmp-dev libdnnl-dev
   python3 python3-torch python3-numpy python3-lmdb python3-venv python3-pip python3-setuptools python3-wheel
   libsndfile1-dev libsamplerate0-dev libzip-dev
   nlohmann-json3-dev libvalijson-dev libcli11-dev

@@ -12,6 +12,12 @@ c2g2_add_test(test_training_cli SOURCES test_training_cli.cpp OFFLINE LABELS too
 target_compile_definitions(test_training_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>"
                            C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
 add_dependencies(test_training_cli c2g2)
+# Data-parallel training on 127.0.0.1 over Gloo: a minute or two on two cores
+# (vqvae and ldm, 50 steps, one process and two ranks).
+c2g2_add_test(test_data_parallel_cli SOURCES test_data_parallel_cli.cpp OFFLINE LABELS tool slow
+              LIBS c2g2_test_training)
+target_compile_definitions(test_data_parallel_cli PRIVATE C2G2_CLI_PATH="$<TARGET_FILE:c2g2>")
+add_dependencies(test_data_parallel_cli c2g2)
 
 # A short soak: four sessions sharing the shipped model for 28 seconds under
 # random cancels, memory compared after 20 s of warm-up (the full soak is

@@ -1,5 +1,6 @@
 # The training loop, recipes, checkpoints and one trainer per stage.
 c2g2_sources(c2g2_offline TORCH
+  data_parallel.cpp
   fgd_trainer.cpp
   ldm_trainer.cpp
   parameter_average.cpp
@@ -12,3 +13,6 @@ c2g2_sources(c2g2_offline TORCH
   training_recipe.cpp
   vqvae_trainer.cpp
 )
+# c10d's ProcessGroupGloo.hpp declares its class only with this set.
+set_source_files_properties(data_parallel.cpp TARGET_DIRECTORY c2g2_offline PROPERTIES
+  COMPILE_DEFINITIONS USE_C10D_GLOO)

@@ -24,7 +24,7 @@ class FgdTrainer final : public StageTrainer {
   torch::nn::Module& checkpoint_module() override { return *autoencoder_; }
   void set_training(bool training) override { autoencoder_->train(training); }
 
-  StageLosses batch_loss(const TrainingClips& batch) override {
+  StageLosses batch_loss(const TrainingClips& batch, const BatchShard& /*shard*/) override {
     torch::Tensor loss = (autoencoder_->reconstruct(batch.dir_vec) - batch.dir_vec).abs().mean();
     return {loss, {loss.detach()}};
   }

@@ -15,6 +15,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/seed_mix.h"
+#include "training/data_parallel.h"
 #include "training/bfloat16_autocast.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
@@ -51,7 +53,8 @@ class LdmTrainer final : public StageTrainer {
       : null_prob_(recipe.null_cond_prob),
         audio_weight_(recipe.audio_feature_loss_weight),
         audio_encoder_steps_(recipe.audio_encoder_steps),
-        bfloat16_(recipe.bfloat16_noise_predictor) {
+        bfloat16_(recipe.bfloat16_noise_predictor),
+        dropout_(recipe.noise_predictor_dropout) {
     ModelPackManifest m = from.manifest;
     m.name = recipe.name;
     m.diff_hidden = recipe.widths.diff_hidden;
@@ -148,7 +151,13 @@ class LdmTrainer final : public StageTrainer {
     for (auto& [bn, momentum] : norms) bn->options.momentum(momentum);
   }
 
-  StageLosses batch_loss(const TrainingClips& batch) override {
+  bool supports_data_parallel() const override { return true; }
+  // The audio encoder's BatchNorm layers see every rank's clips.
+  void join_group(DataParallelGroup& group) override {
+    pack_->ldm->audio_encoder->rank_sum = [&group](torch::Tensor& t) { group.sum(t); };
+  }
+
+  StageLosses batch_loss(const TrainingClips& batch, const BatchShard& shard) override {
     if (!batch.latent.defined() || !batch.seed_latent.defined())
       fail(ErrorCode::kInternal, "latent diffusion training: the clips were not prepared (prepare_clips)");
     const torch::Tensor& x0 = batch.latent;
@@ -157,9 +166,19 @@ class LdmTrainer final : public StageTrainer {
         batch.audio_features.defined() ? batch.audio_features : pack_->ldm->audio_encoder(batch.audio);
     torch::Tensor context = model::LatentDiffusionImpl::assemble_context(batch.seed_latent, audio);
     const int64_t steps = pack_->ldm->diffusion_net->var_sched->num_steps;
-    torch::Tensor t = torch::randint(1, steps + 1, {b}, torch::kInt64);
-    torch::Tensor eps = torch::randn_like(x0);
-    torch::Tensor drop = torch::rand({b}) < null_prob_;
+    // Drawn for the global batch, this rank's rows taken: the ranks draw what
+    // one process would.
+    std::vector<int64_t> shape = x0.sizes().vec();
+    torch::Tensor t = shard_draw(shard, b, [&](int64_t rows) { return torch::randint(1, steps + 1, {rows}, torch::kInt64); });
+    torch::Tensor eps = shard_draw(shard, b, [&](int64_t rows) {
+      shape[0] = rows;
+      return torch::randn(shape);
+    });
+    torch::Tensor drop = shard_draw(shard, b, [&](int64_t rows) { return torch::rand({rows}); }) < null_prob_;
+    // Dropout masks come from each rank's own stream after the shared draws.
+    if (shard.ranks > 1 && dropout_ > 0.0)
+      torch::manual_seed(mix_seed(static_cast<uint64_t>(torch::randint(1, int64_t(1) << 62, {1}).item<int64_t>()),
+                                  static_cast<uint64_t>(shard.rank)));
     torch::Tensor loss;
     {
       Bfloat16Autocast autocast(bfloat16_);  // the audio encoder above stays float32
@@ -180,6 +199,7 @@ class LdmTrainer final : public StageTrainer {
   double audio_weight_;
   int64_t audio_encoder_steps_;
   bool bfloat16_;
+  double dropout_;
   bool audio_frozen_ = false;
   std::shared_ptr<model::ModelPack> pack_;
 };

@@ -61,7 +61,7 @@ class SrdTrainer final : public StageTrainer {
     if (!as_run_) pack_->srd->quantize->eval();
   }
 
-  StageLosses batch_loss(const TrainingClips& batch) override {
+  StageLosses batch_loss(const TrainingClips& batch, const BatchShard& /*shard*/) override {
     model::GlobalGeneratorNoise noise;
     torch::Tensor reference = batch.real.select(1, 0);
     // Validation scores clean codes: the augmentation is for training only.

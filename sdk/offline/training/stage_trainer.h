@@ -5,12 +5,31 @@
 
 #include <torch/torch.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "training/training_clips.h"
 
 namespace c2g2 {
+
+class DataParallelGroup;
+
+// Where this rank's rows sit in the step's global batch (data-parallel
+// training): each rank takes its rows of a draw made for the whole batch, so
+// that the ranks together draw what one process would.
+struct BatchShard {
+  int64_t offset = 0;
+  int64_t global_rows = 0;  // 0: the batch is the whole of the step's batch
+  int rank = 0, ranks = 1;
+};
+
+// `draw(rows)` made for the global batch, this rank's `local_rows` rows of it.
+inline torch::Tensor shard_draw(const BatchShard& shard, int64_t local_rows,
+                                const std::function<torch::Tensor(int64_t rows)>& draw) {
+  if (shard.global_rows <= 0) return draw(local_rows);
+  return draw(shard.global_rows).slice(0, shard.offset, shard.offset + local_rows);
+}
 
 struct StageLosses {
   torch::Tensor total;                // what is back-propagated
@@ -51,8 +70,16 @@ class StageTrainer {
   // Called before each training step's batch_loss with the step's index (0-based).
   virtual void begin_step(int64_t /*step*/) {}
   // The loss of one batch; random draws come from torch's global generator,
-  // which the loop seeds per step.
-  virtual StageLosses batch_loss(const TrainingClips& batch) = 0;
+  // which the loop seeds per step. In data-parallel training `batch` is this
+  // rank's part of the step's batch, as `shard` says; validation passes a
+  // default shard.
+  virtual StageLosses batch_loss(const TrainingClips& batch, const BatchShard& shard) = 0;
+
+  // Data-parallel training: whether the stage trains on several ranks with
+  // the result of one process, and its hook into the group (the quantiser's
+  // gathers, BatchNorm over every rank's rows), called before the first step.
+  virtual bool supports_data_parallel() const { return false; }
+  virtual void join_group(DataParallelGroup& /*group*/) {}
 
   // Writes the trained result (a model pack, or the FGD network) into `out_dir`.
   virtual void write_result(const std::string& out_dir, const nlohmann::json& training_summary) = 0;

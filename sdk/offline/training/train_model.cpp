@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "sampler/generation_plan.h"
+#include "training/data_parallel.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
 #include "training/training_loop.h"
@@ -87,19 +88,40 @@ TrainOutcome train_stage(const TrainRequest& r) {
 
   require_one_batch(train, recipe, r.data_dir);  // before anything is written
 
+  std::unique_ptr<DataParallelGroup> group;
+  if (r.parallel.world_size > 1) {
+    if (!stage->supports_data_parallel())
+      fail(ErrorCode::kInvalidArgument, std::string("data-parallel training covers the vqvae and ldm stages; train the ") +
+                                            training_stage_name(r.stage) + " stage in one process");
+    if (recipe.batch_size % r.parallel.world_size != 0)
+      fail(ErrorCode::kInvalidArgument, r.recipe_path + ": data-parallel training: the batch_size " +
+                                            std::to_string(recipe.batch_size) + " does not divide among " +
+                                            std::to_string(r.parallel.world_size) + " ranks");
+    group = std::make_unique<DataParallelGroup>(r.parallel);
+  }
+  const bool lead = r.parallel.rank == 0;
+
   TrainOutcome outcome;
   outcome.work_dir = (fs::path(r.out_dir) / "training").string();
-  std::error_code ec;
-  fs::create_directories(outcome.work_dir, ec);
-  if (ec) fail(ErrorCode::kIo, outcome.work_dir + ": cannot create directory: " + ec.message());
-  carry_history(r.from_pack, outcome.work_dir);
-  write_file_atomic((fs::path(outcome.work_dir) / (std::string(training_stage_name(r.stage)) + "_recipe.json")).string(),
-                    read_file(r.recipe_path, kMaxRecipeBytes));
-
   TrainingRunOptions run = r.run;
   run.work_dir = outcome.work_dir;
-  outcome.run = run_training(*stage, recipe, train, validation.size() > 0 ? &validation : nullptr, run);
-  if (!outcome.run.finished) return outcome;
+  run.group = group.get();
+  try {
+    if (lead) {
+      std::error_code ec;
+      fs::create_directories(outcome.work_dir, ec);
+      if (ec) fail(ErrorCode::kIo, outcome.work_dir + ": cannot create directory: " + ec.message());
+      carry_history(r.from_pack, outcome.work_dir);
+      write_file_atomic(
+          (fs::path(outcome.work_dir) / (std::string(training_stage_name(r.stage)) + "_recipe.json")).string(),
+          read_file(r.recipe_path, kMaxRecipeBytes));
+    }
+    outcome.run = run_training(*stage, recipe, train, validation.size() > 0 ? &validation : nullptr, run);
+  } catch (const std::exception& e) {
+    if (group) group->report_failure(e.what());  // the other ranks name this one
+    throw;
+  }
+  if (!outcome.run.finished || !lead) return outcome;
 
   nlohmann::json summary;
   summary["recipe"] = recipe.name;

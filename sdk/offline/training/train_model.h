@@ -18,6 +18,9 @@ struct TrainRequest {
   std::string from_pack;  // ldm and srd: the pack holding the trained VQ-VAE
   int threads = 0;        // intra-op threads; 0 = every core
   TrainingRunOptions run; // work_dir is set to <out_dir>/training
+  // This process's rank of a data-parallel run (world_size 1: alone). Rank 0
+  // writes the output directory; every rank needs the data and the recipe.
+  DataParallelOptions parallel;
 };
 
 struct TrainOutcome {

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/seed_mix.h"
 #include "io/atomic_file.h"
+#include "training/data_parallel.h"
 #include "training/parameter_average.h"
 
 namespace c2g2 {
@@ -27,19 +28,66 @@ std::string format_number(double x) {
 }
 
 // Loss of the whole split in evaluation mode, with fixed draws, so the value
-// is comparable between log rows and does not disturb training.
-double validation_loss(StageTrainer& stage, const TrainingClips& clips, int64_t batch, uint64_t seed) {
+// is comparable between log rows and does not disturb training. With a
+// group each rank scores every ranks-th chunk and the sums are added up.
+double validation_loss(StageTrainer& stage, const TrainingClips& clips, int64_t batch, uint64_t seed,
+                       DataParallelGroup* group) {
   torch::NoGradGuard no_grad;
   stage.set_training(false);
+  const int64_t ranks = group ? group->size() : 1, rank = group ? group->rank() : 0;
   double sum = 0.0;
   int64_t chunk = 0;
   for (int64_t begin = 0; begin < clips.size(); begin += batch, ++chunk) {
+    if (chunk % ranks != rank) continue;
     const int64_t end = std::min(clips.size(), begin + batch);
     torch::manual_seed(mix_seed(seed ^ kValidationSalt, static_cast<uint64_t>(chunk)));
-    sum += stage.batch_loss(clips.slice(begin, end)).total.item<double>() * static_cast<double>(end - begin);
+    sum += stage.batch_loss(clips.slice(begin, end), BatchShard{}).total.item<double>() *
+           static_cast<double>(end - begin);
+  }
+  if (group) {
+    torch::Tensor total = torch::tensor({sum}, torch::kFloat64);
+    group->sum(total);
+    sum = total.item<double>();
   }
   stage.set_training(true);
   return sum / static_cast<double>(clips.size());
+}
+
+// The running statistics of the BatchNorm layers now training: averaged
+// across the ranks with the gradients, so every rank keeps the same.
+std::vector<torch::Tensor> training_statistics(torch::nn::Module& module) {
+  std::vector<torch::Tensor> stats;
+  for (const auto& m : module.modules(/*include_self=*/true)) {
+    if (!m->is_training()) continue;
+    for (const auto& b : m->named_buffers(/*recurse=*/false))
+      if ((b.key() == "running_mean" || b.key() == "running_var") && b.value().is_floating_point())
+        stats.push_back(b.value());
+  }
+  return stats;
+}
+
+// Averages this step's gradients (and running statistics) across the ranks.
+// A gradient left undefined on every rank stays undefined (Adam skips it, as
+// in one process); one defined on some ranks counts as zero on the others.
+void average_gradients(DataParallelGroup& group, const std::vector<torch::Tensor>& params,
+                       const std::vector<torch::Tensor>& statistics, std::vector<double>& scalars) {
+  std::vector<double> defined;
+  for (const auto& p : params) defined.push_back(p.grad().defined() ? 1.0 : 0.0);
+  std::vector<double> all = scalars;
+  all.insert(all.end(), defined.begin(), defined.end());
+  torch::Tensor small = torch::tensor(all, torch::kFloat64);
+  group.sum(small);
+  const double* reduced = small.data_ptr<double>();
+  for (size_t i = 0; i < scalars.size(); ++i) scalars[i] = reduced[i] / static_cast<double>(group.size());
+  std::vector<torch::Tensor> tensors;
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (reduced[scalars.size() + i] == 0.0) continue;
+    torch::Tensor p = params[i];
+    if (!p.grad().defined()) p.mutable_grad() = torch::zeros_like(p);
+    tensors.push_back(p.grad());
+  }
+  tensors.insert(tensors.end(), statistics.begin(), statistics.end());
+  group.average(tensors);
 }
 
 // The log as text, keeping the header and the rows of steps ≤ `last_step`
@@ -158,12 +206,13 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
   write_file_atomic(path, bytes);
 }
 
-LoopState load_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
-                          ParameterAverage* average, size_t expected_sums) {
+// `bytes`: the checkpoint file's content (read by rank 0, sent to every rank).
+LoopState load_checkpoint(const std::string& path, const std::string& bytes, StageTrainer& stage,
+                          torch::optim::Optimizer& optimizer, ParameterAverage* average, size_t expected_sums) {
   torch::serialize::InputArchive archive, model, optim, extra, averaged;
   LoopState state;
   try {
-    archive.load_from(path);
+    archive.load_from(bytes.data(), bytes.size());
     torch::Tensor step, sums, count;  // fresh tensors: read() into a defined one keeps its dtype
     archive.read("step", step);
     state.step = step.item<int64_t>();
@@ -223,6 +272,17 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
                                const TrainingClips* validation_clips, const TrainingRunOptions& options) {
   const int64_t n = train_clips.size(), batch = recipe.batch_size;
   require_one_batch(train_clips, recipe, "training");
+  DataParallelGroup* group = options.group && options.group->size() > 1 ? options.group : nullptr;
+  const int ranks = group ? group->size() : 1, rank = group ? group->rank() : 0;
+  const bool lead = rank == 0;  // writes the log and the checkpoints
+  if (group && !stage.supports_data_parallel())
+    fail(ErrorCode::kInvalidArgument, std::string("data-parallel training covers the vqvae and ldm stages; train the ") +
+                                          training_stage_name(recipe.stage) + " stage in one process");
+  if (batch % ranks != 0)
+    fail(ErrorCode::kInvalidArgument, "data-parallel training: the recipe's batch_size " + std::to_string(batch) +
+                                          " does not divide among " + std::to_string(ranks) + " ranks");
+  const int64_t local_batch = batch / ranks;
+  if (group) stage.join_group(*group);
   if (stage.needs_audio() && !train_clips.audio.defined())
     fail(ErrorCode::kInternal, "training: the stage needs audio but the clips were loaded without it");
   TrainingClips train = stage.prepare_clips(train_clips);
@@ -233,7 +293,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   report.total_steps = recipe.steps > 0 ? recipe.steps : recipe.epochs * per_epoch;
 
   std::error_code ec;
-  std::filesystem::create_directories(options.work_dir, ec);
+  if (lead) std::filesystem::create_directories(options.work_dir, ec);
   if (ec) fail(ErrorCode::kIo, options.work_dir + ": cannot create directory: " + ec.message());
 
   std::vector<torch::Tensor> params = stage.trainable_parameters();
@@ -247,21 +307,31 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   LoopState state;
   state.interval_sum.assign(parts.size() + 2, 0.0);
   const std::string checkpoint = training_checkpoint_path(options.work_dir, recipe.stage);
-  if (options.resume && std::filesystem::exists(checkpoint, ec)) {
-    state = load_checkpoint(checkpoint, stage, optimizer, average.get(), state.interval_sum.size());
+  constexpr uint64_t kMaxCheckpointBytes = uint64_t(64) << 30;
+  std::string checkpoint_bytes;
+  if (lead && options.resume && std::filesystem::exists(checkpoint, ec))
+    checkpoint_bytes = read_file(checkpoint, kMaxCheckpointBytes);
+  if (group) checkpoint_bytes = group->broadcast_bytes(checkpoint_bytes);  // any number of ranks resumes it
+  if (!checkpoint_bytes.empty()) {
+    state = load_checkpoint(checkpoint, checkpoint_bytes, stage, optimizer, average.get(), state.interval_sum.size());
+    checkpoint_bytes = std::string();
     if (state.step > report.total_steps)
       fail(ErrorCode::kInvalidArgument, checkpoint + ": the checkpoint is at step " + std::to_string(state.step) +
                                             ", past the recipe's " + std::to_string(report.total_steps) + " steps");
     report.resumed = true;
     report.resumed_from_step = state.step;
   }
-  LossLog log(training_log_path(options.work_dir, recipe.stage), parts);
-  const double logged_loss = log.start(state.step);
+  std::unique_ptr<LossLog> log;
+  double logged_loss = 0.0;
+  if (lead) {
+    log = std::make_unique<LossLog>(training_log_path(options.work_dir, recipe.stage), parts);
+    logged_loss = log->start(state.step);
+  }
 
   const auto started = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   auto interrupt = [&](bool cancelled) {
-    save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
+    if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
     if (cancelled) fail(ErrorCode::kCancelled, "training cancelled at step " + std::to_string(state.step) +
                                                    "; resume from " + checkpoint);
   };
@@ -269,11 +339,11 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   // Scored as the pack will get the weights; with an average the live model is
   // put back as it was, so training does not notice.
   auto validate_now = [&] {
-    if (!average) return validation_loss(stage, *validation, batch, recipe.seed);
+    if (!average) return validation_loss(stage, *validation, batch, recipe.seed, group);
     const std::vector<torch::Tensor> live_buffers = copy_buffers(stage.checkpoint_module());
     average->swap();
     stage.recompute_statistics(train);
-    const double value = validation_loss(stage, *validation, batch, recipe.seed);
+    const double value = validation_loss(stage, *validation, batch, recipe.seed, group);
     average->swap();
     restore_buffers(stage.checkpoint_module(), live_buffers);
     return value;
@@ -291,14 +361,16 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
 
   int64_t cached_epoch = -1;
   std::vector<int64_t> order;
+  bool cancel_requested = false;  // by some rank, known to every rank after the step's all-reduce
   stage.set_training(true);
   while (state.step < report.total_steps) {
     freeze_when_due();
-    if (options.cancel && options.cancel->load() != 0) interrupt(true);
+    if (group ? cancel_requested : options.cancel && options.cancel->load() != 0) interrupt(true);
     if (options.stop_after_steps > 0 && state.step >= options.stop_after_steps) {
       interrupt(false);
       report.steps_done = state.step;
       report.seconds = seconds();
+      if (group) report.communication_seconds = group->communication_seconds();
       return report;
     }
     const int64_t epoch = state.step / per_epoch, position = state.step % per_epoch;
@@ -306,28 +378,41 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
       order = epoch_order(n, recipe.seed, epoch);
       cached_epoch = epoch;
     }
-    torch::Tensor rows = torch::from_blob(order.data() + position * batch, {batch}, torch::kInt64);
+    // This rank's contiguous part of the step's rows of the seeded order.
+    torch::Tensor rows =
+        torch::from_blob(order.data() + position * batch + rank * local_batch, {local_batch}, torch::kInt64);
     const TrainingClips clips = train.select(rows);
+    BatchShard shard;
+    if (group) shard = {rank * local_batch, batch, rank, ranks};
 
     torch::manual_seed(mix_seed(recipe.seed, static_cast<uint64_t>(state.step)));
     const double lr = scheduled_learning_rate(o, state.step, report.total_steps);
     for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     optimizer.zero_grad();
     stage.begin_step(state.step);
-    StageLosses losses = stage.batch_loss(clips);
-    const double loss = losses.total.item<double>();
+    StageLosses losses = stage.batch_loss(clips, shard);
+    losses.total.backward();
+    // The loss, its parts and whether a cancel was asked for, averaged.
+    std::vector<double> scalars = {losses.total.item<double>()};
+    for (const auto& part : losses.parts) scalars.push_back(part.item<double>());
+    if (group) {
+      scalars.push_back(options.cancel && options.cancel->load() != 0 ? 1.0 : 0.0);
+      average_gradients(*group, params, training_statistics(stage.checkpoint_module()), scalars);
+      cancel_requested = scalars.back() > 0.0;
+      scalars.pop_back();
+    }
+    const double loss = scalars[0];
     if (!std::isfinite(loss))
       fail(ErrorCode::kInternal, "training diverged at step " + std::to_string(state.step) +
                                      " (the loss is not finite); lower the learning rate or resume from " +
                                      checkpoint);
-    losses.total.backward();
     const double grad_norm = o.grad_clip_norm > 0.0 ? torch::nn::utils::clip_grad_norm_(params, o.grad_clip_norm)
                                                     : gradient_norm(params);
     optimizer.step();
     if (average) average->update(state.step);
 
     state.interval_sum[0] += loss;
-    for (size_t i = 0; i < losses.parts.size(); ++i) state.interval_sum[i + 1] += losses.parts[i].item<double>();
+    for (size_t i = 0; i < losses.parts.size(); ++i) state.interval_sum[i + 1] += scalars[i + 1];
     state.interval_sum.back() += grad_norm;
     ++state.interval_count;
     ++state.step;
@@ -342,15 +427,15 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
       for (size_t i = 0; i + 1 < state.interval_sum.size(); ++i)
         means.push_back(state.interval_sum[i] / static_cast<double>(state.interval_count));
       const double mean_grad = state.interval_sum.back() / static_cast<double>(state.interval_count);
-      log.row(state.step, state.step / per_epoch, lr, means, mean_grad, validation_value, seconds());
+      if (lead) log->row(state.step, state.step / per_epoch, lr, means, mean_grad, validation_value, seconds());
       report.final_loss = means[0];
       if (last) report.validation_loss = validation_value;
       std::fill(state.interval_sum.begin(), state.interval_sum.end(), 0.0);
       state.interval_count = 0;
-      if (options.progress)
+      if (options.progress && lead)
         options.progress({state.step, report.total_steps, state.step / per_epoch, means[0], seconds()});
     }
-    if (state.step % recipe.checkpoint_every_steps == 0 || last)
+    if (lead && (state.step % recipe.checkpoint_every_steps == 0 || last))
       save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
   }
   freeze_when_due();  // a resumed finished run validates as it ended
@@ -367,6 +452,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   report.steps_done = state.step;
   report.finished = true;
   report.seconds = seconds();
+  if (group) report.communication_seconds = group->communication_seconds();
   return report;
 }
 

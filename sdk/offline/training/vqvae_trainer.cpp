@@ -3,6 +3,7 @@
 // With quantizer_warmup_steps the first steps skip quantisation, so the
 // codebook starts from latents that already tell poses apart.
 #include "model/noise_source.h"
+#include "training/data_parallel.h"
 #include "training/quantizer_state.h"
 #include "training/stage_factory.h"
 #include "training/trained_pack.h"
@@ -43,7 +44,14 @@ class VqVaeTrainer final : public StageTrainer {
 
   void begin_step(int64_t step) override { step_ = step; }
 
-  StageLosses batch_loss(const TrainingClips& batch) override {
+  // Every rank's quantiser updates its codebook from the latents of the whole
+  // global batch, so the codebooks stay the same and match one process's.
+  bool supports_data_parallel() const override { return true; }
+  void join_group(DataParallelGroup& group) override {
+    pack_->vqvae->quantize->gather_rows = [&group](const torch::Tensor& rows) { return group.gather_rows(rows); };
+  }
+
+  StageLosses batch_loss(const TrainingClips& batch, const BatchShard& /*shard*/) override {
     auto& vq = *pack_->vqvae;
     if (step_ < warmup_steps_) {
       torch::Tensor r = (vq.decode(vq.encode(batch.dir_vec)) - batch.dir_vec).abs().mean();

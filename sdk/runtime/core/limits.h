@@ -17,6 +17,12 @@ constexpr int64_t kMinPinRadius = 1;
 constexpr int64_t kMaxPinRadius = 60;
 constexpr int64_t kDefaultPinRadius = 8;  // about half a second at 15 fps
 constexpr int kMaxThreads = 1024;
+// Data-parallel training (c2g2 train --nproc-per-node, training/data_parallel.h).
+constexpr int kMaxTrainingRanks = 4096;
+constexpr int kMaxTrainingProcessesPerNode = 256;
+constexpr double kMinTrainingTimeoutSeconds = 1.0;
+constexpr double kMaxTrainingTimeoutSeconds = 24 * 3600.0;
+constexpr double kDefaultTrainingTimeoutSeconds = 120.0;
 
 // Live streams (stream/stream_plan.h). A hop emits hop frames and may look
 // lookahead frames further into the speech; together they fit in one window

@@ -4,6 +4,8 @@
 
 #include <torch/torch.h>
 
+#include <functional>
+
 namespace c2g2::model {
 
 struct AudioEncoderImpl : torch::nn::Module {
@@ -15,6 +17,12 @@ struct AudioEncoderImpl : torch::nn::Module {
   // touched, so the model stays immutable and shareable.
   torch::Tensor forward(const torch::Tensor& wav, torch::Tensor* after_third_block = nullptr,
                         bool batch_statistics = false);
+
+  // Data-parallel training: sums a float64 tensor over every rank in place.
+  // When set, the BatchNorm layers of a training-mode call normalise with the
+  // statistics of every rank's clips together (synchronised BatchNorm), so
+  // the ranks train what one process would on the whole batch.
+  std::function<void(torch::Tensor&)> rank_sum;
 
   torch::nn::Sequential feat_extractor{nullptr};
 };

@@ -39,7 +39,8 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
   static variable_list forward(AutogradContext* ctx, const torch::Tensor& wav_in, const torch::Tensor& w0,
                                const torch::Tensor& b0, const torch::Tensor& gamma, const torch::Tensor& beta,
                                const torch::Tensor& w1, const torch::Tensor& b1, const torch::Tensor& running_mean,
-                               const torch::Tensor& running_var, bool batch_stats, double eps) {
+                               const torch::Tensor& running_var, bool batch_stats, double eps,
+                               const RankSum* rank_sum) {
     const torch::Tensor wav = wav_in.contiguous();
     const int64_t clips = wav.size(0), samples = wav.size(1);
     const int64_t n0 = k::frames0(samples), n1 = k::frames1(samples);
@@ -55,9 +56,20 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     });
     // Mean and biased variance in double: E[y²] − E[y]² in float loses the
     // variance when the mean is large.
-    const double count = static_cast<double>(clips * n0);
+    double count = static_cast<double>(clips * n0);
     std::vector<double> mean_values = channel_totals(sums, clips, k::kChannels0);
     std::vector<double> var_values = channel_totals(squares, clips, k::kChannels0);
+    if (rank_sum && batch_stats) {  // every rank's totals
+      std::vector<double> all = mean_values;
+      all.insert(all.end(), var_values.begin(), var_values.end());
+      all.push_back(count);
+      torch::Tensor totals = torch::tensor(all, torch::kFloat64);
+      (*rank_sum)(totals);
+      const double* t = totals.data_ptr<double>();
+      std::copy(t, t + k::kChannels0, mean_values.begin());
+      std::copy(t + k::kChannels0, t + 2 * k::kChannels0, var_values.begin());
+      count = t[2 * k::kChannels0];
+    }
     for (int64_t c = 0; c < k::kChannels0; ++c) {
       mean_values[c] /= count;
       var_values[c] = std::max(0.0, var_values[c] / count - mean_values[c] * mean_values[c]);
@@ -84,6 +96,8 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
     ctx->saved_data["scale"] = scale;
     ctx->saved_data["shift"] = shift;
     ctx->saved_data["batch_stats"] = batch_stats;
+    ctx->saved_data["count"] = count;
+    ctx->saved_data["rank_sum"] = static_cast<int64_t>(reinterpret_cast<intptr_t>(batch_stats ? rank_sum : nullptr));
     torch::Tensor unbiased_var = float_tensor(var_values, count / std::max(1.0, count - 1.0));
     ctx->mark_non_differentiable({batch_mean, unbiased_var});
     return {y1, batch_mean, unbiased_var};
@@ -118,12 +132,24 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
                                 floats(gb1) + b * k::kChannels1, &gz_sums[b * k::kChannels0],
                                 &gz_xhat_sums[b * k::kChannels0]);
     });
-    const torch::Tensor grad_beta = float_tensor(channel_totals(gz_sums, clips, k::kChannels0));
-    const torch::Tensor grad_gamma = float_tensor(channel_totals(gz_xhat_sums, clips, k::kChannels0));
-    // With batch statistics the mean and variance depend on every frame too.
-    const double count = static_cast<double>(clips * n0);
-    const torch::Tensor gz_mean = batch_stats ? grad_beta / count : torch::zeros({k::kChannels0});
-    const torch::Tensor gz_xhat_mean = batch_stats ? grad_gamma / count : torch::zeros({k::kChannels0});
+    const std::vector<double> beta_totals = channel_totals(gz_sums, clips, k::kChannels0);
+    const std::vector<double> gamma_totals = channel_totals(gz_xhat_sums, clips, k::kChannels0);
+    const torch::Tensor grad_beta = float_tensor(beta_totals);
+    const torch::Tensor grad_gamma = float_tensor(gamma_totals);
+    // With batch statistics the mean and variance depend on every frame too
+    // (with a rank sum, every rank's frames).
+    const double count = ctx->saved_data["count"].toDouble();
+    torch::Tensor gz_mean = batch_stats ? grad_beta / count : torch::zeros({k::kChannels0});
+    torch::Tensor gz_xhat_mean = batch_stats ? grad_gamma / count : torch::zeros({k::kChannels0});
+    if (const auto* rank_sum = reinterpret_cast<const RankSum*>(
+            static_cast<intptr_t>(ctx->saved_data["rank_sum"].toInt()))) {
+      std::vector<double> all = beta_totals;
+      all.insert(all.end(), gamma_totals.begin(), gamma_totals.end());
+      torch::Tensor totals = torch::tensor(all, torch::kFloat64);
+      (*rank_sum)(totals);
+      gz_mean = (totals.slice(0, 0, k::kChannels0) / count).to(torch::kFloat32).contiguous();
+      gz_xhat_mean = (totals.slice(0, k::kChannels0, 2 * k::kChannels0) / count).to(torch::kFloat32).contiguous();
+    }
 
     torch::Tensor gw0 = torch::zeros({clips, k::kTaps, k::kChannels0});
     torch::Tensor gb0 = torch::zeros({clips, k::kChannels0});
@@ -144,6 +170,7 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
             torch::Tensor(),
             torch::Tensor(),
             torch::Tensor(),
+            torch::Tensor(),
             torch::Tensor()};
   }
 };
@@ -152,13 +179,13 @@ struct FrontEndFunction : torch::autograd::Function<FrontEndFunction> {
 
 torch::Tensor audio_front_end(const torch::Tensor& wav, torch::nn::Conv1dImpl& first_conv,
                               torch::nn::BatchNorm1dImpl& norm, torch::nn::Conv1dImpl& second_conv,
-                              bool batch_statistics) {
+                              bool batch_statistics, const RankSum* rank_sum) {
   if (wav.dim() != 2 || wav.scalar_type() != torch::kFloat || !wav.device().is_cpu())
     fail(ErrorCode::kInvalidArgument, "audio encoder: expects a B×L float32 waveform on the CPU");
   const bool batch_stats = batch_statistics || norm.is_training();
   variable_list out = FrontEndFunction::apply(
       wav, first_conv.weight, first_conv.bias, norm.weight, norm.bias, second_conv.weight, second_conv.bias,
-      norm.running_mean, norm.running_var, batch_stats, norm.options.eps());
+      norm.running_mean, norm.running_var, batch_stats, norm.options.eps(), rank_sum);
   if (norm.is_training() && !batch_statistics && norm.options.track_running_stats()) {
     torch::NoGradGuard no_grad;
     norm.num_batches_tracked += 1;

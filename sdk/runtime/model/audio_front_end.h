@@ -8,6 +8,8 @@
 
 #include <torch/torch.h>
 
+#include <functional>
+
 namespace c2g2::model {
 
 // B×L float32 waveform → the second convolution's output, B×32×frames. The
@@ -15,8 +17,13 @@ namespace c2g2::model {
 // `batch_statistics` is set, else with its running ones, and updates them
 // (as torch::nn::BatchNorm1d does) only when training without
 // `batch_statistics`.
+// Sums a float64 tensor over every rank of a data-parallel run, in place.
+using RankSum = std::function<void(torch::Tensor&)>;
+
+// With `rank_sum` (data-parallel training) the batch statistics and their
+// gradients are those of every rank's clips together (synchronised BatchNorm).
 torch::Tensor audio_front_end(const torch::Tensor& wav, torch::nn::Conv1dImpl& first_conv,
                               torch::nn::BatchNorm1dImpl& norm, torch::nn::Conv1dImpl& second_conv,
-                              bool batch_statistics);
+                              bool batch_statistics, const RankSum* rank_sum = nullptr);
 
 }  // namespace c2g2::model

@@ -83,9 +83,15 @@ QuantizeResult QuantizerImpl::forward(const torch::Tensor& z, NoiseSource* noise
   std::vector<int64_t> sizes = z.sizes().vec();
   torch::Tensor rows = z.reshape({-1, code_dim});
   QuantizeResult r;
+  const bool gathered = is_training() && gather_rows;
+  torch::Tensor all_rows;  // the global batch's rows in data-parallel training
+  if (is_training()) {
+    torch::NoGradGuard no_grad;
+    all_rows = gathered ? gather_rows(rows.detach()) : rows.detach();
+  }
   if (is_training() && !initialised_) {
     torch::NoGradGuard no_grad;
-    initialise(rows.detach(), noise);
+    initialise(all_rows, noise);
   }
   torch::Tensor idx;
   torch::Tensor selected;
@@ -96,7 +102,7 @@ QuantizeResult QuantizerImpl::forward(const torch::Tensor& z, NoiseSource* noise
   }
   if (is_training()) {
     torch::NoGradGuard no_grad;
-    r.perplexity = update(rows.detach(), idx, noise);
+    r.perplexity = update(all_rows, gathered ? gather_rows(idx) : idx, noise);
   } else {
     torch::Tensor counts = torch::zeros({codebook_size}).scatter_add_(0, idx, torch::ones({idx.size(0)}));
     r.perplexity = code_perplexity(counts);

@@ -7,6 +7,8 @@
 
 #include <torch/torch.h>
 
+#include <functional>
+
 #include "model/noise_source.h"
 
 namespace c2g2::model {
@@ -39,6 +41,12 @@ struct QuantizerImpl : torch::nn::Module {
   void adopt_codebook();
   // Continue from saved EMA statistics (a training checkpoint).
   void restore_training_state(const torch::Tensor& code_sum, const torch::Tensor& code_count);
+
+  // Data-parallel training: every rank's rows (N×d, or the N code indices)
+  // in rank order, concatenated. When set, training-mode calls initialise and
+  // update the codebook from the whole global batch, so that every rank's
+  // codebook is the same and equals one process's on that batch.
+  std::function<torch::Tensor(const torch::Tensor&)> gather_rows;
 
   torch::Tensor codebook;
   int64_t codebook_size, code_dim;

@@ -37,7 +37,7 @@ TEST(TrainingLatents, LdmEncodesEachClipOnceWithTheFrozenVqVae) {
   seed_poses.slice(1, 0, seed_frames).copy_(rows.dir_vec.slice(1, 0, seed_frames));
   EXPECT_TRUE(torch::allclose(rows.seed_latent, pack->vqvae->encode_seed(seed_poses), 1e-5, 1e-5));
   EXPECT_FALSE(torch::allclose(rows.seed_latent, rows.latent, 1e-3, 1e-3));
-  EXPECT_THROW(stage->batch_loss(clips.slice(0, 4)), Error);  // unprepared clips are refused
+  EXPECT_THROW(stage->batch_loss(clips.slice(0, 4), BatchShard{}), Error);  // unprepared clips are refused
 }
 
 }  // namespace
