@@ -66,6 +66,22 @@ std::vector<torch::Tensor> training_statistics(torch::nn::Module& module) {
   return stats;
 }
 
+// Every rank must hold the same model: the sum of its parameters and
+// buffers (the quantiser's codebook among them), compared across the ranks
+// bit for bit whenever rank 0 writes a checkpoint.
+void require_same_model(DataParallelGroup& group, torch::nn::Module& module, int64_t step) {
+  torch::NoGradGuard no_grad;
+  double sum = 0.0;
+  for (const auto& p : module.parameters()) sum += p.to(torch::kFloat64).sum().item<double>();
+  for (const auto& b : module.buffers())
+    if (b.is_floating_point()) sum += b.to(torch::kFloat64).sum().item<double>();
+  const torch::Tensor all = group.gather_rows(torch::tensor({sum}, torch::kFloat64));
+  for (int r = 1; r < group.size(); ++r)
+    if (all[r].item<double>() != all[0].item<double>())
+      fail(ErrorCode::kInternal, "data-parallel training: rank " + std::to_string(r) + "'s model differs from rank 0's at step " +
+                                     std::to_string(step));
+}
+
 // Averages this step's gradients (and running statistics) across the ranks.
 // A gradient left undefined on every rank stays undefined (Adam skips it, as
 // in one process); one defined on some ranks counts as zero on the others.
@@ -435,8 +451,10 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
       if (options.progress && lead)
         options.progress({state.step, report.total_steps, state.step / per_epoch, means[0], seconds()});
     }
-    if (lead && (state.step % recipe.checkpoint_every_steps == 0 || last))
-      save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
+    if (state.step % recipe.checkpoint_every_steps == 0 || last) {
+      if (group) require_same_model(*group, stage.checkpoint_module(), state.step);
+      if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
+    }
   }
   freeze_when_due();  // a resumed finished run validates as it ended
   if (report.resumed && report.resumed_from_step == report.total_steps) {
