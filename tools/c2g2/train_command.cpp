@@ -177,7 +177,9 @@ void launch_workers(const TrainArgs& a) {
           pids[i] = -1;
           --running;
           const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-          if (!ok && failure.empty()) {
+          const bool cancelled = forwarded && WIFEXITED(status) && WEXITSTATUS(status) == 130;
+          if (cancelled && failure.empty()) failure = "cancelled";
+          if (!ok && !cancelled && (failure.empty() || failure == "cancelled")) {
             failure = "rank " + std::to_string(a.node_rank * local + i) + " " + exit_description(status);
             deadline = Clock::now() + std::chrono::milliseconds(static_cast<int64_t>(a.timeout * 1000) + 10000);
           }
@@ -192,7 +194,9 @@ void launch_workers(const TrainArgs& a) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::signal(SIGINT, SIG_DFL);
-  if (!failure.empty()) fail(forwarded ? ErrorCode::kCancelled : ErrorCode::kIo, "data-parallel training: " + failure);
+  if (failure == "cancelled")
+    fail(ErrorCode::kCancelled, "data-parallel training: every rank stopped with a checkpoint; run the same command to resume");
+  if (!failure.empty()) fail(ErrorCode::kIo, "data-parallel training: " + failure);
 }
 
 void run_train(const TrainArgs& a) {
