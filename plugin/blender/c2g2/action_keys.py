@@ -68,16 +68,3 @@ def write_rotations(action, frames, rotations, only_frames=None):
             previous = q
         for curve in curves:
             curve.update()
-
-
-def sampled_rotations(obj, bones, frames):
-    """{bone: [Quaternion per frame]} of the armature object's evaluated pose at each frame."""
-    scene = bpy.context.scene
-    current = scene.frame_current
-    out = {bone: [] for bone in bones}
-    for f in frames:
-        scene.frame_set(f)
-        for bone in bones:
-            out[bone].append(obj.pose.bones[bone].rotation_quaternion.copy())
-    scene.frame_set(current)
-    return out

@@ -312,8 +312,9 @@ class C2G2_OT_inbetween(_TakeOperator, bpy.types.Operator):
         frames = [self._first + k for k in range(len(result.rotations))]
         new = _pose_rotations(obj, result.joint_names, result.rotations, skip_rest=False)
         kept = _pose_rotations(obj, result.joint_names, result.kept_rotations, skip_rest=False)
-        changed = {f for k, f in enumerate(frames) if any(_differ(new[b][k], kept[b][k]) for b in new)}
-        moving = {b: qs for b, qs in new.items() if any(_differ(q, kept[b][k]) for k, q in enumerate(qs))}
+        differs = {b: [_differ(q, kept[b][k]) for k, q in enumerate(qs)] for b, qs in new.items()}
+        changed = {f for k, f in enumerate(frames) if any(d[k] for d in differs.values())}
+        moving = {b: new[b] for b, d in differs.items() if any(d)}
         for bone in moving:
             obj.pose.bones[bone].rotation_mode = "QUATERNION"
         action_keys.write_rotations(self._action, frames, moving, only_frames=changed)

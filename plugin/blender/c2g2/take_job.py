@@ -39,7 +39,6 @@ class TakeRequest:
 class TakeResult:
     motion_json: bytes                 # the unit motion, what an in-between keeps
     real_json: Optional[bytes]         # the real-length motion the Action shows, for a speaker-conditioned take
-    model_frames: int
     joint_names: List[str]
     rotations: List[List[List[float]]]  # per Blender frame from the take's first, per joint: [x, y, z, w]
     kept_rotations: Optional[List[List[List[float]]]]  # in-between: the kept take at the same frames
@@ -132,7 +131,7 @@ class TakeJob:
             kept = _sampled(kept_clip, frames, r.scene_fps)
         clip = binding.retarget(character, shown, bone_map, mask=r.mask, body_correction=r.body_correction)
         return TakeResult(motion_json=motion.encode(binding.JSON),
-                          real_json=real.encode(binding.JSON) if speaker else None, model_frames=motion.frames,
+                          real_json=real.encode(binding.JSON) if speaker else None,
                           joint_names=character.joint_names(), rotations=_sampled(clip, frames, r.scene_fps),
                           kept_rotations=kept, map_name=bone_map.name,
                           detection=bone_map.detection_report() if r.map_source == "auto" else None)

@@ -191,16 +191,18 @@ BodyCorrectionReport correct_body_overlaps(const CharacterSkeleton& sk, const Bo
     for (int pass = 0; pass <= kPasses; ++pass) {
       const bool last = pass == kPasses;
       std::vector<glm::dvec3> turns(size_t(r.frames), glm::dvec3(0.0));
+      std::vector<Pose> poses(size_t(r.frames));
       bool any = false;
       for (int64_t f = 0; f < r.frames; ++f) {
-        turns[size_t(f)] = clearing_turn(body, side, chain, pose_at(sk, r, f), pass == 0 ? clearance : 0.5 * clearance);
+        poses[size_t(f)] = pose_at(sk, r, f);
+        turns[size_t(f)] = clearing_turn(body, side, chain, poses[size_t(f)], pass == 0 ? clearance : 0.5 * clearance);
         any = any || glm::length(turns[size_t(f)]) > 0.0;
       }
       if (!any) break;
       const std::vector<glm::dvec3> smooth = last ? turns : eased(turns, h);
       for (int64_t f = 0; f < r.frames; ++f) {
         if (glm::length(smooth[size_t(f)]) < 1e-9) continue;
-        const Pose p = pose_at(sk, r, f);
+        const Pose& p = poses[size_t(f)];
         const glm::dquat world = rotation_of(smooth[size_t(f)]) * p.rot[size_t(arm.upper->joint)];
         const glm::dquat above = parent >= 0 ? p.rot[size_t(parent)] : sk.root_parent_rotation;
         r.rotations[size_t(f) * size_t(r.joints) + size_t(arm.upper->joint)] = glm::normalize(glm::inverse(above) * world);
