@@ -166,6 +166,25 @@ TEST_F(CApi, GeneratesATakeCoveringTheSpeechWithProgress) {
   const char* sampler = nullptr;
   ASSERT_C2G2_OK(c2g2_motion_provenance(unit.p, "sampler", &sampler));
   EXPECT_STREQ(sampler, "ddim");
+  // The take's strokes: frame times, ascending, inside the beat rule's frames 2 .. frames - 2.
+  size_t count = 0;
+  ASSERT_C2G2_OK(c2g2_motion_strokes(unit.p, nullptr, 0, &count));
+  ASSERT_GT(count, 0u);
+  std::vector<double> strokes(count);
+  ASSERT_C2G2_OK(c2g2_motion_strokes(unit.p, strokes.data(), strokes.size(), &count));
+  for (size_t i = 0; i < count; ++i) {
+    EXPECT_NEAR(strokes[i] * 15.0, std::round(strokes[i] * 15.0), 1e-9);
+    EXPECT_GE(strokes[i], 2.0 / 15.0 - 1e-9);
+    EXPECT_LE(strokes[i], double(frames - 2) / 15.0 + 1e-9);
+    if (i > 0) EXPECT_GT(strokes[i], strokes[i - 1]);
+  }
+  // Real-length bone vectors have no strokes to find.
+  MotionHandle real_length;
+  const std::vector<float> dirs(size_t(frames) * 126, 0.1f);
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_REAL_LENGTH, 15.0, frames, dirs.data(),
+                                    dirs.size(), real_length.out()));
+  EXPECT_EQ(c2g2_motion_strokes(real_length.p, nullptr, 0, &count), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("real-length"), std::string::npos);
 }
 
 TEST_F(CApi, FileMemoryAndReaderLoadsGiveTheSameModel) {

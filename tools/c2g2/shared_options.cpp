@@ -48,11 +48,8 @@ SpeechAudio input_speech(const std::string& audio, const std::string& text, bool
 
 std::vector<TimelineMarker> gesture_markers(const Motion& motion, const Waveform& speech) {
   std::vector<TimelineMarker> markers;
-  if (motion.representation == DirRepresentation::kUnit && motion.frames > 0)
-    for (const int64_t frame : motion_beats(motion.skeleton, motion.dirs.data(), motion.frames,
-                                            official_bc_normalization(motion.skeleton))
-                                   .frames)
-      markers.push_back({double(frame) / motion.fps, "stroke", ""});
+  if (motion.representation == DirRepresentation::kUnit)
+    for (const double t : stroke_times(motion)) markers.push_back({t, "stroke", ""});
   if (speech.size() > 0)
     for (const double t : audio::onset_times(speech.samples.data(), speech.size(),
                                              audio::librosa_onset_settings(audio::kBeatConsistencyLibrosa, speech.sample_rate)))

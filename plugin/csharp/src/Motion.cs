@@ -112,5 +112,12 @@ namespace C2g2
         {
             return GetString((out IntPtr v) => NativeMethods.c2g2_motion_provenance(Handle, Utf8.ToNative(key), out v));
         }
+
+        /// <summary>Gesture strokes in seconds (the BC metric's motion beats); unit-direction motions only.</summary>
+        public double[] Strokes()
+        {
+            return Buffers.Copy<double>((double[] dst, UIntPtr capacity, out UIntPtr written) =>
+                NativeMethods.c2g2_motion_strokes(Handle, dst, capacity, out written));
+        }
     }
 }

@@ -397,6 +397,9 @@ namespace C2g2.Tests
                 {
                     t.Equal(unit.FrameCount, take.Unit.FrameCount, "frames");
                     t.Check(SameFloats(unit.Dirs(), take.Unit.Dirs()), "the unit take equals C's");
+                    double[] strokes = take.Unit.Strokes();
+                    t.Check(strokes.Length > 0, "strokes found");
+                    for (int i = 1; i < strokes.Length; ++i) t.Check(strokes[i] > strokes[i - 1], "strokes ascend");
                     t.Check(take.RealLength != null, "a real-length take with a reference");
                     if (take.RealLength != null)
                     {

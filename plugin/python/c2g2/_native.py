@@ -184,6 +184,7 @@ _PROTOTYPES = {
     "motion_copy_dirs": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
     "motion_copy_joint_positions": (c_status, [c_handle, _fptr, _sz, P(_sz)]),
     "motion_provenance": (c_status, [c_handle, _str, P(_str)]),
+    "motion_strokes": (c_status, [c_handle, P(_dbl), _sz, P(_sz)]),
     "motion_joint_parents": (c_status, [c_handle, P(_i32), _sz, P(_sz)]),
     "session_create": (c_status, [c_handle, P(c_handle)]),
     "run_options_init": (None, [P(RunOptions)]),

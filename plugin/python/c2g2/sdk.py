@@ -213,6 +213,10 @@ class Motion(Handle):
         check(_native.lib().motion_provenance(self, text(key), ctypes.byref(value)))
         return value.value.decode()
 
+    def strokes(self) -> List[float]:
+        """Gesture strokes in seconds (the BC metric's motion beats); unit-direction motions only."""
+        return copy_array("motion_strokes", ctypes.c_double, self)
+
 
 class Session(Handle):
     """Generation state on a model; one thread at a time (cancel() from any)."""

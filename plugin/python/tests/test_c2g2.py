@@ -240,6 +240,10 @@ class WithModel(pack_tests("C2G2_TEST_PACK", 5.0)):
         onsets = c2g2.detect_onsets(self.speech)
         self.assertTrue(all(0 <= t <= len(self.speech) / 16000 for t in onsets))
         self.assertEqual(len(take.joint_parents()), 43)
+        strokes = take.strokes()
+        self.assertTrue(strokes)
+        self.assertEqual(strokes, sorted(strokes))
+        self.assertTrue(all(abs(t * 15 - round(t * 15)) < 1e-9 and t < take.frames / 15 for t in strokes))
 
         capsules = c2g2.Character.mannequin().body_capsules()
         self.assertEqual([c["part"] for c in capsules][:5], ["torso"] * 4 + ["head"])

@@ -278,6 +278,11 @@ C2G2_API c2g2_status c2g2_motion_joint_parents(const c2g2_motion* motion, int32_
 /* A provenance entry ("sampler", "seed", "model", ...); C2G2_INVALID_ARGUMENT
  * naming the key when absent. Owned by the motion. */
 C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const char* key, const char** out_value);
+/* The motion's gesture strokes, in seconds from its first frame: the motion
+ * beats the BC metric finds, the times a stream reports as
+ * C2G2_STREAM_EVENT_STROKE for the same frames. Unit-direction motions only
+ * (a real-length motion is refused). */
+C2G2_API c2g2_status c2g2_motion_strokes(const c2g2_motion* motion, double* dst, size_t capacity, size_t* written);
 
 /* ---- Sessions ----------------------------------------------------------- */
 

@@ -7,6 +7,7 @@
 #include "capi/capi_buffers.h"
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
+#include "motion/motion_beats.h"
 #include "motion/motion_io.h"
 
 using namespace c2g2;
@@ -168,6 +169,13 @@ C2G2_API c2g2_status c2g2_motion_provenance(const c2g2_motion* motion, const cha
     if (it == motion->motion.provenance.end())
       fail(ErrorCode::kInvalidArgument, std::string("the motion has no provenance entry '") + key + "'");
     *out_value = it->second.c_str();
+  });
+}
+
+C2G2_API c2g2_status c2g2_motion_strokes(const c2g2_motion* motion, double* dst, size_t capacity, size_t* written) {
+  return guarded("c2g2_motion_strokes", [&] {
+    require_handle(motion, "motion");
+    copy_out(stroke_times(motion->motion), dst, capacity, written, "the stroke times");
   });
 }
 

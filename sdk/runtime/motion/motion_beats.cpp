@@ -5,6 +5,7 @@
 
 #include "audio/audio_windows.h"
 #include "core/error.h"
+#include "motion/motion.h"
 
 namespace c2g2 {
 namespace {
@@ -135,6 +136,17 @@ MotionBeats motion_beats(SkeletonKind kind, const float* unit_dir_vec, int64_t f
     }
   }
   return result;
+}
+
+std::vector<double> stroke_times(const Motion& motion) {
+  if (motion.representation != DirRepresentation::kUnit)
+    fail(ErrorCode::kInvalidArgument, "strokes are found in unit-direction motions; this one has real-length bone vectors");
+  std::vector<double> times;
+  if (motion.frames == 0) return times;
+  for (const int64_t frame :
+       motion_beats(motion.skeleton, motion.dirs.data(), motion.frames, official_bc_normalization(motion.skeleton)).frames)
+    times.push_back(static_cast<double>(frame) / motion.fps);
+  return times;
 }
 
 }  // namespace c2g2

@@ -61,4 +61,10 @@ struct MotionBeats {
 MotionBeats motion_beats(SkeletonKind kind, const float* unit_dir_vec, int64_t frames,
                          BcNormalization normalization);
 
+struct Motion;
+// The strokes of a unit-direction motion, in seconds from its first frame:
+// its beats under the official test script's normalisation, the markers an
+// export carries. A real-length motion is refused.
+std::vector<double> stroke_times(const Motion& motion);
+
 }  // namespace c2g2

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "app/viewer_controller.h"
@@ -17,6 +18,9 @@ namespace c2g2::viewer {
 namespace {
 
 using testing::default_model_dir;
+using testing::ExportedAnimation;
+using testing::ExportedMarker;
+using testing::read_exported_animation;
 using testing::fresh_dir;
 
 class ViewerControllerTest : public ::testing::Test {
@@ -142,6 +146,17 @@ TEST_F(ViewerControllerTest, ExportsAndSessionsRoundTrip) {
   controller_->export_take(current().id, dir + "/take.glb");
   controller_->export_take(current().id, dir + "/take.c2m");
   EXPECT_TRUE(std::filesystem::exists(dir + "/take.glb"));
+  // The take's strokes and the speech's onsets go with the animation, by time.
+  const ExportedAnimation exported = read_exported_animation(dir + "/take.glb", current().name);
+  std::set<std::string> kinds;
+  double previous = -1.0;
+  for (const ExportedMarker& marker : exported.markers) {
+    kinds.insert(marker.kind);
+    EXPECT_GE(marker.time, previous);
+    previous = marker.time;
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"speech_onset", "stroke"}));
+  EXPECT_LE(previous, double(exported.frames) / 15.0);
   EXPECT_THROW(controller_->export_take(current().id, dir + "/take.txt"), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(dir + "/take.txt"));
   controller_->save_session(dir + "/session.json");

@@ -57,6 +57,12 @@ ExportedAnimation read_exported_animation(const std::string& glb_path, const std
       out.frames = int64_t(accessor.count);
       out.channels.push_back(std::move(c));
     }
+    if (animation.extras.Has("c2g2_markers")) {
+      const tinygltf::Value& markers = animation.extras.Get("c2g2_markers");
+      for (size_t i = 0; i < markers.ArrayLen(); ++i)
+        out.markers.push_back({markers.Get(int(i)).Get("time").GetNumberAsDouble(),
+                               markers.Get(int(i)).Get("kind").Get<std::string>()});
+    }
     return out;
   }
   ADD_FAILURE() << glb_path << " has no animation named '" << name << "'";

@@ -26,10 +26,15 @@ struct ExportedChannel {
   int components = 0;
   std::vector<float> values;
 };
+struct ExportedMarker {
+  double time = 0;
+  std::string kind;  // "stroke", "speech_onset"
+};
 struct ExportedAnimation {
   std::string name;
   int64_t frames = 0;
   std::vector<ExportedChannel> channels;
+  std::vector<ExportedMarker> markers;  // extras.c2g2_markers, in file order
 };
 // The animation named `name` of a .glb; fails the test (and returns empty)
 // when there is none.

@@ -90,12 +90,13 @@ void ViewerController::refresh_speech_views() {
   const auto samples = worker_->speech_samples();
   if (!samples || samples->empty()) {
     waveform_.reset();
+    onset_seconds_.clear();
     onset_frames_.clear();
     return;
   }
   waveform_ = std::make_unique<WaveformSummary>(*samples, GenerationWorker::kSpeechSampleRate);
-  onset_frames_ =
-      viewer::onset_frames(detect_onset_seconds(*samples, GenerationWorker::kSpeechSampleRate), fps_, frame_count());
+  onset_seconds_ = detect_onset_seconds(*samples, GenerationWorker::kSpeechSampleRate);
+  onset_frames_ = viewer::onset_frames(onset_seconds_, fps_, frame_count());
   audio_->load(*samples, GenerationWorker::kSpeechSampleRate);
 }
 
@@ -320,10 +321,20 @@ void ViewerController::export_take(TakeId id, const std::string& path) {
   if (ext == ".json" || ext == ".c2m") {
     check(c2g2_motion_write_file(take.unit.get(), path.c_str(), 0), "export " + path);
   } else if (ext == ".glb" || ext == ".gltf" || ext == ".bvh") {
+    // The take's strokes and the speech's onsets, as c2g2 generate marks them.
+    size_t count = 0;
+    check(c2g2_motion_strokes(take.unit.get(), nullptr, 0, &count), "export " + path);
+    std::vector<double> strokes(count);
+    check(c2g2_motion_strokes(take.unit.get(), strokes.data(), strokes.size(), &count), "export " + path);
+    std::vector<c2g2_marker> markers;
+    for (const double t : strokes) markers.push_back({t, "stroke", nullptr});
+    for (const double t : onset_seconds_) markers.push_back({t, "speech_onset", nullptr});
     c2g2_export_options options;
     c2g2_export_options_init(&options);
     const std::string animation = take.name;
     options.animation_name = animation.c_str();
+    options.markers = markers.data();
+    options.marker_count = markers.size();
     check(c2g2_clip_export_file(preview_of(take).clip.get(), path.c_str(), &options), "export " + path);
   } else {
     throw std::runtime_error(path + ": export as .glb, .gltf, .bvh, .json or .c2m");

@@ -166,6 +166,7 @@ class ViewerController {
   std::unique_ptr<CharacterPreview> character_;
   uint64_t character_revision_ = 0;
   std::unique_ptr<WaveformSummary> waveform_;
+  std::vector<double> onset_seconds_;  // of the speech, what an export marks
   std::vector<int64_t> onset_frames_;
   TakePreviewCache previews_;
   std::string session_path_;

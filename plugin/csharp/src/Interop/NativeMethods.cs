@@ -131,6 +131,8 @@ namespace C2g2.Interop
         public static extern int c2g2_motion_joint_parents(MotionHandle motion, [Out] int[] dst, UIntPtr capacity, out UIntPtr written);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_motion_provenance(MotionHandle motion, [In] byte[] key, out IntPtr value);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_motion_strokes(MotionHandle motion, [Out] double[] dst, UIntPtr capacity, out UIntPtr written);
 
         // ---- Sessions ----------------------------------------------------------
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
