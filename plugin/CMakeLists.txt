@@ -32,6 +32,7 @@ add_library(c2g2_plugin STATIC
   src/retarget/pose_capture.cpp
   src/retarget/body_capsules.cpp
   src/retarget/body_correction.cpp
+  src/retarget/proportion_fit.cpp
   src/retarget/speaker_reference.cpp
   src/retarget/pose_layering.cpp
   src/bvh/bvh_export.cpp

@@ -26,6 +26,7 @@ C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, base_clip) == 16 || size
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, weight) == 24 || sizeof(void*) != 8, retarget_weight);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, body_correction) == 32 || sizeof(void*) != 8,
                         retarget_body_correction);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_retarget_options, proportions) == 36 || sizeof(void*) != 8, retarget_proportions);
 C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_retarget_options) == 40 || sizeof(void*) != 8, retarget_sizeof);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, struct_size) == 0, export_struct_size);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_export_options, reserved) == 4, export_reserved);
@@ -229,6 +230,7 @@ static void plugin_error_contract(void) {
   EXPECT_ERROR(c2g2_retarget(character, NULL, NULL, NULL, &clip), C2G2_INVALID_ARGUMENT, "motion");
   c2g2_retarget_options_init(&options);
   CHECK(options.struct_size == sizeof options && options.weight == 1.0 && options.mask == NULL);
+  CHECK(options.body_correction == 1 && options.proportions == C2G2_PROPORTIONS_AUTO);
   EXPECT_ERROR(c2g2_clip_sample_pose(NULL, 0.0, C2G2_PLAYBACK_CLAMP, rotations, 4, NULL, 0), C2G2_INVALID_ARGUMENT,
                "clip");
   CHECK(rotations[0] == 9 && clip == (c2g2_clip*)(void*)&failures);

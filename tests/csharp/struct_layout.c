@@ -82,6 +82,7 @@ int main(void) {
   FIELD(c2g2_retarget_options, base_clip);
   FIELD(c2g2_retarget_options, weight);
   FIELD(c2g2_retarget_options, body_correction);
+  FIELD(c2g2_retarget_options, proportions);
 
   STRUCT(c2g2_export_options);
   FIELD(c2g2_export_options, struct_size);

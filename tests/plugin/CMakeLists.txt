@@ -8,6 +8,7 @@ target_link_libraries(c2g2_plugin_test_support PUBLIC c2g2_plugin c2g2_offline c
 c2g2_add_test(test_retarget_map SOURCES test_retarget_map.cpp LABELS unit LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_pose_capture SOURCES test_pose_capture.cpp LABELS unit LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_body_correction SOURCES test_body_correction.cpp LABELS unit TEST_LABELS ThirdParty assets LIBS c2g2_plugin_test_support)
+c2g2_add_test(test_proportion_fit SOURCES test_proportion_fit.cpp LABELS unit TEST_LABELS ThirdParty assets LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_map_detection SOURCES test_map_detection.cpp LABELS unit LIBS c2g2_plugin_test_support)
 c2g2_add_test(test_retarget_characters SOURCES test_retarget_characters.cpp LABELS unit assets LIBS c2g2_plugin_test_support)
 

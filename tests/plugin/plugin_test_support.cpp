@@ -77,6 +77,10 @@ double degrees_between(const glm::dvec3& a, const glm::dvec3& b) {
   return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180.0 / M_PI;
 }
 
+double degrees_between(const glm::dquat& a, const glm::dquat& b) {
+  return glm::degrees(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(a), glm::normalize(b))))));
+}
+
 std::vector<glm::dvec3> world_positions(const CharacterSkeleton& s, const RetargetResult& r, int64_t frame,
                                         std::vector<glm::dquat>* world_rotations) {
   std::vector<glm::dvec3> pos(s.joints.size());

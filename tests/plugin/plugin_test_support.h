@@ -29,6 +29,8 @@ struct TestCharacter {
 const std::vector<TestCharacter>& test_characters();
 
 double degrees_between(const glm::dvec3& a, const glm::dvec3& b);
+// The angle of the rotation from one orientation to the other.
+double degrees_between(const glm::dquat& a, const glm::dquat& b);
 
 // Joint `name` of a TED Expressive frame (`joints` from joint_positions()) in
 // the canonical character frame: x left, y up, z forward, i.e. (x, −y, −z).

@@ -19,10 +19,6 @@ namespace {
 
 using B = HumanoidBone;
 
-double angle_deg(const glm::dquat& a, const glm::dquat& b) {
-  return glm::degrees(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(a), glm::normalize(b))))));
-}
-
 struct Outcome {
   RetargetResult plain, corrected;
   BodyCapsules body;
@@ -95,16 +91,16 @@ TEST(BodyCorrection, KeepsTheHandsOutOfTheMannequinsBody) {
   double worst_step_plain = 0.0, worst_step_corrected = 0.0, largest_turn = 0.0;
   for (int64_t f = 0; f < o.plain.frames; ++f)
     for (int j = 0; j < o.plain.joints; ++j) {
-      const double turn = angle_deg(o.plain.rotation(f, j), o.corrected.rotation(f, j));
+      const double turn = test::degrees_between(o.plain.rotation(f, j), o.corrected.rotation(f, j));
       if (j != upper[0] && j != upper[1]) {
         EXPECT_LT(turn, 1e-4) << ch.skeleton.joints[size_t(j)].name << " frame " << f;
         continue;
       }
       largest_turn = std::max(largest_turn, turn);
       if (f == 0) continue;
-      worst_step_plain = std::max(worst_step_plain, angle_deg(o.plain.rotation(f - 1, j), o.plain.rotation(f, j)));
+      worst_step_plain = std::max(worst_step_plain, test::degrees_between(o.plain.rotation(f - 1, j), o.plain.rotation(f, j)));
       worst_step_corrected =
-          std::max(worst_step_corrected, angle_deg(o.corrected.rotation(f - 1, j), o.corrected.rotation(f, j)));
+          std::max(worst_step_corrected, test::degrees_between(o.corrected.rotation(f - 1, j), o.corrected.rotation(f, j)));
     }
   EXPECT_NEAR(largest_turn, r.max_deg, 0.5);
   // Eased in and out: the arms move no faster from frame to frame than a few degrees beyond the take's own.

@@ -36,10 +36,6 @@ RetargetResult retarget_dirs(const Rig& rig, SkeletonKind kind, const std::vecto
   return retarget(source_drivers(pose), rig.character.skeleton, rig.map);
 }
 
-double angle_deg(const glm::dquat& a, const glm::dquat& b) {
-  return glm::degrees(2.0 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(a), glm::normalize(b))))));
-}
-
 std::vector<glm::dquat> world(const Rig& rig, const RetargetResult& r, int64_t frame) {
   std::vector<glm::dquat> rotations;
   test::world_positions(rig.character.skeleton, r, frame, &rotations);
@@ -64,7 +60,7 @@ std::pair<double, std::string> worst_round_trip(const Rig& rig, const Motion& ta
     for (int j = 0; j < original.joints; ++j) {
       if (std::find(skip_joints.begin(), skip_joints.end(), j) != skip_joints.end()) continue;
       const bool forearm = j == forearms[0] || j == forearms[1];
-      const double a = angle_deg(want[size_t(j)], got[size_t(j)]);
+      const double a = test::degrees_between(want[size_t(j)], got[size_t(j)]);
       EXPECT_LT(a, forearm_limit_deg) << rig.character.skeleton.joints[size_t(j)].name << " frame " << f;
       if (forearm) continue;
       if (a > worst.first) worst = {a, rig.character.skeleton.joints[size_t(j)].name + " frame " + std::to_string(f)};

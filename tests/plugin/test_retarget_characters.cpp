@@ -70,7 +70,11 @@ TEST(RetargetCharacters, EveryMappedBoneFollowsTheGeneratedDirectionWithin3Degre
     for (bool use_preset : {true, false}) {
       const RetargetMap m = use_preset ? retarget_preset(c.preset) : detect_retarget_map(ch.skeleton);
       const BoundRetargetMap map = bind_retarget_map(m, ch.skeleton, &ch.document.json, c.name);
-      const RetargetResult r = retarget(drivers, ch.skeleton, map);
+      // Directions as copied: the proportion fit turns the superhero's short
+      // arms on purpose (test_proportion_fit.cpp) and leaves the others as they are.
+      RetargetOptions copied;
+      copied.proportions = ProportionMode::kOff;
+      const RetargetResult r = retarget(drivers, ch.skeleton, map, copied);
       const test::DirectionCheck check = test::check_directions(take, ch.skeleton, map, r);
       // Spine, 2 × (clavicle, upper arm, forearm, hand, 10 finger segments), head.
       EXPECT_EQ(check.segments, 30) << c.name;

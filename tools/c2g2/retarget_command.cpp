@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "motion/motion_io.h"
 #include "pipeline/retarget_job.h"
+#include "retarget/proportion_fit.h"
 #include "retarget/retarget_presets.h"
 
 namespace c2g2::cli {
@@ -49,6 +50,11 @@ void add_retarget_command(CLI::App& app) {
   cmd->add_option("--mask", job->mask, "Body parts to animate: full, upper, arms, hands, head")->capture_default_str();
   cmd->add_flag("--body-correction,!--no-body-correction", job->body_correction,
                 "Keep the hands and forearms out of the body (default on)");
+  cmd->add_option("--proportions", job->proportions,
+                  "Place the hands by the gesture's positions relative to the shoulders: auto (where the arms are short "
+                  "for the shoulders, the usual game character), on, off (bone directions only)")
+      ->transform(CLI::CheckedTransformer(proportion_mode_names(), CLI::ignore_case))
+      ->default_str("auto");
   cmd->add_option("--weight", job->weight, "How much of the gesture to blend in, 0..1")->capture_default_str();
   cmd->add_option("--base-clip", job->base_clip, "Layer over this animation of the character (idle, locomotion)");
   cmd->add_flag("--skeleton-only", job->skeleton_only, "Without --character: the mannequin's skeleton, no mesh");

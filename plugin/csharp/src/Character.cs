@@ -3,6 +3,17 @@ using C2g2.Interop;
 
 namespace C2g2
 {
+    /// <summary>Whether retargeting places the hands by the gesture's positions relative to the shoulders (c2g2_retarget_options.proportions).</summary>
+    public enum Proportions
+    {
+        /// <summary>Only where the character's arms are short for its shoulders (the usual game character).</summary>
+        Auto = 0,
+        /// <summary>Bone directions only.</summary>
+        Off = 1,
+        /// <summary>Always.</summary>
+        On = 2,
+    }
+
     /// <summary>A rigged glTF humanoid, or the built-in mannequin: its document, skeleton and clips. Immutable; shareable.</summary>
     public sealed class Character : NativeObject<CharacterHandle>
     {
@@ -118,13 +129,14 @@ namespace C2g2
         /// Puts a motion on the character. map null: detected (as RetargetMap.Detect); mask
         /// "full", "upper", "arms", "hands" or "head"; baseClip a clip of the character
         /// to layer over; weight how much of the gesture to blend in, [0, 1]; bodyCorrection
-        /// keeps the hands and forearms out of the body.
+        /// keeps the hands and forearms out of the body; proportions places short arms' hands
+        /// by the gesture's positions relative to the shoulders.
         /// </summary>
         public Clip Retarget(Motion motion, RetargetMap map = null, string mask = "full", double weight = 1.0, string baseClip = null,
-                             bool bodyCorrection = true)
+                             bool bodyCorrection = true, Proportions proportions = Proportions.Auto)
         {
             if (motion == null) throw new ArgumentNullException("motion");
-            using (var options = new RetargetOptionsScope(mask, weight, baseClip, bodyCorrection))
+            using (var options = new RetargetOptionsScope(mask, weight, baseClip, bodyCorrection, proportions))
             {
                 ClipHandle h;
                 Errors.Check(NativeMethods.c2g2_retarget(Handle, map == null ? RetargetMapHandle.Null : map.Handle, motion.Handle,
@@ -140,7 +152,7 @@ namespace C2g2
         readonly NativeUtf8 mask, baseClip;
         public NativeRetargetOptions Native;
 
-        public RetargetOptionsScope(string mask, double weight, string baseClip, bool bodyCorrection)
+        public RetargetOptionsScope(string mask, double weight, string baseClip, bool bodyCorrection, Proportions proportions)
         {
             this.mask = new NativeUtf8(mask);
             this.baseClip = new NativeUtf8(baseClip);
@@ -149,6 +161,7 @@ namespace C2g2
             Native.BaseClip = this.baseClip.Pointer;
             Native.Weight = weight;
             Native.BodyCorrection = bodyCorrection ? 1 : 0;
+            Native.Proportions = (int)proportions;
         }
 
         public void Dispose()

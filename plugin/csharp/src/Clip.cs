@@ -120,17 +120,17 @@ namespace C2g2
         readonly int joints;
 
         public PoseRetargeter(Character character, RetargetMap map = null, string mask = "full", double weight = 1.0,
-                              string baseClip = null, bool bodyCorrection = true)
-            : base(Create(character, map, mask, weight, baseClip, bodyCorrection))
+                              string baseClip = null, bool bodyCorrection = true, Proportions proportions = Proportions.Auto)
+            : base(Create(character, map, mask, weight, baseClip, bodyCorrection, proportions))
         {
             joints = Get((out int v) => NativeMethods.c2g2_pose_retargeter_joint_count(Handle, out v));
         }
 
         static PoseRetargeterHandle Create(Character character, RetargetMap map, string mask, double weight, string baseClip,
-                                           bool bodyCorrection)
+                                           bool bodyCorrection, Proportions proportions)
         {
             if (character == null) throw new ArgumentNullException("character");
-            using (var options = new RetargetOptionsScope(mask, weight, baseClip, bodyCorrection))
+            using (var options = new RetargetOptionsScope(mask, weight, baseClip, bodyCorrection, proportions))
             {
                 PoseRetargeterHandle h;
                 Errors.Check(NativeMethods.c2g2_pose_retargeter_create(character.Handle, map == null ? RetargetMapHandle.Null : map.Handle,

@@ -129,6 +129,18 @@ C2G2_API c2g2_status c2g2_retarget_map_detection_report(const c2g2_retarget_map*
 
 /* ---- Retargeting -------------------------------------------------------- */
 
+/* c2g2_retarget_options.proportions. AUTO is 0: the field sits where the
+ * struct had padding before it was added, so a program built against the
+ * older header (whose options were zeroed by c2g2_retarget_options_init)
+ * gets the default. */
+/* Fit the hands where the character's arms are more than 15% shorter for its
+ * shoulders than the generated skeleton's (arm length per shoulder width 1.65;
+ * the usual game character); characters of human proportions are left as
+ * they were. */
+#define C2G2_PROPORTIONS_AUTO 0
+#define C2G2_PROPORTIONS_OFF 1 /* bone directions only */
+#define C2G2_PROPORTIONS_ON 2  /* always fit */
+
 /* Passed by pointer; initialise with c2g2_retarget_options_init, then change
  * fields. Fields are only ever added at the end: a smaller (older)
  * struct_size gets the defaults of the fields it lacks. */
@@ -144,6 +156,11 @@ typedef struct c2g2_retarget_options {
    * or to the skeleton's proportions); the clip's report says how much was
    * corrected. 0: bone directions only. */
   int32_t body_correction;
+  /* C2G2_PROPORTIONS_*: whether the hands are placed by the gesture's
+   * positions relative to the shoulders, in shoulder widths, instead of by
+   * copying bone directions (before the body correction). Default AUTO, also
+   * for a struct_size that ends before this field. */
+  int32_t proportions;
 } c2g2_retarget_options;
 
 C2G2_API void c2g2_retarget_options_init(c2g2_retarget_options* options);
@@ -161,9 +178,10 @@ C2G2_API c2g2_status c2g2_clip_fps(const c2g2_clip* clip, double* out_fps);
 /* Time of the last frame, (frames - 1) / fps, as in the exported glTF. */
 C2G2_API c2g2_status c2g2_clip_duration(const c2g2_clip* clip, double* out_seconds);
 C2G2_API c2g2_status c2g2_clip_joint_count(const c2g2_clip* clip, int32_t* out_joints);
-/* What the map matched, missed and noted, one item a line, and with body
- * correction a last line saying how many frames it corrected and by how much.
- * Owned by the clip. */
+/* What the map matched, missed and noted, one item a line; unless proportions
+ * were off, a line "proportions (...)" saying whether the hands were fitted
+ * and how far they moved (shoulder widths); and with body correction a last
+ * line saying how many frames it corrected and by how much. Owned by the clip. */
 C2G2_API c2g2_status c2g2_clip_report(const c2g2_clip* clip, const char** out_text);
 
 #define C2G2_PLAYBACK_CLAMP 0 /* before 0: the first frame; after the end: the last */

@@ -99,6 +99,7 @@ class RetargetOptions(ctypes.Structure):
         ("base_clip", ctypes.c_char_p),
         ("weight", ctypes.c_double),
         ("body_correction", ctypes.c_int32),
+        ("proportions", ctypes.c_int32),
     ]
 
 

@@ -202,19 +202,29 @@ class Clip(Handle):
         return copy_bytes("clip_encode_glb", self, ctypes.byref(options))
 
 
-def _retarget_options(mask, weight, base_clip, body_correction):
+# c2g2_retarget_options.proportions (C2G2_PROPORTIONS_*).
+_PROPORTIONS = {"auto": 0, "off": 1, "on": 2}
+
+
+def _retarget_options(mask, weight, base_clip, body_correction, proportions):
+    if proportions not in _PROPORTIONS:
+        raise ValueError(f"proportions must be one of {', '.join(_PROPORTIONS)}, not {proportions!r}")
     options = _native.new_struct(_native.RetargetOptions, "retarget_options_init")
     options.mask = text(mask)
     options.base_clip = text(base_clip)
     options.weight = weight
     options.body_correction = 1 if body_correction else 0
+    options.proportions = _PROPORTIONS[proportions]
     return options
 
 
 def retarget(character: Character, motion: Motion, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
-             weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True) -> Clip:
-    """`body_correction` keeps the hands and forearms out of the body (the clip's report says how much)."""
-    options = _retarget_options(mask, weight, base_clip, body_correction)
+             weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True,
+             proportions: str = "auto") -> Clip:
+    """`body_correction` keeps the hands and forearms out of the body; `proportions` ("auto", "off", "on")
+    places the hands of arms short for their shoulders by the gesture's positions relative to the shoulders
+    ("auto": only where the arms are short). The clip's report says what each did."""
+    options = _retarget_options(mask, weight, base_clip, body_correction, proportions)
     h = out_handle()
     check(_native.lib().retarget(character, retarget_map, motion, ctypes.byref(options), ctypes.byref(h)))
     return Clip(h.value, character)
@@ -229,8 +239,9 @@ class PoseRetargeter(Handle):
     _destroy = "pose_retargeter_destroy"
 
     def __init__(self, character: Character, retarget_map: Optional[RetargetMap] = None, mask: str = "full",
-                 weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True) -> None:
-        options = _retarget_options(mask, weight, base_clip, body_correction)
+                 weight: float = 1.0, base_clip: Optional[str] = None, body_correction: bool = True,
+                 proportions: str = "auto") -> None:
+        options = _retarget_options(mask, weight, base_clip, body_correction, proportions)
         h = out_handle()
         check(_native.lib().pose_retargeter_create(character, retarget_map, ctypes.byref(options), ctypes.byref(h)))
         super().__init__(h.value)

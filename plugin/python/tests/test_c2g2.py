@@ -125,6 +125,17 @@ class WithoutModel(unittest.TestCase):
             c2g2.retarget(character, swaying_motion(), mask="tentacles")
         self.assertIn("tentacles", str(caught.exception))
 
+    def test_proportions_option_reaches_the_retargeter(self):
+        character = c2g2.Character.mannequin()
+        # The mannequin's arms match the generated skeleton's: auto copies directions, on fits the hands.
+        self.assertIn("proportions (auto)", c2g2.retarget(character, swaying_motion()).report)
+        self.assertIn("directions copied", c2g2.retarget(character, swaying_motion()).report)
+        self.assertIn("hands placed", c2g2.retarget(character, swaying_motion(), proportions="on").report)
+        self.assertNotIn("proportions", c2g2.retarget(character, swaying_motion(), proportions="off").report)
+        with self.assertRaises(ValueError) as caught:
+            c2g2.retarget(character, swaying_motion(), proportions="sometimes")
+        self.assertIn("sometimes", str(caught.exception))
+
     def test_character_glb_round_trip(self):
         mannequin = c2g2.Character.mannequin()
         glb = mannequin.encode_glb()

@@ -77,6 +77,7 @@ bool is_retarget_output(const std::string& path) {
 
 std::string RetargetJobReport::text() const {
   std::string out = map.text();
+  if (proportions) out += proportions->text() + "\n";
   if (body) out += body->text() + "\n";
   for (const std::string& f : written) out += "wrote " + f + "\n";
   return out;
@@ -94,12 +95,14 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
   options.weight = job.weight;
   options.base_clip = p.base_clip();
   if (job.body_correction) options.body = fit_body_capsules(character, map);
+  options.proportions = job.proportions;
   const RetargetResult result = retarget(source_drivers(motion), character.skeleton, map, options);
 
   // Every file is staged before the first one replaces its target.
   StagedFiles files;
   RetargetJobReport report;
   report.map = map.report;
+  report.proportions = result.proportions;
   report.body = result.body_correction;
   auto stage = [&](const std::string& path, const std::string& bytes) {
     files.stage(path, bytes);
@@ -120,6 +123,15 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
   }
   if (!job.report.empty()) {
     nlohmann::ordered_json json = retarget_report_json(map, job.character.empty() ? "built-in mannequin" : job.character);
+    if (const auto& p = result.proportions)
+      json["proportions"] = {{"mode", p->mode},
+                             {"applied", p->applied},
+                             {"source_arm_ratio", p->source_arm_ratio},
+                             {"character_arm_ratio", p->character_arm_ratio},
+                             {"frames", p->frames},
+                             {"frames_moved", p->frames_moved},
+                             {"mean_shift", p->mean_shift},
+                             {"max_shift", p->max_shift}};
     if (const auto& b = result.body_correction)
       json["body_correction"] = {{"frames", b->frames},
                                  {"frames_corrected", b->frames_corrected},

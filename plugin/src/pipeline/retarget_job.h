@@ -12,6 +12,7 @@
 #include "gltf/gltf_document.h"
 #include "motion/motion.h"
 #include "retarget/map_detection.h"
+#include "retarget/proportion_fit.h"
 #include "retarget/retarget_result.h"
 
 namespace c2g2 {
@@ -26,6 +27,7 @@ struct RetargetJob {
   double weight = 1.0;
   std::string base_clip;    // an animation of the character to layer over
   bool body_correction = true;  // keep the hands out of the body (body_correction.h)
+  ProportionMode proportions = ProportionMode::kAuto;  // proportion_fit.h
   std::string out;          // .glb, .gltf or .bvh
   std::string ted_bvh;      // optional: the TED skeleton itself as BVH
   std::string preview;      // optional: PNG of preview_frames
@@ -36,6 +38,7 @@ struct RetargetJob {
 
 struct RetargetJobReport {
   RetargetReport map;
+  std::optional<ProportionReport> proportions;
   std::optional<BodyCorrectionReport> body;
   std::vector<std::string> written;  // files, in the order written
   std::string text() const;

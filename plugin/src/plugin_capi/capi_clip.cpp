@@ -131,6 +131,7 @@ C2G2_API c2g2_status c2g2_retarget(const c2g2_character* character, const c2g2_r
                                   ch.label);
     clip->result = retarget(source_drivers(motion->motion), ch.skeleton, clip->map, retarget_options_for(ch, clip->map, o));
     clip->report = clip->map.report.text();
+    if (clip->result.proportions) clip->report += "\n" + clip->result.proportions->text();
     if (clip->result.body_correction) clip->report += "\n" + clip->result.body_correction->text();
     *out_clip = clip.release();
   });

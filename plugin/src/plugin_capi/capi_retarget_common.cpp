@@ -21,6 +21,14 @@ RetargetOptions retarget_options_for(const GltfCharacter& character, const Bound
   ro.weight = options.weight;
   if (options.base_clip) ro.base_clip = &find_clip(character.clips, options.base_clip, character.label);
   if (options.body_correction) ro.body = fit_body_capsules(character, map);
+  switch (options.proportions) {
+    case C2G2_PROPORTIONS_OFF: ro.proportions = ProportionMode::kOff; break;
+    case C2G2_PROPORTIONS_AUTO: ro.proportions = ProportionMode::kAuto; break;
+    case C2G2_PROPORTIONS_ON: ro.proportions = ProportionMode::kOn; break;
+    default:
+      fail(ErrorCode::kInvalidArgument, "options.proportions is " + std::to_string(options.proportions) +
+                                            "; expected C2G2_PROPORTIONS_AUTO (0), _OFF (1) or _ON (2)");
+  }
   return ro;
 }
 

@@ -42,8 +42,7 @@ Captured captured_drivers(const CharacterSkeleton& sk, const BoundRetargetMap& m
   sk.forward_kinematics(local, world, pos);
   sk.rest_pose(rest_world, rest_pos);
   const int hips = map[HumanoidBone::kHips];
-  const glm::dquat hips_delta = world[size_t(hips)] * glm::inverse(rest_world[size_t(hips)]);
-  const glm::dquat to_canonical = glm::inverse(hips_delta * glm::quat_cast(map.character_frame));
+  const glm::dquat to_canonical = glm::inverse(character_frame_at(map, rest_world[size_t(hips)], world[size_t(hips)]));
   Captured out;
   auto aimed = [&](const BoneRule& r) {
     out[size_t(r.driver)] = glm::normalize(glm::inverse(r.correction) * (to_canonical * (world[size_t(r.joint)] * r.aim_local)));

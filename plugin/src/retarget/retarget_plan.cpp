@@ -136,6 +136,10 @@ RetargetPlan make_retarget_plan(const std::array<bool, kDriverCount>& present, c
   return plan;
 }
 
+glm::dquat character_frame_at(const BoundRetargetMap& map, const glm::dquat& rest_hips, const glm::dquat& posed_hips) {
+  return posed_hips * glm::inverse(rest_hips) * glm::quat_cast(map.character_frame);
+}
+
 glm::dmat3 face_frame(const glm::dvec3& forward, const glm::dvec3& lateral) {
   const glm::dvec3 f = glm::normalize(forward);
   glm::dvec3 l = lateral - glm::dot(lateral, f) * f;

@@ -38,6 +38,10 @@ struct RetargetPlan {
 RetargetPlan make_retarget_plan(const std::array<bool, kDriverCount>& present, const CharacterSkeleton& sk,
                                 const BoundRetargetMap& map);
 
+// The character frame (columns left, up, forward) as a world rotation in a
+// pose: it rides on the hips, so gestures turn with a base clip's locomotion.
+glm::dquat character_frame_at(const BoundRetargetMap& map, const glm::dquat& rest_hips, const glm::dquat& posed_hips);
+
 // Orthonormal frame (left, up, forward) from a forward and a lateral direction.
 glm::dmat3 face_frame(const glm::dvec3& forward, const glm::dvec3& lateral);
 

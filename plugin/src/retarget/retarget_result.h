@@ -25,6 +25,21 @@ struct BodyCorrectionReport {
   std::string text() const;  // one line for a clip's report
 };
 
+// What fitting the hands to the character's proportions did to a take
+// (proportion_fit.h). Displacements are of the wrist, from where copying
+// directions put it, in the character's shoulder widths.
+struct ProportionReport {
+  std::string mode;                  // "auto" or "on"
+  bool applied = false;              // auto: whether the proportions differ enough
+  double source_arm_ratio = 0.0;     // arm length per shoulder width of the generated skeleton
+  double character_arm_ratio = 0.0;  // the same of the character (0 when it has no full arm)
+  int64_t frames = 0;
+  int64_t frames_moved = 0;          // where a hand moved by more than 1% of the shoulder width
+  double mean_shift = 0.0;           // over all frames, of the hand that moved more
+  double max_shift = 0.0;
+
+  std::string text() const;  // one line for a clip's report
+};
 
 struct RetargetResult {
   int64_t frames = 0;
@@ -34,6 +49,7 @@ struct RetargetResult {
   std::vector<glm::dvec3> translations;  // frames × joints, local (rest or base clip)
   std::vector<char> rotation_animated;     // per joint
   std::vector<char> translation_animated;  // per joint (base-clip channels)
+  std::optional<ProportionReport> proportions;          // unless the proportion fit was off
   std::optional<BodyCorrectionReport> body_correction;  // when the retarget kept the hands out of the body
 
   const glm::dquat& rotation(int64_t frame, int joint) const { return rotations[size_t(frame) * size_t(joints) + size_t(joint)]; }

@@ -8,6 +8,7 @@
 #include "motion/rotations.h"
 #include "retarget/body_correction.h"
 #include "retarget/pose_layering.h"
+#include "retarget/proportion_fit.h"
 #include "retarget/retarget_plan.h"
 
 namespace c2g2 {
@@ -63,9 +64,7 @@ RetargetResult retarget(const SourceDrivers& src, const CharacterSkeleton& sk, c
     const std::vector<glm::dquat> base_local(base.begin() + std::ptrdiff_t(row), base.begin() + std::ptrdiff_t(row + size_t(n)));
     std::copy(out.translations.begin() + std::ptrdiff_t(row), out.translations.begin() + std::ptrdiff_t(row + size_t(n)), frame_t.begin());
     sk.forward_kinematics(base_local, base_world, base_pos, &frame_t);
-    // The character frame rides on the base pose's hips.
-    const glm::dquat hips_delta = base_world[size_t(hips)] * glm::inverse(rest_rot[size_t(hips)]);
-    const glm::dquat frame_q = hips_delta * glm::quat_cast(map.character_frame);
+    const glm::dquat frame_q = character_frame_at(map, rest_rot[size_t(hips)], base_world[size_t(hips)]);
     auto world_dir = [&](D d, const glm::dquat& correction) { return glm::normalize(frame_q * (correction * src.at(f, d))); };
     const glm::dquat face = frame_q * glm::quat_cast(face_frame(src.at(f, D::kFaceForward), src.at(f, D::kFaceLateral)) *
                                                      glm::transpose(face_mean)) * glm::inverse(frame_q);
@@ -121,10 +120,13 @@ RetargetResult retarget(const SourceDrivers& src, const CharacterSkeleton& sk, c
       world[size_t(j)] = glm::normalize(parent * local);
     }
   }
-  layer_rotations(base, weights, out.rotations);
   out.rotation_animated.assign(size_t(n), 0);
   out.translation_animated.assign(size_t(n), 0);
   for (int j = 0; j < n; ++j) out.rotation_animated[size_t(j)] = weights[size_t(j)] > 0 && plan.by_joint[size_t(j)].has_value();
+  // The hands are placed on the generated pose before the weight blends it in,
+  // and before the body correction, which then keeps them out of the body.
+  out.proportions = fit_proportions(src, sk, map, options.proportions, out);
+  layer_rotations(base, weights, out.rotations);
   if (options.body) out.body_correction = correct_body_overlaps(sk, *options.body, out);
   make_continuous(out.rotations, out.frames, n);
 

@@ -18,6 +18,10 @@
 // sampled at each frame, looped), whose hips also carry the character frame,
 // so gestures ride on locomotion; a mask then keeps the base on bones outside
 // it and blends `weight` of the generated local rotations in on bones inside.
+// On a character whose arms are shorter or longer for its shoulders than the
+// generated skeleton's, the hands are then placed by the gesture's positions
+// rather than its directions (proportion_fit.h), before the weight blends the
+// pose in and before the body correction.
 // Quaternions come out normalised and hemisphere-continuous per joint.
 #pragma once
 
@@ -30,6 +34,7 @@
 #include "retarget/body_capsules.h"
 #include "gltf/gltf_clip.h"
 #include "retarget/map_detection.h"
+#include "retarget/proportion_fit.h"
 #include "retarget/retarget_result.h"
 #include "retarget/source_drivers.h"
 
@@ -42,6 +47,7 @@ struct RetargetOptions {
   // The body to keep the hands and forearms out of (body_correction.h);
   // nullopt: directions only.
   std::optional<BodyCapsules> body;
+  ProportionMode proportions = ProportionMode::kAuto;  // proportion_fit.h
 };
 
 // Throws kInvalidArgument for an unknown mask or a weight outside [0, 1].

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/limits.h"
@@ -67,6 +68,29 @@ void extract(const Motion& m, const std::vector<BoneDriverJoints>& bones, const 
   }
 }
 
+// One frame's wrists from their shoulders in shoulder widths, and its arm
+// length per shoulder width; nullopt where the shoulders coincide.
+struct ArmFrame {
+  std::array<glm::dvec3, 2> wrists;
+  double arm_per_width = 0.0;
+};
+
+std::optional<ArmFrame> arm_frame(const SkeletonSpec& spec, const Joints& p, const SourceDrivers::Frame& mean) {
+  auto at = [&](const std::string& joint) { return p[size_t(spec.joint_index(joint))]; };
+  const glm::dvec3 neck = at("neck");
+  const double width = glm::length(glm::length(at("left_shoulder") - neck) * mean[size_t(D::kLeftClavicle)] -
+                                   glm::length(at("right_shoulder") - neck) * mean[size_t(D::kRightClavicle)]);
+  if (!(width > 1e-9) || !std::isfinite(width)) return std::nullopt;
+  ArmFrame out;
+  for (int side = 0; side < 2; ++side) {
+    const std::string s = side == 0 ? "left_" : "right_";
+    const glm::dvec3 shoulder = at(s + "shoulder"), elbow = at(s + "elbow"), wrist = at(s + "wrist");
+    out.wrists[size_t(side)] = (wrist - shoulder) / width;
+    out.arm_per_width += 0.5 * (glm::length(elbow - shoulder) + glm::length(wrist - elbow)) / width;
+  }
+  return out;
+}
+
 Motion mean_pose_motion(const Motion& like) {
   Motion m;
   m.skeleton = like.skeleton;
@@ -117,20 +141,34 @@ SourceDrivers source_drivers(const Motion& motion) {
   const Motion mean = mean_pose_motion(motion);
   const std::vector<BoneDriverJoints> bones = bone_driver_joints(motion.spec());
   std::array<bool, kDriverCount> mean_present{};
-  extract(mean, bones, canonical_joints(mean, mean.joint_positions(), 0), out.mean_pose, mean_present);
+  const Joints mean_joints = canonical_joints(mean, mean.joint_positions(), 0);
+  extract(mean, bones, mean_joints, out.mean_pose, mean_present);
   for (glm::dvec3& v : out.mean_pose) v = glm::length(v) > 1e-12 ? glm::normalize(v) : glm::dvec3(0, 1, 0);
+  const std::optional<ArmFrame> mean_arms = arm_frame(motion.spec(), mean_joints, out.mean_pose);
 
   const std::vector<float> positions = motion.joint_positions();
   out.values.resize(size_t(motion.frames));
+  out.wrists.resize(size_t(motion.frames));
+  int64_t measured = 0;
   for (int64_t f = 0; f < motion.frames; ++f) {
     SourceDrivers::Frame& frame = out.values[size_t(f)];
-    extract(motion, bones, canonical_joints(motion, positions, f), frame, out.present);
+    const Joints joints = canonical_joints(motion, positions, f);
+    extract(motion, bones, joints, frame, out.present);
+    // Shoulders that coincide keep the previous frame's wrists (the mean pose's at frame 0).
+    if (const std::optional<ArmFrame> arms = arm_frame(motion.spec(), joints, out.mean_pose)) {
+      out.wrists[size_t(f)] = arms->wrists;
+      out.arm_per_shoulder_width += arms->arm_per_width;
+      ++measured;
+    } else {
+      out.wrists[size_t(f)] = f > 0 ? out.wrists[size_t(f - 1)] : mean_arms->wrists;
+    }
     const SourceDrivers::Frame& previous = f > 0 ? out.values[size_t(f - 1)] : out.mean_pose;
     for (int d = 0; d < kDriverCount; ++d) {
       const double len = glm::length(frame[size_t(d)]);
       frame[size_t(d)] = len > 1e-9 && std::isfinite(len) ? frame[size_t(d)] / len : previous[size_t(d)];
     }
   }
+  out.arm_per_shoulder_width = measured ? out.arm_per_shoulder_width / double(measured) : mean_arms->arm_per_width;
   return out;
 }
 

@@ -43,6 +43,13 @@ struct SourceDrivers {
   std::array<bool, kDriverCount> present{};  // what the skeleton provides
   std::vector<Frame> values;                 // frames entries
   Frame mean_pose{};                         // the same, of the skeleton's mean pose
+  // Per frame, each wrist (left, right) from its own shoulder, in shoulder
+  // widths: the distance between the shoulders with the clavicles along the
+  // mean pose, so a shrug does not change the unit. What the proportion fit
+  // (proportion_fit.h) places the character's hands by.
+  std::vector<std::array<glm::dvec3, 2>> wrists;
+  // Arm length (upper arm + forearm) per shoulder width, over the take.
+  double arm_per_shoulder_width = 0.0;
 
   const glm::dvec3& at(int64_t frame, Driver d) const { return values[size_t(frame)][size_t(d)]; }
 };

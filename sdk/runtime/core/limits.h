@@ -78,5 +78,12 @@ constexpr double kMaxWeightMagnitude = 1e10;
 // A 16 kHz speech sample given to a run: the loaders clip decoded audio to
 // [-1, 1], and resampling overshoots that by a few percent near clipping.
 constexpr double kMaxSpeechSample = 4.0;
+// Retargeting's proportion fit (retarget/proportion_fit.h), automatic unless
+// switched: it applies where a character's arm length per shoulder width is
+// shorter than the generated skeleton's by more than this fraction. The
+// mannequin is within 1% of it; game characters with short arms, such as the
+// Quaternius superhero, are 29% short; realistic rigs whose arm joints sit
+// inside the shoulder read as longer (up to 36%) and are left alone.
+constexpr double kProportionTolerance = 0.15;
 
 }  // namespace c2g2

@@ -124,6 +124,7 @@ namespace C2g2.Interop
         public IntPtr BaseClip;
         public double Weight;
         public int BodyCorrection;
+        public int Proportions;
 
         public static NativeRetargetOptions Create()
         {
