@@ -445,6 +445,48 @@ TEST_F(CApiPlugin, APoseRetargeterCapturesAPoseThatRetargetsBackOntoIt) {
   c2g2_pose_retargeter_destroy(live);
 }
 
+// The mannequin's arms match the generated skeleton's for their shoulders,
+// so AUTO copies directions; ON fits the hands and turns the arms.
+TEST_F(CApiPlugin, ProportionsSwitchTheHandFit) {
+  c2g2_retarget_options o;
+  c2g2_retarget_options_init(&o);
+  EXPECT_EQ(o.proportions, C2G2_PROPORTIONS_AUTO);
+  auto run = [&](const c2g2_retarget_options& options, std::string& report, std::vector<float>& pose) {
+    c2g2_clip* clip = nullptr;
+    ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, &options, &clip));
+    const char* text = nullptr;
+    ASSERT_C2G2_OK(c2g2_clip_report(clip, &text));
+    report = text;
+    pose.assign(size_t(4 * joints_), 0.0f);
+    ASSERT_C2G2_OK(c2g2_clip_sample_pose(clip, 1.0, C2G2_PLAYBACK_CLAMP, pose.data(), pose.size(), nullptr, 0));
+    c2g2_clip_destroy(clip);
+  };
+  std::string automatic, on, off, older;
+  std::vector<float> automatic_pose, on_pose, off_pose, older_pose;
+  run(o, automatic, automatic_pose);
+  EXPECT_NE(automatic.find("proportions (auto)"), std::string::npos) << automatic;
+  EXPECT_NE(automatic.find("directions copied"), std::string::npos) << automatic;
+  o.proportions = C2G2_PROPORTIONS_ON;
+  run(o, on, on_pose);
+  EXPECT_NE(on.find("hands placed"), std::string::npos) << on;
+  EXPECT_NE(on_pose, automatic_pose);
+  o.proportions = C2G2_PROPORTIONS_OFF;
+  run(o, off, off_pose);
+  EXPECT_EQ(off.find("proportions"), std::string::npos) << off;
+  EXPECT_EQ(off_pose, automatic_pose);
+  // An older program's struct, ending before the field, gets AUTO.
+  o.proportions = C2G2_PROPORTIONS_ON;
+  o.struct_size = offsetof(c2g2_retarget_options, proportions);
+  run(o, older, older_pose);
+  EXPECT_NE(older.find("proportions (auto)"), std::string::npos) << older;
+  o.struct_size = sizeof o;
+  o.proportions = 7;
+  c2g2_clip* clip = nullptr;
+  EXPECT_EQ(c2g2_retarget(character_, nullptr, motion_, &o, &clip), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(last_error().find("options.proportions is 7"), std::string::npos) << last_error();
+  EXPECT_EQ(clip, nullptr);
+}
+
 TEST_F(CApiPlugin, ExportsGltfGlbAndBvh) {
   c2g2_clip* clip = nullptr;
   ASSERT_C2G2_OK(c2g2_retarget(character_, nullptr, motion_, nullptr, &clip));

@@ -187,10 +187,21 @@ TEST(ProportionFit, LeavesTheRealisticThirdPartyCharactersAndFitsTheSuperhero) {
     ASSERT_TRUE(automatic.proportions.has_value()) << c.name;
     const bool stylised = std::string(c.name) == "quaternius_superhero_male";
     EXPECT_EQ(automatic.proportions->applied, stylised) << c.name;
-    if (!stylised) EXPECT_EQ(automatic.rotations, retarget_with(ch, map, ProportionMode::kOff).rotations) << c.name;
+    const RetargetResult copied = retarget_with(ch, map, ProportionMode::kOff);
+    if (!stylised) EXPECT_EQ(automatic.rotations, copied.rotations) << c.name;
     const ProportionReport forced = *retarget_with(ch, map, ProportionMode::kOn).proportions;
     std::printf("%s: %s; on: hands moved mean %.3f, max %.3f shoulder widths\n", c.name,
                 automatic.proportions->text().c_str(), forced.mean_shift, forced.max_shift);
+    if (!stylised) continue;
+    const Wrists generated = generated_wrists(test::generated_take());
+    const double reach = automatic.proportions->character_arm_ratio;
+    const IntentError with = intent_error(generated, character_wrists(ch.skeleton, map, automatic), reach);
+    const IntentError without = intent_error(generated, character_wrists(ch.skeleton, map, copied), reach);
+    std::printf("%s: height error %.4f fitted, %.4f copied; forward %.4f fitted, %.4f copied (%lld hands)\n", c.name,
+                with.height, without.height, with.forward, without.forward, static_cast<long long>(with.compared));
+    EXPECT_LT(with.height, 0.02) << c.name;
+    EXPECT_LT(with.forward, 0.02) << c.name;
+    EXPECT_GT(without.forward, 0.1) << c.name;
   }
 }
 

@@ -49,6 +49,36 @@ TEST(RetargetCli, WritesTheDetectionReportThatItsSchemaDescribes) {
   EXPECT_FALSE(fs::exists(dir + "/x.glb"));
 }
 
+// The mannequin's proportions match the generated skeleton's: auto copies
+// directions, on fits the hands, off leaves the report's entry out.
+TEST(RetargetCli, ProportionsSwitchTheHandFitAndReportIt) {
+  const std::string dir = test::temp_dir("retarget_cli_proportions");
+  const std::string motion = dir + "/take.c2m";
+  write_motion(motion, test::generated_take());
+  auto report_for = [&](const std::string& option) {
+    const test::CommandRun r = c2g2("retarget --motion " + motion + " " + option + " --out " + dir + "/take.bvh --report " +
+                                    dir + "/report.json");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json report = nlohmann::json::parse(read_file(dir + "/report.json", 1 << 20));
+    EXPECT_EQ(test::schema_errors("retarget_report.schema.json", report), std::vector<std::string>{}) << option;
+    return std::make_pair(r.output, report);
+  };
+  const auto [auto_text, automatic] = report_for("");
+  EXPECT_EQ(automatic["proportions"]["mode"], "auto");
+  EXPECT_EQ(automatic["proportions"]["applied"], false);
+  EXPECT_NE(auto_text.find("directions copied"), std::string::npos) << auto_text;
+  const auto [on_text, on] = report_for("--proportions on");
+  EXPECT_EQ(on["proportions"]["applied"], true);
+  EXPECT_EQ(on["proportions"]["frames"], test::generated_take().frames);
+  EXPECT_GT(on["proportions"]["max_shift"].get<double>(), 0.0);
+  EXPECT_NE(on_text.find("hands placed"), std::string::npos) << on_text;
+  EXPECT_FALSE(report_for("--proportions off").second.contains("proportions"));
+  const test::CommandRun bad = c2g2("retarget --motion " + motion + " --proportions sometimes --out " + dir + "/x.glb");
+  EXPECT_NE(bad.exit_code, 0);  // the command line's own check
+  EXPECT_NE(bad.output.find("--proportions"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(dir + "/x.glb"));
+}
+
 TEST(RetargetCli, PutsTheMotionOnAThirdPartyMixamoCharacterAsBvh) {
   C2G2_ASSETS_OR_SKIP(assets);
   const std::string dir = test::temp_dir("retarget_cli_assets");

@@ -97,6 +97,7 @@ class _TakeOperator:
     map_value: bpy.props.StringProperty(name="Preset or map file")
     use_speaker: bpy.props.BoolProperty(name="Armature's proportions")
     body_correction: bpy.props.BoolProperty(name="Keep hands out of the body")
+    proportions: bpy.props.EnumProperty(name="Fit short arms", items=settings.PROPORTIONS)
 
     verb = "generating"
 
@@ -117,6 +118,7 @@ class _TakeOperator:
             seed=self._option("seed", s.seed), guidance=guidance,
             use_speaker=self._option("use_speaker", s.use_speaker),
             body_correction=self._option("body_correction", s.body_correction),
+            proportions=self._option("proportions", s.proportions),
             pins=_pins(obj, first, scene_fps(context.scene), model.fps), scene_fps=scene_fps(context.scene))
 
     # -- running ---------------------------------------------------------------------------------------------

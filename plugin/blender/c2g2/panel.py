@@ -54,6 +54,7 @@ class C2G2_PT_gestures(bpy.types.Panel):
             col.prop(s, "map_path", text="")
         col.prop(s, "mask")
         col.prop(s, "body_correction")
+        col.prop(s, "proportions")
 
         col = layout.column(heading="Sampling")
         col.prop(s, "sampler")

@@ -7,6 +7,9 @@ MASKS = [("full", "Full body", "Every mapped bone"), ("upper", "Upper body", "Ev
 MAP_SOURCES = [("auto", "Detect", "Find the humanoid bones by name and structure"),
                ("preset", "Preset", "A built-in map for a known rig family"),
                ("file", "Map file", "A retarget map JSON file")]
+PROPORTIONS = [("auto", "Auto", "Place the hands by the gesture's positions where the arms are short for the shoulders"),
+               ("on", "On", "Always place the hands by the gesture's positions relative to the shoulders"),
+               ("off", "Off", "Copy the bone directions")]
 SPEECH_SOURCES = [("file", "File", "A speech file; it is added to the sequencer at frame 1"),
                   ("sequencer", "Sound strip", "The active (or first) sound strip of the sequencer")]
 
@@ -41,6 +44,7 @@ class C2G2Settings(bpy.types.PropertyGroup):
         name="Keep hands out of the body", default=True,
         description="Turn the upper arms the least that keeps the hands and forearms out of the torso, the head and "
                     "the other arm (capsules from the armature's proportions)")
+    proportions: bpy.props.EnumProperty(name="Fit short arms", items=PROPORTIONS, default="auto")
 
 
 def register():

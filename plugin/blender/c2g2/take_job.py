@@ -27,6 +27,7 @@ class TakeRequest:
     guidance: Optional[float] = None  # None: the model's own
     use_speaker: bool = False        # the real-length take for the armature's bone lengths (speaker decoder)
     body_correction: bool = True     # keep the hands out of the body (the SDK's retarget option)
+    proportions: str = "auto"        # auto | on | off: short arms' hands by the gesture's positions (the same)
     pins: List[Tuple[int, List[float]]] = field(default_factory=list)  # (model frame, unit dirs)
     keep_motion: Optional[bytes] = None  # in-between: the take's unit motion (JSON) and its frames
     keep_real: Optional[bytes] = None    # and its real-length motion, when the take was one
@@ -127,9 +128,11 @@ class TakeJob:
         frames = scene_frame_count(motion.frames, motion.fps, r.scene_fps)
         if r.keep_motion is not None:
             kept_shown = binding.Motion.decode(r.keep_real, binding.JSON) if speaker and r.keep_real else keep
-            kept_clip = binding.retarget(character, kept_shown, bone_map, mask=r.mask, body_correction=r.body_correction)
+            kept_clip = binding.retarget(character, kept_shown, bone_map, mask=r.mask, body_correction=r.body_correction,
+                                         proportions=r.proportions)
             kept = _sampled(kept_clip, frames, r.scene_fps)
-        clip = binding.retarget(character, shown, bone_map, mask=r.mask, body_correction=r.body_correction)
+        clip = binding.retarget(character, shown, bone_map, mask=r.mask, body_correction=r.body_correction,
+                                proportions=r.proportions)
         return TakeResult(motion_json=motion.encode(binding.JSON),
                           real_json=real.encode(binding.JSON) if speaker else None,
                           joint_names=character.joint_names(), rotations=_sampled(clip, frames, r.scene_fps),

@@ -124,14 +124,9 @@ RetargetJobReport run_retarget_job(const RetargetJob& job, const Motion& motion,
   if (!job.report.empty()) {
     nlohmann::ordered_json json = retarget_report_json(map, job.character.empty() ? "built-in mannequin" : job.character);
     if (const auto& p = result.proportions)
-      json["proportions"] = {{"mode", p->mode},
-                             {"applied", p->applied},
-                             {"source_arm_ratio", p->source_arm_ratio},
-                             {"character_arm_ratio", p->character_arm_ratio},
-                             {"frames", p->frames},
-                             {"frames_moved", p->frames_moved},
-                             {"mean_shift", p->mean_shift},
-                             {"max_shift", p->max_shift}};
+      json["proportions"] = {{"mode", p->mode}, {"applied", p->applied}, {"source_arm_ratio", p->source_arm_ratio},
+                             {"character_arm_ratio", p->character_arm_ratio}, {"frames", p->frames},
+                             {"frames_moved", p->frames_moved}, {"mean_shift", p->mean_shift}, {"max_shift", p->max_shift}};
     if (const auto& b = result.body_correction)
       json["body_correction"] = {{"frames", b->frames},
                                  {"frames_corrected", b->frames_corrected},
