@@ -42,8 +42,8 @@ std::optional<double> character_arm_per_shoulder_width(const CharacterSkeleton& 
 
 // Fits the arms of `result` (direction-copied, before layering and body
 // correction) to the character's proportions, as `mode` decides; nullopt for
-// kOff. Arms the mask leaves out are fitted too and then dropped by the
-// layering, as every other bone is.
+// kOff. Only arms whose upper arm and forearm the take animates (the mask's)
+// are fitted.
 std::optional<ProportionReport> fit_proportions(const SourceDrivers& source, const CharacterSkeleton& skeleton,
                                                 const BoundRetargetMap& map, ProportionMode mode,
                                                 RetargetResult& result);
