@@ -6,6 +6,7 @@
 #include "dataset/clip_dataset_writer.h"
 #include "dataset/mean_dir_vec.h"
 #include "io/atomic_file.h"
+#include "io/safetensors.h"
 
 namespace c2g2::test {
 
@@ -43,12 +44,13 @@ std::string make_tiny_dataset(const std::string& dir, int train_clips, int val_c
   return dir;
 }
 
-std::string write_tiny_recipe(const std::string& path, const std::string& stage, int steps, const std::string& extra) {
+std::string write_tiny_recipe(const std::string& path, const std::string& stage, int steps, const std::string& extra,
+                              double lr) {
   std::ostringstream r;
   r << R"({"format": "c2g2-training-recipe", "format_version": 1, "name": "tiny-)" << stage << R"(", "stage": ")"
     << stage << R"(", "model": {"vq_hidden": 16, "latent_dim": 16, "codebook_size": 64, "diff_hidden": 32,
     "diff_depth": 1, "diff_decoder_depth": 1, "diff_heads": 2, "fgd_latent_dim": 8},
-    "optimizer": {"lr": 0.002, "betas": [0.5, 0.9], "grad_clip_norm": 10}, "batch_size": 8, "steps": )"
+    "optimizer": {"lr": )" << lr << R"(, "betas": [0.5, 0.9], "grad_clip_norm": 10}, "batch_size": 8, "steps": )"
     << steps << R"(, "seed": 7, "checkpoint_every_steps": 2, "log_every_steps": 2, "diffusion_steps": 50)" << extra
     << "}";
   write_file_atomic(path, r.str());
@@ -66,6 +68,14 @@ TrainOutcome train_tiny(TrainingStage stage, const std::string& data, const std:
   r.threads = 1;
   r.run.stop_after_steps = stop_after;
   return train_stage(r);
+}
+
+std::map<std::string, std::vector<float>> weights_under(const std::string& pack, const std::string& prefix) {
+  const SafetensorsFile file = SafetensorsFile::open(pack + "/weights.safetensors");
+  std::map<std::string, std::vector<float>> out;
+  for (const TensorView& t : file.tensors())
+    if (t.name.rfind(prefix, 0) == 0 && t.dtype == DType::kF32) out[t.name] = file.floats(t.name);
+  return out;
 }
 
 }  // namespace c2g2::test

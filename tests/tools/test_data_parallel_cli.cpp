@@ -1,5 +1,6 @@
 // c2g2 train with several ranks on 127.0.0.1 over Gloo: two ranks with half
-// the batch each train what one process does, a checkpoint resumes with
+// the batch each train what one process does (in float64 to 1e-5 in every
+// weight after 50 steps), a checkpoint resumes with
 // another number of ranks, --stop-after stops every rank, a rank that dies
 // stops the others with its name, and bad rendezvous settings fail clearly.
 #include <gtest/gtest.h>
@@ -64,21 +65,29 @@ std::vector<double> logged_losses(const std::string& log) {
 }
 
 // Trains `stage` 50 steps in one process (into NAME1) and on two ranks with
-// half the batch each (NAME2), logging every step. The ranks' steps are one
-// process's to float rounding: the first steps' losses agree within 1e-5.
-// Adam then amplifies the rounding (a weight whose true gradient is about 0,
-// an attention key bias's is exactly 0, moves by up to the learning rate on
-// its rounding noise's sign), so after 50 steps the runs agree as two runs of
-// one process with other thread counts do: in their loss, not bit for bit.
-void expect_two_ranks_match_one(const std::string& stage, const std::string& name, const std::string& more) {
-  const std::string recipe =
-      test::write_tiny_recipe(DataParallelCli::path(name + ".json"), stage, 50, R"(, "log_every_steps": 1)");
+// half the batch each (NAME2), logging every step; `fields` go into the recipe.
+void train_on_one_and_two(const std::string& stage, const std::string& name, const std::string& fields,
+                          const std::string& more, double lr = test::kTinyLearningRate) {
+  const std::string recipe = test::write_tiny_recipe(DataParallelCli::path(name + ".json"), stage, 50,
+                                                     R"(, "log_every_steps": 1)" + fields, lr);
   const std::string one = DataParallelCli::path(name + "1"), two = DataParallelCli::path(name + "2");
   auto r = c2g2(DataParallelCli::train(stage, recipe, one, "--quiet " + more));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = c2g2(DataParallelCli::train(stage, recipe, two, "--nproc-per-node 2 " + more));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("c2g2: 2 ranks"), std::string::npos) << r.output;
+}
+
+// In float32 the ranks' steps are one process's to float rounding: the first
+// steps' losses agree within 1e-5. The gradients are summed in another order,
+// though, and the training amplifies that rounding (Adam moves a weight whose
+// true gradient is about 0, an attention key bias's is exactly 0, by up to
+// the learning rate on the sign of its rounding noise, as its eps 1e-8 is of
+// the size of float32 noise), so after 50 steps the runs agree as two runs of
+// one process with other thread counts do: in their loss, not bit for bit.
+void expect_two_ranks_match_one(const std::string& stage, const std::string& name, const std::string& more) {
+  ASSERT_NO_FATAL_FAILURE(train_on_one_and_two(stage, name, "", more));
+  const std::string one = DataParallelCli::path(name + "1"), two = DataParallelCli::path(name + "2");
   const std::string log = "/training/" + stage + "_log.csv";
   const std::vector<double> a = logged_losses(one + log), b = logged_losses(two + log);
   ASSERT_EQ(a.size(), 50u);
@@ -92,6 +101,47 @@ void expect_two_ranks_match_one(const std::string& stage, const std::string& nam
 TEST_F(DataParallelCli, TwoRanksWithHalfTheBatchTrainWhatOneProcessDoes) {
   expect_two_ranks_match_one("vqvae", "vq", "");
   expect_two_ranks_match_one("ldm", "ldm", "--from " + path("vq1"));
+}
+
+// max|a − b| / max|a| of the packs' tensors of the same name, the largest
+// over every tensor (weights, BatchNorm statistics, codebook); its name in `worst`.
+double largest_relative_difference(const std::string& pack_a, const std::string& pack_b, std::string* worst) {
+  const auto a = test::weights_under(pack_a, ""), b = test::weights_under(pack_b, "");
+  EXPECT_EQ(a.size(), b.size());
+  double largest = 0.0;
+  for (const auto& [name, values] : a) {
+    const std::vector<float>& other = b.at(name);
+    EXPECT_EQ(values.size(), other.size()) << name;
+    double difference = 0.0, scale = 0.0;
+    for (size_t i = 0; i < values.size() && i < other.size(); ++i) {
+      difference = std::max(difference, std::abs(double(values[i]) - double(other[i])));
+      scale = std::max(scale, std::abs(double(values[i])));
+    }
+    const double relative = scale > 0.0 ? difference / scale : difference;
+    if (relative >= largest) {
+      largest = relative;
+      *worst = name;
+    }
+  }
+  return largest;
+}
+
+// In float64 the rounding (~1e-16) is far below Adam's eps, so two ranks with
+// half the batch each compute one process's run: after 50 steps every tensor
+// of the written packs agrees within 1e-5 of its largest value (measured:
+// 1.1e-7 and 3.2e-7; in float32 0.37 and 0.15). At a quarter of the tiny
+// recipes' learning rate: at 0.002 the VQ-VAE's training amplifies any
+// difference about threefold a step, float64's 2e-16 included (1e-7 in the
+// loss by step 23, 0.27 in a weight by step 50), and no precision keeps that
+// within 1e-5 for 50 steps.
+TEST_F(DataParallelCli, InFloat64TwoRanksWithHalfTheBatchGiveOneProcesssWeights) {
+  const std::string float64 = R"(, "precision": "float64")";
+  constexpr double kLearningRate = test::kTinyLearningRate / 4;
+  std::string worst;
+  ASSERT_NO_FATAL_FAILURE(train_on_one_and_two("vqvae", "vq64_", float64, "", kLearningRate));
+  EXPECT_LE(largest_relative_difference(path("vq64_1"), path("vq64_2"), &worst), 1e-5) << "vqvae: " << worst;
+  ASSERT_NO_FATAL_FAILURE(train_on_one_and_two("ldm", "ldm64_", float64, "--from " + path("vq64_1"), kLearningRate));
+  EXPECT_LE(largest_relative_difference(path("ldm64_1"), path("ldm64_2"), &worst), 1e-5) << "ldm: " << worst;
 }
 
 TEST_F(DataParallelCli, StopAfterStopsEveryRankAndAnotherRankCountResumes) {

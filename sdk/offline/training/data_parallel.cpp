@@ -159,8 +159,9 @@ void DataParallelGroup::average(const std::vector<torch::Tensor>& tensors) {
     size_t end = begin;
     int64_t bytes = 0;
     std::vector<torch::Tensor> flat;
-    while (end < tensors.size() && (end == begin || bytes + tensors[end].numel() * 4 <= kBucketBytes)) {
-      bytes += tensors[end].numel() * 4;
+    const auto size_of = [](const torch::Tensor& t) { return t.numel() * static_cast<int64_t>(t.element_size()); };
+    while (end < tensors.size() && (end == begin || bytes + size_of(tensors[end]) <= kBucketBytes)) {
+      bytes += size_of(tensors[end]);
       flat.push_back(tensors[end].reshape({-1}));
       ++end;
     }

@@ -37,7 +37,7 @@ class DataParallelGroup {
   int rank() const { return options_.rank; }
   int size() const { return options_.world_size; }
 
-  // Averages the tensors (float32, any shapes) across the ranks in place,
+  // Averages the tensors (float32 or float64, any shapes) across the ranks in place,
   // flattened into buffers of at most kDataParallelBucketBytes each.
   void average(const std::vector<torch::Tensor>& tensors);
   // dim-0 concatenation of every rank's `local` in rank order; the ranks'

@@ -2,14 +2,17 @@
 // dataset's clips in model space: mean |x − Dec(Enc(x))|.
 #include "model/fgd_network.h"
 #include "training/stage_factory.h"
+#include "training/training_placement.h"
 
 namespace c2g2 {
 namespace {
 
 class FgdTrainer final : public StageTrainer {
  public:
-  FgdTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance)
+  FgdTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance,
+             const TrainingPlacement& placement)
       : autoencoder_(dataset.spec().dir_vec_width(), 34, recipe.widths.fgd_latent_dim) {
+    place_module(*autoencoder_, placement);
     manifest_.name = recipe.name;
     manifest_.skeleton = dataset.spec().name;
     manifest_.pose_dim = dataset.spec().dir_vec_width();
@@ -32,6 +35,7 @@ class FgdTrainer final : public StageTrainer {
   void write_result(const std::string& out_dir, const nlohmann::json& summary) override {
     manifest_.provenance["training"] = summary;
     autoencoder_->eval();
+    place_module(*autoencoder_, TrainingPlacement{});  // written in float32 from the CPU, as packs
     model::save_fgd_network(manifest_, *autoencoder_, out_dir);
   }
 
@@ -43,8 +47,9 @@ class FgdTrainer final : public StageTrainer {
 }  // namespace
 
 std::unique_ptr<StageTrainer> make_fgd_trainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset,
-                                               const nlohmann::json& provenance) {
-  return std::make_unique<FgdTrainer>(recipe, dataset, provenance);
+                                               const nlohmann::json& provenance,
+                                               const TrainingPlacement& placement) {
+  return std::make_unique<FgdTrainer>(recipe, dataset, provenance, placement);
 }
 
 }  // namespace c2g2

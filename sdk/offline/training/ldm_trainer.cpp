@@ -49,7 +49,7 @@ torch::Tensor sinusoidal_positions(int64_t frames, int64_t width) {
 
 class LdmTrainer final : public StageTrainer {
  public:
-  LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
+  LdmTrainer(const TrainingRecipe& recipe, const model::ModelPack& from, const TrainingPlacement& placement)
       : null_prob_(recipe.null_cond_prob),
         audio_weight_(recipe.audio_feature_loss_weight),
         audio_encoder_steps_(recipe.audio_encoder_steps),
@@ -82,6 +82,7 @@ class LdmTrainer final : public StageTrainer {
     pack_->srd = from.srd;
     pack_->vqvae->eval();
     for (auto& p : pack_->vqvae->parameters()) p.set_requires_grad(false);
+    place_pack(*pack_, placement);
   }
 
   std::vector<std::string> loss_names() const override {
@@ -169,12 +170,16 @@ class LdmTrainer final : public StageTrainer {
     // Drawn for the global batch, this rank's rows taken: the ranks draw what
     // one process would.
     std::vector<int64_t> shape = x0.sizes().vec();
-    torch::Tensor t = shard_draw(shard, b, [&](int64_t rows) { return torch::randint(1, steps + 1, {rows}, torch::kInt64); });
+    // Drawn on the CPU in float32 whatever the placement, then moved: every
+    // placement draws the same numbers.
+    torch::Tensor t = shard_draw(shard, b, [&](int64_t rows) { return torch::randint(1, steps + 1, {rows}, torch::kInt64); })
+                          .to(x0.device());
     torch::Tensor eps = shard_draw(shard, b, [&](int64_t rows) {
-      shape[0] = rows;
-      return torch::randn(shape);
-    });
-    torch::Tensor drop = shard_draw(shard, b, [&](int64_t rows) { return torch::rand({rows}); }) < null_prob_;
+                          shape[0] = rows;
+                          return torch::randn(shape);
+                        }).to(x0.options());
+    torch::Tensor drop =
+        (shard_draw(shard, b, [&](int64_t rows) { return torch::rand({rows}); }) < null_prob_).to(x0.device());
     // Dropout masks come from each rank's own stream after the shared draws.
     if (shard.ranks > 1 && dropout_ > 0.0)
       torch::manual_seed(mix_seed(static_cast<uint64_t>(torch::randint(1, int64_t(1) << 62, {1}).item<int64_t>()),
@@ -206,8 +211,9 @@ class LdmTrainer final : public StageTrainer {
 
 }  // namespace
 
-std::unique_ptr<StageTrainer> make_ldm_trainer(const TrainingRecipe& recipe, const model::ModelPack& from) {
-  return std::make_unique<LdmTrainer>(recipe, from);
+std::unique_ptr<StageTrainer> make_ldm_trainer(const TrainingRecipe& recipe, const model::ModelPack& from,
+                                               const TrainingPlacement& placement) {
+  return std::make_unique<LdmTrainer>(recipe, from, placement);
 }
 
 }  // namespace c2g2

@@ -17,7 +17,7 @@ namespace {
 
 class SrdTrainer final : public StageTrainer {
  public:
-  SrdTrainer(const TrainingRecipe& recipe, const model::ModelPack& from)
+  SrdTrainer(const TrainingRecipe& recipe, const model::ModelPack& from, const TrainingPlacement& placement)
       : as_run_(recipe.srd_quantizer == SrdQuantizer::kAsRun),
         bone_weight_(recipe.bone_length_loss_weight),
         latent_noise_(recipe.latent_noise) {
@@ -38,6 +38,7 @@ class SrdTrainer final : public StageTrainer {
       if (b.key().rfind("decoder.", 0) != 0) b.value().copy_(source_buffers[b.key()]);
     for (auto& p : pack_->srd->parameters()) p.set_requires_grad(false);
     for (auto& p : pack_->srd->decoder->parameters()) p.set_requires_grad(true);
+    place_pack(*pack_, placement);
   }
 
   std::vector<std::string> loss_names() const override {
@@ -94,8 +95,9 @@ class SrdTrainer final : public StageTrainer {
 
 }  // namespace
 
-std::unique_ptr<StageTrainer> make_srd_trainer(const TrainingRecipe& recipe, const model::ModelPack& from) {
-  return std::make_unique<SrdTrainer>(recipe, from);
+std::unique_ptr<StageTrainer> make_srd_trainer(const TrainingRecipe& recipe, const model::ModelPack& from,
+                                               const TrainingPlacement& placement) {
+  return std::make_unique<SrdTrainer>(recipe, from, placement);
 }
 
 }  // namespace c2g2

@@ -65,26 +65,29 @@ TrainOutcome train_stage(const TrainRequest& r) {
   torch::set_num_threads(threads);
 
   const nlohmann::json provenance = dataset_provenance(r.data_dir, index);
+  TrainingPlacement placement;
+  if (recipe.precision == TrainingPrecision::kFloat64) placement.dtype = torch::kFloat64;
   torch::manual_seed(recipe.seed);  // the initial weights
   std::shared_ptr<model::ModelPack> from;
   std::unique_ptr<StageTrainer> stage;
   switch (r.stage) {
-    case TrainingStage::kVqVae: stage = make_vqvae_trainer(recipe, index, provenance); break;
-    case TrainingStage::kFgd: stage = make_fgd_trainer(recipe, index, provenance); break;
+    case TrainingStage::kVqVae: stage = make_vqvae_trainer(recipe, index, provenance, placement); break;
+    case TrainingStage::kFgd: stage = make_fgd_trainer(recipe, index, provenance, placement); break;
     case TrainingStage::kLatentDiffusion:
       from = load_start_pack(r, index);
-      stage = make_ldm_trainer(recipe, *from);
+      stage = make_ldm_trainer(recipe, *from, placement);
       break;
     case TrainingStage::kSpeakerDecoder:
       from = load_start_pack(r, index);
-      stage = make_srd_trainer(recipe, *from);
+      stage = make_srd_trainer(recipe, *from, placement);
       break;
   }
 
   const auto splits = index.split_counts();
-  const TrainingClips train = load_training_clips(r.data_dir, index, "train", stage->needs_audio());
+  const TrainingClips train = load_training_clips(r.data_dir, index, "train", stage->needs_audio()).placed(placement);
   TrainingClips validation;
-  if (splits.count("val")) validation = load_training_clips(r.data_dir, index, "val", stage->needs_audio());
+  if (splits.count("val"))
+    validation = load_training_clips(r.data_dir, index, "val", stage->needs_audio()).placed(placement);
 
   require_one_batch(train, recipe, r.data_dir);  // before anything is written
 

@@ -6,8 +6,15 @@
 
 namespace c2g2 {
 
+void place_pack(model::ModelPack& pack, const TrainingPlacement& placement) {
+  place_module(*pack.vqvae, placement);
+  place_module(*pack.ldm, placement);
+  if (pack.srd) place_module(*pack.srd, placement);
+}
+
 void write_trained_pack(model::ModelPack& pack, TrainingStage stage, const nlohmann::json& summary,
                         const std::string& out_dir) {
+  place_pack(pack, TrainingPlacement{});
   nlohmann::json& provenance = pack.manifest.provenance;
   if (!provenance.is_object()) provenance = nlohmann::json::object();
   provenance["training"][training_stage_name(stage)] = summary;

@@ -9,10 +9,17 @@
 #include <vector>
 
 #include "model/model_pack.h"
+#include "training/training_placement.h"
 #include "training/training_recipe.h"
 
 namespace c2g2 {
 
+// Puts the modules the pack holds (VQ-VAE, latent diffusion, speaker
+// decoder) on `placement`'s device and type, as the stage trains them.
+void place_pack(model::ModelPack& pack, const TrainingPlacement& placement);
+
+// Writes the pack in float32 from the CPU, whatever it trained in (it is
+// moved there: the last thing a stage does).
 void write_trained_pack(model::ModelPack& pack, TrainingStage stage, const nlohmann::json& summary,
                         const std::string& out_dir);
 

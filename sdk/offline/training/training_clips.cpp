@@ -46,6 +46,21 @@ TrainingClips TrainingClips::slice(int64_t begin, int64_t end) const {
   return out;
 }
 
+TrainingClips TrainingClips::placed(const TrainingPlacement& placement) const {
+  const auto place = [&](const torch::Tensor& t) {
+    return t.defined() ? t.to(placement.device, placement.dtype) : t;
+  };
+  TrainingClips out;
+  out.dir_vec = place(dir_vec);
+  out.real = place(real);
+  out.audio = place(audio);
+  out.speaker = speaker.to(placement.device);
+  out.latent = place(latent);
+  out.seed_latent = place(seed_latent);
+  out.audio_features = place(audio_features);
+  return out;
+}
+
 TrainingClips load_training_clips(const std::string& dir, const ClipDatasetIndex& index, const std::string& split,
                                   bool with_audio) {
   const int64_t width = index.spec().dir_vec_width();

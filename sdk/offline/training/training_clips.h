@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dataset/clip_dataset.h"
+#include "training/training_placement.h"
 
 namespace c2g2 {
 
@@ -30,6 +31,8 @@ struct TrainingClips {
   int64_t size() const { return dir_vec.defined() ? dir_vec.size(0) : 0; }
   TrainingClips select(const torch::Tensor& rows) const;  // rows: int64 indices
   TrainingClips slice(int64_t begin, int64_t end) const;
+  // The clips in `placement`'s floating-point type (speaker stays int64) on its device.
+  TrainingClips placed(const TrainingPlacement& placement) const;
 };
 
 // Every clip of `split` in shard order. Audio is the largest part by far and

@@ -189,6 +189,14 @@ double gradient_norm(const std::vector<torch::Tensor>& params) {
   return std::sqrt(sq);
 }
 
+// 32 or 64: the floating-point type the stage trains in (recipe precision).
+int64_t float_bits(torch::nn::Module& module) {
+  for (const auto& p : module.parameters()) return p.element_size() * 8;
+  return 32;
+}
+
+std::string precision_name(int64_t bits) { return "float" + std::to_string(bits); }
+
 struct LoopState {
   int64_t step = 0;
   std::vector<double> interval_sum;  // loss, parts..., grad_norm
@@ -201,6 +209,7 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
   archive.write("step", torch::tensor(state.step, torch::kInt64));
   archive.write("interval_sum", torch::tensor(state.interval_sum, torch::kFloat64));
   archive.write("interval_count", torch::tensor(state.interval_count, torch::kInt64));
+  archive.write("float_bits", torch::tensor(float_bits(stage.checkpoint_module()), torch::kInt64));
   stage.checkpoint_module().save(model);
   optimizer.save(optim);
   stage.save_extra(extra);
@@ -229,6 +238,14 @@ LoopState load_checkpoint(const std::string& path, const std::string& bytes, Sta
   LoopState state;
   try {
     archive.load_from(bytes.data(), bytes.size());
+    // Written before checkpoints recorded it: float32.
+    torch::Tensor bits;
+    const int64_t saved_bits = archive.try_read("float_bits", bits) ? bits.item<int64_t>() : 32;
+    const int64_t recipe_bits = float_bits(stage.checkpoint_module());
+    if (saved_bits != recipe_bits)
+      fail(ErrorCode::kModelIncompatible, path + ": the checkpoint trained in " + precision_name(saved_bits) +
+                                              ", the recipe's precision is " + precision_name(recipe_bits) +
+                                              "; resume with the precision it started with, or --restart");
     torch::Tensor step, sums, count;  // fresh tensors: read() into a defined one keeps its dtype
     archive.read("step", step);
     state.step = step.item<int64_t>();
@@ -396,7 +413,8 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     }
     // This rank's contiguous part of the step's rows of the seeded order.
     torch::Tensor rows =
-        torch::from_blob(order.data() + position * batch + rank * local_batch, {local_batch}, torch::kInt64);
+        torch::from_blob(order.data() + position * batch + rank * local_batch, {local_batch}, torch::kInt64)
+            .to(train.dir_vec.device());
     const TrainingClips clips = train.select(rows);
     BatchShard shard;
     if (group) shard = {rank * local_batch, batch, rank, ranks};

@@ -87,7 +87,7 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
       "diffusion_steps", "srd_quantizer", "quantizer_warmup_steps", "bone_length_loss_weight",
       "audio_feature_loss_weight", "time_input_scale", "prediction", "guidance_scale", "ema_decay", "latent_noise",
       "max_bone_length_ratio", "audio_encoder_steps", "noise_predictor_precision",
-      "embedding_init_std", "positional_embedding_init", "noise_predictor_dropout"};
+      "embedding_init_std", "positional_embedding_init", "noise_predictor_dropout", "precision"};
   for (const auto& item : root.items())
     if (!kKnown.count(item.key())) f.bad(item.key(), "is not a recipe field (misspelt?)");
   TrainingRecipe r;
@@ -121,6 +121,11 @@ TrainingRecipe parse_training_recipe(const std::string& text, const std::string&
   const std::string precision = f.string_or(root, "noise_predictor_precision", "noise_predictor_precision", "float32");
   if (precision == "bfloat16_autocast") r.bfloat16_noise_predictor = true;
   else if (precision != "float32") f.bad("noise_predictor_precision", "must be \"float32\" or \"bfloat16_autocast\"");
+  const std::string training_precision = f.string_or(root, "precision", "precision", "float32");
+  if (training_precision == "float64") r.precision = TrainingPrecision::kFloat64;
+  else if (training_precision != "float32") f.bad("precision", "must be \"float32\" or \"float64\"");
+  if (r.precision == TrainingPrecision::kFloat64 && r.bfloat16_noise_predictor)
+    f.bad("precision", "\"float64\" cannot be combined with noise_predictor_precision \"bfloat16_autocast\"");
   r.embedding_init_std = f.number_or(root, "embedding_init_std", "embedding_init_std", 0.0, 10.0, 1.0);
   const std::string positions = f.string_or(root, "positional_embedding_init", "positional_embedding_init", "normal");
   if (positions == "sinusoidal") r.sinusoidal_positional_embedding = true;

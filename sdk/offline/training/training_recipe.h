@@ -37,6 +37,9 @@ struct RecipeWidths {
   int64_t fgd_latent_dim = 32;  // fgd
 };
 
+// The floating-point type a stage trains in (recipe "precision").
+enum class TrainingPrecision { kFloat32, kFloat64 };
+
 enum class SrdQuantizer {
   kFrozen,  // the codebook of the VQ-VAE, untouched (what the paper describes)
   kAsRun,   // re-initialised from the first batch and EMA-updated (the official scripts)
@@ -119,6 +122,14 @@ struct TrainingRecipe {
   // parameters with this decay instead of their last values (0: off, as the
   // official recipes; parameter_average.h). Validation losses are the average's.
   double ema_decay = 0.0;
+  // Any stage: float64 trains the stage's modules, clips and losses in
+  // double precision (random draws are still made in float32 and converted,
+  // so they are those of a float32 run). Its rounding is far below Adam's
+  // eps, so data-parallel ranks compute one process's run instead of
+  // drifting apart on float32 rounding; for proofs and debugging, at a
+  // multiple of the cost. Packs are written in float32 either way. Not in the
+  // official recipes (float32).
+  TrainingPrecision precision = TrainingPrecision::kFloat32;
 
   nlohmann::json source = nlohmann::json::object();  // the recipe as read, for provenance
 };

@@ -13,7 +13,8 @@ namespace {
 
 class VqVaeTrainer final : public StageTrainer {
  public:
-  VqVaeTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance)
+  VqVaeTrainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset, const nlohmann::json& provenance,
+               const TrainingPlacement& placement)
       : warmup_steps_(recipe.quantizer_warmup_steps) {
     ModelPackManifest m;
     m.name = recipe.name;
@@ -26,6 +27,7 @@ class VqVaeTrainer final : public StageTrainer {
     m.provenance = {{"source", "trained with c2g2 train"}, {"dataset", provenance}};
     m.licence = "as the training data";
     pack_ = model::ModelPack::create(m);
+    place_pack(*pack_, placement);
   }
 
   std::vector<std::string> loss_names() const override { return {"reconstruction", "commitment"}; }
@@ -75,8 +77,9 @@ class VqVaeTrainer final : public StageTrainer {
 }  // namespace
 
 std::unique_ptr<StageTrainer> make_vqvae_trainer(const TrainingRecipe& recipe, const ClipDatasetIndex& dataset,
-                                                 const nlohmann::json& provenance) {
-  return std::make_unique<VqVaeTrainer>(recipe, dataset, provenance);
+                                                 const nlohmann::json& provenance,
+                                                 const TrainingPlacement& placement) {
+  return std::make_unique<VqVaeTrainer>(recipe, dataset, provenance, placement);
 }
 
 }  // namespace c2g2

@@ -1,5 +1,6 @@
 #include "model/audio_encoder.h"
 
+#include "core/error.h"
 #include "model/audio_front_end.h"
 #include "model/audio_front_end_kernels.h"
 
@@ -40,8 +41,9 @@ torch::Tensor synchronised_batch_norm(const torch::Tensor& x, torch::nn::BatchNo
     bn.num_batches_tracked += 1;
     const double factor =
         bn.options.momentum() ? *bn.options.momentum() : 1.0 / bn.num_batches_tracked.item<double>();
-    bn.running_mean.mul_(1.0 - factor).add_(mean.detach().to(torch::kFloat32), factor);
-    bn.running_var.mul_(1.0 - factor).add_((var.detach() * (n / std::max(1.0, n - 1.0))).to(torch::kFloat32), factor);
+    const auto type = bn.running_mean.scalar_type();
+    bn.running_mean.mul_(1.0 - factor).add_(mean.detach().to(type), factor);
+    bn.running_var.mul_(1.0 - factor).add_((var.detach() * (n / std::max(1.0, n - 1.0))).to(type), factor);
   }
   return normalised * bn.weight.view({1, -1, 1}) + bn.bias.view({1, -1, 1});
 }
@@ -67,14 +69,27 @@ AudioEncoderImpl::AudioEncoderImpl() {
 
 torch::Tensor AudioEncoderImpl::forward(const torch::Tensor& wav, torch::Tensor* after_third_block,
                                         bool batch_statistics) {
-  // Layers 0-3 (first block, second convolution) as one operation.
-  torch::Tensor h = audio_front_end(wav, *feat_extractor->ptr(0)->as<torch::nn::Conv1dImpl>(),
-                                    *feat_extractor->ptr(1)->as<torch::nn::BatchNorm1dImpl>(),
-                                    *feat_extractor->ptr(3)->as<torch::nn::Conv1dImpl>(), batch_statistics,
-                                    rank_sum && is_training() ? &rank_sum : nullptr);
-  constexpr size_t kAfterFrontEnd = 4;
+  // Layers 0-3 (first block, second convolution) as one operation where its
+  // kernels apply (float32 on the CPU); other types and devices (float64 or
+  // GPU training) run them through libtorch's layers as the rest.
+  const torch::Tensor& weight = feat_extractor->ptr(0)->as<torch::nn::Conv1dImpl>()->weight;
+  if (wav.dim() != 2 || wav.scalar_type() != weight.scalar_type() || wav.device() != weight.device())
+    fail(ErrorCode::kInvalidArgument, std::string("audio encoder: expects a B×L ") +
+                                          (weight.scalar_type() == torch::kDouble ? "float64" : "float32") +
+                                          " waveform on " + (weight.device().is_cpu() ? "the CPU" : weight.device().str()) +
+                                          " (its weights' type and device)");
+  const bool fused = wav.scalar_type() == torch::kFloat && wav.device().is_cpu();
+  torch::Tensor h = wav.unsqueeze(1);
+  size_t first = 0;
+  if (fused) {
+    h = audio_front_end(wav, *feat_extractor->ptr(0)->as<torch::nn::Conv1dImpl>(),
+                        *feat_extractor->ptr(1)->as<torch::nn::BatchNorm1dImpl>(),
+                        *feat_extractor->ptr(3)->as<torch::nn::Conv1dImpl>(), batch_statistics,
+                        rank_sum && is_training() ? &rank_sum : nullptr);
+    first = 4;  // after the front end's layers
+  }
   const size_t last = feat_extractor->size() - 1;
-  for (size_t i = kAfterFrontEnd; i <= last; ++i) {
+  for (size_t i = first; i <= last; ++i) {
     torch::nn::AnyModule& layer = *(feat_extractor->begin() + static_cast<std::ptrdiff_t>(i));
     if (i == last && after_third_block) *after_third_block = h;
     auto* bn = layer.ptr()->as<torch::nn::BatchNorm1dImpl>();

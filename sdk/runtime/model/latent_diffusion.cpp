@@ -21,8 +21,8 @@ torch::Tensor LatentDiffusionImpl::loss(const torch::Tensor& x0, const torch::Te
   torch::Tensor c1 = torch::sqrt(1 - abar).view({-1, 1, 1});
   torch::Tensor x_t = c0 * x0 + c1 * eps;
   torch::Tensor ctx = torch::where(drop_condition.view({-1, 1, 1}), null_context(x0.size(0), x0.size(1)), context);
-  // float32 also when the trainer runs the network under bfloat16 autocast
-  torch::Tensor predicted = diffusion_net->net(x_t, time_input(t), ctx).to(torch::kFloat);
+  // x0's type also when the trainer runs the network under bfloat16 autocast
+  torch::Tensor predicted = diffusion_net->net(x_t, time_input(t), ctx).to(x0.scalar_type());
   torch::Tensor target = eps;
   if (prediction == DiffusionPrediction::kSample) target = x0;
   if (prediction == DiffusionPrediction::kVelocity) target = c0 * eps - c1 * x0;

@@ -63,12 +63,18 @@ TransformerBlockImpl::TransformerBlockImpl(int64_t dim, int64_t heads, double ml
   mlp = register_module("mlp", Mlp(dim, static_cast<int64_t>(dim * mlp_ratio)));
 }
 
+// torch::dropout's computation with its mask drawn on the CPU in float32
+// whatever h's placement, so float64 and GPU training drop what a float32
+// CPU run drops.
+torch::Tensor TransformerBlockImpl::dropped(const torch::Tensor& h) const {
+  if (residual_dropout <= 0.0 || !is_training()) return h;
+  const double keep = 1.0 - residual_dropout;
+  return h * torch::empty(h.sizes()).bernoulli_(keep).div_(keep).to(h.options());
+}
+
 torch::Tensor TransformerBlockImpl::forward(torch::Tensor x) {
-  const bool drop = residual_dropout > 0.0 && is_training();
-  torch::Tensor h = attn(norm1(x));
-  x = x + (drop ? torch::dropout(h, residual_dropout, true) : h);
-  h = mlp(norm2(x));
-  return x + (drop ? torch::dropout(h, residual_dropout, true) : h);
+  x = x + dropped(attn(norm1(x)));
+  return x + dropped(mlp(norm2(x)));
 }
 
 LinearIdentityLinearImpl::LinearIdentityLinearImpl(int64_t in, int64_t mid, int64_t out) {

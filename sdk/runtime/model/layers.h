@@ -64,6 +64,9 @@ struct TransformerBlockImpl : torch::nn::Module {
   // In training mode only: dropout on the attention and MLP outputs before
   // they join the residual stream. Not in the official model (0).
   double residual_dropout = 0.0;
+
+ private:
+  torch::Tensor dropped(const torch::Tensor& h) const;  // h, with residual_dropout in training
 };
 TORCH_MODULE(TransformerBlock);
 

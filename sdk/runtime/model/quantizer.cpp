@@ -18,7 +18,7 @@ void QuantizerImpl::reset_training_state() {
 
 void QuantizerImpl::adopt_codebook() {
   code_sum_ = codebook.clone();
-  code_count_ = torch::ones({codebook_size});
+  code_count_ = torch::ones({codebook_size}, codebook.options());
   initialised_ = true;
 }
 
@@ -37,7 +37,7 @@ torch::Tensor QuantizerImpl::tile(const torch::Tensor& rows, NoiseSource* noise)
   const int64_t repeats = (codebook_size + n - 1) / n;
   torch::Tensor out = rows.repeat({repeats, 1});
   const double std = 0.01 / std::sqrt(static_cast<double>(code_dim));
-  return out + noise->randn(out.sizes()) * std;
+  return out + noise->randn(out.sizes()).to(out.options()) * std;
 }
 
 void QuantizerImpl::initialise(const torch::Tensor& rows, NoiseSource* noise) {
@@ -63,17 +63,17 @@ torch::Tensor code_perplexity(const torch::Tensor& counts) {
 
 torch::Tensor QuantizerImpl::update(const torch::Tensor& rows, const torch::Tensor& code_idx, NoiseSource* noise) {
   const int64_t n = rows.size(0);
-  torch::Tensor onehot = torch::zeros({codebook_size, n});
+  torch::Tensor onehot = torch::zeros({codebook_size, n}, rows.options());
   onehot.scatter_(0, code_idx.view({1, n}), 1.0);
   torch::Tensor batch_sum = torch::matmul(onehot, rows);
   torch::Tensor batch_count = onehot.sum(-1);
   torch::Tensor candidates = tile(rows, noise).slice(0, 0, codebook_size);
-  // Separate multiplies and adds in float32: codes chosen once sit exactly on
+  // Separate multiplies and adds: codes chosen once sit exactly on
   // the 1.0 usage threshold, and a fused update would move them off it.
   const double keep = 1.0 - mu;
   code_sum_ = code_sum_ * mu + batch_sum * keep;
   code_count_ = code_count_ * mu + batch_count * keep;
-  torch::Tensor usage = (code_count_.view({codebook_size, 1}) >= 1.0).to(torch::kFloat32);
+  torch::Tensor usage = (code_count_.view({codebook_size, 1}) >= 1.0).to(codebook.scalar_type());
   torch::Tensor centres = code_sum_.view({codebook_size, code_dim}) / code_count_.view({codebook_size, 1});
   codebook.copy_(usage * centres + (1 - usage) * candidates);
   return code_perplexity(batch_count);
@@ -104,7 +104,9 @@ QuantizeResult QuantizerImpl::forward(const torch::Tensor& z, NoiseSource* noise
     torch::NoGradGuard no_grad;
     r.perplexity = update(all_rows, gathered ? gather_rows(idx) : idx, noise);
   } else {
-    torch::Tensor counts = torch::zeros({codebook_size}).scatter_add_(0, idx, torch::ones({idx.size(0)}));
+    const auto options = torch::TensorOptions().device(idx.device());
+    torch::Tensor counts =
+        torch::zeros({codebook_size}, options).scatter_add_(0, idx, torch::ones({idx.size(0)}, options));
     r.perplexity = code_perplexity(counts);
   }
   r.commit_loss = torch::mse_loss(rows, selected);

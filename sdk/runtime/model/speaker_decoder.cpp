@@ -38,7 +38,8 @@ VqVaeLoss SpeakerVqVaeImpl::loss(const torch::Tensor& latent, const torch::Tenso
   torch::Tensor z = latent;
   if (latent_noise > 0.0) {
     torch::NoGradGuard no_grad;
-    z = z + latent_noise * z.std() * torch::randn_like(z);
+    // Drawn on the CPU in float32 whatever z's placement (the same numbers).
+    z = z + latent_noise * z.std() * torch::randn(z.sizes()).to(z.options());
   }
   QuantizeResult q = quantize(z, noise);
   VqVaeLoss l;

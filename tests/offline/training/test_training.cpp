@@ -306,15 +306,6 @@ TEST_F(Training, LdmAudioFeatureLossIsLoggedAndFalls) {
   EXPECT_LT(features.back(), 0.5 * features.front()) << "audio features did not learn loudness";
 }
 
-// The weights under `prefix` in a pack's safetensors, by name.
-std::map<std::string, std::vector<float>> weights_under(const std::string& pack, const std::string& prefix) {
-  const SafetensorsFile file = SafetensorsFile::open(pack + "/weights.safetensors");
-  std::map<std::string, std::vector<float>> out;
-  for (const TensorView& t : file.tensors())
-    if (t.name.rfind(prefix, 0) == 0 && t.dtype == DType::kF32) out[t.name] = file.floats(t.name);
-  return out;
-}
-
 // A tiny diffusion recipe with `extra` fields is refused, the error naming `field`.
 void expect_refused(const std::string& recipe_path, const std::string& extra, const std::string& field) {
   try {
@@ -339,11 +330,11 @@ TEST_F(Training, LdmAudioEncoderFreezesAfterItsStepsAndResumesExactly) {
   test::train_tiny(TrainingStage::kLatentDiffusion, *data_, frozen, path("f_frozen"), path("f_vq"));
 
   // The encoder (weights and BatchNorm statistics) is where it was after its 4 steps.
-  const auto encoder_after_four = weights_under(path("f_four"), "audio_encoder.");
+  const auto encoder_after_four = test::weights_under(path("f_four"), "audio_encoder.");
   ASSERT_FALSE(encoder_after_four.empty());
-  EXPECT_EQ(weights_under(path("f_frozen"), "audio_encoder."), encoder_after_four);
-  EXPECT_NE(weights_under(path("f_plain"), "audio_encoder."), encoder_after_four);
-  EXPECT_NE(weights_under(path("f_frozen"), "diffusion_net."), weights_under(path("f_four"), "diffusion_net."));
+  EXPECT_EQ(test::weights_under(path("f_frozen"), "audio_encoder."), encoder_after_four);
+  EXPECT_NE(test::weights_under(path("f_plain"), "audio_encoder."), encoder_after_four);
+  EXPECT_NE(test::weights_under(path("f_frozen"), "diffusion_net."), test::weights_under(path("f_four"), "diffusion_net."));
   // Up to the freeze the log is the plain run's, then it parts from it.
   const auto plain_log = log_losses(path("f_plain/training/ldm_log.csv"));
   const auto frozen_log = log_losses(path("f_frozen/training/ldm_log.csv"));
@@ -385,8 +376,8 @@ TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
     EXPECT_NEAR(bf16_log[row][0], f32_log[row][0], 0.03 * f32_log[row][0]) << "row " << row;
   }
   // The pack's weights stay float32, the same tensors as the float32 run's.
-  const auto f32_weights = weights_under(path("b_f32"), "diffusion_net.");
-  const auto bf16_weights = weights_under(path("b_bf16"), "diffusion_net.");
+  const auto f32_weights = test::weights_under(path("b_f32"), "diffusion_net.");
+  const auto bf16_weights = test::weights_under(path("b_bf16"), "diffusion_net.");
   ASSERT_FALSE(bf16_weights.empty());
   ASSERT_EQ(bf16_weights.size(), f32_weights.size());
   for (const auto& [name, values] : f32_weights) EXPECT_EQ(bf16_weights.at(name).size(), values.size()) << name;
@@ -398,6 +389,46 @@ TEST_F(Training, LdmBfloat16NoisePredictorTracksFloat32AndResumesExactly) {
   EXPECT_TRUE(same_file(path("b_bf16/weights.safetensors"), path("b_resumed/weights.safetensors")));
 
   expect_refused(path("b_bad.json"), R"(, "noise_predictor_precision": "float16")", "noise_predictor_precision");
+}
+
+// Recipe precision float64 trains in double and writes a float32 pack: its
+// losses are the float32 run's to float32 rounding, an interrupted run ends
+// bit-identical, and a checkpoint resumes only in the precision it started in.
+TEST_F(Training, Float64TracksFloat32WritesFloat32AndResumesInItsPrecision) {
+  test::train_tiny(TrainingStage::kVqVae, *data_, test::write_tiny_recipe(path("d_vq.json"), "vqvae", 4), path("d_vq"));
+  const std::string f32 = test::write_tiny_recipe(path("d_f32.json"), "ldm", 6);
+  const std::string f64 = test::write_tiny_recipe(path("d_f64.json"), "ldm", 6, R"(, "precision": "float64")");
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, f32, path("d_f32"), path("d_vq"));
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, f64, path("d_f64"), path("d_vq"));
+  const auto f32_log = log_losses(path("d_f32/training/ldm_log.csv"));
+  const auto f64_log = log_losses(path("d_f64/training/ldm_log.csv"));
+  ASSERT_EQ(f64_log.size(), 3u);
+  ASSERT_EQ(f32_log.size(), f64_log.size());
+  for (size_t row = 0; row < f32_log.size(); ++row)
+    EXPECT_NEAR(f64_log[row][0], f32_log[row][0], 1e-3 * f32_log[row][0]) << "row " << row;
+  EXPECT_NE(f64_log, f32_log) << "float64 changed nothing";
+  // Every tensor of the pack is float32, the float32 run's names and sizes.
+  const auto f32_weights = test::weights_under(path("d_f32"), "");
+  const auto f64_weights = test::weights_under(path("d_f64"), "");
+  for (const TensorView& t : SafetensorsFile::open(path("d_f64/weights.safetensors")).tensors())
+    EXPECT_NE(t.dtype, DType::kF64) << t.name;
+  ASSERT_EQ(f64_weights.size(), f32_weights.size());
+  for (const auto& [name, values] : f32_weights) EXPECT_EQ(f64_weights.at(name).size(), values.size()) << name;
+
+  test::train_tiny(TrainingStage::kLatentDiffusion, *data_, f64, path("d_resumed"), path("d_vq"), 3);
+  try {
+    test::train_tiny(TrainingStage::kLatentDiffusion, *data_, f32, path("d_resumed"), path("d_vq"));
+    ADD_FAILURE() << "a float64 checkpoint resumed in float32";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("ldm_checkpoint.pt: the checkpoint trained in float64, the recipe's precision is float32"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(test::train_tiny(TrainingStage::kLatentDiffusion, *data_, f64, path("d_resumed"), path("d_vq")).run.resumed);
+  EXPECT_TRUE(same_file(path("d_f64/weights.safetensors"), path("d_resumed/weights.safetensors")));
+
+  expect_refused(path("d_bad.json"), R"(, "precision": "float16")", "precision");
+  expect_refused(path("d_bad.json"), R"(, "precision": "float64", "noise_predictor_precision": "bfloat16_autocast")",
+                 "precision");
 }
 
 // Population standard deviation of the values.
@@ -428,8 +459,8 @@ TEST_F(Training, LdmEmbeddingInitStdScalesThePositionalEmbeddingAndNullCondition
                    test::write_tiny_recipe(path("e_small.json"), "ldm", 2, R"(, "embedding_init_std": 0.02)"),
                    path("e_small"), path("e_vq"));
   for (const std::string name : {"diffusion_net.net.pos_embedding", "null_cond_emb"}) {
-    const std::vector<float> one = weights_under(path("e_one"), name).at(name);
-    const std::vector<float> small = weights_under(path("e_small"), name).at(name);
+    const std::vector<float> one = test::weights_under(path("e_one"), name).at(name);
+    const std::vector<float> small = test::weights_under(path("e_small"), name).at(name);
     ASSERT_EQ(one.size(), small.size()) << name;
     // Two steps move them little: the official start stays N(0, 1), the scaled one near 0.02.
     EXPECT_GT(standard_deviation(one), 0.8) << name;
@@ -448,7 +479,7 @@ TEST_F(Training, LdmSinusoidalPositionalEmbeddingStartsAsSinAndCosOfTheFrame) {
                    test::write_tiny_recipe(path("p_sin.json"), "ldm", 2, R"(, "positional_embedding_init": "sinusoidal")"),
                    path("p_sin"), path("p_vq"));
   const std::string name = "diffusion_net.net.pos_embedding";
-  const std::vector<float> positions = weights_under(path("p_sin"), name).at(name);
+  const std::vector<float> positions = test::weights_under(path("p_sin"), name).at(name);
   const size_t width = 32;  // the tiny recipe's diff_hidden
   ASSERT_EQ(positions.size(), 34 * width);
   // Two steps at lr 0.002 move a value by well under 0.05.
@@ -462,7 +493,7 @@ TEST_F(Training, LdmSinusoidalPositionalEmbeddingStartsAsSinAndCosOfTheFrame) {
   EXPECT_NEAR(positions[33 * width], root2 * std::sin(33.0), 0.05) << "frame 33, fastest sin";
   EXPECT_NEAR(positions[34 * width - 1], root2, 0.05) << "frame 33, slowest cos";
   // The null condition keeps its N(0, 1) draw.
-  EXPECT_GT(standard_deviation(weights_under(path("p_sin"), "null_cond_emb").at("null_cond_emb")), 0.8);
+  EXPECT_GT(standard_deviation(test::weights_under(path("p_sin"), "null_cond_emb").at("null_cond_emb")), 0.8);
 
   expect_refused(path("p_bad.json"), R"(, "positional_embedding_init": "learned")", "positional_embedding_init");
 }
@@ -477,7 +508,7 @@ TEST_F(Training, LdmNoisePredictorDropoutReachesTheNoisePredictor) {
       path("d_vq"));
   EXPECT_TRUE(std::isfinite(dropped.run.final_loss));
   // The same seed and clips: only the dropout masks can part the two runs.
-  EXPECT_NE(weights_under(path("d_drop"), "diffusion_net."), weights_under(path("d_plain"), "diffusion_net."));
+  EXPECT_NE(test::weights_under(path("d_drop"), "diffusion_net."), test::weights_under(path("d_plain"), "diffusion_net."));
 
   expect_refused(path("d_bad.json"), R"(, "noise_predictor_dropout": 0.95)", "noise_predictor_dropout");
 }

@@ -22,7 +22,7 @@ TEST(TrainingLatents, LdmEncodesEachClipOnceWithTheFrozenVqVae) {
                    path("cache_vq"));
   const auto pack = model::load_model_pack(path("cache_vq"));
   const TrainingRecipe recipe = read_training_recipe(test::write_tiny_recipe(path("cache_ldm.json"), "ldm", 2));
-  const auto stage = make_ldm_trainer(recipe, *pack);
+  const auto stage = make_ldm_trainer(recipe, *pack, TrainingPlacement{});
   const TrainingClips clips = load_training_clips(data, read_clip_dataset_index(data), "train", true);
   const TrainingClips prepared = stage->prepare_clips(clips);
   ASSERT_TRUE(prepared.latent.defined() && prepared.seed_latent.defined());

@@ -19,7 +19,8 @@ TEST(TrainingStatistics, LdmRecomputesTheAudioEncoderBatchNormForTheLiveWeights)
   const std::string data = test::make_tiny_dataset(root + "/data", 24, 4);
   test::train_tiny(TrainingStage::kVqVae, data, test::write_tiny_recipe(root + "/vq.json", "vqvae", 2), root + "/vq");
   const auto pack = model::load_model_pack(root + "/vq");
-  const auto stage = make_ldm_trainer(read_training_recipe(test::write_tiny_recipe(root + "/ldm.json", "ldm", 2)), *pack);
+  const auto stage = make_ldm_trainer(read_training_recipe(test::write_tiny_recipe(root + "/ldm.json", "ldm", 2)), *pack,
+                                      TrainingPlacement{});
   const TrainingClips clips = load_training_clips(data, read_clip_dataset_index(data), "train", true);
   ASSERT_LE(clips.size(), 64) << "one chunk, so the mean is that chunk's";
 

@@ -2,7 +2,7 @@
 // against the same layers run one by one by libtorch: outputs, every
 // parameter's gradient and the BatchNorm's running statistics, in training
 // and evaluation mode, with batch statistics on demand and with a cumulative
-// average; other inputs are refused.
+// average; a float64 encoder through libtorch's layers; other inputs are refused.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -121,6 +121,25 @@ TEST_F(AudioFrontEnd, CumulativeAverageAsBatchNormKeepsIt) {
     layer_by_layer(reference, wav_.slice(0, begin, begin + 2));
   }
   expect_same_statistics(fused, reference);
+}
+
+// A float64 encoder (float64 training) runs the front end's layers through
+// libtorch: the fused float32 encoder's results to float32 rounding, the
+// gradients and running statistics included.
+TEST_F(AudioFrontEnd, Float64EncoderMatchesTheFusedOne) {
+  model::AudioEncoder fused = randomised_encoder();
+  model::AudioEncoder doubled = randomised_encoder();
+  doubled->to(torch::kDouble);
+  fused->train();
+  doubled->train();
+  const torch::Tensor out = fused(wav_);
+  const torch::Tensor out64 = doubled(wav_.to(torch::kDouble));
+  ASSERT_EQ(out64.scalar_type(), torch::kDouble);
+  EXPECT_LT(relative_difference(out.to(torch::kDouble), out64), 1e-4);
+  (out * upstream_).sum().backward();
+  (out64 * upstream_.to(torch::kDouble)).sum().backward();
+  expect_same_gradients(fused, doubled, 1e-3);
+  expect_same_statistics(fused, doubled);
 }
 
 TEST_F(AudioFrontEnd, RefusesAnythingButABatchOfFloat32Waveforms) {
