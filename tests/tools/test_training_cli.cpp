@@ -62,6 +62,25 @@ TEST(TrainingCli, EvalRefusesBadStreamOptions) {
   }
 }
 
+// --device cuda on a libtorch without CUDA (or without a GPU) is a clear
+// error before any training; other devices are refused by the option.
+TEST(TrainingCli, DeviceCudaWithoutCudaIsAClearError) {
+  const std::string dir = test::temp_dir("cli_train_device");
+  const std::string data = test::make_tiny_dataset(dir + "/data", 8, 0);
+  const std::string vq = test::write_tiny_recipe(dir + "/vq.json", "vqvae", 2);
+  const std::string train = "train vqvae --data " + data + " --recipe " + vq + " --out " + dir + "/vq --threads 1 ";
+  auto r = c2g2(train + "--device cuda --quiet");
+  if (r.exit_code == 0) GTEST_SKIP() << "this build trains on a GPU";
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("--device cuda: this build's libtorch has no CUDA support or sees no CUDA device"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/vq/training/vqvae_checkpoint.pt"));
+  r = c2g2(train + "--device tpu");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--device: tpu not in {cpu,cuda}"), std::string::npos) << r.output;
+  EXPECT_EQ(c2g2(train + "--device cpu --quiet").exit_code, 0);
+}
+
 TEST(TrainingCli, TrainsResumesEvaluatesAndGenerates) {
   const std::string dir = test::temp_dir("cli_train");
   const std::string data = test::make_tiny_dataset(dir + "/data", 24, 4, 8);

@@ -42,6 +42,7 @@ struct TrainArgs {
   int rank = -1, world_size = 0, master_port = 0;
   std::string master_addr;
   double timeout = kDefaultTrainingTimeoutSeconds;
+  std::string device = "cpu";
 };
 
 constexpr const char* kWorkerVariable = "C2G2_TRAIN_WORKER";  // set by --nproc-per-node in its workers
@@ -72,6 +73,8 @@ DataParallelOptions parallel_options(const TrainArgs& a) {
   o.master_addr = !a.master_addr.empty() ? a.master_addr : addr && *addr ? addr : "127.0.0.1";
   o.master_port = a.master_port > 0 ? a.master_port : env_integer("MASTER_PORT", 1, 65535, 29500);
   o.timeout_seconds = a.timeout;
+  o.local_rank = env_integer("LOCAL_RANK", 0, kMaxTrainingRanks - 1, 0);
+  o.cuda = a.device == "cuda";
   return o;
 }
 
@@ -209,6 +212,7 @@ void run_train(const TrainArgs& a) {
   request.out_dir = a.out;
   request.from_pack = a.from;
   request.threads = a.threads;
+  request.device = a.device == "cuda" ? TrainingDevice::kCuda : TrainingDevice::kCpu;
   request.run.resume = !a.restart;
   request.run.stop_after_steps = a.stop_after;
   request.run.cancel = &g_interrupted;
@@ -258,6 +262,8 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--stop-after", a->stop_after, "Stop with a checkpoint after this many steps (resume later)")
       ->check(CLI::Range(int64_t(1), int64_t(1) << 40));
+  cmd->add_option("--device", a->device, "cpu (default) or cuda: where the modules and batches live (cuda is untested)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
   cmd->add_flag("--restart", a->restart, "Ignore an existing checkpoint and start from step 0");
   cmd->add_option("--nproc-per-node", a->nproc_per_node, "Data parallel: start this many worker processes (ranks) here")
       ->check(CLI::Range(1, kMaxTrainingProcessesPerNode));

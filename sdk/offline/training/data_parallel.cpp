@@ -2,6 +2,9 @@
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
+#ifdef C2G2_HAVE_NCCL
+#include <torch/csrc/distributed/c10d/ProcessGroupNCCL.hpp>
+#endif
 
 #include <chrono>
 #include <cstdlib>
@@ -28,6 +31,19 @@ std::string text_of(const std::vector<uint8_t>& bytes) { return std::string(byte
 
 bool is_loopback(const std::string& address) {
   return address == "localhost" || address.rfind("127.", 0) == 0 || address == "::1";
+}
+
+c10::intrusive_ptr<c10d::ProcessGroup> gloo_group(const c10::intrusive_ptr<c10d::Store>& store,
+                                                  const DataParallelOptions& o, std::chrono::milliseconds timeout) {
+  auto gloo = c10d::ProcessGroupGloo::Options::create(timeout);
+  const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
+  if (interface && *interface)
+    gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForInterface(interface));
+  else if (is_loopback(o.master_addr))
+    gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1"));
+  else
+    gloo->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
+  return c10::make_intrusive<c10d::ProcessGroupGloo>(store, o.rank, o.world_size, gloo);
 }
 
 }  // namespace
@@ -64,15 +80,16 @@ DataParallelGroup::DataParallelGroup(const DataParallelOptions& o) : options_(o)
                              " s (" + e.what() + ")");
   }
   try {
-    auto gloo = c10d::ProcessGroupGloo::Options::create(timeout);
-    const char* interface = std::getenv("GLOO_SOCKET_IFNAME");
-    if (interface && *interface)
-      gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForInterface(interface));
-    else if (is_loopback(o.master_addr))
-      gloo->devices.push_back(c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1"));
-    else
-      gloo->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
-    group_ = c10::make_intrusive<c10d::ProcessGroupGloo>(store_, o.rank, o.world_size, gloo);
+#ifdef C2G2_HAVE_NCCL
+    if (o.cuda) {  // GPUs talk over NCCL; its collectives take GPU tensors only
+      auto nccl = c10d::ProcessGroupNCCL::Options::create();
+      nccl->timeout = timeout;
+      group_ = c10::make_intrusive<c10d::ProcessGroupNCCL>(store_, o.rank, o.world_size, nccl);
+      device_ = torch::Device(torch::kCUDA, static_cast<c10::DeviceIndex>(
+                                                o.local_rank % static_cast<int>(torch::cuda::device_count())));
+    }
+#endif
+    if (!group_) group_ = gloo_group(store_, o, timeout);
   } catch (const std::exception& e) {
     fail(ErrorCode::kIo, "data-parallel training: rank " + std::to_string(o.rank) + " of " +
                              std::to_string(o.world_size) + " could not join the others through " + rendezvous +
@@ -165,7 +182,7 @@ void DataParallelGroup::average(const std::vector<torch::Tensor>& tensors) {
       flat.push_back(tensors[end].reshape({-1}));
       ++end;
     }
-    std::vector<torch::Tensor> bucket = {torch::cat(flat)};
+    std::vector<torch::Tensor> bucket = {torch::cat(flat).to(device_)};
     run([&] { group_->allreduce(bucket)->wait(); }, "gradient all-reduce");
     bucket[0].div_(static_cast<double>(size()));
     int64_t at = 0;
@@ -180,28 +197,31 @@ void DataParallelGroup::average(const std::vector<torch::Tensor>& tensors) {
 
 void DataParallelGroup::sum(torch::Tensor& tensor) {
   if (size() == 1) return;
-  std::vector<torch::Tensor> one = {tensor};
+  std::vector<torch::Tensor> one = {tensor.to(device_)};
   run([&] { group_->allreduce(one)->wait(); }, "all-reduce");
+  if (!one[0].is_same(tensor)) tensor.copy_(one[0]);
 }
 
 torch::Tensor DataParallelGroup::gather_rows(const torch::Tensor& local) {
   if (size() == 1) return local;
-  std::vector<torch::Tensor> input = {local.contiguous()};
+  std::vector<torch::Tensor> input = {local.contiguous().to(device_)};
   std::vector<std::vector<torch::Tensor>> output(1);
   for (int r = 0; r < size(); ++r) output[0].push_back(torch::empty_like(input[0]));
   run([&] { group_->allgather(output, input)->wait(); }, "all-gather");
-  return torch::cat(output[0], 0);
+  return torch::cat(output[0], 0).to(local.device());
 }
 
 std::string DataParallelGroup::broadcast_bytes(const std::string& bytes) {
   if (size() == 1) return bytes;
-  std::vector<torch::Tensor> length = {torch::tensor({static_cast<int64_t>(bytes.size())}, torch::kInt64)};
+  std::vector<torch::Tensor> length = {torch::tensor({static_cast<int64_t>(bytes.size())}, torch::kInt64).to(device_)};
   run([&] { group_->broadcast(length)->wait(); }, "broadcast");
   const int64_t n = length[0].item<int64_t>();
-  std::vector<torch::Tensor> data = {torch::empty({std::max<int64_t>(n, 1)}, torch::kUInt8)};
-  if (rank() == 0 && n > 0) std::memcpy(data[0].data_ptr(), bytes.data(), static_cast<size_t>(n));
+  torch::Tensor host = torch::empty({std::max<int64_t>(n, 1)}, torch::kUInt8);
+  if (rank() == 0 && n > 0) std::memcpy(host.data_ptr(), bytes.data(), static_cast<size_t>(n));
+  std::vector<torch::Tensor> data = {host.to(device_)};
   run([&] { group_->broadcast(data)->wait(); }, "broadcast");
-  return std::string(static_cast<const char*>(data[0].data_ptr()), static_cast<size_t>(n));
+  host = data[0].cpu();
+  return std::string(static_cast<const char*>(host.data_ptr()), static_cast<size_t>(n));
 }
 
 void DataParallelGroup::barrier() {

@@ -62,6 +62,9 @@ class DataParallelGroup {
   DataParallelOptions options_;
   c10::intrusive_ptr<c10d::Store> store_, heartbeat_store_;
   c10::intrusive_ptr<c10d::ProcessGroup> group_;
+  // Where the collectives' tensors go: the GPU for NCCL, which reduces only
+  // GPU tensors (CPU ones are copied there and back); else where they are.
+  torch::Device device_ = torch::kCPU;
   double communication_seconds_ = 0.0;
   std::atomic<bool> stopping_{false};
   std::thread heartbeat_;

@@ -31,7 +31,7 @@ void ParameterAverage::swap() {
 }
 
 void ParameterAverage::save(torch::serialize::OutputArchive& archive) const {
-  for (size_t i = 0; i < average_.size(); ++i) archive.write(std::to_string(i), average_[i]);
+  for (size_t i = 0; i < average_.size(); ++i) archive.write(std::to_string(i), average_[i].cpu());
 }
 
 void ParameterAverage::load(torch::serialize::InputArchive& archive) {

@@ -5,8 +5,8 @@ namespace c2g2 {
 void save_quantizer_state(torch::serialize::OutputArchive& archive, const model::QuantizerImpl& q) {
   archive.write("quantizer_initialised", torch::tensor(q.initialised() ? 1 : 0, torch::kInt64));
   if (!q.initialised()) return;
-  archive.write("quantizer_code_sum", q.code_sum(), /*is_buffer=*/true);
-  archive.write("quantizer_code_count", q.code_count(), /*is_buffer=*/true);
+  archive.write("quantizer_code_sum", q.code_sum().cpu(), /*is_buffer=*/true);  // a GPU run's loads anywhere
+  archive.write("quantizer_code_count", q.code_count().cpu(), /*is_buffer=*/true);
 }
 
 void load_quantizer_state(torch::serialize::InputArchive& archive, model::QuantizerImpl& q) {

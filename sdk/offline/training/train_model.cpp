@@ -67,6 +67,13 @@ TrainOutcome train_stage(const TrainRequest& r) {
   const nlohmann::json provenance = dataset_provenance(r.data_dir, index);
   TrainingPlacement placement;
   if (recipe.precision == TrainingPrecision::kFloat64) placement.dtype = torch::kFloat64;
+  if (r.device == TrainingDevice::kCuda) {
+    if (!torch::cuda::is_available())
+      fail(ErrorCode::kInvalidArgument, "--device cuda: this build's libtorch has no CUDA support or sees no CUDA "
+                                        "device (torch::cuda::is_available() is false)");
+    placement.device = torch::Device(
+        torch::kCUDA, static_cast<c10::DeviceIndex>(r.parallel.local_rank % static_cast<int>(torch::cuda::device_count())));
+  }
   torch::manual_seed(recipe.seed);  // the initial weights
   std::shared_ptr<model::ModelPack> from;
   std::unique_ptr<StageTrainer> stage;

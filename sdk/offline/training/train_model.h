@@ -10,6 +10,10 @@
 
 namespace c2g2 {
 
+// Where a stage trains. Random draws are made on the CPU either way and moved,
+// so a GPU run draws a CPU run's numbers.
+enum class TrainingDevice { kCpu, kCuda };
+
 struct TrainRequest {
   TrainingStage stage = TrainingStage::kVqVae;
   std::string data_dir;
@@ -17,6 +21,9 @@ struct TrainRequest {
   std::string out_dir;
   std::string from_pack;  // ldm and srd: the pack holding the trained VQ-VAE
   int threads = 0;        // intra-op threads; 0 = every core
+  // kCuda needs a libtorch built with CUDA and a visible GPU (rank r of a
+  // machine takes GPU LOCAL_RANK mod the GPU count); untested on a GPU.
+  TrainingDevice device = TrainingDevice::kCpu;
   TrainingRunOptions run; // work_dir is set to <out_dir>/training
   // This process's rank of a data-parallel run (world_size 1: alone). Rank 0
   // writes the output directory; every rank needs the data and the recipe.

@@ -197,21 +197,44 @@ int64_t float_bits(torch::nn::Module& module) {
 
 std::string precision_name(int64_t bits) { return "float" + std::to_string(bits); }
 
+// Module::save's layout from CPU copies, so a GPU run's checkpoint loads anywhere.
+void save_module(const torch::nn::Module& module, torch::serialize::OutputArchive& archive) {
+  for (const auto& p : module.named_parameters(/*recurse=*/false)) archive.write(p.key(), p.value().cpu());
+  for (const auto& b : module.named_buffers(/*recurse=*/false)) archive.write(b.key(), b.value().cpu(), /*is_buffer=*/true);
+  for (const auto& child : module.named_children()) {
+    torch::serialize::OutputArchive child_archive(archive.compilation_unit());
+    save_module(*child.value(), child_archive);
+    archive.write(child.key(), child_archive);
+  }
+}
+
+// Adam's moments onto `device` (off the GPU while a checkpoint is written).
+void move_adam_state(torch::optim::Adam& optimizer, const torch::Device& device) {
+  for (auto& item : optimizer.state()) {
+    auto& s = static_cast<torch::optim::AdamParamState&>(*item.second);
+    s.exp_avg(s.exp_avg().to(device));
+    s.exp_avg_sq(s.exp_avg_sq().to(device));
+    if (s.max_exp_avg_sq().defined()) s.max_exp_avg_sq(s.max_exp_avg_sq().to(device));
+  }
+}
+
 struct LoopState {
   int64_t step = 0;
   std::vector<double> interval_sum;  // loss, parts..., grad_norm
   int64_t interval_count = 0;
 };
 
-void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Optimizer& optimizer,
-                     const ParameterAverage* average, const LoopState& state) {
+void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim::Adam& optimizer,
+                     const ParameterAverage* average, const LoopState& state, const torch::Device& device) {
   torch::serialize::OutputArchive archive, model, optim, extra, averaged;
   archive.write("step", torch::tensor(state.step, torch::kInt64));
   archive.write("interval_sum", torch::tensor(state.interval_sum, torch::kFloat64));
   archive.write("interval_count", torch::tensor(state.interval_count, torch::kInt64));
   archive.write("float_bits", torch::tensor(float_bits(stage.checkpoint_module()), torch::kInt64));
-  stage.checkpoint_module().save(model);
+  save_module(stage.checkpoint_module(), model);
+  if (!device.is_cpu()) move_adam_state(optimizer, torch::kCPU);
   optimizer.save(optim);
+  if (!device.is_cpu()) move_adam_state(optimizer, device);
   stage.save_extra(extra);
   archive.write("model", model);
   archive.write("optimizer", optim);
@@ -233,11 +256,12 @@ void save_checkpoint(const std::string& path, StageTrainer& stage, torch::optim:
 
 // `bytes`: the checkpoint file's content (read by rank 0, sent to every rank).
 LoopState load_checkpoint(const std::string& path, const std::string& bytes, StageTrainer& stage,
-                          torch::optim::Optimizer& optimizer, ParameterAverage* average, size_t expected_sums) {
+                          torch::optim::Optimizer& optimizer, ParameterAverage* average, size_t expected_sums,
+                          const torch::Device& device) {
   torch::serialize::InputArchive archive, model, optim, extra, averaged;
   LoopState state;
   try {
-    archive.load_from(bytes.data(), bytes.size());
+    archive.load_from(bytes.data(), bytes.size(), device);  // saved from the CPU, loaded where training runs
     // Written before checkpoints recorded it: float32.
     torch::Tensor bits;
     const int64_t saved_bits = archive.try_read("float_bits", bits) ? bits.item<int64_t>() : 32;
@@ -304,6 +328,7 @@ void require_one_batch(const TrainingClips& train_clips, const TrainingRecipe& r
 TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe, const TrainingClips& train_clips,
                                const TrainingClips* validation_clips, const TrainingRunOptions& options) {
   const int64_t n = train_clips.size(), batch = recipe.batch_size;
+  const torch::Device device = train_clips.dir_vec.device();  // the stage's (TrainingPlacement)
   require_one_batch(train_clips, recipe, "training");
   DataParallelGroup* group = options.group && options.group->size() > 1 ? options.group : nullptr;
   const int ranks = group ? group->size() : 1, rank = group ? group->rank() : 0;
@@ -346,7 +371,8 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     checkpoint_bytes = read_file(checkpoint, kMaxCheckpointBytes);
   if (group) checkpoint_bytes = group->broadcast_bytes(checkpoint_bytes);  // any number of ranks resumes it
   if (!checkpoint_bytes.empty()) {
-    state = load_checkpoint(checkpoint, checkpoint_bytes, stage, optimizer, average.get(), state.interval_sum.size());
+    state = load_checkpoint(checkpoint, checkpoint_bytes, stage, optimizer, average.get(), state.interval_sum.size(),
+                            device);
     checkpoint_bytes = std::string();
     if (state.step > report.total_steps)
       fail(ErrorCode::kInvalidArgument, checkpoint + ": the checkpoint is at step " + std::to_string(state.step) +
@@ -364,7 +390,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
   const auto started = Clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
   auto interrupt = [&](bool cancelled) {
-    if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
+    if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state, device);
     if (cancelled) fail(ErrorCode::kCancelled, "training cancelled at step " + std::to_string(state.step) +
                                                    "; resume from " + checkpoint);
   };
@@ -414,7 +440,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     // This rank's contiguous part of the step's rows of the seeded order.
     torch::Tensor rows =
         torch::from_blob(order.data() + position * batch + rank * local_batch, {local_batch}, torch::kInt64)
-            .to(train.dir_vec.device());
+            .to(device);
     const TrainingClips clips = train.select(rows);
     BatchShard shard;
     if (group) shard = {rank * local_batch, batch, rank, ranks};
@@ -471,7 +497,7 @@ TrainingRunReport run_training(StageTrainer& stage, const TrainingRecipe& recipe
     }
     if (state.step % recipe.checkpoint_every_steps == 0 || last) {
       if (group) require_same_model(*group, stage.checkpoint_module(), state.step);
-      if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state);
+      if (lead) save_checkpoint(checkpoint, stage, optimizer, average.get(), state, device);
     }
   }
   freeze_when_due();  // a resumed finished run validates as it ended

@@ -27,6 +27,10 @@ struct DataParallelOptions {
   int master_port = 29500;
   // How long a collective or the rendezvous waits for the other ranks.
   double timeout_seconds = kDefaultTrainingTimeoutSeconds;
+  int local_rank = 0;  // this process's index on its machine (LOCAL_RANK)
+  // The ranks train on GPUs: they talk over NCCL where the build's libtorch
+  // has it (C2G2_HAVE_NCCL), else over Gloo.
+  bool cuda = false;
 };
 
 class DataParallelGroup;
