@@ -37,7 +37,7 @@ class DataParallelGroup {
   int rank() const { return options_.rank; }
   int size() const { return options_.world_size; }
 
-  // Averages the tensors (float32, any shapes) across the ranks in place,
+  // Averages the tensors (float32 or float64, any shapes) across the ranks in place,
   // flattened into buffers of at most kDataParallelBucketBytes each.
   void average(const std::vector<torch::Tensor>& tensors);
   // dim-0 concatenation of every rank's `local` in rank order; the ranks'
@@ -62,6 +62,9 @@ class DataParallelGroup {
   DataParallelOptions options_;
   c10::intrusive_ptr<c10d::Store> store_, heartbeat_store_;
   c10::intrusive_ptr<c10d::ProcessGroup> group_;
+  // Where the collectives' tensors go: the GPU for NCCL, which reduces only
+  // GPU tensors (CPU ones are copied there and back); else where they are.
+  torch::Device device_ = torch::kCPU;
   double communication_seconds_ = 0.0;
   std::atomic<bool> stopping_{false};
   std::thread heartbeat_;
