@@ -69,7 +69,7 @@ void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, doubl
   for (auto _ : state) benchmark::DoNotOptimize(generate(model(), w, o));
   state.counters["threads"] = o.threads;
   state.counters["fast_kernels"] = static_cast<double>(o.fast_kernels);
-  state.SetLabel(planned_kernels(o.fast_kernels, effective_isa(o.isa)));
+  state.SetLabel(planned_kernels(o.device, o.fast_kernels, effective_isa(o.isa)));
   state.counters["audio_s"] = seconds;
   state.counters["realtime_x"] =
       benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -168,7 +168,7 @@ void run_stream(const StreamArgs& a) {
                        {"seed", std::to_string(plan.generation.seed)},
                        {"lookahead_samples", std::to_string(plan.lookahead_samples)},
                        {"hop_frames", std::to_string(plan.hop_frames)},
-                       {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
+                       {"kernels", planned_kernels(plan.generation.device, plan.generation.fast_kernels, plan.generation.kernel_isa)},
                        {a.text.empty() ? "audio" : "text", a.text.empty() ? a.audio : a.text}};
 
   // The same speech offline, with the same steps and seed, for the join comparison.
@@ -200,7 +200,7 @@ void run_stream(const StreamArgs& a) {
         {"hop_frames", plan.hop_frames},
         {"steps", plan.generation.steps},
         {"threads", plan.generation.threads},
-        {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
+        {"kernels", planned_kernels(plan.generation.device, plan.generation.fast_kernels, plan.generation.kernel_isa)},
         {"chunk_ms", a.chunk_ms},
         {"realtime", a.realtime}}},
       {"latency_setting_ms", latency_setting * 1000},

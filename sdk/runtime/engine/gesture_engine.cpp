@@ -28,7 +28,8 @@ Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepr
                   {"guidance_scale", std::to_string(plan.guidance_scale)},
                   {"seed", std::to_string(plan.seed)},
                   {"as_run", plan.as_run ? "true" : "false"},
-                  {"kernels", planned_kernels(plan.fast_kernels, plan.kernel_isa)}};
+                  {"device", compute_device_name(plan.device)},
+                  {"kernels", planned_kernels(plan.device, plan.fast_kernels, plan.kernel_isa)}};
   if (plan.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(plan.ddim_eta);
   // The last line of defence: every input was checked where it entered, so
   // NaN or absurd output is the model's fault, not the output file's.

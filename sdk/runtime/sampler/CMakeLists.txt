@@ -1,6 +1,7 @@
 c2g2_sources(c2g2_runtime TORCH
   ddim_sampler.cpp
   ddpm_sampler.cpp
+  device_noise_predictor.cpp
   fast_noise_predictor.cpp
   guided_denoiser.cpp
   reverse_step.cpp
@@ -15,7 +16,7 @@ c2g2_sources(c2g2_runtime TORCH
   kernels/thread_team.cpp
 )
 # The plan and the take's layout are torch-free.
-c2g2_sources(c2g2_runtime generation_plan.cpp isa_setting.cpp repaint_regions.cpp take_layout.cpp)
+c2g2_sources(c2g2_runtime compute_device.cpp generation_plan.cpp isa_setting.cpp repaint_regions.cpp take_layout.cpp)
 # The kernels include no torch headers (and the torch PCH is built without the
 # AVX2 / AVX-512 flags).
 set_source_files_properties(

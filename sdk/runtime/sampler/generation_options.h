@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/limits.h"
+#include "sampler/compute_device.h"
 #include "sampler/kernels/kernel_set.h"
 
 namespace c2g2 {
@@ -50,6 +51,8 @@ struct RunSettings {
   // The most the fused kernels may use (sampler/isa_setting.h); empty = what
   // the CPU has, capped by $C2G2_ISA.
   std::optional<sampler::kernels::Isa> isa;
+  // Where the noise predictor runs; CUDA needs a libtorch built with it.
+  ComputeDevice device = ComputeDevice::kCpu;
 };
 
 struct GenerationOptions : RunSettings {

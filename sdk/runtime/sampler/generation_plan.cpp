@@ -134,6 +134,7 @@ GenerationPlan plan_generation(const ModelPackManifest& manifest, bool has_speak
   plan.as_run = options.as_run;
   plan.fast_kernels = options.fast_kernels;
   plan.kernel_isa = effective_isa(options.isa);
+  plan.device = options.device;
   check_threads(options.threads);
   plan.threads = resolved_threads(options.threads);
   check_pin_radius(options.pin_radius);

@@ -24,6 +24,7 @@ struct GenerationPlan {
   bool fast_kernels = true;
   // The most the fused kernels may use: the run's cap, $C2G2_ISA and the CPU's.
   sampler::kernels::Isa kernel_isa = sampler::kernels::Isa::kAvx512;
+  ComputeDevice device = ComputeDevice::kCpu;  // whether it is available: SamplerRun
   int threads = 1;  // ≥ 1
   int64_t pin_radius = kDefaultPinRadius;
   int64_t take_frames = 0;

@@ -7,9 +7,10 @@
 namespace c2g2::sampler {
 
 GuidedDenoiser::GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                               FastNoisePredictor* fast)
-    : ldm_(ldm), guidance_(guidance_scale), batch_(context.size(0)), fast_(fast) {
+                               FastNoisePredictor* fast, const DeviceNoisePredictor* device)
+    : ldm_(ldm), guidance_(guidance_scale), batch_(context.size(0)), fast_(fast), device_(device) {
   doubled_context_ = torch::cat({ldm->null_context(batch_, context.size(1)), context});
+  if (device_) device_context_ = device_->to_device(doubled_context_);
   if (fast_) {
     const torch::Tensor c = doubled_context_.to(torch::kFloat).contiguous();
     fast_->prepare(c.data_ptr<float>(), 2 * batch_);
@@ -33,7 +34,8 @@ torch::Tensor GuidedDenoiser::operator()(const torch::Tensor& x_t, int64_t t, co
     return as_eps(eps, x_t, t);
   }
   torch::Tensor beta = torch::full({2 * batch_}, time_input, betas.options());
-  torch::Tensor out = ldm_->diffusion_net->net.ptr()->forward(torch::cat({x_t, x_t}), beta, doubled_context_);
+  torch::Tensor out = device_ ? device_->forward(torch::cat({x_t, x_t}), beta, device_context_)
+                              : ldm_->diffusion_net->net.ptr()->forward(torch::cat({x_t, x_t}), beta, doubled_context_);
   if (raw_out) *raw_out = out;
   torch::Tensor e_u = out.slice(0, 0, batch_), e_c = out.slice(0, batch_, 2 * batch_);
   return as_eps(e_u + guidance_ * (e_c - e_u), x_t, t);

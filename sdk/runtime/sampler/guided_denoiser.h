@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 
 #include "model/latent_diffusion.h"
+#include "sampler/device_noise_predictor.h"
 #include "sampler/fast_noise_predictor.h"
 
 namespace c2g2::sampler {
@@ -19,8 +20,9 @@ class GuidedDenoiser {
   // It is prepared for this context, so one predictor serves many windows in
   // turn (packing its weights costs milliseconds); the denoiser then must not
   // be called from two threads at once.
+  // With `device`, it runs on that device's copy of the network instead.
   GuidedDenoiser(const model::LatentDiffusion& ldm, torch::Tensor context, double guidance_scale,
-                 FastNoisePredictor* fast = nullptr);
+                 FastNoisePredictor* fast = nullptr, const DeviceNoisePredictor* device = nullptr);
 
   // Returns the guided ε for x_t at step t; `raw_out` (optional) receives the
   // 2B-batch network output [unconditional; conditional] (x0 or v for a
@@ -38,6 +40,8 @@ class GuidedDenoiser {
   double guidance_;
   int64_t batch_;
   FastNoisePredictor* fast_;
+  const DeviceNoisePredictor* device_;
+  torch::Tensor device_context_;  // doubled_context_ on device_
 };
 
 }  // namespace c2g2::sampler

@@ -27,8 +27,8 @@ const char* isa_name(Isa isa) {
   return "?";
 }
 
-const char* planned_kernels(bool fast_kernels, Isa isa) {
-  return fast_kernels && isa != Isa::kPortable ? isa_name(isa) : "libtorch";
+const char* planned_kernels(ComputeDevice device, bool fast_kernels, Isa isa) {
+  return device == ComputeDevice::kCpu && fast_kernels && isa != Isa::kPortable ? isa_name(isa) : "libtorch";
 }
 
 Isa effective_isa(std::optional<Isa> requested) {

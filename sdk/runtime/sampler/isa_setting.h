@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "sampler/compute_device.h"
 #include "sampler/kernels/kernel_set.h"
 
 namespace c2g2 {
@@ -19,9 +20,9 @@ std::optional<Isa> parse_isa(const std::string& text, const std::string& what);
 const char* isa_name(Isa isa);
 
 // What runs the noise predictor: the fused kernels' ISA ("avx512", "avx2"),
-// or "libtorch" (fused kernels off, or no vector set under the cap: the
-// portable kernels are slower than the modules).
-const char* planned_kernels(bool fast_kernels, Isa isa);
+// or "libtorch" (on a GPU, fused kernels off, or no vector set under the cap:
+// the portable kernels are slower than the modules).
+const char* planned_kernels(ComputeDevice device, bool fast_kernels, Isa isa);
 
 // The ISA the fused kernels use under `requested` (empty = no cap of the
 // run's own), $C2G2_ISA and the CPU; a bad $C2G2_ISA is refused naming it.

@@ -21,7 +21,7 @@ namespace {
 
 std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& pack, const GenerationPlan& plan) {
   // The portable kernels are slower than the libtorch modules: only a vector set is worth it.
-  if (!plan.fast_kernels || kernels::select_kernels(plan.kernel_isa).isa == kernels::Isa::kPortable) return nullptr;
+  if (plan.device != ComputeDevice::kCpu || !plan.fast_kernels || kernels::select_kernels(plan.kernel_isa).isa == kernels::Isa::kPortable) return nullptr;
   try {
     return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net,
                                                 FastNoisePredictorOptions{plan.threads, plan.kernel_isa});
@@ -36,6 +36,9 @@ std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& 
 
 SamplerRun::SamplerRun(const model::ModelPack& pack, const GenerationPlan& plan)
     : pack_(pack), plan_(plan), fast_(make_fast_predictor(pack, plan)) {
+  require_compute_device(plan.device, "device");
+  if (plan.device == ComputeDevice::kCuda)
+    device_ = std::make_unique<DeviceNoisePredictor>(*pack.ldm->diffusion_net->net, pack.dims, torch::Device(torch::kCUDA));
   if (plan.sampler == SamplerKind::kDdpm && plan.steps != pack.ldm.ptr()->diffusion_net->var_sched->num_steps)
     respaced_ = model::VarianceSchedule(plan.steps, pack.manifest.beta_1, pack.manifest.beta_T);
 }
@@ -53,7 +56,7 @@ torch::Tensor sample_window_latent(const SamplerRun& run, const torch::Tensor& w
   const GenerationPlan& plan = run.plan();
   const auto& d = pack.dims;
   GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, plan.as_run), plan.guidance_scale,
-                          run.fast_predictor());
+                          run.fast_predictor(), run.device_predictor());
   const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
   if (plan.sampler == SamplerKind::kDdim)
     return sample_ddim(denoiser, run.schedule(), shape, plan.steps, plan.ddim_eta, noise, repaint, hooks);

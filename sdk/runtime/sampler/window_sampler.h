@@ -11,6 +11,7 @@
 #include "model/model_pack.h"
 #include "model/noise_source.h"
 #include "sampler/ddpm_sampler.h"
+#include "sampler/device_noise_predictor.h"
 #include "sampler/fast_noise_predictor.h"
 #include "sampler/generation_plan.h"
 #include "sampler/step_observer.h"
@@ -27,6 +28,7 @@ torch::Tensor window_context(const model::ModelPack& pack, const torch::Tensor& 
                              bool as_run);
 
 // What a run builds once from its plan and reuses for every window: the
+// noise predictor's copy on the plan's GPU, or else the
 // fused noise predictor (null when the libtorch modules are to be used:
 // fast_kernels off, or no AVX2 or AVX-512 set within the plan's kernel_isa on
 // this CPU, where the portable kernels would be slower than libtorch) and, for DDPM with a step count other than
@@ -39,12 +41,14 @@ class SamplerRun {
   const model::ModelPack& pack() const { return pack_; }
   const GenerationPlan& plan() const { return plan_; }
   FastNoisePredictor* fast_predictor() const { return fast_.get(); }
+  const DeviceNoisePredictor* device_predictor() const { return device_.get(); }
   const model::VarianceScheduleImpl& schedule() const;
 
  private:
   const model::ModelPack& pack_;
   const GenerationPlan& plan_;
   std::unique_ptr<FastNoisePredictor> fast_;
+  std::unique_ptr<DeviceNoisePredictor> device_;  // the plan's GPU, or null
   model::VarianceSchedule respaced_{nullptr};
 };
 

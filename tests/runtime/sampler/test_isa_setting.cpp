@@ -77,10 +77,11 @@ TEST(IsaSetting, TheRunsCapAndTheEnvironmentOnlyLowerWhatTheCpuRuns) {
 }
 
 TEST(IsaSetting, NamesWhatRunsTheNoisePredictor) {
-  EXPECT_STREQ(planned_kernels(true, Isa::kAvx512), "avx512");
-  EXPECT_STREQ(planned_kernels(true, Isa::kAvx2), "avx2");
-  EXPECT_STREQ(planned_kernels(true, Isa::kPortable), "libtorch");
-  EXPECT_STREQ(planned_kernels(false, Isa::kAvx512), "libtorch");
+  EXPECT_STREQ(planned_kernels(ComputeDevice::kCpu, true, Isa::kAvx512), "avx512");
+  EXPECT_STREQ(planned_kernels(ComputeDevice::kCpu, true, Isa::kAvx2), "avx2");
+  EXPECT_STREQ(planned_kernels(ComputeDevice::kCpu, true, Isa::kPortable), "libtorch");
+  EXPECT_STREQ(planned_kernels(ComputeDevice::kCpu, false, Isa::kAvx512), "libtorch");
+  EXPECT_STREQ(planned_kernels(ComputeDevice::kCuda, true, Isa::kAvx512), "libtorch");  // the module, on the GPU
 }
 
 }  // namespace
