@@ -8,11 +8,8 @@ target_link_libraries(bench_training_step PRIVATE c2g2_offline c2g2_torch benchm
 add_executable(bench_stream bench_stream.cpp)
 target_link_libraries(bench_stream PRIVATE c2g2_runtime c2g2_torch benchmark::benchmark)
 target_compile_definitions(bench_stream PRIVATE C2G2_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
-# oneDNN against the fused predictor's own GEMM kernels (libdnnl-dev). Found by
-# hand: Debian's dnnl-config.cmake insists on OpenCL, which the CPU engine does not use.
-find_path(C2G2_DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.hpp)
-find_library(C2G2_DNNL_LIBRARY dnnl)
-if(C2G2_DNNL_INCLUDE_DIR AND C2G2_DNNL_LIBRARY)
+# oneDNN against the fused predictor's own GEMM kernels (libdnnl-dev).
+if(C2G2_WITH_ONEDNN)
   add_executable(bench_gemm bench_gemm.cpp)
   target_include_directories(bench_gemm PRIVATE ${C2G2_DNNL_INCLUDE_DIR})
   target_link_libraries(bench_gemm PRIVATE c2g2_runtime ${C2G2_DNNL_LIBRARY} benchmark::benchmark)

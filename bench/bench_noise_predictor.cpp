@@ -1,6 +1,7 @@
 // Noise-predictor cost per sampler step, libtorch module against
 // FastNoisePredictor (each kernel set this CPU runs: the `isa` argument caps
-// it), for 1 and 2 threads: a plain ε call (batch 1, 34 rows) and the guided
+// it; its GEMMs in the hand kernels, in oneDNN float32 or in oneDNN bfloat16:
+// the `engine` argument), for 1 and 2 threads: a plain ε call (batch 1, 34 rows) and the guided
 // step the samplers make (batch 1 doubled to 2, through GuidedDenoiser), plus
 // whole DDIM-50 and DDPM-500 windows. The weights are random: the cost does
 // not depend on their values.
@@ -21,14 +22,17 @@
 #include "sampler/fast_noise_predictor.h"
 #include "sampler/guided_denoiser.h"
 #include "sampler/kernels/kernel_set.h"
+#include "sampler/kernels/onednn_gemm.h"
 
 namespace c2g2 {
 namespace {
 
 constexpr double kGuidance = 1.15;
 
-enum Engine { kLibtorch = 0, kFast = 1 };
+// kFast: the hand kernels' GEMMs; kOnednn, kBf16: oneDNN's, fp32 or bf16.
+enum Engine { kLibtorch = 0, kFast = 1, kOnednn = 2, kBf16 = 3 };
 using sampler::kernels::Isa;
+using sampler::kernels::Precision;
 
 struct Setup {
   model::LatentDiffusion ldm{model::ModelDims::ted_expressive()};
@@ -52,10 +56,13 @@ bool kernel_cap(benchmark::State& state, int arg, Isa* cap) {
   return false;
 }
 
-// "fast (avx512), guided step ..., 2 threads", and the thread count as a counter.
-void label(benchmark::State& state, const std::string& what, int64_t engine, int threads, Isa cap) {
-  const std::string name =
-      engine == kFast ? std::string("fast (") + sampler::kernels::select_kernels(cap).name + ")" : "libtorch";
+// "fast (avx512, onednn bf16), guided step ..., 2 threads", and the thread count as a counter.
+void label(benchmark::State& state, const std::string& what, int64_t engine, int threads, Isa cap,
+           const sampler::FastNoisePredictor* fast) {
+  std::string name = "libtorch";
+  if (fast)
+    name = std::string("fast (") + fast->kernel_name() + ", " + (fast->uses_onednn() ? "onednn " : "hand ") +
+           (fast->precision() == Precision::kBf16 ? "bf16" : "fp32") + ")";
   state.SetLabel(name + ", " + what + ", " + std::to_string(threads) + " thread" + (threads > 1 ? "s" : ""));
   state.counters["threads"] = threads;
 }
@@ -63,11 +70,22 @@ void label(benchmark::State& state, const std::string& what, int64_t engine, int
 // The fused predictor for `engine`, or null for the libtorch module.
 std::unique_ptr<sampler::FastNoisePredictor> fused_predictor(int64_t engine, int threads, Isa cap,
                                                              const model::NoisePredictorImpl& net) {
-  if (engine != kFast) return nullptr;
+  if (engine == kLibtorch) return nullptr;
   sampler::FastNoisePredictorOptions o;
   o.threads = threads;
   o.isa = cap;
+  o.onednn = engine == kOnednn;
+  o.precision = engine == kBf16 ? Precision::kBf16 : Precision::kFp32;
   return std::make_unique<sampler::FastNoisePredictor>(net, o);
+}
+
+// False, with the row skipped, where oneDNN does not run the row's engine here
+// (it would fall back under the wrong name).
+bool engine_runs(benchmark::State& state, int64_t engine, Isa cap) {
+  if (engine == kLibtorch || engine == kFast) return true;
+  if (sampler::kernels::onednn_runs(cap, engine == kBf16 ? Precision::kBf16 : Precision::kFp32)) return true;
+  state.SkipWithError("oneDNN does not run this precision under this cap here");
+  return false;
 }
 
 // Plain ε, batch 1. Args: engine, threads, isa.
@@ -76,11 +94,11 @@ void BM_Eps(benchmark::State& state) {
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
   Isa cap;
-  if (!kernel_cap(state, 2, &cap)) return;
+  if (!kernel_cap(state, 2, &cap) || !engine_runs(state, engine, cap)) return;
   at::set_num_threads(threads);
   Setup& s = setup();
   model::NoisePredictorImpl& net = *s.ldm->diffusion_net->net;
-  if (engine == kFast) {
+  if (engine != kLibtorch) {
     const auto fast = fused_predictor(engine, threads, cap, net);
     fast->prepare(s.context.data_ptr<float>(), 1);
     torch::Tensor out = torch::empty_like(s.x_t);
@@ -88,10 +106,10 @@ void BM_Eps(benchmark::State& state) {
       fast->eps(s.x_t.data_ptr<float>(), s.beta.data_ptr<float>(), out.data_ptr<float>());
       benchmark::DoNotOptimize(out.data_ptr<float>());
     }
-    label(state, "eps batch 1", engine, threads, cap);
+    label(state, "eps batch 1", engine, threads, cap, fast.get());
   } else {
     for (auto _ : state) benchmark::DoNotOptimize(net.forward(s.x_t, s.beta, s.context));
-    label(state, "eps batch 1", engine, threads, cap);
+    label(state, "eps batch 1", engine, threads, cap, nullptr);
   }
 }
 
@@ -101,14 +119,18 @@ void BM_GuidedStep(benchmark::State& state) {
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
   Isa cap;
-  if (!kernel_cap(state, 2, &cap)) return;
+  if (!kernel_cap(state, 2, &cap) || !engine_runs(state, engine, cap)) return;
   at::set_num_threads(threads);
   Setup& s = setup();
   const auto fast = fused_predictor(engine, threads, cap, *s.ldm->diffusion_net->net);
   sampler::GuidedDenoiser denoiser(s.ldm, s.context, kGuidance, fast.get());
   const torch::Tensor& betas = s.ldm->diffusion_net->var_sched->betas;
   for (auto _ : state) benchmark::DoNotOptimize(denoiser(s.x_t, 250, betas));
-  label(state, "guided step batch 1 (2 samples)", engine, threads, cap);
+  label(state, "guided step batch 1 (2 samples)", engine, threads, cap, fast.get());
+  // The step's arithmetic (GEMMs and attention, both samples) over its time.
+  if (fast)
+    state.counters["GFLOP/s"] = benchmark::Counter(fast->flops(2) * static_cast<double>(state.iterations()),
+                                                   benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 
 // A whole window: DDIM over 50 steps (args engine, threads, isa) or DDPM over
@@ -119,7 +141,7 @@ void BM_Window(benchmark::State& state) {
   const int64_t engine = state.range(0);
   const int threads = static_cast<int>(state.range(1));
   Isa cap;
-  if (!kernel_cap(state, 2, &cap)) return;
+  if (!kernel_cap(state, 2, &cap) || !engine_runs(state, engine, cap)) return;
   const int64_t ddpm_steps = state.range(3);
   at::set_num_threads(threads);
   Setup& s = setup();
@@ -133,7 +155,8 @@ void BM_Window(benchmark::State& state) {
     benchmark::DoNotOptimize(x0.data_ptr<float>());
   }
   const int64_t steps = ddpm_steps ? ddpm_steps : 50;
-  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads, cap);
+  label(state, (ddpm_steps ? "DDPM-" : "DDIM-") + std::to_string(steps) + " window", engine, threads, cap,
+        fast.get());
   state.counters["per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsIterationInvariantRate |
                                                                                  benchmark::Counter::kInvert);
 }
@@ -142,7 +165,8 @@ void BM_Window(benchmark::State& state) {
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
 // The libtorch rows (isa 2, unused), then the fused ones for every cap in
-// `isas`; `extra` is appended to each row's arguments.
+// `isas` (the hand kernels, oneDNN fp32 and oneDNN bf16; the portable set has
+// only the first); `extra` is appended to each row's arguments.
 void engine_rows(benchmark::internal::Benchmark* b, std::vector<Isa> isas, std::vector<int64_t> extra) {
   auto row = [&](int64_t engine, int64_t threads, Isa isa) {
     std::vector<int64_t> args{engine, threads, static_cast<int64_t>(isa)};
@@ -151,7 +175,9 @@ void engine_rows(benchmark::internal::Benchmark* b, std::vector<Isa> isas, std::
   };
   for (int64_t threads : {1, 2}) row(kLibtorch, threads, Isa::kAvx512);
   for (Isa isa : isas)
-    for (int64_t threads : {1, 2}) row(kFast, threads, isa);
+    for (int64_t engine : {kFast, kOnednn, kBf16})
+      if (engine == kFast || isa != Isa::kPortable)
+        for (int64_t threads : {1, 2}) row(engine, threads, isa);
 }
 void every_set(benchmark::internal::Benchmark* b) {
   engine_rows(b, {Isa::kPortable, Isa::kAvx2, Isa::kAvx512}, {});
@@ -162,13 +188,13 @@ void every_set_ddim(benchmark::internal::Benchmark* b) {
 // DDPM-500 windows with the portable kernels would take minutes.
 void vector_sets_ddpm(benchmark::internal::Benchmark* b) { engine_rows(b, {Isa::kAvx2, Isa::kAvx512}, {500}); }
 
-BENCHMARK(BM_Eps)->ArgNames({"fast", "threads", "isa"})->Apply(every_set)
+BENCHMARK(BM_Eps)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_GuidedStep)->ArgNames({"fast", "threads", "isa"})->Apply(every_set)
+BENCHMARK(BM_GuidedStep)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "isa", "ddpm"})->Apply(every_set_ddim)
+BENCHMARK(BM_Window)->ArgNames({"engine", "threads", "isa", "ddpm"})->Apply(every_set_ddim)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ComputeStatistics("min", fastest);
-BENCHMARK(BM_Window)->ArgNames({"fast", "threads", "isa", "ddpm"})->Apply(vector_sets_ddpm)
+BENCHMARK(BM_Window)->ArgNames({"engine", "threads", "isa", "ddpm"})->Apply(vector_sets_ddpm)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ComputeStatistics("min", fastest);
 
 }  // namespace

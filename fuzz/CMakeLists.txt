@@ -57,7 +57,10 @@ add_library(c2g2_fuzz_readers STATIC
   ${runtime}/audio/waveform.cpp
   ${runtime}/sampler/generation_plan.cpp
   ${runtime}/sampler/isa_setting.cpp
+  ${runtime}/sampler/precision_setting.cpp
   ${runtime}/sampler/kernels/kernel_set.cpp
+  # Without C2G2_ONEDNN: the readers never run oneDNN.
+  ${runtime}/sampler/kernels/onednn_gemm.cpp
   ${runtime}/sampler/kernels/portable_kernels.cpp
   ${offline}/dataset/clip_dataset.cpp
   ${offline}/dataset/mean_dir_vec.cpp

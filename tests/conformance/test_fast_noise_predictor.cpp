@@ -1,10 +1,12 @@
 // The fast noise predictor against the official tensors and against the
 // libtorch module: its kernels against float64 references, ε (conditional,
 // unconditional, guided), random models and batches, thread counts, the
-// instruction-set cap, and the official 500-step loop run through it.
+// instruction-set cap, and the official 500-step loop run through it; and
+// the oneDNN GEMMs: float32 against the module, bfloat16 against float32.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "sampler/kernels/aligned_buffer.h"
 #include "sampler/generation_plan.h"
 #include "sampler/kernels/kernel_set.h"
+#include "sampler/kernels/onednn_gemm.h"
 #include "sampler/window_sampler.h"
 #include "test_paths.h"
 
@@ -301,6 +304,116 @@ TEST(FastNoisePredictorVsModule, RejectsMisuse) {
 
 // The official 50-step, 500-step and repaint loops through the fused path are
 // in test_sampler_conformance.cpp (SamplerConformanceBothPaths/fused).
+
+// ------------------------------------------- oneDNN: float32 and bfloat16
+
+namespace bf16 {
+
+using sampler::kernels::Precision;
+
+FastNoisePredictorOptions onednn_options(Precision precision, Isa isa = Isa::kAvx512, int threads = 0) {
+  FastNoisePredictorOptions o;
+  o.threads = threads;
+  o.isa = isa;
+  o.precision = precision;
+  o.onednn = true;
+  return o;
+}
+
+// The largest |a − b| over the largest |b|: the error against the output's scale.
+double relative_error(const torch::Tensor& a, const torch::Tensor& b) {
+  return ((a - b).abs().max() / b.abs().max()).item<double>();
+}
+
+}  // namespace bf16
+
+TEST(FastNoisePredictorOnednn, Float32MatchesTheModule) {
+  using namespace bf16;
+  if (!sampler::kernels::onednn_runs(Isa::kAvx512, Precision::kFp32)) GTEST_SKIP() << "no oneDNN float32 here";
+  torch::NoGradGuard no_grad;
+  const ModelDims dims = ModelDims::ted_expressive();
+  model::NoisePredictor net = random_predictor(dims, 51);
+  for (int threads : {1, 2}) {
+    FastNoisePredictor fast(*net, onednn_options(Precision::kFp32, Isa::kAvx512, threads));
+    ASSERT_TRUE(fast.uses_onednn());
+    ASSERT_EQ(fast.precision(), Precision::kFp32);
+    for (int64_t batch : {1, 2}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + " batch " + std::to_string(batch));
+      const Inputs in = random_inputs(dims, batch);
+      EXPECT_TRUE(all_close(eps_of(fast, in.x_t, in.beta, in.context), net(in.x_t, in.beta, in.context), kTolerance,
+                            kTolerance));
+    }
+  }
+}
+
+// bf16 GEMMs (8-bit mantissas in, float32 sums out) against float32: ε of
+// random models at the official widths and of the official model, plain and
+// guided, against ε's largest value: 3.8e-3 measured on the official model
+// (AMD EPYC Zen 5, AVX-512 bf16; the random models' worst is printed), 3e-2 allowed.
+TEST(FastNoisePredictorBf16, EpsIsCloseToFloat32) {
+  using namespace bf16;
+  if (!sampler::kernels::onednn_runs(Isa::kAvx512, Precision::kBf16)) GTEST_SKIP() << "no bf16 GEMMs on this CPU";
+  torch::NoGradGuard no_grad;
+  constexpr double kBf16Tolerance = 3e-2;
+  const ModelDims dims = ModelDims::ted_expressive();
+  model::NoisePredictor net = random_predictor(dims, 61);
+  FastNoisePredictor exact(*net, FastNoisePredictorOptions{});
+  double worst = 0.0;
+  for (int threads : {1, 2, 3}) {
+    FastNoisePredictor fast(*net, onednn_options(Precision::kBf16, Isa::kAvx512, threads));
+    ASSERT_EQ(fast.precision(), Precision::kBf16);
+    ASSERT_TRUE(fast.uses_onednn());
+    for (int64_t batch : {1, 2}) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + " batch " + std::to_string(batch));
+      const Inputs in = random_inputs(dims, batch);
+      const torch::Tensor want = eps_of(exact, in.x_t, in.beta, in.context);
+      const torch::Tensor got = eps_of(fast, in.x_t, in.beta, in.context);
+      const double error = relative_error(got, want);
+      worst = std::max(worst, error);
+      EXPECT_LT(error, kBf16Tolerance);
+      EXPECT_GT(error, 0.0);  // the GEMMs did round to bf16
+      const torch::Tensor uncond = torch::randn({1, 1, dims.context_dim()}).expand_as(in.context);
+      EXPECT_LT(relative_error(guided_of(fast, in.x_t, in.beta, uncond, in.context).eps,
+                               guided_of(exact, in.x_t, in.beta, uncond, in.context).eps),
+                kBf16Tolerance);
+    }
+  }
+  std::printf("bf16 eps against float32, random models: %.3g of the largest value at worst\n", worst);
+}
+
+TEST(FastNoisePredictorBf16, OfficialEpsIsCloseToFloat32) {
+  using namespace bf16;
+  C2G2_GOLDEN_OR_SKIP(dir);
+  if (!sampler::kernels::onednn_runs(Isa::kAvx512, Precision::kBf16)) GTEST_SKIP() << "no bf16 GEMMs on this CPU";
+  torch::NoGradGuard no_grad;
+  const auto file = SafetensorsFile::open(dir + "/noise_predictor.safetensors");
+  const model::LatentDiffusion ldm = test::golden_model_pack(dir)->ldm;
+  const torch::Tensor x_t = golden(file, "input.x_t"), beta = golden(file, "input.beta");
+  const torch::Tensor context = golden(file, "output.context"), uncond = ldm->null_context(2, 34);
+  FastNoisePredictor fast(*ldm->diffusion_net->net, onednn_options(Precision::kBf16));
+  const double cond = relative_error(eps_of(fast, x_t, beta, context), golden(file, "output.eps_cond"));
+  const double guided = relative_error(guided_of(fast, x_t, beta, uncond, context).eps, golden(file, "output.eps_cfg"));
+  std::printf("bf16 eps against float32, official model: %.3g conditional, %.3g guided (of the largest value)\n",
+              cond, guided);
+  EXPECT_LT(cond, 3e-2);
+  EXPECT_LT(guided, 3e-2);
+}
+
+// Under a cap without bf16 (AVX2), or with oneDNN's ISA above the run's cap,
+// a bf16 request computes in float32: the same ε as the float32 predictor.
+TEST(FastNoisePredictorBf16, FallsBackToFloat32WhereItCannotRun) {
+  using namespace bf16;
+  const auto* avx2 = sampler::kernels::avx2_kernels();
+  if (!avx2) GTEST_SKIP() << "no AVX2 kernels here";
+  torch::NoGradGuard no_grad;
+  const ModelDims dims = ModelDims::ted_expressive();
+  model::NoisePredictor net = random_predictor(dims, 71);
+  FastNoisePredictor asked(*net, onednn_options(Precision::kBf16, Isa::kAvx2, 1));
+  EXPECT_EQ(asked.precision(), Precision::kFp32);
+  FastNoisePredictor plain(*net, options_for(*avx2, 1));
+  const Inputs in = random_inputs(dims, 1);
+  EXPECT_TRUE(torch::equal(eps_of(asked, in.x_t, in.beta, in.context), eps_of(plain, in.x_t, in.beta, in.context)));
+}
 
 }  // namespace
 }  // namespace c2g2

@@ -12,6 +12,8 @@
 #include "io/atomic_file.h"
 #include "io/output_location.h"
 #include "progress_bar.h"
+#include "sampler/precision_setting.h"
+#include "shared_options.h"
 
 namespace c2g2::cli {
 namespace {
@@ -25,6 +27,7 @@ struct EvalArgs {
   double eta = 0.0;
   uint64_t seed = 10;
   int threads = 0;
+  std::string precision;
   bool quiet = false;
 };
 
@@ -39,6 +42,7 @@ void run_eval(const EvalArgs& a) {
   options.generation.ddim_eta = a.eta;
   options.generation.seed = a.seed;
   options.generation.threads = a.threads;
+  options.generation.precision = parse_precision(a.precision, "--precision");
   options.seed = a.seed;
   options.seed_count = a.seeds;
   options.stream_lookaheads = a.stream_lookaheads;
@@ -87,6 +91,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(int64_t(1), kMaxSamplerSteps))
       ->needs(lookahead);
   cmd->add_option("--json", a->json, "Also write the report as JSON");
+  add_precision_option(*cmd, a->precision);
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::Range(1, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress bar");
   cmd->callback([a] { run_eval(*a); });

@@ -33,6 +33,7 @@ struct GenerateArgs {
   int64_t reference_frame = 0;
   int threads = 0;
   std::string isa;
+  std::string precision;
   bool real_length = false, as_run = false, quiet = false, joints = false, allow_outside_uris = false;
 };
 
@@ -105,7 +106,8 @@ void run_generate(const GenerateArgs& a) {
   // The speech's onsets go into an exported animation's markers.
   const Waveform heard = animate ? speech.waveform : Waveform{};
   session.set_speech(std::move(speech.waveform));
-  apply_sampler_settings(session, SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa});
+  apply_sampler_settings(session,
+                         SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa, a.precision});
   session.set_as_run(a.as_run);
   session.set_pin_radius(a.pin_radius);
   if (a.real_length) {
@@ -180,6 +182,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--pin-radius", a->pin_radius, "Frames on each side of a pin regenerated to lead into it (default 8)");
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)");
   add_isa_option(*cmd, a->isa);
+  add_precision_option(*cmd, a->precision);
   cmd->add_flag("--as-run", a->as_run,
                 "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");
   cmd->add_flag("--joints", a->joints, "Also store joint positions in the output");

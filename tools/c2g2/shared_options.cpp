@@ -31,6 +31,13 @@ void add_isa_option(CLI::App& cmd, std::string& isa) {
       ->check(CLI::IsMember({"native", "avx512", "avx2", "portable"}));
 }
 
+void add_precision_option(CLI::App& cmd, std::string& precision) {
+  cmd.add_option("--precision", precision,
+                 "What the fused kernels' GEMMs compute in: fp32 or bf16 (where the CPU has AVX-512 bf16 or AMX; "
+                 "float32 elsewhere); default: $C2G2_PRECISION, else fp32")
+      ->check(CLI::IsMember({"default", "fp32", "bf16"}));
+}
+
 std::string default_model_dir() {
   const char* env = std::getenv("C2G2_MODEL");
   return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);

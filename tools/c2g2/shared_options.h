@@ -20,6 +20,8 @@ void add_output_options(CLI::App& cmd, std::string& out, std::string& character,
 
 // --isa native|avx512|avx2|portable into `isa` (the word; parse_isa reads it).
 void add_isa_option(CLI::App& cmd, std::string& isa);
+// --precision fp32|bf16 into `precision` (the word; parse_precision reads it).
+void add_precision_option(CLI::App& cmd, std::string& precision);
 
 // $C2G2_MODEL, else the default model of the source tree this binary was built from.
 std::string default_model_dir();

@@ -19,6 +19,7 @@
 #include "core/percentile.h"
 #include "engine/gesture_engine.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 #include "io/atomic_file.h"
 #include "io/output_location.h"
 #include "motion/frame_steps.h"
@@ -44,6 +45,7 @@ struct StreamArgs {
   int64_t hop = 0, steps = 0;
   int chunk_ms = 20, threads = 1;
   std::string isa;
+  std::string precision;
   std::optional<uint64_t> seed;
   bool realtime = false, quiet = false, allow_outside_uris = false;
 };
@@ -122,6 +124,7 @@ void run_stream(const StreamArgs& a) {
   options.seed = a.seed;
   options.threads = a.threads;
   options.isa = parse_isa(a.isa, "--isa");
+  options.precision = parse_precision(a.precision, "--precision");
   options.history_seconds = std::min(kMaxStreamHistorySeconds, std::max(kDefaultStreamHistorySeconds, speech.duration_seconds() + 10));
   GestureStream stream(model, options);
 
@@ -169,6 +172,7 @@ void run_stream(const StreamArgs& a) {
                        {"lookahead_samples", std::to_string(plan.lookahead_samples)},
                        {"hop_frames", std::to_string(plan.hop_frames)},
                        {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
+                       {"precision", precision_name(plan.generation.precision)},
                        {a.text.empty() ? "audio" : "text", a.text.empty() ? a.audio : a.text}};
 
   // The same speech offline, with the same steps and seed, for the join comparison.
@@ -178,6 +182,7 @@ void run_stream(const StreamArgs& a) {
   offline.seed = plan.generation.seed;
   offline.threads = a.threads;
   offline.isa = options.isa;
+  offline.precision = options.precision;
   const Motion offline_motion = generate(*model, speech, offline).unit;
   const double offline_p99 =
       percentile(frame_step_degrees(offline_motion.dirs.data(), offline_motion.frames, pose_dim), 99);
@@ -201,6 +206,7 @@ void run_stream(const StreamArgs& a) {
         {"steps", plan.generation.steps},
         {"threads", plan.generation.threads},
         {"kernels", planned_kernels(plan.generation.fast_kernels, plan.generation.kernel_isa)},
+        {"precision", precision_name(plan.generation.precision)},
         {"chunk_ms", a.chunk_ms},
         {"realtime", a.realtime}}},
       {"latency_setting_ms", latency_setting * 1000},
@@ -251,6 +257,7 @@ void add_stream_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
   cmd->add_option("--threads", a->threads, "Compute threads of the stream (default 1)");
   add_isa_option(*cmd, a->isa);
+  add_precision_option(*cmd, a->precision);
   cmd->add_flag("-q,--quiet", a->quiet, "No summary or warnings");
   cmd->callback([a] { run_stream(*a); });
 }

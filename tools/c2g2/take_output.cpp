@@ -5,6 +5,7 @@
 #include "motion/motion_io.h"
 #include "pipeline/retarget_job.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 #include "shared_options.h"
 
 namespace c2g2::cli {
@@ -33,6 +34,7 @@ void apply_sampler_settings(GestureSession& session, const SamplerSettings& s) {
   session.set_seed(s.seed);
   session.set_threads(s.threads);
   session.set_isa(parse_isa(s.isa, "--isa"));
+  session.set_precision(parse_precision(s.precision, "--precision"));
 }
 
 bool TakeOutput::animates() const { return is_retarget_output(out); }

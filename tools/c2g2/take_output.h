@@ -24,6 +24,7 @@ struct SamplerSettings {
   std::optional<uint64_t> seed;
   int threads = 0;  // 0: all cores
   std::string isa;  // empty or "native": no cap of the run's own
+  std::string precision;  // empty or "default": $C2G2_PRECISION, else fp32
 };
 
 // Sets every one of them (an unset one back to the pack's default), so a

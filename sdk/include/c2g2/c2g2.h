@@ -294,6 +294,15 @@ typedef struct c2g2_session c2g2_session;
 #define C2G2_ISA_AVX2 2     /* AVX2 + FMA at most */
 #define C2G2_ISA_AVX512 3   /* AVX-512 at most */
 
+/* What the fused kernels' GEMMs compute in (c2g2_run_options.precision,
+ * c2g2_stream_options.precision, c2g2_session_set_precision). bf16 runs where
+ * the CPU has AVX-512 bf16 or AMX (and oneDNN, within the ISA cap); elsewhere
+ * the run computes in float32, and the motion's provenance 'precision' says
+ * which ran. */
+#define C2G2_PRECISION_DEFAULT 0 /* $C2G2_PRECISION (fp32 or bf16), else float32 */
+#define C2G2_PRECISION_FP32 1    /* float32 throughout */
+#define C2G2_PRECISION_BF16 2    /* bfloat16 GEMM inputs and weights, float32 accumulation and everything else */
+
 /* A seed meaning "the pack's sampler_defaults.seed". */
 #define C2G2_SEED_DEFAULT UINT64_MAX
 
@@ -323,6 +332,8 @@ typedef struct c2g2_run_options {
   int32_t fast_kernels;  /* the fused noise-predictor kernels (AVX2 or AVX-512) where available (default 1) */
   int64_t pin_radius;    /* frames on each side of a pin that are regenerated; 0 (default) = 8 */
   int32_t isa;           /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
+  int32_t precision;     /* C2G2_PRECISION_* (default C2G2_PRECISION_DEFAULT; the padding of a struct from
+                            before this field, zeroed by c2g2_run_options_init) */
 } c2g2_run_options;
 
 C2G2_API void c2g2_run_options_init(c2g2_run_options* options);
@@ -361,6 +372,14 @@ C2G2_API c2g2_status c2g2_session_set_isa(c2g2_session* session, int32_t isa);
  * on this CPU with $C2G2_ISA applied: C2G2_ISA_AVX512, C2G2_ISA_AVX2 or
  * C2G2_ISA_PORTABLE. */
 C2G2_API c2g2_status c2g2_kernel_isa(int32_t isa, int32_t* out_isa);
+/* What the fused kernels' GEMMs compute in for this session's runs:
+ * C2G2_PRECISION_DEFAULT ($C2G2_PRECISION, else fp32), C2G2_PRECISION_FP32 or
+ * C2G2_PRECISION_BF16 (float32 where the CPU has no bf16). */
+C2G2_API c2g2_status c2g2_session_set_precision(c2g2_session* session, int32_t precision);
+/* The precision a run asking for `precision` (a C2G2_PRECISION_*) computes in
+ * on this CPU, $C2G2_PRECISION and $C2G2_ISA applied: C2G2_PRECISION_FP32 or
+ * C2G2_PRECISION_BF16. */
+C2G2_API c2g2_status c2g2_kernel_precision(int32_t precision, int32_t* out_precision);
 /* seed_frame_count × pose_dim unit direction vectors seeding the take;
  * count 0 (dirs may be NULL) restores the dataset mean pose. */
 C2G2_API c2g2_status c2g2_session_set_seed_poses(c2g2_session* session, const float* dirs, size_t count);
@@ -492,6 +511,8 @@ typedef struct c2g2_stream_options {
   double history_seconds;   /* poses stay readable this long: 3 .. 86400; 0 (default) = 60 */
   int64_t keyframe_radius;  /* frames on each side of a keyframe that lead into it: 1 .. 60; 0 (default) = 8 */
   int32_t isa;              /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
+  int32_t precision;        /* C2G2_PRECISION_* (default C2G2_PRECISION_DEFAULT; the padding of a struct from
+                               before this field, zeroed by c2g2_stream_options_init) */
 } c2g2_stream_options;
 C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
 

@@ -207,6 +207,7 @@ std::vector<StreamedRowPlan> plan_streamed_rows(const ModelPackManifest& manifes
     s.ddim_eta = o.generation.ddim_eta;
     s.guidance_scale = o.generation.guidance_scale;
     s.fast_kernels = o.generation.fast_kernels;
+    s.precision = o.generation.precision;
     StreamPlan plan;
     try {
       plan = plan_stream(manifest, s);

@@ -66,6 +66,7 @@ RunSettings run_settings_from(const c2g2_run_options& given) {
   s.as_run = o.as_run != 0;
   s.fast_kernels = o.fast_kernels != 0;
   s.isa = isa_from(o.isa, "options->isa");
+  s.precision = precision_from(o.precision, "options->precision");
   s.pin_radius = o.pin_radius == 0 ? kDefaultPinRadius : o.pin_radius;
   return s;
 }
@@ -191,6 +192,12 @@ C2G2_API c2g2_status c2g2_session_set_fast_kernels(c2g2_session* session, int32_
 C2G2_API c2g2_status c2g2_session_set_isa(c2g2_session* session, int32_t isa) {
   return guarded("c2g2_session_set_isa", [&] {
     require_handle(session, "session")->session.set_isa(isa_from(isa, "isa"));
+  });
+}
+
+C2G2_API c2g2_status c2g2_session_set_precision(c2g2_session* session, int32_t precision) {
+  return guarded("c2g2_session_set_precision", [&] {
+    require_handle(session, "session")->session.set_precision(precision_from(precision, "precision"));
   });
 }
 

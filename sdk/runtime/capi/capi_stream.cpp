@@ -40,6 +40,7 @@ StreamOptions stream_options_from(const c2g2_stream_options& o) {
   if (o.seed != C2G2_SEED_DEFAULT) s.seed = o.seed;
   s.fast_kernels = o.fast_kernels != 0;
   s.isa = isa_from(o.isa, "options->isa");
+  s.precision = precision_from(o.precision, "options->precision");
   s.history_seconds = o.history_seconds == 0.0 ? kDefaultStreamHistorySeconds : o.history_seconds;
   s.keyframe_radius = o.keyframe_radius == 0 ? kDefaultPinRadius : o.keyframe_radius;
   return s;

@@ -7,6 +7,7 @@
 #include "model/model_pack.h"
 #include "sampler/compute_threads_scope.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 #include "sampler/take_generator.h"
 
 namespace c2g2 {
@@ -28,7 +29,8 @@ Motion to_motion(const GestureModel& model, const torch::Tensor& frames, DirRepr
                   {"guidance_scale", std::to_string(plan.guidance_scale)},
                   {"seed", std::to_string(plan.seed)},
                   {"as_run", plan.as_run ? "true" : "false"},
-                  {"kernels", planned_kernels(plan.fast_kernels, plan.kernel_isa)}};
+                  {"kernels", planned_kernels(plan.fast_kernels, plan.kernel_isa)},
+                  {"precision", precision_name(plan.precision)}};
   if (plan.sampler == SamplerKind::kDdim) m.provenance["ddim_eta"] = std::to_string(plan.ddim_eta);
   // The last line of defence: every input was checked where it entered, so
   // NaN or absurd output is the model's fault, not the output file's.

@@ -80,6 +80,9 @@ void GestureSession::set_as_run(bool as_run) { options_.as_run = as_run; }
 
 void GestureSession::set_fast_kernels(bool enabled) { options_.fast_kernels = enabled; }
 void GestureSession::set_isa(std::optional<sampler::kernels::Isa> isa) { options_.isa = isa; }
+void GestureSession::set_precision(std::optional<sampler::kernels::Precision> precision) {
+  options_.precision = precision;
+}
 
 void GestureSession::set_pin_radius(int64_t radius) {
   check_pin_radius(radius);

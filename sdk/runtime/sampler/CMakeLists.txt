@@ -10,18 +10,29 @@ c2g2_sources(c2g2_runtime TORCH
   rolling_window.cpp
   kernels/aligned_buffer.cpp
   kernels/kernel_set.cpp
+  kernels/onednn_gemm.cpp
   kernels/packed_linear.cpp
   kernels/portable_kernels.cpp
   kernels/thread_team.cpp
 )
 # The plan and the take's layout are torch-free.
-c2g2_sources(c2g2_runtime generation_plan.cpp isa_setting.cpp repaint_regions.cpp take_layout.cpp)
+c2g2_sources(c2g2_runtime generation_plan.cpp isa_setting.cpp precision_setting.cpp repaint_regions.cpp take_layout.cpp)
 # The kernels include no torch headers (and the torch PCH is built without the
 # AVX2 / AVX-512 flags).
 set_source_files_properties(
-  kernels/aligned_buffer.cpp kernels/kernel_set.cpp kernels/packed_linear.cpp
+  kernels/aligned_buffer.cpp kernels/kernel_set.cpp kernels/onednn_gemm.cpp kernels/packed_linear.cpp
   kernels/portable_kernels.cpp kernels/thread_team.cpp
   TARGET_DIRECTORY c2g2_runtime PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# oneDNN stays private to the runtime (and so to libc2g2.so).
+if(C2G2_WITH_ONEDNN)
+  set_source_files_properties(kernels/onednn_gemm.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
+    COMPILE_DEFINITIONS C2G2_ONEDNN)
+  if(NOT C2G2_DNNL_INCLUDE_DIR STREQUAL "/usr/include")  # -I/usr/include would break #include_next
+    set_source_files_properties(kernels/onednn_gemm.cpp TARGET_DIRECTORY c2g2_runtime PROPERTIES
+      INCLUDE_DIRECTORIES ${C2G2_DNNL_INCLUDE_DIR})
+  endif()
+  target_link_libraries(c2g2_runtime PRIVATE ${C2G2_DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
+endif()
 # Only avx2_kernels.cpp is compiled for AVX2 + FMA and only avx512_kernels.cpp
 # for AVX-512F (exactly what kernel_set.cpp checks the CPU for before
 # selecting either), so the library runs on any x86-64.

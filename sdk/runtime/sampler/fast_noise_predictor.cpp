@@ -55,6 +55,15 @@ AlignedFloats copy_floats(const torch::Tensor& t) {
 FastNoisePredictor::FastNoisePredictor(const model::NoisePredictorImpl& net, const FastNoisePredictorOptions& options)
     : kernels_(kernels::select_kernels(options.isa)),
       team_(resolved_threads(options.threads)) {
+  sites_.resize(team_.size());
+  using kernels::Precision;
+  if (options.precision == Precision::kBf16 && kernels::onednn_runs(kernels_.isa, Precision::kBf16)) {
+    precision_ = Precision::kBf16;
+    onednn_ = true;
+  } else {
+    onednn_ = options.onednn && kernels::onednn_runs(kernels_.isa, Precision::kFp32);
+  }
+  hand_gelu_ = precision_ == Precision::kFp32 && kernels_.isa == kernels::Isa::kAvx2;
   auto norm = [](const torch::nn::LayerNorm& ln) {
     return Norm{copy_floats(ln->weight), copy_floats(ln->bias), static_cast<float>(ln->options.eps())};
   };
@@ -152,6 +161,16 @@ void FastNoisePredictor::prepare(const float* context, int64_t samples) {
   }
 }
 
+double FastNoisePredictor::flops(int64_t samples) const {
+  const double rows = static_cast<double>(samples * frames_);
+  auto linear = [rows](const PackedLinear& w) { return 2.0 * rows * w.in * w.out; };
+  double total = linear(in_latent_) + linear(head_first_) + linear(head_second_);
+  for (const Block& b : blocks_)
+    total += linear(b.qkv) + linear(b.proj) + linear(b.fc1) + linear(b.fc2) +
+             4.0 * rows * frames_ * width_;  // q·kᵀ and its product with v, every head
+  return total;
+}
+
 void FastNoisePredictor::eps(const float* x_t, const float* beta, float* out) {
   if (samples_ == 0) fail(ErrorCode::kInvalidArgument, "fast noise predictor: eps() before prepare()");
   std::copy(beta, beta + samples_, beta_.begin());
@@ -171,6 +190,30 @@ void FastNoisePredictor::guided_eps(const float* x_t, const float* beta, float g
   const float* e_u = raw;
   const float* e_c = raw + n;
   for (int64_t i = 0; i < n; ++i) eps_out[i] = e_u[i] + guidance * (e_c[i] - e_u[i]);
+}
+
+const kernels::OnednnWeights& FastNoisePredictor::onednn_weights(const PackedLinear& w, int64_t panel_begin,
+                                                                  int64_t panel_end, int64_t rows) {
+  std::lock_guard<std::mutex> lock(onednn_mutex_);
+  auto& slot = onednn_weights_[{&w, panel_begin, panel_end}];
+  if (!slot) slot = std::make_unique<kernels::OnednnWeights>(w, panel_begin, panel_end, rows, precision_);
+  return *slot;
+}
+
+void FastNoisePredictor::gemm(int thread, const float* a, int64_t lda, int64_t rows, const PackedLinear& w,
+                              int64_t panel_begin, int64_t panel_end, float* c, int64_t ldc, Epilogue epilogue) {
+  if (panel_begin >= panel_end) return;
+  if (!onednn_ || (hand_gelu_ && epilogue == Epilogue::kGelu)) {
+    kernels_.gemm(a, lda, rows, w, panel_begin, panel_end, c, ldc, epilogue);
+    return;
+  }
+  Sites& sites = sites_[thread];
+  if (sites.next == sites.gemms.size())
+    sites.gemms.emplace_back(onednn_weights(w, panel_begin, panel_end, rows), rows, lda, ldc, epilogue);
+  else if (!sites.gemms[sites.next].fits(w, panel_begin, panel_end, rows, lda, ldc, epilogue))
+    sites.gemms[sites.next] =
+        kernels::OnednnGemm(onednn_weights(w, panel_begin, panel_end, rows), rows, lda, ldc, epilogue);
+  sites.gemms[sites.next++].run(a, c + panel_begin * kPanel);
 }
 
 void FastNoisePredictor::forward(const Pass& pass) {
@@ -194,6 +237,7 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
   const Range heads = split(heads_, members_, member);
   const int64_t panels_per_head = head_dim_ / kPanel, width_panels = width_ / kPanel;
   kernels::SpinBarrier& barrier = *barriers_[group];
+  sites_[thread].next = 0;
 
   float* x = x_ + first_row * width_;
   float* normed = normed_ + thread * samples_ * frames_ * width_;
@@ -214,7 +258,7 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
       for (int64_t n = in_cols.begin * kPanel; n < in_cols.end * kPanel; ++n)
         out[n] = ctx[n] + (b * wt[n] + sin_b * wt[width_ + n] + cos_b * wt[2 * width_ + n]);
     }
-    kernels_.gemm(pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
+    gemm(thread, pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
                   in_cols.begin, in_cols.end, x_ + s * frames_ * width_, width_, Epilogue::kAccumulate);
   }
   barrier.arrive_and_wait();
@@ -229,9 +273,12 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
     const Block& block = blocks_[i];
     // Attention: this member's heads, from q/k/v columns it computes itself.
     layer_norm(block.norm1, x, rows, normed);
-    for (int64_t part = 0; part < 3; ++part)
-      kernels_.gemm(normed, width_, rows, block.qkv, part * width_panels + heads.begin * panels_per_head,
-                    part * width_panels + heads.end * panels_per_head, qkv, 3 * width_, Epilogue::kStore);
+    if (members_ == 1)  // all of q, k and v in one GEMM
+      gemm(thread, normed, width_, rows, block.qkv, 0, block.qkv.panel_count(), qkv, 3 * width_, Epilogue::kStore);
+    else
+      for (int64_t part = 0; part < 3; ++part)
+        gemm(thread, normed, width_, rows, block.qkv, part * width_panels + heads.begin * panels_per_head,
+             part * width_panels + heads.end * panels_per_head, qkv, 3 * width_, Epilogue::kStore);
     for (int64_t s = 0; s < samples.end - samples.begin; ++s)
       for (int64_t h = heads.begin; h < heads.end; ++h) {
         const float* q = qkv + s * frames_ * 3 * width_ + h * head_dim_;
@@ -240,25 +287,25 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
       }
     barrier.arrive_and_wait();
     const Range proj = columns(block.proj);
-    kernels_.gemm(attended, width_, rows, block.proj, proj.begin, proj.end, x, width_, Epilogue::kAccumulate);
+    gemm(thread, attended, width_, rows, block.proj, proj.begin, proj.end, x, width_, Epilogue::kAccumulate);
     barrier.arrive_and_wait();
 
     layer_norm(block.norm2, x, rows, normed);
     const Range fc1 = columns(block.fc1);
-    kernels_.gemm(normed, width_, rows, block.fc1, fc1.begin, fc1.end, mlp, mlp_width_, Epilogue::kGelu);
+    gemm(thread, normed, width_, rows, block.fc1, fc1.begin, fc1.end, mlp, mlp_width_, Epilogue::kGelu);
     barrier.arrive_and_wait();
     const Range fc2 = columns(block.fc2);
-    kernels_.gemm(mlp, mlp_width_, rows, block.fc2, fc2.begin, fc2.end, x, width_, Epilogue::kAccumulate);
+    gemm(thread, mlp, mlp_width_, rows, block.fc2, fc2.begin, fc2.end, x, width_, Epilogue::kAccumulate);
     barrier.arrive_and_wait();
   }
 
   // Head: LN → Linear → (identity) → Linear.
   layer_norm(final_norm_, x, rows, normed);
   const Range first = columns(head_first_);
-  kernels_.gemm(normed, width_, rows, head_first_, first.begin, first.end, head_mid, head_width_, Epilogue::kStore);
+  gemm(thread, normed, width_, rows, head_first_, first.begin, first.end, head_mid, head_width_, Epilogue::kStore);
   barrier.arrive_and_wait();
   const Range second = columns(head_second_);
-  kernels_.gemm(head_mid, head_width_, rows, head_second_, second.begin, second.end,
+  gemm(thread, head_mid, head_width_, rows, head_second_, second.begin, second.end,
                 pass.out + first_row * latent_, latent_, Epilogue::kStore);
 }
 

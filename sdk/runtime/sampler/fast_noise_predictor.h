@@ -9,11 +9,15 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <tuple>
 #include <vector>
 
 #include "sampler/kernels/aligned_buffer.h"
 #include "sampler/kernels/kernel_set.h"
+#include "sampler/kernels/onednn_gemm.h"
 #include "sampler/kernels/packed_linear.h"
 #include "sampler/kernels/thread_team.h"
 
@@ -29,6 +33,14 @@ struct FastNoisePredictorOptions {
   // The most the kernels may use: the fastest set at or below it that the CPU
   // runs is taken (a lower cap: tests, diagnostics, comparisons).
   kernels::Isa isa = kernels::Isa::kAvx512;
+  // What the GEMMs compute in; bf16 where oneDNN runs it under `isa`, float32
+  // otherwise (precision() says which).
+  kernels::Precision precision = kernels::Precision::kFp32;
+  // float32 GEMMs through oneDNN too, where it runs under `isa`. Off by
+  // default: on the predictor's 34-row GEMMs the whole guided step measured
+  // slower than with the hand kernels (docs/performance.md), and the hand
+  // kernels' ε does not depend on the thread count.
+  bool onednn = false;
 };
 
 class FastNoisePredictor {
@@ -44,11 +56,19 @@ class FastNoisePredictor {
   int64_t context_dim() const { return context_; }
   int threads() const { return team_.size(); }
   const char* kernel_name() const { return kernels_.name; }
+  kernels::Precision precision() const { return precision_; }
+  // Whether oneDNN runs the GEMMs (the rest are the kernel set's).
+  bool uses_onednn() const { return onednn_; }
 
   // Conditions the following calls on `context` (samples × T × C floats):
   // precomputes context·W_cᵀ + bias + positional table and sizes the buffers.
   void prepare(const float* context, int64_t samples);
   int64_t samples() const { return samples_; }
+
+  // Floating-point operations of one evaluation of `samples` samples: the
+  // GEMMs and attention (the context part, computed once by prepare(), not
+  // counted).
+  double flops(int64_t samples) const;
 
   // ε for the prepared batch: x_t samples × T × d, one β per sample, out
   // samples × T × d.
@@ -76,11 +96,31 @@ class FastNoisePredictor {
     float* out;
   };
 
+  // A thread's oneDNN call sites in the order it reaches them in a pass.
+  struct Sites {
+    std::vector<kernels::OnednnGemm> gemms;
+    size_t next = 0;
+  };
+
   void forward(const Pass& pass);
   void run_member(int thread, const Pass& pass);
+  // kernels_.gemm's contract, through oneDNN where it runs this GEMM.
+  void gemm(int thread, const float* a, int64_t lda, int64_t rows, const kernels::PackedLinear& w,
+            int64_t panel_begin, int64_t panel_end, float* c, int64_t ldc, kernels::Epilogue epilogue);
+  const kernels::OnednnWeights& onednn_weights(const kernels::PackedLinear& w, int64_t panel_begin,
+                                               int64_t panel_end, int64_t rows);
   void layer_norm(const Norm& norm, const float* x, int64_t rows, float* y) const;
 
   const kernels::KernelSet& kernels_;
+  kernels::Precision precision_ = kernels::Precision::kFp32;
+  bool onednn_ = false;
+  // oneDNN's AVX2 matmul applies GELU after the GEMM: the hand kernel is 1.6×
+  // faster on fc1 there (bench_gemm), so it keeps that layer.
+  bool hand_gelu_ = false;
+  std::mutex onednn_mutex_;  // guards onednn_weights_ (filled by the first pass's threads)
+  std::map<std::tuple<const kernels::PackedLinear*, int64_t, int64_t>, std::unique_ptr<kernels::OnednnWeights>>
+      onednn_weights_;
+  std::vector<Sites> sites_;  // one per thread
   int64_t frames_ = 0, latent_ = 0, context_ = 0, width_ = 0, heads_ = 0, head_dim_ = 0;
   int64_t mlp_width_ = 0, head_width_ = 0;
   float scale_ = 0.0f;

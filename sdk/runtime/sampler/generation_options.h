@@ -50,6 +50,9 @@ struct RunSettings {
   // The most the fused kernels may use (sampler/isa_setting.h); empty = what
   // the CPU has, capped by $C2G2_ISA.
   std::optional<sampler::kernels::Isa> isa;
+  // What the fused kernels' GEMMs compute in (sampler/precision_setting.h);
+  // empty = $C2G2_PRECISION, else float32.
+  std::optional<sampler::kernels::Precision> precision;
 };
 
 struct GenerationOptions : RunSettings {

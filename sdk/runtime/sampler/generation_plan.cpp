@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "motion/bone_vector_check.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 
 namespace c2g2 {
 namespace {
@@ -134,6 +135,7 @@ GenerationPlan plan_generation(const ModelPackManifest& manifest, bool has_speak
   plan.as_run = options.as_run;
   plan.fast_kernels = options.fast_kernels;
   plan.kernel_isa = effective_isa(options.isa);
+  plan.precision = effective_precision(options.precision, plan.fast_kernels, plan.kernel_isa);
   check_threads(options.threads);
   plan.threads = resolved_threads(options.threads);
   check_pin_radius(options.pin_radius);

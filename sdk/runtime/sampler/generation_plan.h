@@ -24,6 +24,9 @@ struct GenerationPlan {
   bool fast_kernels = true;
   // The most the fused kernels may use: the run's cap, $C2G2_ISA and the CPU's.
   sampler::kernels::Isa kernel_isa = sampler::kernels::Isa::kAvx512;
+  // What the fused kernels' GEMMs compute in: the run's, else $C2G2_PRECISION;
+  // bf16 only where oneDNN runs it under kernel_isa.
+  sampler::kernels::Precision precision = sampler::kernels::Precision::kFp32;
   int threads = 1;  // ≥ 1
   int64_t pin_radius = kDefaultPinRadius;
   int64_t take_frames = 0;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "sampler/kernels/onednn_gemm.h"
 
 namespace c2g2 {
 
@@ -35,10 +36,11 @@ Isa effective_isa(std::optional<Isa> requested) {
   Isa isa = sampler::kernels::best_isa();
   if (requested) isa = std::min(isa, *requested);
   const char* environment = std::getenv("C2G2_ISA");
-  if (environment) {
-    if (const std::optional<Isa> cap = parse_isa(environment, "the environment variable C2G2_ISA"))
-      isa = std::min(isa, *cap);
-  }
+  const std::optional<Isa> cap =
+      environment ? parse_isa(environment, "the environment variable C2G2_ISA") : std::nullopt;
+  if (cap) isa = std::min(isa, *cap);
+  // oneDNN's cap is the process's: the first plan sets it, before its first primitive.
+  sampler::kernels::cap_onednn_isa(cap);
   return isa;
 }
 

@@ -25,6 +25,7 @@ const char* planned_kernels(bool fast_kernels, Isa isa);
 
 // The ISA the fused kernels use under `requested` (empty = no cap of the
 // run's own), $C2G2_ISA and the CPU; a bad $C2G2_ISA is refused naming it.
+// The first call also caps oneDNN for the process at $C2G2_ISA.
 Isa effective_isa(std::optional<Isa> requested);
 
 }  // namespace c2g2

@@ -24,7 +24,7 @@ std::unique_ptr<FastNoisePredictor> make_fast_predictor(const model::ModelPack& 
   if (!plan.fast_kernels || kernels::select_kernels(plan.kernel_isa).isa == kernels::Isa::kPortable) return nullptr;
   try {
     return std::make_unique<FastNoisePredictor>(*pack.ldm->diffusion_net->net,
-                                                FastNoisePredictorOptions{plan.threads, plan.kernel_isa});
+                                                FastNoisePredictorOptions{plan.threads, plan.kernel_isa, plan.precision});
   } catch (const Error& e) {
     // Widths the kernels do not tile (heads under 32 channels): the libtorch path serves them.
     if (e.code() != ErrorCode::kModelIncompatible) throw;

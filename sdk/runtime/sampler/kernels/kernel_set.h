@@ -25,6 +25,11 @@ inline constexpr int64_t kMaxHeadDim = 64;
 // one allows it and every set below it.
 enum class Isa { kPortable, kAvx2, kAvx512 };
 
+// What the noise predictor's GEMMs compute in. bf16: weights and GEMM inputs
+// rounded to bfloat16, float32 accumulation and output (oneDNN, where the CPU
+// has AVX-512 bf16 or AMX); everything else stays float32.
+enum class Precision { kFp32, kBf16 };
+
 struct KernelSet {
   const char* name;
   Isa isa;
