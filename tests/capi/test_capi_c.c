@@ -45,6 +45,7 @@ C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, as_run) == 48, run_as_run);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, fast_kernels) == 52, run_fast_kernels);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, pin_radius) == 56, run_pin_radius);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, isa) == 64, run_isa);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, precision) == 68, run_precision);
 C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_run_options) == 72, run_sizeof);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_sampler) == 8, limits_sampler);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_ddpm_steps) == 16, limits_ddpm_steps);

@@ -72,6 +72,32 @@ TEST_F(RunOptions, InitSetsEveryFieldToItsDefault) {
   EXPECT_EQ(o.fast_kernels, 1);
   EXPECT_EQ(o.pin_radius, 0);
   EXPECT_EQ(o.isa, C2G2_ISA_NATIVE);
+  EXPECT_EQ(o.precision, C2G2_PRECISION_DEFAULT);
+}
+
+TEST_F(RunOptions, APrecisionIsTakenWhereTheCpuRunsItAndRecorded) {
+  int32_t bf16 = -1, fp32 = -1;
+  ASSERT_C2G2_OK(c2g2_kernel_precision(C2G2_PRECISION_BF16, &bf16));
+  ASSERT_C2G2_OK(c2g2_kernel_precision(C2G2_PRECISION_FP32, &fp32));
+  EXPECT_EQ(fp32, C2G2_PRECISION_FP32);
+  EXPECT_TRUE(bf16 == C2G2_PRECISION_BF16 || bf16 == C2G2_PRECISION_FP32);  // fp32 where the CPU has no bf16
+  EXPECT_EQ(c2g2_kernel_precision(3, &fp32), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_kernel_precision(C2G2_PRECISION_BF16, nullptr), C2G2_INVALID_ARGUMENT);
+  c2g2_run_options o = fast();
+  EXPECT_EQ(run(&o, "precision"), "fp32");
+  o.precision = C2G2_PRECISION_BF16;
+  EXPECT_EQ(run(&o, "precision"), bf16 == C2G2_PRECISION_BF16 ? "bf16" : "fp32");
+  o.isa = C2G2_ISA_AVX2;  // no bf16 under an AVX2 cap: float32
+  EXPECT_EQ(run(&o, "precision"), "fp32");
+  o.isa = C2G2_ISA_NATIVE;
+  o.precision = 7;
+  EXPECT_NE(run(&o, "precision").find("options->precision"), std::string::npos);
+  // The session's sticky choice, for runs that pass no options.
+  ASSERT_C2G2_OK(c2g2_session_set_sampler(session_, C2G2_SAMPLER_DDIM));
+  ASSERT_C2G2_OK(c2g2_session_set_steps(session_, 2));
+  ASSERT_C2G2_OK(c2g2_session_set_precision(session_, C2G2_PRECISION_BF16));
+  EXPECT_EQ(run(nullptr, "precision"), bf16 == C2G2_PRECISION_BF16 ? "bf16" : "fp32");
+  EXPECT_EQ(c2g2_session_set_precision(session_, -1), C2G2_INVALID_ARGUMENT);
 }
 
 TEST_F(RunOptions, AnIsaCapLowersTheKernelsARunUsesAndIsRecorded) {

@@ -53,6 +53,7 @@ int main(void) {
   FIELD(c2g2_run_options, fast_kernels);
   FIELD(c2g2_run_options, pin_radius);
   FIELD(c2g2_run_options, isa);
+  FIELD(c2g2_run_options, precision);
 
   STRUCT(c2g2_stream_options);
   FIELD(c2g2_stream_options, struct_size);
@@ -69,6 +70,7 @@ int main(void) {
   FIELD(c2g2_stream_options, history_seconds);
   FIELD(c2g2_stream_options, keyframe_radius);
   FIELD(c2g2_stream_options, isa);
+  FIELD(c2g2_stream_options, precision);
 
   STRUCT(c2g2_character_load_options);
   FIELD(c2g2_character_load_options, struct_size);

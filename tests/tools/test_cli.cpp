@@ -162,6 +162,7 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_EQ(test::schema_errors("stream_report.schema.json", live), std::vector<std::string>{});
   EXPECT_TRUE(live["settings"]["realtime"].get<bool>());
   EXPECT_NE(live["settings"]["kernels"], "avx512");
+  EXPECT_EQ(live["settings"]["precision"], "fp32");
   EXPECT_GE(live["latency_ms"]["p50"].get<double>(), 0);
   EXPECT_DOUBLE_EQ(live["playback_delay_ms"].get<double>(), live["latency_setting_ms"].get<double>() + 100);
 
@@ -177,6 +178,9 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --isa sse2 --out " + out);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--isa"), std::string::npos) << r.output;
+  r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --precision fp16 --out " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--precision"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {

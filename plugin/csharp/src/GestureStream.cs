@@ -27,6 +27,8 @@ namespace C2g2
         public long? KeyframeRadius { get; set; }
         /// <summary>The most the fused kernels may use.</summary>
         public Isa? Isa { get; set; }
+        /// <summary>What the fused kernels' GEMMs compute in.</summary>
+        public Precision? Precision { get; set; }
 
         internal NativeStreamOptions ToNative()
         {
@@ -43,6 +45,7 @@ namespace C2g2
             if (HistorySeconds.HasValue) o.HistorySeconds = HistorySeconds.Value;
             if (KeyframeRadius.HasValue) o.KeyframeRadius = KeyframeRadius.Value;
             if (Isa.HasValue) o.Isa = (int)Isa.Value;
+            if (Precision.HasValue) o.Precision = (int)Precision.Value;
             return o;
         }
     }

@@ -118,6 +118,15 @@ namespace C2g2
             return (Isa)isa;
         }
 
+        /// <summary>What a run asking for <paramref name="precision"/> computes in on this CPU (Fp32 or Bf16), $C2G2_PRECISION and $C2G2_ISA applied.</summary>
+        public static Precision KernelPrecision(Precision precision = Precision.Default)
+        {
+            EnsureCompatible();
+            int used;
+            Errors.Check(NativeMethods.c2g2_kernel_precision((int)precision, out used));
+            return (Precision)used;
+        }
+
         /// <summary>Onset times in seconds of mono speech, as the BC metric detects them (sample rate 8000 .. 192000).</summary>
         public static double[] DetectOnsets(float[] samples, int sampleRate = 16000)
         {

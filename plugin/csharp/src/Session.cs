@@ -26,6 +26,17 @@ namespace C2g2
         Avx512 = 3,
     }
 
+    /// <summary>What the fused kernels' GEMMs compute in (C2G2_PRECISION_*).</summary>
+    public enum Precision
+    {
+        /// <summary>$C2G2_PRECISION, else float32.</summary>
+        Default = 0,
+        /// <summary>Float32 throughout.</summary>
+        Fp32 = 1,
+        /// <summary>bfloat16 GEMM inputs and weights, float32 sums and the rest; float32 where the CPU has no bf16.</summary>
+        Bf16 = 2,
+    }
+
     /// <summary>
     /// Options of a run (Session.Generate / Inbetween) or, through Session.Configure,
     /// the session's sticky options. A null property keeps its default: the pack's
@@ -50,6 +61,8 @@ namespace C2g2
         public bool? FastKernels { get; set; }
         /// <summary>The most the fused kernels may use (to measure a lesser machine on this one); the lower of it and $C2G2_ISA wins.</summary>
         public Isa? Isa { get; set; }
+        /// <summary>What the fused kernels' GEMMs compute in (bf16 where the CPU has AVX-512 bf16 or AMX).</summary>
+        public Precision? Precision { get; set; }
         /// <summary>Frames on each side of a pin that are regenerated.</summary>
         public long? PinRadius { get; set; }
 
@@ -66,6 +79,7 @@ namespace C2g2
             if (FastKernels.HasValue) o.FastKernels = FastKernels.Value ? 1 : 0;
             if (PinRadius.HasValue) o.PinRadius = PinRadius.Value;
             if (Isa.HasValue) o.Isa = (int)Isa.Value;
+            if (Precision.HasValue) o.Precision = (int)Precision.Value;
             return o;
         }
     }
@@ -128,6 +142,8 @@ namespace C2g2
             if (options.FastKernels.HasValue)
                 Errors.Check(NativeMethods.c2g2_session_set_fast_kernels(h, options.FastKernels.Value ? 1 : 0));
             if (options.Isa.HasValue) Errors.Check(NativeMethods.c2g2_session_set_isa(h, (int)options.Isa.Value));
+            if (options.Precision.HasValue)
+                Errors.Check(NativeMethods.c2g2_session_set_precision(h, (int)options.Precision.Value));
             if (options.PinRadius.HasValue) SetPinRadius(options.PinRadius.Value);
             return this;
         }

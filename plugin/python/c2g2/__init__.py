@@ -23,10 +23,10 @@ from ._native import load_library
 from .errors import C2g2Error, CancelledError, NotReadyError
 from .plugin import CLAMP, LOOP, Character, Clip, PoseRetargeter, RetargetMap, export_ted_bvh, retarget, retarget_presets
 from .sdk import (C2M, JSON, REAL_LENGTH, UNIT, Model, Motion, RunOptions, Session, Stream, detect_onsets,
-                  kernel_isa, set_compute_threads, version)
+                  kernel_isa, kernel_precision, set_compute_threads, version)
 
 __all__ = [
     "C2g2Error", "CancelledError", "NotReadyError", "CLAMP", "LOOP", "Character", "Clip", "PoseRetargeter", "RetargetMap", "export_ted_bvh", "retarget",
     "retarget_presets", "C2M", "JSON", "REAL_LENGTH", "UNIT", "Model", "Motion", "RunOptions", "Session", "Stream",
-    "detect_onsets", "kernel_isa", "load_library", "set_compute_threads", "version",
+    "detect_onsets", "kernel_isa", "kernel_precision", "load_library", "set_compute_threads", "version",
 ]

@@ -48,6 +48,7 @@ class RunOptions(ctypes.Structure):
         ("fast_kernels", ctypes.c_int32),
         ("pin_radius", ctypes.c_int64),
         ("isa", ctypes.c_int32),
+        ("precision", ctypes.c_int32),
     ]
 
 
@@ -67,6 +68,7 @@ class StreamOptions(ctypes.Structure):
         ("history_seconds", ctypes.c_double),
         ("keyframe_radius", ctypes.c_int64),
         ("isa", ctypes.c_int32),
+        ("precision", ctypes.c_int32),
     ]
 
 
@@ -198,6 +200,8 @@ _PROTOTYPES = {
     "session_set_fast_kernels": (c_status, [c_handle, _i32]),
     "session_set_isa": (c_status, [c_handle, _i32]),
     "kernel_isa": (c_status, [_i32, P(_i32)]),
+    "session_set_precision": (c_status, [c_handle, _i32]),
+    "kernel_precision": (c_status, [_i32, P(_i32)]),
     "session_set_seed_poses": (c_status, [c_handle, _fptr, _sz]),
     "session_set_seed_poses_from_motion": (c_status, [c_handle, c_handle]),
     "session_set_reference": (c_status, [c_handle, _fptr, _sz]),

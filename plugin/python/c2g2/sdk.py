@@ -31,6 +31,23 @@ def kernel_isa(isa: str = "native") -> str:
     return {v: k for k, v in ISAS.items()}[out.value]
 
 
+PRECISIONS = {"default": 0, "fp32": 1, "bf16": 2}
+
+
+def _precision_id(precision: str) -> int:
+    if precision not in PRECISIONS:
+        raise ValueError("precision must be one of %s, got %r" % (", ".join(PRECISIONS), precision))
+    return PRECISIONS[precision]
+
+
+def kernel_precision(precision: str = "default") -> str:
+    """What a run asking for `precision` computes in on this CPU ("fp32" or "bf16"), $C2G2_PRECISION and
+    $C2G2_ISA applied: bf16 only where the CPU has AVX-512 bf16 or AMX."""
+    out = ctypes.c_int32()
+    check(_native.lib().kernel_precision(_precision_id(precision), ctypes.byref(out)))
+    return {v: k for k, v in PRECISIONS.items()}[out.value]
+
+
 def _sampler_id(sampler):
     if sampler not in SAMPLERS:
         raise ValueError("sampler must be one of %s, got %r" % (", ".join(SAMPLERS), sampler))
@@ -45,13 +62,15 @@ class RunOptions:
     def __init__(self, sampler: Optional[str] = None, steps: Optional[int] = None, eta: Optional[float] = None,
                  guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                  as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
-                 pin_radius: Optional[int] = None, isa: Optional[str] = None) -> None:
+                 pin_radius: Optional[int] = None, isa: Optional[str] = None,
+                 precision: Optional[str] = None) -> None:
         self.struct = _native.new_struct(_native.RunOptions, "run_options_init")
         fields = {"sampler": None if sampler is None else _sampler_id(sampler), "steps": steps, "ddim_eta": eta,
                   "guidance_scale": guidance, "seed": seed, "threads": threads,
                   "as_run": None if as_run is None else int(bool(as_run)),
                   "fast_kernels": None if fast_kernels is None else int(bool(fast_kernels)), "pin_radius": pin_radius,
-                  "isa": None if isa is None else _isa_id(isa)}
+                  "isa": None if isa is None else _isa_id(isa),
+                  "precision": None if precision is None else _precision_id(precision)}
         for name, value in fields.items():
             if value is not None:
                 setattr(self.struct, name, value)
@@ -229,7 +248,7 @@ class Session(Handle):
     def configure(self, sampler: Optional[str] = None, steps: Optional[int] = None, eta: Optional[float] = None,
                   guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                   as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
-                  isa: Optional[str] = None) -> Session:
+                  isa: Optional[str] = None, precision: Optional[str] = None) -> Session:
         lib = _native.lib()
         if sampler is not None:
             check(lib.session_set_sampler(self, _sampler_id(sampler)))
@@ -249,6 +268,8 @@ class Session(Handle):
             check(lib.session_set_fast_kernels(self, 1 if fast_kernels else 0))
         if isa is not None:
             check(lib.session_set_isa(self, _isa_id(isa)))
+        if precision is not None:
+            check(lib.session_set_precision(self, _precision_id(precision)))
         return self
 
     def set_seed_poses(self, dirs: Optional[Sequence[float]]) -> None:
@@ -352,7 +373,7 @@ class Stream(Handle):
     def __init__(self, model: Model, lookahead: Optional[float] = None, hop_frames: Optional[int] = None,
                  steps: Optional[int] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                  worker: bool = False, history: Optional[float] = None,
-                 isa: Optional[str] = None) -> None:
+                 isa: Optional[str] = None, precision: Optional[str] = None) -> None:
         lib = _native.lib()
         o = _native.new_struct(_native.StreamOptions, "stream_options_init")
         if lookahead is not None:
@@ -369,6 +390,8 @@ class Stream(Handle):
             o.history_seconds = history
         if isa is not None:
             o.isa = _isa_id(isa)
+        if precision is not None:
+            o.precision = _precision_id(precision)
         o.worker_thread = 1 if worker else 0
         h = out_handle()
         check(lib.stream_create(model, ctypes.byref(o), ctypes.byref(h)))

@@ -332,6 +332,18 @@ class RunOptionsAndLimits(pack_tests("C2G2_DEFAULT_MODEL", 2.0)):
         with self.assertRaises(ValueError):
             c2g2.RunOptions(isa="sse2")
 
+    def test_a_precision_is_taken_where_the_cpu_runs_it_and_is_recorded(self):
+        self.assertEqual(c2g2.kernel_precision("fp32"), "fp32")
+        bf16 = c2g2.kernel_precision("bf16")
+        self.assertIn(bf16, ("bf16", "fp32"))
+        s = self.session()
+        take, _ = s.generate(options=c2g2.RunOptions(sampler="ddim", steps=2, threads=1, precision="bf16"))
+        self.assertEqual(take.provenance("precision"), bf16)
+        s.configure(sampler="ddim", steps=2, threads=1, precision="fp32")
+        self.assertEqual(s.generate()[0].provenance("precision"), "fp32")
+        with self.assertRaises(ValueError):
+            c2g2.RunOptions(precision="fp16")
+
 
 class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
     def test_chunks_in_poses_out_and_the_future_refused(self):

@@ -161,6 +161,10 @@ namespace C2g2.Interop
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_kernel_isa(int isa, out int kernelIsa);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_session_set_precision(SessionHandle session, int precision);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_kernel_precision(int precision, out int kernelPrecision);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_session_set_seed_poses(SessionHandle session, [In] float[] dirs, UIntPtr count);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_session_set_seed_poses_from_motion(SessionHandle session, MotionHandle motion);

@@ -39,6 +39,8 @@ namespace C2g2.Interop
         public long PinRadius;
         /// <summary>A C2G2_ISA_* cap (C2g2.Isa).</summary>
         public int Isa;
+        /// <summary>A C2G2_PRECISION_* choice (C2g2.Precision).</summary>
+        public int Precision;
 
         /// <summary>Every field at the library's default (c2g2_run_options_init), StructSize this struct's size.</summary>
         public static NativeRunOptions Create()
@@ -93,6 +95,8 @@ namespace C2g2.Interop
         public long KeyframeRadius;
         /// <summary>A C2G2_ISA_* cap (C2g2.Isa).</summary>
         public int Isa;
+        /// <summary>A C2G2_PRECISION_* choice (C2g2.Precision).</summary>
+        public int Precision;
 
         public static NativeStreamOptions Create()
         {
