@@ -11,11 +11,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 #include <thread>
 
 #include "engine/gesture_engine.h"
 #include "model/model_pack.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 
 namespace {
 
@@ -55,9 +57,10 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-// args: threads, fast kernels (1) or plain libtorch modules (0)[, the fused
-// kernels' ISA cap: 2 AVX-512, 1 AVX2 (sampler/kernels/kernel_set.h Isa);
-// $C2G2_ISA caps every row as well]
+// args: threads, fast kernels (1) or plain libtorch modules (0), the fused
+// kernels' ISA cap (2 AVX-512, 1 AVX2: sampler/kernels/kernel_set.h Isa;
+// -1 none; $C2G2_ISA caps every row as well), precision (1 fp32, 2 bf16; 0
+// $C2G2_PRECISION's). The label says what ran, e.g. "avx512 bf16".
 void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, double seconds) {
   const Waveform w = speech(seconds);
   GenerationOptions o;
@@ -66,10 +69,13 @@ void run_take(benchmark::State& state, SamplerKind sampler, int64_t steps, doubl
   o.threads = static_cast<int>(state.range(0));
   o.fast_kernels = state.range(1) != 0;
   if (state.range(1) != 0 && state.range(2) >= 0) o.isa = static_cast<Isa>(state.range(2));
+  if (state.range(3) != 0) o.precision = state.range(3) == 2 ? Precision::kBf16 : Precision::kFp32;
   for (auto _ : state) benchmark::DoNotOptimize(generate(model(), w, o));
   state.counters["threads"] = o.threads;
   state.counters["fast_kernels"] = static_cast<double>(o.fast_kernels);
-  state.SetLabel(planned_kernels(o.fast_kernels, effective_isa(o.isa)));
+  const Isa isa = effective_isa(o.isa);
+  state.SetLabel(std::string(planned_kernels(o.fast_kernels, isa)) + " " +
+                 precision_name(effective_precision(o.precision, o.fast_kernels, isa)));
   state.counters["audio_s"] = seconds;
   state.counters["realtime_x"] =
       benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -129,18 +135,21 @@ const int kCores = static_cast<int>(std::max(1u, std::thread::hardware_concurren
 
 constexpr int64_t kAvx2 = static_cast<int64_t>(Isa::kAvx2), kAvx512 = static_cast<int64_t>(Isa::kAvx512);
 
+// The precision argument 0 leaves the rows to $C2G2_PRECISION; the AVX-512
+// rows also run in bf16 (float32 where the CPU has no bf16: see the label).
 BENCHMARK(BM_Window_DDPM500_Guided)
-    ->ArgNames({"threads", "fast", "isa"})
-    ->Args({1, 0, -1})->Args({kCores, 0, -1})
-    ->Args({1, 1, kAvx512})->Args({kCores, 1, kAvx512})->Args({1, 1, kAvx2})->Args({kCores, 1, kAvx2})
+    ->ArgNames({"threads", "fast", "isa", "precision"})
+    ->Args({1, 0, -1, 0})->Args({kCores, 0, -1, 0})
+    ->Args({1, 1, kAvx512, 0})->Args({kCores, 1, kAvx512, 0})->Args({1, 1, kAvx512, 2})->Args({kCores, 1, kAvx512, 2})
+    ->Args({1, 1, kAvx2, 0})->Args({kCores, 1, kAvx2, 0})
     ->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_Window_DDIM50_Guided)
-    ->ArgNames({"threads", "fast", "isa"})
-    ->Args({kCores, 0, -1})->Args({kCores, 1, kAvx512})->Args({kCores, 1, kAvx2})
+    ->ArgNames({"threads", "fast", "isa", "precision"})
+    ->Args({kCores, 0, -1, 0})->Args({kCores, 1, kAvx512, 0})->Args({kCores, 1, kAvx512, 2})->Args({kCores, 1, kAvx2, 0})
     ->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_Speech60s_DDIM50)
-    ->ArgNames({"threads", "fast", "isa"})
-    ->Args({kCores, 1, kAvx512})->Args({kCores, 1, kAvx2})
+    ->ArgNames({"threads", "fast", "isa", "precision"})
+    ->Args({kCores, 1, kAvx512, 0})->Args({kCores, 1, kAvx512, 2})->Args({kCores, 1, kAvx2, 0})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_ModelPackLoad)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 BENCHMARK(BM_ModelPackLoadCold)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
