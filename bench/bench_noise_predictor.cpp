@@ -6,6 +6,7 @@
 // whole DDIM-50 and DDPM-500 windows. The weights are random: the cost does
 // not depend on their values.
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <memory>
 #include <torch/torch.h>
@@ -161,6 +162,34 @@ void BM_Window(benchmark::State& state) {
                                                                                  benchmark::Counter::kInvert);
 }
 
+// The core's float32 limit, for the GFLOP/s above: 16 independent chains of
+// AVX-512 FMAs (enough to cover the FMA latency on two pipes), one thread.
+__attribute__((target("avx512f,fma"), noinline)) float fma_chains(int64_t rounds) {
+  __m512 acc[16];
+  for (int i = 0; i < 16; ++i) acc[i] = _mm512_set1_ps(0.001f * static_cast<float>(i));
+  const __m512 scale = _mm512_set1_ps(0.999f), add = _mm512_set1_ps(0.0001f);
+  for (int64_t r = 0; r < rounds; ++r)
+    for (int i = 0; i < 16; ++i) acc[i] = _mm512_fmadd_ps(acc[i], scale, add);
+  __m512 sum = acc[0];
+  for (int i = 1; i < 16; ++i) sum = _mm512_add_ps(sum, acc[i]);
+  return _mm512_reduce_add_ps(sum);
+}
+
+void BM_Fp32Peak(benchmark::State& state) {
+  if (!__builtin_cpu_supports("avx512f")) {
+    state.SkipWithError("no AVX-512 here");
+    return;
+  }
+  constexpr int64_t kRounds = 1 << 16;
+  for (auto _ : state) {
+    int64_t rounds = kRounds;
+    benchmark::DoNotOptimize(rounds);  // not hoisted out of the loop
+    benchmark::DoNotOptimize(fma_chains(rounds));
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * 16 * 16 * kRounds * static_cast<double>(state.iterations()),
+                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+}
+
 // The machine is shared: report the best repetition next to the mean.
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
@@ -188,6 +217,7 @@ void every_set_ddim(benchmark::internal::Benchmark* b) {
 // DDPM-500 windows with the portable kernels would take minutes.
 void vector_sets_ddpm(benchmark::internal::Benchmark* b) { engine_rows(b, {Isa::kAvx2, Isa::kAvx512}, {500}); }
 
+BENCHMARK(BM_Fp32Peak)->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Eps)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_GuidedStep)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)

@@ -1,17 +1,16 @@
 #include "sampler/isa_setting.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdlib>
 
+#include "core/ascii_lower.h"
 #include "core/error.h"
 #include "sampler/kernels/onednn_gemm.h"
 
 namespace c2g2 {
 
 std::optional<Isa> parse_isa(const std::string& text, const std::string& what) {
-  std::string word = text;
-  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string word = ascii_lower(text);
   if (word.empty() || word == "native") return std::nullopt;
   if (word == "portable") return Isa::kPortable;
   if (word == "avx2") return Isa::kAvx2;

@@ -1,17 +1,15 @@
 #include "sampler/precision_setting.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdlib>
 
+#include "core/ascii_lower.h"
 #include "core/error.h"
 #include "sampler/kernels/onednn_gemm.h"
 
 namespace c2g2 {
 
 std::optional<Precision> parse_precision(const std::string& text, const std::string& what) {
-  std::string word = text;
-  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string word = ascii_lower(text);
   if (word.empty() || word == "default") return std::nullopt;
   if (word == "fp32") return Precision::kFp32;
   if (word == "bf16") return Precision::kBf16;

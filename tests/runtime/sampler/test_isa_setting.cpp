@@ -8,25 +8,15 @@
 
 #include "core/error.h"
 #include "sampler/isa_setting.h"
+#include "scoped_environment.h"
 
 namespace c2g2 {
 namespace {
 
-// Sets $C2G2_ISA for one test and restores what it was.
-class IsaEnvironment {
+// $C2G2_ISA for one test.
+class IsaEnvironment : public test::ScopedEnvironment {
  public:
-  explicit IsaEnvironment(const char* value) {
-    if (const char* old = std::getenv("C2G2_ISA")) saved_ = old;
-    if (value) ::setenv("C2G2_ISA", value, 1);
-    else ::unsetenv("C2G2_ISA");
-  }
-  ~IsaEnvironment() {
-    if (saved_) ::setenv("C2G2_ISA", saved_->c_str(), 1);
-    else ::unsetenv("C2G2_ISA");
-  }
-
- private:
-  std::optional<std::string> saved_;
+  explicit IsaEnvironment(const char* value) : ScopedEnvironment("C2G2_ISA", value) {}
 };
 
 TEST(IsaSetting, ParsesTheWordsInAnyCaseAndRefusesOthersNamingThem) {

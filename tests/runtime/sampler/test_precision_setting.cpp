@@ -10,28 +10,12 @@
 #include "core/error.h"
 #include "sampler/kernels/onednn_gemm.h"
 #include "sampler/precision_setting.h"
+#include "scoped_environment.h"
 
 namespace c2g2 {
 namespace {
 
 using sampler::kernels::Isa;
-
-// Sets $C2G2_PRECISION for one test and restores what it was.
-class PrecisionEnvironment {
- public:
-  explicit PrecisionEnvironment(const char* value) {
-    if (const char* old = std::getenv("C2G2_PRECISION")) saved_ = old;
-    if (value) ::setenv("C2G2_PRECISION", value, 1);
-    else ::unsetenv("C2G2_PRECISION");
-  }
-  ~PrecisionEnvironment() {
-    if (saved_) ::setenv("C2G2_PRECISION", saved_->c_str(), 1);
-    else ::unsetenv("C2G2_PRECISION");
-  }
-
- private:
-  std::optional<std::string> saved_;
-};
 
 TEST(PrecisionSetting, ParsesTheWordsAndRefusesOthersNamingTheSource) {
   EXPECT_EQ(parse_precision("", "--precision"), std::nullopt);
@@ -52,7 +36,7 @@ TEST(PrecisionSetting, TheRunsChoiceWinsOverTheEnvironmentAndBf16OnlyWhereItRuns
   const bool bf16_here = sampler::kernels::onednn_runs(Isa::kAvx512, Precision::kBf16);
   const Precision bf16_or_fp32 = bf16_here ? Precision::kBf16 : Precision::kFp32;
   {
-    PrecisionEnvironment env(nullptr);
+    test::ScopedEnvironment env("C2G2_PRECISION", nullptr);
     EXPECT_EQ(effective_precision(std::nullopt, true, Isa::kAvx512), Precision::kFp32);  // the default
     EXPECT_EQ(effective_precision(Precision::kBf16, true, Isa::kAvx512), bf16_or_fp32);
     // Fallbacks: no fused kernels, an ISA cap without bf16.
@@ -61,16 +45,16 @@ TEST(PrecisionSetting, TheRunsChoiceWinsOverTheEnvironmentAndBf16OnlyWhereItRuns
     EXPECT_EQ(effective_precision(Precision::kBf16, true, Isa::kPortable), Precision::kFp32);
   }
   {
-    PrecisionEnvironment env("bf16");
+    test::ScopedEnvironment env("C2G2_PRECISION", "bf16");
     EXPECT_EQ(effective_precision(std::nullopt, true, Isa::kAvx512), bf16_or_fp32);
     EXPECT_EQ(effective_precision(Precision::kFp32, true, Isa::kAvx512), Precision::kFp32);
   }
   {
-    PrecisionEnvironment env("fp32");
+    test::ScopedEnvironment env("C2G2_PRECISION", "fp32");
     EXPECT_EQ(effective_precision(Precision::kBf16, true, Isa::kAvx512), bf16_or_fp32);
   }
   {
-    PrecisionEnvironment env("half");
+    test::ScopedEnvironment env("C2G2_PRECISION", "half");
     try {
       effective_precision(Precision::kFp32, true, Isa::kAvx512);
       ADD_FAILURE() << "C2G2_PRECISION=half taken";
