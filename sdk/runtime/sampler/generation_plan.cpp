@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "motion/bone_vector_check.h"
 #include "sampler/isa_setting.h"
+#include "sampler/precision_setting.h"
 
 namespace c2g2 {
 namespace {
@@ -135,6 +136,9 @@ GenerationPlan plan_generation(const ModelPackManifest& manifest, bool has_speak
   plan.fast_kernels = options.fast_kernels;
   plan.kernel_isa = effective_isa(options.isa);
   plan.device = options.device;
+  // bf16 is the fused kernels' (the CPU's); a GPU run computes in float32.
+  plan.precision = effective_precision(options.precision, plan.fast_kernels && plan.device == ComputeDevice::kCpu,
+                                       plan.kernel_isa);
   check_threads(options.threads);
   plan.threads = resolved_threads(options.threads);
   check_pin_radius(options.pin_radius);

@@ -1,16 +1,16 @@
 #include "sampler/isa_setting.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdlib>
 
+#include "core/ascii_lower.h"
 #include "core/error.h"
+#include "sampler/kernels/onednn_gemm.h"
 
 namespace c2g2 {
 
 std::optional<Isa> parse_isa(const std::string& text, const std::string& what) {
-  std::string word = text;
-  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string word = ascii_lower(text);
   if (word.empty() || word == "native") return std::nullopt;
   if (word == "portable") return Isa::kPortable;
   if (word == "avx2") return Isa::kAvx2;
@@ -35,10 +35,11 @@ Isa effective_isa(std::optional<Isa> requested) {
   Isa isa = sampler::kernels::best_isa();
   if (requested) isa = std::min(isa, *requested);
   const char* environment = std::getenv("C2G2_ISA");
-  if (environment) {
-    if (const std::optional<Isa> cap = parse_isa(environment, "the environment variable C2G2_ISA"))
-      isa = std::min(isa, *cap);
-  }
+  const std::optional<Isa> cap =
+      environment ? parse_isa(environment, "the environment variable C2G2_ISA") : std::nullopt;
+  if (cap) isa = std::min(isa, *cap);
+  // oneDNN's cap is the process's: the first plan sets it, before its first primitive.
+  sampler::kernels::cap_onednn_isa(cap);
   return isa;
 }
 
