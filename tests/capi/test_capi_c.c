@@ -47,7 +47,8 @@ C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, fast_kernels) == 52, run_fast
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, pin_radius) == 56, run_pin_radius);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, isa) == 64, run_isa);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, precision) == 68, run_precision);
-C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_run_options) == 72, run_sizeof);
+C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_run_options, device) == 72, run_device);
+C2G2_TEST_STATIC_ASSERT(sizeof(c2g2_run_options) == 80, run_sizeof);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_sampler) == 8, limits_sampler);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_ddpm_steps) == 16, limits_ddpm_steps);
 C2G2_TEST_STATIC_ASSERT(offsetof(c2g2_option_limits, default_ddim_eta) == 48, limits_eta);

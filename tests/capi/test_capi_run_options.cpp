@@ -73,6 +73,26 @@ TEST_F(RunOptions, InitSetsEveryFieldToItsDefault) {
   EXPECT_EQ(o.pin_radius, 0);
   EXPECT_EQ(o.isa, C2G2_ISA_NATIVE);
   EXPECT_EQ(o.precision, C2G2_PRECISION_DEFAULT);
+  EXPECT_EQ(o.device, C2G2_DEVICE_CPU);
+}
+
+// The CPU by default, recorded; CUDA runs where libtorch has it and a GPU is
+// visible, and is otherwise refused by the run, saying why.
+TEST_F(RunOptions, ADeviceIsRecordedAndCudaWithoutItIsAClearError) {
+  c2g2_run_options o = fast();
+  EXPECT_EQ(run(&o, "device"), "cpu");
+  o.device = C2G2_DEVICE_CUDA;
+  const std::string cuda = run(&o, "device");
+  if (cuda != "cuda") EXPECT_NE(cuda.find("CUDA is not available"), std::string::npos) << cuda;
+  o.device = 2;
+  EXPECT_NE(run(&o, "device").find("options->device"), std::string::npos);
+  ASSERT_C2G2_OK(c2g2_session_set_sampler(session_, C2G2_SAMPLER_DDIM));
+  ASSERT_C2G2_OK(c2g2_session_set_steps(session_, 2));
+  ASSERT_C2G2_OK(c2g2_session_set_device(session_, C2G2_DEVICE_CUDA));
+  EXPECT_EQ(run(nullptr, "device"), cuda);  // the sticky choice, the same outcome
+  EXPECT_EQ(c2g2_session_set_device(session_, -1), C2G2_INVALID_ARGUMENT);
+  ASSERT_C2G2_OK(c2g2_session_set_device(session_, C2G2_DEVICE_CPU));
+  EXPECT_EQ(run(nullptr, "device"), "cpu");
 }
 
 TEST_F(RunOptions, APrecisionIsTakenWhereTheCpuRunsItAndRecorded) {

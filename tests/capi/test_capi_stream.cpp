@@ -167,6 +167,18 @@ TEST_F(CApiStream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   o.ddim_eta = NAN;
   EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
   o = fast(0);
+  o.device = 5;
+  EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("options->device"), std::string::npos);
+  // A GPU where libtorch has CUDA; otherwise refused at creation, saying why.
+  o.device = C2G2_DEVICE_CUDA;
+  if (c2g2_stream_create(model_, &o, &stream) == C2G2_OK)
+    c2g2_stream_destroy(stream);
+  else
+    EXPECT_NE(std::string(c2g2_last_error_message()).find("CUDA is not available"), std::string::npos)
+        << c2g2_last_error_message();
+  stream = nullptr;
+  o = fast(0);
   o.struct_size = sizeof o + 8;
   EXPECT_EQ(c2g2_stream_create(model_, &o, &stream), C2G2_INVALID_ARGUMENT);
   EXPECT_NE(std::string(c2g2_last_error_message()).find("newer than the library"), std::string::npos);

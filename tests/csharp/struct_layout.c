@@ -54,6 +54,7 @@ int main(void) {
   FIELD(c2g2_run_options, pin_radius);
   FIELD(c2g2_run_options, isa);
   FIELD(c2g2_run_options, precision);
+  FIELD(c2g2_run_options, device);
 
   STRUCT(c2g2_stream_options);
   FIELD(c2g2_stream_options, struct_size);
@@ -71,6 +72,7 @@ int main(void) {
   FIELD(c2g2_stream_options, keyframe_radius);
   FIELD(c2g2_stream_options, isa);
   FIELD(c2g2_stream_options, precision);
+  FIELD(c2g2_stream_options, device);
 
   STRUCT(c2g2_character_load_options);
   FIELD(c2g2_character_load_options, struct_size);

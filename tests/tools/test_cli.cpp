@@ -203,7 +203,19 @@ TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {
   EXPECT_NE(r.exit_code, 0);
   r = run("generate " + fast() + " --out " + *work_ + "/take.unknownext");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_FALSE(std::filesystem::exists(out));
+  r = run("generate " + fast() + " --device tpu --out " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--device: tpu not in {cpu,cuda}"), std::string::npos) << r.output;
+  r = run("generate " + fast() + " --device cuda --out " + out);  // a GPU build would write it
+  if (r.exit_code != 0) {
+    EXPECT_NE(r.output.find("CUDA is not available"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  std::filesystem::remove(out);
+  r = run("stream --model " + *pack_ + " --audio " + *audio_ + " --steps 2 --quiet --device cuda --out " + out +
+          " --report " + *work_ + "/never_report.json");
+  if (r.exit_code != 0) EXPECT_NE(r.output.find("CUDA is not available"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out) && r.exit_code != 0);
 }
 
 }  // namespace

@@ -72,8 +72,7 @@ TEST(TrainingCli, DeviceCudaWithoutCudaIsAClearError) {
   auto r = c2g2(train + "--device cuda --quiet");
   if (r.exit_code == 0) GTEST_SKIP() << "this build trains on a GPU";
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("--device cuda: this build's libtorch has no CUDA support or sees no CUDA device"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--device cuda: CUDA is not available"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/vq/training/vqvae_checkpoint.pt"));
   r = c2g2(train + "--device tpu");
   EXPECT_NE(r.exit_code, 0);

@@ -34,6 +34,7 @@ struct GenerateArgs {
   int threads = 0;
   std::string isa;
   std::string precision;
+  std::string device;
   bool real_length = false, as_run = false, quiet = false, joints = false, allow_outside_uris = false;
 };
 
@@ -107,7 +108,7 @@ void run_generate(const GenerateArgs& a) {
   const Waveform heard = animate ? speech.waveform : Waveform{};
   session.set_speech(std::move(speech.waveform));
   apply_sampler_settings(session,
-                         SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa, a.precision});
+                         SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa, a.precision, a.device});
   session.set_as_run(a.as_run);
   session.set_pin_radius(a.pin_radius);
   if (a.real_length) {
@@ -183,6 +184,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)");
   add_isa_option(*cmd, a->isa);
   add_precision_option(*cmd, a->precision);
+  add_device_option(*cmd, a->device);
   cmd->add_flag("--as-run", a->as_run,
                 "Reproduce the official scripts' train-mode quirks (batch-statistics BatchNorm, SRD codebook refit)");
   cmd->add_flag("--joints", a->joints, "Also store joint positions in the output");

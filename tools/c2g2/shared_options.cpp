@@ -38,6 +38,17 @@ void add_precision_option(CLI::App& cmd, std::string& precision) {
       ->check(CLI::IsMember({"default", "fp32", "bf16"}));
 }
 
+void add_device_option(CLI::App& cmd, std::string& device) {
+  cmd.add_option("--device", device,
+                 "Where the noise predictor runs: cpu (default) or cuda (a build against a CUDA libtorch; "
+                 "untested on a GPU)")
+      ->check(CLI::IsMember({"cpu", "cuda"}));
+}
+
+ComputeDevice device_option(const std::string& device) {
+  return device.empty() ? ComputeDevice::kCpu : find_compute_device(device).value_or(ComputeDevice::kCpu);
+}
+
 std::string default_model_dir() {
   const char* env = std::getenv("C2G2_MODEL");
   return env && *env ? std::string(env) : std::string(C2G2_DEFAULT_MODEL_DIR);

@@ -10,6 +10,7 @@
 #include "audio/speech_audio.h"
 #include "gltf/gltf_animation_export.h"
 #include "motion/motion.h"
+#include "sampler/compute_device.h"
 
 namespace c2g2::cli {
 
@@ -22,6 +23,9 @@ void add_output_options(CLI::App& cmd, std::string& out, std::string& character,
 void add_isa_option(CLI::App& cmd, std::string& isa);
 // --precision fp32|bf16 into `precision` (the word; parse_precision reads it).
 void add_precision_option(CLI::App& cmd, std::string& precision);
+// --device cpu|cuda into `device` (the word; device_option reads it).
+void add_device_option(CLI::App& cmd, std::string& device);
+ComputeDevice device_option(const std::string& device);  // "" = cpu
 
 // $C2G2_MODEL, else the default model of the source tree this binary was built from.
 std::string default_model_dir();

@@ -46,6 +46,7 @@ struct StreamArgs {
   int chunk_ms = 20, threads = 1;
   std::string isa;
   std::string precision;
+  std::string device;
   std::optional<uint64_t> seed;
   bool realtime = false, quiet = false, allow_outside_uris = false;
 };
@@ -125,6 +126,7 @@ void run_stream(const StreamArgs& a) {
   options.threads = a.threads;
   options.isa = parse_isa(a.isa, "--isa");
   options.precision = parse_precision(a.precision, "--precision");
+  options.device = device_option(a.device);
   options.history_seconds = std::min(kMaxStreamHistorySeconds, std::max(kDefaultStreamHistorySeconds, speech.duration_seconds() + 10));
   GestureStream stream(model, options);
 
@@ -183,6 +185,7 @@ void run_stream(const StreamArgs& a) {
   offline.threads = a.threads;
   offline.isa = options.isa;
   offline.precision = options.precision;
+  offline.device = options.device;
   const Motion offline_motion = generate(*model, speech, offline).unit;
   const double offline_p99 =
       percentile(frame_step_degrees(offline_motion.dirs.data(), offline_motion.frames, pose_dim), 99);
@@ -258,6 +261,7 @@ void add_stream_command(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Compute threads of the stream (default 1)");
   add_isa_option(*cmd, a->isa);
   add_precision_option(*cmd, a->precision);
+  add_device_option(*cmd, a->device);
   cmd->add_flag("-q,--quiet", a->quiet, "No summary or warnings");
   cmd->callback([a] { run_stream(*a); });
 }

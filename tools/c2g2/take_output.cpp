@@ -35,6 +35,7 @@ void apply_sampler_settings(GestureSession& session, const SamplerSettings& s) {
   session.set_threads(s.threads);
   session.set_isa(parse_isa(s.isa, "--isa"));
   session.set_precision(parse_precision(s.precision, "--precision"));
+  session.set_device(device_option(s.device));
 }
 
 bool TakeOutput::animates() const { return is_retarget_output(out); }

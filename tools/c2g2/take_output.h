@@ -25,6 +25,7 @@ struct SamplerSettings {
   int threads = 0;  // 0: all cores
   std::string isa;  // empty or "native": no cap of the run's own
   std::string precision;  // empty or "default": $C2G2_PRECISION, else fp32
+  std::string device;     // empty or "cpu", or "cuda"
 };
 
 // Sets every one of them (an unset one back to the pack's default), so a

@@ -27,6 +27,7 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "progress_bar.h"
+#include "shared_options.h"
 #include "training/train_model.h"
 
 namespace c2g2::cli {
@@ -212,7 +213,7 @@ void run_train(const TrainArgs& a) {
   request.out_dir = a.out;
   request.from_pack = a.from;
   request.threads = a.threads;
-  request.device = a.device == "cuda" ? TrainingDevice::kCuda : TrainingDevice::kCpu;
+  request.device = device_option(a.device);
   request.run.resume = !a.restart;
   request.run.stop_after_steps = a.stop_after;
   request.run.cancel = &g_interrupted;

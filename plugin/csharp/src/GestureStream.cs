@@ -29,6 +29,8 @@ namespace C2g2
         public Isa? Isa { get; set; }
         /// <summary>What the fused kernels' GEMMs compute in.</summary>
         public Precision? Precision { get; set; }
+        /// <summary>Where the noise predictor runs (CUDA needs a libtorch built with it).</summary>
+        public Device? Device { get; set; }
 
         internal NativeStreamOptions ToNative()
         {
@@ -46,6 +48,7 @@ namespace C2g2
             if (KeyframeRadius.HasValue) o.KeyframeRadius = KeyframeRadius.Value;
             if (Isa.HasValue) o.Isa = (int)Isa.Value;
             if (Precision.HasValue) o.Precision = (int)Precision.Value;
+            if (Device.HasValue) o.Device = (int)Device.Value;
             return o;
         }
     }

@@ -37,6 +37,15 @@ namespace C2g2
         Bf16 = 2,
     }
 
+    /// <summary>Where the noise predictor runs (C2G2_DEVICE_*). The GPU path has not been run on a GPU yet.</summary>
+    public enum Device
+    {
+        /// <summary>The fused kernels or the libtorch modules.</summary>
+        Cpu = 0,
+        /// <summary>A CUDA GPU, on a build against a libtorch with CUDA.</summary>
+        Cuda = 1,
+    }
+
     /// <summary>
     /// Options of a run (Session.Generate / Inbetween) or, through Session.Configure,
     /// the session's sticky options. A null property keeps its default: the pack's
@@ -63,6 +72,8 @@ namespace C2g2
         public Isa? Isa { get; set; }
         /// <summary>What the fused kernels' GEMMs compute in (bf16 where the CPU has AVX-512 bf16 or AMX).</summary>
         public Precision? Precision { get; set; }
+        /// <summary>Where the noise predictor runs (CUDA needs a libtorch built with it).</summary>
+        public Device? Device { get; set; }
         /// <summary>Frames on each side of a pin that are regenerated.</summary>
         public long? PinRadius { get; set; }
 
@@ -80,6 +91,7 @@ namespace C2g2
             if (PinRadius.HasValue) o.PinRadius = PinRadius.Value;
             if (Isa.HasValue) o.Isa = (int)Isa.Value;
             if (Precision.HasValue) o.Precision = (int)Precision.Value;
+            if (Device.HasValue) o.Device = (int)Device.Value;
             return o;
         }
     }
@@ -144,6 +156,7 @@ namespace C2g2
             if (options.Isa.HasValue) Errors.Check(NativeMethods.c2g2_session_set_isa(h, (int)options.Isa.Value));
             if (options.Precision.HasValue)
                 Errors.Check(NativeMethods.c2g2_session_set_precision(h, (int)options.Precision.Value));
+            if (options.Device.HasValue) Errors.Check(NativeMethods.c2g2_session_set_device(h, (int)options.Device.Value));
             if (options.PinRadius.HasValue) SetPinRadius(options.PinRadius.Value);
             return this;
         }

@@ -527,6 +527,17 @@ namespace C2g2.Tests
                     t.Check(take.Unit.Provenance("kernels").Length > 0, "a run capped to portable kernels records them: " +
                             take.Unit.Provenance("kernels"));
                 session.Configure(new RunOptions { Isa = Isa.Avx2 });
+                using (var take = session.Generate(new RunOptions { Steps = 2 }))
+                    t.Equal("cpu", take.Unit.Provenance("device"), "the device a run used");
+                try
+                {
+                    using (var take = session.Generate(new RunOptions { Device = Device.Cuda, Steps = 2 }))
+                        t.Equal("cuda", take.Unit.Provenance("device"), "a GPU run");
+                }
+                catch (C2g2Exception ex)
+                {
+                    t.Check(ex.Message.Contains("CUDA is not available"), "no CUDA here, said so: " + ex.Message);
+                }
             }
         }
 

@@ -49,6 +49,7 @@ class RunOptions(ctypes.Structure):
         ("pin_radius", ctypes.c_int64),
         ("isa", ctypes.c_int32),
         ("precision", ctypes.c_int32),
+        ("device", ctypes.c_int32),
     ]
 
 
@@ -69,6 +70,7 @@ class StreamOptions(ctypes.Structure):
         ("keyframe_radius", ctypes.c_int64),
         ("isa", ctypes.c_int32),
         ("precision", ctypes.c_int32),
+        ("device", ctypes.c_int32),
     ]
 
 
@@ -203,6 +205,7 @@ _PROTOTYPES = {
     "session_set_isa": (c_status, [c_handle, _i32]),
     "kernel_isa": (c_status, [_i32, P(_i32)]),
     "session_set_precision": (c_status, [c_handle, _i32]),
+    "session_set_device": (c_status, [c_handle, _i32]),
     "kernel_precision": (c_status, [_i32, P(_i32)]),
     "session_set_seed_poses": (c_status, [c_handle, _fptr, _sz]),
     "session_set_seed_poses_from_motion": (c_status, [c_handle, c_handle]),

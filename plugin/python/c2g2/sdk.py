@@ -40,6 +40,15 @@ def _precision_id(precision: str) -> int:
     return PRECISIONS[precision]
 
 
+DEVICES = {"cpu": 0, "cuda": 1}
+
+
+def _device_id(device: str) -> int:
+    if device not in DEVICES:
+        raise ValueError("device must be one of %s, got %r" % (", ".join(DEVICES), device))
+    return DEVICES[device]
+
+
 def kernel_precision(precision: str = "default") -> str:
     """What a run asking for `precision` computes in on this CPU ("fp32" or "bf16"), $C2G2_PRECISION and
     $C2G2_ISA applied: bf16 only where the CPU has AVX-512 bf16 or AMX."""
@@ -63,14 +72,15 @@ class RunOptions:
                  guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                  as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
                  pin_radius: Optional[int] = None, isa: Optional[str] = None,
-                 precision: Optional[str] = None) -> None:
+                 precision: Optional[str] = None, device: Optional[str] = None) -> None:
         self.struct = _native.new_struct(_native.RunOptions, "run_options_init")
         fields = {"sampler": None if sampler is None else _sampler_id(sampler), "steps": steps, "ddim_eta": eta,
                   "guidance_scale": guidance, "seed": seed, "threads": threads,
                   "as_run": None if as_run is None else int(bool(as_run)),
                   "fast_kernels": None if fast_kernels is None else int(bool(fast_kernels)), "pin_radius": pin_radius,
                   "isa": None if isa is None else _isa_id(isa),
-                  "precision": None if precision is None else _precision_id(precision)}
+                  "precision": None if precision is None else _precision_id(precision),
+                  "device": None if device is None else _device_id(device)}
         for name, value in fields.items():
             if value is not None:
                 setattr(self.struct, name, value)
@@ -252,7 +262,8 @@ class Session(Handle):
     def configure(self, sampler: Optional[str] = None, steps: Optional[int] = None, eta: Optional[float] = None,
                   guidance: Optional[float] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                   as_run: Optional[bool] = None, fast_kernels: Optional[bool] = None,
-                  isa: Optional[str] = None, precision: Optional[str] = None) -> Session:
+                  isa: Optional[str] = None, precision: Optional[str] = None,
+                  device: Optional[str] = None) -> Session:
         lib = _native.lib()
         if sampler is not None:
             check(lib.session_set_sampler(self, _sampler_id(sampler)))
@@ -274,6 +285,8 @@ class Session(Handle):
             check(lib.session_set_isa(self, _isa_id(isa)))
         if precision is not None:
             check(lib.session_set_precision(self, _precision_id(precision)))
+        if device is not None:
+            check(lib.session_set_device(self, _device_id(device)))
         return self
 
     def set_seed_poses(self, dirs: Optional[Sequence[float]]) -> None:
@@ -377,7 +390,8 @@ class Stream(Handle):
     def __init__(self, model: Model, lookahead: Optional[float] = None, hop_frames: Optional[int] = None,
                  steps: Optional[int] = None, seed: Optional[int] = None, threads: Optional[int] = None,
                  worker: bool = False, history: Optional[float] = None,
-                 isa: Optional[str] = None, precision: Optional[str] = None) -> None:
+                 isa: Optional[str] = None, precision: Optional[str] = None,
+                 device: Optional[str] = None) -> None:
         lib = _native.lib()
         o = _native.new_struct(_native.StreamOptions, "stream_options_init")
         if lookahead is not None:
@@ -396,6 +410,8 @@ class Stream(Handle):
             o.isa = _isa_id(isa)
         if precision is not None:
             o.precision = _precision_id(precision)
+        if device is not None:
+            o.device = _device_id(device)
         o.worker_thread = 1 if worker else 0
         h = out_handle()
         check(lib.stream_create(model, ctypes.byref(o), ctypes.byref(h)))

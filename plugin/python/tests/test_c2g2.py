@@ -347,6 +347,18 @@ class RunOptionsAndLimits(pack_tests("C2G2_DEFAULT_MODEL", 2.0)):
         with self.assertRaises(ValueError):
             c2g2.RunOptions(isa="sse2")
 
+    def test_a_device_is_recorded_and_cuda_without_it_is_a_clear_error(self):
+        s = self.session()
+        take, _ = s.generate(options=c2g2.RunOptions(sampler="ddim", steps=2, threads=1))
+        self.assertEqual(take.provenance("device"), "cpu")
+        try:
+            take, _ = s.generate(options=c2g2.RunOptions(sampler="ddim", steps=2, threads=1, device="cuda"))
+            self.assertEqual(take.provenance("device"), "cuda")
+        except c2g2.C2g2Error as e:
+            self.assertIn("CUDA is not available", str(e))
+        with self.assertRaises(ValueError):
+            c2g2.RunOptions(device="tpu")
+
     def test_a_precision_is_taken_where_the_cpu_runs_it_and_is_recorded(self):
         self.assertEqual(c2g2.kernel_precision("fp32"), "fp32")
         bf16 = c2g2.kernel_precision("bf16")

@@ -308,6 +308,14 @@ typedef struct c2g2_session c2g2_session;
 #define C2G2_PRECISION_FP32 1    /* float32 throughout */
 #define C2G2_PRECISION_BF16 2    /* bfloat16 GEMM inputs and weights, float32 accumulation and everything else */
 
+/* Where the noise predictor runs (c2g2_run_options.device,
+ * c2g2_stream_options.device, c2g2_session_set_device). CUDA needs a build
+ * against a libtorch with CUDA and a visible GPU; elsewhere a run asking for
+ * it fails with C2G2_INVALID_ARGUMENT saying so. The GPU path has not been
+ * run on a GPU yet. */
+#define C2G2_DEVICE_CPU 0  /* the fused kernels or the libtorch modules (default) */
+#define C2G2_DEVICE_CUDA 1 /* a CUDA GPU: the libtorch module there, the sampler's arithmetic on the CPU */
+
 /* A seed meaning "the pack's sampler_defaults.seed". */
 #define C2G2_SEED_DEFAULT UINT64_MAX
 
@@ -339,6 +347,7 @@ typedef struct c2g2_run_options {
   int32_t isa;           /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
   int32_t precision;     /* C2G2_PRECISION_* (default C2G2_PRECISION_DEFAULT; the padding of a struct from
                             before this field, zeroed by c2g2_run_options_init) */
+  int32_t device;        /* C2G2_DEVICE_* (default C2G2_DEVICE_CPU) */
 } c2g2_run_options;
 
 C2G2_API void c2g2_run_options_init(c2g2_run_options* options);
@@ -381,6 +390,10 @@ C2G2_API c2g2_status c2g2_kernel_isa(int32_t isa, int32_t* out_isa);
  * C2G2_PRECISION_DEFAULT ($C2G2_PRECISION, else fp32), C2G2_PRECISION_FP32 or
  * C2G2_PRECISION_BF16 (float32 where the CPU has no bf16). */
 C2G2_API c2g2_status c2g2_session_set_precision(c2g2_session* session, int32_t precision);
+/* Where this session's runs compute the noise predictor: C2G2_DEVICE_CPU
+ * (default) or C2G2_DEVICE_CUDA (checked by each run: without CUDA it fails
+ * with C2G2_INVALID_ARGUMENT saying so). */
+C2G2_API c2g2_status c2g2_session_set_device(c2g2_session* session, int32_t device);
 /* The precision a run asking for `precision` (a C2G2_PRECISION_*) computes in
  * on this CPU, $C2G2_PRECISION and $C2G2_ISA applied: C2G2_PRECISION_FP32 or
  * C2G2_PRECISION_BF16. */
@@ -518,6 +531,7 @@ typedef struct c2g2_stream_options {
   int32_t isa;              /* the most the fused kernels may use: C2G2_ISA_* (default C2G2_ISA_NATIVE) */
   int32_t precision;        /* C2G2_PRECISION_* (default C2G2_PRECISION_DEFAULT; the padding of a struct from
                                before this field, zeroed by c2g2_stream_options_init) */
+  int32_t device;           /* C2G2_DEVICE_* (default C2G2_DEVICE_CPU) */
 } c2g2_stream_options;
 C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
 

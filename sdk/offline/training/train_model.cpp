@@ -67,10 +67,8 @@ TrainOutcome train_stage(const TrainRequest& r) {
   const nlohmann::json provenance = dataset_provenance(r.data_dir, index);
   TrainingPlacement placement;
   if (recipe.precision == TrainingPrecision::kFloat64) placement.dtype = torch::kFloat64;
-  if (r.device == TrainingDevice::kCuda) {
-    if (!torch::cuda::is_available())
-      fail(ErrorCode::kInvalidArgument, "--device cuda: this build's libtorch has no CUDA support or sees no CUDA "
-                                        "device (torch::cuda::is_available() is false)");
+  require_compute_device(r.device, "--device cuda");
+  if (r.device == ComputeDevice::kCuda) {
     placement.device = torch::Device(
         torch::kCUDA, static_cast<c10::DeviceIndex>(r.parallel.local_rank % static_cast<int>(torch::cuda::device_count())));
   }

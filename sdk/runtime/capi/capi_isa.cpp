@@ -33,6 +33,11 @@ std::optional<Precision> precision_from(int32_t precision, const char* argument)
   }
 }
 
+ComputeDevice device_from(int32_t device, const char* argument) {
+  require_range(device, C2G2_DEVICE_CPU, C2G2_DEVICE_CUDA, argument);
+  return device == C2G2_DEVICE_CUDA ? ComputeDevice::kCuda : ComputeDevice::kCpu;
+}
+
 }  // namespace c2g2::capi
 
 C2G2_API c2g2_status c2g2_kernel_isa(int32_t isa, int32_t* out_isa) {

@@ -13,5 +13,7 @@ namespace c2g2::capi {
 std::optional<Isa> isa_from(int32_t isa, const char* argument);
 // kInvalidArgument naming `argument` for a value that is no C2G2_PRECISION_*.
 std::optional<Precision> precision_from(int32_t precision, const char* argument);
+// A C2G2_DEVICE_* value; out of range: kInvalidArgument naming `argument`.
+ComputeDevice device_from(int32_t device, const char* argument);
 
 }  // namespace c2g2::capi

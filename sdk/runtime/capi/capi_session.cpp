@@ -67,6 +67,7 @@ RunSettings run_settings_from(const c2g2_run_options& given) {
   s.fast_kernels = o.fast_kernels != 0;
   s.isa = isa_from(o.isa, "options->isa");
   s.precision = precision_from(o.precision, "options->precision");
+  s.device = device_from(o.device, "options->device");
   s.pin_radius = o.pin_radius == 0 ? kDefaultPinRadius : o.pin_radius;
   return s;
 }
@@ -198,6 +199,12 @@ C2G2_API c2g2_status c2g2_session_set_isa(c2g2_session* session, int32_t isa) {
 C2G2_API c2g2_status c2g2_session_set_precision(c2g2_session* session, int32_t precision) {
   return guarded("c2g2_session_set_precision", [&] {
     require_handle(session, "session")->session.set_precision(precision_from(precision, "precision"));
+  });
+}
+
+C2G2_API c2g2_status c2g2_session_set_device(c2g2_session* session, int32_t device) {
+  return guarded("c2g2_session_set_device", [&] {
+    require_handle(session, "session")->session.set_device(device_from(device, "device"));
   });
 }
 

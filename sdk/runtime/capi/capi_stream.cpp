@@ -41,6 +41,7 @@ StreamOptions stream_options_from(const c2g2_stream_options& o) {
   s.fast_kernels = o.fast_kernels != 0;
   s.isa = isa_from(o.isa, "options->isa");
   s.precision = precision_from(o.precision, "options->precision");
+  s.device = device_from(o.device, "options->device");
   s.history_seconds = o.history_seconds == 0.0 ? kDefaultStreamHistorySeconds : o.history_seconds;
   s.keyframe_radius = o.keyframe_radius == 0 ? kDefaultPinRadius : o.keyframe_radius;
   return s;

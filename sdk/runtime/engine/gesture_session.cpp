@@ -84,6 +84,8 @@ void GestureSession::set_precision(std::optional<sampler::kernels::Precision> pr
   options_.precision = precision;
 }
 
+void GestureSession::set_device(ComputeDevice device) { options_.device = device; }
+
 void GestureSession::set_pin_radius(int64_t radius) {
   check_pin_radius(radius);
   options_.pin_radius = radius;

@@ -51,6 +51,7 @@ class GestureSession {
   void set_isa(std::optional<sampler::kernels::Isa> isa);  // empty = no cap of the session's own
   // empty = $C2G2_PRECISION, else float32
   void set_precision(std::optional<sampler::kernels::Precision> precision);
+  void set_device(ComputeDevice device);
   void set_pin_radius(int64_t radius);
   // 0 = all cores, -1 = default_session_threads().
   void set_threads(int threads);

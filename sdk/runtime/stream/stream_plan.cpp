@@ -48,6 +48,7 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   generation.threads = options.threads;
   generation.fast_kernels = options.fast_kernels;
   generation.isa = options.isa;
+  generation.device = options.device;
   generation.precision = options.precision;
   generation.pin_radius = options.keyframe_radius;
   plan.generation = plan_generation(manifest, /*has_speaker_decoder=*/false, generation, 0);

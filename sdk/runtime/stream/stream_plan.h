@@ -27,6 +27,7 @@ struct StreamOptions {
   bool fast_kernels = true;
   std::optional<sampler::kernels::Isa> isa;  // empty = the CPU's, capped by $C2G2_ISA
   std::optional<sampler::kernels::Precision> precision;  // empty = $C2G2_PRECISION, else float32
+  ComputeDevice device = ComputeDevice::kCpu;
   double history_seconds = kDefaultStreamHistorySeconds;
   // Frames on each side of a keyframe that lead into and out of it.
   int64_t keyframe_radius = kDefaultPinRadius;

@@ -165,6 +165,8 @@ namespace C2g2.Interop
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_session_set_precision(SessionHandle session, int precision);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_session_set_device(SessionHandle session, int device);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_kernel_precision(int precision, out int kernelPrecision);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_session_set_seed_poses(SessionHandle session, [In] float[] dirs, UIntPtr count);

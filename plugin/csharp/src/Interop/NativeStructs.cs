@@ -41,6 +41,8 @@ namespace C2g2.Interop
         public int Isa;
         /// <summary>A C2G2_PRECISION_* choice (C2g2.Precision).</summary>
         public int Precision;
+        /// <summary>A C2G2_DEVICE_* choice (C2g2.Device).</summary>
+        public int Device;
 
         /// <summary>Every field at the library's default (c2g2_run_options_init), StructSize this struct's size.</summary>
         public static NativeRunOptions Create()
@@ -97,6 +99,8 @@ namespace C2g2.Interop
         public int Isa;
         /// <summary>A C2G2_PRECISION_* choice (C2g2.Precision).</summary>
         public int Precision;
+        /// <summary>A C2G2_DEVICE_* choice (C2g2.Device).</summary>
+        public int Device;
 
         public static NativeStreamOptions Create()
         {
