@@ -40,6 +40,7 @@ constexpr int64_t kStreamBlendFrames = 8;          // a hop's frames blended fro
 constexpr int64_t kStreamRepaintPasses = 2;
 constexpr int64_t kStreamResampledBlendFrames = 5;
 constexpr int64_t kMinStreamResampledHopFrames = 2;
+constexpr int64_t kMaxStreamResampledHopFrames = 3;  // longer hops' joins exceed the offline p99 when resampled
 constexpr double kMaxStreamResampledLookaheadSeconds = 1.0;
 constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the rest pose or the start poses
 constexpr int64_t kMaxStreamStartFrames = 4;       // start poses a stream continues from (the model's seed)

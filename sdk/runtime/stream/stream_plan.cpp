@@ -25,7 +25,7 @@ StreamPlan plan_stream(const ModelPackManifest& manifest, const StreamOptions& o
   plan.lookahead_samples = std::llround(options.lookahead_seconds * kSpeechSampleRate);
   const int64_t heard_frames = (plan.lookahead_samples * kMotionFps + kSpeechSampleRate - 1) / kSpeechSampleRate;
   plan.window_reach = std::min(sampler::kStrideFrames, std::max(heard_frames, plan.hop_frames + kStreamGuessFrames));
-  if (plan.hop_frames >= kMinStreamResampledHopFrames &&
+  if (plan.hop_frames >= kMinStreamResampledHopFrames && plan.hop_frames <= kMaxStreamResampledHopFrames &&
       options.lookahead_seconds <= kMaxStreamResampledLookaheadSeconds) {
     plan.repaint_passes = kStreamRepaintPasses;
     plan.blend_frames = kStreamResampledBlendFrames;

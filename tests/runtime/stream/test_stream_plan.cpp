@@ -41,14 +41,18 @@ TEST(StreamPlan, DefaultsLookHalfASecondAheadWithDdim) {
   EXPECT_EQ(plan.history_frames, std::llround(kDefaultStreamHistorySeconds * 15));
 }
 
-TEST(StreamPlan, HopsOfTwoFramesOrMoreUpToOneSecondAheadResampleAndBlendBriefly) {
+TEST(StreamPlan, HopsOfTwoOrThreeFramesUpToOneSecondAheadResampleAndBlendBriefly) {
   StreamPlan plan = plan_stream(trained_manifest(), {});
   EXPECT_EQ(plan.repaint_passes, kStreamRepaintPasses);
   EXPECT_EQ(plan.blend_frames, kStreamResampledBlendFrames);
   StreamOptions o;
   o.lookahead_seconds = 1.0;
-  o.hop_frames = 4;
+  o.hop_frames = 3;
   EXPECT_EQ(plan_stream(trained_manifest(), o).repaint_passes, kStreamRepaintPasses);
+  o.hop_frames = 4;  // resampled, a longer hop's joins would exceed the offline p99
+  plan = plan_stream(trained_manifest(), o);
+  EXPECT_EQ(plan.repaint_passes, 1);
+  EXPECT_EQ(plan.blend_frames, kStreamBlendFrames);
   o.lookahead_seconds = 0;
   o.hop_frames = 1;
   plan = plan_stream(trained_manifest(), o);
