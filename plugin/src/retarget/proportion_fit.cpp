@@ -90,19 +90,40 @@ std::string ProportionReport::text() const {
   return line;
 }
 
-std::optional<double> character_arm_per_shoulder_width(const CharacterSkeleton& sk, const BoundRetargetMap& map) {
-  const std::optional<ArmJoints> arms[2] = {arm_joints(map, true), arm_joints(map, false)};
-  if (!arms[0] || !arms[1]) return std::nullopt;
-  std::vector<glm::dquat> rot;
-  std::vector<glm::dvec3> pos;
-  sk.rest_pose(rot, pos);
-  const double width = glm::length(pos[size_t(arms[0]->upper)] - pos[size_t(arms[1]->upper)]);
-  if (!(width > 1e-9)) return std::nullopt;
+namespace {
+
+// Both arms' joints and the rest pose's shoulder width, or nullopt when the
+// map lacks an arm or the shoulders coincide.
+struct Shoulders {
+  ArmJoints arms[2];
+  std::vector<glm::dquat> rest_rot;
+  std::vector<glm::dvec3> rest_pos;
+  double width = 0.0;
+};
+std::optional<Shoulders> shoulders(const CharacterSkeleton& sk, const BoundRetargetMap& map) {
+  const std::optional<ArmJoints> left = arm_joints(map, true), right = arm_joints(map, false);
+  if (!left || !right) return std::nullopt;
+  Shoulders out{{*left, *right}, {}, {}, 0.0};
+  sk.rest_pose(out.rest_rot, out.rest_pos);
+  out.width = glm::length(out.rest_pos[size_t(left->upper)] - out.rest_pos[size_t(right->upper)]);
+  if (!(out.width > 1e-9)) return std::nullopt;
+  return out;
+}
+
+double arm_per_width(const Shoulders& sh) {
   double arm = 0.0;
-  for (const auto& a : arms)
-    arm += 0.5 * (glm::length(pos[size_t(a->lower)] - pos[size_t(a->upper)]) +
-                  glm::length(pos[size_t(a->wrist)] - pos[size_t(a->lower)]));
-  return arm / width;
+  for (const ArmJoints& a : sh.arms)
+    arm += 0.5 * (glm::length(sh.rest_pos[size_t(a.lower)] - sh.rest_pos[size_t(a.upper)]) +
+                  glm::length(sh.rest_pos[size_t(a.wrist)] - sh.rest_pos[size_t(a.lower)]));
+  return arm / sh.width;
+}
+
+}  // namespace
+
+std::optional<double> character_arm_per_shoulder_width(const CharacterSkeleton& sk, const BoundRetargetMap& map) {
+  const std::optional<Shoulders> sh = shoulders(sk, map);
+  if (!sh) return std::nullopt;
+  return arm_per_width(*sh);
 }
 
 std::optional<ProportionReport> fit_proportions(const SourceDrivers& src, const CharacterSkeleton& sk,
@@ -112,17 +133,15 @@ std::optional<ProportionReport> fit_proportions(const SourceDrivers& src, const 
   report.mode = proportion_mode_name(mode);
   report.frames = r.frames;
   report.source_arm_ratio = src.arm_per_shoulder_width;
-  const std::optional<double> ratio = character_arm_per_shoulder_width(sk, map);
-  report.character_arm_ratio = ratio.value_or(0.0);
-  const bool short_arms = ratio && *ratio < (1.0 - kProportionTolerance) * src.arm_per_shoulder_width;
-  report.applied = ratio && (mode == ProportionMode::kOn || short_arms);
+  const std::optional<Shoulders> sh = shoulders(sk, map);
+  report.character_arm_ratio = sh ? arm_per_width(*sh) : 0.0;
+  const bool short_arms = sh && report.character_arm_ratio < (1.0 - kProportionTolerance) * src.arm_per_shoulder_width;
+  report.applied = sh && (mode == ProportionMode::kOn || short_arms);
   if (!report.applied) return report;
 
-  std::vector<glm::dquat> rest_rot;
-  std::vector<glm::dvec3> rest_pos;
-  sk.rest_pose(rest_rot, rest_pos);
-  std::optional<ArmJoints> arms[2] = {arm_joints(map, true), arm_joints(map, false)};
-  const double width = glm::length(rest_pos[size_t(arms[0]->upper)] - rest_pos[size_t(arms[1]->upper)]);
+  const std::vector<glm::dquat>& rest_rot = sh->rest_rot;
+  std::optional<ArmJoints> arms[2] = {sh->arms[0], sh->arms[1]};
+  const double width = sh->width;
   // Only arms the take animates (the mask's) are fitted.
   for (auto& a : arms)
     if (!r.rotation_animated[size_t(a->upper)] || !r.rotation_animated[size_t(a->lower)]) a.reset();
@@ -136,12 +155,13 @@ std::optional<ProportionReport> fit_proportions(const SourceDrivers& src, const 
     const std::vector<glm::dvec3> t(r.translations.begin() + std::ptrdiff_t(size_t(f) * n),
                                     r.translations.begin() + std::ptrdiff_t(size_t(f) * n + n));
     double largest = 0.0;
+    // One pose for both arms: they share no joints, so solving one moves
+    // nothing of the other.
+    sk.forward_kinematics(std::vector<glm::dquat>(row, row + std::ptrdiff_t(n)), world, pos, &t);
+    const glm::dquat frame = character_frame_at(map, rest_rot[size_t(hips)], world[size_t(hips)]);
     for (int side = 0; side < 2; ++side) {
       if (!arms[side]) continue;
       const ArmJoints& a = *arms[side];
-      // Each arm is solved on the pose as the other arm left it (the arms share no joints).
-      sk.forward_kinematics(std::vector<glm::dquat>(row, row + std::ptrdiff_t(n)), world, pos, &t);
-      const glm::dquat frame = character_frame_at(map, rest_rot[size_t(hips)], world[size_t(hips)]);
       const glm::dvec3 s = pos[size_t(a.upper)], e = pos[size_t(a.lower)], w = pos[size_t(a.wrist)];
       const double upper = glm::length(e - s), lower = glm::length(w - e);
       if (upper < 1e-9 || lower < 1e-9) continue;
