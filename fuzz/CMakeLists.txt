@@ -77,6 +77,7 @@ add_library(c2g2_fuzz_readers STATIC
   ${plugin}/retarget/retarget_map.cpp
   # The viewer's session and script readers stop short of the C ABI.
   ${viewer}/document/session_file_reader.cpp
+  ${viewer}/document/precision_words.cpp
   ${viewer}/app/viewer_script_reader.cpp
 )
 target_include_directories(c2g2_fuzz_readers PUBLIC ${runtime} ${offline} ${plugin} ${viewer} ${PROJECT_SOURCE_DIR}/sdk/include

@@ -1,7 +1,8 @@
 // The viewer's controller on the real default model and 5 s of speech-like
 // sound made by the test: generate, in-between a selection, undo/redo,
-// keyframe pins, the speaker choice, the timeline's view of the document,
-// export and sessions, live mode. No GL, no ../shared needed.
+// keyframe pins, the speaker choice, the precision asked for, the timeline's
+// view of the document, export and sessions, live mode. No GL, no ../shared
+// needed.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -83,6 +84,47 @@ TEST_F(ViewerControllerTest, GeneratesAndInbetweensASelectionIntoANewTake) {
   EXPECT_EQ(controller_->document().data().takes.size(), 1u);
   controller_->redo();
   EXPECT_EQ(controller_->document().data().takes.size(), 2u);
+}
+
+// What c2g2_kernel_precision says a run asking for `requested` computes in
+// here, as a motion's provenance names it.
+std::string kernel_precision_word(int32_t requested) {
+  int32_t used = C2G2_PRECISION_FP32;
+  EXPECT_EQ(c2g2_kernel_precision(requested, &used), C2G2_OK);
+  return used == C2G2_PRECISION_BF16 ? "bf16" : "fp32";
+}
+
+TEST_F(ViewerControllerTest, EveryRunComputesInThePrecisionAskedForWhereThisMachineHasIt) {
+  controller_->settings.precision = Precision::kFp32;
+  generate();
+  const Take fp32 = current();
+  EXPECT_EQ(fp32.settings.precision, Precision::kFp32);
+  EXPECT_EQ(motion_provenance(fp32.unit.get(), "precision"), std::string("fp32"));
+
+  // bf16 where the CPU has AVX-512 bf16 or AMX, else fp32: the same seed
+  // and speech then give another motion exactly when bf16 ran.
+  const std::string bf16_runs = kernel_precision_word(C2G2_PRECISION_BF16);
+  controller_->settings.precision = Precision::kBf16;
+  generate();
+  const Take bf16 = current();
+  EXPECT_EQ(bf16.settings.precision, Precision::kBf16);
+  EXPECT_EQ(motion_provenance(bf16.unit.get(), "precision"), bf16_runs);
+  EXPECT_EQ(motion_dirs(bf16.unit.get()) != motion_dirs(fp32.unit.get()), bf16_runs == "bf16");
+
+  // An in-between of the fp32 take runs in the precision asked for, too.
+  controller_->set_current_take(fp32.id);
+  controller_->view.selection = {40, 70};
+  controller_->inbetween_selection();
+  ASSERT_FALSE(controller_->wait()) << controller_->status();
+  EXPECT_EQ(current().origin.source, fp32.id);
+  EXPECT_EQ(current().settings.precision, Precision::kBf16);
+  EXPECT_EQ(motion_provenance(current().unit.get(), "precision"), bf16_runs);
+
+  // The default follows $C2G2_PRECISION, else fp32.
+  controller_->settings.precision = Precision::kDefault;
+  generate();
+  EXPECT_EQ(current().settings.precision, Precision::kDefault);
+  EXPECT_EQ(motion_provenance(current().unit.get(), "precision"), kernel_precision_word(C2G2_PRECISION_DEFAULT));
 }
 
 TEST_F(ViewerControllerTest, APinnedTakePassesThroughThePinnedPose) {
@@ -215,6 +257,7 @@ void play_live_line(ViewerController& c) {
 
 TEST_F(ViewerControllerTest, LiveModeStreamsTheSpeechIntoAnUndoableTake) {
   generate();
+  controller_->settings.precision = Precision::kFp32;  // the stream's too
   controller_->live_settings.speed = 8.0;
   controller_->live_settings.hop_frames = 3;
   controller_->start_live();
@@ -227,7 +270,9 @@ TEST_F(ViewerControllerTest, LiveModeStreamsTheSpeechIntoAnUndoableTake) {
   EXPECT_EQ(take.id, controller_->live_take());
   EXPECT_EQ(motion_info(take.unit.get()).frames, controller_->frame_count());
   EXPECT_EQ(take.settings.steps, 10);
-  EXPECT_EQ(take.settings.seed, 3u);  // the sampler settings' seed
+  EXPECT_EQ(take.settings.seed, 3u);  // the sampler settings' seed and precision
+  EXPECT_EQ(take.settings.precision, Precision::kFp32);
+  EXPECT_EQ(controller_->live()->job().settings().precision, Precision::kFp32);
   const LiveStreamProgress& p = controller_->live()->progress();
   EXPECT_EQ(p.frames_ready, controller_->live()->job().line_frames());
   const TimelineInput timeline = controller_->timeline_input();

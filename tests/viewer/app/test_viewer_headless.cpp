@@ -2,8 +2,8 @@
 // exported glTF changes only inside the interval and its blend frames, a
 // screenshot of the whole UI (compared with a golden on the JFK recording of
 // ../shared/assets), sessions saved and reloaded, live mode streaming a line
-// onto the character and keeping it as a take, and scripts with mistakes
-// refused with the action named.
+// onto the character and keeping it as a take, the precision a script asks
+// for, and scripts with mistakes refused with the action named.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "c2g2/c2g2.h"
 #include "document_test_support.h"
 #include "golden_image.h"
 #include "render/png_file.h"
@@ -229,6 +230,35 @@ TEST(ViewerHeadless, LiveModeStreamsALineOntoTheCharacterAndKeepsItAsATake) {
   EXPECT_EQ(session["takes"][0]["settings"]["sampler"], "ddim");
 }
 
+// Each take keeps the precision it asked for (the session file) and records
+// what ran (the exported motion's provenance): bf16 only where this machine
+// has it.
+TEST(ViewerHeadless, AScriptedPrecisionReachesEachRun) {
+  const std::string dir = fresh_dir("headless_precision");
+  const std::string script = write_script(dir, json::array({
+      {{"action", "open_audio"}, {"path", testing::speech_like_wav(dir, 3.0)}},
+      {{"action", "settings"}, {"steps", 3}, {"precision", "fp32"}},
+      {{"action", "generate"}},
+      {{"action", "settings"}, {"precision", "bf16"}},
+      {{"action", "generate"}},
+      {{"action", "export"}, {"take", "Take 1"}, {"path", "fp32.json"}},
+      {{"action", "export"}, {"take", "Take 2"}, {"path", "bf16.json"}},
+      {{"action", "save_session"}, {"path", "session.json"}},
+  }));
+  EXPECT_EQ(test::schema_errors(C2G2_SCRIPT_SCHEMA, read_json(script)), "");
+  std::string output;
+  ASSERT_EQ(run_viewer(script, dir, output), 0) << output;
+  int32_t bf16_runs = C2G2_PRECISION_FP32;
+  ASSERT_EQ(c2g2_kernel_precision(C2G2_PRECISION_BF16, &bf16_runs), C2G2_OK);
+  EXPECT_EQ(read_json(dir + "/fp32.json")["provenance"]["precision"], "fp32");
+  EXPECT_EQ(read_json(dir + "/bf16.json")["provenance"]["precision"],
+            bf16_runs == C2G2_PRECISION_BF16 ? "bf16" : "fp32");
+  const json session = read_json(dir + "/session.json");
+  ASSERT_EQ(session["takes"].size(), 2u) << session.dump();
+  EXPECT_EQ(session["takes"][0]["settings"]["precision"], "fp32");
+  EXPECT_EQ(session["takes"][1]["settings"]["precision"], "bf16");
+}
+
 TEST(ViewerHeadless, LiveScriptMistakesNameTheActionAndTheFile) {
   const std::string dir = fresh_dir("headless_live_mistakes");
   std::string output;
@@ -281,6 +311,16 @@ TEST(ViewerHeadless, ScriptMistakesNameTheActionAndWriteNothing) {
   script = write_script(dir, json::array({{{"action", "settings"}, {"guidance", -1}}}));
   EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
   EXPECT_NE(output.find("guidance must be"), std::string::npos) << output;
+
+  // An unknown precision, which the schema refuses too, stops the script before its first action.
+  script = write_script(dir, json::array({{{"action", "screenshot"}, {"path", "first.png"}},
+                                          {{"action", "settings"}, {"precision", "fp16"}}}));
+  EXPECT_NE(test::schema_errors(C2G2_SCRIPT_SCHEMA, read_json(script)), "");
+  EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);
+  EXPECT_NE(output.find("actions[1] (settings): precision must be 'default', 'fp32' or 'bf16', got 'fp16'"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/first.png"));
 
   script = write_script(dir, json::array({{{"action", "export"}, {"path", "never.glb"}}}));
   EXPECT_EQ(run_viewer(script, dir + "/out", output), 1);

@@ -81,7 +81,7 @@ Document full_document(const std::string& folder) {
   first.settings = SamplerSettings{Sampler::kDdpm, 0, 0.0, (uint64_t{1} << 62) + 5};
   document.add_take(first);
   Take second = make_take("Take 1 in-between 1", kSessionFrames, 3);
-  second.settings = SamplerSettings{Sampler::kDdim, 7, 0.25, 3, 2.5};
+  second.settings = SamplerSettings{Sampler::kDdim, 7, 0.25, 3, 2.5, Precision::kBf16};
   second.origin = TakeOrigin{TakeOrigin::Kind::kInbetween, 1, 5, 15};
   document.set_current_take(document.add_take(second));
   document.set_comparison_take(1);

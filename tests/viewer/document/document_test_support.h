@@ -29,8 +29,8 @@ Document document_with_shape(int64_t frames, const std::string& folder = "/data"
 
 // A document using every feature a session file stores, with its paths under
 // `folder`: two takes of kSessionFrames frames (the first with real-length
-// output, the second an in-between of it), pins at frames 3 and 20, a
-// comparison take and a motion-frame speaker.
+// output, the second an in-between of it asking for bf16), pins at frames 3
+// and 20, a comparison take and a motion-frame speaker.
 constexpr int64_t kSessionFrames = 40;
 Document full_document(const std::string& folder);
 

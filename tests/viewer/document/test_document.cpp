@@ -95,6 +95,9 @@ TEST(Document, RefusesTakesThatDoNotFit) {
   Take bad_seed = make_take("Take 1", kFrames, 1);
   bad_seed.settings.seed = uint64_t{1} << 63;
   expect_refused(document, [&](Document& d) { d.add_take(bad_seed); }, "seed 9223372036854775808 is above");
+  Take bad_precision = make_take("Take 1", kFrames, 1);
+  bad_precision.settings.precision = static_cast<Precision>(7);
+  expect_refused(document, [&](Document& d) { d.add_take(bad_precision); }, "unknown precision 7");
   // The model's ranges are the run's to check: a take made with another model's may be kept.
   Take many_steps = make_take("Take 1", kFrames, 1);
   many_steps.settings.steps = 100001;
@@ -309,6 +312,11 @@ TEST(Document, ComparesMotionsByContent) {
   other.settings.seed = 1;
   c.add_take(other);
   EXPECT_FALSE(a == c);
+  Document d = document_with_shape(kFrames);
+  Take asked_bf16 = make_take("Take 1", kFrames, 1);
+  asked_bf16.settings.precision = Precision::kBf16;
+  d.add_take(asked_bf16);
+  EXPECT_FALSE(a == d) << "the precision asked for is one of a take's settings";
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Live mode's stream driver on the real default model: 3 s of speech-like
 // sound made by the test, fed in 20 ms chunks four times faster than real
-// time; the frames, latencies, strokes and the take it leaves; settings the
-// stream refuses; a line abandoned halfway.
+// time; the frames, latencies, strokes and the take it leaves; the precision
+// asked for; settings the stream refuses; a line abandoned halfway.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -118,6 +118,25 @@ TEST_F(LiveStreamJobTest, FramesAreNotReadyBeforeTheStreamComputedThem) {
   EXPECT_FALSE(job.read_frame(job.line_frames() - 1).has_value());
   EXPECT_FALSE(job.frame_motion(job.line_frames() - 1));
   EXPECT_THROW(job.motion(64), std::runtime_error);  // not finished yet
+}
+
+TEST_F(LiveStreamJobTest, StreamsInThePrecisionAskedForWhereThisMachineHasIt) {
+  // A stream depends only on the speech, its options and the seed, so the
+  // same line in bf16 streams other poses exactly when bf16 runs here.
+  int32_t bf16_runs = C2G2_PRECISION_FP32;
+  ASSERT_EQ(c2g2_kernel_precision(C2G2_PRECISION_BF16, &bf16_runs), C2G2_OK);
+  LiveStreamSettings settings;
+  settings.speed = 4.0;
+  std::vector<std::vector<float>> streamed;
+  for (const Precision precision : {Precision::kFp32, Precision::kBf16}) {
+    settings.precision = precision;
+    LiveStreamJob job(model_, speech(2.0), settings);
+    const LiveStreamProgress p = stream_to_the_end(job);
+    ASSERT_TRUE(p.finished) << p.error;
+    streamed.push_back(motion_dirs(job.motion(job.line_frames()).get()));
+  }
+  EXPECT_EQ(streamed[0] != streamed[1], bf16_runs == C2G2_PRECISION_BF16)
+      << "bf16 " << (bf16_runs == C2G2_PRECISION_BF16 ? "runs" : "does not run") << " on this machine";
 }
 
 TEST_F(LiveStreamJobTest, SettingsTheStreamRefusesAreAClearError) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "document/motion_data.h"
+#include "document/precision_words.h"
 #include "document/session_file.h"
 #include "document/session_file_reader.h"
 #include "document_test_support.h"
@@ -220,6 +221,13 @@ TEST_F(SessionFile, NamesTheFieldOfAWrongType) {
   expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["guidance_scale"] = -1; },
                               {"takes[1].settings.guidance_scale: value -1 is not at least 0"});
   expect_damaged_json_refused([](json& root) { root["pin_radius"] = -1; }, {"pin_radius: -1 is outside 0.."});
+  expect_damaged_json_refused([](json& root) { root["takes"][1]["settings"]["precision"] = "fp16"; },
+                              {"takes[1].settings.precision: unknown precision 'fp16'",
+                               "expected 'default', 'fp32' or 'bf16'"});
+  expect_damaged_json_refused([](json& root) { root["takes"][0]["settings"]["precision"] = "BF16"; },
+                              {"takes[0].settings.precision: unknown precision 'BF16'"});
+  expect_damaged_json_refused([](json& root) { root["takes"][0]["settings"]["precision"] = 2; },
+                              {"takes[0].settings.precision: expected a string"});
 }
 
 TEST_F(SessionFile, LeavesTheModelsOptionRangesToTheRun) {
@@ -251,6 +259,42 @@ TEST_F(SessionFile, ReadsAMissingOrNullGuidanceScaleAsTheModelsOwn) {
   const Document loaded = load_session(session_path());
   EXPECT_FALSE(loaded.data().takes[0].settings.guidance_scale);
   EXPECT_FALSE(loaded.data().takes[1].settings.guidance_scale);
+}
+
+TEST_F(SessionFile, KeepsThePrecisionEachTakeAskedFor) {
+  Document document = test::full_document(scratch.path());
+  for (const Precision precision : {Precision::kDefault, Precision::kFp32, Precision::kBf16}) {
+    Take take = test::make_take("Take " + std::string(precision_word(precision)), test::kSessionFrames, 7);
+    take.settings.precision = precision;
+    document.add_take(take);
+  }
+  save_session(document, session_path());
+  const json root = saved_json();
+  ASSERT_EQ(root["takes"].size(), 5u);
+  EXPECT_EQ(root["takes"][0]["settings"]["precision"], "default");
+  EXPECT_EQ(root["takes"][1]["settings"]["precision"], "bf16");
+  EXPECT_EQ(root["takes"][2]["settings"]["precision"], "default");
+  EXPECT_EQ(root["takes"][3]["settings"]["precision"], "fp32");
+  EXPECT_EQ(root["takes"][4]["settings"]["precision"], "bf16");
+  const Document loaded = load_session(session_path());
+  ASSERT_EQ(loaded.data().takes.size(), 5u);
+  EXPECT_EQ(loaded.data().takes[1].settings.precision, Precision::kBf16);
+  EXPECT_EQ(loaded.data().takes[2].settings.precision, Precision::kDefault);
+  EXPECT_EQ(loaded.data().takes[3].settings.precision, Precision::kFp32);
+  EXPECT_EQ(loaded.data().takes[4].settings.precision, Precision::kBf16);
+  EXPECT_TRUE(loaded == document);
+}
+
+TEST_F(SessionFile, ReadsAMissingPrecisionAsTheDefault) {
+  save_session(test::full_document(scratch.path()), session_path());
+  json root = saved_json();
+  for (json& take : root["takes"]) take["settings"].erase("precision");  // as sessions saved before the field existed
+  write_json(root);
+  const Document loaded = load_session(session_path());
+  ASSERT_EQ(loaded.data().takes.size(), 2u);
+  EXPECT_EQ(loaded.data().takes[0].settings.precision, Precision::kDefault);
+  EXPECT_EQ(loaded.data().takes[1].settings.precision, Precision::kDefault);
+  EXPECT_EQ(loaded.data().takes[1].settings.steps, 7) << "the other settings are read as before";
 }
 
 TEST_F(SessionFile, NamesMissingAndUnknownFields) {

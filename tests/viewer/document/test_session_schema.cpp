@@ -40,6 +40,12 @@ TEST_F(SessionSchema, SavedSessionsPass) {
   EXPECT_EQ(schema_errors(saved(document)), "");
 }
 
+TEST_F(SessionSchema, SessionsWithoutAPrecisionPass) {
+  json old = saved(test::full_document(scratch.path()));
+  for (json& take : old["takes"]) take["settings"].erase("precision");  // saved before the field existed
+  EXPECT_EQ(schema_errors(old), "");
+}
+
 TEST_F(SessionSchema, DocumentsItRejectsTheLoaderRejects) {
   const json good = saved(test::full_document(scratch.path()));
   ASSERT_EQ(schema_errors(good), "");
@@ -51,6 +57,8 @@ TEST_F(SessionSchema, DocumentsItRejectsTheLoaderRejects) {
       {"steps as a string", [](json& d) { d["takes"][0]["settings"]["steps"] = "7"; }},
       {"steps as a fraction", [](json& d) { d["takes"][0]["settings"]["steps"] = 7.5; }},
       {"an unknown sampler", [](json& d) { d["takes"][0]["settings"]["sampler"] = "euler"; }},
+      {"an unknown precision", [](json& d) { d["takes"][0]["settings"]["precision"] = "fp16"; }},
+      {"precision as a number", [](json& d) { d["takes"][1]["settings"]["precision"] = 2; }},
       {"eta above one", [](json& d) { d["takes"][1]["settings"]["ddim_eta"] = 1.5; }},
       {"a negative guidance scale", [](json& d) { d["takes"][1]["settings"]["guidance_scale"] = -0.5; }},
       {"guidance as a string", [](json& d) { d["takes"][0]["settings"]["guidance_scale"] = "2"; }},

@@ -170,6 +170,7 @@ void ViewerController::start_live() {
   stream.seed = settings.seed;
   stream.ddim_eta = settings.ddim_eta;
   stream.guidance_scale = settings.guidance_scale;
+  stream.precision = settings.precision;
   live_.reset();  // the last run's stream goes before the next one starts
   live_ = std::make_unique<LivePlayback>(model_, worker_->speech_samples(), stream);
   live_take_ = kNoTake;
@@ -204,7 +205,7 @@ std::optional<std::string> ViewerController::update_live() {
       Take take;
       take.name = document().unused_take_name("Live");
       take.unit = live_->job().motion(frame_count());
-      take.settings = SamplerSettings{Sampler::kDdim, s.steps, s.ddim_eta, s.seed, s.guidance_scale};
+      take.settings = SamplerSettings{Sampler::kDdim, s.steps, s.ddim_eta, s.seed, s.guidance_scale, s.precision};
       const std::string name = take.name;
       edit("Add " + name, [&](Document& d) {
         live_take_ = d.add_take(std::move(take));

@@ -73,10 +73,10 @@ class ViewerController {
 
   // Live mode: the document's speech streamed as if it were live, the
   // character playing the stream's poses behind it. The stream's own
-  // settings apply to the next start; its seed, DDIM eta and guidance are
-  // the sampler settings'. When the line has streamed, it becomes the
-  // current take ("Live 1", an undoable step); a line stopped early leaves
-  // no take. Opening other sources stops it.
+  // settings apply to the next start; its seed, DDIM eta, guidance and
+  // precision are the sampler settings'. When the line has streamed, it
+  // becomes the current take ("Live 1", an undoable step); a line stopped
+  // early leaves no take. Opening other sources stops it.
   LiveStreamSettings live_settings;
   // Throws std::runtime_error without model or speech, while live mode
   // runs, or with the stream's message when it refuses the settings.

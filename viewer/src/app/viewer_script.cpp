@@ -9,6 +9,7 @@
 
 #include "io/file_io.h"
 #include "app/viewer_script_reader.h"
+#include "document/precision_words.h"
 #include "render/png_file.h"
 
 namespace c2g2::viewer {
@@ -179,6 +180,7 @@ void run_action(const std::string& name, const Action& a, const Paths& paths, Vi
       if (g.is_null()) c.settings.guidance_scale.reset();
       else c.settings.guidance_scale = g.get<double>();
     }
+    if (a.has("precision")) c.settings.precision = *precision_of_word(a.string("precision"));  // checked by the reader
     return;
   }
   if (name == "generate") {

@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "document/precision_words.h"
 #include "io/json_document.h"
 
 namespace c2g2::viewer {
@@ -24,7 +25,7 @@ const std::map<std::string, std::map<std::string, FieldType>>& action_fields() {
       {"save_session", {{"path", T::kString}}},
       {"settings",
        {{"sampler", T::kString}, {"steps", T::kInteger}, {"seed", T::kInteger}, {"eta", T::kNumber},
-        {"guidance", T::kNumberOrNull}}},
+        {"guidance", T::kNumberOrNull}, {"precision", T::kString}}},
       {"generate", {}},
       {"select", {{"begin", T::kInteger}, {"end", T::kInteger}}},
       {"inbetween", {}},
@@ -86,6 +87,9 @@ void check_fixed_ranges(const std::string& name, const json& action) {
   if (name != "settings") return;
   if (action.contains("sampler") && action["sampler"] != "ddim" && action["sampler"] != "ddpm")
     throw std::runtime_error("sampler must be ddim or ddpm, got '" + action["sampler"].get<std::string>() + "'");
+  if (action.contains("precision") && !precision_of_word(action["precision"].get<std::string>()))
+    throw std::runtime_error(std::string("precision must be ") + kPrecisionWords + ", got '" +
+                             action["precision"].get<std::string>() + "'");
   check_number_range(action, "eta", 0.0, 1.0, "in [0, 1]");
   if (action.contains("guidance") && !action["guidance"].is_null() && !(action["guidance"].get<double>() >= 0.0))
     throw std::runtime_error("guidance must be a number of at least 0, or null (the model's own)");

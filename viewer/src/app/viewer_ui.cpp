@@ -13,6 +13,9 @@
 #include <string>
 
 #include "app/viewer_script_reader.h"  // kMaxLiveLookaheadSeconds
+#include "document/motion_data.h"
+#include "document/precision_words.h"
+#include "document/run_precision.h"
 
 namespace c2g2::viewer {
 namespace {
@@ -28,6 +31,21 @@ using Limits = std::optional<c2g2_option_limits>;
 std::string sampler_name(Sampler s, const Limits& limits) {
   if (s == Sampler::kDdim) return "DDIM (fast)";
   return limits ? "DDPM (official, " + std::to_string(limits->default_ddpm_steps) + " steps)" : "DDPM (official)";
+}
+
+// A precision choice as the UI names it, with what it computes in on this
+// machine where that is not the choice itself: "Default (fp32)", "bf16 (fp32
+// here)". A bad $C2G2_PRECISION, which every run refuses naming it, is said
+// as such.
+std::string precision_label(Precision choice) {
+  const std::string name = choice == Precision::kDefault ? "Default" : precision_word(choice);
+  try {
+    const Precision runs = kernel_precision(choice);
+    if (choice == Precision::kDefault) return name + " (" + precision_word(runs) + ")";
+    return runs == choice ? name : name + " (" + precision_word(runs) + " here)";
+  } catch (const std::runtime_error&) {
+    return name + " (bad $C2G2_PRECISION)";
+  }
 }
 
 const char* layout_name(ViewportLayout layout) {
@@ -206,6 +224,15 @@ void ViewerUi::generation_panel() {
     ImGui::SetTooltip("How strongly the speech steers the motion: 0 ignores it, 1 follows it plainly, more follows it "
                       "harder. Right-click: the model's own");
   if (ImGui::IsItemClicked(ImGuiMouseButton_Right)) s.guidance_scale.reset();
+  if (ImGui::BeginCombo("Precision", precision_label(s.precision).c_str())) {
+    for (Precision option : {Precision::kDefault, Precision::kFp32, Precision::kBf16})
+      if (ImGui::Selectable(precision_label(option).c_str(), s.precision == option)) s.precision = option;
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("What the noise predictor's matrix products compute in. bf16 is faster and needs AVX-512 bf16 "
+                      "or AMX; elsewhere it runs in fp32. Default: $C2G2_PRECISION, else fp32. Each take records "
+                      "what ran");
   const bool busy = controller_.busy();
   if (busy) {
     ImGui::ProgressBar(controller_.progress(), ImVec2(-1, 0));
@@ -240,6 +267,9 @@ void ViewerUi::takes_panel() {
   }
   if (d.current_take == kNoTake) return;
   const Take& current = controller_.document().take(d.current_take);
+  // What ran, which is not what was asked for where bf16 is not available.
+  if (const std::optional<std::string> ran = motion_provenance(current.unit.get(), "precision"))
+    ImGui::TextDisabled("Computed in %s (asked for: %s)", ran->c_str(), precision_word(current.settings.precision));
   if (ImGui::BeginCombo("Compare with", d.comparison_take == kNoTake ? "(none)" : controller_.document().take(d.comparison_take).name.c_str())) {
     if (ImGui::Selectable("(none)", d.comparison_take == kNoTake)) act([this] { controller_.set_comparison_take(kNoTake); });
     for (const Take& take : d.takes)
@@ -374,6 +404,9 @@ void ViewerUi::live_panel() {
   s.steps = std::clamp<int64_t>(s.steps, 1, limits ? limits->max_ddim_steps : INT64_MAX);
   // As c2g2_stream_latency_seconds will say: the look-ahead, and at least the hop.
   ImGui::Text("Latency setting %s", milliseconds_text(std::max(s.lookahead_seconds, hop / fps)).c_str());
+  // Generate's, taken when the line starts.
+  const Precision precision = playing ? controller_.live()->job().settings().precision : controller_.settings.precision;
+  ImGui::Text("Precision %s (Generate's)", precision_label(precision).c_str());
   if (playing) ImGui::EndDisabled();
   if (playing) {
     if (ImGui::Button("Stop live (L)")) controller_.stop_live();

@@ -5,6 +5,8 @@ add_library(c2g2_viewer_document STATIC
   sdk_handles.cpp
   motion_data.cpp
   document.cpp
+  precision_words.cpp
+  run_precision.cpp
   history.cpp
   session_file_reader.cpp
   session_file.cpp

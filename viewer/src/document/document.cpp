@@ -34,6 +34,9 @@ void check_take_name(const std::string& name) {
 void check_settings(const SamplerSettings& settings, const std::string& owner) {
   if (settings.sampler != Sampler::kDdpm && settings.sampler != Sampler::kDdim)
     fail(owner + ": unknown sampler " + std::to_string(static_cast<int>(settings.sampler)));
+  if (settings.precision != Precision::kDefault && settings.precision != Precision::kFp32 &&
+      settings.precision != Precision::kBf16)
+    fail(owner + ": unknown precision " + std::to_string(static_cast<int>(settings.precision)));
   if (settings.steps < 0) fail(owner + ": " + std::to_string(settings.steps) + " sampler steps is negative");
   if (settings.seed > static_cast<uint64_t>(kMaxSeed))
     fail(owner + ": seed " + std::to_string(settings.seed) + " is above " + std::to_string(kMaxSeed));
@@ -173,7 +176,7 @@ void check_document(const DocumentData& data) {
 
 bool operator==(const SamplerSettings& a, const SamplerSettings& b) {
   return a.sampler == b.sampler && a.steps == b.steps && a.ddim_eta == b.ddim_eta &&
-         a.guidance_scale == b.guidance_scale && a.seed == b.seed;
+         a.guidance_scale == b.guidance_scale && a.seed == b.seed && a.precision == b.precision;
 }
 
 bool operator==(const TakeOrigin& a, const TakeOrigin& b) {

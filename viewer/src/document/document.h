@@ -23,6 +23,12 @@ constexpr TakeId kNoTake = 0;
 
 enum class Sampler { kDdpm, kDdim };
 
+// What the noise predictor's matrix products compute in (C2G2_PRECISION_*).
+// kDefault follows $C2G2_PRECISION, else fp32; bf16 runs only where the CPU
+// has AVX-512 bf16 or AMX, and elsewhere the run computes in fp32 (its
+// motion's provenance says which ran).
+enum class Precision { kDefault, kFp32, kBf16 };
+
 // The sampler options a take was made with.
 struct SamplerSettings {
   Sampler sampler = Sampler::kDdim;
@@ -32,6 +38,7 @@ struct SamplerSettings {
   double ddim_eta = 0.0;  // [0, 1]; used by DDIM only
   uint64_t seed = 10;  // at most kMaxSeed
   std::optional<double> guidance_scale;  // at least 0; empty: the model's own
+  Precision precision = Precision::kDefault;  // asked for; the take's provenance says what ran
 };
 bool operator==(const SamplerSettings& a, const SamplerSettings& b);
 inline bool operator!=(const SamplerSettings& a, const SamplerSettings& b) { return !(a == b); }

@@ -7,6 +7,7 @@
 
 #include "core/limits.h"
 #include "core/percentile.h"
+#include "document/run_precision.h"
 
 namespace c2g2::viewer {
 namespace {
@@ -27,6 +28,7 @@ c2g2_stream_options stream_options(const LiveStreamSettings& s, double duration_
   o.seed = s.seed;
   o.ddim_eta = s.ddim_eta;
   o.guidance_scale = s.guidance_scale.value_or(-1.0);
+  o.precision = precision_option(s.precision);
   o.worker_thread = 1;
   o.history_seconds =
       std::clamp(duration_seconds + kHistoryMarginSeconds, kDefaultStreamHistorySeconds, kMaxStreamHistorySeconds);

@@ -29,6 +29,7 @@ struct LiveStreamSettings {
   uint64_t seed = 10;
   double ddim_eta = 0.0;
   std::optional<double> guidance_scale;  // empty: the model's own
+  Precision precision = Precision::kDefault;
   // Speech seconds fed per clock second: 1 is real time; more runs the line
   // faster (tests), and every time the job reports is on this speech clock.
   double speed = 1.0;

@@ -38,6 +38,12 @@ std::vector<float> motion_pose(const c2g2_motion* motion, int64_t frame) {
   return std::vector<float>(first, first + info.pose_dim);
 }
 
+std::optional<std::string> motion_provenance(const c2g2_motion* motion, const char* key) {
+  const char* value = nullptr;
+  if (c2g2_motion_provenance(motion, key, &value) != C2G2_OK) return std::nullopt;
+  return std::string(value);
+}
+
 std::vector<uint8_t> encode_motion(const c2g2_motion* motion, int32_t format) {
   size_t size = 0;
   check(c2g2_motion_encode(motion, format, nullptr, 0, &size), "sizing an encoded motion");

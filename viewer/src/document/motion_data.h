@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ MotionInfo motion_info(const c2g2_motion* motion);
 std::vector<float> motion_dirs(const c2g2_motion* motion);
 // The pose_dim floats of one frame; throws when `frame` is outside the motion.
 std::vector<float> motion_pose(const c2g2_motion* motion, int64_t frame);
+// The motion's provenance entry `key` ("precision", "seed", ...); empty when
+// it has none (a streamed take has no provenance).
+std::optional<std::string> motion_provenance(const c2g2_motion* motion, const char* key);
 // The motion's bytes in `format` (C2G2_MOTION_FORMAT_JSON or _C2M).
 std::vector<uint8_t> encode_motion(const c2g2_motion* motion, int32_t format);
 // Same bytes when encoded as .c2m: same shape, numbers (bit for bit) and provenance.

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "document/run_precision.h"
+
 namespace c2g2::viewer {
 namespace {
 
@@ -46,6 +48,7 @@ c2g2_run_options run_options(const GenerationJob& job) {
   options.ddim_eta = settings.ddim_eta;
   if (settings.guidance_scale) options.guidance_scale = *settings.guidance_scale;
   options.seed = settings.seed;
+  options.precision = precision_option(settings.precision);
   options.threads = job.threads;
   options.pin_radius = job.pin_radius;
   return options;

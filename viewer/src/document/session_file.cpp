@@ -10,6 +10,7 @@
 
 #include "io/file_io.h"
 #include "document/motion_data.h"
+#include "document/precision_words.h"
 #include "document/session_file_reader.h"
 
 namespace c2g2::viewer {
@@ -100,7 +101,8 @@ json take_json(const Take& take, const fs::path& takes_folder, std::set<std::str
         {"steps", take.settings.steps},
         {"ddim_eta", take.settings.ddim_eta},
         {"guidance_scale", take.settings.guidance_scale ? json(*take.settings.guidance_scale) : json(nullptr)},
-        {"seed", take.settings.seed}}},
+        {"seed", take.settings.seed},
+        {"precision", precision_word(take.settings.precision)}}},
       {"origin", origin},
   };
 }

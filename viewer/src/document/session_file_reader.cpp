@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "document/precision_words.h"
 #include "document/session_file.h"
 #include "io/json_document.h"
 
@@ -139,8 +140,16 @@ Sampler read_sampler(const Fields& fields) {
   fields.fail_field("sampler", "unknown sampler '" + name + "', expected 'ddpm' or 'ddim'");
 }
 
+// Absent (sessions saved before it existed): the default.
+Precision read_precision(const Fields& fields) {
+  if (!fields.has("precision")) return Precision::kDefault;
+  const std::string word = fields.string("precision");
+  if (const std::optional<Precision> precision = precision_of_word(word)) return *precision;
+  fields.fail_field("precision", "unknown precision '" + word + "', expected " + kPrecisionWords);
+}
+
 SamplerSettings read_settings(const Fields& fields) {
-  fields.only({"sampler", "steps", "ddim_eta", "guidance_scale", "seed"});
+  fields.only({"sampler", "steps", "ddim_eta", "guidance_scale", "seed", "precision"});
   SamplerSettings settings;
   settings.sampler = read_sampler(fields);
   // Only what the format allows: the model's ranges are checked by the run.
@@ -150,6 +159,7 @@ SamplerSettings read_settings(const Fields& fields) {
   if (fields.has("guidance_scale") && !fields.required("guidance_scale").is_null())
     settings.guidance_scale = fields.number("guidance_scale", 0.0);
   settings.seed = static_cast<uint64_t>(fields.integer("seed", 0, kMaxSeed));
+  settings.precision = read_precision(fields);
   return settings;
 }
 
