@@ -134,6 +134,42 @@ void BM_GuidedStep(benchmark::State& state) {
                                                    benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
 }
 
+// One guided step for `windows` windows at once (network batch 2·windows), as
+// a caller with several windows ready at the same step would run it, against
+// the same windows one at a time. Args: engine, threads, windows, batched.
+// The per_window counter is the time of one window's step.
+void BM_GuidedStepWindows(benchmark::State& state) {
+  torch::NoGradGuard no_grad;
+  const int64_t engine = state.range(0);
+  const int threads = static_cast<int>(state.range(1));
+  const int64_t windows = state.range(2);
+  const bool batched = state.range(3) != 0;
+  if (!engine_runs(state, engine, Isa::kAvx512)) return;
+  at::set_num_threads(threads);
+  Setup& s = setup();
+  const auto fast = fused_predictor(engine, threads, Isa::kAvx512, *s.ldm->diffusion_net->net);
+  const torch::Tensor& betas = s.ldm->diffusion_net->var_sched->betas;
+  const torch::Tensor context = torch::randn({windows, 34, 160}), x_t = torch::randn({windows, 34, 128});
+  if (batched) {  // one predictor for all
+    sampler::GuidedDenoiser denoiser(s.ldm, context, kGuidance, fast.get());
+    for (auto _ : state) benchmark::DoNotOptimize(denoiser(x_t, 250, betas));
+  } else {  // each window its own predictor, as each stream has
+    std::vector<std::unique_ptr<sampler::FastNoisePredictor>> predictors;
+    std::vector<sampler::GuidedDenoiser> denoisers;
+    for (int64_t w = 0; w < windows; ++w) {
+      predictors.push_back(fused_predictor(engine, threads, Isa::kAvx512, *s.ldm->diffusion_net->net));
+      denoisers.emplace_back(s.ldm, context.slice(0, w, w + 1), kGuidance, predictors.back().get());
+    }
+    for (auto _ : state)
+      for (int64_t w = 0; w < windows; ++w) benchmark::DoNotOptimize(denoisers[w](x_t.slice(0, w, w + 1), 250, betas));
+  }
+  label(state, std::to_string(windows) + " windows' guided step, " + (batched ? "batched" : "one by one"), engine,
+        threads, Isa::kAvx512, fast.get());
+  state.counters["per_window"] = benchmark::Counter(static_cast<double>(windows),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+}
+
 // A whole window: DDIM over 50 steps (args engine, threads, isa) or DDPM over
 // the 500-step schedule (fourth arg 500). The real-time factor is 34/15 s over
 // the window's time.
@@ -221,6 +257,9 @@ BENCHMARK(BM_Fp32Peak)->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Eps)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_GuidedStep)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_GuidedStepWindows)->ArgNames({"engine", "threads", "windows", "batched"})
+    ->ArgsProduct({{kFast, kBf16}, {1, 2}, {2, 4}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Window)->ArgNames({"engine", "threads", "isa", "ddpm"})->Apply(every_set_ddim)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ComputeStatistics("min", fastest);
