@@ -2,7 +2,8 @@
  * loaded at run time (dlopen). An audio thread pushes speech as a voice chat
  * or a text-to-speech engine would deliver it (48 kHz stereo int16, 20 ms
  * chunks, at the clock's pace); the game thread runs at 60 Hz and reads the
- * character's pose for the moment it plays, `latency` behind the speech, and
+ * character's pose for the moment it plays, the stream's playback delay
+ * behind the speech, and
  * puts it on the built-in mannequin's joints (local rotations, as an engine
  * sets them on its skeleton); the stream's own worker thread computes the
  * gestures in between.
@@ -32,6 +33,7 @@ struct stream_api {
   c2g2_status (*stream_end_speech)(c2g2_stream*);
   c2g2_status (*stream_finished)(const c2g2_stream*, int32_t*);
   c2g2_status (*stream_latency_seconds)(const c2g2_stream*, double*);
+  c2g2_status (*stream_playback_delay_seconds)(const c2g2_stream*, double*);
   c2g2_status (*stream_read_time)(const c2g2_stream*, double, float*, size_t, size_t*);
   c2g2_status (*character_create_mannequin)(int32_t, c2g2_character**);
   void (*character_destroy)(c2g2_character*);
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
   pthread_t audio;
   int audio_started = 0, ok = 1, status = 1;
   int32_t pose_dim = 0, finished = 0;
-  double latency = 0, delay;
+  double latency = 0, delay = 0;
   long reads = 0, underruns = 0, tick;
   float* pose = NULL;
   float* rotations = NULL;
@@ -132,6 +134,7 @@ int main(int argc, char** argv) {
   C2G2_RESOLVE(stream_end_speech);
   C2G2_RESOLVE(stream_finished);
   C2G2_RESOLVE(stream_latency_seconds);
+  C2G2_RESOLVE(stream_playback_delay_seconds);
   C2G2_RESOLVE(stream_read_time);
   C2G2_RESOLVE(character_create_mannequin);
   C2G2_RESOLVE(character_destroy);
@@ -171,13 +174,18 @@ int main(int argc, char** argv) {
   if (pthread_create(&audio, NULL, audio_thread, &source) != 0) goto done;
   audio_started = 1;
 
-  /* The game loop: play the character `latency` (and a frame of compute) behind the speech. */
-  delay = latency + 0.1;
+  /* The game loop: play the character the stream's playback delay (the latency, a frame, the chunks'
+   * length and the hops' compute) behind the speech, read until the line starts playing and then kept. */
   for (tick = 0; !source.failed; ++tick) {
-    const double play = (double)tick / 60.0 - delay;
+    double play;
     size_t written = 0;
     c2g2_status read;
     sleep_until(&source.start, (double)tick / 60.0);
+    if (!reads && !underruns && api.stream_playback_delay_seconds(stream, &delay) != C2G2_OK) {
+      fprintf(stderr, "engine_host_stream: %s\n", api.last_error_message());
+      goto done;
+    }
+    play = (double)tick / 60.0 - delay;
     if (play < 0) continue;
     if (play > source.seconds) break;
     read = api.stream_read_time(stream, play, pose, (size_t)pose_dim, &written);
@@ -199,9 +207,9 @@ int main(int argc, char** argv) {
     fprintf(stderr, "engine_host_stream: the stream did not finish the line\n");
     goto done;
   }
-  printf("engine_host_stream: %.1f s of speech in 20 ms chunks, latency %.0f ms, %ld poses read at 60 Hz onto %d joints, "
-         "%ld underruns\n",
-         source.seconds, latency * 1000, reads, (int)joints, underruns);
+  printf("engine_host_stream: %.1f s of speech in 20 ms chunks, latency %.0f ms, played %.0f ms behind, %ld poses read "
+         "at 60 Hz onto %d joints, %ld underruns\n",
+         source.seconds, latency * 1000, delay * 1000, reads, (int)joints, underruns);
   status = source.failed ? 1 : 0;
 
 done:

@@ -194,6 +194,13 @@ TEST_F(CApiStream, OptionsAreCheckedOnceAndOlderStructSizesWork) {
   ASSERT_C2G2_OK(c2g2_stream_create(model_, nullptr, &stream));
   ASSERT_C2G2_OK(c2g2_stream_latency_seconds(stream, &latency));
   EXPECT_DOUBLE_EQ(latency, 0.5);
+  // Play a frame and the measured compute behind the latency.
+  double delay = 0;
+  ASSERT_C2G2_OK(c2g2_stream_playback_delay_seconds(stream, &delay));
+  EXPECT_GT(delay, latency + 1.0 / 15);
+  EXPECT_LT(delay, latency + 1.0 / 15 + 10.0);
+  EXPECT_EQ(c2g2_stream_playback_delay_seconds(stream, nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_playback_delay_seconds(nullptr, &delay), C2G2_INVALID_ARGUMENT);
   c2g2_stream_destroy(stream);
 }
 

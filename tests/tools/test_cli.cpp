@@ -164,7 +164,8 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_NE(live["settings"]["kernels"], "avx512");
   EXPECT_EQ(live["settings"]["precision"], "fp32");
   EXPECT_GE(live["latency_ms"]["p50"].get<double>(), 0);
-  EXPECT_DOUBLE_EQ(live["playback_delay_ms"].get<double>(), live["latency_setting_ms"].get<double>() + 100);
+  // The stream's playback delay: its latency, a frame, the 20 ms chunks and the hops' compute.
+  EXPECT_GT(live["playback_delay_ms"].get<double>(), live["latency_setting_ms"].get<double>() + 1000.0 / 15 + 20);
 
   // Bad settings are refused before anything is written.
   std::filesystem::remove(report_path);

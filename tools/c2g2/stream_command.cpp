@@ -34,9 +34,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kReportFormat = "c2g2-stream-report";
-// How far behind the stream's latency the game's playback runs in the
-// --realtime run: room for one hop's compute.
-constexpr double kPlaybackAllowanceSeconds = 0.1;
 constexpr double kGameFrameSeconds = 1.0 / 60;
 
 struct StreamArgs {
@@ -76,7 +73,7 @@ struct Timeline {
 };
 
 // The game thread of a --realtime run: reads the pose of the playback time
-// (the clock less the stream's latency and a compute allowance) at 60 Hz;
+// (the clock less the stream's playback delay) at 60 Hz;
 // returns the reads that found no pose ready.
 int64_t play(const GestureStream& stream, Clock::time_point start, double delay, double duration) {
   std::vector<float> pose(size_t(stream.pose_dim()));
@@ -139,10 +136,9 @@ void run_stream(const StreamArgs& a) {
   stream.start_worker();
   const double duration = speech.duration_seconds();
   const double latency_setting = stream.plan().latency_seconds();
-  const double playback_delay = latency_setting + kPlaybackAllowanceSeconds;
+  double playback_delay = 0;
   int64_t underruns = 0;
   std::thread game;
-  if (a.realtime) game = std::thread([&] { underruns = play(stream, start, playback_delay, duration); });
 
   const int64_t chunk = std::max<int64_t>(1, int64_t(a.chunk_ms) * kSpeechSampleRate / 1000);
   for (int64_t at = 0, i = 0; at < speech.size(); at += chunk, ++i) {
@@ -151,6 +147,10 @@ void run_stream(const StreamArgs& a) {
     stream.push(speech.samples.data() + at, n, kSpeechSampleRate, 1);
     timeline.chunk_end.push_back(at + n);
     timeline.chunk_arrival.push_back(since(start));
+    if (a.realtime && i == 0) {  // the delay counts the chunks' length
+      playback_delay = stream.playback_delay_seconds();
+      game = std::thread([&] { underruns = play(stream, start, playback_delay, duration); });
+    }
   }
   stream.end_speech();
   while (!stream.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(1));

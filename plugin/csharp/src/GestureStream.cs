@@ -216,6 +216,12 @@ namespace C2g2
         /// <summary>The longest wait in seconds from a sample's arrival to its pose, compute time aside.</summary>
         public double LatencySeconds => Get((out double v) => NativeMethods.c2g2_stream_latency_seconds(Handle, out v));
 
+        /// <summary>How far behind the speech clock to read so that the poses are ready: the latency, one frame,
+        /// the longest chunk pushed and twice the slowest hop's compute so far. Read it once a line's first chunk
+        /// is pushed.</summary>
+        public double PlaybackDelaySeconds =>
+            Get((out double v) => NativeMethods.c2g2_stream_playback_delay_seconds(Handle, out v));
+
         /// <summary>The pose of frame <paramref name="frame"/>; NotReadyException when not computed yet.</summary>
         public float[] ReadFrame(long frame)
         {

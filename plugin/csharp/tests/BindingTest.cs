@@ -636,6 +636,7 @@ namespace C2g2.Tests
                 var ready = new List<long>();
                 stream.SetReadyCallback(frames => ready.Add(frames));
                 t.Check(stream.LatencySeconds > 0, "latency");
+                t.Check(stream.PlaybackDelaySeconds > stream.LatencySeconds + 1.0 / 15, "playback delay");
                 t.Throws<NotReadyException>(() => stream.ReadFrame(0), "a frame before any speech");
                 float[] speech = MakeSpeech(3.0);
                 for (int at = 0; at < speech.Length; at += 1600)

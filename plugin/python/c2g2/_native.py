@@ -247,6 +247,7 @@ _PROTOTYPES = {
     "stream_frames_ready": (c_status, [c_handle, P(_i64)]),
     "stream_finished": (c_status, [c_handle, P(_i32)]),
     "stream_latency_seconds": (c_status, [c_handle, P(_dbl)]),
+    "stream_playback_delay_seconds": (c_status, [c_handle, P(_dbl)]),
     "stream_read_frame": (c_status, [c_handle, _i64, _fptr, _sz, P(_sz)]),
     "stream_read_time": (c_status, [c_handle, _dbl, _fptr, _sz, P(_sz)]),
     "stream_poll_event": (c_status, [c_handle, P(_i32), P(_i32), P(_dbl)]),

@@ -463,6 +463,13 @@ class Stream(Handle):
         """The longest wait in seconds from a sample to its pose, compute time aside."""
         return self._get("stream_latency_seconds", ctypes.c_double)
 
+    @property
+    def playback_delay(self) -> float:
+        """How far behind the speech clock to read so that the poses are ready:
+        the latency, one frame, the longest chunk pushed and twice the slowest
+        hop's compute so far. Read it once a line's first chunk is pushed."""
+        return self._get("stream_playback_delay_seconds", ctypes.c_double)
+
     def read_frame(self, frame: int) -> List[float]:
         return self._read("stream_read_frame", ctypes.c_int64(frame))
 

@@ -404,6 +404,7 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
 
         chunked = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
         self.assertAlmostEqual(chunked.latency, 0.2)  # the look-ahead, longer than the hop
+        self.assertGreater(chunked.playback_delay, chunked.latency + 1 / 15)  # a frame and the compute more
         for at in range(0, len(self.speech), 320):  # 20 ms chunks
             chunked.push(self.speech[at:at + 320])
             chunked.process()

@@ -596,8 +596,17 @@ C2G2_API c2g2_status c2g2_stream_frames_ready(const c2g2_stream* stream, int64_t
 /* 1 once c2g2_stream_end_speech was called and every frame of the speech is readable. */
 C2G2_API c2g2_status c2g2_stream_finished(const c2g2_stream* stream, int32_t* out_finished);
 /* The longest wait, in seconds, from a sample's arrival to its pose, compute
- * time aside: (hop_frames + lookahead frames) / fps. */
+ * time aside: lookahead_seconds, or the hop's own frames when those are longer. */
 C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, double* out_seconds);
+/* How far behind the speech clock to read (c2g2_stream_read_time) so that
+ * the poses are ready: the latency above, one frame (reads blend towards the
+ * next frame), the longest chunk pushed (a hop waits for the chunk that
+ * completes its speech) and twice the compute of the slowest hop, both since
+ * the stream was created. c2g2_stream_create runs one hop on silence, which
+ * starts the hops' measure (and pays the one-time costs before the speech
+ * instead of at its start). Read it once a line's first chunk is pushed and
+ * play the line at that delay. */
+C2G2_API c2g2_status c2g2_stream_playback_delay_seconds(const c2g2_stream* stream, double* out_seconds);
 /* The unit direction vectors (pose_dim floats) of frame `frame`, or at
  * `seconds` (blended between the two frames around it; a finished stream
  * holds its last frame to the end of the speech). C2G2_NOT_READY for a

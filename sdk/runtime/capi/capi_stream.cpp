@@ -183,6 +183,11 @@ C2G2_API c2g2_status c2g2_stream_latency_seconds(const c2g2_stream* stream, doub
   });
 }
 
+C2G2_API c2g2_status c2g2_stream_playback_delay_seconds(const c2g2_stream* stream, double* out_seconds) {
+  return get_property("c2g2_stream_playback_delay_seconds", stream, "stream", out_seconds,
+                      [](const c2g2_stream& s) { return s.stream.playback_delay_seconds(); });
+}
+
 C2G2_API c2g2_status c2g2_stream_read_frame(const c2g2_stream* stream, int64_t frame, float* dst, size_t capacity,
                                             size_t* written) {
   return guarded("c2g2_stream_read_frame", [&] {

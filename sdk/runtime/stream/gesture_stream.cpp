@@ -45,7 +45,9 @@ GestureStream::GestureStream(std::shared_ptr<const GestureModel> model, const St
       latent_dim_(sampler_->latent_dim()),
       provisional_(size_t(kWindowFrames * pose_dim_), 0.0f),
       before_pose_(size_t(pose_dim_), 0.0f),
-      before_latent_(sampler_->rest_latent()) {}
+      before_latent_(sampler_->rest_latent()) {
+  warm_up();
+}
 
 GestureStream::~GestureStream() { stop_worker(); }
 
@@ -55,6 +57,7 @@ void GestureStream::push_chunk(const Sample* interleaved, int64_t frames, int sa
     std::lock_guard<std::mutex> lock(mutex_);
     check_worker_locked();
     speech_.push(interleaved, frames, sample_rate, channels);
+    longest_chunk_seconds_ = std::max(longest_chunk_seconds_, double(frames) / sample_rate);
   }
   wake_.notify_all();
 }
@@ -120,43 +123,62 @@ struct GestureStream::Hop {
   uint64_t epoch = 0;
 };
 
+GestureStream::Hop GestureStream::next_hop_locked() const {
+  Hop hop;
+  hop.emitted = emitted_;
+  hop.first = emitted_ + plan_.window_reach - kWindowFrames;
+  hop.epoch = epoch_.load();
+  hop.window.first_frame = hop.first;
+  hop.window.known = emitted_ - hop.first;
+  hop.window.frames.assign(size_t(kWindowFrames * pose_dim_), 0.0f);  // the mean pose before the start
+  hop.window.latents.assign(size_t(kWindowFrames * latent_dim_), 0.0f);
+  const int64_t provisional_frames = int64_t(provisional_.size()) / pose_dim_;
+  for (int64_t j = 0; j < kWindowFrames; ++j) {
+    const int64_t f = hop.first + j;
+    const float* source = nullptr;
+    if (f >= 0 && f < emitted_) source = &history_[size_t((f - history_first_) * pose_dim_)];
+    else if (f >= emitted_ && f - emitted_ < provisional_frames) source = &provisional_[size_t((f - emitted_) * pose_dim_)];
+    else if (f >= emitted_ && emitted_ > 0) source = &history_[size_t((emitted_ - 1 - history_first_) * pose_dim_)];
+    else if (f < 0) source = before_pose_.data();
+    const auto keyframe = keyframes_.find(f);
+    if (j >= hop.window.known && keyframe != keyframes_.end()) {
+      source = keyframe->second.data();
+      hop.window.keyframe_rows.push_back(j);
+    }
+    if (source) std::copy(source, source + pose_dim_, hop.window.frames.begin() + j * pose_dim_);
+    if (j >= hop.window.known) continue;
+    const float* latent = f < 0 ? before_latent_.data()
+                                : &latent_history_[size_t((f - history_first_) * latent_dim_)];
+    std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
+  }
+  // The speech the hop waited for, silence after it: whatever more a chunk
+  // brought is left for the next hop, so chunk sizes do not change the motion.
+  hop.window.audio.assign(size_t(kWindowSamples), 0.0f);
+  const int64_t window_sample = frame_first_sample(hop.first);
+  hop.heard_samples = std::min(due_sample_locked() - window_sample, kWindowSamples);
+  speech_.copy(window_sample, hop.heard_samples, hop.window.audio.data());
+  return hop;
+}
+
+void GestureStream::warm_up() {
+  Hop hop;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    hop = next_hop_locked();  // the first hop, on silence: nothing is emitted
+  }
+  const auto started = std::chrono::steady_clock::now();
+  sampler_->sample(hop.window, {});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::lock_guard<std::mutex> lock(mutex_);
+  slowest_hop_seconds_ = std::max(slowest_hop_seconds_, seconds);
+}
+
 bool GestureStream::run_hop() {
   Hop hop;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!hop_due_locked()) return false;
-    hop.emitted = emitted_;
-    hop.first = emitted_ + plan_.window_reach - kWindowFrames;
-    hop.epoch = epoch_.load();
-    hop.window.first_frame = hop.first;
-    hop.window.known = emitted_ - hop.first;
-    hop.window.frames.assign(size_t(kWindowFrames * pose_dim_), 0.0f);  // the mean pose before the start
-    hop.window.latents.assign(size_t(kWindowFrames * latent_dim_), 0.0f);
-    const int64_t provisional_frames = int64_t(provisional_.size()) / pose_dim_;
-    for (int64_t j = 0; j < kWindowFrames; ++j) {
-      const int64_t f = hop.first + j;
-      const float* source = nullptr;
-      if (f >= 0 && f < emitted_) source = &history_[size_t((f - history_first_) * pose_dim_)];
-      else if (f >= emitted_ && f - emitted_ < provisional_frames) source = &provisional_[size_t((f - emitted_) * pose_dim_)];
-      else if (f >= emitted_ && emitted_ > 0) source = &history_[size_t((emitted_ - 1 - history_first_) * pose_dim_)];
-      else if (f < 0) source = before_pose_.data();
-      const auto keyframe = keyframes_.find(f);
-      if (j >= hop.window.known && keyframe != keyframes_.end()) {
-        source = keyframe->second.data();
-        hop.window.keyframe_rows.push_back(j);
-      }
-      if (source) std::copy(source, source + pose_dim_, hop.window.frames.begin() + j * pose_dim_);
-      if (j >= hop.window.known) continue;
-      const float* latent = f < 0 ? before_latent_.data()
-                                  : &latent_history_[size_t((f - history_first_) * latent_dim_)];
-      std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
-    }
-    // The speech the hop waited for, silence after it: whatever more a chunk
-    // brought is left for the next hop, so chunk sizes do not change the motion.
-    hop.window.audio.assign(size_t(kWindowSamples), 0.0f);
-    const int64_t window_sample = frame_first_sample(hop.first);
-    hop.heard_samples = std::min(due_sample_locked() - window_sample, kWindowSamples);
-    speech_.copy(window_sample, hop.heard_samples, hop.window.audio.data());
+    hop = next_hop_locked();
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -228,6 +250,7 @@ bool GestureStream::run_hop() {
     speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach - kWindowFrames));
     ++stats_.hops;
     stats_.compute_seconds += seconds;
+    slowest_hop_seconds_ = std::max(slowest_hop_seconds_, seconds);
     frames_ready = emitted_;
     ready = ready_;
   }
@@ -416,6 +439,11 @@ int64_t GestureStream::frames_ready() const {
 int64_t GestureStream::first_kept_frame() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return history_first_;
+}
+
+double GestureStream::playback_delay_seconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return plan_.latency_seconds() + 1.0 / kMotionFps + longest_chunk_seconds_ + 2 * slowest_hop_seconds_;
 }
 
 bool GestureStream::finished() const {

@@ -115,6 +115,14 @@ class GestureStream {
   void set_ready_callback(ReadyFn callback);
 
   int64_t frames_ready() const;
+  // How far behind the speech clock a reader finds its poses ready: the
+  // latency setting, one frame (read_time blends towards the next frame),
+  // the longest chunk pushed (a hop waits for the chunk that completes its
+  // speech) and twice the slowest hop's compute, for hops slower than any
+  // so far. Both measures are kept since creation (a first hop on silence,
+  // run by the constructor, starts the hops' and pays the one-time costs
+  // there instead of at the start of the speech).
+  double playback_delay_seconds() const;
   // The first frame still kept (older ones are dropped after plan.history_frames).
   int64_t first_kept_frame() const;
   // end_speech() was called and every frame of the speech is readable.
@@ -137,9 +145,11 @@ class GestureStream {
   template <class Sample>
   void push_chunk(const Sample* interleaved, int64_t frames, int sample_rate, int channels);
   int64_t due_sample_locked() const;  // the speech the next hop waits for
+  Hop next_hop_locked() const;        // what the next hop samples, from the stream as it is
   bool hop_due_locked() const;
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
+  void warm_up();
   void worker_loop();
   void find_strokes_locked();
   void push_event_locked(StreamEvent event);
@@ -173,6 +183,9 @@ class GestureStream {
   std::vector<float> before_latent_;  // its latent
   std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
   StreamStats stats_;  // hops and compute; speech_samples and frames_ready are filled in by stats()
+  // Since creation: reset() keeps them, they are the machine's and the source's.
+  double slowest_hop_seconds_ = 0;
+  double longest_chunk_seconds_ = 0;
   ReadyFn ready_;
   std::optional<Error> worker_failure_;
   std::deque<StreamEvent> events_;

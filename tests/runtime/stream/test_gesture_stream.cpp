@@ -127,6 +127,35 @@ TEST_F(Stream, PosesAreReadyOnceTheLookaheadPastThemIsHeard) {
   }
 }
 
+TEST_F(Stream, ReadsAtThePlaybackDelayBehindTheSpeechFindTheirPoses) {
+  for (const double lookahead : {0.0, 0.5}) {
+    GestureStream stream(model_, options(lookahead));
+    // The first hop on silence, run at creation, started the measure.
+    const double frame = 1.0 / 15, at_creation = stream.playback_delay_seconds();
+    EXPECT_GT(at_creation, stream.plan().latency_seconds() + frame);
+    // Hops computed as each 20 ms chunk arrives take no speech time, so a
+    // read this far behind the speech received must find its pose every time.
+    std::vector<float> pose(size_t(stream.pose_dim()));
+    int64_t reads = 0;
+    for (int64_t at = 0; at < speech_->size(); at += 320) {
+      stream.push(speech_->samples.data() + at, std::min<int64_t>(320, speech_->size() - at), kSpeechSampleRate, 1);
+      stream.process();
+      const double behind = double(std::min<int64_t>(at + 320, speech_->size())) / kSpeechSampleRate -
+                            (stream.plan().latency_seconds() + frame);
+      if (behind < 0) continue;
+      EXPECT_NO_THROW(stream.read_time(behind, pose.data())) << "lookahead " << lookahead << ", at " << at;
+      ++reads;
+    }
+    EXPECT_GT(reads, 30);
+    // The slowest hop is at least the mean hop, and the measure only grows.
+    const StreamStats stats = stream.stats();
+    ASSERT_GT(stats.hops, 0);
+    EXPECT_GE(stream.playback_delay_seconds(),
+              stream.plan().latency_seconds() + frame + stats.compute_seconds / double(stats.hops));
+    EXPECT_GE(stream.playback_delay_seconds(), at_creation);
+  }
+}
+
 TEST_F(Stream, JoinsStayWithinTheRoughestStepsOfTheSameSpeechOffline) {
   StreamOptions defaults;
   defaults.threads = 1;

@@ -257,6 +257,8 @@ namespace C2g2.Interop
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_latency_seconds(StreamHandle stream, out double seconds);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_playback_delay_seconds(StreamHandle stream, out double seconds);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_read_frame(StreamHandle stream, long frame, [Out] float[] dst, UIntPtr capacity, out UIntPtr written);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_read_time(StreamHandle stream, double seconds, [Out] float[] dst, UIntPtr capacity, out UIntPtr written);
