@@ -535,7 +535,10 @@ typedef struct c2g2_stream_options {
 } c2g2_stream_options;
 C2G2_API void c2g2_stream_options_init(c2g2_stream_options* options);
 
-/* `options` NULL: the defaults. The options are checked here, once. */
+/* `options` NULL: the defaults. The options are checked here, once. Creating
+ * computes one hop on silence on the calling thread (tens of milliseconds:
+ * c2g2_stream_playback_delay_seconds), so create streams before the speech,
+ * e.g. when a level loads. */
 C2G2_API c2g2_status c2g2_stream_create(const c2g2_model* model, const c2g2_stream_options* options,
                                         c2g2_stream** out_stream);
 C2G2_API void c2g2_stream_destroy(c2g2_stream* stream);
