@@ -1,12 +1,14 @@
 // Live streams on the shipped model (models/default): 10 s of speech pushed in
 // 20 ms chunks, every hop computed by process(); per look-ahead and hop, the
 // speech seconds per compute second (realtime_x) and the compute per hop.
-// args: look-ahead in ms, hop frames, fast kernels (1) or libtorch (0), threads.
+// args: look-ahead in ms, hop frames, fast kernels (1) or libtorch (0),
+// threads, real-length output through the speaker decoder (1) or not (0).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "engine/gesture_engine.h"
+#include "motion/skeleton.h"
 #include "stream/gesture_stream.h"
 
 namespace {
@@ -28,6 +30,20 @@ std::vector<float> speech(double seconds) {
   return s;
 }
 
+// A speaker of the skeleton's table lengths, standing in the mean pose.
+SpeakerProfile table_speaker() {
+  SpeakerProfile speaker;
+  speaker.name = "table lengths";
+  speaker.skeleton = model()->skeleton();
+  const SkeletonSpec& spec = skeleton_spec(speaker.skeleton);
+  for (size_t b = 0; b < spec.bones.size(); ++b) {
+    const float* m = spec.mean_dir_vec.data() + 3 * b;
+    const double norm = std::sqrt(double(m[0]) * m[0] + double(m[1]) * m[1] + double(m[2]) * m[2]);
+    for (int k = 0; k < 3; ++k) speaker.bone_vectors.push_back(float(m[k] / norm * spec.bones[b].length));
+  }
+  return speaker;
+}
+
 void BM_Stream(benchmark::State& state) {
   const double seconds = 10;
   const std::vector<float> audio = speech(seconds);
@@ -40,6 +56,7 @@ void BM_Stream(benchmark::State& state) {
   int64_t hops = 0;
   for (auto _ : state) {
     GestureStream stream(model(), o);
+    if (state.range(4)) stream.set_reference(table_speaker());
     latency_setting = stream.plan().latency_seconds();
     for (size_t at = 0; at < audio.size(); at += 320) {
       stream.push(audio.data() + at, int64_t(std::min<size_t>(320, audio.size() - at)), kSpeechSampleRate, 1);
@@ -56,9 +73,10 @@ void BM_Stream(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Stream)
-    ->ArgNames({"lookahead_ms", "hop", "fast", "threads"})
-    ->Args({0, 1, 1, 1})->Args({0, 2, 1, 1})->Args({500, 1, 1, 1})->Args({500, 2, 1, 1})->Args({500, 2, 1, 2})
-    ->Args({0, 1, 0, 1})->Args({500, 2, 0, 1})->Args({500, 2, 0, 2})
+    ->ArgNames({"lookahead_ms", "hop", "fast", "threads", "real"})
+    ->Args({0, 1, 1, 1, 0})->Args({0, 2, 1, 1, 0})->Args({500, 1, 1, 1, 0})->Args({500, 2, 1, 1, 0})
+    ->Args({500, 2, 1, 2, 0})    ->Args({0, 1, 0, 1, 0})->Args({500, 2, 0, 1, 0})->Args({500, 2, 0, 2, 0})
+    ->Args({500, 2, 1, 1, 1})->Args({500, 4, 1, 1, 0})->Args({500, 4, 1, 1, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Live streams through the C ABI, as an engine uses them: speech pushed from
 // an audio thread in 20 ms int16 chunks, poses read on a game thread at
 // 60 Hz, hops on the stream's worker or the host's thread; the options
-// struct (older sizes, bad values), bad chunks, reads of the future, and
+// struct (older sizes, bad values), bad chunks, reads of the future,
+// real-length output from a speaker reference (and its bad input), and
 // destruction while the worker runs. The soak (label slow) runs 4 streams on
 // 4 threads on one model for C2G2_STREAM_SOAK_SECONDS (default 60).
 #include <gtest/gtest.h>
@@ -18,6 +19,8 @@
 #include <vector>
 
 #include "c2g2/c2g2.h"
+#include "test_data.h"
+#include "test_paths.h"
 
 namespace {
 
@@ -298,6 +301,106 @@ TEST_F(CApiStream, ALineStartsFromTheCharactersPose) {
   EXPECT_EQ(c2g2_stream_start_from(stream, poses.data(), 126), C2G2_INVALID_ARGUMENT);
   ASSERT_C2G2_OK(c2g2_stream_reset(stream));
   ASSERT_C2G2_OK(c2g2_stream_start_from(stream, poses.data(), 126));
+  c2g2_stream_destroy(stream);
+}
+
+// Every real-length frame of a finished stream, read as a game thread would (sizes first).
+std::vector<float> real_frames(const c2g2_stream* stream) {
+  int64_t frames = 0;
+  EXPECT_EQ(c2g2_stream_frames_ready(stream, &frames), C2G2_OK);
+  std::vector<float> all;
+  for (int64_t f = 0; f < frames; ++f) {
+    size_t written = 0;
+    EXPECT_EQ(c2g2_stream_read_frame_real(stream, f, nullptr, 0, &written), C2G2_OK);
+    std::vector<float> pose(written);
+    EXPECT_EQ(c2g2_stream_read_frame_real(stream, f, pose.data(), pose.size(), &written), C2G2_OK)
+        << c2g2_last_error_message();
+    all.insert(all.end(), pose.begin(), pose.end());
+  }
+  return all;
+}
+
+// A line of speech through the stream, computed on this thread.
+void speak(c2g2_stream* stream, const std::vector<int16_t>& speech) {
+  ASSERT_C2G2_OK(c2g2_stream_push_int16(stream, speech.data(), int64_t(speech.size() / 2), 2, 48000));
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(stream));
+  ASSERT_C2G2_OK(c2g2_stream_process(stream, nullptr));
+}
+
+TEST_F(CApiStream, RealLengthFramesFromAReferenceInEveryForm) {
+  const c2g2_stream_options o = fast(0);
+  c2g2_stream* stream = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &stream));
+  const std::vector<float> ref = c2g2::test::speaker_reference_frame();
+  const std::vector<int16_t> speech = stereo_speech(1.0);
+  const auto message_has = [](const std::string& text) {
+    return std::string(c2g2_last_error_message()).find(text) != std::string::npos;
+  };
+  float pose[126];
+  size_t written = 0;
+  // Bad handles, pointers, counts and values, each refused saying why; the stream goes on.
+  EXPECT_EQ(c2g2_stream_set_reference(nullptr, ref.data(), ref.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("stream")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_set_reference(stream, nullptr, ref.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("bone_vectors")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_set_reference(stream, ref.data(), 3), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("126")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_set_reference(stream, ref.data(), SIZE_MAX), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("more than one frame")) << c2g2_last_error_message();
+  std::vector<float> nan_ref = ref;
+  nan_ref[10] = NAN;
+  EXPECT_EQ(c2g2_stream_set_reference(stream, nan_ref.data(), nan_ref.size()), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("NaN")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_set_reference_file(stream, nullptr, 0), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_set_reference_file(nullptr, "speaker.json", 0), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_set_reference_from_motion(stream, nullptr, 0), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_read_frame_real(nullptr, 0, pose, 126, &written), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_read_time_real(nullptr, 0.0, pose, 126, &written), C2G2_INVALID_ARGUMENT);
+  // Without a reference there is no real-length frame to read.
+  speak(stream, speech);
+  EXPECT_EQ(c2g2_stream_read_frame_real(stream, 0, pose, 126, &written), C2G2_INVALID_ARGUMENT);
+  EXPECT_TRUE(message_has("no reference set")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_set_reference(stream, ref.data(), ref.size()), C2G2_INVALID_ARGUMENT);  // after the first hop
+  EXPECT_TRUE(message_has("reset() first")) << c2g2_last_error_message();
+
+  // From floats: real-length frames, as many as the directions, read by frame and by time.
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_set_reference(stream, ref.data(), ref.size()));
+  speak(stream, speech);
+  const std::vector<float> from_floats = real_frames(stream);
+  ASSERT_EQ(from_floats.size(), size_t(15 * 126));
+  for (float v : from_floats) ASSERT_TRUE(std::isfinite(v));
+  ASSERT_C2G2_OK(c2g2_stream_read_time_real(stream, 0.5, pose, 126, &written));
+  for (size_t k = 0; k < 126; ++k)
+    EXPECT_NEAR(pose[k], 0.5f * from_floats[7 * 126 + k] + 0.5f * from_floats[8 * 126 + k], 1e-6);
+  EXPECT_EQ(c2g2_stream_read_frame_real(stream, 15, pose, 126, &written), C2G2_NOT_READY);
+  EXPECT_TRUE(message_has("frame 15 is not ready yet")) << c2g2_last_error_message();
+  EXPECT_EQ(c2g2_stream_read_time_real(stream, -1.0, pose, 126, &written), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_stream_read_frame_real(stream, 0, pose, 10, &written), C2G2_INVALID_ARGUMENT);  // capacity
+
+  // The same speaker from a real-length motion's frame and from its file: the same frames.
+  c2g2_motion* speaker = nullptr;
+  ASSERT_C2G2_OK(c2g2_motion_create("ted_expressive", C2G2_REPRESENTATION_REAL_LENGTH, 15.0, 1, ref.data(), ref.size(),
+                                    &speaker));
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_set_reference_from_motion(stream, speaker, 0));
+  EXPECT_EQ(c2g2_stream_set_reference_from_motion(stream, speaker, 1), C2G2_INVALID_ARGUMENT);
+  speak(stream, speech);
+  EXPECT_EQ(real_frames(stream), from_floats);
+  const std::string dir = c2g2::test::temp_dir("capi_stream_reference"), path = dir + "/speaker.json";
+  ASSERT_C2G2_OK(c2g2_motion_write_file(speaker, path.c_str(), 0));
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_set_reference_file(stream, path.c_str(), 0));
+  speak(stream, speech);
+  EXPECT_EQ(real_frames(stream), from_floats);
+  EXPECT_EQ(c2g2_stream_set_reference_file(stream, (dir + "/missing.json").c_str(), 0), C2G2_IO);
+
+  // count 0 removes it.
+  ASSERT_C2G2_OK(c2g2_stream_reset(stream));
+  ASSERT_C2G2_OK(c2g2_stream_set_reference(stream, nullptr, 0));
+  speak(stream, speech);
+  EXPECT_EQ(c2g2_stream_read_frame_real(stream, 0, pose, 126, &written), C2G2_INVALID_ARGUMENT);
+  c2g2_motion_destroy(speaker);
   c2g2_stream_destroy(stream);
 }
 

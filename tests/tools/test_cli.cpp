@@ -183,6 +183,33 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_NE(r.output.find("--precision"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, StreamsRealLengthOutputFromAReferenceAsGenerateDoes) {
+  Motion ref;
+  ref.representation = DirRepresentation::kRealLength;
+  ref.frames = 1;
+  ref.dirs = test::speaker_reference_frame();
+  const std::string ref_path = *work_ + "/stream_speaker.json", unit_path = *work_ + "/streamed_unit.json",
+                    real_path = *work_ + "/streamed_real.json", report_path = *work_ + "/stream_real_report.json";
+  write_motion(ref_path, ref);
+  const std::string stream = "stream --model " + *pack_ + " --audio " + *audio_ + " --steps 3 --quiet --report " +
+                             report_path;
+  test::CommandRun r = run(stream + " --out " + unit_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run(stream + " --real-length --reference " + ref_path + " --out " + real_path);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Motion unit = read_motion(unit_path), real = read_motion(real_path);
+  EXPECT_EQ(real.representation, DirRepresentation::kRealLength);
+  EXPECT_EQ(real.frames, unit.frames);
+  EXPECT_EQ(real.provenance.at("generator"), "c2g2 stream");
+  EXPECT_NE(real.dirs, unit.dirs);
+  r = run(stream + " --real-length --out " + real_path);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--real-length needs --reference FILE"), std::string::npos) << r.output;
+  r = run(stream + " --real-length --reference " + ref_path + " --reference-frame 3 --out " + real_path);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("frame 3 is outside"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, BadInputsGiveClearErrorsAndNoOutputFile) {
   const std::string out = *work_ + "/never.json";
   test::CommandRun r = run("generate --model " + *pack_ + " --audio /nonexistent/speech.wav --out " + out);

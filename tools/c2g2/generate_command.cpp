@@ -12,7 +12,6 @@
 #include "core/error.h"
 #include "engine/gesture_session.h"
 #include "motion/motion_io.h"
-#include "motion/speaker_profile.h"
 #include "progress_bar.h"
 #include "shared_options.h"
 #include "take_output.h"
@@ -111,12 +110,8 @@ void run_generate(const GenerateArgs& a) {
                          SamplerSettings{a.sampler, a.steps, a.eta, a.guidance, a.seed, a.threads, a.isa, a.precision, a.device});
   session.set_as_run(a.as_run);
   session.set_pin_radius(a.pin_radius);
-  if (a.real_length) {
-    if (a.reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
-    SpeakerProfile speaker = read_speaker_reference(a.reference, a.reference_frame);
-    speaker.name = a.reference;
-    session.set_reference(speaker);
-  }
+  if (const auto speaker = real_length_speaker(a.real_length, a.reference, a.reference_frame))
+    session.set_reference(*speaker);
   if (!a.seed_poses.empty()) {
     const Motion seeds = read_motion(a.seed_poses);
     from_file(a.seed_poses, [&] { session.set_seed_poses_from_motion(seeds); });
@@ -170,10 +165,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--eta", a->eta, "DDIM eta: 0 deterministic .. 1 DDPM-like (default: the model's)");
   cmd->add_option("--guidance", a->guidance,
                   "Classifier-free guidance scale: how strongly the speech steers the motion (default: the model's)");
-  cmd->add_flag("--real-length", a->real_length, "Output real-length bone vectors via the speaker decoder");
-  cmd->add_option("--reference", a->reference,
-                  "Speaker reference: a speaker profile (.json) or a real-length motion (.json/.c2m)");
-  cmd->add_option("--reference-frame", a->reference_frame, "Frame of --reference to use (default 0)");
+  add_real_length_options(*cmd, a->real_length, a->reference, a->reference_frame);
   cmd->add_option("--seed-poses", a->seed_poses, "Unit motion file whose first 4 frames seed the take");
   cmd->add_option("--inbetween", a->inbetween, "Regenerate frames FIRST:END of --keep, keep the rest");
   cmd->add_option("--keep", a->keep, "The take to in-between (a unit motion written by c2g2 generate)");

@@ -24,6 +24,22 @@ void add_output_options(CLI::App& cmd, std::string& out, std::string& character,
                "Let a .gltf character's buffer and image URIs name files outside its folder");
 }
 
+void add_real_length_options(CLI::App& cmd, bool& real_length, std::string& reference, int64_t& reference_frame) {
+  cmd.add_flag("--real-length", real_length, "Output real-length bone vectors via the speaker decoder");
+  cmd.add_option("--reference", reference,
+                 "Speaker reference: a speaker profile (.json) or a real-length motion (.json/.c2m)");
+  cmd.add_option("--reference-frame", reference_frame, "Frame of --reference to use (default 0)");
+}
+
+std::optional<SpeakerProfile> real_length_speaker(bool real_length, const std::string& reference,
+                                                  int64_t reference_frame) {
+  if (!real_length) return std::nullopt;
+  if (reference.empty()) fail(ErrorCode::kInvalidArgument, "--real-length needs --reference FILE");
+  SpeakerProfile speaker = read_speaker_reference(reference, reference_frame);
+  speaker.name = reference;
+  return speaker;
+}
+
 void add_isa_option(CLI::App& cmd, std::string& isa) {
   cmd.add_option("--isa", isa,
                  "The most the fused kernels may use: native (default: all the CPU has), avx512, avx2 or portable; "

@@ -1,15 +1,18 @@
 // What the generating commands (generate, stream) share: their input and
-// output options, the model pack they load by default and the speech they
+// output options, the real-length output's speaker reference, the model pack they load by default and the speech they
 // take (--audio FILE or --text TEXT).
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "audio/speech_audio.h"
 #include "gltf/gltf_animation_export.h"
 #include "motion/motion.h"
+#include "motion/speaker_profile.h"
 #include "sampler/compute_device.h"
 
 namespace c2g2::cli {
@@ -18,6 +21,13 @@ namespace c2g2::cli {
 void add_speech_options(CLI::App& cmd, std::string& model, std::string& audio, std::string& text);
 // --out (required), --character, --allow-outside-uris.
 void add_output_options(CLI::App& cmd, std::string& out, std::string& character, bool& allow_outside_uris);
+
+// --real-length, --reference FILE, --reference-frame N.
+void add_real_length_options(CLI::App& cmd, bool& real_length, std::string& reference, int64_t& reference_frame);
+// With --real-length the speaker --reference names (kInvalidArgument without
+// one), named by its path; without it nothing.
+std::optional<SpeakerProfile> real_length_speaker(bool real_length, const std::string& reference,
+                                                  int64_t reference_frame);
 
 // --isa native|avx512|avx2|portable into `isa` (the word; parse_isa reads it).
 void add_isa_option(CLI::App& cmd, std::string& isa);

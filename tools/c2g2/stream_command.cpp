@@ -1,6 +1,7 @@
 // c2g2 stream: a speech file fed to a live stream in chunks, as a live
 // source would deliver it (with --realtime at the clock's pace, a game
-// thread reading poses at 60 Hz meanwhile), then the motion written and a
+// thread reading poses at 60 Hz meanwhile), then the motion written (with
+// --real-length its real-length frames, as c2g2 generate writes them) and a
 // report of what the stream did: latency, speed, joins, underruns.
 #include <algorithm>
 #include <chrono>
@@ -40,15 +41,15 @@ constexpr double kPlaybackAllowanceSeconds = 0.1;
 constexpr double kGameFrameSeconds = 1.0 / 60;
 
 struct StreamArgs {
-  std::string model, audio, text, out, report, character;
+  std::string model, audio, text, out, report, character, reference;
   double lookahead = kDefaultStreamLookaheadSeconds;
-  int64_t hop = 0, steps = 0;
+  int64_t hop = 0, steps = 0, reference_frame = 0;
   int chunk_ms = 20, threads = 1;
   std::string isa;
   std::string precision;
   std::string device;
   std::optional<uint64_t> seed;
-  bool realtime = false, quiet = false, allow_outside_uris = false;
+  bool realtime = false, quiet = false, allow_outside_uris = false, real_length = false;
 };
 
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -117,6 +118,7 @@ void run_stream(const StreamArgs& a) {
   check_distinct_outputs({a.out, a.report});
 
   auto model = GestureModel::load(a.model.empty() ? default_model_dir() : a.model);
+  const std::optional<SpeakerProfile> speaker = real_length_speaker(a.real_length, a.reference, a.reference_frame);
   const Waveform speech = input_speech(a.audio, a.text, a.quiet).waveform;
   StreamOptions options;
   options.lookahead_seconds = a.lookahead;
@@ -129,6 +131,7 @@ void run_stream(const StreamArgs& a) {
   options.device = device_option(a.device);
   options.history_seconds = std::min(kMaxStreamHistorySeconds, std::max(kDefaultStreamHistorySeconds, speech.duration_seconds() + 10));
   GestureStream stream(model, options);
+  if (speaker) stream.set_reference(*speaker);
 
   Timeline timeline;
   const Clock::time_point start = Clock::now();
@@ -176,6 +179,13 @@ void run_stream(const StreamArgs& a) {
                        {"kernels", planned_kernels(plan.generation.device, plan.generation.fast_kernels, plan.generation.kernel_isa)},
                        {"precision", precision_name(plan.generation.precision)},
                        {a.text.empty() ? "audio" : "text", a.text.empty() ? a.audio : a.text}};
+  Motion real;
+  if (speaker) {
+    real = motion;
+    real.representation = DirRepresentation::kRealLength;
+    for (int64_t f = 0; f < frames; ++f) stream.read_frame_real(f, real.dirs.data() + f * pose_dim);
+  }
+  const Motion& written_motion = speaker ? real : motion;
 
   // The same speech offline, with the same steps and seed, for the join comparison.
   GenerationOptions offline;
@@ -229,10 +239,10 @@ void run_stream(const StreamArgs& a) {
     for (const nlohmann::json& event : events)
       job.animation.markers.push_back({event["seconds"].get<double>(), event["kind"].get<std::string>(), ""});
     sort_markers_by_time(job.animation.markers);
-    const RetargetJobReport written = run_retarget_job(job, motion);
+    const RetargetJobReport written = run_retarget_job(job, written_motion);
     if (!a.quiet) std::fputs(written.text().c_str(), stderr);
   } else {
-    write_motion(a.out, motion, {});
+    write_motion(a.out, written_motion, {});
   }
   write_file_atomic(a.report, report.dump(2) + "\n");
   if (!a.quiet)
@@ -258,6 +268,7 @@ void add_stream_command(CLI::App& app) {
   cmd->add_flag("--realtime", a->realtime, "Push chunks at the clock's pace and read poses at 60 Hz meanwhile");
   cmd->add_option("--steps", a->steps, "DDIM steps per hop (default 10)");
   cmd->add_option("--seed", a->seed, "Random seed: same seed, same motion (default: the model's)");
+  add_real_length_options(*cmd, a->real_length, a->reference, a->reference_frame);
   cmd->add_option("--threads", a->threads, "Compute threads of the stream (default 1)");
   add_isa_option(*cmd, a->isa);
   add_precision_option(*cmd, a->precision);

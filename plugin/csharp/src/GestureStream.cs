@@ -176,6 +176,24 @@ namespace C2g2
             Errors.Check(NativeMethods.c2g2_stream_start_from(Handle, dirs, Buffers.Size(dirs)));
         }
 
+        /// <summary>Real-length output: pose_dim real-length bone vectors of the speaker; null removes it. Before the first frames are computed, or after Reset, which keeps it.</summary>
+        public void SetReference(float[] boneVectors)
+        {
+            Errors.Check(NativeMethods.c2g2_stream_set_reference(Handle, boneVectors, Buffers.Size(boneVectors)));
+        }
+
+        /// <summary>Frame <paramref name="frame"/> of a real-length motion as the reference.</summary>
+        public void SetReference(Motion motion, long frame = 0)
+        {
+            Errors.Check(NativeMethods.c2g2_stream_set_reference_from_motion(Handle, motion.Handle, frame));
+        }
+
+        /// <summary>A speaker profile (.json) or a real-length motion file, whose frame <paramref name="frame"/> is used.</summary>
+        public void SetReferenceFile(string path, long frame = 0)
+        {
+            Errors.Check(NativeMethods.c2g2_stream_set_reference_file(Handle, Utf8.ToNative(path), frame));
+        }
+
         /// <summary>Computes every hop that is due on this thread; returns the frames ready.</summary>
         public long Process()
         {
@@ -220,7 +238,7 @@ namespace C2g2
         public float[] ReadFrame(long frame)
         {
             var pose = new float[poseDim];
-            Errors.Check(Read(frame, 0, true, pose));
+            Errors.Check(Read(frame, 0, true, false, pose));
             return pose;
         }
 
@@ -228,24 +246,54 @@ namespace C2g2
         public float[] ReadTime(double seconds)
         {
             var pose = new float[poseDim];
-            Errors.Check(Read(0, seconds, false, pose));
+            Errors.Check(Read(0, seconds, false, false, pose));
             return pose;
         }
 
         /// <summary>As ReadTime, into <paramref name="pose"/> (PoseDim floats) without allocating; false when the pose is not computed yet.</summary>
         public bool TryReadTime(double seconds, float[] pose)
         {
+            return TryRead(seconds, false, pose);
+        }
+
+        /// <summary>The real-length bone vectors of frame <paramref name="frame"/> (needs SetReference); NotReadyException when not computed yet.</summary>
+        public float[] ReadFrameReal(long frame)
+        {
+            var pose = new float[poseDim];
+            Errors.Check(Read(frame, 0, true, true, pose));
+            return pose;
+        }
+
+        /// <summary>The real-length bone vectors at <paramref name="seconds"/> (blended between frames; needs SetReference).</summary>
+        public float[] ReadTimeReal(double seconds)
+        {
+            var pose = new float[poseDim];
+            Errors.Check(Read(0, seconds, false, true, pose));
+            return pose;
+        }
+
+        /// <summary>As ReadTimeReal, into <paramref name="pose"/> (PoseDim floats) without allocating; false when the pose is not computed yet.</summary>
+        public bool TryReadTimeReal(double seconds, float[] pose)
+        {
+            return TryRead(seconds, true, pose);
+        }
+
+        bool TryRead(double seconds, bool real, float[] pose)
+        {
             Buffers.Require(pose, poseDim, "pose");
-            int status = Read(0, seconds, false, pose);
+            int status = Read(0, seconds, false, real, pose);
             if (status == (int)Status.NotReady) return false;
             Errors.Check(status);
             return true;
         }
 
-        int Read(long frame, double seconds, bool byFrame, float[] pose)
+        int Read(long frame, double seconds, bool byFrame, bool real, float[] pose)
         {
             UIntPtr written;
             var capacity = Buffers.Size(pose);
+            if (real)
+                return byFrame ? NativeMethods.c2g2_stream_read_frame_real(Handle, frame, pose, capacity, out written)
+                               : NativeMethods.c2g2_stream_read_time_real(Handle, seconds, pose, capacity, out written);
             return byFrame ? NativeMethods.c2g2_stream_read_frame(Handle, frame, pose, capacity, out written)
                            : NativeMethods.c2g2_stream_read_time(Handle, seconds, pose, capacity, out written);
         }

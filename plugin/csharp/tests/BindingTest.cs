@@ -51,6 +51,7 @@ namespace C2g2.Tests
             t.Run("keyframe pins", Pins);
             t.Run("a live stream processed by the caller", LiveStream);
             t.Run("a live stream with its own worker thread", LiveStreamWorker);
+            t.Run("a live stream's real-length frames from a speaker reference", LiveStreamRealLength);
             t.Run("characters, maps, presets and export", CharactersAndExport);
             t.Run("humanoid poses for engines", HumanoidPoses);
             return t.Finish();
@@ -707,6 +708,70 @@ namespace C2g2.Tests
                 GC.Collect();
                 GC.WaitForPendingFinalizers();
             }
+        }
+
+        static void LiveStreamRealLength()
+        {
+            using (var model = Model.Load(modelDir))
+            using (var mannequin = Character.Mannequin(false))
+            using (var stream = new GestureStream(model, new StreamOptions { Steps = 2, Seed = 3, HopFrames = 4 }))
+            {
+                float[] reference = mannequin.SpeakerReference(model);
+                float[] speech = MakeSpeech(2.0);
+                var e = t.Throws<C2g2Exception>(() => stream.ReadFrameReal(0), "a real-length read without a reference");
+                if (e != null) t.Equal(Status.InvalidArgument, e.Status, "status");
+                t.Throws<C2g2Exception>(() => stream.SetReference(new float[5]), "a reference of 5 floats");
+                var nan = (float[])reference.Clone();
+                nan[4] = float.NaN;
+                t.Throws<C2g2Exception>(() => stream.SetReference(nan), "a reference with a NaN");
+                stream.SetReference(reference);
+                stream.Push(speech);
+                stream.EndSpeech();
+                while (!stream.Finished) stream.Process();
+                var frames = new List<float[]>();
+                for (long f = 0; f < stream.FramesReady; ++f) frames.Add(stream.ReadFrameReal(f));
+                t.Equal(30, frames.Count, "a real-length frame per frame of the speech");
+                for (int b = 0; b < reference.Length / 3; ++b)
+                {
+                    double wanted = Length(reference, b), got = Length(frames[10], b);
+                    t.Check(got <= wanted * 1.25 + 1e-6 && got >= wanted / 1.25 - 1e-6,
+                            "bone " + b + " of frame 10 is " + got + " long, the reference's " + wanted);
+                }
+                var between = stream.ReadTimeReal(0.5);
+                for (int k = 0; k < between.Length; ++k)
+                    t.Check(Math.Abs(between[k] - 0.5f * (frames[7][k] + frames[8][k])) < 1e-5, "between frames 7 and 8");
+                var pose = new float[stream.PoseDim];
+                t.Check(!stream.TryReadTimeReal(100.0, pose), "TryReadTimeReal of a pose not computed yet");
+                t.Throws<NotReadyException>(() => stream.ReadFrameReal(30), "a real-length frame not computed yet");
+                t.Throws<C2g2Exception>(() => stream.SetReference(reference), "a reference after the first hop");
+
+                // The same speaker from a real-length motion and from its file.
+                using (var speaker = Motion.Create("ted_expressive", reference, 1, Representation.RealLength))
+                {
+                    string path = Path.Combine(work, "stream_speaker.json");
+                    speaker.Write(path);
+                    foreach (var give in new Action[] { () => stream.SetReference(speaker), () => stream.SetReferenceFile(path) })
+                    {
+                        stream.Reset();
+                        give();
+                        stream.Push(speech);
+                        stream.EndSpeech();
+                        while (!stream.Finished) stream.Process();
+                        t.Check(Enumerable.SequenceEqual(frames[29], stream.ReadFrameReal(29)), "the same real-length frames");
+                    }
+                }
+                stream.Reset();
+                stream.SetReference((float[])null);
+                stream.Push(speech);
+                stream.Process();
+                t.Throws<C2g2Exception>(() => stream.ReadTimeReal(0.0), "a real-length read once the reference is removed");
+            }
+        }
+
+        static double Length(float[] vectors, int bone)
+        {
+            double x = vectors[3 * bone], y = vectors[3 * bone + 1], z = vectors[3 * bone + 2];
+            return Math.Sqrt(x * x + y * y + z * z);
         }
 
         [MethodImpl(MethodImplOptions.NoInlining)]

@@ -250,6 +250,11 @@ _PROTOTYPES = {
     "stream_read_frame": (c_status, [c_handle, _i64, _fptr, _sz, P(_sz)]),
     "stream_read_time": (c_status, [c_handle, _dbl, _fptr, _sz, P(_sz)]),
     "stream_poll_event": (c_status, [c_handle, P(_i32), P(_i32), P(_dbl)]),
+    "stream_set_reference": (c_status, [c_handle, _fptr, _sz]),
+    "stream_set_reference_from_motion": (c_status, [c_handle, c_handle, _i64]),
+    "stream_set_reference_file": (c_status, [c_handle, _str, _i64]),
+    "stream_read_frame_real": (c_status, [c_handle, _i64, _fptr, _sz, P(_sz)]),
+    "stream_read_time_real": (c_status, [c_handle, _dbl, _fptr, _sz, P(_sz)]),
     # c2g2_plugin.h
     "character_load_file": (c_status, [_str, P(c_handle)]),
     "character_load_options_init": (None, [P(CharacterLoadOptions)]),

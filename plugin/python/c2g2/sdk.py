@@ -441,6 +441,18 @@ class Stream(Handle):
         array, count = floats(dirs)
         check(_native.lib().stream_start_from(self, array, count))
 
+    def set_reference(self, bone_vectors: Optional[Sequence[float]]) -> None:
+        """Real-length output: pose_dim real-length bone vectors of the speaker (None removes it); before the first
+        frames are computed, or after reset(), which keeps it."""
+        array, count = floats(bone_vectors) if bone_vectors else (None, 0)
+        check(_native.lib().stream_set_reference(self, array, count))
+
+    def set_reference_from_motion(self, motion: Motion, frame: int = 0) -> None:
+        check(_native.lib().stream_set_reference_from_motion(self, motion, frame))
+
+    def set_reference_file(self, path: PathLike, frame: int = 0) -> None:
+        check(_native.lib().stream_set_reference_file(self, text(str(path)), frame))
+
     def reset(self) -> None:
         check(_native.lib().stream_reset(self))
 
@@ -468,6 +480,13 @@ class Stream(Handle):
 
     def read_time(self, seconds: float) -> List[float]:
         return self._read("stream_read_time", ctypes.c_double(seconds))
+
+    def read_frame_real(self, frame: int) -> List[float]:
+        """The real-length bone vectors of frame `frame` (needs set_reference)."""
+        return self._read("stream_read_frame_real", ctypes.c_int64(frame))
+
+    def read_time_real(self, seconds: float) -> List[float]:
+        return self._read("stream_read_time_real", ctypes.c_double(seconds))
 
     def events(self) -> List[Tuple[str, float]]:
         """The events not taken yet, oldest first: [("stroke" or "speech_onset", seconds), ...]."""

@@ -445,6 +445,54 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
             c2g2.Stream(self.model, lookahead=5.0)
         self.assertIn("lookahead 5 s is outside", str(caught.exception))
 
+    def test_real_length_frames_from_a_speaker_reference(self):
+        reference = c2g2.Character.mannequin(with_mesh=False).speaker_reference(self.model)
+        stream = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            stream.set_reference(reference[:-1])
+        self.assertIn("126", str(caught.exception))
+        stream.set_reference(reference)
+        stream.push(self.speech)
+        stream.end_speech()
+        stream.process()
+        real = [stream.read_frame_real(f) for f in range(stream.frames_ready)]
+        self.assertEqual(len(real), 45)
+        # Bones of about the reference's lengths (the pack bounds them to a ratio of 1.25), none NaN.
+        wanted = [math.sqrt(sum(v * v for v in reference[3 * b:3 * b + 3])) for b in range(42)]
+        for frame in real:
+            for b in range(42):
+                length = math.sqrt(sum(v * v for v in frame[3 * b:3 * b + 3]))
+                self.assertLessEqual(length, wanted[b] * 1.25 + 1e-6)
+                self.assertGreaterEqual(length, wanted[b] / 1.25 - 1e-6)
+        between = stream.read_time_real(0.5)
+        for got, a, b in zip(between, real[7], real[8]):
+            self.assertAlmostEqual(got, 0.5 * a + 0.5 * b, places=5)
+        with self.assertRaises(c2g2.NotReadyError):
+            stream.read_frame_real(45)
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            stream.set_reference(reference)
+        self.assertIn("reset() first", str(caught.exception))
+
+        # The same speaker from a real-length motion and from its file; reset() keeps it, None removes it.
+        speaker = c2g2.Motion.create("ted_expressive", reference, 1, representation=c2g2.REAL_LENGTH)
+        with tempfile.TemporaryDirectory() as work:
+            path = os.path.join(work, "speaker.json")
+            speaker.write(path)
+            for give in (lambda: stream.set_reference_from_motion(speaker), lambda: stream.set_reference_file(path)):
+                stream.reset()
+                give()
+                stream.push(self.speech)
+                stream.end_speech()
+                stream.process()
+                self.assertEqual([stream.read_frame_real(f) for f in range(45)], real)
+        stream.reset()
+        stream.set_reference(None)
+        stream.push(self.speech)
+        stream.process()
+        with self.assertRaises(c2g2.C2g2Error) as caught:
+            stream.read_frame_real(0)
+        self.assertIn("no reference set", str(caught.exception))
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -621,6 +621,32 @@ C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double sec
 C2G2_API c2g2_status c2g2_stream_poll_event(c2g2_stream* stream, int32_t* out_has_event, int32_t* out_kind,
                                             double* out_seconds);
 
+/* Real-length output, as c2g2_session_set_reference gives takes: with a
+ * reference (pose_dim real-length bone vectors of the speaker, one frame)
+ * every hop also decodes its window through the model's speaker decoder
+ * (C2G2_MODEL_INCOMPATIBLE for a pack without one), and real-length frames
+ * are kept beside the directions, blended at the joins as they are, bone
+ * lengths bounded as in takes (the rest pose or start poses a stream starts
+ * from, and keyframes, are the speaker decoder's frames of their latents).
+ * Set it before the first hop (start poses may come first) or after
+ * c2g2_stream_reset, which keeps it; later is refused (C2G2_INVALID_ARGUMENT).
+ * count 0 (bone_vectors may be NULL) removes it. */
+C2G2_API c2g2_status c2g2_stream_set_reference(c2g2_stream* stream, const float* bone_vectors, size_t count);
+/* Frame `frame` of a real-length motion as the reference. */
+C2G2_API c2g2_status c2g2_stream_set_reference_from_motion(c2g2_stream* stream, const c2g2_motion* motion,
+                                                           int64_t frame);
+/* A speaker profile (.json, format "c2g2-speaker") or a real-length motion
+ * file (.json / .c2m), whose frame `frame` is used. */
+C2G2_API c2g2_status c2g2_stream_set_reference_file(c2g2_stream* stream, const char* path, int64_t frame);
+/* The real-length bone vectors (pose_dim floats) of frame `frame`, or at
+ * `seconds`, as c2g2_stream_read_frame and c2g2_stream_read_time give the
+ * directions (the same C2G2_NOT_READY and C2G2_INVALID_ARGUMENT); without
+ * a reference C2G2_INVALID_ARGUMENT. */
+C2G2_API c2g2_status c2g2_stream_read_frame_real(const c2g2_stream* stream, int64_t frame, float* dst,
+                                                 size_t capacity, size_t* written);
+C2G2_API c2g2_status c2g2_stream_read_time_real(const c2g2_stream* stream, double seconds, float* dst,
+                                                size_t capacity, size_t* written);
+
 /* Checks the ABI version and the size of every struct of this header (and,
  * where c2g2/c2g2_plugin.h is included, of the plugin's) against the library:
  * C2G2_OK, or the first failing status with its message. */

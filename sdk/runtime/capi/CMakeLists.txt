@@ -14,6 +14,7 @@ add_library(c2g2_capi SHARED
   capi_motion.cpp
   capi_session.cpp
   capi_pins.cpp
+  capi_reference.cpp
   capi_onsets.cpp
   capi_stream.cpp
   capi_structs.cpp

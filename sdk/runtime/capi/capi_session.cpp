@@ -15,6 +15,7 @@
 #include "capi/capi_handles.h"
 #include "capi/capi_isa.h"
 #include "capi/capi_log.h"
+#include "capi/capi_reference.h"
 #include "capi/capi_structs.h"
 #include "motion/speaker_profile.h"
 
@@ -232,11 +233,7 @@ C2G2_API c2g2_status c2g2_session_set_reference(c2g2_session* session, const flo
       session->session.clear_reference();
       return;
     }
-    SpeakerProfile profile;
-    profile.name = "reference";
-    profile.skeleton = session->session.model().skeleton();
-    profile.bone_vectors.assign(require(bone_vectors, "bone_vectors"), bone_vectors + count);
-    session->session.set_reference(profile);
+    session->session.set_reference(reference_from_floats(session->session.model(), bone_vectors, count));
   });
 }
 
@@ -252,10 +249,7 @@ C2G2_API c2g2_status c2g2_session_set_reference_from_motion(c2g2_session* sessio
 C2G2_API c2g2_status c2g2_session_set_reference_file(c2g2_session* session, const char* path, int64_t frame) {
   return guarded("c2g2_session_set_reference_file", [&] {
     require_handle(session, "session");
-    require(path, "path");
-    SpeakerProfile profile = read_speaker_reference(path, frame);
-    profile.name = path;
-    session->session.set_reference(profile);
+    session->session.set_reference(reference_from_file(path, frame));
   });
 }
 

@@ -9,6 +9,7 @@
 #include "capi/capi_guard.h"
 #include "capi/capi_handles.h"
 #include "capi/capi_isa.h"
+#include "capi/capi_reference.h"
 #include "capi/capi_structs.h"
 #include "core/limits.h"
 
@@ -194,6 +195,44 @@ C2G2_API c2g2_status c2g2_stream_read_time(const c2g2_stream* stream, double sec
                                            size_t* written) {
   return guarded("c2g2_stream_read_time", [&] {
     read_pose(stream, dst, capacity, written, [&](const GestureStream& s, float* pose) { s.read_time(seconds, pose); });
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_set_reference(c2g2_stream* stream, const float* bone_vectors, size_t count) {
+  return guarded("c2g2_stream_set_reference", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    if (count == 0) return s.clear_reference();
+    s.set_reference(reference_from_floats(s.model(), bone_vectors, count));
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_set_reference_from_motion(c2g2_stream* stream, const c2g2_motion* motion,
+                                                           int64_t frame) {
+  return guarded("c2g2_stream_set_reference_from_motion", [&] {
+    GestureStream& s = require_handle(stream, "stream")->stream;
+    s.set_reference(speaker_from_motion(require_handle(motion, "motion")->motion, frame, "reference motion"));
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_set_reference_file(c2g2_stream* stream, const char* path, int64_t frame) {
+  return guarded("c2g2_stream_set_reference_file", [&] {
+    require_handle(stream, "stream")->stream.set_reference(reference_from_file(path, frame));
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_read_frame_real(const c2g2_stream* stream, int64_t frame, float* dst,
+                                                 size_t capacity, size_t* written) {
+  return guarded("c2g2_stream_read_frame_real", [&] {
+    read_pose(stream, dst, capacity, written,
+              [&](const GestureStream& s, float* pose) { s.read_frame_real(frame, pose); });
+  });
+}
+
+C2G2_API c2g2_status c2g2_stream_read_time_real(const c2g2_stream* stream, double seconds, float* dst,
+                                                size_t capacity, size_t* written) {
+  return guarded("c2g2_stream_read_time_real", [&] {
+    read_pose(stream, dst, capacity, written,
+              [&](const GestureStream& s, float* pose) { s.read_time_real(seconds, pose); });
   });
 }
 

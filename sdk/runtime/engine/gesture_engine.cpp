@@ -119,6 +119,16 @@ GenerationResult inbetween(const GestureModel& model, const Waveform& speech, co
   return r;
 }
 
+std::vector<float> checked_reference(const GestureModel& model, const SpeakerProfile& speaker) {
+  const ModelPackManifest& m = model.manifest();
+  if (speaker.skeleton != model.skeleton())
+    fail(ErrorCode::kInvalidArgument, speaker.name + ": skeleton " + skeleton_spec(speaker.skeleton).name +
+                                          " does not match the model's " + m.skeleton);
+  check_reference_frame(m, model.has_speaker_decoder(), speaker.bone_vectors);
+  speaker.validate(speaker.name);
+  return speaker.bone_vectors;
+}
+
 int compute_threads() { return at::get_num_threads(); }
 
 }  // namespace c2g2

@@ -13,6 +13,7 @@
 #include "audio/waveform.h"
 #include "io/model_pack_manifest.h"
 #include "motion/motion.h"
+#include "motion/speaker_profile.h"
 #include "sampler/generation_plan.h"
 
 namespace c2g2 {
@@ -59,6 +60,11 @@ GenerationResult generate(const GestureModel& model, const Waveform& speech, con
 // take length) and keeps the rest; see sampler/take_generator.h.
 GenerationResult inbetween(const GestureModel& model, const Waveform& speech, const Motion& keep, int64_t begin,
                            int64_t end, const GenerationOptions& options);
+
+// `speaker`'s bone vectors as this model's reference frame for real-length
+// output: a speaker of the model's skeleton, usable values (kInvalidArgument),
+// and a model with a speaker decoder (kModelIncompatible).
+std::vector<float> checked_reference(const GestureModel& model, const SpeakerProfile& speaker);
 
 // The calling thread's compute threads (libtorch's intra-op count), which a
 // run sets to its plan's for its duration and then restores.

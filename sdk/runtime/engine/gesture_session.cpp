@@ -111,13 +111,7 @@ void GestureSession::set_seed_poses_from_motion(const Motion& motion) {
 }
 
 void GestureSession::set_reference(const SpeakerProfile& speaker) {
-  const ModelPackManifest& m = model_->manifest();
-  if (speaker.skeleton != model_->skeleton())
-    fail(ErrorCode::kInvalidArgument, speaker.name + ": skeleton " + skeleton_spec(speaker.skeleton).name +
-                                          " does not match the model's " + m.skeleton);
-  check_reference_frame(m, model_->has_speaker_decoder(), speaker.bone_vectors);
-  speaker.validate(speaker.name);
-  options_.reference_frame = speaker.bone_vectors;
+  options_.reference_frame = checked_reference(*model_, speaker);
 }
 
 void GestureSession::clear_reference() { options_.reference_frame.clear(); }

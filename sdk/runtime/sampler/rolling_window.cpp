@@ -74,4 +74,24 @@ RollingResult RollingSampler::sample(const RollingWindow& window, const std::fun
   return {values(decoded[0]), values(latent[0])};
 }
 
+std::vector<float> RollingSampler::decode_real_length(const std::vector<float>& latents,
+                                                      const std::vector<float>& reference, int64_t first_frame) const {
+  torch::NoGradGuard no_grad;
+  ComputeThreadsScope threads(run_->plan().threads);
+  const auto& d = pack_.dims;
+  if (latents.size() != size_t(kWindowFrames * d.latent_dim) || reference.size() != size_t(d.pose_dim))
+    fail(ErrorCode::kInternal, "a window's latents or reference of the wrong shape to speaker-decode");
+  // Only an as-run plan draws (the refitted codebook): anchored as the window's sampling noise is.
+  model::FrameAnchoredNoise noise(run_->plan().seed, first_frame);
+  return values(speaker_decode(pack_, rows(latents, d.latent_dim).unsqueeze(0), rows(reference, d.pose_dim),
+                               run_->plan().as_run, noise)[0]);
+}
+
+std::vector<float> RollingSampler::bound_real_length(const std::vector<float>& frames,
+                                                     const std::vector<float>& reference) const {
+  const auto& d = pack_.dims;
+  return values(
+      sampler::bound_real_length(pack_, rows(frames, d.pose_dim).unsqueeze(0), rows(reference, d.pose_dim))[0]);
+}
+
 }  // namespace c2g2::sampler

@@ -67,6 +67,16 @@ class RollingSampler {
   // with ErrorCode::kCancelled.
   RollingResult sample(const RollingWindow& window, const std::function<bool()>& keep_going) const;
 
+  // Real-length output (the pack must have a speaker decoder): the real-length
+  // bone vectors (kWindowFrames × pose_dim) of a sampled window's latents
+  // (RollingResult::latents) with `reference` (one frame, pose_dim floats),
+  // through speaker_decode (window_sampler.h), its bone lengths bounded.
+  std::vector<float> decode_real_length(const std::vector<float>& latents, const std::vector<float>& reference,
+                                        int64_t first_frame) const;
+  // The pack's bone-length bound on real-length frames (n × pose_dim) again,
+  // as takes apply it after blending windows, which can shorten a bone.
+  std::vector<float> bound_real_length(const std::vector<float>& frames, const std::vector<float>& reference) const;
+
  private:
   const model::ModelPack& pack_;
   std::unique_ptr<SamplerRun> run_;

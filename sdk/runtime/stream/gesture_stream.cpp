@@ -30,6 +30,29 @@ int64_t frame_first_sample(int64_t frame) { return floor_div(frame * kSpeechSamp
 // the next with a jump.
 float fresh_weight(int64_t i, int64_t frames) { return i < frames ? float(i + 1) / float(frames + 1) : 1.0f; }
 
+// A window's new frames (its rows from `known` on, `width` floats each),
+// blended over `blend` frames from the guess the hop before made of them.
+std::vector<float> blended(const std::vector<float>& decoded, int64_t known, const std::vector<float>& guess,
+                           int64_t blend, int64_t width) {
+  std::vector<float> fresh(decoded.begin() + known * width, decoded.end());
+  const int64_t guessed = std::min(int64_t(guess.size()) / width, int64_t(fresh.size()) / width);
+  for (int64_t i = 0; i < guessed; ++i) {
+    const float w = fresh_weight(i, blend);
+    for (int64_t k = 0; k < width; ++k) {
+      float& v = fresh[size_t(i * width + k)];
+      v = w * v + (1 - w) * guess[size_t(i * width + k)];
+    }
+  }
+  return fresh;
+}
+
+// The first `emit` frames of `fresh` onto the history, the rest as the next hop's guess.
+void emit_frames(const std::vector<float>& fresh, int64_t emit, int64_t width, std::vector<float>& history,
+                 std::vector<float>& guess) {
+  history.insert(history.end(), fresh.begin(), fresh.begin() + emit * width);
+  guess.assign(fresh.begin() + emit * width, fresh.end());
+}
+
 }  // namespace
 
 const char* event_kind_name(StreamEvent::Kind kind) {
@@ -91,6 +114,8 @@ void GestureStream::reset() {
     before_pose_.assign(size_t(pose_dim_), 0.0f);
     before_latent_ = sampler_->rest_latent();
     keyframes_.clear();
+    start_latents_.clear();
+    hold_real_frames_locked(rest_real_);
     events_.clear();
     next_stroke_candidate_ = 2;
     stats_ = {};
@@ -118,6 +143,7 @@ struct GestureStream::Hop {
   int64_t emitted = 0;  // frames emitted before the hop
   int64_t heard_samples = 0;  // of window.audio, the speech it waited for
   uint64_t epoch = 0;
+  std::vector<float> reference;  // empty: no real-length output
 };
 
 bool GestureStream::run_hop() {
@@ -151,6 +177,7 @@ bool GestureStream::run_hop() {
                                   : &latent_history_[size_t((f - history_first_) * latent_dim_)];
       std::copy(latent, latent + latent_dim_, hop.window.latents.begin() + j * latent_dim_);
     }
+    hop.reference = reference_;
     // The speech the hop waited for, silence after it: whatever more a chunk
     // brought is left for the next hop, so chunk sizes do not change the motion.
     hop.window.audio.assign(size_t(kWindowSamples), 0.0f);
@@ -169,6 +196,10 @@ bool GestureStream::run_hop() {
     ++stats_.cancelled_hops;
     return false;
   }
+  // The real-length frames of the same latents whose decode gives the directions.
+  const std::vector<float> real = hop.reference.empty()
+                                       ? std::vector<float>{}
+                                       : sampler_->decode_real_length(sampled.latents, hop.reference, hop.first);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   // The onsets of the speech the hop heard (not of the silence after it), in the stream's samples.
   std::vector<int64_t> onsets;
@@ -188,29 +219,21 @@ bool GestureStream::run_hop() {
     const int64_t limit = speech_ended_ ? speech_frames_locked() : hop.emitted + plan_.hop_frames;
     const int64_t emit = std::min(plan_.hop_frames, limit - hop.emitted);
     // The new frames: the window's decode, blended from the last hop's guess.
-    const std::vector<float>& decoded = sampled.frames;
     const int64_t known = hop.window.known;
-    const int64_t guessed = int64_t(provisional_.size()) / pose_dim_;
-    std::vector<float> fresh(decoded.begin() + known * pose_dim_, decoded.end());
     // The first hop blends out of the rest pose, more briefly: the speech may start at once.
     const int64_t blend = stats_.hops == 0 ? kStreamStartBlendFrames : plan_.blend_frames;
-    for (int64_t i = 0; i < std::min(guessed, kWindowFrames - known); ++i) {
-      const float w = fresh_weight(i, blend);
-      for (int64_t k = 0; k < pose_dim_; ++k) {
-        float& v = fresh[size_t(i * pose_dim_ + k)];
-        v = w * v + (1 - w) * provisional_[size_t(i * pose_dim_ + k)];
-      }
-    }
+    std::vector<float> fresh = blended(sampled.frames, known, provisional_, blend, pose_dim_);
     hit_keyframes(hop.window, fresh);
-    provisional_.clear();
-    for (int64_t j = known; j < kWindowFrames; ++j) {
-      const int64_t i = j - known;
-      std::vector<float>& target = i < emit ? history_ : provisional_;
-      target.insert(target.end(), fresh.begin() + i * pose_dim_, fresh.begin() + (i + 1) * pose_dim_);
-      if (i < emit)
-        latent_history_.insert(latent_history_.end(), sampled.latents.begin() + j * latent_dim_,
-                               sampled.latents.begin() + (j + 1) * latent_dim_);
-    }
+    emit_frames(fresh, emit, pose_dim_, history_, provisional_);
+    latent_history_.insert(latent_history_.end(), sampled.latents.begin() + known * latent_dim_,
+                           sampled.latents.begin() + (known + emit) * latent_dim_);
+    // The real-length frames alike, bone lengths bounded again after the
+    // blend. No keyframe pose is forced on them: the window holds each
+    // keyframe's latent, and the speaker decoder's frame of it is the
+    // real-length keyframe, as in offline takes with pins.
+    if (!hop.reference.empty())
+      emit_frames(sampler_->bound_real_length(blended(real, known, real_provisional_, blend, pose_dim_), hop.reference),
+                  emit, pose_dim_, real_history_, real_provisional_);
     for (const int64_t onset : onsets)
       if (onset >= frame_first_sample(hop.emitted) && onset < frame_first_sample(hop.emitted + emit))
         push_event_locked({StreamEvent::Kind::kSpeechOnset, floor_div(onset * kMotionFps, kSpeechSampleRate),
@@ -223,6 +246,8 @@ bool GestureStream::run_hop() {
     if (keep_from > history_first_) {
       history_.erase(history_.begin(), history_.begin() + (keep_from - history_first_) * pose_dim_);
       latent_history_.erase(latent_history_.begin(), latent_history_.begin() + (keep_from - history_first_) * latent_dim_);
+      if (!reference_.empty())
+        real_history_.erase(real_history_.begin(), real_history_.begin() + (keep_from - history_first_) * pose_dim_);
       history_first_ = keep_from;
     }
     speech_.drop_before(frame_first_sample(emitted_ + plan_.window_reach - kWindowFrames));
@@ -261,6 +286,49 @@ void GestureStream::hit_keyframes(const sampler::RollingWindow& window, std::vec
   for (const int64_t row : window.keyframe_rows)
     std::copy(window.frames.begin() + row * pose_dim_, window.frames.begin() + (row + 1) * pose_dim_,
               fresh.begin() + (row - known) * pose_dim_);
+}
+
+std::vector<float> GestureStream::rest_window_latents() const {
+  const std::vector<float>& rest = sampler_->rest_latent();
+  std::vector<float> window;
+  for (int64_t j = 0; j < kWindowFrames; ++j) window.insert(window.end(), rest.begin(), rest.end());
+  return window;
+}
+
+std::vector<float> GestureStream::decode_held_locked(const std::vector<float>& latents) const {
+  return sampler_->decode_real_length(latents, reference_, -kSeedFrames);
+}
+
+void GestureStream::hold_real_frames_locked(const std::vector<float>& decoded) {
+  real_history_.clear();
+  real_provisional_.clear();
+  if (reference_.empty()) return;
+  const auto start = decoded.begin() + kSeedFrames * pose_dim_;
+  real_history_.assign(start, start + emitted_ * pose_dim_);
+  real_provisional_.assign(start + emitted_ * pose_dim_, decoded.end());
+}
+
+void GestureStream::set_reference(const SpeakerProfile& speaker) {
+  change_reference(checked_reference(*model_, speaker));
+}
+
+void GestureStream::clear_reference() { change_reference({}); }
+
+void GestureStream::change_reference(std::vector<float> reference) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stats_.hops > 0)
+    fail(ErrorCode::kInvalidArgument, "the reference goes before the stream's first hop (" +
+                                          std::to_string(stats_.hops) + " are computed): reset() first");
+  ++epoch_;  // a first hop in flight ran without this reference
+  reference_ = std::move(reference);
+  rest_real_.clear();
+  if (!reference_.empty()) rest_real_ = decode_held_locked(rest_window_latents());
+  hold_real_frames_locked(start_latents_.empty() ? rest_real_ : decode_held_locked(start_latents_));
+}
+
+bool GestureStream::has_reference() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !reference_.empty();
 }
 
 void GestureStream::find_strokes_locked() {
@@ -349,6 +417,8 @@ void GestureStream::start_from(const std::vector<float>& unit_frames) {
   // Until the first hop, the guess is that the character holds its last start pose.
   provisional_.clear();
   for (int64_t j = 0; j < kWindowFrames; ++j) provisional_.insert(provisional_.end(), frames.end() - pose_dim_, frames.end());
+  start_latents_ = latents;
+  hold_real_frames_locked(reference_.empty() ? std::vector<float>{} : decode_held_locked(latents));
 }
 
 int64_t GestureStream::process() {
@@ -428,21 +498,29 @@ void GestureStream::fail_not_ready(int64_t frame, const std::string& what) const
                                  seconds_text(double(emitted_) / kMotionFps) + ") are");
 }
 
-void GestureStream::read_frame(int64_t frame, float* unit_dirs) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+const std::vector<float>& GestureStream::read_history_locked(bool real) const {
+  if (!real) return history_;
+  if (reference_.empty())
+    fail(ErrorCode::kInvalidArgument, "the stream has no reference set, so it makes no real-length frames: "
+                                      "set one before its first hop");
+  return real_history_;
+}
+
+void GestureStream::read_frame_locked(bool real, int64_t frame, float* out) const {
+  const std::vector<float>& frames = read_history_locked(real);
   if (frame >= emitted_) fail_not_ready(frame, "frame " + std::to_string(frame));
   if (frame < history_first_)
     fail(ErrorCode::kInvalidArgument, "frame " + std::to_string(frame) + " is no longer kept (the stream keeps frames " +
                                           std::to_string(history_first_) + " and later)");
-  const float* f = &history_[size_t((frame - history_first_) * pose_dim_)];
-  for (int64_t k = 0; k < pose_dim_; ++k) unit_dirs[k] = f[k] + mean_[size_t(k)];
+  const float* f = &frames[size_t((frame - history_first_) * pose_dim_)];
+  for (int64_t k = 0; k < pose_dim_; ++k) out[k] = f[k] + (real ? 0.0f : mean_[size_t(k)]);
 }
 
-void GestureStream::read_time(double seconds, float* unit_dirs) const {
+void GestureStream::read_time_locked(bool real, double seconds, float* out) const {
+  const std::vector<float>& frames = read_history_locked(real);
   if (!std::isfinite(seconds) || seconds < 0)
     fail(ErrorCode::kInvalidArgument, "time " + std::to_string(seconds) + " s is not a time of the stream");
   double position = seconds * kMotionFps;
-  std::lock_guard<std::mutex> lock(mutex_);
   // Once the speech has ended and every frame is out, its last frame holds
   // until the end of the speech.
   const bool finished = speech_ended_ && emitted_ >= speech_frames_locked();
@@ -453,9 +531,29 @@ void GestureStream::read_time(double seconds, float* unit_dirs) const {
     fail(ErrorCode::kInvalidArgument, "time " + seconds_text(seconds) + " is no longer kept (the stream keeps " +
                                           seconds_text(double(history_first_) / kMotionFps) + " and later)");
   const float w = float(position - double(frame));
-  const float* a = &history_[size_t((frame - history_first_) * pose_dim_)];
+  const float* a = &frames[size_t((frame - history_first_) * pose_dim_)];
   const float* b = frame + 1 < emitted_ ? a + pose_dim_ : a;
-  for (int64_t k = 0; k < pose_dim_; ++k) unit_dirs[k] = a[k] * (1 - w) + b[k] * w + mean_[size_t(k)];
+  for (int64_t k = 0; k < pose_dim_; ++k) out[k] = a[k] * (1 - w) + b[k] * w + (real ? 0.0f : mean_[size_t(k)]);
+}
+
+void GestureStream::read_frame(int64_t frame, float* unit_dirs) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  read_frame_locked(false, frame, unit_dirs);
+}
+
+void GestureStream::read_time(double seconds, float* unit_dirs) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  read_time_locked(false, seconds, unit_dirs);
+}
+
+void GestureStream::read_frame_real(int64_t frame, float* bone_vectors) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  read_frame_locked(true, frame, bone_vectors);
+}
+
+void GestureStream::read_time_real(double seconds, float* bone_vectors) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  read_time_locked(true, seconds, bone_vectors);
 }
 
 StreamStats GestureStream::stats() const {

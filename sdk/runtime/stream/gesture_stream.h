@@ -9,6 +9,9 @@
 // rest pose as its guess, or from the poses start_from() gives. What is
 // emitted never changes, and it depends only on the speech, the options and
 // the seed: not on chunk sizes, timing or which thread computes the hops.
+// With a speaker reference (set_reference) every hop also decodes its window
+// through the speaker decoder, and real-length frames are kept beside the
+// directions, blended at the joins with the same weights.
 //
 // Threads: push and end_speech from one thread (the audio thread), reads
 // from any, and the hops either by the host (process(), e.g. from an engine's
@@ -59,7 +62,7 @@ const char* event_kind_name(StreamEvent::Kind kind);
 struct StreamStats {
   int64_t hops = 0;                // hops emitted since the start or the last reset
   int64_t cancelled_hops = 0;      // stopped by reset, stop_worker or destruction
-  double compute_seconds = 0;      // spent sampling those hops
+  double compute_seconds = 0;      // spent sampling (and speaker-decoding) those hops
   int64_t speech_samples = 0;      // 16 kHz samples received
   int64_t frames_ready = 0;
 };
@@ -104,6 +107,17 @@ class GestureStream {
   // (kInvalidArgument after it); reset() goes back to the rest pose.
   void start_from(const std::vector<float>& unit_frames);
 
+  // Real-length output: `speaker` (one frame of real-length bone vectors of
+  // the model's skeleton; the model needs its speaker decoder,
+  // kModelIncompatible without) conditions the speaker decoder, which every
+  // hop runs on its window's latents; the rest pose or start poses the stream
+  // starts from are decoded from their latents too. Only before the first
+  // hop (start poses may come first; kInvalidArgument after it): a hop in
+  // flight is dropped and computed again. reset() keeps the reference.
+  void set_reference(const SpeakerProfile& speaker);
+  void clear_reference();  // as set_reference, only before the first hop
+  bool has_reference() const;
+
   // Runs every hop that is due on the calling thread; returns the frames
   // readable. kInvalidArgument while the worker runs.
   int64_t process();
@@ -125,6 +139,10 @@ class GestureStream {
   // kInvalidArgument before the frames kept.
   void read_frame(int64_t frame, float* unit_dirs) const;
   void read_time(double seconds, float* unit_dirs) const;
+  // The real-length bone vectors of a frame or a time, as read_frame and
+  // read_time give the directions; kInvalidArgument without a reference.
+  void read_frame_real(int64_t frame, float* bone_vectors) const;
+  void read_time_real(double seconds, float* bone_vectors) const;
   StreamStats stats() const;
   // The oldest event not taken yet, if any, in the order they were found:
   // a hop's speech onsets as it emits the frames they fall in, strokes one
@@ -145,6 +163,19 @@ class GestureStream {
   void push_event_locked(StreamEvent event);
   // Moves the new frames (the window's rows from `known` on) through its keyframes.
   void hit_keyframes(const sampler::RollingWindow& window, std::vector<float>& fresh) const;
+  // kWindowFrames rows of the rest latent: the window of a stream that starts at rest.
+  std::vector<float> rest_window_latents() const;
+  // The real-length frames of a window the stream holds before its first hop
+  // (its first kSeedFrames rows before frame 0), with the reference.
+  std::vector<float> decode_held_locked(const std::vector<float>& latents) const;
+  // Before the first hop the real-length frames are those of the window the
+  // stream holds (`decoded`): its start frames, and its guess after them.
+  void hold_real_frames_locked(const std::vector<float>& decoded);
+  void change_reference(std::vector<float> reference);
+  // The frames a read of `real` output gives (throws for real-length without a reference).
+  const std::vector<float>& read_history_locked(bool real) const;
+  void read_frame_locked(bool real, int64_t frame, float* out) const;
+  void read_time_locked(bool real, double seconds, float* out) const;
   // A pose's unit direction vectors checked as a keyframe's and the mean pose taken off.
   std::vector<float> model_space_pose(const std::vector<float>& unit_pose, const std::string& name) const;
   void check_worker_locked() const;  // throws why the worker stopped, if it did
@@ -172,6 +203,15 @@ class GestureStream {
   std::vector<float> before_pose_;    // model space
   std::vector<float> before_latent_;  // its latent
   std::map<int64_t, std::vector<float>> keyframes_;  // frame → model-space pose, not emitted yet
+  // The latents of the window start_from() encoded (empty: the stream starts at rest).
+  std::vector<float> start_latents_;
+  // Real-length output: the reference frame (empty: none), the real-length
+  // frames beside history_ and provisional_, and those of the rest window
+  // (for reset()); all empty without a reference.
+  std::vector<float> reference_;
+  std::vector<float> real_history_;
+  std::vector<float> real_provisional_;
+  std::vector<float> rest_real_;
   StreamStats stats_;  // hops and compute; speech_samples and frames_ready are filled in by stats()
   ReadyFn ready_;
   std::optional<Error> worker_failure_;
@@ -179,7 +219,8 @@ class GestureStream {
   int64_t next_stroke_candidate_ = 2;  // frames before it have been looked at
 
   std::mutex process_mutex_;  // one hop at a time
-  std::atomic<uint64_t> epoch_{0};  // bumped by reset(): a hop of an older epoch is dropped
+  // Bumped by reset() and a change of reference: a hop of an older epoch is dropped.
+  std::atomic<uint64_t> epoch_{0};
   std::atomic<bool> stop_{false};
   std::thread worker_;
 };

@@ -1,22 +1,29 @@
 // Streams on the shipped model: the motion depends on the speech and the
 // options only (not on chunk sizes, threads or the worker), poses come at the
 // planned latency, joins stay close to offline motion's roughness, silence rests,
-// reads of the future are refused, and a worker stops at once.
+// reads of the future are refused, and a worker stops at once; with a speaker
+// reference, real-length frames of the reference's bone lengths along the
+// stream's directions, as deterministic as the directions.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <string>
 #include <thread>
 
 #include "audio/onset_detection.h"
 #include "audio/speech_audio.h"
 #include "core/error.h"
 #include "core/percentile.h"
+#include "model/model_pack.h"
+#include "motion/dir_vec.h"
 #include "motion/frame_steps.h"
 #include "motion/motion_beats.h"
 #include "spoken_speech.h"
 #include "stream/gesture_stream.h"
+#include "test_data.h"
 
 namespace c2g2 {
 namespace {
@@ -66,10 +73,25 @@ class Stream : public ::testing::Test {
     return read_all(stream);
   }
 
+  // The whole speech at once, every hop computed.
+  static void speak_all(GestureStream& stream) {
+    stream.push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
+    stream.end_speech();
+    stream.process();
+  }
+
   static std::vector<float> read_all(const GestureStream& stream) {
     const int64_t frames = stream.frames_ready();
     std::vector<float> out(size_t(frames * stream.pose_dim()));
     for (int64_t f = 0; f < frames; ++f) stream.read_frame(f, out.data() + f * stream.pose_dim());
+    return out;
+  }
+
+  // Every real-length frame readable.
+  static std::vector<float> read_all_real(const GestureStream& stream) {
+    const int64_t frames = stream.frames_ready();
+    std::vector<float> out(size_t(frames * stream.pose_dim()));
+    for (int64_t f = 0; f < frames; ++f) stream.read_frame_real(f, out.data() + f * stream.pose_dim());
     return out;
   }
 
@@ -80,6 +102,47 @@ std::shared_ptr<const GestureModel> Stream::model_;
 Waveform* Stream::speech_ = nullptr;
 
 int64_t frames_of(const Waveform& speech) { return (speech.size() * 15 + 15999) / 16000; }
+
+// A speaker of the shipped skeleton, 5 % taller than its bone table.
+SpeakerProfile speaker() {
+  SpeakerProfile p;
+  p.name = "speaker";
+  p.skeleton = SkeletonKind::kTedExpressive;
+  p.bone_vectors = test::speaker_reference_frame();
+  return p;
+}
+
+// Per frame and bone, the log of the bone's length over the reference's.
+std::vector<double> log_length_ratios(const std::vector<float>& real, const std::vector<float>& reference) {
+  const SkeletonSpec& spec = skeleton_spec(SkeletonKind::kTedExpressive);
+  const std::vector<float> lengths = bone_lengths_of(spec, real.data(), int64_t(real.size() / reference.size()));
+  const std::vector<float> wanted = bone_lengths_of(spec, reference.data(), 1);
+  std::vector<double> ratios;
+  for (size_t i = 0; i < lengths.size(); ++i)
+    ratios.push_back(std::log(double(lengths[i]) / wanted[i % wanted.size()]));
+  return ratios;
+}
+
+// Per frame and bone, the angle in degrees between the two motions' bone vectors.
+std::vector<double> bone_angles(const std::vector<float>& a, const std::vector<float>& b) {
+  std::vector<double> angles;
+  for (size_t i = 0; i + 2 < a.size(); i += 3) {
+    double dot = 0, na = 0, nb = 0;
+    for (size_t k = 0; k < 3; ++k) {
+      dot += double(a[i + k]) * b[i + k];
+      na += double(a[i + k]) * a[i + k];
+      nb += double(b[i + k]) * b[i + k];
+    }
+    angles.push_back(std::acos(std::clamp(dot / std::sqrt(na * nb), -1.0, 1.0)) * 180 / M_PI);
+  }
+  return angles;
+}
+
+double largest_magnitude(const std::vector<double>& v) {
+  double m = 0;
+  for (const double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
 
 TEST_F(Stream, GivesTheSameMotionWhateverTheChunks) {
   GestureStream a(model_, options()), b(model_, options()), c(model_, options());
@@ -209,9 +272,7 @@ TEST_F(Stream, RefusesReadsOfTheFutureAndOfDroppedFrames) {
   StreamOptions o = options();
   o.history_seconds = 3;
   GestureStream stream(model_, o);
-  stream.push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
-  stream.end_speech();
-  stream.process();
+  speak_all(stream);
   const int64_t ready = stream.frames_ready();
   std::vector<float> pose(size_t(stream.pose_dim()));
   try {
@@ -459,6 +520,167 @@ TEST_F(Stream, ResetAndDestructionStopTheWorkersHopInFlight) {
   stream->push(speech_->samples.data(), speech_->size(), kSpeechSampleRate, 1);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   stream.reset();  // joins the worker: returns within one sampler step
+}
+
+TEST_F(Stream, RealLengthFramesHaveTheReferencesBonesAlongTheStreamsDirections) {
+  GestureStream plain(model_, options()), small(model_, options()), whole(model_, options());
+  small.set_reference(speaker());
+  whole.set_reference(speaker());
+  const std::vector<float> unit = stream_all(small, *speech_, 320);
+  stream_all(whole, *speech_, speech_->size());
+  const std::vector<float> real = read_all_real(small);
+  ASSERT_EQ(real.size(), unit.size());
+  EXPECT_EQ(real, read_all_real(whole)) << "the real-length frames depend on the chunks";
+  EXPECT_EQ(stream_all(plain, *speech_, 320), unit) << "the reference changed the directions";
+
+  // The same speech offline with the same reference and steps: its bone
+  // lengths and its agreement with its own directions.
+  GenerationOptions offline_options;
+  offline_options.sampler = SamplerKind::kDdim;
+  offline_options.steps = small.plan().generation.steps;
+  offline_options.threads = 1;
+  offline_options.reference_frame = speaker().bone_vectors;
+  const GenerationResult offline = generate(*model_, *speech_, offline_options);
+  const double bound = std::log(model_->manifest().srd_max_bone_length_ratio);
+  ASSERT_GT(bound, 0) << "the shipped pack bounds its bone lengths";
+  const std::vector<double> streamed_ratios = log_length_ratios(real, speaker().bone_vectors);
+  const std::vector<double> offline_ratios = log_length_ratios(offline.real->dirs, speaker().bone_vectors);
+  const std::vector<double> streamed_angles = bone_angles(real, unit);
+  const std::vector<double> offline_angles = bone_angles(offline.real->dirs, offline.unit.dirs);
+  std::printf("bone length / reference: streamed median %.3f, worst %.3f; offline median %.3f, worst %.3f "
+              "(bound %.2f); real against unit directions: streamed p50 %.1f p95 %.1f deg, offline p50 %.1f p95 %.1f\n",
+              std::exp(percentile(streamed_ratios, 50)), std::exp(largest_magnitude(streamed_ratios)),
+              std::exp(percentile(offline_ratios, 50)), std::exp(largest_magnitude(offline_ratios)),
+              std::exp(bound), percentile(streamed_angles, 50), percentile(streamed_angles, 95),
+              percentile(offline_angles, 50), percentile(offline_angles, 95));
+  EXPECT_LE(largest_magnitude(streamed_ratios), bound + 1e-5);
+  // The speaker decoder's lengths as offline (the shipped one makes bones shorter than the reference's).
+  EXPECT_NEAR(percentile(streamed_ratios, 50), percentile(offline_ratios, 50), std::log(1.05));
+  // The speaker decoder's directions follow the stream's as closely as offline ones follow the take's.
+  EXPECT_LT(percentile(streamed_angles, 50), percentile(offline_angles, 50) + 3);
+  EXPECT_LT(percentile(streamed_angles, 95), percentile(offline_angles, 95) + 5);
+  // No jump where hops meet: within the 99th-percentile step of the real-length take offline.
+  const int64_t d = small.pose_dim(), frames = int64_t(real.size()) / d;
+  const std::vector<double> real_steps = frame_step_degrees(real.data(), frames, d);
+  const std::vector<double> offline_steps = frame_step_degrees(offline.real->dirs.data(), offline.real->frames, d);
+  double join_max = 0;
+  for (int64_t f = small.plan().hop_frames; f < frames; f += small.plan().hop_frames)
+    join_max = std::max(join_max, real_steps[size_t(f - 1)]);
+  std::printf("real-length joins max %.1f deg, offline real-length p99 %.1f deg\n", join_max,
+              percentile(offline_steps, 99));
+  EXPECT_LE(join_max, percentile(offline_steps, 99));
+}
+
+TEST_F(Stream, RealLengthGoesOutOfStartPosesAndThroughKeyframesAsOfflineTakesDo) {
+  GestureStream plain(model_, options(0.5)), keyed(model_, options(0.5)), referenced_first(model_, options(0.5));
+  const int64_t d = plain.pose_dim(), at = 40;
+  const std::vector<float> unit = stream_all(plain, *speech_, 320);
+  // Poses the character takes elsewhere: the start of a gesture under way, and a keyframe.
+  const std::vector<float> start(unit.begin() + 30 * d, unit.begin() + 34 * d);
+  const std::vector<float> pose(unit.begin() + 12 * d, unit.begin() + 13 * d);
+  keyed.start_from(start);
+  keyed.set_reference(speaker());  // start poses may come first
+  EXPECT_EQ(read_all_real(keyed).size(), start.size()) << "the start poses have their real-length frames at once";
+  keyed.insert_keyframe(at, pose);
+  referenced_first.set_reference(speaker());
+  referenced_first.start_from(start);
+  referenced_first.insert_keyframe(at, pose);
+  stream_all(keyed, *speech_, 320);
+  stream_all(referenced_first, *speech_, 320);
+  const std::vector<float> real = read_all_real(keyed);
+  EXPECT_EQ(real, read_all_real(referenced_first)) << "the order of start_from and set_reference matters";
+  // The same offline: a take seeded with the start poses, pinned to the
+  // pose, with the reference. Out of the start and around the keyframe the
+  // real-length motion moves about as abruptly as the take's does anywhere
+  // (a quarter more at most: a stream's hops of 4 steps join frames guessed
+  // with less speech than the take hears).
+  GenerationOptions offline_options;
+  offline_options.sampler = SamplerKind::kDdim;
+  offline_options.steps = keyed.plan().generation.steps;
+  offline_options.threads = 1;
+  offline_options.seed_poses = start;
+  offline_options.pins = {KeyframePin{at, pose}};
+  offline_options.reference_frame = speaker().bone_vectors;
+  const GenerationResult offline = generate(*model_, *speech_, offline_options);
+  const std::vector<double> offline_steps = frame_step_degrees(offline.real->dirs.data(), offline.real->frames, d);
+  const double offline_roughest = *std::max_element(offline_steps.begin(), offline_steps.end());
+  const std::vector<double> steps = frame_step_degrees(real.data(), int64_t(real.size()) / d, d);
+  const double out_of_start = *std::max_element(steps.begin(), steps.begin() + 8);
+  const double around_keyframe = *std::max_element(steps.begin() + at - 8, steps.begin() + at + 8);
+  std::printf("real-length steps: out of the start poses up to %.1f deg, around the keyframe up to %.1f deg; "
+              "offline p50 %.1f, max %.1f deg (around its pin %.1f)\n",
+              out_of_start, around_keyframe, percentile(offline_steps, 50), offline_roughest,
+              *std::max_element(offline_steps.begin() + at - 8, offline_steps.begin() + at + 8));
+  EXPECT_LE(out_of_start, 1.25 * offline_roughest);
+  EXPECT_LE(around_keyframe, 1.25 * offline_roughest);
+  EXPECT_LE(largest_magnitude(log_length_ratios(real, speaker().bone_vectors)),
+            std::log(model_->manifest().srd_max_bone_length_ratio) + 1e-5);
+}
+
+TEST_F(Stream, RealLengthReadsNeedAReferenceAndFollowTheDirectionReadsRules) {
+  StreamOptions o = options();
+  o.history_seconds = 3;
+  GestureStream stream(model_, o);
+  speak_all(stream);
+  std::vector<float> pose(size_t(stream.pose_dim())), a(pose.size()), b(pose.size());
+  const auto expect_refused = [&](const std::function<void()>& call, ErrorCode code, const std::string& says) {
+    try {
+      call();
+      ADD_FAILURE() << "not refused: " << says;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), code) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  EXPECT_FALSE(stream.has_reference());
+  expect_refused([&] { stream.read_frame_real(stream.frames_ready() - 1, pose.data()); }, ErrorCode::kInvalidArgument,
+                 "no reference set");
+  expect_refused([&] { stream.set_reference(speaker()); }, ErrorCode::kInvalidArgument, "reset() first");
+  stream.reset();
+  stream.set_reference(speaker());
+  speak_all(stream);
+  const int64_t ready = stream.frames_ready();
+  expect_refused([&] { stream.read_frame_real(ready, pose.data()); }, ErrorCode::kNotReady,
+                 "frame " + std::to_string(ready) + " is not ready yet");
+  expect_refused([&] { stream.read_frame_real(0, pose.data()); }, ErrorCode::kInvalidArgument, "no longer kept");
+  expect_refused([&] { stream.read_time_real(NAN, pose.data()); }, ErrorCode::kInvalidArgument, "not a time");
+  stream.read_frame_real(ready - 3, a.data());
+  stream.read_frame_real(ready - 2, b.data());
+  stream.read_time_real((double(ready - 3) + 0.25) / 15, pose.data());
+  for (size_t k = 0; k < pose.size(); ++k) EXPECT_NEAR(pose[k], 0.75f * a[k] + 0.25f * b[k], 1e-6f);
+  stream.read_time_real(double(ready) / 15, pose.data());  // a finished stream holds its last frame
+  stream.read_frame_real(ready - 1, a.data());
+  EXPECT_EQ(pose, a);
+  // reset() keeps the reference; removing it stops real-length output.
+  stream.reset();
+  EXPECT_TRUE(stream.has_reference());
+  stream.clear_reference();
+  stream.push(speech_->samples.data(), kSpeechSampleRate, kSpeechSampleRate, 1);
+  stream.process();
+  expect_refused([&] { stream.read_frame_real(0, pose.data()); }, ErrorCode::kInvalidArgument, "no reference set");
+}
+
+TEST_F(Stream, AReferenceNeedsTheSpeakerDecoderAndAUsableSpeakerOfTheSkeleton) {
+  auto pack = model::load_model_pack(C2G2_DEFAULT_MODEL_DIR);
+  pack->srd = nullptr;
+  pack->manifest.has_srd = false;
+  GestureStream without_decoder(std::make_shared<const GestureModel>(pack), options());
+  try {
+    without_decoder.set_reference(speaker());
+    ADD_FAILURE() << "a reference taken without a speaker decoder";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kModelIncompatible);
+    EXPECT_NE(std::string(e.what()).find("has no speaker-related decoder"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(without_decoder.has_reference());
+  GestureStream stream(model_, options());
+  SpeakerProfile nan_bone = speaker(), short_frame = speaker(), other_skeleton = speaker();
+  nan_bone.bone_vectors[7] = NAN;
+  short_frame.bone_vectors.pop_back();
+  other_skeleton.skeleton = SkeletonKind::kTedGesture;
+  for (const SpeakerProfile& bad : {nan_bone, short_frame, other_skeleton})
+    EXPECT_THROW(stream.set_reference(bad), Error) << bad.bone_vectors.size();
+  EXPECT_FALSE(stream.has_reference());
 }
 
 }  // namespace

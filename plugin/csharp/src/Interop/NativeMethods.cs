@@ -262,6 +262,16 @@ namespace C2g2.Interop
         public static extern int c2g2_stream_read_time(StreamHandle stream, double seconds, [Out] float[] dst, UIntPtr capacity, out UIntPtr written);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_poll_event(StreamHandle stream, out int hasEvent, out int kind, out double seconds);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_set_reference(StreamHandle stream, [In] float[] boneVectors, UIntPtr count);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_set_reference_from_motion(StreamHandle stream, MotionHandle motion, long frame);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_set_reference_file(StreamHandle stream, [In] byte[] path, long frame);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_read_frame_real(StreamHandle stream, long frame, [Out] float[] dst, UIntPtr capacity, out UIntPtr written);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_stream_read_time_real(StreamHandle stream, double seconds, [Out] float[] dst, UIntPtr capacity, out UIntPtr written);
 
         // ---- Characters (c2g2_plugin.h) ----------------------------------------
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
