@@ -147,6 +147,7 @@ TEST_F(Cli, StreamsSpeechInChunksAndReportsWhatTheStreamDid) {
   EXPECT_GT(report["realtime_factor"].get<double>(), 0);
   EXPECT_GT(report["offline_p99_step_deg"].get<double>(), 0);
   EXPECT_TRUE(report["playback_delay_ms"].is_null());
+  EXPECT_FALSE(report["settings"]["real_length"].get<bool>());
   ASSERT_FALSE(report["events"].empty());
   std::set<std::string> kinds;
   for (const nlohmann::json& event : report["events"]) kinds.insert(event["kind"].get<std::string>());
@@ -203,6 +204,9 @@ TEST_F(Cli, StreamsRealLengthOutputFromAReferenceAsGenerateDoes) {
   EXPECT_EQ(real.frames, unit.frames);
   EXPECT_EQ(real.provenance.at("generator"), "c2g2 stream");
   EXPECT_NE(real.dirs, unit.dirs);
+  const nlohmann::json report = nlohmann::json::parse(read_file(report_path, 1 << 20));
+  EXPECT_EQ(test::schema_errors("stream_report.schema.json", report), std::vector<std::string>{});
+  EXPECT_TRUE(report["settings"]["real_length"].get<bool>());
   r = run(stream + " --real-length --out " + real_path);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--real-length needs --reference FILE"), std::string::npos) << r.output;
