@@ -5,7 +5,11 @@
 // threads, real-length output through the speaker decoder (1) or not (0).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "engine/gesture_engine.h"
 #include "motion/skeleton.h"
@@ -71,6 +75,47 @@ void BM_Stream(benchmark::State& state) {
   state.counters["ms_per_hop"] = compute * 1000 / double(hops);
   state.counters["latency_setting_ms"] = latency_setting * 1000;
 }
+
+// Several characters at the defaults: `streams` streams of the same speech
+// (each its own seed) pushed in 20 ms chunks, their hops computed together
+// (GestureStream::process_together, one batch) or each stream's by its own
+// process(). Args: streams, together (1) or one by one (0), precision (1
+// fp32, 2 bf16). realtime_x: speech seconds of all streams per wall second.
+void BM_Streams(benchmark::State& state) {
+  const double seconds = 10;
+  const std::vector<float> audio = speech(seconds);
+  const int64_t count = state.range(0);
+  const bool together = state.range(1) != 0;
+  StreamOptions o;
+  o.precision = state.range(2) == 2 ? sampler::kernels::Precision::kBf16 : sampler::kernels::Precision::kFp32;
+  double wall = 0;
+  for (auto _ : state) {
+    std::vector<std::unique_ptr<GestureStream>> streams;
+    std::vector<GestureStream*> all;
+    for (int64_t i = 0; i < count; ++i) {
+      o.seed = uint64_t(i + 1);
+      streams.push_back(std::make_unique<GestureStream>(model(), o));
+      all.push_back(streams.back().get());
+    }
+    const auto started = std::chrono::steady_clock::now();
+    for (size_t at = 0; at <= audio.size(); at += 320) {
+      for (GestureStream* s : all) {
+        if (at < audio.size()) s->push(audio.data() + at, int64_t(std::min<size_t>(320, audio.size() - at)), kSpeechSampleRate, 1);
+        else s->end_speech();
+      }
+      if (together) GestureStream::process_together(all);
+      else
+        for (GestureStream* s : all) s->process();
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+  state.counters["realtime_x"] = seconds * double(count) * double(state.iterations()) / wall;
+}
+
+BENCHMARK(BM_Streams)
+    ->ArgNames({"streams", "together", "precision"})
+    ->ArgsProduct({{2, 4}, {0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 BENCHMARK(BM_Stream)
     ->ArgNames({"lookahead_ms", "hop", "fast", "threads", "real"})

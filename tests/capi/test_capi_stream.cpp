@@ -237,6 +237,62 @@ TEST_F(CApiStream, BadChunksAndReadsOfTheFutureAreRefusedAndTheStreamGoesOn) {
   c2g2_stream_destroy(nullptr);
 }
 
+// Every frame of a finished host-driven stream.
+std::vector<float> all_frames(c2g2_stream* stream) {
+  int64_t frames = 0;
+  EXPECT_EQ(c2g2_stream_frames_ready(stream, &frames), C2G2_OK);
+  std::vector<float> out(size_t(frames) * 126);
+  size_t written = 0;
+  for (int64_t f = 0; f < frames; ++f)
+    EXPECT_EQ(c2g2_stream_read_frame(stream, f, out.data() + f * 126, 126, &written), C2G2_OK);
+  return out;
+}
+
+TEST_F(CApiStream, SeveralStreamsProcessedInOneCallGiveTheMotionEachGivesAlone) {
+  const std::vector<int16_t> speech = stereo_speech(1.5);
+  const int64_t frames = int64_t(speech.size() / 2);
+  c2g2_stream_options o = fast(0);
+  c2g2_stream *a = nullptr, *b = nullptr, *alone = nullptr;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &a));
+  o.seed = 3;
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &b));
+  ASSERT_C2G2_OK(c2g2_stream_create(model_, &o, &alone));
+  c2g2_stream* const both[] = {a, b};
+  int64_t hops = 0, total = 0;
+  for (int64_t at = 0; at < frames; at += 960) {
+    const int64_t n = std::min<int64_t>(960, frames - at);
+    ASSERT_C2G2_OK(c2g2_stream_push_int16(a, speech.data() + 2 * at, n, 2, 48000));
+    ASSERT_C2G2_OK(c2g2_stream_push_int16(b, speech.data() + 2 * at, n, 2, 48000));
+    ASSERT_C2G2_OK(c2g2_stream_push_int16(alone, speech.data() + 2 * at, n, 2, 48000));
+    ASSERT_C2G2_OK(c2g2_streams_process(both, 2, &hops));
+    total += hops;
+  }
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(a));
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(b));
+  ASSERT_C2G2_OK(c2g2_stream_end_speech(alone));
+  ASSERT_C2G2_OK(c2g2_streams_process(both, 2, &hops));
+  total += hops;
+  ASSERT_C2G2_OK(c2g2_stream_process(alone, nullptr));
+  int32_t finished = 0;
+  ASSERT_C2G2_OK(c2g2_stream_finished(b, &finished));
+  EXPECT_EQ(finished, 1);
+  EXPECT_EQ(all_frames(b), all_frames(alone));  // seed 3, alone or beside another stream
+  EXPECT_NE(all_frames(a), all_frames(b));
+  EXPECT_GT(total, 0);
+  ASSERT_C2G2_OK(c2g2_streams_process(nullptr, 0, nullptr));  // nothing to do
+
+  c2g2_stream* const twice[] = {a, a};
+  EXPECT_EQ(c2g2_streams_process(twice, 2, nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(c2g2_last_error_message()).find("listed twice"), std::string::npos);
+  c2g2_stream* const with_null[] = {a, nullptr};
+  EXPECT_EQ(c2g2_streams_process(with_null, 2, nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_streams_process(nullptr, 2, nullptr), C2G2_INVALID_ARGUMENT);
+  EXPECT_EQ(c2g2_streams_process(both, size_t(1) << 40, nullptr), C2G2_INVALID_ARGUMENT);
+  c2g2_stream_destroy(a);
+  c2g2_stream_destroy(b);
+  c2g2_stream_destroy(alone);
+}
+
 TEST_F(CApiStream, KeyframesFromAPoseOrAGestureClip) {
   const c2g2_stream_options o = fast(0);
   c2g2_stream* stream = nullptr;

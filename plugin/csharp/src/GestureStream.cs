@@ -200,6 +200,32 @@ namespace C2g2
             return Get((out long v) => NativeMethods.c2g2_stream_process(Handle, out v));
         }
 
+        /// <summary>Process for several streams (without worker threads) in one call: hops due together in streams
+        /// that sample alike run as one batch. Returns the hops computed.</summary>
+        public static long ProcessAll(params GestureStream[] streams)
+        {
+            if (streams == null) throw new ArgumentNullException("streams");
+            var pointers = new IntPtr[streams.Length];
+            var held = new bool[streams.Length];
+            try
+            {
+                for (int i = 0; i < streams.Length; ++i)
+                {
+                    if (streams[i] == null) throw new ArgumentNullException("streams");
+                    streams[i].Handle.DangerousAddRef(ref held[i]);
+                    pointers[i] = streams[i].Handle.DangerousGetHandle();
+                }
+                long hops;
+                Errors.Check(NativeMethods.c2g2_streams_process(pointers, (UIntPtr)pointers.Length, out hops));
+                return hops;
+            }
+            finally
+            {
+                for (int i = 0; i < streams.Length; ++i)
+                    if (held[i]) streams[i].Handle.DangerousRelease();
+            }
+        }
+
         /// <summary>Called on the computing thread after each hop with the frames now readable; null removes it.</summary>
         public void SetReadyCallback(Action<long> callback)
         {

@@ -670,6 +670,28 @@ namespace C2g2.Tests
                 foreach (var e in stream.Events())
                     t.Check(e.Kind == StreamEventKind.Stroke || e.Kind == StreamEventKind.SpeechOnset, "event kind " + e.Kind);
                 t.Throws<C2g2Exception>(() => stream.Push(new float[10]), "pushing after the end");
+                // Two more characters computed in one call: the motion this stream gave alone.
+                using (var a = new GestureStream(model, new StreamOptions { Steps = 2, Seed = 3, HopFrames = 4 }))
+                using (var b = new GestureStream(model, new StreamOptions { Steps = 2, Seed = 3, HopFrames = 4 }))
+                {
+                    long hops = 0;
+                    for (int at = 0; at < speech.Length; at += 1600)
+                    {
+                        var chunk = new float[Math.Min(1600, speech.Length - at)];
+                        Array.Copy(speech, at, chunk, 0, chunk.Length);
+                        a.Push(chunk);
+                        b.Push(chunk);
+                        hops += GestureStream.ProcessAll(a, b);
+                    }
+                    a.EndSpeech();
+                    b.EndSpeech();
+                    hops += GestureStream.ProcessAll(a, b);
+                    t.Check(hops > 0, "hops computed together");
+                    for (long f = 0; f < stream.FramesReady; ++f)
+                        t.Check(a.ReadFrame(f).SequenceEqual(stream.ReadFrame(f)) && b.ReadFrame(f).SequenceEqual(stream.ReadFrame(f)),
+                                "frame " + f + " computed together as alone");
+                    t.Throws<C2g2Exception>(() => GestureStream.ProcessAll(a, a), "a stream listed twice");
+                }
                 stream.Reset();
                 t.Equal(0L, stream.FramesReady, "after Reset");
                 stream.StartFrom(pose);

@@ -243,6 +243,7 @@ _PROTOTYPES = {
     "stream_insert_keyframe_from_motion": (c_status, [c_handle, _dbl, c_handle, _i64]),
     "stream_start_from": (c_status, [c_handle, _fptr, _sz]),
     "stream_process": (c_status, [c_handle, P(_i64)]),
+    "streams_process": (c_status, [P(c_handle), _sz, P(_i64)]),
     "stream_set_ready_callback": (c_status, [c_handle, STREAM_READY_FN, _vptr]),
     "stream_frames_ready": (c_status, [c_handle, P(_i64)]),
     "stream_finished": (c_status, [c_handle, P(_i32)]),

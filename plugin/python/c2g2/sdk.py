@@ -462,6 +462,16 @@ class Stream(Handle):
         check(_native.lib().stream_process(self, ctypes.byref(n)))
         return n.value
 
+    @staticmethod
+    def process_all(streams: Sequence["Stream"]) -> int:
+        """process() for several streams (without workers) in one call: hops due
+        together in streams that sample alike run as one batch. Returns the hops
+        computed."""
+        handles = (_native.c_handle * len(streams))(*[s._as_parameter_.value for s in streams])
+        n = ctypes.c_int64()
+        check(_native.lib().streams_process(handles, len(streams), ctypes.byref(n)))
+        return n.value
+
     @property
     def frames_ready(self) -> int:
         return self._get("stream_frames_ready", ctypes.c_int64)

@@ -416,6 +416,21 @@ class LiveStream(pack_tests("C2G2_DEFAULT_MODEL", 3.0)):
         chunked.end_speech()
         chunked.process()
         self.assertEqual([chunked.read_frame(f) for f in range(45)], [whole.read_frame(f) for f in range(45)])
+        # Two characters computed in one call, as one batch: the motion each gives alone.
+        pair = [c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1) for _ in range(2)]
+        hops = 0
+        for at in range(0, len(self.speech), 1600):
+            for live_stream in pair:
+                live_stream.push(self.speech[at:at + 1600])
+            hops += c2g2.Stream.process_all(pair)
+        for live_stream in pair:
+            live_stream.end_speech()
+        hops += c2g2.Stream.process_all(pair)
+        self.assertGreater(hops, 0)
+        for live_stream in pair:
+            self.assertEqual([live_stream.read_frame(f) for f in range(45)], [whole.read_frame(f) for f in range(45)])
+        with self.assertRaisesRegex(c2g2.C2g2Error, "listed twice"):
+            c2g2.Stream.process_all([pair[0], pair[0]])
         self.assertEqual(len(chunked.read_time(1.5)), self.model.pose_dim)
 
         keyed = c2g2.Stream(self.model, lookahead=0.2, steps=3, threads=1)

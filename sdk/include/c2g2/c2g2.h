@@ -588,6 +588,15 @@ C2G2_API c2g2_status c2g2_stream_start_from(c2g2_stream* stream, const float* di
  * (may be NULL) receives the frames readable. C2G2_INVALID_ARGUMENT for a
  * stream with a worker thread. */
 C2G2_API c2g2_status c2g2_stream_process(c2g2_stream* stream, int64_t* out_frames_ready);
+/* c2g2_stream_process for `count` streams at once (several characters on
+ * screen), on the calling thread, until none has a hop due: hops due together
+ * in streams that sample alike (one model, the same steps, guidance,
+ * kernels, precision, device and threads) run as one batch, one network call
+ * a step for all of them. Each stream's motion is what c2g2_stream_process
+ * gives it (to the last bit with the fused float32 kernels). *out_hops (may
+ * be NULL) receives the hops computed. C2G2_INVALID_ARGUMENT for a stream
+ * with a worker thread, a NULL stream or one listed twice. */
+C2G2_API c2g2_status c2g2_streams_process(c2g2_stream* const* streams, size_t count, int64_t* out_hops);
 /* Called on the computing thread after each hop with the frames now
  * readable; NULL removes it. */
 typedef void (*c2g2_stream_ready_fn)(int64_t frames_ready, void* user_data);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "c2g2/c2g2.h"
 #include "capi/capi_buffers.h"
@@ -11,6 +12,7 @@
 #include "capi/capi_isa.h"
 #include "capi/capi_reference.h"
 #include "capi/capi_structs.h"
+#include "core/limits.h"
 #include "core/limits.h"
 
 using namespace c2g2;
@@ -156,6 +158,19 @@ C2G2_API c2g2_status c2g2_stream_process(c2g2_stream* stream, int64_t* out_frame
   return guarded("c2g2_stream_process", [&] {
     const int64_t ready = require_handle(stream, "stream")->stream.process();
     if (out_frames_ready) *out_frames_ready = ready;
+  });
+}
+
+C2G2_API c2g2_status c2g2_streams_process(c2g2_stream* const* streams, size_t count, int64_t* out_hops) {
+  return guarded("c2g2_streams_process", [&] {
+    if (!streams && count > 0) fail(ErrorCode::kInvalidArgument, "streams is NULL");
+    if (count > kMaxStreamsProcessedTogether)
+      fail(ErrorCode::kInvalidArgument, std::to_string(count) + " streams: at most " +
+                                            std::to_string(kMaxStreamsProcessedTogether) + " are processed together");
+    std::vector<GestureStream*> list;
+    for (size_t i = 0; i < count; ++i) list.push_back(&require_handle(streams[i], "stream")->stream);
+    const int64_t hops = GestureStream::process_together(list);
+    if (out_hops) *out_hops = hops;
   });
 }
 

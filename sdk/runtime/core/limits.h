@@ -46,6 +46,7 @@ constexpr int64_t kStreamStartBlendFrames = 4;     // the first hop's, from the 
 constexpr int64_t kMaxStreamStartFrames = 4;       // start poses a stream continues from (the model's seed)
 constexpr size_t kMaxStreamKeyframes = 10000;  // waiting to be reached
 constexpr size_t kMaxStreamEvents = 1024;      // waiting to be taken
+constexpr size_t kMaxStreamsProcessedTogether = 1024;  // c2g2_streams_process
 // Markers an exported animation takes from a caller (c2g2_export_options).
 constexpr size_t kMaxExportMarkers = 100000;
 constexpr size_t kMaxMarkerTextBytes = 256;    // a marker's kind or label

@@ -25,6 +25,17 @@ torch::Tensor FrameAnchoredNoise::randn(at::IntArrayRef shape) {
   return out;
 }
 
+torch::Tensor BatchedNoise::randn(at::IntArrayRef shape) {
+  if (shape.empty() || shape[0] != int64_t(samples_.size()))
+    fail(ErrorCode::kInternal, "a draw of " + c10::str(shape) + " from the noise of " + std::to_string(samples_.size()) +
+                                   " samples");
+  std::vector<int64_t> one(shape.begin(), shape.end());
+  one[0] = 1;
+  std::vector<torch::Tensor> draws;
+  for (NoiseSource* sample : samples_) draws.push_back(sample->randn(one));
+  return draws.size() == 1 ? draws[0] : torch::cat(draws);
+}
+
 RecordedNoise::RecordedNoise(std::vector<torch::Tensor> draws) : draws_(std::move(draws)) {}
 
 torch::Tensor RecordedNoise::randn(at::IntArrayRef shape) {

@@ -42,6 +42,17 @@ class FrameAnchoredNoise final : public NoiseSource {
   uint64_t draws_ = 0;
 };
 
+// One source per sample of a batch: a B×… draw is each source's 1×… draw,
+// stacked, so every sample gets what it would get sampled alone.
+class BatchedNoise final : public NoiseSource {
+ public:
+  explicit BatchedNoise(std::vector<NoiseSource*> samples) : samples_(std::move(samples)) {}
+  torch::Tensor randn(at::IntArrayRef shape) override;
+
+ private:
+  std::vector<NoiseSource*> samples_;
+};
+
 // Torch's global generator, which the training loop seeds at every step.
 class GlobalGeneratorNoise final : public NoiseSource {
  public:

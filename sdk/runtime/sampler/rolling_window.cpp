@@ -40,38 +40,61 @@ std::vector<float> RollingSampler::encode(const std::vector<float>& frames) cons
 int64_t RollingSampler::latent_dim() const { return pack_.dims.latent_dim; }
 
 RollingResult RollingSampler::sample(const RollingWindow& window, const std::function<bool()>& keep_going) const {
+  return sample_together({&window}, keep_going)[0];
+}
+
+std::vector<RollingResult> RollingSampler::sample_together(const std::vector<const RollingWindow*>& windows,
+                                                           const std::function<bool()>& keep_going) const {
   torch::NoGradGuard no_grad;
   ComputeThreadsScope threads(run_->plan().threads);
   const auto& d = pack_.dims;
-  if (window.frames.size() != size_t(kWindowFrames * d.pose_dim) ||
-      window.latents.size() != size_t(kWindowFrames * d.latent_dim) ||
-      window.audio.size() != size_t(kWindowSamples) || window.known < kSeedFrames || window.known > kWindowFrames)
-    fail(ErrorCode::kInternal, "a rolling window of the wrong shape");
-  const torch::Tensor frames = rows(window.frames, d.pose_dim);
-  const torch::Tensor wav = rows(window.audio, kWindowSamples);
-  torch::Tensor mask = torch::zeros({kWindowFrames, 1});
-  mask.slice(0, 0, window.known).fill_(1.0f);
-  RepaintTarget target;
-  target.latent = rows(window.latents, d.latent_dim).unsqueeze(0);
-  target.passes = repaint_passes_;
-  if (!window.keyframe_rows.empty()) {
-    const torch::Tensor encoded = pack_.vqvae.ptr()->encode(frames.unsqueeze(0));
-    for (const int64_t row : window.keyframe_rows) {
-      if (row < window.known || row >= kWindowFrames) fail(ErrorCode::kInternal, "a keyframe row outside the window's new frames");
-      target.latent[0][row] = encoded[0][row];
-      mask[row] = 1.0f;
+  std::vector<torch::Tensor> contexts, latents, masks;
+  std::vector<model::FrameAnchoredNoise> noises;
+  noises.reserve(windows.size());  // BatchedNoise points into it
+  for (const RollingWindow* window : windows) {
+    if (window->frames.size() != size_t(kWindowFrames * d.pose_dim) ||
+        window->latents.size() != size_t(kWindowFrames * d.latent_dim) ||
+        window->audio.size() != size_t(kWindowSamples) || window->known < kSeedFrames ||
+        window->known > kWindowFrames)
+      fail(ErrorCode::kInternal, "a rolling window of the wrong shape");
+    const torch::Tensor frames = rows(window->frames, d.pose_dim);
+    torch::Tensor mask = torch::zeros({kWindowFrames, 1});
+    mask.slice(0, 0, window->known).fill_(1.0f);
+    torch::Tensor latent = rows(window->latents, d.latent_dim);
+    if (!window->keyframe_rows.empty()) {
+      const torch::Tensor encoded = pack_.vqvae.ptr()->encode(frames.unsqueeze(0));
+      for (const int64_t row : window->keyframe_rows) {
+        if (row < window->known || row >= kWindowFrames)
+          fail(ErrorCode::kInternal, "a keyframe row outside the window's new frames");
+        latent[row] = encoded[0][row];
+        mask[row] = 1.0f;
+      }
     }
+    // Each window's own context: as-run statistics are one window's, as when it is sampled alone.
+    contexts.push_back(window_context(pack_, rows(window->audio, kWindowSamples), frames.slice(0, 0, kSeedFrames),
+                                      run_->plan().as_run));
+    latents.push_back(latent);
+    masks.push_back(mask.expand({-1, d.latent_dim}));
+    noises.emplace_back(window->seed, window->first_frame);
   }
-  target.mask = mask.expand({-1, d.latent_dim});
-  model::FrameAnchoredNoise noise(run_->plan().seed, window.first_frame);
+  RepaintTarget target;
+  target.latent = torch::stack(latents);
+  target.mask = torch::stack(masks);
+  target.passes = repaint_passes_;
+  std::vector<model::NoiseSource*> sources;
+  for (model::FrameAnchoredNoise& n : noises) sources.push_back(&n);
+  model::BatchedNoise noise(std::move(sources));
   StepHooks hooks;
   if (keep_going) hooks.progress = [&](int64_t, int64_t) { return keep_going(); };
-  const torch::Tensor sampled =
-      sample_window_latent(*run_, wav, frames.slice(0, 0, kSeedFrames), noise, &target, keep_going ? &hooks : nullptr);
+  const torch::Tensor sampled = sample_latent(*run_, torch::cat(contexts), noise, &target, keep_going ? &hooks : nullptr);
   // The known frames keep their latents exactly, so their codes do not change.
   const torch::Tensor latent = target.latent * target.mask + sampled * (1 - target.mask);
-  const torch::Tensor decoded = decode_window(pack_, latent);
-  return {values(decoded[0]), values(latent[0])};
+  std::vector<RollingResult> results;
+  for (size_t i = 0; i < windows.size(); ++i) {  // one by one: the decoder's numbers do not depend on the batch
+    const torch::Tensor window_latent = latent.slice(0, int64_t(i), int64_t(i) + 1);
+    results.push_back({values(decode_window(pack_, window_latent)[0]), values(window_latent[0])});
+  }
+  return results;
 }
 
 std::vector<float> RollingSampler::decode_real_length(const std::vector<float>& latents,

@@ -39,6 +39,7 @@ struct RollingWindow {
   // VQ-VAE encoder's latent of the window's frames, as offline pins are.
   std::vector<int64_t> keyframe_rows;
   std::vector<float> audio;  // kWindowSamples of 16 kHz speech, zero where there is none
+  uint64_t seed = 0;         // the stream's: its draws, anchored to first_frame
 };
 
 struct RollingResult {
@@ -66,6 +67,13 @@ class RollingSampler {
   // `keep_going` is asked before every reverse step; false stops the hop
   // with ErrorCode::kCancelled.
   RollingResult sample(const RollingWindow& window, const std::function<bool()>& keep_going) const;
+  // Several streams' windows (each its own first frame, known rows, speech
+  // and seed's noise) in one network call a step, through this sampler's
+  // predictor and plan: each result is what sample() gives for its window
+  // (to the last bit with the fused float32 kernels, which compute every
+  // sample's rows alike whatever the batch; to float rounding with oneDNN's).
+  std::vector<RollingResult> sample_together(const std::vector<const RollingWindow*>& windows,
+                                             const std::function<bool()>& keep_going) const;
 
   // Real-length output (the pack must have a speaker decoder): the real-length
   // bone vectors (kWindowFrames × pose_dim) of a sampled window's latents

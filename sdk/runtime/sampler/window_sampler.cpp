@@ -52,12 +52,17 @@ const model::VarianceScheduleImpl& SamplerRun::schedule() const {
 torch::Tensor sample_window_latent(const SamplerRun& run, const torch::Tensor& wav, const torch::Tensor& seed,
                                    model::NoiseSource& noise, const RepaintTarget* repaint, const StepHooks* hooks) {
   torch::NoGradGuard no_grad;
+  return sample_latent(run, window_context(run.pack(), wav, seed, run.plan().as_run), noise, repaint, hooks);
+}
+
+torch::Tensor sample_latent(const SamplerRun& run, const torch::Tensor& context, model::NoiseSource& noise,
+                            const RepaintTarget* repaint, const StepHooks* hooks) {
+  torch::NoGradGuard no_grad;
   const model::ModelPack& pack = run.pack();
   const GenerationPlan& plan = run.plan();
   const auto& d = pack.dims;
-  GuidedDenoiser denoiser(pack.ldm, window_context(pack, wav, seed, plan.as_run), plan.guidance_scale,
-                          run.fast_predictor(), run.device_predictor());
-  const std::vector<int64_t> shape = {1, d.frames, d.latent_dim};
+  GuidedDenoiser denoiser(pack.ldm, context, plan.guidance_scale, run.fast_predictor(), run.device_predictor());
+  const std::vector<int64_t> shape = {context.size(0), d.frames, d.latent_dim};
   if (plan.sampler == SamplerKind::kDdim)
     return sample_ddim(denoiser, run.schedule(), shape, plan.steps, plan.ddim_eta, noise, repaint, hooks);
   DdpmOptions ddpm;

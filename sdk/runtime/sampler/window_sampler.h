@@ -52,6 +52,12 @@ class SamplerRun {
   model::VarianceSchedule respaced_{nullptr};
 };
 
+// The sampler's x_0 (B×34×d) for B windows' contexts (B×34×(d+32),
+// window_context), one guided network call a step for all of them; `noise`
+// draws B×… shapes (model::BatchedNoise gives each window its own source).
+torch::Tensor sample_latent(const SamplerRun& run, const torch::Tensor& context, model::NoiseSource& noise,
+                            const RepaintTarget* repaint = nullptr, const StepHooks* hooks = nullptr);
+
 // The sampler's x_0 (1×34×d) alone, and its quantised decode (1×34×D):
 // the two halves of sample_window, for callers that change the latent in
 // between (the rolling window of a live stream).

@@ -155,6 +155,7 @@ GestureStream::Hop GestureStream::next_hop_locked() const {
   hop.first = emitted_ + plan_.window_reach - kWindowFrames;
   hop.epoch = epoch_.load();
   hop.window.first_frame = hop.first;
+  hop.window.seed = plan_.generation.seed;
   hop.window.known = emitted_ - hop.first;
   hop.window.frames.assign(size_t(kWindowFrames * pose_dim_), 0.0f);  // the mean pose before the start
   hop.window.latents.assign(size_t(kWindowFrames * latent_dim_), 0.0f);
@@ -200,24 +201,91 @@ void GestureStream::warm_up() {
   slowest_hop_seconds_ = std::max(slowest_hop_seconds_, seconds);
 }
 
-bool GestureStream::run_hop() {
-  Hop hop;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!hop_due_locked()) return false;
-    hop = next_hop_locked();
-  }
+std::optional<GestureStream::Hop> GestureStream::take_due_hop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!hop_due_locked()) return std::nullopt;
+  return next_hop_locked();
+}
 
+bool GestureStream::hop_wanted(const Hop& hop) const { return !stop_.load() && epoch_.load() == hop.epoch; }
+
+void GestureStream::count_cancelled_hop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.cancelled_hops;
+}
+
+bool GestureStream::samples_like(const GestureStream& other) const {
+  const GenerationPlan &a = plan_.generation, &b = other.plan_.generation;
+  return &model_->pack() == &other.model_->pack() && plan_.repaint_passes == other.plan_.repaint_passes &&
+         a.sampler == b.sampler && a.steps == b.steps && a.ddim_eta == b.ddim_eta &&
+         a.guidance_scale == b.guidance_scale && a.as_run == b.as_run && a.fast_kernels == b.fast_kernels &&
+         a.kernel_isa == b.kernel_isa && a.precision == b.precision && a.device == b.device && a.threads == b.threads;
+}
+
+bool GestureStream::run_hop() {
+  std::optional<Hop> hop = take_due_hop();
+  if (!hop) return false;
   const auto started = std::chrono::steady_clock::now();
   sampler::RollingResult sampled;
   try {
-    sampled = sampler_->sample(hop.window, [&] { return !stop_.load() && epoch_.load() == hop.epoch; });
+    sampled = sampler_->sample(hop->window, [&] { return hop_wanted(*hop); });
   } catch (const Error& e) {
     if (e.code() != ErrorCode::kCancelled) throw;
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++stats_.cancelled_hops;
+    count_cancelled_hop();
     return false;
   }
+  return complete_hop(*hop, sampled, started);
+}
+
+int64_t GestureStream::process_together(const std::vector<GestureStream*>& streams) {
+  std::vector<GestureStream*> order = streams;
+  std::sort(order.begin(), order.end());
+  if (std::adjacent_find(order.begin(), order.end()) != order.end())
+    fail(ErrorCode::kInvalidArgument, "a stream is listed twice to be processed together");
+  for (const GestureStream* s : order) {
+    if (!s) fail(ErrorCode::kInvalidArgument, "a null stream to be processed together");
+    if (s->worker_running())
+      fail(ErrorCode::kInvalidArgument, "a stream's worker thread computes its hops: only streams without one are processed together");
+  }
+  std::vector<std::unique_lock<std::mutex>> hops_locks;  // in address order, so two callers never deadlock
+  for (GestureStream* s : order) hops_locks.emplace_back(s->process_mutex_);
+  int64_t computed = 0;
+  for (;;) {
+    std::vector<std::pair<GestureStream*, Hop>> due;
+    for (GestureStream* s : streams)
+      if (std::optional<Hop> hop = s->take_due_hop()) due.emplace_back(s, std::move(*hop));
+    if (due.empty()) return computed;
+    // Hops of streams that sample alike run as one batch.
+    std::vector<bool> taken(due.size(), false);
+    for (size_t i = 0; i < due.size(); ++i) {
+      if (taken[i]) continue;
+      std::vector<size_t> batch;
+      std::vector<const sampler::RollingWindow*> windows;
+      for (size_t j = i; j < due.size(); ++j)
+        if (!taken[j] && due[i].first->samples_like(*due[j].first)) {
+          taken[j] = true;
+          batch.push_back(j);
+          windows.push_back(&due[j].second.window);
+        }
+      const auto started = std::chrono::steady_clock::now();
+      std::vector<sampler::RollingResult> sampled;
+      try {
+        sampled = due[i].first->sampler_->sample_together(windows, [&] {
+          return std::any_of(batch.begin(), batch.end(), [&](size_t k) { return due[k].first->hop_wanted(due[k].second); });
+        });
+      } catch (const Error& e) {
+        if (e.code() != ErrorCode::kCancelled) throw;
+        for (const size_t k : batch) due[k].first->count_cancelled_hop();
+        continue;
+      }
+      for (size_t k = 0; k < batch.size(); ++k)
+        if (due[batch[k]].first->complete_hop(due[batch[k]].second, sampled[k], started)) ++computed;
+    }
+  }
+}
+
+bool GestureStream::complete_hop(const Hop& hop, const sampler::RollingResult& sampled,
+                                 std::chrono::steady_clock::time_point started) {
   // The real-length frames of the same latents whose decode gives the directions.
   const std::vector<float> real = hop.reference.empty()
                                        ? std::vector<float>{}

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <cstdint>
@@ -43,6 +44,7 @@ namespace c2g2 {
 namespace sampler {
 class RollingSampler;
 struct RollingWindow;
+struct RollingResult;
 }
 
 // What a stream reports for gameplay, in the order it happens.
@@ -121,6 +123,14 @@ class GestureStream {
   // Runs every hop that is due on the calling thread; returns the frames
   // readable. kInvalidArgument while the worker runs.
   int64_t process();
+  // process() for several streams at once, without workers (kInvalidArgument
+  // otherwise, or for a stream listed twice), until none has a hop due: the
+  // hops due together of streams that sample alike (one model, the same
+  // steps, guidance, kernels, precision, device and threads) run as one
+  // batch through one network call a step. Each stream's motion is what its
+  // own process() computes (to the last bit with the fused float32 kernels).
+  // Returns the hops computed.
+  static int64_t process_together(const std::vector<GestureStream*>& streams);
   void start_worker();
   void stop_worker();  // waits for the hop in flight to stop
   bool worker_running() const;
@@ -167,6 +177,12 @@ class GestureStream {
   bool hop_due_locked() const;
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
+  std::optional<Hop> take_due_hop();  // the next hop if one is due
+  bool hop_wanted(const Hop& hop) const;  // neither stopped nor reset since the hop was taken
+  void count_cancelled_hop();
+  // Emits a sampled hop (false: the stream was reset meanwhile, the hop is dropped).
+  bool complete_hop(const Hop& hop, const sampler::RollingResult& sampled, std::chrono::steady_clock::time_point started);
+  bool samples_like(const GestureStream& other) const;  // their hops can share a batch
   void warm_up();
   void worker_loop();
   void find_strokes_locked();

@@ -219,6 +219,55 @@ TEST_F(Stream, ReadsAtThePlaybackDelayBehindTheSpeechFindTheirPoses) {
   }
 }
 
+TEST_F(Stream, StreamsProcessedTogetherGiveTheMotionEachGivesAlone) {
+  // Three characters: two that sample alike (one batch, different seeds and
+  // speech), one with other steps (a batch of its own), pushed in step.
+  StreamOptions other = options(0.2);
+  other.steps = 3;
+  StreamOptions seeded = options(0.2);
+  seeded.seed = 7;
+  const Waveform second = load_speech(test::spoken_wav(test::kShortSentence)).waveform;
+  const std::vector<const Waveform*> speeches = {speech_, &second, speech_};
+  const std::vector<StreamOptions> settings = {options(0.2), seeded, other};
+  std::vector<std::unique_ptr<GestureStream>> alone, together;
+  for (const StreamOptions& o : settings) {
+    alone.push_back(std::make_unique<GestureStream>(model_, o));
+    together.push_back(std::make_unique<GestureStream>(model_, o));
+  }
+  std::vector<GestureStream*> all;
+  for (auto& s : together) all.push_back(s.get());
+  int64_t hops = 0;
+  for (int64_t at = 0; at < speech_->size(); at += 640) {
+    for (size_t i = 0; i < all.size(); ++i) {
+      const Waveform& w = *speeches[i];
+      if (at < w.size()) {
+        all[i]->push(w.samples.data() + at, std::min<int64_t>(640, w.size() - at), kSpeechSampleRate, 1);
+        if (at + 640 >= w.size()) all[i]->end_speech();
+      }
+    }
+    hops += GestureStream::process_together(all);
+  }
+  for (GestureStream* s : all) EXPECT_TRUE(s->finished());
+  int64_t expected_hops = 0;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const std::vector<float> expected = stream_all(*alone[i], *speeches[i], speeches[i]->size());
+    EXPECT_EQ(read_all(*all[i]), expected) << "stream " << i;
+    expected_hops += all[i]->stats().hops;
+  }
+  EXPECT_EQ(hops, expected_hops);
+  EXPECT_NE(read_all(*all[0]), read_all(*all[1]));
+
+  // A stream listed twice, or one with a worker, is refused.
+  EXPECT_THROW(GestureStream::process_together({all[0], all[0]}), Error);
+  all[2]->start_worker();
+  try {
+    GestureStream::process_together(all);
+    ADD_FAILURE() << "a stream with a worker was processed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("worker"), std::string::npos);
+  }
+}
+
 TEST_F(Stream, JoinsStayWithinTheRoughestStepsOfTheSameSpeechOffline) {
   StreamOptions defaults;
   defaults.threads = 1;

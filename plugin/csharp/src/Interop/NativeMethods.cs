@@ -249,6 +249,8 @@ namespace C2g2.Interop
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_process(StreamHandle stream, out long framesReady);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int c2g2_streams_process([In] IntPtr[] streams, UIntPtr count, out long hops);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_set_ready_callback(StreamHandle stream, StreamReadyFn callback, IntPtr userData);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int c2g2_stream_frames_ready(StreamHandle stream, out long frames);
