@@ -223,18 +223,28 @@ bool GestureStream::samples_like(const GestureStream& other) const {
 }
 
 bool GestureStream::run_hop() {
-  std::optional<Hop> hop = take_due_hop();
-  if (!hop) return false;
+  const std::optional<Hop> hop = take_due_hop();
+  return hop && run_batch({{this, &*hop}}) > 0;
+}
+
+int64_t GestureStream::run_batch(const std::vector<std::pair<GestureStream*, const Hop*>>& batch) {
+  std::vector<const sampler::RollingWindow*> windows;
+  for (const auto& [stream, hop] : batch) windows.push_back(&hop->window);
   const auto started = std::chrono::steady_clock::now();
-  sampler::RollingResult sampled;
+  std::vector<sampler::RollingResult> sampled;
   try {
-    sampled = sampler_->sample(hop->window, [&] { return hop_wanted(*hop); });
+    sampled = batch[0].first->sampler_->sample_together(windows, [&] {
+      return std::any_of(batch.begin(), batch.end(), [](const auto& b) { return b.first->hop_wanted(*b.second); });
+    });
   } catch (const Error& e) {
     if (e.code() != ErrorCode::kCancelled) throw;
-    count_cancelled_hop();
-    return false;
+    for (const auto& b : batch) b.first->count_cancelled_hop();
+    return 0;
   }
-  return complete_hop(*hop, sampled, started);
+  int64_t completed = 0;
+  for (size_t k = 0; k < batch.size(); ++k)
+    if (batch[k].first->complete_hop(*batch[k].second, sampled[k], started)) ++completed;
+  return completed;
 }
 
 int64_t GestureStream::process_together(const std::vector<GestureStream*>& streams) {
@@ -259,27 +269,13 @@ int64_t GestureStream::process_together(const std::vector<GestureStream*>& strea
     std::vector<bool> taken(due.size(), false);
     for (size_t i = 0; i < due.size(); ++i) {
       if (taken[i]) continue;
-      std::vector<size_t> batch;
-      std::vector<const sampler::RollingWindow*> windows;
+      std::vector<std::pair<GestureStream*, const Hop*>> batch;
       for (size_t j = i; j < due.size(); ++j)
         if (!taken[j] && due[i].first->samples_like(*due[j].first)) {
           taken[j] = true;
-          batch.push_back(j);
-          windows.push_back(&due[j].second.window);
+          batch.emplace_back(due[j].first, &due[j].second);
         }
-      const auto started = std::chrono::steady_clock::now();
-      std::vector<sampler::RollingResult> sampled;
-      try {
-        sampled = due[i].first->sampler_->sample_together(windows, [&] {
-          return std::any_of(batch.begin(), batch.end(), [&](size_t k) { return due[k].first->hop_wanted(due[k].second); });
-        });
-      } catch (const Error& e) {
-        if (e.code() != ErrorCode::kCancelled) throw;
-        for (const size_t k : batch) due[k].first->count_cancelled_hop();
-        continue;
-      }
-      for (size_t k = 0; k < batch.size(); ++k)
-        if (due[batch[k]].first->complete_hop(due[batch[k]].second, sampled[k], started)) ++computed;
+      computed += run_batch(batch);
     }
   }
 }

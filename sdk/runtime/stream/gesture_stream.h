@@ -32,6 +32,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -177,6 +178,9 @@ class GestureStream {
   bool hop_due_locked() const;
   int64_t speech_frames_locked() const;  // frames the speech received covers, rounded up
   bool run_hop();
+  // Samples the hops of streams that sample alike as one batch and emits
+  // each; returns the hops emitted (none when the batch was cancelled).
+  static int64_t run_batch(const std::vector<std::pair<GestureStream*, const Hop*>>& batch);
   std::optional<Hop> take_due_hop();  // the next hop if one is due
   bool hop_wanted(const Hop& hop) const;  // neither stopped nor reset since the hop was taken
   void count_cancelled_hop();
