@@ -198,32 +198,73 @@ void BM_Window(benchmark::State& state) {
                                                                                  benchmark::Counter::kInvert);
 }
 
-// The core's float32 limit, for the GFLOP/s above: 16 independent chains of
-// AVX-512 FMAs (enough to cover the FMA latency on two pipes), one thread.
-__attribute__((target("avx512f,fma"), noinline)) float fma_chains(int64_t rounds) {
-  __m512 acc[16];
-  for (int i = 0; i < 16; ++i) acc[i] = _mm512_set1_ps(0.001f * static_cast<float>(i));
+// The core's arithmetic limits, for the GFLOP/s above: independent chains of
+// FMAs (enough to cover the latency on two pipes), one thread, in AVX-512
+// and in AVX2 registers (an AVX2 machine's limit at this core's clock), and
+// of AVX-512 bf16 dot products (vdpbf16ps: two products a lane).
+constexpr int kChains = 16;
+
+__attribute__((target("avx512f,fma"), noinline)) float fma_chains_avx512(int64_t rounds) {
+  __m512 acc[kChains];
+  for (int i = 0; i < kChains; ++i) acc[i] = _mm512_set1_ps(0.001f * static_cast<float>(i));
   const __m512 scale = _mm512_set1_ps(0.999f), add = _mm512_set1_ps(0.0001f);
   for (int64_t r = 0; r < rounds; ++r)
-    for (int i = 0; i < 16; ++i) acc[i] = _mm512_fmadd_ps(acc[i], scale, add);
+    for (int i = 0; i < kChains; ++i) acc[i] = _mm512_fmadd_ps(acc[i], scale, add);
   __m512 sum = acc[0];
-  for (int i = 1; i < 16; ++i) sum = _mm512_add_ps(sum, acc[i]);
+  for (int i = 1; i < kChains; ++i) sum = _mm512_add_ps(sum, acc[i]);
   return _mm512_reduce_add_ps(sum);
 }
 
-void BM_Fp32Peak(benchmark::State& state) {
-  if (!__builtin_cpu_supports("avx512f")) {
-    state.SkipWithError("no AVX-512 here");
+// AVX2 has 16 ymm registers: 12 chains and the two constants fit.
+constexpr int kChainsAvx2 = 12;
+
+__attribute__((target("avx2,fma"), noinline)) float fma_chains_avx2(int64_t rounds) {
+  __m256 acc[kChainsAvx2];
+  for (int i = 0; i < kChainsAvx2; ++i) acc[i] = _mm256_set1_ps(0.001f * static_cast<float>(i));
+  const __m256 scale = _mm256_set1_ps(0.999f), add = _mm256_set1_ps(0.0001f);
+  for (int64_t r = 0; r < rounds; ++r)
+    for (int i = 0; i < kChainsAvx2; ++i) acc[i] = _mm256_fmadd_ps(acc[i], scale, add);
+  __m256 sum = acc[0];
+  for (int i = 1; i < kChainsAvx2; ++i) sum = _mm256_add_ps(sum, acc[i]);
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, sum);
+  return lanes[0];
+}
+
+__attribute__((target("avx512f,avx512bf16"), noinline)) float dpbf16_chains(int64_t rounds) {
+  __m512 acc[kChains];
+  for (int i = 0; i < kChains; ++i) acc[i] = _mm512_set1_ps(0.001f * static_cast<float>(i));
+  const __m512bh x = _mm512_cvtne2ps_pbh(_mm512_set1_ps(0.5f), _mm512_set1_ps(0.25f));
+  for (int64_t r = 0; r < rounds; ++r)
+    for (int i = 0; i < kChains; ++i) acc[i] = _mm512_dpbf16_ps(acc[i], x, x);
+  __m512 sum = acc[0];
+  for (int i = 1; i < kChains; ++i) sum = _mm512_add_ps(sum, acc[i]);
+  return _mm512_reduce_add_ps(sum);
+}
+
+// Args: 1 AVX2 FMA, 2 AVX-512 FMA, 3 AVX-512 bf16 dot products.
+void BM_Peak(benchmark::State& state) {
+  const int64_t kind = state.range(0);
+  const bool runs = kind == 1   ? __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")
+                    : kind == 2 ? __builtin_cpu_supports("avx512f")
+                                : __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bf16");
+  if (!runs) {
+    state.SkipWithError("this CPU lacks the instructions");
     return;
   }
   constexpr int64_t kRounds = 1 << 16;
   for (auto _ : state) {
     int64_t rounds = kRounds;
     benchmark::DoNotOptimize(rounds);  // not hoisted out of the loop
-    benchmark::DoNotOptimize(fma_chains(rounds));
+    benchmark::DoNotOptimize(kind == 1 ? fma_chains_avx2(rounds) : kind == 2 ? fma_chains_avx512(rounds)
+                                                                             : dpbf16_chains(rounds));
   }
-  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * 16 * 16 * kRounds * static_cast<double>(state.iterations()),
+  // FLOPs an instruction does: 2 per lane (multiply, add), twice that for a bf16 pair.
+  const double per_instruction = kind == 1 ? 2.0 * 8 : kind == 2 ? 2.0 * 16 : 4.0 * 16;
+  const int chains = kind == 1 ? kChainsAvx2 : kChains;
+  state.counters["GFLOP/s"] = benchmark::Counter(per_instruction * chains * kRounds * static_cast<double>(state.iterations()),
                                                  benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+  state.SetLabel(kind == 1 ? "fp32 FMA, AVX2" : kind == 2 ? "fp32 FMA, AVX-512" : "bf16 dot products, AVX-512 bf16");
 }
 
 // The machine is shared: report the best repetition next to the mean.
@@ -253,7 +294,7 @@ void every_set_ddim(benchmark::internal::Benchmark* b) {
 // DDPM-500 windows with the portable kernels would take minutes.
 void vector_sets_ddpm(benchmark::internal::Benchmark* b) { engine_rows(b, {Isa::kAvx2, Isa::kAvx512}, {500}); }
 
-BENCHMARK(BM_Fp32Peak)->Repetitions(5)->ComputeStatistics("min", fastest);
+BENCHMARK(BM_Peak)->ArgName("kind")->DenseRange(1, 3)->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_Eps)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ComputeStatistics("min", fastest);
 BENCHMARK(BM_GuidedStep)->ArgNames({"engine", "threads", "isa"})->Apply(every_set)
