@@ -267,7 +267,11 @@ TEST(FastNoisePredictorVsModule, RandomModelsAndBatches) {
   }
 }
 
-TEST(FastNoisePredictorVsModule, ThreadCountsAgree) {
+// Bit for bit: every output sums its products in one order whatever the
+// split (samples or columns between threads), so a seeded take is the same on
+// any machine's core count. oneDNN's float32 GEMMs do not promise this (its
+// column slices take other kernels).
+TEST(FastNoisePredictorVsModule, ThreadCountsGiveIdenticalEps) {
   torch::NoGradGuard no_grad;
   const ModelDims dims = ModelDims::ted_expressive();
   model::NoisePredictor net = random_predictor(dims, 31);
@@ -282,11 +286,10 @@ TEST(FastNoisePredictorVsModule, ThreadCountsAgree) {
         SCOPED_TRACE(std::string(set->name) + " threads " + std::to_string(threads) + " batch " +
                      std::to_string(batch));
         const Inputs in = random_inputs(dims, batch);
-        EXPECT_TRUE(all_close(eps_of(many, in.x_t, in.beta, in.context), eps_of(one, in.x_t, in.beta, in.context),
-                              1e-6));
+        EXPECT_TRUE(torch::equal(eps_of(many, in.x_t, in.beta, in.context), eps_of(one, in.x_t, in.beta, in.context)));
         const torch::Tensor uncond = torch::randn({1, 1, dims.context_dim()}).expand_as(in.context);
-        EXPECT_TRUE(all_close(guided_of(many, in.x_t, in.beta, uncond, in.context).eps,
-                              guided_of(one, in.x_t, in.beta, uncond, in.context).eps, 1e-6));
+        EXPECT_TRUE(torch::equal(guided_of(many, in.x_t, in.beta, uncond, in.context).eps,
+                                 guided_of(one, in.x_t, in.beta, uncond, in.context).eps));
       }
     }
   }
