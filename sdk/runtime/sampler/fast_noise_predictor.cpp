@@ -132,23 +132,32 @@ void FastNoisePredictor::prepare(const float* context, int64_t samples) {
   if (samples != samples_) {
     samples_ = samples;
     beta_.assign(samples, 0.0f);
-    float** slots[] = {&context_part_, &x_, &normed_, &qkv_, &attended_, &mlp_, &head_mid_, &raw_};
-    const int64_t widths[] = {width_,     width_,      team_.size() * width_, 3 * width_,
-                              width_,     mlp_width_,  head_width_,           latent_};
-    int64_t total = 0;
-    for (int64_t w : widths) total += rows * w;
-    activations_ = AlignedFloats(total);
-    float* next = activations_.data();
-    for (size_t i = 0; i < std::size(slots); ++i) {
-      *slots[i] = next;
-      next += rows * widths[i];  // widths are multiples of 32: every buffer stays 128-byte aligned
-    }
+    shared_ = AlignedFloats(rows * (width_ + latent_));
+    context_part_ = shared_.data();
+    raw_ = context_part_ + rows * width_;
     // One group per thread while there are samples for each (no barriers at
     // all); threads beyond that split the columns of one group's layers. For
     // the guided batch of 2 on 2 cores the sample split measured faster than
-    // the column split (2.75 against 3.04 ms), which costs ~40 barriers.
+    // the column split (2.48 against 2.76 ms), which costs ~40 barriers.
     groups_ = static_cast<int>(std::min<int64_t>(team_.size(), samples));
     members_ = static_cast<int>(std::min<int64_t>(team_.size() / groups_, heads_));
+    group_activations_.clear();
+    group_activations_.resize(groups_);
+    for (int g = 0; g < groups_; ++g) {
+      const Range r = split(samples, groups_, g);
+      const int64_t group_rows = (r.end - r.begin) * frames_;
+      GroupActivations& a = group_activations_[g];
+      float** slots[] = {&a.x, &a.normed, &a.qkv, &a.attended, &a.mlp, &a.head_mid};
+      const int64_t widths[] = {width_, members_ * width_, 3 * width_, width_, mlp_width_, head_width_};
+      int64_t total = 0;
+      for (int64_t w : widths) total += group_rows * w;
+      a.block = AlignedFloats(total);
+      float* next = a.block.data();
+      for (size_t i = 0; i < std::size(slots); ++i) {
+        *slots[i] = next;
+        next += group_rows * widths[i];  // widths are multiples of 32: every buffer stays 128-byte aligned
+      }
+    }
     barriers_.clear();
     for (int g = 0; g < groups_; ++g) barriers_.push_back(std::make_unique<kernels::SpinBarrier>(members_));
   }
@@ -239,12 +248,13 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
   kernels::SpinBarrier& barrier = *barriers_[group];
   sites_[thread].next = 0;
 
-  float* x = x_ + first_row * width_;
-  float* normed = normed_ + thread * samples_ * frames_ * width_;
-  float* qkv = qkv_ + first_row * 3 * width_;
-  float* attended = attended_ + first_row * width_;
-  float* mlp = mlp_ + first_row * mlp_width_;
-  float* head_mid = head_mid_ + first_row * head_width_;
+  const GroupActivations& a = group_activations_[group];
+  float* x = a.x;
+  float* normed = a.normed + member * rows * width_;
+  float* qkv = a.qkv;
+  float* attended = a.attended;
+  float* mlp = a.mlp;
+  float* head_mid = a.head_mid;
 
   // Input layer: the prepared context part, the β features, then + x_t·W_xᵀ.
   const Range in_cols = columns(in_latent_);
@@ -253,13 +263,13 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
     const float* wt = in_time_.data();
     for (int64_t f = 0; f < frames_; ++f) {
       const int64_t row = s * frames_ + f;
-      float* out = x_ + row * width_;
+      float* out = x + (row - first_row) * width_;
       const float* ctx = context_part_ + row * width_;
       for (int64_t n = in_cols.begin * kPanel; n < in_cols.end * kPanel; ++n)
         out[n] = ctx[n] + (b * wt[n] + sin_b * wt[width_ + n] + cos_b * wt[2 * width_ + n]);
     }
     gemm(thread, pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
-                  in_cols.begin, in_cols.end, x_ + s * frames_ * width_, width_, Epilogue::kAccumulate);
+                  in_cols.begin, in_cols.end, x + (s - samples.begin) * frames_ * width_, width_, Epilogue::kAccumulate);
   }
   barrier.arrive_and_wait();
 

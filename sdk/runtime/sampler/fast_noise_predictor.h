@@ -139,18 +139,26 @@ class FastNoisePredictor {
   int groups_ = 1, members_ = 1;
   std::vector<std::unique_ptr<kernels::SpinBarrier>> barriers_;  // one per group
 
-  // Per prepared batch (rows = samples × T), all in one block.
+  // A group's activations, its rows only, in a block of its own: a core's
+  // prefetchers running past the end of one buffer would otherwise pull in
+  // lines that another core is writing.
+  struct GroupActivations {
+    kernels::AlignedFloats block;
+    float* x = nullptr;         // rows × width, the residual stream
+    float* normed = nullptr;    // members × rows × width, each member's LayerNorm output
+    float* qkv = nullptr;       // rows × 3·width
+    float* attended = nullptr;  // rows × width
+    float* mlp = nullptr;       // rows × mlp width
+    float* head_mid = nullptr;  // rows × head width
+  };
+
+  // Per prepared batch (rows = samples × T).
   int64_t samples_ = 0;
   std::vector<float> beta_;
-  kernels::AlignedFloats activations_;
-  float* context_part_ = nullptr;  // rows × width
-  float* x_ = nullptr;             // rows × width, the residual stream
-  float* normed_ = nullptr;        // threads × rows × width, each thread's LayerNorm output
-  float* qkv_ = nullptr;           // rows × 3·width
-  float* attended_ = nullptr;      // rows × width
-  float* mlp_ = nullptr;           // rows × mlp width
-  float* head_mid_ = nullptr;      // rows × head width
+  kernels::AlignedFloats shared_;  // context_part_ and raw_
+  float* context_part_ = nullptr;  // rows × width, read by every group
   float* raw_ = nullptr;           // rows × d, guided output when the caller wants none
+  std::vector<GroupActivations> group_activations_;  // one per group
 };
 
 }  // namespace c2g2::sampler
