@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The SDK's sampler against the official Python sampler's computation
 # (bench/python_reference.py), measured one after the other in one run on 2
-# threads: a guided DDPM-500 window, a DDIM-50 window and 60 s of speech
-# with DDIM-50, each in AVX-512 fp32, AVX-512 bf16 and AVX2 fp32 (the rows
-# of bench_generation; best of 3). Prints a line per row, the DDPM-500 rows
-# with their speed-up over the Python window.
+# threads: first the same computation (bench_noise_predictor's BM_Window: the
+# guided DDPM-500 and DDIM-50 loops around the noise predictor, the context
+# given), then end to end (bench_generation: a DDPM-500 window and a DDIM-50
+# window with the audio encoder and decoding, and 60 s of speech with
+# DDIM-50), each in AVX-512 fp32, AVX-512 bf16 and AVX2 fp32 (best of 3).
+# Prints a line per row, the DDPM-500 rows with their speed-up over the
+# Python window.
 # usage: bench/against_python.sh [build dir (build)]; PYTHON: a python3 with
 #        PyTorch (default /usr/bin/python3, Debian's python3-torch)
 set -euo pipefail
@@ -14,10 +17,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 lscpu | sed -n 's/^Model name: *//p'
 "$python" bench/python_reference.py --threads 2 --json "$work/python.json"
+# engine 1: the hand kernels in fp32, 3: bf16; isa 2: AVX-512, 1: AVX2.
+loops='BM_Window/engine:(1/threads:2/isa:[12]|3/threads:2/isa:2)/ddpm:(500|0)'
+"$build/bench/bench_noise_predictor" --benchmark_filter="$loops" --benchmark_repetitions=3 \
+  --benchmark_format=json --benchmark_out="$work/loops.json" --benchmark_out_format=json >/dev/null
 rows='BM_Window_DDPM500_Guided/threads:2/fast:1/|BM_Window_DDIM50_Guided/threads:2/fast:1/|BM_Speech60s_DDIM50'
 "$build/bench/bench_generation" --benchmark_filter="$rows" --benchmark_repetitions=3 \
   --benchmark_format=json --benchmark_out="$work/sdk.json" --benchmark_out_format=json >/dev/null
-"$python" - "$work/python.json" "$work/sdk.json" <<'PY'
+"$python" - "$work/python.json" "$work/loops.json" "$work/sdk.json" <<'PY'
 import json, sys
 python = json.load(open(sys.argv[1]))
 window = python["ddpm500_window_s"]
@@ -30,7 +37,7 @@ for path in sys.argv[2:]:
         key = (b["run_name"], b.get("label", ""))
         best[key] = min(best.get(key, float("inf")), b["real_time"] * {"ms": 1e-3, "us": 1e-6, "ns": 1e-9, "s": 1}[b["time_unit"]])
     for (name, label), seconds in best.items():
-        if "DDPM500" in name:
+        if "DDPM500" in name or "ddpm:500" in name:
             print(f"{name} ({label}): {seconds:.2f} s, {window / seconds:.2f}x the python reference")
         else:
             print(f"{name} ({label}): {seconds * 1000:.0f} ms")
