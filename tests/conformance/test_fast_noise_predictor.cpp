@@ -362,7 +362,9 @@ TEST(FastNoisePredictorBf16, EpsIsCloseToFloat32) {
   model::NoisePredictor net = random_predictor(dims, 61);
   FastNoisePredictor exact(*net, FastNoisePredictorOptions{});
   double worst = 0.0;
-  for (int threads : {1, 2, 3}) {
+  // 4 threads on the guided batch of 2: two threads share each sample's
+  // layers, each computing a slice of their columns.
+  for (int threads : {1, 2, 3, 4}) {
     FastNoisePredictor fast(*net, onednn_options(Precision::kBf16, Isa::kAvx512, threads));
     ASSERT_EQ(fast.precision(), Precision::kBf16);
     ASSERT_TRUE(fast.uses_onednn());

@@ -7,6 +7,7 @@
 #if defined(C2G2_ONEDNN)
 #include <oneapi/dnnl/dnnl.hpp>
 
+#include <algorithm>
 #include <mutex>
 #include <unordered_map>
 #include <vector>
@@ -134,19 +135,34 @@ struct OnednnGemm::State {
   dnnl::memory a, c;
   dnnl::memory a_compute;   // a in bf16 (bf16 runs only)
   dnnl::reorder to_compute;  // a → a_compute
+  // A slice of a layer's columns (ldc wider than the slice) goes through a
+  // dense rows × n block: oneDNN 2.6 runs a strided output only with its
+  // reference kernel, hundreds of times slower. y is then copied into c, or
+  // added to it for kAccumulate (the primitive itself only stores).
+  float* dense = nullptr;
+  std::vector<float> dense_storage;
   dnnl::memory scratchpad;
   std::unordered_map<int, dnnl::memory> args;
+  std::string implementation;
 };
 
 OnednnGemm::OnednnGemm(const OnednnWeights& w, int64_t rows, int64_t lda, int64_t ldc, Epilogue epilogue)
-    : state_(new State{&w, rows, lda, ldc, epilogue, {}, {}, {}, {}, {}, {}, {}, {}}) {
+    : state_(new State{&w, rows, lda, ldc, epilogue, {}, {}, {}, {}, {}, {}, nullptr, {}, {}, {}, {}}) {
   State& s = *state_;
   const OnednnWeights::State& ws = w.state();
   checked("matmul", [&] {
     SingleThreaded one;
     s.stream = dnnl::stream(engine());
     s.a = dnnl::memory(strided(rows, ws.k, lda, dt::f32), engine(), DNNL_MEMORY_NONE);
-    s.c = dnnl::memory(strided(rows, ws.n, ldc, dt::f32), engine(), DNNL_MEMORY_NONE);
+    Epilogue fused = epilogue;
+    if (ldc == ws.n) {
+      s.c = dnnl::memory(strided(rows, ws.n, ldc, dt::f32), engine(), DNNL_MEMORY_NONE);
+    } else {
+      s.dense_storage.assign(static_cast<size_t>(rows * ws.n), 0.0f);
+      s.dense = s.dense_storage.data();
+      s.c = dnnl::memory(strided(rows, ws.n, ws.n, dt::f32), engine(), s.dense);
+      if (epilogue == Epilogue::kAccumulate) fused = Epilogue::kStore;
+    }
     dnnl::memory src = s.a;
     if (ws.precision == Precision::kBf16) {
       s.a_compute = dnnl::memory(strided(rows, ws.k, ws.k, dt::bf16), engine());
@@ -154,8 +170,9 @@ OnednnGemm::OnednnGemm(const OnednnWeights& w, int64_t rows, int64_t lda, int64_
       src = s.a_compute;
     }
     const dnnl::matmul::primitive_desc pd =
-        matmul_desc(src.get_desc(), ws.packed.get_desc(), ws.n, s.c.get_desc(), epilogue);
+        matmul_desc(src.get_desc(), ws.packed.get_desc(), ws.n, s.c.get_desc(), fused);
     s.matmul = dnnl::matmul(pd);
+    s.implementation = pd.impl_info_str();
     s.scratchpad = dnnl::memory(pd.scratchpad_desc(), engine());
     s.args = {{DNNL_ARG_SRC, src},       {DNNL_ARG_WEIGHTS, ws.packed},     {DNNL_ARG_BIAS, ws.bias},
               {DNNL_ARG_DST, s.c},       {DNNL_ARG_SCRATCHPAD, s.scratchpad}};
@@ -179,11 +196,23 @@ void OnednnGemm::run(const float* a, float* c) {
   State& s = *state_;
   SingleThreaded one;
   s.a.set_data_handle(const_cast<float*>(a));
-  s.c.set_data_handle(c);
+  if (!s.dense) s.c.set_data_handle(c);
   if (s.a_compute) s.to_compute.execute(s.stream, s.a, s.a_compute);
   s.matmul.execute(s.stream, s.args);
   s.stream.wait();
+  if (!s.dense) return;
+  const int64_t n = s.weights->state().n;
+  for (int64_t r = 0; r < s.rows; ++r) {
+    const float* y = s.dense + r * n;
+    float* out = c + r * s.ldc;
+    if (s.epilogue == Epilogue::kAccumulate)
+      for (int64_t j = 0; j < n; ++j) out[j] += y[j];
+    else
+      std::copy(y, y + n, out);
+  }
 }
+
+const char* OnednnGemm::implementation() const { return state_->implementation.c_str(); }
 
 void cap_onednn_isa(std::optional<Isa> cap) {
   static std::once_flag once;
@@ -234,6 +263,7 @@ bool OnednnGemm::fits(const PackedLinear&, int64_t, int64_t, int64_t, int64_t, i
   return false;
 }
 void OnednnGemm::run(const float*, float*) { no_onednn(); }
+const char* OnednnGemm::implementation() const { return ""; }
 void cap_onednn_isa(std::optional<Isa>) {}
 bool onednn_runs(Isa, Precision) { return false; }
 const char* onednn_isa_name() { return ""; }

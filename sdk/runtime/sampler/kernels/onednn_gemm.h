@@ -59,6 +59,9 @@ class OnednnGemm {
   bool fits(const PackedLinear& w, int64_t panel_begin, int64_t panel_end, int64_t rows, int64_t lda, int64_t ldc,
             Epilogue epilogue) const;
   void run(const float* a, float* c);
+  // The kernel oneDNN picked for this site (e.g. "brg:avx512_core_bf16";
+  // "ref:any" is its slow reference code), for tests and diagnostics.
+  const char* implementation() const;
 
  private:
   struct State;
