@@ -262,8 +262,8 @@ void BM_Peak(benchmark::State& state) {
   // FLOPs an instruction does: 2 per lane (multiply, add), twice that for a bf16 pair.
   const double per_instruction = kind == 1 ? 2.0 * 8 : kind == 2 ? 2.0 * 16 : 4.0 * 16;
   const int chains = kind == 1 ? kChainsAvx2 : kChains;
-  state.counters["GFLOP/s"] = benchmark::Counter(per_instruction * chains * kRounds * static_cast<double>(state.iterations()),
-                                                 benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
+  const double flops = per_instruction * chains * kRounds * static_cast<double>(state.iterations());
+  state.counters["GFLOP/s"] = benchmark::Counter(flops, benchmark::Counter::kIsRate, benchmark::Counter::kIs1000);
   state.SetLabel(kind == 1 ? "fp32 FMA, AVX2" : kind == 2 ? "fp32 FMA, AVX-512" : "bf16 dot products, AVX-512 bf16");
 }
 

@@ -268,8 +268,8 @@ void FastNoisePredictor::run_member(int thread, const Pass& pass) {
       for (int64_t n = in_cols.begin * kPanel; n < in_cols.end * kPanel; ++n)
         out[n] = ctx[n] + (b * wt[n] + sin_b * wt[width_ + n] + cos_b * wt[2 * width_ + n]);
     }
-    gemm(thread, pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_,
-                  in_cols.begin, in_cols.end, x + (s - samples.begin) * frames_ * width_, width_, Epilogue::kAccumulate);
+    gemm(thread, pass.x_t + (s % pass.x_t_samples) * frames_ * latent_, latent_, frames_, in_latent_, in_cols.begin,
+         in_cols.end, x + (s - samples.begin) * frames_ * width_, width_, Epilogue::kAccumulate);
   }
   barrier.arrive_and_wait();
 
