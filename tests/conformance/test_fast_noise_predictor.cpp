@@ -269,8 +269,7 @@ TEST(FastNoisePredictorVsModule, RandomModelsAndBatches) {
 
 // Bit for bit: every output sums its products in one order whatever the
 // split (samples or columns between threads), so a seeded take is the same on
-// any machine's core count. oneDNN's float32 GEMMs do not promise this (its
-// column slices take other kernels).
+// any machine's core count.
 TEST(FastNoisePredictorVsModule, ThreadCountsGiveIdenticalEps) {
   torch::NoGradGuard no_grad;
   const ModelDims dims = ModelDims::ted_expressive();

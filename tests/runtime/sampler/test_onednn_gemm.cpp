@@ -4,10 +4,11 @@
 // epilogue, and a JIT kernel rather than oneDNN's reference code.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sampler/kernels/aligned_buffer.h"

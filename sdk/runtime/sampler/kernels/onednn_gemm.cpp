@@ -136,18 +136,18 @@ struct OnednnGemm::State {
   dnnl::memory a_compute;   // a in bf16 (bf16 runs only)
   dnnl::reorder to_compute;  // a → a_compute
   // A slice of a layer's columns (ldc wider than the slice) goes through a
-  // dense rows × n block: oneDNN 2.6 runs a strided output only with its
-  // reference kernel, hundreds of times slower. y is then copied into c, or
-  // added to it for kAccumulate (the primitive itself only stores).
-  float* dense = nullptr;
-  std::vector<float> dense_storage;
+  // dense rows × n block (empty otherwise): oneDNN 2.6 runs a strided output
+  // only with its reference kernel, hundreds of times slower. y is then
+  // copied into c, or added to it for kAccumulate (the primitive itself only
+  // stores).
+  std::vector<float> dense;
   dnnl::memory scratchpad;
   std::unordered_map<int, dnnl::memory> args;
   std::string implementation;
 };
 
 OnednnGemm::OnednnGemm(const OnednnWeights& w, int64_t rows, int64_t lda, int64_t ldc, Epilogue epilogue)
-    : state_(new State{&w, rows, lda, ldc, epilogue, {}, {}, {}, {}, {}, {}, nullptr, {}, {}, {}, {}}) {
+    : state_(new State{&w, rows, lda, ldc, epilogue, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}}) {
   State& s = *state_;
   const OnednnWeights::State& ws = w.state();
   checked("matmul", [&] {
@@ -158,9 +158,8 @@ OnednnGemm::OnednnGemm(const OnednnWeights& w, int64_t rows, int64_t lda, int64_
     if (ldc == ws.n) {
       s.c = dnnl::memory(strided(rows, ws.n, ldc, dt::f32), engine(), DNNL_MEMORY_NONE);
     } else {
-      s.dense_storage.assign(static_cast<size_t>(rows * ws.n), 0.0f);
-      s.dense = s.dense_storage.data();
-      s.c = dnnl::memory(strided(rows, ws.n, ws.n, dt::f32), engine(), s.dense);
+      s.dense.assign(static_cast<size_t>(rows * ws.n), 0.0f);
+      s.c = dnnl::memory(strided(rows, ws.n, ws.n, dt::f32), engine(), s.dense.data());
       if (epilogue == Epilogue::kAccumulate) fused = Epilogue::kStore;
     }
     dnnl::memory src = s.a;
@@ -196,14 +195,14 @@ void OnednnGemm::run(const float* a, float* c) {
   State& s = *state_;
   SingleThreaded one;
   s.a.set_data_handle(const_cast<float*>(a));
-  if (!s.dense) s.c.set_data_handle(c);
+  if (s.dense.empty()) s.c.set_data_handle(c);
   if (s.a_compute) s.to_compute.execute(s.stream, s.a, s.a_compute);
   s.matmul.execute(s.stream, s.args);
   s.stream.wait();
-  if (!s.dense) return;
+  if (s.dense.empty()) return;
   const int64_t n = s.weights->state().n;
   for (int64_t r = 0; r < s.rows; ++r) {
-    const float* y = s.dense + r * n;
+    const float* y = s.dense.data() + r * n;
     float* out = c + r * s.ldc;
     if (s.epilogue == Epilogue::kAccumulate)
       for (int64_t j = 0; j < n; ++j) out[j] += y[j];
